@@ -11,8 +11,12 @@ fn main() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let dir = std::env::temp_dir().join(format!("babble-bench-gb-{}", std::process::id()));
     let pipeline = Pipeline::load(&root.join("pipelines/paper.toml"), &[]).expect("pipeline");
-    let options =
-        |from: Option<&str>| RunOptions { out: dir.clone(), from: from.map(String::from), only: None, quiet: true };
+    let options = |from: Option<&str>| RunOptions {
+        out: dir.clone(),
+        from: from.map(String::from),
+        quiet: true,
+        ..Default::default()
+    };
     run(&pipeline, &options(None)).expect("first run");
     let start = Instant::now();
     let report = run(&pipeline, &options(Some("goal-babbling"))).expect("rerun");

@@ -4,7 +4,7 @@ use std::time::{Duration, Instant};
 
 use serde::{Deserialize, Serialize};
 
-use crate::boundary::{ArmInfo, Clock, Observation, Plant};
+use crate::boundary::{Annotation, ArmInfo, Clock, Observation, Plant};
 use crate::error::ArmError;
 use crate::safety::{Clamps, SafetyConfig, SafetyLayer};
 
@@ -59,6 +59,16 @@ impl Arm {
     /// The last command that reached the plant.
     pub fn last_sent(&self) -> &[f64] {
         self.safety.last_sent().expect("set at construction")
+    }
+
+    /// Record a stage event or 3-D markers beside the arm traffic (no effect on the arm).
+    pub fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        self.plant.annotate(annotation)
+    }
+
+    /// [`Self::annotate`] with an event.
+    pub fn event(&mut self, name: &str, data: String) -> Result<(), ArmError> {
+        self.plant.annotate(&Annotation::Event { name, data })
     }
 
     /// One command through the safety layer and the plant.

@@ -42,10 +42,23 @@ impl ArmInfo {
     }
 }
 
+/// Robot time is kept in whole nanoseconds, the resolution of ROS stamps and MCAP log
+/// times, and converted to seconds by this one function, so an observation read
+/// back from a log has the very bits it had when it was recorded.
+pub fn seconds(nanos: u64) -> f64 {
+    nanos as f64 / 1e9
+}
+
+/// [`seconds`] the other way: a period in seconds as whole nanoseconds.
+pub fn nanos(seconds: f64) -> u64 {
+    (seconds.max(0.0) * 1e9).round() as u64
+}
+
 /// What the arm reports after one command has settled.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Observation {
-    /// Robot time in seconds since the arm was opened (simulated or wall clock).
+    /// Robot time in seconds since the arm was opened (simulated or wall clock), a
+    /// whole number of nanoseconds (see [`seconds`]).
     pub t: f64,
     /// Measured muscle pressures q in MPa: what the regulators reached, not the command q*.
     pub q: Vec<f64>,
@@ -83,4 +96,20 @@ pub trait Plant: Send {
     fn clock(&self) -> Clock {
         Clock::Simulated
     }
+
+    /// Pass a stage's annotation on (a recording plant logs it; the others ignore it).
+    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        let _ = annotation;
+        Ok(())
+    }
+}
+
+/// What a stage adds to the log beside the arm traffic, so a recording explains itself
+/// in Foxglove: where the stage is, and the 3-D context of its goals.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Annotation<'a> {
+    /// A named event with JSON data: `goal` (id, target), `phase`, `generation`…
+    Event { name: &'a str, data: String },
+    /// Spheres in the base frame: the goal space, the prototype spheres, selected goals.
+    Spheres { ns: &'a str, centres: &'a [[f64; 3]], radii: &'a [f64], rgba: [f32; 4] },
 }

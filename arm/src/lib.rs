@@ -11,14 +11,18 @@
 mod arm;
 pub mod boundary;
 pub mod error;
+pub mod fault;
 pub mod planar;
 pub mod repeatability;
 pub mod safety;
 pub mod sim;
 
 pub use arm::{Arm, ArmStats, Step};
-pub use boundary::{ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
+pub use boundary::{
+    Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, nanos, seconds,
+};
 pub use error::ArmError;
+pub use fault::DropsConnection;
 pub use planar::PlanarArm;
 pub use safety::{Clamps, SafetyConfig};
 pub use sim::{SimArm, SimParams};

@@ -14,7 +14,8 @@ pub struct PlanarArm {
     links: usize,
     link_length: f64,
     span: f64,
-    t: f64,
+    /// Robot time in nanoseconds.
+    t_ns: u64,
 }
 
 impl PlanarArm {
@@ -40,7 +41,7 @@ impl PlanarArm {
             links,
             link_length: 1.0 / links as f64,
             span,
-            t: 0.0,
+            t_ns: 0,
         }
     }
 
@@ -64,8 +65,8 @@ impl Plant for PlanarArm {
         if command.len() != 2 * self.links {
             return Err(ArmError::WrongLength { expected: 2 * self.links, got: command.len() });
         }
-        self.t += 1.0 / self.info.command_rate_hz;
-        Ok(Observation { t: self.t, q: command.to_vec(), x: self.tip(command) })
+        self.t_ns += crate::boundary::nanos(1.0 / self.info.command_rate_hz);
+        Ok(Observation { t: crate::boundary::seconds(self.t_ns), q: command.to_vec(), x: self.tip(command) })
     }
 }
 

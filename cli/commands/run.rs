@@ -20,6 +20,15 @@ pub struct RunArgs {
     /// Override a parameter: stage.key=value (also arm.key=value, seed=value). Repeatable.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
+    /// Which arm live stages talk to: a plant name (`sim`, `planar`) overrides the
+    /// pipeline's [arm] plant; `replay` answers them from the logs recorded in OUT,
+    /// `replay:DIR` from those of another run directory (no robot needed).
+    #[arg(long, value_name = "ARM")]
+    arm: Option<String>,
+    /// Continue interrupted live stages: replay their recorded logs, then go on on the
+    /// arm, appending a new log segment. Finished stages are kept as they are.
+    #[arg(long, conflicts_with_all = ["from", "only"])]
+    resume: bool,
     /// Worker threads for parallel stages (default: all cores). Results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
@@ -35,15 +44,35 @@ pub fn run(args: RunArgs) -> Result<()> {
     if let Some(n) = args.threads {
         rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global().context("setting up the thread pool")?;
     }
-    let pipeline = Pipeline::load(&args.pipeline, &args.sets)?;
-    let options =
-        RunOptions { out: args.out.clone(), from: args.from, only: args.only, quiet: args.quiet || args.json };
+    let mut sets = args.sets.clone();
+    let replay = match args.arm.as_deref() {
+        None => None,
+        Some("replay") => Some(args.out.clone()),
+        Some(a) if a.starts_with("replay:") => Some(PathBuf::from(&a["replay:".len()..])),
+        Some(plant) => {
+            sets.insert(0, format!("arm.plant={plant}"));
+            None
+        }
+    };
+    if replay.is_some() && args.resume {
+        anyhow::bail!("--arm replay and --resume exclude each other: a replay never talks to an arm");
+    }
+    let pipeline = Pipeline::load(&args.pipeline, &sets)?;
+    let options = RunOptions {
+        out: args.out.clone(),
+        from: args.from,
+        only: args.only,
+        quiet: args.quiet || args.json,
+        replay,
+        resume: args.resume,
+    };
     let report = babble_runner::run(&pipeline, &options)?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else if !args.quiet {
         for s in &report.stages {
             println!("{:<14} {:<7} {:>7.2} s   {}", s.stage, s.status, s.wall_seconds, headline(&s.summary));
+
             for table in s.outputs.keys() {
                 println!("{:<14}   {}", "", args.out.join(&s.stage).join(format!("{table}.parquet")).display());
             }

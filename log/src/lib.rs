@@ -1,10 +1,22 @@
 //! # babble-log: recorded arm interactions
 //!
+//! ```text
+//! live arm ─► recorder (MCAP: command, state, pose, events, markers)
+//!                 │
+//!   read (MCAP or ROS 1 bag) ─► recording (our logs as interactions) ─► replay / resume
+//!                           └─► ingest (any arm-stack recording ─► sample table rows)
+//! ```
+//!
 //! [`ros1`] holds the arm stack's message definitions (field for field, with the
-//! md5sums ROS computes) and their wire encoding; [`recorder`] writes every command,
-//! measured state and marker pose of a live stage to an MCAP log as it happens.
+//! md5sums ROS computes) and their wire encoding, [`decode`] the way back.
 
+pub mod decode;
+pub mod read;
 pub mod recorder;
+pub mod recording;
+pub mod replay;
 pub mod ros1;
 
 pub use recorder::{Log, LogError, RecordingPlant};
+pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, read_segments, segment_path};
+pub use replay::{ReplayPlant, ResumePlant};

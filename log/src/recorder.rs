@@ -1,7 +1,8 @@
 //! Recording: a [`Plant`] wrapper that writes every interaction to an MCAP file as it
 //! happens — the command (`/musculature/command`), the measured state
 //! (`/musculature/state`) and the marker pose (`/hand_pose`) with the arm stack's own
-//! ROS 1 types, plus the stage's events on `/babble/events` — all `ros1msg` schemas
+//! ROS 1 types, plus the stage's events on `/babble/events` and its 3-D context on
+//! `/babble/markers` (visualization_msgs/MarkerArray) — all `ros1msg` schemas
 //! and `ros1` encoding, so Foxglove Studio and the `mcap` tools open them. Chunks are
 //! zstd-compressed; on a wall-clock arm they are closed at least every second, so a
 //! crash loses at most the last second.
@@ -12,7 +13,7 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use babble_arm::{ArmError, ArmInfo, Clock, Observation, Plant};
+use babble_arm::{Annotation, ArmError, ArmInfo, Clock, Observation, Plant};
 use mcap::records::MessageHeader;
 use mcap::{Compression, WriteOptions, Writer};
 
@@ -22,6 +23,9 @@ pub const COMMAND_TOPIC: &str = "/musculature/command";
 pub const STATE_TOPIC: &str = "/musculature/state";
 pub const POSE_TOPIC: &str = "/hand_pose";
 pub const EVENT_TOPIC: &str = "/babble/events";
+pub const MARKER_TOPIC: &str = "/babble/markers";
+/// Name of the MCAP metadata record that says what wrote the log (stage, arm, segment).
+pub const METADATA_NAME: &str = "babble";
 
 #[derive(Debug, thiserror::Error)]
 pub enum LogError {
@@ -34,6 +38,7 @@ struct Channels {
     state: u16,
     pose: u16,
     event: u16,
+    markers: u16,
 }
 
 /// An MCAP log of arm interactions.
@@ -56,7 +61,9 @@ fn add(writer: &mut Writer<BufWriter<File>>, t: &MsgType, topic: &str) -> mcap::
 }
 
 impl Log {
-    pub fn create(path: &Path, timed_flush: bool) -> Result<Self, LogError> {
+    /// A new log at `path`, starting with a `babble` metadata record holding `metadata`
+    /// (what wrote it: stage, stream, segment, the arm's description).
+    pub fn create(path: &Path, timed_flush: bool, metadata: &BTreeMap<String, String>) -> Result<Self, LogError> {
         let err =
             |e: &dyn std::fmt::Display| LogError::Write { file: path.display().to_string(), message: e.to_string() };
         if let Some(dir) = path.parent() {
@@ -74,7 +81,11 @@ impl Log {
             state: add(&mut writer, &ros1::MUSCULATURE_STATE, STATE_TOPIC).map_err(|e| err(&e))?,
             pose: add(&mut writer, &ros1::POSE_STAMPED, POSE_TOPIC).map_err(|e| err(&e))?,
             event: add(&mut writer, &ros1::EVENT, EVENT_TOPIC).map_err(|e| err(&e))?,
+            markers: add(&mut writer, &ros1::MARKER_ARRAY, MARKER_TOPIC).map_err(|e| err(&e))?,
         };
+        writer
+            .write_metadata(&mcap::records::Metadata { name: METADATA_NAME.into(), metadata: metadata.clone() })
+            .map_err(|e| err(&e))?;
         Ok(Log {
             path: path.to_path_buf(),
             writer: Some(writer),
@@ -86,7 +97,7 @@ impl Log {
     }
 
     fn write(&mut self, channel: u16, t: f64, data: &[u8]) -> Result<(), LogError> {
-        let nanos = (t.max(0.0) * 1e9).round() as u64;
+        let nanos = babble_arm::nanos(t);
         let header = MessageHeader { channel_id: channel, sequence: self.seq, log_time: nanos, publish_time: nanos };
         let file = self.path.display().to_string();
         let writer = self
@@ -121,6 +132,18 @@ impl Log {
         self.write(self.channels.event, t, &msg)
     }
 
+    pub fn spheres(
+        &mut self,
+        t: f64,
+        ns: &str,
+        centres: &[[f64; 3]],
+        radii: &[f64],
+        rgba: [f32; 4],
+    ) -> Result<(), LogError> {
+        let msg = ros1::sphere_markers(self.seq, t, ns, centres, radii, rgba);
+        self.write(self.channels.markers, t, &msg)
+    }
+
     /// Write the summary and footer; the file is complete after this.
     pub fn finish(&mut self) -> Result<(), LogError> {
         if let Some(mut w) = self.writer.take() {
@@ -141,16 +164,36 @@ impl Drop for Log {
 pub struct RecordingPlant {
     inner: Box<dyn Plant>,
     log: Log,
+    stage: String,
     names: Vec<String>,
     /// Robot time of the last observation: the command's stamp (it is sent then).
     t: f64,
 }
 
 impl RecordingPlant {
-    pub fn new(inner: Box<dyn Plant>, path: &Path) -> Result<Self, LogError> {
+    /// Record `inner` to `path` for `stage`; `metadata` goes into the log's `babble` record.
+    pub fn new(
+        inner: Box<dyn Plant>,
+        path: &Path,
+        stage: &str,
+        metadata: &BTreeMap<String, String>,
+    ) -> Result<Self, LogError> {
         let names = inner.info().muscles.iter().map(|m| m.name.clone()).collect();
-        let log = Log::create(path, inner.clock() == Clock::Wall)?;
-        Ok(RecordingPlant { inner, log, names, t: 0.0 })
+        let log = Log::create(path, inner.clock() == Clock::Wall, metadata)?;
+        Ok(RecordingPlant { inner, log, stage: stage.into(), names, t: 0.0 })
+    }
+
+    /// Drive the plant without logging: a resumed stage brings a simulated arm to the
+    /// state its recorded prefix left it in (that prefix is already in an earlier segment).
+    pub fn apply_unlogged(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+        let o = self.inner.apply(command)?;
+        self.t = o.t;
+        Ok(o)
+    }
+
+    /// Continue the log's clock from a replayed prefix.
+    pub fn set_time(&mut self, t: f64) {
+        self.t = t;
     }
 }
 
@@ -173,7 +216,7 @@ impl Plant for RecordingPlant {
             }
             Err(e) => {
                 let data = format!("{{\"error\":{:?}}}", e.to_string());
-                self.log.event(self.t, "arm", "failure", &data).map_err(lost)?;
+                self.log.event(self.t, "arm", FAILURE_EVENT, &data).map_err(lost)?;
             }
         }
         o
@@ -186,7 +229,19 @@ impl Plant for RecordingPlant {
     fn clock(&self) -> Clock {
         self.inner.clock()
     }
+
+    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        match annotation {
+            Annotation::Event { name, data } => self.log.event(self.t, &self.stage, name, data),
+            Annotation::Spheres { ns, centres, radii, rgba } => self.log.spheres(self.t, ns, centres, radii, *rgba),
+        }
+        .map_err(lost)?;
+        self.inner.annotate(annotation)
+    }
 }
+
+/// The event a recording plant logs when a command fails (its data: `{"error": "…"}`).
+pub const FAILURE_EVENT: &str = "failure";
 
 #[cfg(test)]
 mod tests {
@@ -199,7 +254,7 @@ mod tests {
         let path = dir.path().join("arm.mcap");
         {
             let sim = SimArm::new("paper", SimParams::paper(), 1);
-            let mut plant = RecordingPlant::new(Box::new(sim), &path).unwrap();
+            let mut plant = RecordingPlant::new(Box::new(sim), &path, "test", &BTreeMap::new()).unwrap();
             for _ in 0..5 {
                 plant.apply(&[0.2; 24]).unwrap();
             }

@@ -53,6 +53,30 @@ pub static POSE: MsgType = MsgType {
 pub static POSE_STAMPED: MsgType =
     MsgType { name: "geometry_msgs/PoseStamped", text: "Header header\nPose pose", deps: &[&HEADER, &POSE] };
 
+pub static VECTOR3: MsgType =
+    MsgType { name: "geometry_msgs/Vector3", text: "float64 x\nfloat64 y\nfloat64 z", deps: &[] };
+
+pub static COLOR_RGBA: MsgType =
+    MsgType { name: "std_msgs/ColorRGBA", text: "float32 r\nfloat32 g\nfloat32 b\nfloat32 a", deps: &[] };
+
+/// The hand tracker's combined sample (arl_hand_tracker): the musculature state and
+/// the three tracked markers, stamped together.
+pub static TRAINING_DATA: MsgType = MsgType {
+    name: "arl_hand_tracker_msgs/TrainingData",
+    text: "std_msgs/Header header\narl_hw_msgs/MusculatureState musculature_state\ngeometry_msgs/PoseStamped shoulder_pose\ngeometry_msgs/PoseStamped elbow_pose\ngeometry_msgs/PoseStamped hand_pose",
+    deps: &[&HEADER, &MUSCULATURE_STATE, &POSE_STAMPED],
+};
+
+/// visualization_msgs/Marker as ROS Noetic defines it (what rviz and Foxglove draw).
+pub static MARKER: MsgType = MsgType {
+    name: "visualization_msgs/Marker",
+    text: "uint8 ARROW=0\nuint8 CUBE=1\nuint8 SPHERE=2\nuint8 CYLINDER=3\nuint8 LINE_STRIP=4\nuint8 LINE_LIST=5\nuint8 CUBE_LIST=6\nuint8 SPHERE_LIST=7\nuint8 POINTS=8\nuint8 TEXT_VIEW_FACING=9\nuint8 MESH_RESOURCE=10\nuint8 TRIANGLE_LIST=11\nuint8 ADD=0\nuint8 MODIFY=0\nuint8 DELETE=2\nuint8 DELETEALL=3\nHeader header\nstring ns\nint32 id\nint32 type\nint32 action\ngeometry_msgs/Pose pose\ngeometry_msgs/Vector3 scale\nstd_msgs/ColorRGBA color\nduration lifetime\nbool frame_locked\ngeometry_msgs/Point[] points\nstd_msgs/ColorRGBA[] colors\nstring text\nstring mesh_resource\nbool mesh_use_embedded_materials",
+    deps: &[&HEADER, &POSE, &VECTOR3, &COLOR_RGBA, &POINT],
+};
+
+pub static MARKER_ARRAY: MsgType =
+    MsgType { name: "visualization_msgs/MarkerArray", text: "Marker[] markers", deps: &[&MARKER] };
+
 /// A stage's own events (goal, target, phase, CMA-ES generation…), as JSON in `data`.
 pub static EVENT: MsgType = MsgType {
     name: "babble_msgs/Event",
@@ -138,6 +162,16 @@ impl Encoder {
         self
     }
 
+    pub fn i32(&mut self, v: i32) -> &mut Self {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+
+    pub fn f32(&mut self, v: f32) -> &mut Self {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+
     pub fn f64(&mut self, v: f64) -> &mut Self {
         self.buf.extend_from_slice(&v.to_le_bytes());
         self
@@ -151,7 +185,7 @@ impl Encoder {
 
     /// std_msgs/Header with `t` seconds of robot time.
     pub fn header(&mut self, seq: u32, t: f64, frame: &str) -> &mut Self {
-        let nanos = (t.max(0.0) * 1e9).round() as u64;
+        let nanos = babble_arm::nanos(t);
         self.u32(seq).u32((nanos / 1_000_000_000) as u32).u32((nanos % 1_000_000_000) as u32).string(frame)
     }
 }
@@ -189,6 +223,39 @@ pub fn event(seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Vec<u8> 
     e.buf
 }
 
+/// One set of spheres as a visualization_msgs/MarkerArray in `base_link`: a single
+/// SPHERE_LIST when every radius is the same, else one SPHERE per centre (rviz and
+/// Foxglove draw both; a list is one draw call).
+pub fn sphere_markers(seq: u32, t: f64, ns: &str, centres: &[[f64; 3]], radii: &[f64], rgba: [f32; 4]) -> Vec<u8> {
+    const SPHERE: i32 = 2;
+    const SPHERE_LIST: i32 = 7;
+    let mut e = Encoder::default();
+    let uniform = radii.windows(2).all(|w| w[0] == w[1]);
+    let marker = |e: &mut Encoder, id: i32, kind: i32, at: [f64; 3], diameter: f64, points: &[[f64; 3]]| {
+        e.header(seq, t, "base_link").string(ns).i32(id).i32(kind).i32(0);
+        e.f64(at[0]).f64(at[1]).f64(at[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
+        e.f64(diameter).f64(diameter).f64(diameter);
+        for c in rgba {
+            e.f32(c);
+        }
+        e.i32(0).i32(0).u8(0).u32(points.len() as u32);
+        for p in points {
+            e.f64(p[0]).f64(p[1]).f64(p[2]);
+        }
+        e.u32(0).string("").string("").u8(0);
+    };
+    if uniform {
+        e.u32(1);
+        marker(&mut e, 0, SPHERE_LIST, [0.0; 3], 2.0 * radii.first().copied().unwrap_or(0.01), centres);
+    } else {
+        e.u32(centres.len() as u32);
+        for (i, (c, r)) in centres.iter().zip(radii).enumerate() {
+            marker(&mut e, i as i32, SPHERE, *c, 2.0 * r, &[]);
+        }
+    }
+    e.buf
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -201,6 +268,10 @@ mod tests {
         assert_eq!(md5sum(&QUATERNION), "a779879fadf0160734f906b8c19c7004");
         assert_eq!(md5sum(&POSE), "e45d45a5a1ce597b249e23fb30fc871f");
         assert_eq!(md5sum(&POSE_STAMPED), "d3812c3cbc69362b77dc0b19b345f8f5");
+        assert_eq!(md5sum(&VECTOR3), "4a842b65f413084dc2b10fb484ea7f17");
+        assert_eq!(md5sum(&COLOR_RGBA), "a29a96539573343b1310c73607334b00");
+        assert_eq!(md5sum(&MARKER), "4048c9de2a16f4ae8e0538085ebf1b97");
+        assert_eq!(md5sum(&MARKER_ARRAY), "d155b9ce5188fbaf89745847fd5882d7");
     }
 
     #[test]

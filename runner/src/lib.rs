@@ -5,6 +5,7 @@
 //! from the run directory, writing its tables atomically with provenance, and
 //! recording a cache key. A stage whose key matches what is stored is skipped.
 
+mod arms;
 mod pipeline;
 mod progress;
 pub mod registry;

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use babble_arm::{Arm, ArmError, SafetyConfig, open_plant};
+use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, open_plant};
 use babble_stage::Stage;
 use serde::{Deserialize, Serialize};
 
@@ -22,6 +22,10 @@ pub struct ArmSpec {
     pub preset: String,
     #[serde(default)]
     pub safety: SafetyConfig,
+    /// Rehearsal on a simulated arm: the connection drops after this many commands,
+    /// so the stop-and-hold path and `babble run --resume` can be practised.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub disconnect_after: Option<u64>,
 }
 
 fn default_plant() -> String {
@@ -34,20 +38,28 @@ fn default_preset() -> String {
 
 impl Default for ArmSpec {
     fn default() -> Self {
-        ArmSpec { plant: default_plant(), preset: default_preset(), safety: SafetyConfig::default() }
+        ArmSpec {
+            plant: default_plant(),
+            preset: default_preset(),
+            safety: SafetyConfig::default(),
+            disconnect_after: None,
+        }
     }
 }
 
 impl ArmSpec {
-    pub fn open(&self, seed: u64) -> Result<Arm, ArmError> {
-        Ok(Arm::new(open_plant(&self.plant, &self.preset, seed)?, self.safety.clone()))
+    /// The configured backend, without the safety layer.
+    pub fn open_plant(&self, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
+        let plant = open_plant(&self.plant, &self.preset, seed)?;
+        Ok(match self.disconnect_after {
+            Some(n) => Box::new(DropsConnection::new(plant, n)),
+            None => plant,
+        })
     }
 
-    /// [`Self::open`] with every interaction recorded to the MCAP file `log`.
-    pub fn open_recorded(&self, seed: u64, log: &std::path::Path) -> Result<Arm, ArmError> {
-        let plant = open_plant(&self.plant, &self.preset, seed)?;
-        let recorded = babble_log::RecordingPlant::new(plant, log).map_err(|e| ArmError::Recording(e.to_string()))?;
-        Ok(Arm::new(Box::new(recorded), self.safety.clone()))
+    /// The configured backend behind the safety layer.
+    pub fn open(&self, seed: u64) -> Result<Arm, ArmError> {
+        Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
     }
 
     /// Simulated plants can be opened many times, independently.

@@ -12,7 +12,8 @@ use babble_stage::{Context, Progress, Stage, StageError};
 use serde::{Deserialize, Serialize};
 
 use crate::RunError;
-use crate::pipeline::{ArmSpec, Pipeline};
+use crate::arms::{ArmMode, Logs, StageArms, load_logs, recorded_spec};
+use crate::pipeline::Pipeline;
 use crate::progress;
 use crate::store::{StageRecord, Store, write_json_atomic};
 
@@ -25,6 +26,12 @@ pub struct RunOptions {
     pub only: Option<String>,
     /// No progress bars.
     pub quiet: bool,
+    /// Answer live stages from the logs recorded in this run directory (the same
+    /// directory as `out` for an in-place replay) instead of the arm.
+    pub replay: Option<PathBuf>,
+    /// Continue interrupted live stages: replay what their logs recorded, then go on
+    /// on the arm, recording a new log segment.
+    pub resume: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -36,6 +43,9 @@ pub struct StageOutcome {
     pub outputs: BTreeMap<String, String>,
     pub summary: serde_json::Value,
     pub wall_seconds: f64,
+    /// What the runner noticed: logs recovered from torn files, resumed prefixes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub notes: Vec<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -48,17 +58,15 @@ pub struct RunReport {
     pub stages: Vec<StageOutcome>,
 }
 
-struct RunContext<'a> {
+struct RunContext {
     stage: &'static str,
-    /// Where the stage's arm logs go.
-    dir: PathBuf,
     seed: u64,
     inputs: BTreeMap<(&'static str, &'static str), Table>,
-    arm: &'a ArmSpec,
+    arms: StageArms,
     quiet: bool,
 }
 
-impl Context for RunContext<'_> {
+impl Context for RunContext {
     fn seed(&self) -> u64 {
         self.seed
     }
@@ -72,17 +80,17 @@ impl Context for RunContext<'_> {
     }
 
     fn open_arm(&mut self) -> Result<Arm, StageError> {
-        let log = self.dir.join("arm.mcap");
-        Ok(self.arm.open_recorded(babble_seeds::derive(self.seed, &["arm".into()]), &log)?)
+        Ok(self.arms.open("arm", babble_seeds::derive(self.seed, &["arm".into()]))?)
     }
 
     fn arms_are_independent(&self) -> bool {
-        self.arm.is_simulated()
+        // A replay answers as the recorded arm did, streams included.
+        self.arms.spec.is_simulated()
     }
 
     fn open_arm_stream(&mut self, stream: u64) -> Result<Arm, StageError> {
-        let log = self.dir.join(format!("arm-{stream}.mcap"));
-        Ok(self.arm.open_recorded(babble_seeds::derive(self.seed, &["arm".into(), stream.into()]), &log)?)
+        let seed = babble_seeds::derive(self.seed, &["arm".into(), stream.into()]);
+        Ok(self.arms.open(&format!("arm-{stream}"), seed)?)
     }
 
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress> {
@@ -134,7 +142,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
             (Some(_), _) => Mode::Force,
             _ => Mode::Auto,
         };
-        outcomes.push(run_stage(pipeline, stage.as_ref(), &store, mode, options.quiet)?);
+        outcomes.push(run_stage(pipeline, stage.as_ref(), &store, mode, options)?);
     }
 
     let report = RunReport {
@@ -157,6 +165,7 @@ fn outcome(record: &StageRecord, status: &str) -> StageOutcome {
         outputs: record.outputs.clone(),
         summary: record.summary.clone(),
         wall_seconds: record.wall_seconds,
+        notes: Vec::new(),
     }
 }
 
@@ -165,7 +174,7 @@ fn run_stage(
     stage: &dyn Stage,
     store: &Store,
     mode: Mode,
-    quiet: bool,
+    options: &RunOptions,
 ) -> Result<StageOutcome, RunError> {
     let name = stage.name();
     let fail = |source: StageError| RunError::Stage { stage: name, source };
@@ -194,12 +203,25 @@ fn run_stage(
         inputs.insert((schema.stage, schema.name), table);
     }
 
+    // A replay stands in for the recorded arm, so its key and provenance are the
+    // recording's and the replayed tables are byte-identical to the recorded run's.
+    let mut notes = Vec::new();
+    let (mut arm_mode, mut logs, spec) = match &options.replay {
+        Some(source) if stage.live() => {
+            let dir = source.join(name);
+            let (logs, recovered) = load_logs(&dir)?;
+            notes.extend(recovered);
+            let spec = recorded_spec(&logs, &dir)?;
+            (ArmMode::Replay, logs, spec)
+        }
+        _ => (ArmMode::Live, Logs::new(), pipeline.arm.clone()),
+    };
     let seed =
         stage.seed_override().unwrap_or_else(|| babble_seeds::derive(pipeline.seed, &["stage".into(), name.into()]));
     let config = stage.config_json();
-    let arm = if stage.live() { pipeline.arm.label() } else { String::new() };
+    let arm = if stage.live() { spec.label() } else { String::new() };
     let arm_config =
-        if stage.live() { serde_json::to_value(&pipeline.arm).expect("plain data") } else { serde_json::Value::Null };
+        if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
     let key = sha256_hex(
         canonical_json(&serde_json::json!({
             "stage": name,
@@ -219,10 +241,38 @@ fn run_stage(
         return Ok(outcome(&record, "cached"));
     }
 
-    store.invalidate(name, &stage.outputs())?;
+    if options.resume && stage.live() && arm_mode == ArmMode::Live {
+        let (recorded, recovered) = load_logs(&store.stage_dir(name))?;
+        if !recorded.is_empty() {
+            notes.extend(recovered);
+            for (base, segments) in &recorded {
+                let answered = |s: &babble_log::Recording| {
+                    s.interactions.iter().filter(|i| matches!(i.outcome, babble_log::Outcome::Observed(_))).count()
+                };
+                let commands: usize = segments.iter().map(answered).sum();
+                notes.push(format!(
+                    "resumed {base}: {commands} answered commands in {} segment(s) replayed, continuing on {} in {}",
+                    segments.len(),
+                    spec.label(),
+                    babble_log::segment_path(&store.stage_dir(name), base, segments.len()).display()
+                ));
+            }
+            arm_mode = ArmMode::Resume;
+            logs = recorded;
+        }
+    }
+    if !options.quiet {
+        for n in &notes {
+            eprintln!("{name}: {n}");
+        }
+    }
+    // A resumed stage keeps its logs: they are the prefix it continues from.
+    store.invalidate(name, &stage.outputs(), arm_mode == ArmMode::Resume)?;
     let started = Instant::now();
-    let mut ctx = RunContext { stage: name, dir: store.stage_dir(name), seed, inputs, arm: &pipeline.arm, quiet };
+    let arms = StageArms { mode: arm_mode, spec, stage: name, dir: store.stage_dir(name), logs };
+    let mut ctx = RunContext { stage: name, seed, inputs, arms, quiet: options.quiet };
     let out = stage.run(&mut ctx).map_err(fail)?;
+    drop(ctx);
     let wall_seconds = started.elapsed().as_secs_f64();
 
     let mut declared: Vec<&str> = stage.outputs().iter().map(|s| s.name).collect();
@@ -263,5 +313,7 @@ fn run_stage(
         wall_seconds,
     };
     store.write_record(&record)?;
-    Ok(outcome(&record, "ran"))
+    let mut done = outcome(&record, "ran");
+    done.notes = notes;
+    Ok(done)
 }

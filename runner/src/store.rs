@@ -76,11 +76,12 @@ impl Store {
     /// Drop a stage's record, its declared tables and its arm logs before rerunning it,
     /// so an interrupted rerun is not mistaken for a finished one and nothing of an older
     /// run is left for a later stage (or a person) to read.
-    pub fn invalidate(&self, stage: &str, outputs: &[&TableSchema]) -> Result<(), RunError> {
+    /// With `keep_logs` (a resumed stage) the logs stay: they are what it continues from.
+    pub fn invalidate(&self, stage: &str, outputs: &[&TableSchema], keep_logs: bool) -> Result<(), RunError> {
         let mut paths = vec![self.record_path(stage)];
         paths.extend(outputs.iter().map(|s| self.table_path(s)));
         // The arm logs of the previous run of this stage (their number varies with the config).
-        if let Ok(entries) = std::fs::read_dir(self.stage_dir(stage)) {
+        if !keep_logs && let Ok(entries) = std::fs::read_dir(self.stage_dir(stage)) {
             paths.extend(entries.flatten().map(|e| e.path()).filter(|p| {
                 p.extension().is_some_and(|x| x == "mcap")
                     && p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("arm"))

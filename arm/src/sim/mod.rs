@@ -114,7 +114,8 @@ pub struct SimArm {
     theta: Angles,
     measured: [f64; N_MUSCLES],
     creep: [(f64, f64); N_MUSCLES],
-    t: f64,
+    /// Robot time in nanoseconds.
+    t_ns: u64,
     rng: babble_seeds::StreamRng,
     stats: SolverStats,
 }
@@ -149,7 +150,7 @@ impl SimArm {
             theta: Angles::zeros(),
             measured: [0.0; N_MUSCLES],
             creep,
-            t: 0.0,
+            t_ns: 0,
             rng: babble_seeds::stream!(seed, "sim", "noise"),
             stats: SolverStats::default(),
         };
@@ -189,7 +190,9 @@ impl SimArm {
     fn effective_pressures(&self) -> [f64; N_MUSCLES] {
         std::array::from_fn(|i| {
             let (period, phase) = self.creep[i];
-            let gain = 1.0 + self.params.creep_amplitude * (std::f64::consts::TAU * self.t / period + phase).sin();
+            let gain = 1.0
+                + self.params.creep_amplitude
+                    * (std::f64::consts::TAU * crate::boundary::seconds(self.t_ns) / period + phase).sin();
             self.measured[i] * gain
         })
     }
@@ -213,7 +216,7 @@ impl Plant for SimArm {
             return Err(ArmError::WrongLength { expected: N_MUSCLES, got: command.len() });
         }
         let period = 1.0 / self.params.command_rate_hz;
-        self.t += period;
+        self.t_ns += crate::boundary::nanos(period);
         let lag = (-period / self.params.regulator_tau).exp();
         for (i, &c) in command.iter().enumerate() {
             let noise = self.bounded_normal(self.params.pressure_noise, 4.0 * self.params.pressure_noise);
@@ -238,9 +241,13 @@ impl Plant for SimArm {
         let dy = self.bounded_normal(self.params.camera_noise_lateral, self.params.camera_bound_lateral);
         let dz = self.bounded_normal(self.params.camera_noise_lateral, self.params.camera_bound_lateral);
         if self.params.marker_dropout > 0.0 && self.rng.random_bool(self.params.marker_dropout.min(1.0)) {
-            return Err(ArmError::MarkerLost { t: self.t });
+            return Err(ArmError::MarkerLost { t: crate::boundary::seconds(self.t_ns) });
         }
-        Ok(Observation { t: self.t, q: self.measured.to_vec(), x: [marker.x + dx, marker.y + dy, marker.z + dz] })
+        Ok(Observation {
+            t: crate::boundary::seconds(self.t_ns),
+            q: self.measured.to_vec(),
+            x: [marker.x + dx, marker.y + dy, marker.z + dz],
+        })
     }
 }
 

@@ -1,0 +1,285 @@
+//! Decoding the arm stack's ROS 1 messages from their wire bytes. Every read is
+//! bounds-checked: a short or corrupt message is an error naming the type and the
+//! byte offset, never a panic (recordings come from other people's tools).
+
+use thiserror::Error;
+
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{type_name}: cannot decode at byte {offset} of {len}: {what}")]
+pub struct DecodeError {
+    pub type_name: &'static str,
+    pub offset: usize,
+    pub len: usize,
+    pub what: String,
+}
+
+/// A little-endian reader over one message.
+pub struct Cursor<'a> {
+    buf: &'a [u8],
+    pos: usize,
+    type_name: &'static str,
+}
+
+impl<'a> Cursor<'a> {
+    pub fn new(buf: &'a [u8], type_name: &'static str) -> Self {
+        Cursor { buf, pos: 0, type_name }
+    }
+
+    fn fail(&self, what: impl Into<String>) -> DecodeError {
+        DecodeError { type_name: self.type_name, offset: self.pos, len: self.buf.len(), what: what.into() }
+    }
+
+    fn take(&mut self, n: usize) -> Result<&'a [u8], DecodeError> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.buf.len()).ok_or_else(|| {
+            self.fail(format!("needs {n} more bytes, {} left", self.buf.len().saturating_sub(self.pos)))
+        })?;
+        let s = &self.buf[self.pos..end];
+        self.pos = end;
+        Ok(s)
+    }
+
+    pub fn u8(&mut self) -> Result<u8, DecodeError> {
+        Ok(self.take(1)?[0])
+    }
+
+    pub fn u32(&mut self) -> Result<u32, DecodeError> {
+        Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+
+    pub fn f64(&mut self) -> Result<f64, DecodeError> {
+        Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
+    }
+
+    pub fn string(&mut self) -> Result<String, DecodeError> {
+        let n = self.u32()? as usize;
+        let bytes = self.take(n)?;
+        String::from_utf8(bytes.to_vec()).map_err(|_| self.fail("string is not UTF-8"))
+    }
+
+    /// An array length, checked against the bytes left so a corrupt length cannot
+    /// make the caller allocate gigabytes.
+    pub fn len(&mut self, min_element_bytes: usize) -> Result<usize, DecodeError> {
+        let n = self.u32()? as usize;
+        let left = self.buf.len() - self.pos;
+        if n.saturating_mul(min_element_bytes.max(1)) > left {
+            return Err(self.fail(format!("array of {n} elements cannot fit in the {left} bytes left")));
+        }
+        Ok(n)
+    }
+
+    /// Header stamp in seconds (seq and frame id are returned too).
+    pub fn header(&mut self) -> Result<Header, DecodeError> {
+        let seq = self.u32()?;
+        let secs = self.u32()?;
+        let nsecs = self.u32()?;
+        let frame_id = self.string()?;
+        let stamp_nanos = secs as u64 * 1_000_000_000 + nsecs as u64;
+        Ok(Header { seq, stamp: babble_arm::seconds(stamp_nanos), stamp_nanos, frame_id })
+    }
+
+    /// Every byte must have been used: trailing bytes mean a different message type.
+    pub fn finish(&self) -> Result<(), DecodeError> {
+        if self.pos == self.buf.len() {
+            Ok(())
+        } else {
+            Err(self.fail(format!("{} bytes left over after the last field", self.buf.len() - self.pos)))
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Header {
+    pub seq: u32,
+    pub stamp: f64,
+    pub stamp_nanos: u64,
+    pub frame_id: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MuscleCommand {
+    pub name: String,
+    pub pressure: f64,
+    pub activation: f64,
+    pub control_mode: u8,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MusculatureCommand {
+    pub header: Header,
+    pub muscles: Vec<MuscleCommand>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MuscleState {
+    pub name: String,
+    pub desired_pressure: f64,
+    pub current_pressure: f64,
+    pub tension: f64,
+    pub tension_filtered: f64,
+    pub activation: f64,
+    pub control_mode: u8,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct MusculatureState {
+    pub header: Header,
+    pub muscles: Vec<MuscleState>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PoseStamped {
+    pub header: Header,
+    pub position: [f64; 3],
+    pub orientation: [f64; 4],
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrainingData {
+    pub header: Header,
+    pub state: MusculatureState,
+    pub shoulder: PoseStamped,
+    pub elbow: PoseStamped,
+    pub hand: PoseStamped,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Event {
+    pub header: Header,
+    pub stage: String,
+    pub event: String,
+    pub data: String,
+}
+
+// Smallest encodings, for array-length checks.
+const MUSCLE_COMMAND_BYTES: usize = 4 + 8 + 8 + 1;
+const MUSCLE_STATE_BYTES: usize = 4 + 5 * 8 + 1;
+
+pub fn musculature_command(data: &[u8]) -> Result<MusculatureCommand, DecodeError> {
+    let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureCommand");
+    let header = c.header()?;
+    let n = c.len(MUSCLE_COMMAND_BYTES)?;
+    let mut muscles = Vec::with_capacity(n);
+    for _ in 0..n {
+        muscles.push(MuscleCommand {
+            name: c.string()?,
+            pressure: c.f64()?,
+            activation: c.f64()?,
+            control_mode: c.u8()?,
+        });
+    }
+    c.finish()?;
+    Ok(MusculatureCommand { header, muscles })
+}
+
+fn state_fields(c: &mut Cursor) -> Result<MusculatureState, DecodeError> {
+    let header = c.header()?;
+    let n = c.len(MUSCLE_STATE_BYTES)?;
+    let mut muscles = Vec::with_capacity(n);
+    for _ in 0..n {
+        muscles.push(MuscleState {
+            name: c.string()?,
+            desired_pressure: c.f64()?,
+            current_pressure: c.f64()?,
+            tension: c.f64()?,
+            tension_filtered: c.f64()?,
+            activation: c.f64()?,
+            control_mode: c.u8()?,
+        });
+    }
+    Ok(MusculatureState { header, muscles })
+}
+
+pub fn musculature_state(data: &[u8]) -> Result<MusculatureState, DecodeError> {
+    let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureState");
+    let s = state_fields(&mut c)?;
+    c.finish()?;
+    Ok(s)
+}
+
+fn pose_fields(c: &mut Cursor) -> Result<PoseStamped, DecodeError> {
+    let header = c.header()?;
+    let position = [c.f64()?, c.f64()?, c.f64()?];
+    let orientation = [c.f64()?, c.f64()?, c.f64()?, c.f64()?];
+    Ok(PoseStamped { header, position, orientation })
+}
+
+pub fn pose_stamped(data: &[u8]) -> Result<PoseStamped, DecodeError> {
+    let mut c = Cursor::new(data, "geometry_msgs/PoseStamped");
+    let p = pose_fields(&mut c)?;
+    c.finish()?;
+    Ok(p)
+}
+
+pub fn training_data(data: &[u8]) -> Result<TrainingData, DecodeError> {
+    let mut c = Cursor::new(data, "arl_hand_tracker_msgs/TrainingData");
+    let header = c.header()?;
+    let state = state_fields(&mut c)?;
+    let shoulder = pose_fields(&mut c)?;
+    let elbow = pose_fields(&mut c)?;
+    let hand = pose_fields(&mut c)?;
+    c.finish()?;
+    Ok(TrainingData { header, state, shoulder, elbow, hand })
+}
+
+pub fn event(data: &[u8]) -> Result<Event, DecodeError> {
+    let mut c = Cursor::new(data, "babble_msgs/Event");
+    let header = c.header()?;
+    let e = Event { header, stage: c.string()?, event: c.string()?, data: c.string()? };
+    c.finish()?;
+    Ok(e)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ros1;
+    use proptest::prelude::*;
+
+    #[test]
+    fn round_trips_what_the_recorder_encodes() {
+        let names: Vec<String> = (1..=3).map(|i| format!("muscle_{i}")).collect();
+        let cmd = musculature_command(&ros1::musculature_command(4, 2.25, &names, &[0.1, 0.2, 0.3])).unwrap();
+        assert_eq!(cmd.header.seq, 4);
+        assert_eq!(cmd.header.stamp, 2.25);
+        assert_eq!(cmd.muscles.iter().map(|m| m.pressure).collect::<Vec<_>>(), [0.1, 0.2, 0.3]);
+        assert_eq!(cmd.muscles[2].name, "muscle_3");
+        let st =
+            musculature_state(&ros1::musculature_state(4, 2.45, &names, &[0.1, 0.2, 0.3], &[0.11, 0.19, 0.3])).unwrap();
+        assert_eq!(st.muscles[1].current_pressure, 0.19);
+        assert_eq!(st.muscles[1].desired_pressure, 0.2);
+        let p = pose_stamped(&ros1::pose_stamped(4, 2.45, [0.5, -0.25, 1.0])).unwrap();
+        assert_eq!(p.position, [0.5, -0.25, 1.0]);
+        assert_eq!(p.header.frame_id, "base_link");
+        let e = event(&ros1::event(1, 0.0, "goal-babbling", "goal", "{\"goal\":3}")).unwrap();
+        assert_eq!((e.stage.as_str(), e.event.as_str(), e.data.as_str()), ("goal-babbling", "goal", "{\"goal\":3}"));
+    }
+
+    #[test]
+    fn a_wrong_type_is_an_error_not_a_panic() {
+        let pose = ros1::pose_stamped(1, 0.0, [0.0; 3]);
+        let e = musculature_command(&pose).unwrap_err();
+        assert!(e.to_string().contains("arl_hw_msgs/MusculatureCommand"), "{e}");
+        let cmd = ros1::musculature_command(1, 0.0, &["m".into()], &[0.1]);
+        assert!(pose_stamped(&cmd).is_err());
+        assert!(musculature_command(&cmd[..cmd.len() - 1]).is_err());
+    }
+
+    proptest! {
+        #[test]
+        fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..512)) {
+            let _ = musculature_command(&bytes);
+            let _ = musculature_state(&bytes);
+            let _ = pose_stamped(&bytes);
+            let _ = training_data(&bytes);
+            let _ = event(&bytes);
+        }
+
+        #[test]
+        fn truncations_of_valid_messages_are_errors(cut in 0usize..200) {
+            let names: Vec<String> = (1..=3).map(|i| format!("muscle_{i}")).collect();
+            let b = ros1::musculature_state(1, 1.0, &names, &[0.1; 3], &[0.2; 3]);
+            let cut = cut.min(b.len() - 1);
+            prop_assert!(musculature_state(&b[..cut]).is_err());
+        }
+    }
+}

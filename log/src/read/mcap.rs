@@ -1,0 +1,97 @@
+//! MCAP through the `mcap` crate's sans-io reader, driven here so the record-length
+//! limit (a corrupt chunk must not allocate without bound) and the recovery of torn
+//! files are ours to decide.
+
+use std::collections::BTreeMap;
+
+use mcap::records::Record;
+use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
+
+use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult};
+
+/// No record of ours comes near this; a larger length is corruption.
+const RECORD_LIMIT: usize = 1 << 30;
+
+pub fn scan(
+    bytes: &[u8],
+    file: &str,
+    visit: &mut dyn FnMut(MessageRef) -> VisitResult,
+) -> Result<ScanSummary, ReadError> {
+    let mut reader = LinearReader::new_with_options(
+        LinearReaderOptions::default().with_record_length_limit(RECORD_LIMIT).with_prevalidate_chunk_crcs(true),
+    );
+    let mut schemas: BTreeMap<u16, (String, String)> = BTreeMap::new();
+    let mut channels: BTreeMap<u16, ChannelInfo> = BTreeMap::new();
+    let mut summary = ScanSummary { format: "mcap", ..Default::default() };
+    let mut fed = 0usize;
+    // How far the file had been fed when the last record came out whole: where the
+    // readable prefix ends (to within one read request).
+    let mut intact = 0usize;
+    let mut past_data_end = false;
+    loop {
+        let Some(event) = reader.next_event() else { break };
+        let record = match event {
+            Ok(LinearReadEvent::ReadRequest(need)) => {
+                let n = need.min(bytes.len() - fed);
+                reader.insert(n).copy_from_slice(&bytes[fed..fed + n]);
+                reader.notify_read(n);
+                fed += n;
+                continue;
+            }
+            Ok(LinearReadEvent::Record { data, opcode }) => match mcap::parse_record(opcode, data) {
+                Ok(r) => r,
+                Err(e) => {
+                    summary.truncated = Some(torn(e.to_string(), intact, bytes.len()));
+                    break;
+                }
+            },
+            Err(e) => {
+                summary.truncated = Some(torn(e.to_string(), intact, bytes.len()));
+                break;
+            }
+        };
+        intact = fed;
+        match record {
+            Record::Schema { header, data } => {
+                let text = String::from_utf8_lossy(&data).into_owned();
+                schemas.insert(header.id, (header.name, text));
+            }
+            Record::Channel(c) => {
+                let (type_name, definition) = schemas.get(&c.schema_id).cloned().unwrap_or_default();
+                channels.insert(
+                    c.id,
+                    ChannelInfo {
+                        topic: c.topic,
+                        type_name,
+                        encoding: c.message_encoding,
+                        md5sum: c.metadata.get("md5sum").cloned(),
+                        definition,
+                    },
+                );
+            }
+            Record::Message { header, data } if !past_data_end => {
+                let channel = channels.get(&header.channel_id).ok_or_else(|| ReadError::Invalid {
+                    file: file.into(),
+                    message: format!(
+                        "message {} is on channel {}, which the file never declares",
+                        summary.messages, header.channel_id
+                    ),
+                })?;
+                visit(MessageRef { channel, log_time: header.log_time, data: &data })
+                    .map_err(|message| ReadError::Visit { file: file.into(), message })?;
+                summary.messages += 1;
+            }
+            Record::Metadata(m) if !past_data_end => summary.metadata.push((m.name, m.metadata)),
+            Record::DataEnd(_) => past_data_end = true,
+            _ => {}
+        }
+    }
+    if summary.truncated.is_none() && !past_data_end {
+        summary.truncated = Some(torn("no data-end record: the writer never finished".into(), intact, bytes.len()));
+    }
+    Ok(summary)
+}
+
+fn torn(error: String, used: usize, total: usize) -> Truncation {
+    Truncation { error, bytes_used: used as u64, bytes_total: total as u64 }
+}

@@ -1,0 +1,237 @@
+//! Answering a stage from its recorded log. [`ReplayPlant`] plays a log back in
+//! full: the stage's code, config and seed issue the same commands, each is checked
+//! against the recorded one, and the recorded observation is returned — so a stage
+//! reruns bit-identically without the robot. [`ResumePlant`] plays back the prefix an
+//! interrupted run left, then hands over to the live arm, recording a new segment.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use babble_arm::{Annotation, ArmError, ArmInfo, Clock, Observation, Plant};
+
+use crate::recorder::RecordingPlant;
+use crate::recording::{Interaction, Outcome, Recording};
+
+pub struct ReplayPlant {
+    info: ArmInfo,
+    /// For messages: the first segment's file.
+    file: String,
+    steps: Vec<Interaction>,
+    next: usize,
+}
+
+fn describe(q: &[f64]) -> String {
+    let shown: Vec<String> = q.iter().map(|v| format!("{v:.6}")).collect();
+    format!("[{}]", shown.join(", "))
+}
+
+impl ReplayPlant {
+    /// Play back `segments` in order. A failure that ended a segment which was later
+    /// resumed is not part of the run's history (the resumed run sent that command
+    /// again), so only a failure at the very end is replayed.
+    pub fn new(segments: &[Recording]) -> Result<Self, ArmError> {
+        let first = segments.first().ok_or_else(|| ArmError::Replay("no log segments to replay".into()))?;
+        let info = first.arm_info().map_err(|e| ArmError::Replay(e.to_string()))?;
+        for s in &segments[1..] {
+            let other = s.arm_info().map_err(|e| ArmError::Replay(e.to_string()))?;
+            if other.muscles != info.muscles {
+                return Err(ArmError::Replay(format!(
+                    "{} was recorded on a different arm ({}) than {} ({})",
+                    s.file, other.name, first.file, info.name
+                )));
+            }
+        }
+        let mut steps: Vec<Interaction> = Vec::new();
+        for s in segments {
+            if matches!(steps.last(), Some(Interaction { outcome: Outcome::Failed(_), .. })) {
+                steps.pop();
+            }
+            steps.extend(s.interactions.iter().cloned());
+        }
+        Ok(ReplayPlant { info, file: first.file.clone(), steps, next: 0 })
+    }
+
+    /// Recorded interactions not yet played back.
+    pub fn remaining(&self) -> usize {
+        self.steps.len() - self.next
+    }
+
+    /// Time of the last observation played back.
+    pub fn last_time(&self) -> Option<f64> {
+        self.steps[..self.next].iter().rev().find_map(|s| match &s.outcome {
+            Outcome::Observed(o) => Some(o.t),
+            Outcome::Failed(_) => None,
+        })
+    }
+}
+
+impl Plant for ReplayPlant {
+    fn info(&self) -> &ArmInfo {
+        &self.info
+    }
+
+    fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+        let step = self.next + 1;
+        let Some(recorded) = self.steps.get(self.next) else {
+            return Err(ArmError::Replay(format!(
+                "{}: the log ends after {} commands, but the stage sent command {step} {}; \
+                 the code or config changed since the recording, or the recording was cut short",
+                self.file,
+                self.steps.len(),
+                describe(command)
+            )));
+        };
+        // Bit-for-bit: the same code, config and seed produce the same floats.
+        let same = recorded.command.len() == command.len()
+            && recorded.command.iter().zip(command).all(|(a, b)| a.to_bits() == b.to_bits());
+        if !same {
+            let muscle = recorded
+                .command
+                .iter()
+                .zip(command)
+                .position(|(a, b)| a.to_bits() != b.to_bits())
+                .map(|i| format!(" (first difference at {})", self.info.muscles.get(i).map_or("?", |m| &m.name)))
+                .unwrap_or_default();
+            return Err(ArmError::Replay(format!(
+                "{}: command {step} differs from the recorded one{muscle}: the stage sent {}, the log has {}; \
+                 the code or config changed since the recording",
+                self.file,
+                describe(command),
+                describe(&recorded.command)
+            )));
+        }
+        self.next += 1;
+        match &recorded.outcome {
+            Outcome::Observed(o) => Ok(o.clone()),
+            Outcome::Failed(e) => Err(ArmError::ConnectionLost(format!("replayed from the log: {e}"))),
+        }
+    }
+
+    fn clock(&self) -> Clock {
+        Clock::Simulated
+    }
+}
+
+/// Shifts a live plant's clock so a resumed stage's robot time continues the recorded one.
+struct Shifted {
+    inner: Box<dyn Plant>,
+    offset: f64,
+}
+
+impl Plant for Shifted {
+    fn info(&self) -> &ArmInfo {
+        self.inner.info()
+    }
+
+    fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+        let mut o = self.inner.apply(command)?;
+        o.t += self.offset;
+        Ok(o)
+    }
+
+    fn hold(&mut self) -> Result<(), ArmError> {
+        self.inner.hold()
+    }
+
+    fn clock(&self) -> Clock {
+        self.inner.clock()
+    }
+
+    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        self.inner.annotate(annotation)
+    }
+}
+
+pub struct ResumePlant {
+    replay: ReplayPlant,
+    live: RecordingPlant,
+    /// The live plant is a simulator: drive it through the prefix too, so it is in the
+    /// state the interrupted run left it in (a real arm simply is where it is).
+    catch_up: bool,
+    prefix: usize,
+}
+
+impl ResumePlant {
+    /// Replay `segments`, then continue on `live`, recording to the new segment `log`.
+    pub fn new(
+        segments: &[Recording],
+        live: Box<dyn Plant>,
+        catch_up: bool,
+        log: &Path,
+        stage: &str,
+        metadata: &BTreeMap<String, String>,
+    ) -> Result<Self, ArmError> {
+        let replay = ReplayPlant::new(segments)?;
+        if replay.info.muscles != live.info().muscles {
+            return Err(ArmError::Replay(format!(
+                "cannot resume: the log was recorded on {} but the configured arm is {} (different muscles)",
+                replay.info.name,
+                live.info().name
+            )));
+        }
+        // A failure that ended the log is where the live arm takes over.
+        let mut replay = replay;
+        if matches!(replay.steps.last(), Some(Interaction { outcome: Outcome::Failed(_), .. })) {
+            replay.steps.pop();
+        }
+        let last_t = replay.steps.iter().rev().find_map(|s| match &s.outcome {
+            Outcome::Observed(o) => Some(o.t),
+            Outcome::Failed(_) => None,
+        });
+        let live: Box<dyn Plant> = if catch_up {
+            live
+        } else {
+            let offset = last_t.unwrap_or(0.0);
+            Box::new(Shifted { inner: live, offset })
+        };
+        let prefix = replay.steps.len();
+        let mut live =
+            RecordingPlant::new(live, log, stage, metadata).map_err(|e| ArmError::Recording(e.to_string()))?;
+        live.set_time(last_t.unwrap_or(0.0));
+        Ok(ResumePlant { replay, live, catch_up, prefix })
+    }
+
+    /// Commands answered from the recorded prefix.
+    pub fn prefix_len(&self) -> usize {
+        self.prefix
+    }
+}
+
+impl Plant for ResumePlant {
+    fn info(&self) -> &ArmInfo {
+        self.live.info()
+    }
+
+    fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+        if self.replay.remaining() == 0 {
+            return self.live.apply(command);
+        }
+        let step = self.replay.next + 1;
+        let recorded = self.replay.apply(command)?;
+        if self.catch_up {
+            let sim = self.live.apply_unlogged(command)?;
+            if sim != recorded {
+                return Err(ArmError::Replay(format!(
+                    "cannot resume: at command {step} the simulated arm answers {:?} but the log recorded {:?}; \
+                     the simulator or its preset changed since the recording",
+                    sim.x, recorded.x
+                )));
+            }
+        }
+        self.live.set_time(recorded.t);
+        Ok(recorded)
+    }
+
+    fn hold(&mut self) -> Result<(), ArmError> {
+        self.live.hold()
+    }
+
+    fn clock(&self) -> Clock {
+        if self.replay.remaining() > 0 { Clock::Simulated } else { self.live.clock() }
+    }
+
+    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        // The prefix's annotations are in the earlier segments already.
+        if self.replay.remaining() > 0 { Ok(()) } else { self.live.annotate(annotation) }
+    }
+}
