@@ -147,6 +147,11 @@ pub fn run_goal(
             seed: babble_seeds::derive(seed, &["trial".into(), (trial as u64).into()]),
         };
         let mut es = Cmaes::new(&start_reach.q, sigma0, options).expect("a finite start in range and a positive σ0");
+        arm.event(
+            "trial",
+            serde_json::json!({ "x_star": x_star, "trial": trial, "neighbour": neighbour, "sigma0": sigma0, "init": init })
+                .to_string(),
+        )?;
         let mut generations = Vec::new();
         let mut evaluations = Vec::new();
         while es.stop().is_none() {
@@ -172,10 +177,16 @@ pub fn run_goal(
             }
             es.tell(&fs).expect("λ finite f-values");
             let (min_std, max_std) = es.std_range();
+            let best_f = fs.iter().cloned().fold(f64::INFINITY, f64::min);
+            arm.event(
+                "generation",
+                serde_json::json!({ "trial": trial, "generation": generation, "sigma": es.sigma(), "best_f": best_f })
+                    .to_string(),
+            )?;
             generations.push(Generation {
                 generation,
                 sigma: es.sigma(),
-                best_f: fs.iter().cloned().fold(f64::INFINITY, f64::min),
+                best_f,
                 mean_f: fs.iter().sum::<f64>() / fs.len() as f64,
                 min_std,
                 max_std,

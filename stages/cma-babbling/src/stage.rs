@@ -214,8 +214,10 @@ impl Stage for CmaBabbling {
             // A simulator: one arm per goal, trials of different goals in parallel;
             // each goal's stream depends only on its id, so threads do not matter.
             let mut arms = Vec::with_capacity(work.len());
-            for (id, ..) in &work {
-                arms.push(ctx.open_arm_stream(u64::from(*id))?);
+            for (id, x, ..) in &work {
+                let mut arm = ctx.open_arm_stream(u64::from(*id))?;
+                selected_goals(&mut arm, &[*x], params.radius)?;
+                arms.push(arm);
             }
             let results: Vec<Result<GoalRun, StageError>> = work
                 .into_par_iter()
@@ -229,6 +231,8 @@ impl Stage for CmaBabbling {
             results.into_iter().collect::<Result<_, _>>()?
         } else {
             let mut arm = ctx.open_arm()?;
+            let xs: Vec<[f64; 3]> = work.iter().map(|w| w.1).collect();
+            selected_goals(&mut arm, &xs, params.radius)?;
             let mut out = Vec::with_capacity(work.len());
             for (id, x, near, local) in work {
                 let trials = run_goal(&mut arm, &model, x, &near, &local, &params, goal_seed(id))?;
@@ -503,6 +507,16 @@ impl LocalCols {
         self.x.push(x);
         self.error.push(error);
     }
+}
+
+/// The queried goals, drawn in the log as spheres of the collection radius.
+fn selected_goals(arm: &mut babble_arm::Arm, goals: &[[f64; 3]], radius: f64) -> Result<(), babble_arm::ArmError> {
+    arm.annotate(&babble_arm::Annotation::Spheres {
+        ns: "selected_goals",
+        centres: goals,
+        radii: &vec![radius; goals.len()],
+        rgba: [0.9, 0.1, 0.1, 0.5],
+    })
 }
 
 #[cfg(test)]

@@ -166,7 +166,18 @@ impl Babbler {
     /// One sample: command, observe, weigh, learn.
     pub fn step(&mut self, arm: &mut Arm) -> Result<Sample, ArmError> {
         let phase_before = self.phase;
+        let goal_before = self.goal;
         let mut q_cmd = self.next_command();
+        if self.phase != phase_before || (self.phase == Phase::Goal && self.goal != goal_before) {
+            // Where babbling heads next, for anyone reading the log.
+            let data = match self.phase {
+                Phase::Home => serde_json::json!({ "phase": "home" }),
+                Phase::Goal => {
+                    serde_json::json!({ "phase": "goal", "goal_index": self.goal, "target": self.goals[self.goal] })
+                }
+            };
+            arm.event("babbling", data.to_string())?;
+        }
         // The arm clamps too (and counts it); clamping here keeps the noise from
         // pushing commands ever further outside the range the model can learn.
         let [lo, hi] = arm.info().pressure_range;

@@ -1,3 +1,4 @@
+use babble_arm::Annotation;
 use babble_arm::Arm;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 use babble_schemas::goal_space::{GOALS, HOME};
@@ -353,7 +354,19 @@ impl Stage for GoalBabbling {
         let mut babbler = Babbler::new(c.params(), xc.iter().map(|g| g.1).collect(), x_home, q_home, seed);
         let mut eval = Evaluation::default();
         let mut curve = Vec::new();
+        let xc_points: Vec<[f64; 3]> = xc.iter().map(|g| g.1).collect();
+        arm.annotate(&Annotation::Spheres {
+            ns: "goal_space/X_C",
+            centres: &xc_points,
+            radii: &vec![0.005; xc_points.len()],
+            rgba: [0.2, 0.4, 1.0, 0.8],
+        })?;
+        let phase = |arm: &mut babble_arm::Arm, phase: &str, set: &str, samples: usize| {
+            arm.event("phase", serde_json::json!({ "phase": phase, "set": set, "samples": samples }).to_string())
+        };
+        phase(&mut arm, "evaluate", "X_C", 0)?;
         let e0 = eval.run(&mut arm, &babbler.model, 0, "X_C", &xc, None)?;
+        phase(&mut arm, "babble", "X_C", 0)?;
         curve.push(serde_json::json!({ "samples": 0, "mean_m": mean(&e0), "median_m": median(&e0) }));
 
         let bar = ctx.progress(c.samples as u64, "samples");
@@ -365,7 +378,9 @@ impl Stage for GoalBabbling {
             samples.push(s);
             bar.inc(1);
             if t % c.eval_every == 0 || t == c.samples {
+                phase(&mut arm, "evaluate", "X_C", t)?;
                 let e = eval.run(&mut arm, &babbler.model, t, "X_C", &xc, None)?;
+                phase(&mut arm, "babble", "X_C", t)?;
                 curve.push(serde_json::json!({ "samples": t, "mean_m": mean(&e), "median_m": median(&e) }));
                 babbler.interrupt();
             }
@@ -374,8 +389,23 @@ impl Stage for GoalBabbling {
 
         let model = &babbler.model;
         let fb = Some(Feedback { gain: c.feedback_gain, steps: c.feedback_steps, max_shift: c.feedback_max_shift });
+        arm.annotate(&Annotation::Spheres {
+            ns: "prototypes",
+            centres: &model.centres,
+            radii: &vec![model.params.radius; model.len()],
+            rgba: [1.0, 0.6, 0.1, 0.25],
+        })?;
+        phase(&mut arm, "feedback", "X_C", c.samples)?;
         let xc_fb = eval.run(&mut arm, model, c.samples, "X_C", &xc, fb)?;
         let xs: Vec<(u32, [f64; 3])> = xc.iter().copied().filter(|(_, g)| model.covers(*g)).collect();
+        let xs_points: Vec<[f64; 3]> = xs.iter().map(|g| g.1).collect();
+        arm.annotate(&Annotation::Spheres {
+            ns: "goal_space/X_S",
+            centres: &xs_points,
+            radii: &vec![0.006; xs_points.len()],
+            rgba: [0.1, 0.8, 0.2, 0.9],
+        })?;
+        phase(&mut arm, "feedback", "X_S", c.samples)?;
         let xs_fb = eval.run(&mut arm, model, c.samples, "X_S", &xs, fb)?;
 
         // Open loop on X_S, from the last checkpoint's X_C rows, to set feedback against.

@@ -1,3 +1,4 @@
+use babble_arm::Annotation;
 use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
 use babble_schemas::{Table, TableSchema, Values};
 use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
@@ -108,6 +109,12 @@ impl Stage for GoalSpace {
         let robot_time = t.last().copied().unwrap_or(home.observation.t);
 
         let hull = ConvexHull::of(&positions).map_err(stage_failed)?;
+        arm.annotate(&Annotation::Spheres {
+            ns: "goal_space/reached",
+            centres: &positions,
+            radii: &vec![0.004; positions.len()],
+            rgba: [0.6, 0.6, 0.6, 0.6],
+        })?;
         let goals = grid_points_inside(&hull, self.config.grid_spacing);
         if goals.is_empty() {
             return Err(stage_failed(format!(
