@@ -22,6 +22,10 @@ enum Command {
     Arm(commands::arm::ArmArgs),
     /// Run the CMA-ES engine on a pycma test function (benchmark entry), printing JSON.
     Cmaes(commands::cmaes::CmaesArgs),
+    /// Turn a recording of the arm stack (.mcap or ROS 1 .bag) into a sample table.
+    Ingest(commands::ingest::IngestArgs),
+    /// Look into recordings (topics, counts, completeness); write synthetic ones.
+    Log(commands::log::LogArgs),
     /// Fit Gaussian mixtures with BIC selection to any Parquet table with a posture column.
     Gmm(commands::gmm::GmmArgs),
 }
@@ -34,6 +38,8 @@ fn main() {
         Command::Arm(args) => commands::arm::run(args),
         Command::Cmaes(args) => commands::cmaes::run(args),
         Command::Gmm(args) => commands::gmm::run(args),
+        Command::Ingest(args) => commands::ingest::run(args),
+        Command::Log(args) => commands::log::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {}", chain(&e));

@@ -1,5 +1,7 @@
 pub mod arm;
 pub mod cmaes;
 pub mod gmm;
+pub mod ingest;
 pub mod inspect;
+pub mod log;
 pub mod run;

@@ -56,6 +56,31 @@ impl<'a> Cursor<'a> {
         String::from_utf8(bytes.to_vec()).map_err(|_| self.fail("string is not UTF-8"))
     }
 
+    /// A string borrowed from the message (no allocation: the hot path of ingest).
+    pub fn str_ref(&mut self) -> Result<&'a str, DecodeError> {
+        let n = self.u32()? as usize;
+        let bytes = self.take(n)?;
+        std::str::from_utf8(bytes).map_err(|_| self.fail("string is not UTF-8"))
+    }
+
+    /// A string's raw bytes (names compared byte-wise need no UTF-8 check).
+    pub fn bytes_ref(&mut self) -> Result<&'a [u8], DecodeError> {
+        let n = self.u32()? as usize;
+        self.take(n)
+    }
+
+    pub fn skip(&mut self, n: usize) -> Result<(), DecodeError> {
+        self.take(n).map(|_| ())
+    }
+
+    fn skip_header(&mut self) -> Result<u64, DecodeError> {
+        self.skip(4)?;
+        let secs = self.u32()? as u64;
+        let nsecs = self.u32()? as u64;
+        self.bytes_ref()?;
+        Ok(secs * 1_000_000_000 + nsecs)
+    }
+
     /// An array length, checked against the bytes left so a corrupt length cannot
     /// make the caller allocate gigabytes.
     pub fn len(&mut self, min_element_bytes: usize) -> Result<usize, DecodeError> {
@@ -221,6 +246,80 @@ pub fn training_data(data: &[u8]) -> Result<TrainingData, DecodeError> {
     Ok(TrainingData { header, state, shoulder, elbow, hand })
 }
 
+/// Which pressure of a muscle message a visitor is given.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MuscleField {
+    /// MusculatureCommand: `pressure`, with `control_mode`.
+    CommandPressure,
+    /// MusculatureState: `current_pressure` (what the regulator reached).
+    CurrentPressure,
+}
+
+fn visit_state(c: &mut Cursor, f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<(), DecodeError> {
+    c.skip_header()?;
+    let n = c.len(MUSCLE_STATE_BYTES)?;
+    for _ in 0..n {
+        let name = c.bytes_ref()?;
+        c.skip(8)?;
+        let current = c.f64()?;
+        c.skip(24)?;
+        let mode = c.u8()?;
+        f(name, current, mode);
+    }
+    Ok(())
+}
+
+/// Each muscle's name (raw bytes), pressure and control mode, without building the
+/// message: ingest reads hundreds of thousands of these.
+pub fn visit_muscles(data: &[u8], field: MuscleField, f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<(), DecodeError> {
+    match field {
+        MuscleField::CommandPressure => {
+            let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureCommand");
+            c.skip_header()?;
+            let n = c.len(MUSCLE_COMMAND_BYTES)?;
+            for _ in 0..n {
+                let name = c.bytes_ref()?;
+                let pressure = c.f64()?;
+                c.skip(8)?;
+                let mode = c.u8()?;
+                f(name, pressure, mode);
+            }
+            c.finish()
+        }
+        MuscleField::CurrentPressure => {
+            let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureState");
+            visit_state(&mut c, f)?;
+            c.finish()
+        }
+    }
+}
+
+/// The marker position of a PoseStamped, without building the message.
+pub fn pose_position(data: &[u8]) -> Result<[f64; 3], DecodeError> {
+    let mut c = Cursor::new(data, "geometry_msgs/PoseStamped");
+    c.skip_header()?;
+    let x = [c.f64()?, c.f64()?, c.f64()?];
+    c.skip(32)?;
+    c.finish()?;
+    Ok(x)
+}
+
+/// TrainingData's muscles (current pressure) through `f`, and its hand position.
+pub fn visit_training(data: &[u8], f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<[f64; 3], DecodeError> {
+    let mut c = Cursor::new(data, "arl_hand_tracker_msgs/TrainingData");
+    c.skip_header()?;
+    visit_state(&mut c, f)?;
+    for _ in 0..2 {
+        c.skip_header()?;
+        c.skip(56)?;
+    }
+    c.skip_header()?;
+    let x = [c.f64()?, c.f64()?, c.f64()?];
+    c.skip(32)?;
+    c.finish()?;
+    Ok(x)
+}
+
 pub fn event(data: &[u8]) -> Result<Event, DecodeError> {
     let mut c = Cursor::new(data, "babble_msgs/Event");
     let header = c.header()?;
@@ -264,9 +363,39 @@ mod tests {
         assert!(musculature_command(&cmd[..cmd.len() - 1]).is_err());
     }
 
+    #[test]
+    fn the_visitors_agree_with_the_full_decoders() {
+        let names: Vec<String> = (1..=3).map(|i| format!("muscle_{i}")).collect();
+        let st = ros1::musculature_state(4, 2.45, &names, &[0.1, 0.2, 0.3], &[0.11, 0.19, 0.3]);
+        let mut got = Vec::new();
+        visit_muscles(&st, MuscleField::CurrentPressure, &mut |n, v, m| {
+            got.push((String::from_utf8(n.to_vec()).unwrap(), v, m))
+        })
+        .unwrap();
+        let full = musculature_state(&st).unwrap();
+        assert_eq!(got, full.muscles.iter().map(|m| (m.name.clone(), m.current_pressure, 0)).collect::<Vec<_>>());
+        let cmd = ros1::musculature_command(4, 2.25, &names, &[0.1, 0.2, 0.3]);
+        let mut got = Vec::new();
+        visit_muscles(&cmd, MuscleField::CommandPressure, &mut |_, v, _| got.push(v)).unwrap();
+        assert_eq!(got, [0.1, 0.2, 0.3]);
+        assert_eq!(pose_position(&ros1::pose_stamped(1, 0.0, [0.5, 0.25, -1.0])).unwrap(), [0.5, 0.25, -1.0]);
+        assert!(visit_muscles(&cmd, MuscleField::CurrentPressure, &mut |_, _, _| {}).is_err());
+        let td = ros1::training_data(2, 1.0, &names, &[0.1; 3], &[0.2, 0.25, 0.3], [0.4, 0.5, 0.6]);
+        let full = training_data(&td).unwrap();
+        assert_eq!(full.hand.position, [0.4, 0.5, 0.6]);
+        assert_eq!(full.state.muscles[1].current_pressure, 0.25);
+        let mut got = Vec::new();
+        assert_eq!(visit_training(&td, &mut |_, v, _| got.push(v)).unwrap(), [0.4, 0.5, 0.6]);
+        assert_eq!(got, [0.2, 0.25, 0.3]);
+    }
+
     proptest! {
         #[test]
         fn arbitrary_bytes_never_panic(bytes in proptest::collection::vec(any::<u8>(), 0..512)) {
+            let _ = visit_muscles(&bytes, MuscleField::CommandPressure, &mut |_, _, _| {});
+            let _ = visit_muscles(&bytes, MuscleField::CurrentPressure, &mut |_, _, _| {});
+            let _ = visit_training(&bytes, &mut |_, _, _| {});
+            let _ = pose_position(&bytes);
             let _ = musculature_command(&bytes);
             let _ = musculature_state(&bytes);
             let _ = pose_stamped(&bytes);

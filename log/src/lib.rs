@@ -11,11 +11,18 @@
 //! md5sums ROS computes) and their wire encoding, [`decode`] the way back.
 
 pub mod decode;
+pub mod ingest;
 pub mod read;
 pub mod recorder;
 pub mod recording;
 pub mod replay;
 pub mod ros1;
+pub mod synth;
+
+/// Seconds of a nanosecond stamp, as robot time is kept everywhere.
+pub fn seconds_of(nanos: u64) -> f64 {
+    babble_arm::seconds(nanos)
+}
 
 pub use recorder::{Log, LogError, RecordingPlant};
 pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, read_segments, segment_path};

@@ -217,6 +217,18 @@ pub fn pose_stamped(seq: u32, t: f64, x: [f64; 3]) -> Vec<u8> {
     e.buf
 }
 
+/// arl_hand_tracker_msgs/TrainingData: the state and the hand marker (shoulder and
+/// elbow markers, which the simulated arm does not track, at the origin).
+pub fn training_data(seq: u32, t: f64, names: &[String], desired: &[f64], current: &[f64], hand: [f64; 3]) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.header(seq, t, "base_link");
+    e.buf.extend_from_slice(&musculature_state(seq, t, names, desired, current));
+    e.buf.extend_from_slice(&pose_stamped(seq, t, [0.0; 3]));
+    e.buf.extend_from_slice(&pose_stamped(seq, t, [0.0; 3]));
+    e.buf.extend_from_slice(&pose_stamped(seq, t, hand));
+    e.buf
+}
+
 pub fn event(seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Vec<u8> {
     let mut e = Encoder::default();
     e.header(seq, t, "").string(stage).string(event).string(data);

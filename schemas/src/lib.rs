@@ -19,6 +19,7 @@ mod error;
 pub mod gmm;
 pub mod goal_babbling;
 pub mod goal_space;
+pub mod ingest;
 pub mod inspect;
 mod parquet_io;
 pub mod provenance;
@@ -37,6 +38,7 @@ pub fn all_tables() -> Vec<&'static TableSchema> {
         .chain(goal_babbling::TABLES.iter())
         .chain(cma_babbling::TABLES.iter())
         .chain(gmm::TABLES.iter())
+        .chain(ingest::TABLES.iter())
         .copied()
         .collect()
 }

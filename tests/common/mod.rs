@@ -60,15 +60,23 @@ pub fn table_hashes(dir: &Path) -> std::collections::BTreeMap<String, String> {
     out
 }
 
-/// The Python with the peers installed: $BABBLE_PYTHON, else the venv `tests/run` makes.
+/// The Python with the peers installed: $BABBLE_PYTHON, else the venv `tests/run`
+/// makes ($BABBLE_VENV, default ~/.cache/babble/venv).
 pub fn peer_python() -> PathBuf {
     if let Some(p) = std::env::var_os("BABBLE_PYTHON") {
         return PathBuf::from(p);
     }
-    let venv = root().join(".venv/bin/python");
+    let venv = std::env::var_os("BABBLE_VENV").map(PathBuf::from).unwrap_or_else(|| {
+        let cache = std::env::var_os("XDG_CACHE_HOME")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from(std::env::var_os("HOME").unwrap_or_default()).join(".cache"));
+        cache.join("babble/venv")
+    });
+    let python = venv.join("bin/python");
     assert!(
-        venv.exists(),
-        "no Python peers: run `tests/run` (it creates .venv with polars and pyarrow) or set BABBLE_PYTHON"
+        python.exists(),
+        "no Python peers at {}: run `tests/run` (it creates the venv with the peers) or set BABBLE_PYTHON",
+        python.display()
     );
-    venv
+    python
 }

@@ -95,3 +95,46 @@ pub fn scan(
 fn torn(error: String, used: usize, total: usize) -> Truncation {
     Truncation { error, bytes_used: used as u64, bytes_total: total as u64 }
 }
+
+#[cfg(test)]
+mod tests {
+    use proptest::prelude::*;
+
+    fn synthetic() -> Vec<u8> {
+        let mut c = std::io::Cursor::new(Vec::new());
+        crate::synth::write_arm_stack(&mut c, 2.0, 3, 1).unwrap();
+        c.into_inner()
+    }
+
+    fn count(bytes: &[u8]) -> Result<super::ScanSummary, super::ReadError> {
+        super::super::scan(bytes, "t.mcap", &mut |_| Ok(()))
+    }
+
+    #[test]
+    fn a_complete_file_reads_whole_and_a_torn_one_reports_it() {
+        let b = synthetic();
+        let full = count(&b).unwrap();
+        assert_eq!(full.messages, 2 * 100 * 2 + 10);
+        assert_eq!(full.truncated, None);
+        let torn = count(&b[..b.len() - 40]).unwrap();
+        assert!(torn.truncated.is_some());
+        assert_eq!(torn.messages, full.messages, "only the summary was cut");
+        let early = count(&b[..b.len() / 2]).unwrap();
+        assert!(early.truncated.is_some() && early.messages < full.messages);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        #[test]
+        fn corrupted_files_never_panic(flips in proptest::collection::vec((any::<usize>(), any::<u8>()), 1..8), cut in any::<usize>()) {
+            let mut b = synthetic();
+            for (at, v) in flips {
+                let i = 8 + at % (b.len() - 8);
+                b[i] = v;
+            }
+            let cut = 8 + cut % (b.len() - 8);
+            let _ = count(&b[..cut]);
+            let _ = crate::ingest::ingest(&b[..cut], "t.mcap", &Default::default());
+        }
+    }
+}

@@ -1,0 +1,335 @@
+//! A recording of the arm stack (ours, or `rosbag record` of the real arm's topics) as
+//! samples: each pressure command aligned with the measured state and marker pose
+//! that followed it. The alignment is an as-of join on receive time: for a command
+//! at t, the latest state (pose) received in (t, min(t + settle, next command)].
+//! Both sides are already in time order, so it is one merge pass, not a join engine.
+
+use std::collections::BTreeMap;
+
+use serde::Serialize;
+
+use crate::decode::{self, MuscleField};
+use crate::read::{self, ReadError};
+use crate::ros1;
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IngestConfig {
+    pub command_topic: String,
+    pub state_topic: String,
+    pub pose_topic: String,
+    /// `arl_hand_tracker_msgs/TrainingData`: state and hand pose in one message.
+    pub training_topic: String,
+    /// Seconds after a command within which its answer is taken (the settle time).
+    pub settle: f64,
+    /// Muscle order of the output; empty: the order of the first command.
+    pub muscles: Vec<String>,
+}
+
+impl Default for IngestConfig {
+    fn default() -> Self {
+        IngestConfig {
+            command_topic: "/musculature/command".into(),
+            state_topic: "/musculature/state".into(),
+            pose_topic: "/hand_pose".into(),
+            training_topic: "/training/state_data".into(),
+            settle: 0.2,
+            muscles: Vec::new(),
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum IngestError {
+    #[error(transparent)]
+    Read(#[from] ReadError),
+    #[error("{file}: {message}")]
+    Invalid { file: String, message: String },
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    pub t: f64,
+    pub q_command: Vec<f64>,
+    pub q: Vec<f64>,
+    pub x: [f64; 3],
+    pub state_delay: f64,
+    pub pose_delay: f64,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct TopicCount {
+    pub type_name: String,
+    pub messages: u64,
+}
+
+/// What the ingest did with every message, for the user to check.
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct IngestReport {
+    pub file: String,
+    pub format: String,
+    pub bytes: u64,
+    pub messages: u64,
+    pub topics: BTreeMap<String, TopicCount>,
+    /// Topics not used (listed, then skipped).
+    pub skipped_topics: Vec<String>,
+    pub muscles: Vec<String>,
+    /// Where states and poses came from: the state and pose topics, or the training topic.
+    pub pose_source: String,
+    pub commands: u64,
+    pub rows: u64,
+    /// Commands with no state or no pose in their window.
+    pub unmatched_commands: u64,
+    /// Commands in activation mode, or missing a muscle of the output order.
+    pub rejected_commands: u64,
+    /// States and poses that answered no command (received between settling and the next command).
+    pub unused_states: u64,
+    pub unused_poses: u64,
+    /// Set when the file was torn: what was recovered.
+    pub recovery: Option<String>,
+    pub seconds: f64,
+}
+
+struct Command {
+    t: u64,
+    q: Vec<f64>,
+}
+
+#[derive(Clone, Copy)]
+enum Use {
+    Command,
+    State,
+    Pose,
+    Training,
+}
+
+/// Ingest a recording held in memory. `file` names it in messages.
+pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Row>, IngestReport), IngestError> {
+    let invalid = |message: String| IngestError::Invalid { file: file.into(), message };
+    if !(config.settle > 0.0 && config.settle.is_finite()) {
+        return Err(invalid(format!("settle time {} s: give a positive number of seconds", config.settle)));
+    }
+    let mut report = IngestReport { file: file.into(), bytes: bytes.len() as u64, ..Default::default() };
+    let mut names: Vec<String> = config.muscles.clone();
+    let mut commands: Vec<Command> = Vec::new();
+    let mut states: Vec<(u64, Vec<f64>)> = Vec::new();
+    let mut poses: Vec<(u64, [f64; 3])> = Vec::new();
+    let mut training: Vec<(u64, Vec<f64>, [f64; 3])> = Vec::new();
+    let mut rejected = 0u64;
+    let mut first_time: Option<u64> = None;
+    let mut index: BTreeMap<String, usize> = names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
+    let expected = [
+        (&config.command_topic, ros1::MUSCULATURE_COMMAND.name, Use::Command),
+        (&config.state_topic, ros1::MUSCULATURE_STATE.name, Use::State),
+        (&config.pose_topic, ros1::POSE_STAMPED.name, Use::Pose),
+        (&config.training_topic, ros1::TRAINING_DATA.name, Use::Training),
+    ];
+
+    // Topic → its count and what it is used for, decided on its first message.
+    let mut topics: BTreeMap<String, (TopicCount, Option<Use>)> = BTreeMap::new();
+    let mut muscles = MuscleOrder { names: &mut names, index: &mut index };
+
+    let scan = read::scan(bytes, file, &mut |m| {
+        first_time.get_or_insert(m.log_time);
+        let entry = match topics.get_mut(&m.channel.topic) {
+            Some(e) => e,
+            None => {
+                let usage = expected.iter().find(|(t, _, _)| **t == m.channel.topic).map(|(_, want, u)| (*want, *u));
+                if let Some((want, _)) = usage
+                    && m.channel.type_name != want
+                {
+                    return Err(format!(
+                        "topic {} carries `{}`, but ingest reads `{want}` there; name the right topic with the \
+                         --*-topic options",
+                        m.channel.topic, m.channel.type_name
+                    ));
+                }
+                let count = TopicCount { type_name: m.channel.type_name.clone(), messages: 0 };
+                topics.entry(m.channel.topic.clone()).or_insert((count, usage.map(|u| u.1)))
+            }
+        };
+        entry.0.messages += 1;
+        let Some(usage) = entry.1 else { return Ok(()) };
+        let bad = |e: decode::DecodeError| format!("topic {} at {} ns: {e}", m.channel.topic, m.log_time);
+        match usage {
+            Use::Command => {
+                let mut pressure_mode = true;
+                let q = muscles
+                    .read(&mut |f| {
+                        decode::visit_muscles(m.data, MuscleField::CommandPressure, &mut |n, v, mode| {
+                            pressure_mode &= mode == 0;
+                            f(n, v)
+                        })
+                    })
+                    .map_err(bad)?;
+                match q.filter(|_| pressure_mode) {
+                    Some(q) => commands.push(Command { t: m.log_time, q }),
+                    None => rejected += 1,
+                }
+            }
+            Use::State => {
+                let q = muscles
+                    .read(&mut |f| decode::visit_muscles(m.data, MuscleField::CurrentPressure, &mut |n, v, _| f(n, v)))
+                    .map_err(bad)?;
+                if let Some(q) = q {
+                    states.push((m.log_time, q));
+                }
+            }
+            Use::Pose => poses.push((m.log_time, decode::pose_position(m.data).map_err(bad)?)),
+            Use::Training => {
+                let mut hand = [0.0; 3];
+                let q = muscles
+                    .read(&mut |f| {
+                        hand = decode::visit_training(m.data, &mut |n, v, _| f(n, v))?;
+                        Ok(())
+                    })
+                    .map_err(bad)?;
+                if let Some(q) = q {
+                    training.push((m.log_time, q, hand));
+                }
+            }
+        }
+        Ok(())
+    })?;
+    report.topics = topics.iter().map(|(t, (c, _))| (t.clone(), c.clone())).collect();
+    let uses: BTreeMap<&String, Option<Use>> = topics.iter().map(|(t, (_, u))| (t, *u)).collect();
+    report.format = scan.format.into();
+    report.messages = scan.messages;
+    report.recovery = scan.recovery_note(file);
+    report.skipped_topics = uses.iter().filter(|(_, u)| u.is_none()).map(|(t, _)| (*t).clone()).collect();
+
+    // Prefer the separate state and pose topics; the training topic stands in for both.
+    if (states.is_empty() || poses.is_empty()) && !training.is_empty() {
+        report.pose_source = config.training_topic.clone();
+        states = training.iter().map(|(t, q, _)| (*t, q.clone())).collect();
+        poses = training.iter().map(|(t, _, x)| (*t, *x)).collect();
+    } else {
+        report.pose_source = format!("{} + {}", config.state_topic, config.pose_topic);
+    }
+    // Receive order is time order in a recording, but a bag merged from several can
+    // interleave: sort (stable, so equal stamps keep their file order).
+    commands.sort_by_key(|c| c.t);
+    states.sort_by_key(|s| s.0);
+    poses.sort_by_key(|p| p.0);
+
+    let settle = babble_arm::nanos(config.settle);
+    let t0 = first_time.unwrap_or(0);
+    let mut rows = Vec::new();
+    let (mut si, mut pi) = (0usize, 0usize);
+    let (mut used_states, mut used_poses) = (0u64, 0u64);
+    for (k, c) in commands.iter().enumerate() {
+        let end = commands.get(k + 1).map_or(c.t + settle, |n| n.t.min(c.t + settle));
+        let s = latest_of(&states, &mut si, c.t, end);
+        let p = latest_of(&poses, &mut pi, c.t, end);
+        match (s, p) {
+            (Some(s), Some(p)) => {
+                used_states += 1;
+                used_poses += 1;
+                rows.push(Row {
+                    t: (c.t - t0) as f64 / 1e9,
+                    q_command: c.q.clone(),
+                    q: states[s].1.clone(),
+                    x: poses[p].1,
+                    state_delay: (states[s].0 - c.t) as f64 / 1e9,
+                    pose_delay: (poses[p].0 - c.t) as f64 / 1e9,
+                });
+            }
+            _ => report.unmatched_commands += 1,
+        }
+    }
+    report.muscles = names;
+    report.commands = commands.len() as u64 + rejected;
+    report.rejected_commands = rejected;
+    report.rows = rows.len() as u64;
+    report.unused_states = states.len() as u64 - used_states;
+    report.unused_poses = poses.len() as u64 - used_poses;
+    report.seconds = commands.last().map_or(0.0, |c| (c.t - t0) as f64 / 1e9);
+    if rows.is_empty() {
+        let topics: Vec<String> =
+            report.topics.iter().map(|(t, c)| format!("{t} ({}, {})", c.type_name, c.messages)).collect();
+        return Err(invalid(format!(
+            "no command could be matched with a state and a pose; the file has {}. Name the topics with \
+             --command-topic/--state-topic/--pose-topic/--training-topic, or lengthen --settle",
+            if topics.is_empty() { "no messages".to_string() } else { topics.join(", ") }
+        )));
+    }
+    Ok((rows, report))
+}
+
+/// The output's muscle order, learnt from the first message when not given.
+struct MuscleOrder<'a> {
+    names: &'a mut Vec<String>,
+    index: &'a mut BTreeMap<String, usize>,
+}
+
+type Visit<'v> = dyn FnMut(&[u8], f64) + 'v;
+
+impl MuscleOrder<'_> {
+    /// One message's pressures in the output order, or None when a muscle is missing.
+    /// Messages list muscles in one order, so the k-th name is checked first and the
+    /// map is only consulted when it differs.
+    fn read(
+        &mut self,
+        decode: &mut dyn FnMut(&mut Visit) -> Result<(), decode::DecodeError>,
+    ) -> Result<Option<Vec<f64>>, decode::DecodeError> {
+        let learn = self.names.is_empty();
+        let mut q = vec![f64::NAN; self.names.len()];
+        let mut k = 0usize;
+        let (names, index) = (&mut *self.names, &mut *self.index);
+        decode(&mut |name, v| {
+            if k < names.len() && !learn && names[k].as_bytes() == name {
+                q[k] = v;
+            } else if let Ok(name) = std::str::from_utf8(name) {
+                if learn {
+                    index.insert(name.to_string(), names.len());
+                    names.push(name.to_string());
+                    q.push(v);
+                } else if let Some(&i) = index.get(name) {
+                    q[i] = v;
+                }
+            }
+            k += 1;
+        })?;
+        Ok(q.iter().all(|v| v.is_finite()).then_some(q))
+    }
+}
+
+/// Move `i` past every entry at or before `end`; the last of them answers a command
+/// sent at `after` if it was received after it.
+fn latest_of<T>(items: &[(u64, T)], i: &mut usize, after: u64, end: u64) -> Option<usize> {
+    while *i < items.len() && items[*i].0 <= end {
+        *i += 1;
+    }
+    (*i > 0 && items[*i - 1].0 > after).then(|| *i - 1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_command_of_the_arm_stack_is_answered_by_the_state_before_the_next() {
+        let mut c = std::io::Cursor::new(Vec::new());
+        crate::synth::write_arm_stack(&mut c, 10.0, 4, 3).unwrap();
+        let (rows, report) = ingest(c.get_ref(), "synth", &IngestConfig::default()).unwrap();
+        assert_eq!(report.commands, 50);
+        assert_eq!(rows.len(), 50);
+        assert_eq!(report.muscles, ["muscle_1", "muscle_2", "muscle_3", "muscle_4"]);
+        // 100 Hz states, commands every 0.2 s: the answer is the state 0.19 s later
+        // (the one at 0.2 s is received with the next command, at the same time).
+        for r in &rows {
+            assert!((r.state_delay - 0.2).abs() < 1e-9 || (r.state_delay - 0.19).abs() < 1e-9, "{}", r.state_delay);
+        }
+        assert_eq!(report.unused_states, 1000 - 50);
+        // A shorter settle time takes an earlier state.
+        let (rows, _) = ingest(c.get_ref(), "synth", &IngestConfig { settle: 0.05, ..Default::default() }).unwrap();
+        assert!(rows.iter().all(|r| (r.state_delay - 0.05).abs() < 1e-9));
+        // The muscle order can be given, and a missing muscle rejects the command.
+        let order = IngestConfig { muscles: vec!["muscle_4".into(), "muscle_1".into()], ..Default::default() };
+        let (rows2, _) = ingest(c.get_ref(), "synth", &order).unwrap();
+        let (rows1, _) = ingest(c.get_ref(), "synth", &IngestConfig::default()).unwrap();
+        assert_eq!(rows2[3].q_command, [rows1[3].q_command[3], rows1[3].q_command[0]]);
+        let bad = IngestConfig { muscles: vec!["muscle_9".into()], ..Default::default() };
+        assert!(ingest(c.get_ref(), "synth", &bad).is_err());
+        assert!(ingest(c.get_ref(), "synth", &IngestConfig { settle: f64::NAN, ..Default::default() }).is_err());
+    }
+}
