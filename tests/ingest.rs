@@ -83,6 +83,28 @@ fn recordings_from_mcap_ros1_support_and_rosbag() {
         assert_eq!(report["skipped_topics"], expected["skipped"]);
         check_rows(&out, &expected, &format!("bag ({compression})"));
     }
+
+    // The md5sums genpy computed for the bag's connections are the ones babble computes.
+    let o = babble(&["log", "info", &d.join("stack-none.bag").display().to_string(), "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let info: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let ours = [
+        &babble_log::ros1::MUSCULATURE_COMMAND,
+        &babble_log::ros1::MUSCULATURE_STATE,
+        &babble_log::ros1::POSE_STAMPED,
+        &babble_log::ros1::TRAINING_DATA,
+    ];
+    for t in ours {
+        let topic = info["topics"].as_object().unwrap().values().find(|v| v["type"] == t.name).expect(t.name);
+        assert_eq!(topic["md5sum"], babble_log::ros1::md5sum(t).as_str(), "{}", t.name);
+    }
+    // And visualization_msgs/MarkerArray as Debian's package defines it.
+    let out = Command::new(&python)
+        .args(["-c", "from visualization_msgs.msg import MarkerArray; print(MarkerArray._md5sum)"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "python3-visualization-msgs: {}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(String::from_utf8_lossy(&out.stdout).trim(), babble_log::ros1::md5sum(&babble_log::ros1::MARKER_ARRAY));
 }
 
 #[test]

@@ -36,7 +36,11 @@ pub fn run(args: LogArgs) -> Result<()> {
     match args.command {
         LogCommand::Info { file, json } => {
             let mut topics: std::collections::BTreeMap<String, (String, u64, u64, u64)> = Default::default();
+            let mut md5: std::collections::BTreeMap<String, Option<String>> = Default::default();
             let summary = babble_log::read::scan_file(&file, &mut |m| {
+                if !md5.contains_key(&m.channel.topic) {
+                    md5.insert(m.channel.topic.clone(), m.channel.md5sum.clone());
+                }
                 let e =
                     topics.entry(m.channel.topic.clone()).or_insert((m.channel.type_name.clone(), 0, m.log_time, 0));
                 e.1 += 1;
@@ -48,7 +52,8 @@ pub fn run(args: LogArgs) -> Result<()> {
                 let t: serde_json::Map<String, serde_json::Value> = topics
                     .iter()
                     .map(|(k, (ty, n, a, b))| {
-                        (k.clone(), serde_json::json!({ "type": ty, "messages": n, "first_ns": a, "last_ns": b }))
+                        let md5 = md5.get(k).cloned().flatten();
+                        (k.clone(), serde_json::json!({ "type": ty, "md5sum": md5, "messages": n, "first_ns": a, "last_ns": b }))
                     })
                     .collect();
                 let meta: serde_json::Map<String, serde_json::Value> = summary
