@@ -26,12 +26,23 @@ enum Command {
     Ingest(commands::ingest::IngestArgs),
     /// Look into recordings (topics, counts, completeness); write synthetic ones.
     Log(commands::log::LogArgs),
+    /// Serve the simulated arm as a ROS 1 node (rehearse live runs without the robot).
+    SimArm(commands::sim_arm::SimArmArgs),
     /// Fit Gaussian mixtures with BIC selection to any Parquet table with a posture column.
     Gmm(commands::gmm::GmmArgs),
 }
 
 fn main() {
     let cli = Cli::parse();
+    // Ctrl-C: live stages stop at the next command with their logs closed (resumable);
+    // a second Ctrl-C ends the process at once.
+    let _ = ctrlc::set_handler(|| {
+        if babble_arm::interrupt::request() {
+            eprintln!("interrupted again: exiting now");
+            std::process::exit(130);
+        }
+        eprintln!("interrupted: stopping at the next command (Ctrl-C again to exit now)");
+    });
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
@@ -40,6 +51,7 @@ fn main() {
         Command::Gmm(args) => commands::gmm::run(args),
         Command::Ingest(args) => commands::ingest::run(args),
         Command::Log(args) => commands::log::run(args),
+        Command::SimArm(args) => commands::sim_arm::run(args),
     };
     if let Err(e) = result {
         eprintln!("error: {}", chain(&e));

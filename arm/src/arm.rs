@@ -73,6 +73,11 @@ impl Arm {
 
     /// One command through the safety layer and the plant.
     pub fn forward(&mut self, command: &[f64]) -> Result<Step, ArmError> {
+        if crate::interrupt::requested() {
+            // Nothing more goes out; the plant keeps the last command it was sent.
+            let _ = self.plant.hold();
+            return Err(ArmError::Interrupted);
+        }
         let (sent, clamps) = self.safety.check(self.plant.info(), command)?;
         self.pace();
         let result = self.plant.apply(&sent);

@@ -15,6 +15,8 @@ pub enum ArmError {
     NotSettled(String),
     #[error("the arm's log could not be written: {0}; the arm holds its last command")]
     Recording(String),
+    #[error("interrupted (Ctrl-C): the arm holds its last command; continue with `babble run … --resume`")]
+    Interrupted,
     #[error("replay: {0}")]
     Replay(String),
     #[error("unknown {kind} `{name}`; valid: {valid}")]

@@ -12,6 +12,7 @@ mod arm;
 pub mod boundary;
 pub mod error;
 pub mod fault;
+pub mod interrupt;
 pub mod planar;
 pub mod repeatability;
 pub mod safety;

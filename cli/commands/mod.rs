@@ -5,3 +5,4 @@ pub mod ingest;
 pub mod inspect;
 pub mod log;
 pub mod run;
+pub mod sim_arm;

@@ -4,6 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, open_plant};
+use babble_ros::{RosArm, RosConfig};
 use babble_stage::Stage;
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +27,10 @@ pub struct ArmSpec {
     /// so the stop-and-hold path and `babble run --resume` can be practised.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub disconnect_after: Option<u64>,
+    /// `[arm.ros]`: master, topics, muscles and observation timing of the ROS 1 arm
+    /// (plant `ros`); see babble_ros::RosConfig for every key and its default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ros: Option<RosConfig>,
 }
 
 fn default_plant() -> String {
@@ -43,6 +48,7 @@ impl Default for ArmSpec {
             preset: default_preset(),
             safety: SafetyConfig::default(),
             disconnect_after: None,
+            ros: None,
         }
     }
 }
@@ -50,7 +56,11 @@ impl Default for ArmSpec {
 impl ArmSpec {
     /// The configured backend, without the safety layer.
     pub fn open_plant(&self, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
-        let plant = open_plant(&self.plant, &self.preset, seed)?;
+        let plant: Box<dyn Plant> = if self.plant == "ros" {
+            Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?)
+        } else {
+            open_plant(&self.plant, &self.preset, seed)?
+        };
         Ok(match self.disconnect_after {
             Some(n) => Box::new(DropsConnection::new(plant, n)),
             None => plant,
@@ -60,6 +70,25 @@ impl ArmSpec {
     /// The configured backend behind the safety layer.
     pub fn open(&self, seed: u64) -> Result<Arm, ArmError> {
         Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
+    }
+
+    /// Check the configuration without moving (or connecting to) anything.
+    pub fn check(&self) -> Result<(), String> {
+        if self.plant == "ros" {
+            return self.ros.clone().unwrap_or_default().validate();
+        }
+        if self.ros.is_some() {
+            return Err(format!("[arm.ros] is set but the plant is `{}`; set plant = \"ros\"", self.plant));
+        }
+        if self.disconnect_after.is_some() && !self.is_simulated() {
+            return Err("disconnect_after rehearses failures on simulated arms only".into());
+        }
+        self.open(0).map(|_| ()).map_err(|e| match e {
+            ArmError::Unknown { kind: "plant", name, .. } => {
+                format!("unknown plant `{name}`; valid: {}, ros", babble_arm::PLANTS.join(", "))
+            }
+            e => e.to_string(),
+        })
     }
 
     /// Simulated plants can be opened many times, independently.
@@ -111,7 +140,7 @@ impl Pipeline {
             return Err(bad(format!("unknown stage `{name}`; valid stages: {}", known.join(", "))));
         }
         // Check the arm now, before any stage moves it.
-        file.arm.open(0).map_err(|e| bad(format!("[arm]: {e}")))?;
+        file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
         let mut stages = Vec::new();
         for kind in registry::KINDS {
             if let Some(value) = file.stages.get(kind.name) {

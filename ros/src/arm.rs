@@ -1,0 +1,371 @@
+//! The real arm (or `babble sim-arm --ros`) behind the arm boundary: pressure
+//! commands out on `/musculature/command`, the measured state and the hand marker
+//! back from `/musculature/state` + `/hand_pose` (or `/training/state_data`).
+//!
+//! One command: publish, wait the settle time, then average the poses and states
+//! received over a short window. A pose that stops arriving, turns NaN or jumps
+//! further than `max_jump` is a lost marker; a publisher or subscriber that goes
+//! away is a lost connection. Either way the arm boundary holds the last safe
+//! command (re-sent by [`Plant::hold`]) and the stage stops with an error that
+//! `babble run --resume` continues from.
+
+use std::sync::mpsc::RecvTimeoutError;
+use std::time::{Duration, Instant};
+
+use babble_arm::{ArmError, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
+use babble_log::decode::{self, MuscleField};
+use babble_log::ros1;
+use serde::{Deserialize, Serialize};
+
+use crate::node::{Node, NodeConfig, Publisher, Subscription};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RosConfig {
+    pub master_uri: String,
+    pub node_name: String,
+    /// Address this node binds and advertises; loopback unless the arm is elsewhere.
+    pub host: String,
+    pub command_topic: String,
+    pub state_topic: String,
+    pub pose_topic: String,
+    pub training_topic: String,
+    /// `hand_pose` (state and pose topics) or `training` (the tracker's TrainingData).
+    pub pose_source: String,
+    /// Muscle names in command order; the arm stack calls them muscle_1…muscle_24.
+    pub muscles: Vec<String>,
+    /// Home posture in MPa (the first command is step-bounded from it).
+    pub home: Vec<f64>,
+    /// Seconds between publishing a command and starting to observe.
+    pub settle: f64,
+    /// Seconds of poses and states averaged into one observation.
+    pub window: f64,
+    /// Seconds without a pose (after settling) before the marker counts as lost;
+    /// also the timeout of every master call and handshake.
+    pub timeout: f64,
+    /// Largest believable move of the marker between two observations, in metres.
+    pub max_jump: f64,
+    /// Commands per second the stages are paced at (the safety layer's max_rate_hz caps it).
+    pub command_rate_hz: f64,
+}
+
+impl Default for RosConfig {
+    fn default() -> Self {
+        RosConfig {
+            master_uri: "http://127.0.0.1:11311".into(),
+            node_name: "/babble".into(),
+            host: "127.0.0.1".into(),
+            command_topic: "/musculature/command".into(),
+            state_topic: "/musculature/state".into(),
+            pose_topic: "/hand_pose".into(),
+            training_topic: "/training/state_data".into(),
+            pose_source: "hand_pose".into(),
+            muscles: (1..=24).map(|i| format!("muscle_{i}")).collect(),
+            home: babble_arm::sim::preset::paper_home().to_vec(),
+            settle: 0.15,
+            window: 0.04,
+            timeout: 1.0,
+            max_jump: 0.5,
+            command_rate_hz: 5.0,
+        }
+    }
+}
+
+impl RosConfig {
+    pub fn validate(&self) -> Result<(), String> {
+        if !["hand_pose", "training"].contains(&self.pose_source.as_str()) {
+            return Err(format!("[arm.ros] pose_source `{}`: use hand_pose or training", self.pose_source));
+        }
+        if self.home.len() != self.muscles.len() {
+            return Err(format!(
+                "[arm.ros] home has {} pressures but muscles names {}",
+                self.home.len(),
+                self.muscles.len()
+            ));
+        }
+        for (k, v) in [("settle", self.settle), ("window", self.window), ("timeout", self.timeout)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("[arm.ros] {k} = {v}: give seconds ≥ 0"));
+            }
+        }
+        if !(self.max_jump > 0.0 && self.command_rate_hz > 0.0) {
+            return Err("[arm.ros] max_jump and command_rate_hz must be positive".into());
+        }
+        if !self.master_uri.starts_with("http://") {
+            return Err(format!("[arm.ros] master_uri `{}`: expected http://host:port", self.master_uri));
+        }
+        Ok(())
+    }
+
+    pub fn node_config(&self) -> NodeConfig {
+        NodeConfig {
+            master_uri: self.master_uri.clone(),
+            name: self.node_name.clone(),
+            host: self.host.clone(),
+            timeout: Duration::from_secs_f64(self.timeout.max(0.05)),
+        }
+    }
+}
+
+type Measured = (Vec<f64>, Option<[f64; 3]>);
+
+pub struct RosArm {
+    config: RosConfig,
+    info: ArmInfo,
+    node: Node,
+    command: Publisher,
+    states: Option<Subscription>,
+    poses: Subscription,
+    opened: Instant,
+    seq: u32,
+    last_x: Option<[f64; 3]>,
+    last_ok: Vec<f64>,
+}
+
+fn lost(e: impl std::fmt::Display) -> ArmError {
+    ArmError::ConnectionLost(e.to_string())
+}
+
+impl RosArm {
+    /// Join the ROS graph and wait (up to the timeout) for the arm stack: a subscriber
+    /// of the command topic and a publisher of the poses.
+    pub fn connect(config: &RosConfig) -> Result<Self, ArmError> {
+        config.validate().map_err(lost)?;
+        let node = Node::start(&config.node_config()).map_err(lost)?;
+        let command = node.advertise(&config.command_topic, &ros1::MUSCULATURE_COMMAND, false).map_err(lost)?;
+        let (states, poses) = if config.pose_source == "training" {
+            (None, node.subscribe(&config.training_topic, &ros1::TRAINING_DATA).map_err(lost)?)
+        } else {
+            (
+                Some(node.subscribe(&config.state_topic, &ros1::MUSCULATURE_STATE).map_err(lost)?),
+                node.subscribe(&config.pose_topic, &ros1::POSE_STAMPED).map_err(lost)?,
+            )
+        };
+        let deadline = Instant::now() + Duration::from_secs_f64(config.timeout.max(0.05) * 5.0);
+        while command.subscribers() == 0 || poses.publishers() == 0 {
+            if Instant::now() > deadline {
+                node.shutdown();
+                return Err(lost(format!(
+                    "no arm on ROS master {}: {} has {} subscribers and {} {} publishers; start the arm stack \
+                     (or `babble sim-arm --ros`) first",
+                    config.master_uri,
+                    config.command_topic,
+                    command.subscribers(),
+                    if config.pose_source == "training" { &config.training_topic } else { &config.pose_topic },
+                    poses.publishers()
+                )));
+            }
+            std::thread::sleep(Duration::from_millis(10));
+        }
+        // Every subscriber (the arm, a rosbag recording) connects on the master's
+        // publisherUpdate; wait until their number settles so none misses the first command.
+        loop {
+            let n = command.subscribers();
+            std::thread::sleep(Duration::from_millis(300));
+            if command.subscribers() == n || Instant::now() > deadline {
+                break;
+            }
+        }
+        let labels = babble_arm::sim::preset::paper_muscles();
+        let muscles = config
+            .muscles
+            .iter()
+            .enumerate()
+            .map(|(i, name)| MuscleInfo {
+                name: name.clone(),
+                label: labels.get(i).map_or_else(|| name.clone(), |m| m.label.to_string()),
+            })
+            .collect();
+        let info = ArmInfo {
+            name: format!("ros:{}", config.master_uri),
+            muscles,
+            pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
+            command_rate_hz: config.command_rate_hz,
+            home: config.home.clone(),
+        };
+        Ok(RosArm {
+            config: config.clone(),
+            info,
+            node,
+            command,
+            states,
+            poses,
+            opened: Instant::now(),
+            seq: 0,
+            last_x: None,
+            last_ok: config.home.clone(),
+        })
+    }
+
+    fn now(&self) -> f64 {
+        babble_arm::seconds(self.opened.elapsed().as_nanos() as u64)
+    }
+
+    fn send(&mut self, command: &[f64]) -> Result<(), ArmError> {
+        self.seq = self.seq.wrapping_add(1);
+        let data = ros1::musculature_command(self.seq, self.now(), &self.config.muscles, command);
+        if self.command.publish(&data) == 0 {
+            return Err(lost(format!(
+                "nobody subscribes to {} any more: the arm stack is gone",
+                self.config.command_topic
+            )));
+        }
+        Ok(())
+    }
+
+    /// Measured pressures in muscle order (None when a muscle is missing), and the
+    /// hand position when the message is TrainingData.
+    fn pressures(&self, data: &[u8], training: bool) -> Result<Option<Measured>, ArmError> {
+        let mut q = vec![f64::NAN; self.config.muscles.len()];
+        let mut k = 0;
+        let mut visit = |name: &[u8], v: f64, _mode: u8| {
+            let i = if self.config.muscles.get(k).is_some_and(|n| n.as_bytes() == name) {
+                Some(k)
+            } else {
+                self.config.muscles.iter().position(|n| n.as_bytes() == name)
+            };
+            if let Some(i) = i {
+                q[i] = v;
+            }
+            k += 1;
+        };
+        let hand = if training {
+            Some(decode::visit_training(data, &mut visit).map_err(lost)?)
+        } else {
+            decode::visit_muscles(data, MuscleField::CurrentPressure, &mut visit).map_err(lost)?;
+            None
+        };
+        Ok(q.iter().all(|v| v.is_finite()).then_some((q, hand)))
+    }
+}
+
+impl Plant for RosArm {
+    fn info(&self) -> &ArmInfo {
+        &self.info
+    }
+
+    fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+        if command.len() != self.config.muscles.len() {
+            return Err(ArmError::WrongLength { expected: self.config.muscles.len(), got: command.len() });
+        }
+        // What arrived before this command says nothing about it.
+        while self.poses.rx.try_recv().is_ok() {}
+        if let Some(s) = &self.states {
+            while s.rx.try_recv().is_ok() {}
+        }
+        self.send(command)?;
+        let sent = Instant::now();
+        let start = sent + Duration::from_secs_f64(self.config.settle);
+        let end = start + Duration::from_secs_f64(self.config.window);
+        let give_up = start + Duration::from_secs_f64(self.config.timeout);
+        let training = self.states.is_none();
+        let (mut xs, mut qs): (Vec<[f64; 3]>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());
+        // Poses (and, from TrainingData, states) in [start, end]; past `end`, wait for the first one.
+        loop {
+            let now = Instant::now();
+            let deadline = if xs.is_empty() { give_up } else { end };
+            if now >= deadline {
+                break;
+            }
+            match self.poses.rx.recv_timeout(deadline - now) {
+                Ok(m) if m.at >= start => {
+                    if training {
+                        if let Some((q, Some(x))) = self.pressures(&m.data, true)? {
+                            qs.push(q);
+                            xs.push(x);
+                        }
+                    } else {
+                        xs.push(decode::pose_position(&m.data).map_err(lost)?);
+                    }
+                }
+                Ok(_) => {}
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => return Err(lost("the pose subscription closed")),
+            }
+        }
+        if let Some(s) = &self.states {
+            // States arrive on their own connection: take those of the window, or wait
+            // for the first one after it when the pose came first.
+            loop {
+                let m = match s.rx.try_recv() {
+                    Ok(m) => m,
+                    Err(_) if !qs.is_empty() => break,
+                    Err(_) => {
+                        let now = Instant::now();
+                        if now >= give_up {
+                            break;
+                        }
+                        match s.rx.recv_timeout(give_up - now) {
+                            Ok(m) => m,
+                            Err(_) => break,
+                        }
+                    }
+                };
+                if m.at >= start
+                    && let Some((q, _)) = self.pressures(&m.data, false)?
+                {
+                    qs.push(q);
+                }
+            }
+        }
+        let t = self.now();
+        if xs.is_empty() {
+            if self.poses.publishers() == 0 {
+                return Err(lost(format!(
+                    "the pose publisher went away (no {} for {:.2} s)",
+                    self.pose_topic(),
+                    self.config.timeout
+                )));
+            }
+            return Err(ArmError::MarkerLost { t });
+        }
+        if xs.iter().flatten().any(|v| !v.is_finite()) {
+            return Err(ArmError::MarkerLost { t });
+        }
+        let n = xs.len() as f64;
+        let x = [0, 1, 2].map(|k| xs.iter().map(|p| p[k]).sum::<f64>() / n);
+        if let Some(prev) = self.last_x {
+            let jump = ((x[0] - prev[0]).powi(2) + (x[1] - prev[1]).powi(2) + (x[2] - prev[2]).powi(2)).sqrt();
+            if jump > self.config.max_jump {
+                return Err(ArmError::NotSettled(format!(
+                    "the marker jumped {jump:.3} m in one command (max_jump {} m): a tracking error",
+                    self.config.max_jump
+                )));
+            }
+        }
+        if qs.is_empty() {
+            return Err(lost(format!("no {} after the command", self.config.state_topic)));
+        }
+        let m = qs.len() as f64;
+        // Averaging 0.4 three times gives 0.4000000000000001, and a regulator's sensor
+        // reads a few kPa past its range: the tables hold measured pressures within it.
+        let q = (0..self.config.muscles.len())
+            .map(|i| (qs.iter().map(|s| s[i]).sum::<f64>() / m).clamp(PRESSURE_MIN, PRESSURE_MAX))
+            .collect();
+        self.last_x = Some(x);
+        self.last_ok = command.to_vec();
+        Ok(Observation { t, q, x })
+    }
+
+    /// Re-send the last command that was answered: the arm stays where it was known safe.
+    fn hold(&mut self) -> Result<(), ArmError> {
+        let last = self.last_ok.clone();
+        self.send(&last)
+    }
+
+    fn clock(&self) -> Clock {
+        Clock::Wall
+    }
+}
+
+impl RosArm {
+    fn pose_topic(&self) -> &str {
+        if self.states.is_none() { &self.config.training_topic } else { &self.config.pose_topic }
+    }
+}
+
+impl Drop for RosArm {
+    fn drop(&mut self) {
+        self.node.shutdown();
+    }
+}

@@ -1,0 +1,411 @@
+//! A small ROS 1 node: registers with the master over XML-RPC, serves the slave API
+//! other nodes call (requestTopic, publisherUpdate, …), publishes and subscribes over
+//! TCPROS with the connection headers and md5sum checks rospy and roscpp expect.
+//! Blocking sockets and one thread per connection: a handful of topics at 100 Hz.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::net::{TcpListener, TcpStream, ToSocketAddrs};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use babble_log::ros1::{self, MsgType};
+
+use crate::tcpros;
+use crate::xmlrpc::{self, Value};
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RosError {
+    #[error("ROS master {master}: {message}")]
+    Master { master: String, message: String },
+    #[error("{0}")]
+    Io(String),
+}
+
+#[derive(Debug, Clone)]
+pub struct NodeConfig {
+    /// e.g. `http://127.0.0.1:11311`
+    pub master_uri: String,
+    /// Node name, e.g. `/babble`.
+    pub name: String,
+    /// Address to bind and advertise (loopback by default: nothing leaves the machine).
+    pub host: String,
+    /// For XML-RPC calls and TCPROS handshakes.
+    pub timeout: Duration,
+}
+
+/// One message as it arrived.
+#[derive(Debug, Clone)]
+pub struct Received {
+    pub at: Instant,
+    pub data: Vec<u8>,
+}
+
+struct PubState {
+    topic: String,
+    ty: &'static MsgType,
+    port: u16,
+    latched: bool,
+    conns: Mutex<Vec<TcpStream>>,
+    last: Mutex<Option<Vec<u8>>>,
+}
+
+struct SubState {
+    topic: String,
+    ty: &'static MsgType,
+    tx: Mutex<Sender<Received>>,
+    /// Publisher APIs with a live connection.
+    connected: Mutex<BTreeSet<String>>,
+    live: Arc<AtomicUsize>,
+}
+
+struct Inner {
+    name: String,
+    master: String,
+    host: String,
+    api: String,
+    timeout: Duration,
+    pubs: Mutex<BTreeMap<String, Arc<PubState>>>,
+    subs: Mutex<BTreeMap<String, Arc<SubState>>>,
+    shutdown: AtomicBool,
+}
+
+#[derive(Clone)]
+pub struct Node {
+    inner: Arc<Inner>,
+}
+
+pub struct Publisher {
+    state: Arc<PubState>,
+}
+
+impl Publisher {
+    /// Send `data` to every connected subscriber; returns how many received it.
+    pub fn publish(&self, data: &[u8]) -> usize {
+        if self.state.latched {
+            *self.state.last.lock().expect("no panics under the lock") = Some(data.to_vec());
+        }
+        let mut conns = self.state.conns.lock().expect("no panics under the lock");
+        conns.retain_mut(|c| tcpros::write_message(c, data).is_ok());
+        conns.len()
+    }
+
+    pub fn subscribers(&self) -> usize {
+        self.state.conns.lock().expect("no panics under the lock").len()
+    }
+
+    pub fn topic(&self) -> &str {
+        &self.state.topic
+    }
+}
+
+/// Messages of one topic, and how many publishers are connected right now.
+pub struct Subscription {
+    pub rx: Receiver<Received>,
+    live: Arc<AtomicUsize>,
+}
+
+impl Subscription {
+    pub fn publishers(&self) -> usize {
+        self.live.load(Ordering::SeqCst)
+    }
+}
+
+fn ok(v: Value) -> Value {
+    Value::Array(vec![Value::Int(1), Value::from(""), v])
+}
+
+fn err(msg: &str) -> Value {
+    Value::Array(vec![Value::Int(-1), Value::from(msg), Value::Int(0)])
+}
+
+impl Node {
+    pub fn start(config: &NodeConfig) -> Result<Node, RosError> {
+        let listener = TcpListener::bind((config.host.as_str(), 0))
+            .map_err(|e| RosError::Io(format!("cannot listen on {}: {e}", config.host)))?;
+        let port = listener.local_addr().map_err(|e| RosError::Io(e.to_string()))?.port();
+        let inner = Arc::new(Inner {
+            name: config.name.clone(),
+            master: config.master_uri.clone(),
+            host: config.host.clone(),
+            api: format!("http://{}:{port}/", config.host),
+            timeout: config.timeout,
+            pubs: Mutex::new(BTreeMap::new()),
+            subs: Mutex::new(BTreeMap::new()),
+            shutdown: AtomicBool::new(false),
+        });
+        let weak = Arc::downgrade(&inner);
+        std::thread::spawn(move || {
+            xmlrpc::serve(listener, move |method, params| match weak.upgrade() {
+                Some(inner) => slave(&inner, method, params),
+                None => err("node is shut down"),
+            })
+        });
+        let node = Node { inner };
+        node.master_call("getPid", vec![Value::from(config.name.as_str())])?;
+        Ok(node)
+    }
+
+    pub fn name(&self) -> &str {
+        &self.inner.name
+    }
+
+    pub fn api(&self) -> &str {
+        &self.inner.api
+    }
+
+    fn master_call(&self, method: &str, params: Vec<Value>) -> Result<Value, RosError> {
+        let master = self.inner.master.clone();
+        let v = xmlrpc::call(&master, method, &params, self.inner.timeout)
+            .map_err(|e| RosError::Master { master: master.clone(), message: e.to_string() })?;
+        let a = v.as_array().unwrap_or(&[]);
+        match (a.first().and_then(Value::as_i32), a.get(2)) {
+            (Some(1), Some(v)) => Ok(v.clone()),
+            _ => Err(RosError::Master { master, message: format!("{method} was refused: {v:?}") }),
+        }
+    }
+
+    /// Whether the master answers.
+    pub fn master_alive(&self) -> bool {
+        self.master_call("getPid", vec![Value::from(self.inner.name.as_str())]).is_ok()
+    }
+
+    pub fn advertise(&self, topic: &str, ty: &'static MsgType, latched: bool) -> Result<Publisher, RosError> {
+        let listener = TcpListener::bind((self.inner.host.as_str(), 0))
+            .map_err(|e| RosError::Io(format!("cannot listen for {topic}: {e}")))?;
+        let port = listener.local_addr().map_err(|e| RosError::Io(e.to_string()))?.port();
+        let state = Arc::new(PubState {
+            topic: topic.into(),
+            ty,
+            port,
+            latched,
+            conns: Mutex::new(Vec::new()),
+            last: Mutex::new(None),
+        });
+        let accept_state = state.clone();
+        let name = self.inner.name.clone();
+        let timeout = self.inner.timeout;
+        std::thread::spawn(move || {
+            for stream in listener.incoming().flatten() {
+                let s = accept_state.clone();
+                let name = name.clone();
+                std::thread::spawn(move || accept_subscriber(stream, &s, &name, timeout));
+            }
+        });
+        self.inner.pubs.lock().expect("no panics under the lock").insert(topic.into(), state.clone());
+        self.master_call(
+            "registerPublisher",
+            vec![
+                Value::from(self.inner.name.as_str()),
+                Value::from(topic),
+                Value::from(ty.name),
+                Value::from(self.inner.api.as_str()),
+            ],
+        )?;
+        Ok(Publisher { state })
+    }
+
+    pub fn subscribe(&self, topic: &str, ty: &'static MsgType) -> Result<Subscription, RosError> {
+        let (tx, rx) = channel();
+        let live = Arc::new(AtomicUsize::new(0));
+        let state = Arc::new(SubState {
+            topic: topic.into(),
+            ty,
+            tx: Mutex::new(tx),
+            connected: Mutex::new(BTreeSet::new()),
+            live: live.clone(),
+        });
+        self.inner.subs.lock().expect("no panics under the lock").insert(topic.into(), state.clone());
+        let publishers = self.master_call(
+            "registerSubscriber",
+            vec![
+                Value::from(self.inner.name.as_str()),
+                Value::from(topic),
+                Value::from(ty.name),
+                Value::from(self.inner.api.as_str()),
+            ],
+        )?;
+        connect_publishers(&self.inner, &state, &publishers);
+        Ok(Subscription { rx, live })
+    }
+
+    /// Unregister everything from the master (best effort: it may be gone).
+    pub fn shutdown(&self) {
+        if self.inner.shutdown.swap(true, Ordering::SeqCst) {
+            return;
+        }
+        let name = Value::from(self.inner.name.as_str());
+        let api = Value::from(self.inner.api.as_str());
+        let pubs: Vec<String> = self.inner.pubs.lock().expect("no panics under the lock").keys().cloned().collect();
+        for t in pubs {
+            let _ = self.master_call("unregisterPublisher", vec![name.clone(), Value::from(t), api.clone()]);
+        }
+        let subs: Vec<String> = self.inner.subs.lock().expect("no panics under the lock").keys().cloned().collect();
+        for t in subs {
+            let _ = self.master_call("unregisterSubscriber", vec![name.clone(), Value::from(t), api.clone()]);
+        }
+    }
+}
+
+fn accept_subscriber(mut stream: TcpStream, s: &PubState, name: &str, timeout: Duration) {
+    let _ = stream.set_read_timeout(Some(timeout));
+    let Ok(header) = tcpros::read_header(&mut stream) else { return };
+    let md5 = ros1::md5sum(s.ty);
+    let theirs = header.get("md5sum").map(String::as_str).unwrap_or("");
+    if theirs != md5 && theirs != "*" {
+        let msg =
+            format!("{name}: md5sum mismatch on {}: {} is {md5}, the subscriber has {theirs}", s.topic, s.ty.name);
+        let _ = tcpros::write_header(&mut stream, &[("error", &msg)]);
+        return;
+    }
+    let definition = ros1::full_definition(s.ty);
+    let latching = if s.latched { "1" } else { "0" };
+    let reply = [
+        ("callerid", name),
+        ("md5sum", md5.as_str()),
+        ("type", s.ty.name),
+        ("message_definition", definition.as_str()),
+        ("latching", latching),
+        ("topic", s.topic.as_str()),
+    ];
+    if tcpros::write_header(&mut stream, &reply).is_err() {
+        return;
+    }
+    let _ = stream.set_nodelay(true);
+    let _ = stream.set_write_timeout(Some(Duration::from_secs(1)));
+    if let Some(last) = s.last.lock().expect("no panics under the lock").as_ref()
+        && tcpros::write_message(&mut stream, last).is_err()
+    {
+        return;
+    }
+    s.conns.lock().expect("no panics under the lock").push(stream);
+}
+
+fn connect_publishers(inner: &Arc<Inner>, s: &Arc<SubState>, publishers: &Value) {
+    for api in publishers.as_array().unwrap_or(&[]).iter().filter_map(Value::as_str) {
+        if !s.connected.lock().expect("no panics under the lock").insert(api.to_string()) {
+            continue;
+        }
+        let (inner, s, api) = (inner.clone(), s.clone(), api.to_string());
+        std::thread::spawn(move || {
+            if let Err(e) = read_publisher(&inner, &s, &api)
+                && !inner.shutdown.load(Ordering::SeqCst)
+            {
+                eprintln!("{}: {} from {api}: {e}", inner.name, s.topic);
+            }
+            s.connected.lock().expect("no panics under the lock").remove(&api);
+        });
+    }
+}
+
+/// Ask the publisher at `api` for a TCPROS connection and forward its messages.
+fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), String> {
+    let params = [
+        Value::from(inner.name.as_str()),
+        Value::from(s.topic.as_str()),
+        Value::Array(vec![Value::Array(vec![Value::from("TCPROS")])]),
+    ];
+    let reply = xmlrpc::call(api, "requestTopic", &params, inner.timeout).map_err(|e| e.to_string())?;
+    let a = reply.as_array().unwrap_or(&[]);
+    let proto = a.get(2).and_then(Value::as_array).unwrap_or(&[]);
+    let (Some("TCPROS"), Some(host), Some(port)) = (
+        proto.first().and_then(Value::as_str),
+        proto.get(1).and_then(Value::as_str),
+        proto.get(2).and_then(Value::as_i32),
+    ) else {
+        return Err(format!("requestTopic gave no TCPROS endpoint: {reply:?}"));
+    };
+    let addr = (host, port as u16).to_socket_addrs().map_err(|e| e.to_string())?.next().ok_or("no address")?;
+    let mut stream = TcpStream::connect_timeout(&addr, inner.timeout).map_err(|e| e.to_string())?;
+    let md5 = ros1::md5sum(s.ty);
+    let definition = ros1::full_definition(s.ty);
+    tcpros::write_header(
+        &mut stream,
+        &[
+            ("callerid", inner.name.as_str()),
+            ("topic", s.topic.as_str()),
+            ("md5sum", md5.as_str()),
+            ("type", s.ty.name),
+            ("message_definition", definition.as_str()),
+            ("tcp_nodelay", "1"),
+        ],
+    )
+    .map_err(|e| e.to_string())?;
+    stream.set_read_timeout(Some(inner.timeout)).map_err(|e| e.to_string())?;
+    let header = tcpros::read_header(&mut stream).map_err(|e| e.to_string())?;
+    if let Some(e) = header.get("error") {
+        return Err(format!("the publisher refused: {e}"));
+    }
+    if header.get("md5sum").is_some_and(|m| m != &md5 && m != "*") {
+        return Err(format!("md5sum mismatch: {} is {md5} here, {} there", s.ty.name, header["md5sum"]));
+    }
+    // Quiet topics are not errors: block until the publisher closes.
+    stream.set_read_timeout(None).map_err(|e| e.to_string())?;
+    s.live.fetch_add(1, Ordering::SeqCst);
+    let result = loop {
+        match tcpros::read_message(&mut stream) {
+            Ok(data) => {
+                let tx = s.tx.lock().expect("no panics under the lock").clone();
+                if tx.send(Received { at: Instant::now(), data }).is_err() {
+                    break Ok(());
+                }
+            }
+            Err(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => break Ok(()),
+            Err(e) => break Err(e.to_string()),
+        }
+    };
+    s.live.fetch_sub(1, Ordering::SeqCst);
+    result
+}
+
+/// The slave API, as rosmaster and other nodes call it.
+fn slave(inner: &Arc<Inner>, method: &str, params: &[Value]) -> Value {
+    let topics = |pubs: bool| -> Value {
+        let list: Vec<Value> = if pubs {
+            let p = inner.pubs.lock().expect("no panics under the lock");
+            p.values().map(|s| Value::Array(vec![Value::from(s.topic.as_str()), Value::from(s.ty.name)])).collect()
+        } else {
+            let p = inner.subs.lock().expect("no panics under the lock");
+            p.values().map(|s| Value::Array(vec![Value::from(s.topic.as_str()), Value::from(s.ty.name)])).collect()
+        };
+        ok(Value::Array(list))
+    };
+    match method {
+        "getPid" => ok(Value::Int(std::process::id() as i32)),
+        "getMasterUri" => ok(Value::from(inner.master.as_str())),
+        "getBusStats" => ok(Value::Array(vec![Value::Array(vec![]), Value::Array(vec![]), Value::Array(vec![])])),
+        "getBusInfo" => ok(Value::Array(vec![])),
+        "getPublications" => topics(true),
+        "getSubscriptions" => topics(false),
+        "paramUpdate" => ok(Value::Int(0)),
+        "shutdown" => {
+            inner.shutdown.store(true, Ordering::SeqCst);
+            ok(Value::Int(0))
+        }
+        "requestTopic" => {
+            let topic = params.get(1).and_then(Value::as_str).unwrap_or("");
+            match inner.pubs.lock().expect("no panics under the lock").get(topic) {
+                Some(s) => Value::Array(vec![
+                    Value::Int(1),
+                    Value::from("ready"),
+                    Value::Array(vec![
+                        Value::from("TCPROS"),
+                        Value::from(inner.host.as_str()),
+                        Value::Int(s.port as i32),
+                    ]),
+                ]),
+                None => err(&format!("{} does not publish {topic}", inner.name)),
+            }
+        }
+        "publisherUpdate" => {
+            let topic = params.get(1).and_then(Value::as_str).unwrap_or("");
+            let sub = inner.subs.lock().expect("no panics under the lock").get(topic).cloned();
+            if let (Some(s), Some(publishers)) = (sub, params.get(2)) {
+                connect_publishers(inner, &s, publishers);
+            }
+            ok(Value::Int(0))
+        }
+        _ => err(&format!("unknown method {method}")),
+    }
+}

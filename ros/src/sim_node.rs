@@ -1,0 +1,98 @@
+//! `babble sim-arm --ros`: the simulated arm as a ROS node, so the whole live path
+//! (adapter, safety, recording, resume) runs without the robot. It subscribes to
+//! `/musculature/command` and publishes `/musculature/state`, `/hand_pose` and
+//! `/training/state_data` at a fixed rate (100 Hz, as the arm stack does), each
+//! command moving the simulated plant to its next equilibrium.
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+
+use babble_arm::{Observation, Plant};
+use babble_log::decode::{self, MuscleField};
+use babble_log::ros1;
+
+use crate::arm::RosConfig;
+use crate::node::{Node, RosError};
+
+pub struct SimNodeOptions {
+    /// Topics and master as the adapter uses them (its node_name is replaced).
+    pub ros: RosConfig,
+    pub node_name: String,
+    /// Publications per second of state, pose and training data.
+    pub rate_hz: f64,
+}
+
+/// Seconds since the Unix epoch, as ROS stamps its headers.
+fn ros_now() -> f64 {
+    SystemTime::now().duration_since(UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64())
+}
+
+/// Run until `stop` is set or Ctrl-C is pressed (or the process ends). `on_ready` is called once the node
+/// is registered and publishing.
+pub fn run(
+    mut plant: Box<dyn Plant>,
+    options: &SimNodeOptions,
+    stop: &AtomicBool,
+    on_ready: &mut dyn FnMut(&Node),
+) -> Result<u64, RosError> {
+    let mut config = options.ros.node_config();
+    config.name = options.node_name.clone();
+    let node = Node::start(&config)?;
+    let r = &options.ros;
+    let state_pub = node.advertise(&r.state_topic, &ros1::MUSCULATURE_STATE, false)?;
+    let pose_pub = node.advertise(&r.pose_topic, &ros1::POSE_STAMPED, false)?;
+    let training_pub = node.advertise(&r.training_topic, &ros1::TRAINING_DATA, false)?;
+    let commands = node.subscribe(&r.command_topic, &ros1::MUSCULATURE_COMMAND)?;
+    let names: Vec<String> = plant.info().muscles.iter().map(|m| m.name.clone()).collect();
+    let home = plant.info().home.clone();
+    let mut desired = home.clone();
+    let mut obs: Observation = plant.apply(&home).map_err(|e| RosError::Io(e.to_string()))?;
+    on_ready(&node);
+    let period = Duration::from_secs_f64(1.0 / options.rate_hz);
+    let mut next = Instant::now();
+    let mut seq = 0u32;
+    let mut applied = 0u64;
+    while !stop.load(Ordering::SeqCst) && !babble_arm::interrupt::requested() {
+        while let Ok(m) = commands.rx.try_recv() {
+            let mut q = vec![f64::NAN; names.len()];
+            let mut k = 0;
+            let ok = decode::visit_muscles(&m.data, MuscleField::CommandPressure, &mut |name, v, mode| {
+                let i = if names.get(k).is_some_and(|n| n.as_bytes() == name) {
+                    Some(k)
+                } else {
+                    names.iter().position(|n| n.as_bytes() == name)
+                };
+                if let (Some(i), 0) = (i, mode) {
+                    q[i] = v;
+                }
+                k += 1;
+            });
+            if ok.is_err() || q.iter().any(|v| !v.is_finite()) {
+                eprintln!("sim-arm: ignoring a command that is not a full pressure command");
+                continue;
+            }
+            match plant.apply(&q) {
+                Ok(o) => {
+                    obs = o;
+                    desired = q;
+                    applied += 1;
+                }
+                Err(e) => eprintln!("sim-arm: {e}"),
+            }
+        }
+        seq = seq.wrapping_add(1);
+        let t = ros_now();
+        state_pub.publish(&ros1::musculature_state(seq, t, &names, &desired, &obs.q));
+        pose_pub.publish(&ros1::pose_stamped(seq, t, obs.x));
+        training_pub.publish(&ros1::training_data(seq, t, &names, &desired, &obs.q, obs.x));
+        next += period;
+        let now = Instant::now();
+        if next > now {
+            std::thread::sleep(next - now);
+        } else {
+            next = now;
+        }
+    }
+    node.shutdown();
+    Ok(applied)
+}

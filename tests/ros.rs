@@ -1,0 +1,286 @@
+//! The live arm over Debian's real ROS 1: `rosmaster --core` on loopback, the
+//! simulated arm as a node (`babble sim-arm --ros`), Debian's rostopic, rospy and
+//! rosbag as the other side. `tests/run` installs the packages when missing.
+
+mod common;
+
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use babble_schemas::goal_space::POSTURES;
+use babble_schemas::ingest::SAMPLES;
+use common::{babble, root};
+
+/// A ROS master on a free loopback port, with its own ROS_HOME; killed on drop.
+struct Ros {
+    port: u16,
+    home: tempfile::TempDir,
+    children: Vec<Child>,
+}
+
+impl Ros {
+    fn start() -> Ros {
+        assert!(
+            Path::new("/usr/bin/rosmaster").exists(),
+            "Debian's ros-core is missing: run `tests/run`, which installs it"
+        );
+        let port = std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port();
+        let home = tempfile::tempdir().unwrap();
+        let mut ros = Ros { port, home, children: Vec::new() };
+        let master = ros.command("rosmaster").args(["--core", "-p", &port.to_string()]).spawn().unwrap();
+        ros.children.push(master);
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            assert!(Instant::now() < deadline, "rosmaster did not start on port {port}");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        ros
+    }
+
+    fn uri(&self) -> String {
+        format!("http://127.0.0.1:{}", self.port)
+    }
+
+    /// A command with this master in its environment, on loopback only.
+    fn command(&self, program: &str) -> Command {
+        let mut c = Command::new(program);
+        c.env("ROS_MASTER_URI", self.uri())
+            .env("ROS_IP", "127.0.0.1")
+            .env("ROS_HOME", self.home.path())
+            .env("ROS_LOG_DIR", self.home.path().join("log"))
+            .current_dir(root())
+            .stdin(Stdio::null());
+        c
+    }
+
+    /// `babble sim-arm --ros`, returned once it says it is ready.
+    fn sim_arm(&self) -> Child {
+        let mut child = self
+            .command(env!("CARGO_BIN_EXE_babble"))
+            .args(["sim-arm", "--ros", "--rate", "200", "--master", &self.uri()])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+        assert!(line.contains("ready"), "sim-arm: {line}");
+        child
+    }
+
+    fn output(&self, program: &str, args: &[&str]) -> String {
+        let out = self.command(program).args(args).output().unwrap();
+        assert!(out.status.success(), "{program} {args:?}: {}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+
+    fn babble_run(&self, out: &Path, extra: &[&str]) -> Command {
+        let mut c = self.command(env!("CARGO_BIN_EXE_babble"));
+        let master = format!("arm.ros.master_uri={}", self.uri());
+        c.args(["run", "pipelines/live-smoke.toml", "--out", &out.display().to_string(), "--json", "--set", &master]);
+        c.args(extra);
+        c
+    }
+}
+
+impl Drop for Ros {
+    fn drop(&mut self) {
+        for c in &mut self.children {
+            let _ = c.kill();
+            let _ = c.wait();
+        }
+    }
+}
+
+fn kill(child: &mut Child, signal: &str) {
+    let _ = Command::new("kill").args([signal, &child.id().to_string()]).status();
+}
+
+#[test]
+fn sim_arm_node_is_a_ros_node_to_rostopic_and_rospy() {
+    let ros = Ros::start();
+    let sim = ros.sim_arm();
+    let mut ros = ros;
+    ros.children.push(sim);
+
+    // (a) rostopic sees the arm stack's topics with their types; echo decodes a pose
+    // (rostopic checks the md5sum against Debian's geometry_msgs).
+    let list = ros.output("rostopic", &["list"]);
+    for t in ["/musculature/command", "/musculature/state", "/hand_pose", "/training/state_data"] {
+        assert!(list.lines().any(|l| l == t), "{t} not in\n{list}");
+    }
+    assert_eq!(ros.output("rostopic", &["type", "/musculature/state"]).trim(), "arl_hw_msgs/MusculatureState");
+    assert_eq!(ros.output("rostopic", &["type", "/training/state_data"]).trim(), "arl_hand_tracker_msgs/TrainingData");
+    let echo = ros.output("rostopic", &["echo", "-n", "1", "/hand_pose"]);
+    assert!(echo.contains("frame_id: \"base_link\"") && echo.contains("position:"), "{echo}");
+
+    // (b) a rospy script with the arm's messages generated from their .msg text
+    // commands the arm and receives its states (rospy refuses a wrong md5sum).
+    let out = ros.output("/usr/bin/python3", &[root().join("tests/ros/arm_client.py").to_str().unwrap(), "0.3"]);
+    let seen: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert!(seen["states"].as_u64().unwrap() > 0 && seen["training"].as_u64().unwrap() > 0, "{seen}");
+    let desired: Vec<f64> = seen["desired"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert_eq!(desired, vec![0.3; 24], "the state reports the command as desired");
+    let current: Vec<f64> = seen["current"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect();
+    assert!(current.iter().all(|c| (c - 0.3).abs() < 0.02), "measured pressures follow: {current:?}");
+    assert_eq!(seen["names"][0], "muscle_1");
+}
+
+#[test]
+fn live_smoke_over_ros_recorded_and_resumed() {
+    let ros = Ros::start();
+    let mut sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+
+    // (c) the live-smoke pipeline over ROS, while rosbag records the same topics.
+    let bag = dir.path().join("smoke.bag");
+    let mut rosbag = ros
+        .command("rosbag")
+        .args(["record", "-O", bag.to_str().unwrap(), "/musculature/command", "/musculature/state", "/hand_pose"])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_secs(2)); // rosbag subscribes before anything is sent
+    let out = dir.path().join("smoke");
+    let started = Instant::now();
+    let o = ros.babble_run(&out, &[]).output().unwrap();
+    let wall = started.elapsed();
+    assert!(o.status.success(), "live-smoke over ROS failed:\n{}", String::from_utf8_lossy(&o.stderr));
+    println!("live-smoke over ROS: {:.1} s", wall.as_secs_f64());
+    assert!(wall < Duration::from_secs(120), "live-smoke took {wall:?}");
+    std::thread::sleep(Duration::from_millis(500));
+    kill(&mut rosbag, "-INT");
+    let _ = rosbag.wait();
+    let bag = if bag.exists() { bag } else { PathBuf::from(format!("{}.active", bag.display())) };
+    let ing = dir.path().join("ing");
+    let o = babble(&["ingest", bag.to_str().unwrap(), "--out", ing.to_str().unwrap(), "--settle", "0.025", "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
+
+    // The bag holds exactly the commands the stages sent (their MCAP logs agree), …
+    let mut logged: Vec<Vec<f64>> = Vec::new();
+    for stage in ["goal-space", "goal-babbling"] {
+        let rec = babble_log::read_recording(&out.join(stage).join("arm.mcap")).unwrap();
+        logged.extend(rec.interactions.iter().map(|i| i.command.clone()));
+    }
+    assert_eq!(report["commands"].as_u64().unwrap() as usize, logged.len(), "{report}");
+    let bag_commands: Vec<Vec<f64>> = (0..ingested.rows()).map(|i| ingested.posture("q_command", i).to_vec()).collect();
+    assert_eq!(report["unmatched_commands"], 0, "{report}");
+    assert_eq!(bag_commands, logged, "the bag's commands are the recorded ones, in order");
+    // … (e) never outside [0, 0.4] MPa, …
+    assert!(bag_commands.iter().flatten().all(|p| (0.0..=0.4).contains(p)));
+    // … and the ingested observations agree with the goal-space table.
+    let (postures, _) = babble_schemas::read_table(&out.join("goal-space/postures.parquet"), &POSTURES).unwrap();
+    let xs = ingested.positions();
+    let mut off: Vec<f64> = Vec::new();
+    for (i, p) in postures.positions().iter().enumerate() {
+        let sent = postures.posture("q_sent", i);
+        let row =
+            bag_commands.iter().position(|c| c.as_slice() == sent).expect("every posture's command is in the bag");
+        off.push((0..3).map(|k| (xs[row][k] - p[k]).powi(2)).sum::<f64>().sqrt());
+    }
+    off.sort_by(f64::total_cmp);
+    assert!(off[off.len() / 2] < 1e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
+
+    // (d) the sim node killed in the middle of goal babbling: the stage stops with a
+    // clear error; after a restart, --resume finishes it.
+    let out2 = dir.path().join("killed");
+    let mut run = ros.babble_run(&out2, &["--only", "goal-space"]).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let mut child = ros.babble_run(&out2, &[]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    std::thread::sleep(Duration::from_secs(6));
+    sim.kill().unwrap();
+    let _ = sim.wait();
+    let status = child.wait().unwrap();
+    let mut stderr = String::new();
+    std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut stderr).unwrap();
+    assert!(!status.success(), "the stage must stop when the arm goes away");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(
+        stderr.contains("goal-babbling") && (stderr.contains("connection") || stderr.contains("marker")),
+        "{stderr}"
+    );
+    let mut sim = ros.sim_arm();
+    run = ros.babble_run(&out2, &["--resume"]).output().unwrap();
+    assert!(run.status.success(), "--resume failed:\n{}", String::from_utf8_lossy(&run.stderr));
+    let report: serde_json::Value = serde_json::from_slice(&run.stdout).unwrap();
+    let gb = report["stages"].as_array().unwrap().iter().find(|s| s["stage"] == "goal-babbling").unwrap();
+    assert_eq!(gb["status"], "ran");
+    assert!(gb["notes"].to_string().contains("resumed arm"), "{gb}");
+    assert!(out2.join("goal-babbling/arm.1.mcap").exists());
+    // (e) again, from babble's own recordings of both segments.
+    for seg in ["arm.mcap", "arm.1.mcap"] {
+        let rec = babble_log::read_recording(&out2.join("goal-babbling").join(seg)).unwrap();
+        assert!(rec.interactions.iter().flat_map(|i| &i.command).all(|p| (0.0..=0.4).contains(p)));
+    }
+    sim.kill().unwrap();
+    let _ = sim.wait();
+}
+
+/// A stand-in arm stack in this process whose marker misbehaves on request.
+#[test]
+fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {
+    use babble_arm::{ArmError, Plant};
+    use babble_log::ros1;
+    use babble_ros::{Node, NodeConfig, RosArm, RosConfig};
+    use std::sync::atomic::{AtomicU8, Ordering};
+    use std::sync::{Arc, Mutex};
+
+    let ros = Ros::start();
+    let node = Node::start(&NodeConfig {
+        master_uri: ros.uri(),
+        name: "/fake_arm".into(),
+        host: "127.0.0.1".into(),
+        timeout: Duration::from_secs(2),
+    })
+    .unwrap();
+    let state = node.advertise("/musculature/state", &ros1::MUSCULATURE_STATE, false).unwrap();
+    let pose = node.advertise("/hand_pose", &ros1::POSE_STAMPED, false).unwrap();
+    let commands = node.subscribe("/musculature/command", &ros1::MUSCULATURE_COMMAND).unwrap();
+    // 0: fine, 1: NaN marker, 2: marker far away, 3: silent marker.
+    let mode = Arc::new(AtomicU8::new(0));
+    let received = Arc::new(Mutex::new(Vec::<Vec<f64>>::new()));
+    let (m, r) = (mode.clone(), received.clone());
+    let names: Vec<String> = (1..=24).map(|i| format!("muscle_{i}")).collect();
+    std::thread::spawn(move || {
+        loop {
+            while let Ok(c) = commands.rx.try_recv() {
+                let cmd = babble_log::decode::musculature_command(&c.data).unwrap();
+                r.lock().unwrap().push(cmd.muscles.iter().map(|x| x.pressure).collect());
+            }
+            let x = match m.load(Ordering::SeqCst) {
+                0 => [0.2, -0.1, -0.3],
+                1 => [f64::NAN, 0.0, 0.0],
+                2 => [2.0, -0.1, -0.3],
+                _ => [0.0; 3],
+            };
+            state.publish(&ros1::musculature_state(0, 0.0, &names, &[0.2; 24], &[0.2; 24]));
+            if m.load(Ordering::SeqCst) != 3 {
+                pose.publish(&ros1::pose_stamped(0, 0.0, x));
+            }
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    });
+    let config = RosConfig { master_uri: ros.uri(), settle: 0.02, window: 0.02, timeout: 0.5, ..RosConfig::default() };
+    let mut arm = RosArm::connect(&config).unwrap();
+    let q = vec![0.25; 24];
+    let o = arm.apply(&q).unwrap();
+    assert_eq!(o.x, [0.2, -0.1, -0.3]);
+    assert_eq!(o.q, vec![0.2; 24]);
+    mode.store(1, Ordering::SeqCst);
+    assert!(matches!(arm.apply(&[0.3; 24]), Err(ArmError::MarkerLost { .. })), "a NaN marker is a lost marker");
+    mode.store(2, Ordering::SeqCst);
+    let e = arm.apply(&[0.3; 24]).unwrap_err();
+    assert!(e.to_string().contains("jumped"), "{e}");
+    mode.store(3, Ordering::SeqCst);
+    assert!(matches!(arm.apply(&[0.3; 24]), Err(ArmError::MarkerLost { .. })), "a silent marker is a lost marker");
+    // Hold re-sends the last command that was answered.
+    arm.hold().unwrap();
+    std::thread::sleep(Duration::from_millis(100));
+    assert_eq!(received.lock().unwrap().last().unwrap(), &q);
+    node.shutdown();
+}
