@@ -265,7 +265,25 @@ fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_la
             std::thread::sleep(Duration::from_millis(5));
         }
     });
-    let config = RosConfig { master_uri: ros.uri(), settle: 0.02, window: 0.02, timeout: 0.5, ..RosConfig::default() };
+    // The arm stack's emergency stop, as a rospy std_srvs/Empty service.
+    let mut estop = ros
+        .command("/usr/bin/python3")
+        .arg(root().join("tests/ros/estop_server.py"))
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut estop_out = BufReader::new(estop.stdout.take().unwrap());
+    let mut line = String::new();
+    estop_out.read_line(&mut line).unwrap();
+    assert_eq!(line.trim(), "ready");
+    let config = RosConfig {
+        master_uri: ros.uri(),
+        settle: 0.02,
+        window: 0.02,
+        timeout: 0.5,
+        emergency_stop: "/emergency_stop".into(),
+        ..RosConfig::default()
+    };
     let mut arm = RosArm::connect(&config).unwrap();
     let q = vec![0.25; 24];
     let o = arm.apply(&q).unwrap();
@@ -278,9 +296,14 @@ fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_la
     assert!(e.to_string().contains("jumped"), "{e}");
     mode.store(3, Ordering::SeqCst);
     assert!(matches!(arm.apply(&[0.3; 24]), Err(ArmError::MarkerLost { .. })), "a silent marker is a lost marker");
-    // Hold re-sends the last command that was answered.
+    // Hold re-sends the last command that was answered and calls the emergency stop.
     arm.hold().unwrap();
     std::thread::sleep(Duration::from_millis(100));
     assert_eq!(received.lock().unwrap().last().unwrap(), &q);
+    line.clear();
+    estop_out.read_line(&mut line).unwrap();
+    assert_eq!(line.trim(), "emergency_stop called");
+    let _ = estop.kill();
+    let _ = estop.wait();
     node.shutdown();
 }

@@ -47,6 +47,9 @@ pub struct RosConfig {
     pub max_jump: f64,
     /// Commands per second the stages are paced at (the safety layer's max_rate_hz caps it).
     pub command_rate_hz: f64,
+    /// A service with an empty request (e.g. the arm stack's `/emergency_stop`) to call
+    /// after a failure, besides holding the last safe command. Empty: not called.
+    pub emergency_stop: String,
 }
 
 impl Default for RosConfig {
@@ -67,6 +70,7 @@ impl Default for RosConfig {
             timeout: 1.0,
             max_jump: 0.5,
             command_rate_hz: 5.0,
+            emergency_stop: String::new(),
         }
     }
 }
@@ -347,10 +351,15 @@ impl Plant for RosArm {
         Ok(Observation { t, q, x })
     }
 
-    /// Re-send the last command that was answered: the arm stays where it was known safe.
+    /// Re-send the last command that was answered: the arm stays where it was known
+    /// safe; then call the emergency stop, when one is configured.
     fn hold(&mut self) -> Result<(), ArmError> {
         let last = self.last_ok.clone();
-        self.send(&last)
+        let held = self.send(&last);
+        if !self.config.emergency_stop.is_empty() {
+            self.node.call_empty_service(&self.config.emergency_stop).map_err(lost)?;
+        }
+        held
     }
 
     fn clock(&self) -> Clock {

@@ -230,6 +230,40 @@ impl Node {
         Ok(Subscription { rx, live })
     }
 
+    /// Call a service whose request is empty (std_srvs/Empty or Trigger, as an arm
+    /// stack's `/emergency_stop` is): look it up on the master, send the request over
+    /// TCPROS, and return whether it answered ok. The md5sum `*` accepts either type.
+    pub fn call_empty_service(&self, service: &str) -> Result<(), RosError> {
+        let uri =
+            self.master_call("lookupService", vec![Value::from(self.inner.name.as_str()), Value::from(service)])?;
+        let uri = uri.as_str().ok_or_else(|| RosError::Io(format!("{service}: the master gave no URI")))?.to_string();
+        let addr = uri
+            .strip_prefix("rosrpc://")
+            .and_then(|hp| hp.trim_end_matches('/').to_socket_addrs().ok())
+            .and_then(|mut a| a.next())
+            .ok_or_else(|| RosError::Io(format!("{service}: cannot resolve {uri}")))?;
+        let io = |e: std::io::Error| RosError::Io(format!("{service} at {uri}: {e}"));
+        let mut stream = TcpStream::connect_timeout(&addr, self.inner.timeout).map_err(io)?;
+        stream.set_read_timeout(Some(self.inner.timeout)).map_err(io)?;
+        tcpros::write_header(
+            &mut stream,
+            &[("callerid", self.inner.name.as_str()), ("service", service), ("md5sum", "*")],
+        )
+        .map_err(io)?;
+        let header = tcpros::read_header(&mut stream).map_err(io)?;
+        if let Some(e) = header.get("error") {
+            return Err(RosError::Io(format!("{service} refused the call: {e}")));
+        }
+        tcpros::write_message(&mut stream, &[]).map_err(io)?;
+        let mut ok = [0u8; 1];
+        std::io::Read::read_exact(&mut stream, &mut ok).map_err(io)?;
+        let body = tcpros::read_message(&mut stream).map_err(io)?;
+        if ok[0] != 1 {
+            return Err(RosError::Io(format!("{service} failed: {}", String::from_utf8_lossy(&body))));
+        }
+        Ok(())
+    }
+
     /// Unregister everything from the master (best effort: it may be gone).
     pub fn shutdown(&self) {
         if self.inner.shutdown.swap(true, Ordering::SeqCst) {
