@@ -16,6 +16,10 @@ struct Cli {
 enum Command {
     /// Run a pipeline file: its stages in order, tables under --out, cached when unchanged.
     Run(commands::run::RunArgs),
+    /// Draw every paper figure from a run directory's tables (PNG and SVG).
+    Figures(commands::figures::FiguresArgs),
+    /// Write the reproduction report (Markdown and JSON) of a run directory.
+    Report(commands::figures::ReportArgs),
     /// Show a Parquet table: schema with units, row count, provenance, first rows.
     Inspect(commands::inspect::InspectArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
@@ -46,6 +50,8 @@ fn main() {
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
+        Command::Figures(args) => commands::figures::run(args),
+        Command::Report(args) => commands::figures::report(args),
         Command::Arm(args) => commands::arm::run(args),
         Command::Cmaes(args) => commands::cmaes::run(args),
         Command::Gmm(args) => commands::gmm::run(args),

@@ -29,6 +29,11 @@ pub struct RunArgs {
     /// arm, appending a new log segment. Finished stages are kept as they are.
     #[arg(long, conflicts_with_all = ["from", "only"])]
     resume: bool,
+    /// Start from a stored run or dataset: its tables, records and logs are copied into
+    /// OUT (nothing already in OUT is overwritten), so e.g. `--data datasets/sim-paper-small
+    /// --from gmm-fit` reruns the analysis on shipped data without any live stage.
+    #[arg(long, value_name = "DIR")]
+    data: Option<PathBuf>,
     /// Worker threads for parallel stages (default: all cores). Results do not depend on it.
     #[arg(long)]
     threads: Option<usize>,
@@ -58,6 +63,9 @@ pub fn run(args: RunArgs) -> Result<()> {
         anyhow::bail!("--arm replay and --resume exclude each other: a replay never talks to an arm");
     }
     let pipeline = Pipeline::load(&args.pipeline, &sets)?;
+    if let Some(data) = &args.data {
+        seed_from(data, &args.out)?;
+    }
     let options = RunOptions {
         out: args.out.clone(),
         from: args.from,
@@ -77,6 +85,33 @@ pub fn run(args: RunArgs) -> Result<()> {
                 println!("{:<14}   {}", "", args.out.join(&s.stage).join(format!("{table}.parquet")).display());
             }
         }
+    }
+    Ok(())
+}
+
+/// Copy DATA's stage directories into OUT, keeping whatever OUT already has.
+fn seed_from(data: &std::path::Path, out: &std::path::Path) -> Result<()> {
+    if !data.is_dir() {
+        anyhow::bail!("--data {}: not a directory; give a run directory or a dataset under datasets/", data.display());
+    }
+    let mut copied = 0;
+    for stage in std::fs::read_dir(data).with_context(|| format!("--data {}", data.display()))?.flatten() {
+        if !stage.path().is_dir() {
+            continue;
+        }
+        let target = out.join(stage.file_name());
+        std::fs::create_dir_all(&target).with_context(|| format!("{}", target.display()))?;
+        for f in std::fs::read_dir(stage.path())?.flatten() {
+            let to = target.join(f.file_name());
+            if f.path().is_file() && !to.exists() {
+                std::fs::copy(f.path(), &to)
+                    .with_context(|| format!("copying {} to {}", f.path().display(), to.display()))?;
+                copied += 1;
+            }
+        }
+    }
+    if copied == 0 && !out.exists() {
+        anyhow::bail!("--data {}: no stage directories in it", data.display());
     }
     Ok(())
 }

@@ -9,4 +9,5 @@ pub const KINDS: &[StageKind] = &[
     babble_cma_babbling::KIND,
     babble_gmm_fit::FIT_KIND,
     babble_gmm_fit::EVALUATE_KIND,
+    babble_figures::KIND,
 ];

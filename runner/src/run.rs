@@ -93,6 +93,10 @@ impl Context for RunContext {
         Ok(self.arms.open(&format!("arm-{stream}"), seed)?)
     }
 
+    fn stage_dir(&self) -> PathBuf {
+        self.arms.dir.clone()
+    }
+
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress> {
         progress::bar(self.stage, len, unit, self.quiet)
     }

@@ -16,6 +16,7 @@
 pub mod cma_babbling;
 pub mod column;
 mod error;
+pub mod figures;
 pub mod gmm;
 pub mod goal_babbling;
 pub mod goal_space;
@@ -38,6 +39,7 @@ pub fn all_tables() -> Vec<&'static TableSchema> {
         .chain(goal_babbling::TABLES.iter())
         .chain(cma_babbling::TABLES.iter())
         .chain(gmm::TABLES.iter())
+        .chain(figures::TABLES.iter())
         .chain(ingest::TABLES.iter())
         .copied()
         .collect()

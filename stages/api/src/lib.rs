@@ -44,6 +44,8 @@ pub trait Context {
     fn arms_are_independent(&self) -> bool;
     /// Open an independent arm whose noise stream is derived from the stage seed and `stream`.
     fn open_arm_stream(&mut self, stream: u64) -> Result<Arm, StageError>;
+    /// The stage's own directory in the run, for files that are not tables (figures).
+    fn stage_dir(&self) -> std::path::PathBuf;
     /// A progress bar of `len` steps counting `unit`s.
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress>;
 }

@@ -1,0 +1,74 @@
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use babble_figures::{RunTables, inputs, render_all};
+use clap::Args;
+
+/// Draw every paper figure from a run directory's stored tables (PNG and SVG).
+#[derive(Args)]
+pub struct FiguresArgs {
+    /// A run directory (from `babble run`) or a dataset under datasets/.
+    run: PathBuf,
+    /// Where to write the figures (default: RUN/figures).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+pub fn run(args: FiguresArgs) -> Result<()> {
+    if !args.run.is_dir() {
+        bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
+    }
+    let tables = RunTables::load(&args.run, &inputs()).map_err(anyhow::Error::msg)?;
+    if tables.is_empty() {
+        bail!(
+            "{}: no stage tables found (expected <stage>/<table>.parquet); run a pipeline into it first",
+            args.run.display()
+        );
+    }
+    let out = args.out.unwrap_or_else(|| args.run.join("figures"));
+    let (figures, skipped) = render_all(&tables, &out).map_err(anyhow::Error::msg)?;
+    for f in &figures {
+        println!("{:<8} {:<24} {}  (+ .svg)  {}", f.paper, f.name, f.png.display(), f.title);
+    }
+    for (name, why) in &skipped {
+        println!("skipped  {name}: {why}");
+    }
+    Ok(())
+}
+
+/// Write RUN/report.md and RUN/report.json: the paper's headline numbers beside the
+/// run's, per-goal results, and the figures (drawn into RUN/figures when missing).
+#[derive(Args)]
+pub struct ReportArgs {
+    run: PathBuf,
+    /// Print the JSON on stdout too.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn report(args: ReportArgs) -> Result<()> {
+    if !args.run.is_dir() {
+        bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
+    }
+    let tables = RunTables::load(&args.run, &inputs()).map_err(anyhow::Error::msg)?;
+    if tables.is_empty() {
+        bail!("{}: no stage tables found; run a pipeline into it first", args.run.display());
+    }
+    let (figures, _) = render_all(&tables, &args.run.join("figures")).map_err(anyhow::Error::msg)?;
+    let report = babble_figures::report::build(&args.run, &tables, &figures);
+    let md = args.run.join("report.md");
+    let js = args.run.join("report.json");
+    let json = serde_json::to_string_pretty(&report)?;
+    std::fs::write(&md, babble_figures::report::markdown(&report))
+        .map_err(|e| anyhow::anyhow!("{}: {e}", md.display()))?;
+    std::fs::write(&js, &json).map_err(|e| anyhow::anyhow!("{}: {e}", js.display()))?;
+    if args.json {
+        println!("{json}");
+    } else {
+        for r in &report.rows {
+            println!("{:<58} paper {:<16} run {}", r.quantity, r.paper, r.run);
+        }
+        println!("{}\n{}", md.display(), js.display());
+    }
+    Ok(())
+}

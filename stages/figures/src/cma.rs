@@ -1,0 +1,272 @@
+//! Paper Fig. 6 (the selected goals with their local samples), Fig. 7 (reaching error
+//! and muscle variability, goal babbling vs CMA-ES) and Fig. 8 (one CMA-ES trial).
+
+use std::collections::BTreeMap;
+
+use babble_schemas::cma_babbling::{GENERATIONS, QX, TRIALS};
+use babble_schemas::gmm::SUMMARY;
+use babble_schemas::goal_babbling::XS;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, ring, span};
+use crate::tables::RunTables;
+
+pub struct SelectedGoals {
+    goals: Vec<(u32, [f64; 3])>,
+    local: Vec<(u32, [f64; 3])>,
+    xs: Vec<[f64; 3]>,
+    radius: f64,
+}
+
+impl SelectedGoals {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let tr = t.get(&TRIALS)?;
+        let mut goals: BTreeMap<u32, [f64; 3]> = BTreeMap::new();
+        for (i, p) in tr.positions_of("gx", "gy", "gz").into_iter().enumerate() {
+            goals.insert(tr.u32("goal")[i], p);
+        }
+        let q = t.get(&QX)?;
+        let local = q.u32("goal").iter().copied().zip(q.positions()).collect();
+        let radius = t.config(&TRIALS, "radius").and_then(|v| v.as_f64()).unwrap_or(0.02);
+        Some(SelectedGoals {
+            goals: goals.into_iter().collect(),
+            local,
+            xs: t.get(&XS).map(|x| x.positions()).unwrap_or_default(),
+            radius,
+        })
+    }
+}
+
+impl Draw for SelectedGoals {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let panels = root.split_evenly((1, 2));
+        let all: Vec<[f64; 3]> = self.xs.iter().chain(self.goals.iter().map(|g| &g.1)).copied().collect();
+        let colour = |goal: u32| {
+            let k = self.goals.iter().position(|g| g.0 == goal).unwrap_or(0);
+            Palette99::pick(k).to_rgba()
+        };
+        for (panel, (a, b, name)) in panels.iter().zip([(0usize, 2usize, "x (m)"), (1, 2, "y (m)")]) {
+            let title = if a == 0 {
+                format!(
+                    "{} selected goals and their {:.0} cm local samples, side view",
+                    self.goals.len(),
+                    self.radius * 100.0
+                )
+            } else {
+                "front view".to_string()
+            };
+            let mut chart = ChartBuilder::on(panel)
+                .caption(title, caption(18))
+                .margin(15)
+                .x_label_area_size(40)
+                .y_label_area_size(55)
+                .build_cartesian_2d(span(all.iter().map(|p| p[a]), 0.15), span(all.iter().map(|p| p[b]), 0.15))?;
+            chart.configure_mesh().x_desc(name).y_desc("z (m)").label_style(caption(12)).draw()?;
+            chart.draw_series(self.xs.iter().map(|p| Cross::new((p[a], p[b]), 3, GREY.mix(0.7))))?;
+            chart.draw_series(self.local.iter().map(|(g, p)| Circle::new((p[a], p[b]), 2, colour(*g).filled())))?;
+            for (g, p) in &self.goals {
+                chart.draw_series(LineSeries::new(ring((p[a], p[b]), self.radius), colour(*g).stroke_width(1)))?;
+                chart.draw_series(std::iter::once(TriangleMarker::new((p[a], p[b]), 6, BLACK.filled())))?;
+                chart.draw_series(std::iter::once(Text::new(
+                    format!("{g}"),
+                    (p[a] + 0.4 * self.radius, p[b] + 0.4 * self.radius),
+                    caption(12),
+                )))?;
+            }
+        }
+        Ok(())
+    }
+}
+
+struct Bar {
+    goal: u32,
+    error: [(f64, f64); 2],
+    variance: [(f64, f64); 2],
+}
+
+pub struct ErrorVariance(Vec<Bar>);
+
+impl ErrorVariance {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let s = t.get(&SUMMARY)?;
+        let mut bars: BTreeMap<u32, Bar> = BTreeMap::new();
+        for i in 0..s.rows() {
+            let g = s.u32("goal")[i];
+            let k = if s.utf8("dataset")[i] == "cma" { 1 } else { 0 };
+            let b = bars.entry(g).or_insert(Bar { goal: g, error: [(0.0, 0.0); 2], variance: [(0.0, 0.0); 2] });
+            b.error[k] = (100.0 * s.f64("error_mean")[i], 100.0 * s.f64("error_std")[i]);
+            b.variance[k] = (1e3 * s.f64("variance_mean")[i], 1e3 * s.f64("variance_std")[i]);
+        }
+        (!bars.is_empty()).then(|| ErrorVariance(bars.into_values().collect()))
+    }
+}
+
+impl Draw for ErrorVariance {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let panels = root.split_evenly((2, 1));
+        let n = self.0.len() as f64;
+        for (p, panel) in panels.iter().enumerate() {
+            let get = |b: &Bar, k: usize| if p == 0 { b.error[k] } else { b.variance[k] };
+            let top = self
+                .0
+                .iter()
+                .flat_map(|b| (0..2).map(move |k| (b, k)))
+                .map(|(b, k)| get(b, k).0 + get(b, k).1)
+                .fold(0.0, f64::max);
+            let (title, unit) = if p == 0 {
+                ("Reaching error of 200 postures drawn from each goal's mixture (mean ± std)", "error (cm)")
+            } else {
+                ("Muscle-pressure variance of the drawn postures (mean ± std over muscles)", "variance (10⁻³ MPa²)")
+            };
+            let mut chart = ChartBuilder::on(panel)
+                .caption(title, caption(18))
+                .margin(12)
+                .x_label_area_size(35)
+                .y_label_area_size(60)
+                .build_cartesian_2d(-0.5..n - 0.5, 0.0..top * 1.15)?;
+            let labels: Vec<String> = self.0.iter().map(|b| format!("goal {}", b.goal)).collect();
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .x_labels(self.0.len())
+                .x_label_formatter(&|x| labels.get(x.round() as usize).cloned().unwrap_or_default())
+                .y_desc(unit)
+                .label_style(caption(12))
+                .draw()?;
+            for (k, (label, colour)) in
+                [("goal babbling (baseline)", BASELINE), ("CMA-ES", CMA)].into_iter().enumerate()
+            {
+                let off = if k == 0 { -0.2 } else { 0.2 };
+                chart
+                    .draw_series(self.0.iter().enumerate().map(|(i, b)| {
+                        let (m, _) = get(b, k);
+                        Rectangle::new([(i as f64 + off - 0.18, 0.0), (i as f64 + off + 0.18, m)], colour.filled())
+                    }))?
+                    .label(label)
+                    .legend(move |(x, y)| Rectangle::new([(x - 6, y - 6), (x + 6, y + 6)], colour.filled()));
+                chart.draw_series(self.0.iter().enumerate().map(|(i, b)| {
+                    let (m, s) = get(b, k);
+                    ErrorBar::new_vertical(i as f64 + off, (m - s).max(0.0), m, m + s, BLACK.stroke_width(1), 6)
+                }))?;
+            }
+            chart
+                .configure_series_labels()
+                .position(SeriesLabelPosition::UpperLeft)
+                .label_font(caption(13))
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .draw()?;
+        }
+        Ok(())
+    }
+}
+
+/// (generation, σ, min std, max std, best f)
+type GenerationRow = (f64, f64, f64, f64, f64);
+
+pub struct CmaTrial {
+    goal: u32,
+    trial: u32,
+    rows: Vec<GenerationRow>,
+    f_target: Option<f64>,
+}
+
+impl CmaTrial {
+    /// The longest trial of the run (the most generations), the most telling one.
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let g = t.get(&GENERATIONS)?;
+        let mut by: BTreeMap<(u32, u32), Vec<GenerationRow>> = BTreeMap::new();
+        for i in 0..g.rows() {
+            by.entry((g.u32("goal")[i], g.u32("trial")[i])).or_default().push((
+                g.u32("generation")[i] as f64,
+                g.f64("sigma")[i],
+                g.f64("min_std")[i],
+                g.f64("max_std")[i],
+                g.f64("best_f")[i],
+            ));
+        }
+        let ((goal, trial), rows) = by.into_iter().max_by_key(|(k, r)| (r.len(), std::cmp::Reverse(*k)))?;
+        let f_target = t.config(&GENERATIONS, "f_target").and_then(|v| v.as_f64());
+        Some(CmaTrial { goal, trial, rows, f_target })
+    }
+}
+
+impl Draw for CmaTrial {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let panels = root.split_evenly((2, 1));
+        let gens = self.rows.last().map_or(1.0, |r| r.0);
+        let top = self.rows.iter().map(|r| r.1.max(r.3)).fold(0.0, f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(&panels[0])
+            .caption(format!("CMA-ES trial {} of goal {}: step size and spread", self.trial, self.goal), caption(20))
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..gens + 1.0, 0.0..top.max(1e-6))?;
+        chart
+            .configure_mesh()
+            .x_desc("generation")
+            .y_desc("MPa")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(caption(12))
+            .draw()?;
+        for (label, k, colour) in [("σ", 1usize, BLACK), ("min std σ√C_ii", 2, BASELINE), ("max std σ√C_ii", 3, CMA)]
+        {
+            let pick = move |r: &GenerationRow| match k {
+                1 => r.1,
+                2 => r.2,
+                _ => r.3,
+            };
+            chart
+                .draw_series(LineSeries::new(self.rows.iter().map(|r| (r.0, pick(r))), colour.stroke_width(2)))?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .label_font(caption(13))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        let f_top = self.rows.iter().map(|r| r.4).fold(self.f_target.unwrap_or(0.0), f64::max) * 1.1;
+        let mut chart = ChartBuilder::on(&panels[1])
+            .caption("best f = c·‖x* − x‖ per generation", caption(20))
+            .margin(12)
+            .x_label_area_size(35)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..gens + 1.0, 0.0..f_top.max(1e-6))?;
+        chart
+            .configure_mesh()
+            .x_desc("generation")
+            .y_desc("f")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(caption(12))
+            .draw()?;
+        chart
+            .draw_series(LineSeries::new(self.rows.iter().map(|r| (r.0, r.4)), GREY.stroke_width(2)))?
+            .label("best f of the generation")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY.stroke_width(2)));
+        if let Some(f) = self.f_target {
+            chart
+                .draw_series(DashedLineSeries::new(vec![(0.0, f), (gens + 1.0, f)], 8, 5, RED.stroke_width(2)))?
+                .label(format!("f* = {f}"))
+                .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED.stroke_width(2)));
+        }
+        chart
+            .configure_series_labels()
+            .label_font(caption(13))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}

@@ -1,0 +1,180 @@
+//! Paper Fig. 9 (baseline vs CMA-ES covariance) and Fig. 10 (static muscle synergies:
+//! two postures drawn from the CMA-ES mixture that reach the same point).
+
+use babble_schemas::gmm::{CHANGES, COVARIANCES, REACHES};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::render::{BASELINE, Draw, DrawResult, caption, diverging, pressure_colour, span};
+use crate::skeleton::{self, Skeleton};
+use crate::tables::RunTables;
+
+/// The goal with the largest covariance change, and its rank-1 pair.
+fn headline(t: &RunTables) -> Option<(u32, u32, u32, String, String, f64)> {
+    let c = t.get(&CHANGES)?;
+    (0..c.rows())
+        .filter(|&i| c.u32("rank")[i] == 1)
+        .max_by(|&a, &b| c.f64("change")[a].abs().total_cmp(&c.f64("change")[b].abs()))
+        .map(|i| {
+            (
+                c.u32("goal")[i],
+                c.u32("muscle_a")[i],
+                c.u32("muscle_b")[i],
+                c.utf8("label_a")[i].clone(),
+                c.utf8("label_b")[i].clone(),
+                c.f64("change")[i],
+            )
+        })
+}
+
+pub struct Covariances {
+    goal: u32,
+    n: usize,
+    matrices: Vec<(String, Vec<f64>)>,
+    pair: (u32, u32, String, String, f64),
+}
+
+impl Covariances {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let (goal, a, b, la, lb, change) = headline(t)?;
+        let cov = t.get(&COVARIANCES)?;
+        let n = cov.width;
+        let mut matrices = Vec::new();
+        for name in ["baseline", "cma", "difference"] {
+            let i = (0..cov.rows()).find(|&i| cov.u32("goal")[i] == goal && cov.utf8("dataset")[i] == name)?;
+            matrices.push((name.to_string(), cov.matrix("covariance", i).to_vec()));
+        }
+        Some(Covariances { goal, n, matrices, pair: (a, b, la, lb, change) })
+    }
+}
+
+impl Draw for Covariances {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let (a, b, la, lb, change) = &self.pair;
+        let (title_area, body) = root.split_vertically(50);
+        title_area.titled(
+            &format!(
+                "Goal {}: muscle-pressure covariance (MPa²); largest change at muscles {a} ({la}) and {b} ({lb}): {change:+.4}",
+                self.goal
+            ),
+            caption(18),
+        )?;
+        let panels = body.split_evenly((1, 3));
+        let limit = self.matrices.iter().flat_map(|(_, m)| m.iter()).fold(0.0f64, |x, v| x.max(v.abs()));
+        let n = self.n as f64;
+        for (panel, (name, m)) in panels.iter().zip(&self.matrices) {
+            let title = match name.as_str() {
+                "baseline" => "goal babbling (baseline)",
+                "cma" => "CMA-ES",
+                _ => "CMA-ES − baseline",
+            };
+            let mut chart = ChartBuilder::on(panel)
+                .caption(title, caption(16))
+                .margin(8)
+                .x_label_area_size(30)
+                .y_label_area_size(30)
+                .build_cartesian_2d(0.5..n + 0.5, (n + 0.5)..0.5)?;
+            chart
+                .configure_mesh()
+                .disable_mesh()
+                .x_labels(self.n / 2)
+                .y_labels(self.n / 2)
+                .x_label_formatter(&|v| format!("{}", v.round()))
+                .y_label_formatter(&|v| format!("{}", v.round()))
+                .label_style(caption(10))
+                .draw()?;
+            chart.draw_series((0..self.n).flat_map(|i| (0..self.n).map(move |j| (i, j))).map(|(i, j)| {
+                let (x, y) = (j as f64 + 1.0, i as f64 + 1.0);
+                Rectangle::new([(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)], diverging(m[i * self.n + j], limit).filled())
+            }))?;
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(*b as f64 - 0.5, *a as f64 - 0.5), (*b as f64 + 0.5, *a as f64 + 0.5)],
+                BLACK.stroke_width(2),
+            )))?;
+        }
+        Ok(())
+    }
+}
+
+pub struct Synergy {
+    goal: u32,
+    postures: [(Vec<f64>, [f64; 3], f64); 2],
+    skeletons: [Skeleton; 2],
+}
+
+impl Synergy {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let (goal, ..) = headline(t)?;
+        let r = t.get(&REACHES)?;
+        let mut rows: Vec<usize> =
+            (0..r.rows()).filter(|&i| r.u32("goal")[i] == goal && r.utf8("dataset")[i] == "cma").collect();
+        rows.sort_by(|&a, &b| r.f64("error")[a].total_cmp(&r.f64("error")[b]));
+        rows.truncate(30);
+        let xs = r.positions();
+        // Of the best reaches, the two most different postures that end within 1 cm of each other.
+        let mut best: Option<(f64, usize, usize)> = None;
+        for (k, &i) in rows.iter().enumerate() {
+            for &j in &rows[k + 1..] {
+                let dx = (0..3).map(|d| (xs[i][d] - xs[j][d]).powi(2)).sum::<f64>().sqrt();
+                let dq: f64 =
+                    r.posture("q_cmd", i).iter().zip(r.posture("q_cmd", j)).map(|(a, b)| (a - b).powi(2)).sum();
+                if dx < 0.01 && best.is_none_or(|b| dq > b.0) {
+                    best = Some((dq, i, j));
+                }
+            }
+        }
+        let (_, i, j) = best?;
+        let p = |k: usize| (r.posture("q_cmd", k).to_vec(), xs[k], r.f64("error")[k]);
+        let postures = [p(i), p(j)];
+        let skeletons = [skeleton::at(&postures[0].0)?, skeleton::at(&postures[1].0)?];
+        Some(Synergy { goal, postures, skeletons })
+    }
+}
+
+impl Draw for Synergy {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let (title_area, body) = root.split_vertically(50);
+        title_area.titled(
+            &format!(
+                "Goal {}: two postures drawn from the CMA-ES mixture that reach the same point (side view; \
+                 muscles green < 0.13, orange < 0.27, red ≥ 0.27 MPa)",
+                self.goal
+            ),
+            caption(15),
+        )?;
+        let panels = body.split_evenly((1, 2));
+        let all: Vec<[f64; 3]> = self.skeletons.iter().flat_map(|s| s.chain.iter().copied()).collect();
+        let (rx, rz) = (span(all.iter().map(|p| p[0]), 0.25), span(all.iter().map(|p| p[2]), 0.1));
+        for (k, panel) in panels.iter().enumerate() {
+            let (q, x, e) = &self.postures[k];
+            let s = &self.skeletons[k];
+            let mut chart = ChartBuilder::on(panel)
+                .caption(format!("posture {} (error {:.1} cm)", k + 1, e * 100.0), caption(16))
+                .margin(12)
+                .x_label_area_size(35)
+                .y_label_area_size(50)
+                .build_cartesian_2d(rx.clone(), rz.clone())?;
+            chart.configure_mesh().x_desc("x (m)").y_desc("z (m)").label_style(caption(11)).draw()?;
+            chart.draw_series(LineSeries::new(s.chain.iter().map(|p| (p[0], p[2])), BLACK.stroke_width(4)))?;
+            // Muscles beside the bones they span, fanned out so each stays visible.
+            for (m, (a, b)) in s.muscles.iter().enumerate() {
+                let off = 0.012 * ((m % 6) as f64 - 2.5);
+                let c = pressure_colour(q[m]);
+                chart.draw_series(LineSeries::new(
+                    vec![(a[0] + off, a[2] + 0.3 * off), (b[0] + off, b[2] + 0.3 * off)],
+                    c.stroke_width(3),
+                ))?;
+            }
+            chart.draw_series(s.chain.iter().map(|p| Circle::new((p[0], p[2]), 4, BASELINE.filled())))?;
+            chart.draw_series(std::iter::once(Circle::new((x[0], x[2]), 7, RED.stroke_width(2))))?;
+            chart.draw_series(std::iter::once(Circle::new((0.0, 0.0), 6, RED.filled())))?;
+        }
+        Ok(())
+    }
+}

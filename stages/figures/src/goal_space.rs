@@ -1,0 +1,128 @@
+//! Paper Fig. 1 (the arm and its goal space) and Fig. 2 (X_E and X_C).
+
+use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::render::{BASELINE, Draw, DrawResult, GREY, caption, span};
+use crate::skeleton;
+use crate::tables::RunTables;
+
+type P3 = [f64; 3];
+
+fn ranges(points: &[P3]) -> [std::ops::Range<f64>; 3] {
+    [0, 1, 2].map(|k| span(points.iter().map(|p| p[k]), 0.08))
+}
+
+pub struct ArmGoalSpace {
+    reached: Vec<P3>,
+    goals: Vec<P3>,
+    arm: Vec<P3>,
+}
+
+impl ArmGoalSpace {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let goals = t.get(&GOALS)?.positions();
+        let reached = t.get(&POSTURES)?.positions();
+        let home = t.get(&HOME)?;
+        let arm = skeleton::at(home.posture("q_home", 0)).map(|s| s.chain).unwrap_or_default();
+        Some(ArmGoalSpace { reached, goals, arm })
+    }
+}
+
+impl Draw for ArmGoalSpace {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let all: Vec<P3> = self.reached.iter().chain(&self.goals).chain(&self.arm).copied().collect();
+        let [xr, yr, zr] = ranges(&all);
+        let mut chart = ChartBuilder::on(root)
+            .caption("The simulated arm at home and its goal space (m)", caption(22))
+            .margin(20)
+            .build_cartesian_3d(xr, zr, yr)?;
+        chart.with_projection(|mut p| {
+            p.yaw = 0.6;
+            p.pitch = 0.25;
+            p.scale = 0.85;
+            p.into_matrix()
+        });
+        chart.configure_axes().label_style(caption(12)).draw()?;
+        chart
+            .draw_series(self.reached.iter().map(|p| Circle::new((p[0], p[2], p[1]), 1, GREY.mix(0.5).filled())))?
+            .label(format!("reached positions ({})", self.reached.len()))
+            .legend(|(x, y)| Circle::new((x, y), 3, GREY.filled()));
+        chart
+            .draw_series(self.goals.iter().map(|p| Circle::new((p[0], p[2], p[1]), 3, BASELINE.filled())))?
+            .label(format!("goals X_C ({})", self.goals.len()))
+            .legend(|(x, y)| Circle::new((x, y), 3, BASELINE.filled()));
+        chart
+            .draw_series(LineSeries::new(self.arm.iter().map(|p| (p[0], p[2], p[1])), BLACK.stroke_width(3)))?
+            .label("arm at home (base marker → hand marker)")
+            .legend(|(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
+        chart.draw_series(std::iter::once(Circle::new((0.0, 0.0, 0.0), 6, RED.filled())))?;
+        chart
+            .configure_series_labels()
+            .label_font(caption(14))
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()?;
+        Ok(())
+    }
+}
+
+pub struct HullAndGrid {
+    vertices: Vec<P3>,
+    faces: Vec<[usize; 3]>,
+    goals: Vec<P3>,
+}
+
+impl HullAndGrid {
+    pub fn from(t: &RunTables) -> Option<Self> {
+        let v = t.get(&HULL_VERTICES)?;
+        let f = t.get(&HULL_FACES)?;
+        let faces = (0..f.rows())
+            .map(|i| [f.u32("a")[i] as usize, f.u32("b")[i] as usize, f.u32("c")[i] as usize])
+            .filter(|t| t.iter().all(|&k| k < v.rows()))
+            .collect();
+        Some(HullAndGrid { vertices: v.positions(), faces, goals: t.get(&GOALS)?.positions() })
+    }
+}
+
+impl Draw for HullAndGrid {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let panels = root.split_evenly((1, 2));
+        let all: Vec<P3> = self.vertices.iter().chain(&self.goals).copied().collect();
+        let [xr, yr, zr] = ranges(&all);
+        for (i, panel) in panels.iter().enumerate() {
+            let title = if i == 0 { "X_E: convex hull of the reached positions" } else { "X_C = X_E ∩ grid" };
+            let mut chart = ChartBuilder::on(panel).caption(title, caption(20)).margin(15).build_cartesian_3d(
+                xr.clone(),
+                zr.clone(),
+                yr.clone(),
+            )?;
+            chart.with_projection(|mut p| {
+                p.yaw = 0.6;
+                p.pitch = 0.25;
+                p.scale = 0.85;
+                p.into_matrix()
+            });
+            chart.configure_axes().label_style(caption(11)).draw()?;
+            let edge = if i == 0 { BASELINE.mix(0.6) } else { GREY.mix(0.35) };
+            for f in &self.faces {
+                let pts: Vec<(f64, f64, f64)> = [f[0], f[1], f[2], f[0]]
+                    .iter()
+                    .map(|&k| (self.vertices[k][0], self.vertices[k][2], self.vertices[k][1]))
+                    .collect();
+                chart.draw_series(LineSeries::new(pts, edge.stroke_width(1)))?;
+            }
+            if i == 1 {
+                chart.draw_series(self.goals.iter().map(|p| Circle::new((p[0], p[2], p[1]), 3, BASELINE.filled())))?;
+            }
+        }
+        Ok(())
+    }
+}

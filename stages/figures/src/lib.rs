@@ -1,0 +1,182 @@
+//! # babble-figures: the paper's figures from stored tables
+//!
+//! Each figure is drawn from the tables a run left (never from a live arm), as PNG and
+//! SVG, with DejaVu Sans embedded so rendering needs no system fonts. The same code
+//! serves `babble figures RUN_DIR` and the `figures` stage at the end of a pipeline.
+
+mod babbling;
+mod cma;
+mod gmm;
+mod goal_space;
+mod render;
+pub mod report;
+mod skeleton;
+mod stage;
+mod tables;
+
+use std::path::{Path, PathBuf};
+
+use babble_schemas::TableSchema;
+
+pub use stage::{FiguresStage, KIND};
+pub use tables::RunTables;
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Figure {
+    pub name: &'static str,
+    pub paper: &'static str,
+    pub title: &'static str,
+    pub png: PathBuf,
+    pub svg: PathBuf,
+}
+
+/// Every table a figure is drawn from.
+pub fn inputs() -> Vec<&'static TableSchema> {
+    use babble_schemas::{cma_babbling as c, gmm as g, goal_babbling as b, goal_space as s};
+    vec![
+        &s::POSTURES,
+        &s::HULL_VERTICES,
+        &s::HULL_FACES,
+        &s::GOALS,
+        &s::HOME,
+        &b::MODEL,
+        &b::EVALUATION,
+        &b::XS,
+        &c::TRIALS,
+        &c::GENERATIONS,
+        &c::QX,
+        &g::REACHES,
+        &g::SUMMARY,
+        &g::COVARIANCES,
+        &g::CHANGES,
+    ]
+}
+
+/// Draw every figure whose tables are present into `out`; returns the figures drawn
+/// and, for the others, why not.
+/// A figure not drawn, and why (its tables are missing).
+pub type Skipped = (&'static str, String);
+
+pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), String> {
+    let mut done = Vec::new();
+    let mut skipped = Vec::new();
+    macro_rules! figure {
+        ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
+            match $build {
+                Some(f) => {
+                    let (png, svg) = render::render(out, $name, $size, &f)?;
+                    done.push(Figure { name: $name, paper: $paper, title: $title, png, svg });
+                }
+                None => skipped.push(($name, format!("needs {}", $needs))),
+            }
+        };
+    }
+    figure!(
+        "fig01_arm_goal_space",
+        "Fig. 1",
+        "the arm at home with its goal space",
+        (1000, 800),
+        goal_space::ArmGoalSpace::from(t),
+        "goal-space/postures, goals, home"
+    );
+    figure!(
+        "fig02_xe_xc",
+        "Fig. 2",
+        "X_E (hull of the reached positions) and X_C (grid inside it)",
+        (1400, 700),
+        goal_space::HullAndGrid::from(t),
+        "goal-space/hull_vertices, hull_faces, goals"
+    );
+    figure!(
+        "fig03_error_curve",
+        "Fig. 3",
+        "mean reaching error over learning; X_C and X_S with feedback",
+        (1000, 650),
+        babbling::ErrorCurve::from(t),
+        "goal-babbling/evaluation"
+    );
+    figure!(
+        "fig04_error_histograms",
+        "Fig. 4",
+        "error histograms of X_C and X_S with feedback",
+        (1000, 650),
+        babbling::ErrorHistograms::from(t),
+        "goal-babbling/evaluation"
+    );
+    figure!(
+        "fig05_prototypes_xs",
+        "Fig. 5",
+        "prototype spheres S around X_S",
+        (1400, 700),
+        babbling::Prototypes::from(t),
+        "goal-babbling/model, outlier-cut/goals, goal-space/goals"
+    );
+    figure!(
+        "fig06_selected_goals",
+        "Fig. 6",
+        "the selected goals with their local samples",
+        (1400, 700),
+        cma::SelectedGoals::from(t),
+        "cma-babbling/trials, q_local"
+    );
+    figure!(
+        "fig07_error_variance",
+        "Fig. 7",
+        "reaching error and muscle variance, goal babbling vs CMA-ES",
+        (1200, 900),
+        cma::ErrorVariance::from(t),
+        "gmm-evaluate/summary"
+    );
+    figure!(
+        "fig08_cma_trial",
+        "Fig. 8",
+        "one CMA-ES trial: σ, min/max std and best f over generations",
+        (1000, 850),
+        cma::CmaTrial::from(t),
+        "cma-babbling/generations"
+    );
+    figure!(
+        "fig09_covariances",
+        "Fig. 9",
+        "baseline vs CMA-ES covariance and their difference",
+        (1500, 600),
+        gmm::Covariances::from(t),
+        "gmm-evaluate/covariances, changes"
+    );
+    figure!(
+        "fig10_synergy",
+        "Fig. 10",
+        "two sampled postures reaching the same point, muscles by pressure",
+        (1300, 650),
+        gmm::Synergy::from(t),
+        "gmm-evaluate/reaches, changes (and two CMA-ES draws within 1 cm of each other)"
+    );
+    Ok((done, skipped))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_font_renders_without_system_fonts() {
+        // A text-only figure exercises the embedded font on both backends.
+        struct Text;
+        impl render::Draw for Text {
+            fn draw<DB: plotters::prelude::DrawingBackend>(
+                &self,
+                root: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+            ) -> render::DrawResult
+            where
+                DB::ErrorType: 'static,
+            {
+                root.titled("σ² ≤ 0.4 MPa — ∩ X_S", render::caption(30))?;
+                Ok(())
+            }
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let (png, svg) = render::render(dir.path(), "text", (300, 100), &Text).unwrap();
+        assert!(std::fs::metadata(png).unwrap().len() > 500);
+        assert!(std::fs::read_to_string(svg).unwrap().contains("MPa"));
+    }
+}

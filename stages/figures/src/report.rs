@@ -1,0 +1,234 @@
+//! `babble report RUN_DIR`: the reproduction table — the paper's value beside this
+//! run's for every headline number — per-goal results, and the figures, as Markdown
+//! and as JSON. Everything comes from the run's stage records and tables, except
+//! the repeatability D of a simulated arm, which is measured by the paper's protocol
+//! on the arm the run names (the run itself does not measure it).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use babble_schemas::gmm::{CHANGES, SUMMARY};
+use serde::Serialize;
+use serde_json::Value;
+
+use crate::{Figure, RunTables};
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Row {
+    pub quantity: String,
+    pub paper: String,
+    pub run: String,
+    pub note: String,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct GoalRow {
+    pub goal: u32,
+    pub baseline_error_cm: f64,
+    pub cma_error_cm: f64,
+    pub baseline_variance: f64,
+    pub cma_variance: f64,
+    pub baseline_components: u32,
+    pub cma_components: u32,
+    /// CMA-ES: smaller error and larger variance, as in the paper.
+    pub paper_result: bool,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    pub run: String,
+    pub arm: String,
+    pub version: String,
+    pub rows: Vec<Row>,
+    pub goals: Vec<GoalRow>,
+    pub figures: Vec<(String, String, String)>,
+}
+
+fn record(run: &Path, stage: &str) -> Option<Value> {
+    serde_json::from_str(&std::fs::read_to_string(run.join(stage).join("stage.json")).ok()?).ok()
+}
+
+fn num(v: &Value, path: &[&str]) -> Option<f64> {
+    let mut v = v;
+    for p in path {
+        v = v.get(p)?;
+    }
+    v.as_f64()
+}
+
+fn cm(v: Option<f64>) -> String {
+    v.map_or("—".into(), |m| format!("{:.2} cm", m * 100.0))
+}
+
+/// Measure D on a simulated arm by the paper's protocol (20 postures × 20 repeats).
+fn repeatability(arm: &str) -> Option<f64> {
+    let (plant, preset) = arm.split_once(':')?;
+    if plant != "sim" {
+        return None;
+    }
+    let plant = babble_arm::open_plant(plant, preset, 1).ok()?;
+    let mut arm = babble_arm::Arm::new(plant, babble_arm::SafetyConfig::default());
+    babble_arm::repeatability::measure(&mut arm, 20, 20, 1).ok().map(|r| r.d)
+}
+
+pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
+    let gs = record(run, "goal-space").unwrap_or(Value::Null);
+    let gb = record(run, "goal-babbling").unwrap_or(Value::Null);
+    let cut = record(run, "outlier-cut").unwrap_or(Value::Null);
+    let cma = record(run, "cma-babbling").unwrap_or(Value::Null);
+    let ev = record(run, "gmm-evaluate").unwrap_or(Value::Null);
+    let arm = gb["arm"].as_str().or(gs["arm"].as_str()).unwrap_or("").to_string();
+    let mut rows = Vec::new();
+    let mut row = |q: &str, paper: &str, run: String, note: &str| {
+        rows.push(Row { quantity: q.into(), paper: paper.into(), run, note: note.into() })
+    };
+    row(
+        "repeatability D (20 postures × 20 repeats)",
+        "1.2 cm",
+        cm(repeatability(&arm)),
+        "measured on the run's simulated arm by the paper's protocol; not measured for other arms",
+    );
+    row("random postures for X_E", "2000", gs["config"]["n_postures"].to_string(), "");
+    row("|X_C| (3 cm grid inside X_E)", "179", gs["summary"]["goals_xc"].to_string(), "");
+    row("|X_S| = S ∩ X_C", "94", cut["summary"]["goals_xs"].to_string(), "");
+    if let Some(curve) = gb["summary"]["curve"].as_array() {
+        for c in curve {
+            row(
+                &format!("mean error on X_C after {} samples (open loop)", c["samples"]),
+                "Fig. 3 only",
+                cm(c["mean_m"].as_f64()),
+                "",
+            );
+        }
+    }
+    row("mean error on X_C with feedback", "3.5 cm", cm(num(&gb, &["summary", "xc_feedback", "mean_m"])), "");
+    row("mean error on X_S with feedback", "1.8 cm", cm(num(&gb, &["summary", "xs_feedback", "mean_m"])), "");
+    row(
+        "robot time of goal babbling incl. evaluations",
+        "< 2 h",
+        num(&gb, &["summary", "robot_time_s"]).map_or("—".into(), |s| format!("{:.2} h", s / 3600.0)),
+        "commands × command period",
+    );
+    row(
+        "CMA-ES trials reaching f*",
+        "—",
+        format!("{} of {}", cma["summary"]["trials_reached_f_target"], cma["summary"]["trials"]),
+        "",
+    );
+    row(
+        "goals where CMA-ES gives smaller error and larger variance",
+        "all 10 (Fig. 7)",
+        format!("{} of {}", ev["summary"]["goals_with_paper_result"], ev["summary"]["goals_compared"]),
+        "",
+    );
+    if let Some(c) = tables.get(&CHANGES) {
+        let best = (0..c.rows())
+            .filter(|&i| c.u32("rank")[i] == 1)
+            .max_by(|&a, &b| c.f64("change")[a].abs().total_cmp(&c.f64("change")[b].abs()));
+        if let Some(i) = best {
+            row(
+                "largest covariance change: muscle pair",
+                "(8, 20)",
+                format!(
+                    "({}, {}) {} / {}, goal {}",
+                    c.u32("muscle_a")[i],
+                    c.u32("muscle_b")[i],
+                    c.utf8("label_a")[i],
+                    c.utf8("label_b")[i],
+                    c.u32("goal")[i]
+                ),
+                "",
+            );
+            row(
+                "largest covariance change: baseline → CMA-ES (MPa²)",
+                "0.003 → −0.01",
+                format!("{:.4} → {:.4}", c.f64("baseline")[i], c.f64("cma")[i]),
+                "",
+            );
+        }
+    }
+    let mut goals: BTreeMap<u32, GoalRow> = BTreeMap::new();
+    if let Some(s) = tables.get(&SUMMARY) {
+        for i in 0..s.rows() {
+            let g = goals.entry(s.u32("goal")[i]).or_insert(GoalRow {
+                goal: s.u32("goal")[i],
+                baseline_error_cm: 0.0,
+                cma_error_cm: 0.0,
+                baseline_variance: 0.0,
+                cma_variance: 0.0,
+                baseline_components: 0,
+                cma_components: 0,
+                paper_result: false,
+            });
+            let (e, v, p) = (100.0 * s.f64("error_mean")[i], s.f64("variance_mean")[i], s.u32("components")[i]);
+            if s.utf8("dataset")[i] == "cma" {
+                (g.cma_error_cm, g.cma_variance, g.cma_components) = (e, v, p);
+            } else {
+                (g.baseline_error_cm, g.baseline_variance, g.baseline_components) = (e, v, p);
+            }
+        }
+    }
+    for g in goals.values_mut() {
+        g.paper_result = g.cma_error_cm < g.baseline_error_cm && g.cma_variance > g.baseline_variance;
+    }
+    Report {
+        run: run.display().to_string(),
+        arm,
+        version: babble_schemas::BABBLE_VERSION.into(),
+        rows,
+        goals: goals.into_values().collect(),
+        figures: figures
+            .iter()
+            .map(|f| {
+                let rel = f.png.strip_prefix(run).unwrap_or(&f.png).display().to_string();
+                (f.paper.to_string(), f.title.to_string(), rel)
+            })
+            .collect(),
+    }
+}
+
+pub fn markdown(r: &Report) -> String {
+    let mut s = format!(
+        "# Reproduction report\n\nRun `{}` on `{}`, babble {}. The paper's values are from Liu et al., *Local Online \
+         Motor Babbling*; the run's come from its stage records and tables.\n\n## Headline numbers\n\n\
+         | quantity | paper | this run | note |\n|---|---|---|---|\n",
+        r.run, r.arm, r.version
+    );
+    for row in &r.rows {
+        let cell = |t: &str| t.replace('|', "\\|");
+        s.push_str(&format!(
+            "| {} | {} | {} | {} |\n",
+            cell(&row.quantity),
+            cell(&row.paper),
+            cell(&row.run),
+            cell(&row.note)
+        ));
+    }
+    if !r.goals.is_empty() {
+        s.push_str(
+            "\n## Per goal: 200 postures drawn from the BIC-chosen mixture, forwarded on the arm\n\n\
+             | goal | error baseline (cm) | error CMA-ES (cm) | variance baseline (MPa²) | variance CMA-ES (MPa²) \
+             | P baseline | P CMA-ES | paper's result |\n|---|---|---|---|---|---|---|---|\n",
+        );
+        for g in &r.goals {
+            s.push_str(&format!(
+                "| {} | {:.2} | {:.2} | {:.5} | {:.5} | {} | {} | {} |\n",
+                g.goal,
+                g.baseline_error_cm,
+                g.cma_error_cm,
+                g.baseline_variance,
+                g.cma_variance,
+                g.baseline_components,
+                g.cma_components,
+                if g.paper_result { "yes" } else { "no" }
+            ));
+        }
+    }
+    if !r.figures.is_empty() {
+        s.push_str("\n## Figures\n\n");
+        for (paper, title, png) in &r.figures {
+            s.push_str(&format!("### {paper}: {title}\n\n![{paper}]({png})\n\n"));
+        }
+    }
+    s
+}

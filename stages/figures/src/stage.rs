@@ -1,0 +1,83 @@
+//! Stage `figures`: every paper figure from the run's tables, into the stage directory.
+
+use babble_schemas::figures::FIGURES;
+use babble_schemas::{Table, TableSchema, Values, sha256_hex};
+use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use serde::{Deserialize, Serialize};
+
+use crate::{RunTables, inputs, render_all};
+
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FiguresConfig {}
+
+pub struct FiguresStage {
+    pub config: FiguresConfig,
+}
+
+pub const KIND: StageKind =
+    StageKind { name: "figures", build: |v| Ok(Box::new(FiguresStage { config: parse_config("figures", v)? })) };
+
+impl Stage for FiguresStage {
+    fn name(&self) -> &'static str {
+        "figures"
+    }
+
+    fn inputs(&self) -> Vec<&'static TableSchema> {
+        inputs()
+    }
+
+    fn outputs(&self) -> Vec<&'static TableSchema> {
+        vec![&FIGURES]
+    }
+
+    fn live(&self) -> bool {
+        false
+    }
+
+    fn config_json(&self) -> String {
+        config_json(&self.config)
+    }
+
+    fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
+        let mut tables = RunTables::default();
+        for s in inputs() {
+            tables.insert(s, ctx.input(s)?.clone(), None);
+        }
+        let dir = ctx.stage_dir();
+        let (figures, skipped) = render_all(&tables, &dir).map_err(StageError::Failed)?;
+        let hash = |p: &std::path::Path| {
+            std::fs::read(p).map(|b| sha256_hex(&b)).map_err(|e| StageError::Failed(format!("{}: {e}", p.display())))
+        };
+        let file = |p: &std::path::Path| p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
+        let mut cols: [Vec<String>; 7] = Default::default();
+        for f in &figures {
+            cols[0].push(f.name.into());
+            cols[1].push(f.paper.into());
+            cols[2].push(f.title.into());
+            cols[3].push(file(&f.png));
+            cols[4].push(file(&f.svg));
+            cols[5].push(hash(&f.png)?);
+            cols[6].push(hash(&f.svg)?);
+        }
+        let [a, b, c, d, e, f, g] = cols;
+        let table = Table::new(
+            &FIGURES,
+            0,
+            vec![
+                ("figure", Values::Utf8(a)),
+                ("paper", Values::Utf8(b)),
+                ("title", Values::Utf8(c)),
+                ("png", Values::Utf8(d)),
+                ("svg", Values::Utf8(e)),
+                ("png_sha256", Values::Utf8(f)),
+                ("svg_sha256", Values::Utf8(g)),
+            ],
+        )?;
+        let summary = serde_json::json!({
+            "figures": figures.len(),
+            "skipped": skipped.iter().map(|(n, why)| serde_json::json!({ "figure": n, "why": why })).collect::<Vec<_>>(),
+        });
+        Ok(Outputs { tables: vec![table], summary })
+    }
+}

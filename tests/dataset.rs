@@ -1,0 +1,107 @@
+//! The shipped reference dataset: its tables are what its logs replay to (so it cannot
+//! silently go stale), every figure and the report come straight from it, and the
+//! GMM/BIC analysis reruns on it with other settings without any live stage.
+
+mod common;
+
+use std::path::Path;
+
+use common::{babble, root, run_json, statuses, table_hashes};
+
+const DATASET: &str = "datasets/sim-paper-small";
+
+#[test]
+fn the_dataset_tables_are_what_its_logs_replay_to() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("replayed");
+    let source = format!("replay:{}", root().join(DATASET).display());
+    let report = run_json(&format!("{DATASET}/pipeline.toml"), &out, &["--arm", &source]);
+    assert!(statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
+    let shipped = table_hashes(&root().join(DATASET));
+    assert_eq!(shipped.len(), 22, "every stage's tables are shipped: {:?}", shipped.keys());
+    assert_eq!(table_hashes(&out), shipped, "the dataset is stale: regenerate it as its README says");
+}
+
+fn check_png(path: &Path) {
+    let img = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgb8();
+    let (w, h) = img.dimensions();
+    assert!(w >= 800 && h >= 600, "{}: {w}×{h}", path.display());
+    let ink = img.pixels().filter(|p| p.0 != [255, 255, 255]).count();
+    let mut colours: Vec<[u8; 3]> = img.pixels().map(|p| p.0).collect();
+    colours.sort_unstable();
+    colours.dedup();
+    assert!(ink as f64 > 0.02 * (w * h) as f64, "{}: only {ink} non-white pixels", path.display());
+    assert!(colours.len() > 8, "{}: {} colours", path.display(), colours.len());
+}
+
+#[test]
+fn every_figure_and_the_report_come_from_the_dataset() {
+    let dir = tempfile::tempdir().unwrap();
+    let figs = dir.path().join("figs");
+    let o = babble(&["figures", DATASET, "--out", figs.to_str().unwrap()]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(!o.stdout.contains("skipped"), "{}", o.stdout);
+    let mut n = 0;
+    for f in std::fs::read_dir(&figs).unwrap().flatten() {
+        let p = f.path();
+        if p.extension().is_some_and(|e| e == "png") {
+            check_png(&p);
+            let svg = std::fs::read_to_string(p.with_extension("svg")).unwrap();
+            assert!(svg.starts_with("<svg") && svg.contains("<text") && svg.len() > 10_000, "{}", p.display());
+            n += 1;
+        }
+    }
+    assert_eq!(n, 10, "ten paper figures");
+
+    // The report, on a copy of the dataset (it writes report.md, report.json, figures/).
+    let copy = dir.path().join("copy");
+    let o = babble(&[
+        "run",
+        &format!("{DATASET}/pipeline.toml"),
+        "--out",
+        copy.to_str().unwrap(),
+        "--data",
+        DATASET,
+        "--only",
+        "figures",
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let o = babble(&["report", copy.to_str().unwrap(), "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    for q in ["repeatability D", "|X_C|", "|X_S|", "with feedback", "robot time", "largest covariance change"] {
+        assert!(rows.iter().any(|r| r["quantity"].as_str().unwrap().contains(q)), "no `{q}` row");
+    }
+    assert_eq!(report["goals"].as_array().unwrap().len(), 4);
+    assert_eq!(report["figures"].as_array().unwrap().len(), 10);
+    let md = std::fs::read_to_string(copy.join("report.md")).unwrap();
+    assert!(md.contains("| paper | this run |") && md.matches("![Fig.").count() == 10, "{md}");
+}
+
+#[test]
+fn the_gmm_analysis_reruns_on_the_dataset_without_a_live_stage() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rerun");
+    let report = run_json(
+        "pipelines/paper.toml",
+        &out,
+        &[
+            "--data",
+            DATASET,
+            "--only",
+            "gmm-fit",
+            "--set",
+            "gmm-fit.reg_covar=1e-4",
+            "--set",
+            "gmm-fit.components_max=3",
+        ],
+    );
+    assert_eq!(statuses(&report), vec![("gmm-fit".to_string(), "ran".to_string())]);
+    // The shipped upstream tables were used as they are.
+    let shipped = table_hashes(&root().join(DATASET));
+    let rerun = table_hashes(&out);
+    assert_eq!(rerun["cma-babbling/q_cma.parquet"], shipped["cma-babbling/q_cma.parquet"]);
+    assert_ne!(rerun["gmm-fit/fits.parquet"], shipped["gmm-fit/fits.parquet"]);
+}
