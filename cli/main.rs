@@ -38,15 +38,18 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
-    // Ctrl-C: live stages stop at the next command with their logs closed (resumable);
-    // a second Ctrl-C ends the process at once.
-    let _ = ctrlc::set_handler(|| {
-        if babble_arm::interrupt::request() {
-            eprintln!("interrupted again: exiting now");
-            std::process::exit(130);
-        }
-        eprintln!("interrupted: stopping at the next command (Ctrl-C again to exit now)");
-    });
+    // Ctrl-C while an arm moves: live stages stop at the next command with their logs
+    // closed (resumable); a second Ctrl-C ends the process at once. Other commands keep
+    // the default (Ctrl-C ends them).
+    if matches!(cli.command, Command::Run(_) | Command::SimArm(_) | Command::Arm(_)) {
+        let _ = ctrlc::set_handler(|| {
+            if babble_arm::interrupt::request() {
+                eprintln!("interrupted again: exiting now");
+                std::process::exit(130);
+            }
+            eprintln!("interrupted: stopping at the next command (Ctrl-C again to exit now)");
+        });
+    }
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Inspect(args) => commands::inspect::run(args),

@@ -60,7 +60,8 @@ fn rerunning_the_analysis_with_other_settings_touches_only_the_gmm_stages() {
     assert!(st[4..].iter().all(|(_, s)| s == "ran"), "{st:?}");
     let after = table_hashes(&out);
     for (k, v) in &before {
-        if !k.starts_with("gmm") {
+        // The GMM stages and the figures drawn from them rerun; nothing upstream may change.
+        if !k.starts_with("gmm") && !k.starts_with("figures") {
             assert_eq!(after[k], *v, "{k} changed");
         }
     }

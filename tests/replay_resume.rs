@@ -79,10 +79,19 @@ fn replay_resume_and_their_errors() {
         std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap()
     );
 
-    // 2. In place, from goal babbling on: the logs are read before the rerun replaces them.
+    // 2. In place, from goal babbling on: the recording is answered from and left as it is.
+    let log_before = std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap();
     let report = run(&replayed, &["--arm", "replay", "--from", "goal-babbling"]);
     assert_eq!(statuses(&report)[1], ("goal-babbling".to_string(), "ran".to_string()));
     assert_eq!(table_hashes(&replayed), reference);
+    assert_eq!(std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap(), log_before);
+
+    // A stage that does less than its recording (fewer samples) is stopped too, and an
+    // in-place replay that fails leaves the recording intact.
+    let e =
+        run_fails(&replayed, &["--arm", "replay", "--from", "goal-babbling", "--set", "goal-babbling.samples=2999"]);
+    assert!(e.contains("recorded") && e.contains("goal-babbling"), "{e}");
+    assert_eq!(std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap(), log_before);
 
     // 3. A changed stage is stopped at the first command that differs, naming both.
     let changed = dir.path().join("changed");
@@ -98,6 +107,11 @@ fn replay_resume_and_their_errors() {
     let e = run_fails(&dropped, &["--from", "goal-babbling", "--set", &format!("arm.disconnect_after={cut_at}")]);
     assert!(e.contains("rehearsed disconnection"), "{e}");
     assert!(!dropped.join("goal-babbling/stage.json").exists());
+    // Resuming on another arm than the prefix was recorded on is refused.
+    let e = run_fails(&dropped, &["--resume", "--set", "arm.preset=stationary"]);
+    assert!(e.contains("was recorded on sim:paper") && e.contains("sim:stationary"), "{e}");
+    // An empty segment a crash left behind is skipped (and reused).
+    std::fs::write(dropped.join("goal-babbling/arm.1.mcap"), b"").unwrap();
     let report = run(&dropped, &["--resume"]);
     let st = statuses(&report);
     assert_eq!(st[0].1, "cached");

@@ -36,11 +36,16 @@ pub struct Arm {
 }
 
 impl Arm {
-    /// Open `plant` behind `safety`. The arm is taken to be at its home posture,
-    /// so the first command is step-bounded from there.
+    /// Open `plant` behind `safety`. The arm is taken to be where the plant says it is
+    /// (its current command) or else at its home posture, and the first command is
+    /// step-bounded from there.
     pub fn new(plant: Box<dyn Plant>, safety: SafetyConfig) -> Self {
         let mut layer = SafetyLayer::new(safety, plant.info());
-        layer.assume_sent(&plant.info().home);
+        let start = plant
+            .current_command()
+            .filter(|c| c.len() == plant.info().n_muscles() && c.iter().all(|v| v.is_finite()))
+            .unwrap_or_else(|| plant.info().home.clone());
+        layer.assume_sent(&start);
         Arm { plant, safety: layer, stats: ArmStats::default(), last_wall: None }
     }
 

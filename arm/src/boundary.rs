@@ -97,6 +97,13 @@ pub trait Plant: Send {
         Clock::Simulated
     }
 
+    /// The command the arm is holding right now, when the backend can tell (a real
+    /// arm reports its desired pressures). The safety layer bounds the first step from
+    /// it; without it, from the home posture.
+    fn current_command(&self) -> Option<Vec<f64>> {
+        None
+    }
+
     /// Pass a stage's annotation on (a recording plant logs it; the others ignore it).
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         let _ = annotation;

@@ -41,6 +41,10 @@ impl Plant for DropsConnection {
         self.inner.clock()
     }
 
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.inner.current_command()
+    }
+
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         self.inner.annotate(annotation)
     }

@@ -253,18 +253,20 @@ pub enum MuscleField {
     CommandPressure,
     /// MusculatureState: `current_pressure` (what the regulator reached).
     CurrentPressure,
+    /// MusculatureState: `desired_pressure` (the command the arm is holding).
+    DesiredPressure,
 }
 
-fn visit_state(c: &mut Cursor, f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<(), DecodeError> {
+fn visit_state(c: &mut Cursor, desired: bool, f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<(), DecodeError> {
     c.skip_header()?;
     let n = c.len(MUSCLE_STATE_BYTES)?;
     for _ in 0..n {
         let name = c.bytes_ref()?;
-        c.skip(8)?;
+        let d = c.f64()?;
         let current = c.f64()?;
         c.skip(24)?;
         let mode = c.u8()?;
-        f(name, current, mode);
+        f(name, if desired { d } else { current }, mode);
     }
     Ok(())
 }
@@ -286,9 +288,9 @@ pub fn visit_muscles(data: &[u8], field: MuscleField, f: &mut dyn FnMut(&[u8], f
             }
             c.finish()
         }
-        MuscleField::CurrentPressure => {
+        MuscleField::CurrentPressure | MuscleField::DesiredPressure => {
             let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureState");
-            visit_state(&mut c, f)?;
+            visit_state(&mut c, field == MuscleField::DesiredPressure, f)?;
             c.finish()
         }
     }
@@ -308,7 +310,7 @@ pub fn pose_position(data: &[u8]) -> Result<[f64; 3], DecodeError> {
 pub fn visit_training(data: &[u8], f: &mut dyn FnMut(&[u8], f64, u8)) -> Result<[f64; 3], DecodeError> {
     let mut c = Cursor::new(data, "arl_hand_tracker_msgs/TrainingData");
     c.skip_header()?;
-    visit_state(&mut c, f)?;
+    visit_state(&mut c, false, f)?;
     for _ in 0..2 {
         c.skip_header()?;
         c.skip(56)?;

@@ -212,12 +212,18 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
     poses.sort_by_key(|p| p.0);
 
     let settle = babble_arm::nanos(config.settle);
-    let t0 = first_time.unwrap_or(0);
+    // The earliest message, not the first in the file: merged bags interleave.
+    let t0 = [commands.first().map(|c| c.t), states.first().map(|s| s.0), poses.first().map(|p| p.0)]
+        .into_iter()
+        .flatten()
+        .chain(first_time)
+        .min()
+        .unwrap_or(0);
     let mut rows = Vec::new();
     let (mut si, mut pi) = (0usize, 0usize);
     let (mut used_states, mut used_poses) = (0u64, 0u64);
     for (k, c) in commands.iter().enumerate() {
-        let end = commands.get(k + 1).map_or(c.t + settle, |n| n.t.min(c.t + settle));
+        let end = commands.get(k + 1).map_or(c.t.saturating_add(settle), |n| n.t.min(c.t.saturating_add(settle)));
         let s = latest_of(&states, &mut si, c.t, end);
         let p = latest_of(&poses, &mut pi, c.t, end);
         match (s, p) {
@@ -225,7 +231,7 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
                 used_states += 1;
                 used_poses += 1;
                 rows.push(Row {
-                    t: (c.t - t0) as f64 / 1e9,
+                    t: c.t.saturating_sub(t0) as f64 / 1e9,
                     q_command: c.q.clone(),
                     q: states[s].1.clone(),
                     x: poses[p].1,
@@ -242,7 +248,7 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
     report.rows = rows.len() as u64;
     report.unused_states = states.len() as u64 - used_states;
     report.unused_poses = poses.len() as u64 - used_poses;
-    report.seconds = commands.last().map_or(0.0, |c| (c.t - t0) as f64 / 1e9);
+    report.seconds = commands.last().map_or(0.0, |c| c.t.saturating_sub(t0) as f64 / 1e9);
     if rows.is_empty() {
         let topics: Vec<String> =
             report.topics.iter().map(|(t, c)| format!("{t} ({}, {})", c.type_name, c.messages)).collect();

@@ -86,6 +86,9 @@ impl Log {
         writer
             .write_metadata(&mcap::records::Metadata { name: METADATA_NAME.into(), metadata: metadata.clone() })
             .map_err(|e| err(&e))?;
+        // On disk now: a process killed before the first chunk fills still leaves a log
+        // that says what it is, which --resume needs.
+        writer.flush().map_err(|e| err(&e))?;
         Ok(Log {
             path: path.to_path_buf(),
             writer: Some(writer),
@@ -228,6 +231,10 @@ impl Plant for RecordingPlant {
 
     fn clock(&self) -> Clock {
         self.inner.clock()
+    }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.inner.current_command()
     }
 
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {

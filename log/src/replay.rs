@@ -14,10 +14,14 @@ use crate::recording::{Interaction, Outcome, Recording};
 
 pub struct ReplayPlant {
     info: ArmInfo,
+    /// What the recorded arm reported holding when it was opened (the safety layer's start).
+    start: Option<Vec<f64>>,
     /// For messages: the first segment's file.
     file: String,
     steps: Vec<Interaction>,
     next: usize,
+    /// `next`, shared: the runner checks after the stage that the whole log was used.
+    used: std::sync::Arc<std::sync::atomic::AtomicUsize>,
 }
 
 fn describe(q: &[f64]) -> String {
@@ -48,12 +52,19 @@ impl ReplayPlant {
             }
             steps.extend(s.interactions.iter().cloned());
         }
-        Ok(ReplayPlant { info, file: first.file.clone(), steps, next: 0 })
+        let start = first.metadata.get("start_command").and_then(|s| serde_json::from_str(s).ok());
+        let used = Default::default();
+        Ok(ReplayPlant { info, start, file: first.file.clone(), steps, next: 0, used })
     }
 
     /// Recorded interactions not yet played back.
     pub fn remaining(&self) -> usize {
         self.steps.len() - self.next
+    }
+
+    /// How many recorded commands have been played back, as it changes.
+    pub fn progress(&self) -> std::sync::Arc<std::sync::atomic::AtomicUsize> {
+        self.used.clone()
     }
 
     /// Time of the last observation played back.
@@ -68,6 +79,10 @@ impl ReplayPlant {
 impl Plant for ReplayPlant {
     fn info(&self) -> &ArmInfo {
         &self.info
+    }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.start.clone()
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -101,6 +116,7 @@ impl Plant for ReplayPlant {
             )));
         }
         self.next += 1;
+        self.used.store(self.next, std::sync::atomic::Ordering::SeqCst);
         match &recorded.outcome {
             Outcome::Observed(o) => Ok(o.clone()),
             Outcome::Failed(e) => Err(ArmError::ConnectionLost(format!("replayed from the log: {e}"))),
@@ -125,7 +141,8 @@ impl Plant for Shifted {
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
         let mut o = self.inner.apply(command)?;
-        o.t += self.offset;
+        // In whole nanoseconds, as every robot time (a later replay reads it back exactly).
+        o.t = babble_arm::seconds(babble_arm::nanos(o.t) + babble_arm::nanos(self.offset));
         Ok(o)
     }
 
@@ -135,6 +152,10 @@ impl Plant for Shifted {
 
     fn clock(&self) -> Clock {
         self.inner.clock()
+    }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.inner.current_command()
     }
 
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
@@ -223,7 +244,15 @@ impl Plant for ResumePlant {
     }
 
     fn hold(&mut self) -> Result<(), ArmError> {
-        self.live.hold()
+        // Nothing has gone to the live arm yet while the prefix replays: it holds what
+        // the interrupted run left it at, and must not be sent anything else.
+        if self.replay.remaining() > 0 { Ok(()) } else { self.live.hold() }
+    }
+
+    /// Where the recorded run's safety layer started, so the replayed prefix is
+    /// step-bounded exactly as it was.
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.replay.current_command()
     }
 
     fn clock(&self) -> Clock {

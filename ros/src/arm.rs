@@ -87,9 +87,11 @@ impl RosConfig {
                 self.muscles.len()
             ));
         }
-        for (k, v) in [("settle", self.settle), ("window", self.window), ("timeout", self.timeout)] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("[arm.ros] {k} = {v}: give seconds ≥ 0"));
+        for (k, v, max) in
+            [("settle", self.settle, 60.0), ("window", self.window, 60.0), ("timeout", self.timeout, 600.0)]
+        {
+            if !(v.is_finite() && (0.0..=max).contains(&v)) {
+                return Err(format!("[arm.ros] {k} = {v}: give seconds in [0, {max}]"));
             }
         }
         if !(self.max_jump > 0.0 && self.command_rate_hz > 0.0) {
@@ -123,7 +125,10 @@ pub struct RosArm {
     opened: Instant,
     seq: u32,
     last_x: Option<[f64; 3]>,
-    last_ok: Vec<f64>,
+    /// The last command the arm answered; what hold re-sends (None: nothing known yet).
+    last_ok: Option<Vec<f64>>,
+    /// The command the arm was holding when this node joined (its desired pressures).
+    held: Option<Vec<f64>>,
 }
 
 fn lost(e: impl std::fmt::Display) -> ArmError {
@@ -170,6 +175,7 @@ impl RosArm {
                 break;
             }
         }
+        let held = held_command(config, states.as_ref(), &poses, deadline);
         let labels = babble_arm::sim::preset::paper_muscles();
         let muscles = config
             .muscles
@@ -197,7 +203,8 @@ impl RosArm {
             opened: Instant::now(),
             seq: 0,
             last_x: None,
-            last_ok: config.home.clone(),
+            last_ok: held.clone(),
+            held,
         })
     }
 
@@ -347,15 +354,18 @@ impl Plant for RosArm {
             .map(|i| (qs.iter().map(|s| s[i]).sum::<f64>() / m).clamp(PRESSURE_MIN, PRESSURE_MAX))
             .collect();
         self.last_x = Some(x);
-        self.last_ok = command.to_vec();
+        self.last_ok = Some(command.to_vec());
         Ok(Observation { t, q, x })
     }
 
     /// Re-send the last command that was answered: the arm stays where it was known
     /// safe; then call the emergency stop, when one is configured.
     fn hold(&mut self) -> Result<(), ArmError> {
-        let last = self.last_ok.clone();
-        let held = self.send(&last);
+        // Without an answered command (or a reported one) there is nothing known safe to send.
+        let held = match self.last_ok.clone() {
+            Some(last) => self.send(&last),
+            None => Ok(()),
+        };
         if !self.config.emergency_stop.is_empty() {
             self.node.call_empty_service(&self.config.emergency_stop).map_err(lost)?;
         }
@@ -365,6 +375,37 @@ impl Plant for RosArm {
     fn clock(&self) -> Clock {
         Clock::Wall
     }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.held.clone()
+    }
+}
+
+/// The desired pressures of the first state the arm publishes: the command it is
+/// holding, so the first command is step-bounded from where the arm really is.
+fn held_command(
+    config: &RosConfig,
+    states: Option<&Subscription>,
+    poses: &Subscription,
+    deadline: Instant,
+) -> Option<Vec<f64>> {
+    let rx = states.map_or(&poses.rx, |s| &s.rx);
+    let m = rx.recv_timeout(deadline.saturating_duration_since(Instant::now())).ok()?;
+    let mut q = vec![f64::NAN; config.muscles.len()];
+    let mut put = |name: &[u8], v: f64| {
+        if let Some(i) = config.muscles.iter().position(|n| n.as_bytes() == name) {
+            q[i] = v;
+        }
+    };
+    if states.is_some() {
+        decode::visit_muscles(&m.data, MuscleField::DesiredPressure, &mut |n, v, _| put(n, v)).ok()?;
+    } else {
+        let t = decode::training_data(&m.data).ok()?;
+        for s in &t.state.muscles {
+            put(s.name.as_bytes(), s.desired_pressure);
+        }
+    }
+    q.iter().all(|v| v.is_finite() && (PRESSURE_MIN..=PRESSURE_MAX).contains(v)).then_some(q)
 }
 
 impl RosArm {

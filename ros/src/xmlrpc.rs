@@ -218,8 +218,13 @@ impl<'a> Parser<'a> {
 
     fn value(&mut self) -> Result<Value, XmlRpcError> {
         self.expect_open("value")?;
-        // A bare string: text (possibly empty) straight inside <value>.
-        if let Some(Token::Text(_)) | Some(Token::Close("value")) = self.toks.get(self.pos)
+        // A bare string straight inside <value>: empty (`<value></value>`, as roscpp
+        // writes an empty status), or text not followed by a type tag.
+        if let Some(Token::Close("value")) = self.toks.get(self.pos) {
+            self.pos += 1;
+            return Ok(Value::Str(String::new()));
+        }
+        if let Some(Token::Text(_)) = self.toks.get(self.pos)
             && !matches!(self.toks.get(self.pos + 1), Some(Token::Open(_)))
         {
             let s = self.text();
@@ -437,6 +442,19 @@ mod tests {
         assert_eq!(a[0], Value::Int(1));
         assert_eq!(a[2], Value::Array(vec![Value::from("http://127.0.0.1:4000/")]));
         assert_eq!(a[3], Value::from(""));
+    }
+
+    #[test]
+    fn reads_what_roscpp_writes() {
+        // roscpp's requestTopic reply: an empty status as a bare <value></value>, no whitespace.
+        let xml = "<?xml version=\"1.0\"?>\r\n<methodResponse><params><param>\r\n\t<value><array><data>\
+                   <value><i4>1</i4></value><value></value><value><array><data><value>TCPROS</value>\
+                   <value>127.0.0.1</value><value><i4>45678</i4></value></data></array></value>\
+                   </data></array></value>\r\n</param></params></methodResponse>\r\n";
+        let v = parse_response(xml).unwrap();
+        let a = v.as_array().unwrap();
+        assert_eq!(a[1], Value::from(""));
+        assert_eq!(a[2], Value::Array(vec![Value::from("TCPROS"), Value::from("127.0.0.1"), Value::Int(45678)]));
     }
 
     proptest::proptest! {

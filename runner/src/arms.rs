@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use babble_arm::{Arm, ArmError, ArmInfo, Plant};
-use babble_log::recording::{log_bases, read_segments, segment_path};
+use babble_log::recording::{log_bases, segment_path};
 use babble_log::{Recording, RecordingPlant, ReplayPlant, ResumePlant};
 use babble_schemas::BABBLE_VERSION;
 
@@ -34,11 +34,25 @@ pub fn load_logs(dir: &Path) -> Result<(Logs, Vec<String>), RunError> {
     let mut logs = Logs::new();
     let mut notes = Vec::new();
     for base in log_bases(dir) {
-        let segments = read_segments(dir, &base).map_err(|e| RunError::Io(e.to_string()))?;
-        for s in &segments {
+        let mut segments = Vec::new();
+        for path in babble_log::recording::segments(dir, &base) {
+            // A segment the process died in before anything reached the disk says
+            // nothing: note it and go on (it is replaced by the next segment).
+            if std::fs::metadata(&path).is_ok_and(|m| m.len() < 64) {
+                notes.push(format!("{}: empty (the process ended before writing it); skipped", path.display()));
+                continue;
+            }
+            let s = babble_log::read_recording(&path).map_err(|e| RunError::Io(e.to_string()))?;
             notes.extend(s.scan.recovery_note(&s.file));
+            if s.interactions.is_empty() && !s.metadata.contains_key("arm_info") {
+                notes.push(format!("{}: holds no babble metadata and no interactions; skipped", s.file));
+                continue;
+            }
+            segments.push(s);
         }
-        logs.insert(base, segments);
+        if !segments.is_empty() {
+            logs.insert(base, segments);
+        }
     }
     Ok((logs, notes))
 }
@@ -76,6 +90,28 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
     })
 }
 
+impl StageArms {
+    /// After a replayed stage: every recorded command must have been asked for, or the
+    /// stage did less than the recording (its code or config changed).
+    pub fn check_replay_used(&self) -> Result<(), String> {
+        let used = self.used.lock().expect("no panics under the lock");
+        for (base, total, done) in used.iter() {
+            let done = done.load(std::sync::atomic::Ordering::SeqCst);
+            if done != *total {
+                return Err(format!(
+                    "the stage finished after {done} of the {total} commands recorded in its log `{base}`; \
+                     the code or config changed since the recording"
+                ));
+            }
+        }
+        let opened: Vec<&str> = used.iter().map(|(b, ..)| b.as_str()).collect();
+        if let Some(missing) = self.logs.keys().find(|b| !opened.contains(&b.as_str())) {
+            return Err(format!("the stage never opened the recorded arm log `{missing}`; the code or config changed"));
+        }
+        Ok(())
+    }
+}
+
 /// Opens the arms of one stage run.
 pub struct StageArms {
     pub mode: ArmMode,
@@ -85,22 +121,36 @@ pub struct StageArms {
     /// Where this run's logs go.
     pub dir: PathBuf,
     pub logs: Logs,
+    /// Re-record a replay into `dir` (not when `dir` holds the very logs replayed:
+    /// they stay as they are, so a replay that stops early cannot cost a recording).
+    pub record: bool,
+    /// Per replayed log: its name, recorded commands, and how many the stage used.
+    pub used: std::sync::Mutex<Vec<(String, usize, std::sync::Arc<std::sync::atomic::AtomicUsize>)>>,
 }
 
 impl StageArms {
-    fn metadata(&self, base: &str, segment: usize, info: &ArmInfo) -> BTreeMap<String, String> {
+    /// The log's `babble` metadata. `start` is what the arm reported holding when opened
+    /// (the safety layer's first reference; None: the home posture).
+    fn metadata(
+        &self,
+        base: &str,
+        segment: usize,
+        info: &ArmInfo,
+        start: Option<Vec<f64>>,
+    ) -> BTreeMap<String, String> {
         BTreeMap::from([
             ("stage".to_string(), self.stage.to_string()),
             ("log".to_string(), base.to_string()),
             ("segment".to_string(), segment.to_string()),
             ("arm_info".to_string(), serde_json::to_string(info).expect("plain data")),
             ("arm_spec".to_string(), serde_json::to_string(&self.spec).expect("plain data")),
+            ("start_command".to_string(), serde_json::to_string(&start).expect("plain data")),
             ("version".to_string(), BABBLE_VERSION.to_string()),
         ])
     }
 
     fn recorded(&self, plant: Box<dyn Plant>, base: &str, segment: usize) -> Result<Box<dyn Plant>, ArmError> {
-        let meta = self.metadata(base, segment, plant.info());
+        let meta = self.metadata(base, segment, plant.info(), plant.current_command());
         let path = segment_path(&self.dir, base, segment);
         let recorded =
             RecordingPlant::new(plant, &path, self.stage, &meta).map_err(|e| ArmError::Recording(e.to_string()))?;
@@ -117,11 +167,25 @@ impl StageArms {
                     self.logs.keys().cloned().collect::<Vec<_>>().join(", ")
                 )));
             }
-            (ArmMode::Replay, Some(segments)) => self.recorded(Box::new(ReplayPlant::new(segments)?), base, 0)?,
+            (ArmMode::Replay, Some(segments)) => {
+                let replay = ReplayPlant::new(segments)?;
+                self.used.lock().expect("no panics under the lock").push((
+                    base.to_string(),
+                    replay.remaining(),
+                    replay.progress(),
+                ));
+                if self.record { self.recorded(Box::new(replay), base, 0)? } else { Box::new(replay) }
+            }
             (ArmMode::Resume, Some(segments)) => {
                 let live = self.spec.open_plant(seed)?;
-                let meta = self.metadata(base, segments.len(), live.info());
-                let path = segment_path(&self.dir, base, segments.len());
+                // The next free segment; an empty one the crash left is reused.
+                let on_disk = babble_log::recording::segments(&self.dir, base);
+                let next = match on_disk.last() {
+                    Some(p) if std::fs::metadata(p).is_ok_and(|m| m.len() < 64) => on_disk.len() - 1,
+                    _ => on_disk.len(),
+                };
+                let meta = self.metadata(base, next, live.info(), live.current_command());
+                let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, self.stage, &meta)?)
             }
             (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant(seed)?, base, 0)?,

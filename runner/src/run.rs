@@ -248,6 +248,18 @@ fn run_stage(
     if options.resume && stage.live() && arm_mode == ArmMode::Live {
         let (recorded, recovered) = load_logs(&store.stage_dir(name))?;
         if !recorded.is_empty() {
+            // The prefix must have been recorded on this arm, with these safety settings.
+            let was = recorded_spec(&recorded, &store.stage_dir(name))?;
+            if was.label() != spec.label() || was.safety != spec.safety {
+                return Err(RunError::Options(format!(
+                    "--resume: stage `{name}` was recorded on {} (safety {:?}) but the pipeline's arm is {} (safety {:?}); \
+                     resume with the arm it was recorded on, or rerun the stage without --resume",
+                    was.label(),
+                    was.safety,
+                    spec.label(),
+                    spec.safety
+                )));
+            }
             notes.extend(recovered);
             for (base, segments) in &recorded {
                 let answered = |s: &babble_log::Recording| {
@@ -270,12 +282,26 @@ fn run_stage(
             eprintln!("{name}: {n}");
         }
     }
-    // A resumed stage keeps its logs: they are the prefix it continues from.
-    store.invalidate(name, &stage.outputs(), arm_mode == ArmMode::Resume)?;
+    // A resumed stage keeps its logs: they are the prefix it continues from; so does a
+    // replay in place: the logs it answers from are the recording.
+    let in_place = arm_mode == ArmMode::Replay
+        && options.replay.as_ref().is_some_and(|src| same_dir(&src.join(name), &store.stage_dir(name)));
+    store.invalidate(name, &stage.outputs(), arm_mode == ArmMode::Resume || in_place)?;
     let started = Instant::now();
-    let arms = StageArms { mode: arm_mode, spec, stage: name, dir: store.stage_dir(name), logs };
+    let arms = StageArms {
+        mode: arm_mode,
+        spec,
+        stage: name,
+        dir: store.stage_dir(name),
+        logs,
+        record: !in_place,
+        used: Default::default(),
+    };
     let mut ctx = RunContext { stage: name, seed, inputs, arms, quiet: options.quiet };
     let out = stage.run(&mut ctx).map_err(fail)?;
+    if ctx.arms.mode == ArmMode::Replay {
+        ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
+    }
     drop(ctx);
     let wall_seconds = started.elapsed().as_secs_f64();
 
@@ -320,4 +346,12 @@ fn run_stage(
     let mut done = outcome(&record, "ran");
     done.notes = notes;
     Ok(done)
+}
+
+/// Whether two paths name the same directory (after resolving links and `..`).
+fn same_dir(a: &std::path::Path, b: &std::path::Path) -> bool {
+    match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    }
 }

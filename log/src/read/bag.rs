@@ -109,7 +109,8 @@ fn decompress(r: &Record) -> Result<Vec<u8>, String> {
         return Err(format!("chunk claims {size} uncompressed bytes, more than the {CHUNK_LIMIT} accepted"));
     }
     let compression = r.text("compression")?;
-    let mut out = Vec::with_capacity(size);
+    // Grown as data arrives, not reserved from a header that may lie.
+    let mut out = Vec::with_capacity(size.min(r.data.len().saturating_mul(16)));
     match compression.as_str() {
         "none" => out.extend_from_slice(r.data),
         "bz2" => {

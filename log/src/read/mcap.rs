@@ -9,8 +9,11 @@ use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOp
 
 use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult};
 
-/// No record of ours comes near this; a larger length is corruption.
-const RECORD_LIMIT: usize = 1 << 30;
+/// Largest record (or decompressed chunk) accepted: proportional to the file, since
+/// chunks compress at most a few hundredfold, with a floor for small files and a cap.
+fn record_limit(file_len: usize) -> usize {
+    file_len.saturating_mul(256).clamp(64 << 20, 1 << 30)
+}
 
 pub fn scan(
     bytes: &[u8],
@@ -18,7 +21,9 @@ pub fn scan(
     visit: &mut dyn FnMut(MessageRef) -> VisitResult,
 ) -> Result<ScanSummary, ReadError> {
     let mut reader = LinearReader::new_with_options(
-        LinearReaderOptions::default().with_record_length_limit(RECORD_LIMIT).with_prevalidate_chunk_crcs(true),
+        LinearReaderOptions::default()
+            .with_record_length_limit(record_limit(bytes.len()))
+            .with_prevalidate_chunk_crcs(true),
     );
     let mut schemas: BTreeMap<u16, (String, String)> = BTreeMap::new();
     let mut channels: BTreeMap<u16, ChannelInfo> = BTreeMap::new();

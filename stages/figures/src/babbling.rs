@@ -6,7 +6,7 @@ use babble_schemas::goal_space::GOALS;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, ring, span};
+use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, ring, span};
 use crate::tables::RunTables;
 
 struct Errors {
@@ -57,7 +57,7 @@ impl Draw for ErrorCurve {
     {
         let e = &self.0;
         let x_max = e.curve.last().map_or(1.0, |c| c.0).max(1.0);
-        let y_max = e.curve.iter().map(|c| c.1).fold(0.0, f64::max) * 1.1;
+        let y_max = (finite_max(e.curve.iter().map(|c| c.1)) * 1.1).max(1e-6);
         let mut chart = ChartBuilder::on(root)
             .caption("Goal babbling: mean reaching error over learning", caption(22))
             .margin(15)
@@ -112,11 +112,11 @@ impl Draw for ErrorHistograms {
     {
         let e = &self.0;
         let bin = 0.5;
-        let top = e.xc_fb.iter().chain(&e.xs_fb).fold(0.0f64, |a, b| a.max(*b));
-        let bins = ((top / bin).ceil() as usize).max(1);
+        let top = finite_max(e.xc_fb.iter().chain(&e.xs_fb).copied());
+        let bins = ((top / bin).ceil() as usize).clamp(1, 400);
         let count = |v: &[f64]| {
             let mut c = vec![0usize; bins];
-            for x in v {
+            for x in v.iter().filter(|x| x.is_finite()) {
                 c[((x / bin) as usize).min(bins - 1)] += 1;
             }
             c

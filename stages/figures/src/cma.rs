@@ -9,7 +9,7 @@ use babble_schemas::goal_babbling::XS;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, ring, span};
+use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, ring, span};
 use crate::tables::RunTables;
 
 pub struct SelectedGoals {
@@ -119,7 +119,8 @@ impl Draw for ErrorVariance {
                 .iter()
                 .flat_map(|b| (0..2).map(move |k| (b, k)))
                 .map(|(b, k)| get(b, k).0 + get(b, k).1)
-                .fold(0.0, f64::max);
+                .filter(|v| v.is_finite())
+                .fold(1e-6, f64::max);
             let (title, unit) = if p == 0 {
                 ("Reaching error of 200 postures drawn from each goal's mixture (mean ± std)", "error (cm)")
             } else {
@@ -205,7 +206,7 @@ impl Draw for CmaTrial {
     {
         let panels = root.split_evenly((2, 1));
         let gens = self.rows.last().map_or(1.0, |r| r.0);
-        let top = self.rows.iter().map(|r| r.1.max(r.3)).fold(0.0, f64::max) * 1.1;
+        let top = finite_max(self.rows.iter().map(|r| r.1.max(r.3))) * 1.1;
         let mut chart = ChartBuilder::on(&panels[0])
             .caption(format!("CMA-ES trial {} of goal {}: step size and spread", self.trial, self.goal), caption(20))
             .margin(12)
@@ -237,7 +238,7 @@ impl Draw for CmaTrial {
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .draw()?;
-        let f_top = self.rows.iter().map(|r| r.4).fold(self.f_target.unwrap_or(0.0), f64::max) * 1.1;
+        let f_top = finite_max(self.rows.iter().map(|r| r.4).chain(self.f_target)) * 1.1;
         let mut chart = ChartBuilder::on(&panels[1])
             .caption("best f = c·‖x* − x‖ per generation", caption(20))
             .margin(12)

@@ -63,7 +63,7 @@ impl Draw for Covariances {
             caption(18),
         )?;
         let panels = body.split_evenly((1, 3));
-        let limit = self.matrices.iter().flat_map(|(_, m)| m.iter()).fold(0.0f64, |x, v| x.max(v.abs()));
+        let limit = crate::render::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
         let n = self.n as f64;
         for (panel, (name, m)) in panels.iter().zip(&self.matrices) {
             let title = match name.as_str() {

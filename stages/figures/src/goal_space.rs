@@ -24,7 +24,7 @@ impl ArmGoalSpace {
     pub fn from(t: &RunTables) -> Option<Self> {
         let goals = t.get(&GOALS)?.positions();
         let reached = t.get(&POSTURES)?.positions();
-        let home = t.get(&HOME)?;
+        let home = t.get(&HOME).filter(|h| h.rows() > 0)?;
         let arm = skeleton::at(home.posture("q_home", 0)).map(|s| s.chain).unwrap_or_default();
         Some(ArmGoalSpace { reached, goals, arm })
     }

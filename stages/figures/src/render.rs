@@ -81,6 +81,11 @@ pub fn diverging(v: f64, limit: f64) -> RGBColor {
     }
 }
 
+/// The largest finite value (0 when there is none): chart bounds must be finite.
+pub fn finite_max(values: impl Iterator<Item = f64>) -> f64 {
+    values.filter(|v| v.is_finite()).fold(0.0, f64::max)
+}
+
 /// A range around `values` with a margin, never empty.
 pub fn span(values: impl Iterator<Item = f64>, margin: f64) -> std::ops::Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
