@@ -25,5 +25,5 @@ pub fn seconds_of(nanos: u64) -> f64 {
 }
 
 pub use recorder::{Log, LogError, RecordingPlant};
-pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, read_segments, segment_path};
+pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, segment_path};
 pub use replay::{ReplayPlant, ResumePlant};

@@ -173,8 +173,3 @@ pub fn log_bases(dir: &Path) -> Vec<String> {
     bases.sort();
     bases
 }
-
-/// All segments of `base` in `dir`, read in order.
-pub fn read_segments(dir: &Path, base: &str) -> Result<Vec<Recording>, RecordingError> {
-    segments(dir, base).iter().map(|p| read_recording(p)).collect()
-}

@@ -175,7 +175,8 @@ impl RosArm {
                 break;
             }
         }
-        let held = held_command(config, states.as_ref(), &poses, deadline);
+        let held =
+            held_command(config, states.as_ref(), &poses, Instant::now() + Duration::from_secs_f64(config.timeout));
         let labels = babble_arm::sim::preset::paper_muscles();
         let muscles = config
             .muscles

@@ -27,6 +27,22 @@ pub enum ArmMode {
 /// A stage's recorded logs, by base name (`arm`, `arm-3`), each base's segments in order.
 pub type Logs = BTreeMap<String, Vec<Recording>>;
 
+/// Shorter than any MCAP header: a segment the process died in before anything
+/// reached the disk.
+fn is_empty_segment(path: &Path) -> bool {
+    std::fs::metadata(path).is_ok_and(|m| m.len() < 64)
+}
+
+/// Where a resumed run of `base` records: the next free segment, or an empty one a
+/// crash left behind.
+pub fn next_segment(dir: &Path, base: &str) -> usize {
+    let on_disk = babble_log::recording::segments(dir, base);
+    match on_disk.last() {
+        Some(p) if is_empty_segment(p) => on_disk.len() - 1,
+        _ => on_disk.len(),
+    }
+}
+
 /// Read every log of a stage directory (before the stage's rerun deletes them).
 /// Torn segments are read up to their last complete message, and each recovery is
 /// reported in the returned notes.
@@ -38,7 +54,7 @@ pub fn load_logs(dir: &Path) -> Result<(Logs, Vec<String>), RunError> {
         for path in babble_log::recording::segments(dir, &base) {
             // A segment the process died in before anything reached the disk says
             // nothing: note it and go on (it is replaced by the next segment).
-            if std::fs::metadata(&path).is_ok_and(|m| m.len() < 64) {
+            if is_empty_segment(&path) {
                 notes.push(format!("{}: empty (the process ended before writing it); skipped", path.display()));
                 continue;
             }
@@ -178,12 +194,7 @@ impl StageArms {
             }
             (ArmMode::Resume, Some(segments)) => {
                 let live = self.spec.open_plant(seed)?;
-                // The next free segment; an empty one the crash left is reused.
-                let on_disk = babble_log::recording::segments(&self.dir, base);
-                let next = match on_disk.last() {
-                    Some(p) if std::fs::metadata(p).is_ok_and(|m| m.len() < 64) => on_disk.len() - 1,
-                    _ => on_disk.len(),
-                };
+                let next = next_segment(&self.dir, base);
                 let meta = self.metadata(base, next, live.info(), live.current_command());
                 let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, self.stage, &meta)?)

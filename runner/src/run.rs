@@ -12,7 +12,7 @@ use babble_stage::{Context, Progress, Stage, StageError};
 use serde::{Deserialize, Serialize};
 
 use crate::RunError;
-use crate::arms::{ArmMode, Logs, StageArms, load_logs, recorded_spec};
+use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
 use crate::pipeline::Pipeline;
 use crate::progress;
 use crate::store::{StageRecord, Store, write_json_atomic};
@@ -270,7 +270,8 @@ fn run_stage(
                     "resumed {base}: {commands} answered commands in {} segment(s) replayed, continuing on {} in {}",
                     segments.len(),
                     spec.label(),
-                    babble_log::segment_path(&store.stage_dir(name), base, segments.len()).display()
+                    babble_log::segment_path(&store.stage_dir(name), base, next_segment(&store.stage_dir(name), base))
+                        .display()
                 ));
             }
             arm_mode = ArmMode::Resume;
