@@ -5,6 +5,7 @@
 mod common;
 
 use std::io::{BufRead, BufReader};
+use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -55,8 +56,9 @@ impl Ros {
         c
     }
 
-    /// `babble sim-arm --ros`, returned once it says it is ready.
-    fn sim_arm(&self) -> Child {
+    /// `babble sim-arm --ros`, returned once it says it is ready (killed on drop, so a
+    /// failing test leaves no node behind).
+    fn sim_arm(&self) -> Node {
         let mut child = self
             .command(env!("CARGO_BIN_EXE_babble"))
             .args(["sim-arm", "--ros", "--rate", "200", "--master", &self.uri()])
@@ -67,7 +69,7 @@ impl Ros {
         let mut line = String::new();
         BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
         assert!(line.contains("ready"), "sim-arm: {line}");
-        child
+        Node(child)
     }
 
     fn output(&self, program: &str, args: &[&str]) -> String {
@@ -85,6 +87,21 @@ impl Ros {
     }
 }
 
+struct Node(Child);
+
+impl Node {
+    fn kill(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+impl Drop for Node {
+    fn drop(&mut self) {
+        self.kill();
+    }
+}
+
 impl Drop for Ros {
     fn drop(&mut self) {
         for c in &mut self.children {
@@ -94,16 +111,10 @@ impl Drop for Ros {
     }
 }
 
-fn kill(child: &mut Child, signal: &str) {
-    let _ = Command::new("kill").args([signal, &child.id().to_string()]).status();
-}
-
 #[test]
 fn sim_arm_node_is_a_ros_node_to_rostopic_and_rospy() {
     let ros = Ros::start();
-    let sim = ros.sim_arm();
-    let mut ros = ros;
-    ros.children.push(sim);
+    let _sim = ros.sim_arm();
 
     // (a) rostopic sees the arm stack's topics with their types; echo decodes a pose
     // (rostopic checks the md5sum against Debian's geometry_msgs).
@@ -136,11 +147,14 @@ fn live_smoke_over_ros_recorded_and_resumed() {
 
     // (c) the live-smoke pipeline over ROS, while rosbag records the same topics.
     let bag = dir.path().join("smoke.bag");
+    // In its own process group: `rosbag record` runs the recorder as a child, and
+    // both must get the SIGINT (as from a terminal's Ctrl-C) for the bag to be closed.
     let mut rosbag = ros
         .command("rosbag")
         .args(["record", "-O", bag.to_str().unwrap(), "/musculature/command", "/musculature/state", "/hand_pose"])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
+        .process_group(0)
         .spawn()
         .unwrap();
     std::thread::sleep(Duration::from_secs(2)); // rosbag subscribes before anything is sent
@@ -151,9 +165,14 @@ fn live_smoke_over_ros_recorded_and_resumed() {
     assert!(o.status.success(), "live-smoke over ROS failed:\n{}", String::from_utf8_lossy(&o.stderr));
     println!("live-smoke over ROS: {:.1} s", wall.as_secs_f64());
     assert!(wall < Duration::from_secs(120), "live-smoke took {wall:?}");
-    std::thread::sleep(Duration::from_millis(500));
-    kill(&mut rosbag, "-INT");
+    std::thread::sleep(Duration::from_secs(1));
+    let _ = Command::new("kill").args(["-INT", "--", &format!("-{}", rosbag.id())]).status();
     let _ = rosbag.wait();
+    // The recorder child closes the bag after its parent has gone: give it time.
+    let deadline = Instant::now() + Duration::from_secs(20);
+    while !bag.exists() && Instant::now() < deadline {
+        std::thread::sleep(Duration::from_millis(100));
+    }
     let bag = if bag.exists() { bag } else { PathBuf::from(format!("{}.active", bag.display())) };
     let ing = dir.path().join("ing");
     let o = babble(&["ingest", bag.to_str().unwrap(), "--out", ing.to_str().unwrap(), "--settle", "0.025", "--json"]);
@@ -193,8 +212,7 @@ fn live_smoke_over_ros_recorded_and_resumed() {
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
     let mut child = ros.babble_run(&out2, &[]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
     std::thread::sleep(Duration::from_secs(6));
-    sim.kill().unwrap();
-    let _ = sim.wait();
+    sim.kill();
     let status = child.wait().unwrap();
     let mut stderr = String::new();
     std::io::Read::read_to_string(child.stderr.as_mut().unwrap(), &mut stderr).unwrap();
@@ -217,8 +235,7 @@ fn live_smoke_over_ros_recorded_and_resumed() {
         let rec = babble_log::read_recording(&out2.join("goal-babbling").join(seg)).unwrap();
         assert!(rec.interactions.iter().flat_map(|i| &i.command).all(|p| (0.0..=0.4).contains(p)));
     }
-    sim.kill().unwrap();
-    let _ = sim.wait();
+    sim.kill();
 }
 
 /// A stand-in arm stack in this process whose marker misbehaves on request.
