@@ -175,7 +175,9 @@ fn live_smoke_over_ros_recorded_and_resumed() {
     }
     let bag = if bag.exists() { bag } else { PathBuf::from(format!("{}.active", bag.display())) };
     let ing = dir.path().join("ing");
-    let o = babble(&["ingest", bag.to_str().unwrap(), "--out", ing.to_str().unwrap(), "--settle", "0.025", "--json"]);
+    // The default settle time: windows end at the next command anyway, and the last
+    // command's answer may reach rosbag later than 25 ms on a loaded machine.
+    let o = babble(&["ingest", bag.to_str().unwrap(), "--out", ing.to_str().unwrap(), "--json"]);
     assert!(o.ok, "{}", o.stderr);
     let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
