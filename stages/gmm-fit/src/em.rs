@@ -6,17 +6,17 @@
 //!
 //! Numerics: each covariance is held by its Cholesky factor L (Σ = LLᵀ) and the
 //! triangular precision factor U = L⁻¹; densities are
-//! log N(x) = −½(d ln 2π + ‖U(x − μ)‖²) − Σ ln L_ii, responsibilities by log-sum-exp.
-//! The two O(N·d²) products per component and iteration — U applied to every
-//! centred sample in the E-step, the weighted scatter DᵀRD in the M-step — run as
-//! cache-blocked SIMD matrix products (`matrixmultiply`'s dgemm), as scikit-learn's
-//! run through BLAS.
+//! log N(x) = −½(d ln 2π + ‖Ux − Uμ‖²) − Σ ln L_ii, responsibilities by log-sum-exp.
+//! The two O(N·d²) products per component and iteration — U applied to every sample
+//! in the E-step, the weighted scatter in the M-step — are fused, triangular loops
+//! over feature-major data ([`crate::kernels`]), bit-identical on every CPU.
 
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
+use crate::kernels::{self, Columns};
 use crate::kmeans::kmeans_labels;
 use babble_seeds::StreamRng;
 
@@ -67,8 +67,10 @@ pub struct Gmm {
     pub covariances: Vec<f64>,
     /// Lower Cholesky factors of the covariances, P × d × d.
     chol: Vec<f64>,
-    /// Their inverses U = L⁻¹ (lower triangular), P × d × d.
+    /// Their inverses U = L⁻¹ (lower triangular), P × dp × dp, zero-padded to the
+    /// kernels' block size dp ≥ d.
     prec: Vec<f64>,
+    dp: usize,
     /// Σ_i ln L_ii per component.
     half_log_det: Vec<f64>,
 }
@@ -104,77 +106,6 @@ impl Fit {
 
 const LN_2PI: f64 = 1.837_877_066_409_345_3;
 
-/// Lower Cholesky factor of the d×d row-major `a`, or None if not positive definite.
-fn cholesky(a: &[f64], d: usize) -> Option<Vec<f64>> {
-    let mut l = vec![0.0; d * d];
-    for i in 0..d {
-        for j in 0..=i {
-            let mut s = a[i * d + j];
-            for k in 0..j {
-                s -= l[i * d + k] * l[j * d + k];
-            }
-            if i == j {
-                if s.is_nan() || s <= 0.0 || !s.is_finite() {
-                    return None;
-                }
-                l[i * d + i] = s.sqrt();
-            } else {
-                l[i * d + j] = s / l[j * d + j];
-            }
-        }
-    }
-    Some(l)
-}
-
-/// C (m×n) = alpha·A·B + beta·C for row-major A (m×k) and B (k×n) given by their
-/// strides, so transposed operands cost nothing.
-#[allow(clippy::too_many_arguments)]
-fn gemm(
-    m: usize,
-    k: usize,
-    n: usize,
-    a: &[f64],
-    a_strides: (isize, isize),
-    b: &[f64],
-    b_strides: (isize, isize),
-    c: &mut [f64],
-) {
-    assert!(a.len() >= m * k && b.len() >= k * n && c.len() >= m * n);
-    // SAFETY: the asserts above bound every index the kernel touches for these
-    // dimensions and strides (row-major or transposed views of the given slices).
-    unsafe {
-        matrixmultiply::dgemm(
-            m,
-            k,
-            n,
-            1.0,
-            a.as_ptr(),
-            a_strides.0,
-            a_strides.1,
-            b.as_ptr(),
-            b_strides.0,
-            b_strides.1,
-            0.0,
-            c.as_mut_ptr(),
-            n as isize,
-            1,
-        );
-    }
-}
-
-/// U = L⁻¹ for lower-triangular L (d×d, row-major).
-fn invert_lower(l: &[f64], d: usize) -> Vec<f64> {
-    let mut u = vec![0.0; d * d];
-    for j in 0..d {
-        u[j * d + j] = 1.0 / l[j * d + j];
-        for i in j + 1..d {
-            let s: f64 = (j..i).map(|k| l[i * d + k] * u[k * d + j]).sum();
-            u[i * d + j] = -s / l[i * d + i];
-        }
-    }
-    u
-}
-
 impl Gmm {
     pub fn components(&self) -> usize {
         self.weights.len()
@@ -182,67 +113,66 @@ impl Gmm {
 
     fn from_parts(d: usize, weights: Vec<f64>, means: Vec<f64>, covariances: Vec<f64>) -> Result<Self, GmmError> {
         let p = weights.len();
+        let dp = kernels::padded_dim(d);
         let mut chol = Vec::with_capacity(p * d * d);
-        let mut prec = Vec::with_capacity(p * d * d);
+        let mut prec = vec![0.0; p * dp * dp];
         let mut half_log_det = Vec::with_capacity(p);
+        let (mut l, mut u) = (vec![0.0; d * d], vec![0.0; d * d]);
         for k in 0..p {
-            let l =
-                cholesky(&covariances[k * d * d..(k + 1) * d * d], d).ok_or(GmmError::IllDefined { component: k })?;
+            if !kernels::cholesky(&covariances[k * d * d..(k + 1) * d * d], d, &mut l) {
+                return Err(GmmError::IllDefined { component: k });
+            }
             half_log_det.push((0..d).map(|i| l[i * d + i].ln()).sum());
-            prec.extend(invert_lower(&l, d));
-            chol.extend(l);
+            kernels::invert_lower(&l, d, &mut u);
+            for a in 0..d {
+                prec[k * dp * dp + a * dp..][..d].copy_from_slice(&u[a * d..(a + 1) * d]);
+            }
+            chol.extend_from_slice(&l);
         }
-        Ok(Gmm { d, weights, means, covariances, chol, prec, half_log_det })
+        Ok(Gmm { d, weights, means, covariances, chol, prec, dp, half_log_det })
     }
 
-    /// ln w_k + ln N(x_i | μ_k, Σ_k) for every sample i and component k, into `out` (n × P).
-    fn weighted_log_probs(&self, x: &[f64], n: usize, out: &mut [f64]) {
-        let (d, p) = (self.d, self.components());
-        let mut centred = vec![0.0; n * d];
-        let mut y = vec![0.0; n * d];
+    /// ln w_k + ln N(x_i | μ_k, Σ_k) for every (padded) sample i and component k, into
+    /// `out` (P rows of np).
+    fn weighted_log_probs(&self, x: &Columns, out: &mut [f64]) {
+        let (d, dp, p) = (self.d, self.dp, self.components());
+        let mut means = vec![0.0; p * dp];
         for k in 0..p {
-            let mu = &self.means[k * d..(k + 1) * d];
-            for (c, xv) in centred.chunks_exact_mut(d).zip(x.chunks_exact(d)) {
-                for ((cv, a), m) in c.iter_mut().zip(xv).zip(mu) {
-                    *cv = a - m;
-                }
-            }
-            // Y = D·Uᵀ: row i is U·(x_i − μ_k).
-            let u = &self.prec[k * d * d..(k + 1) * d * d];
-            gemm(n, d, d, &centred, (d as isize, 1), u, (1, d as isize), &mut y);
-            let base = self.weights[k].ln() - 0.5 * d as f64 * LN_2PI - self.half_log_det[k];
-            for (i, row) in y.chunks_exact(d).enumerate() {
-                out[i * p + k] = base - 0.5 * row.iter().map(|v| v * v).sum::<f64>();
-            }
+            means[k * dp..k * dp + d].copy_from_slice(&self.means[k * d..(k + 1) * d]);
         }
+        let bases: Vec<f64> =
+            (0..p).map(|k| self.weights[k].ln() - 0.5 * d as f64 * LN_2PI - self.half_log_det[k]).collect();
+        kernels::weighted_log_densities(x, &self.prec, &means, &bases, out);
+    }
+
+    /// Responsibilities (P rows of np, zero for the padding) and the mean log-likelihood.
+    fn e_step(&self, x: &Columns, resp: &mut [f64], lse: &mut [f64]) -> f64 {
+        let (n, np) = (x.n, x.np);
+        self.weighted_log_probs(x, resp);
+        kernels::normalise(resp, self.components(), np, lse);
+        for row in resp.chunks_exact_mut(np) {
+            row[n..].fill(0.0);
+        }
+        lse[..n].iter().sum::<f64>() / n as f64
+    }
+
+    fn score_columns(&self, x: &Columns) -> Vec<f64> {
+        let mut lp = vec![0.0; self.components() * x.np];
+        let mut lse = vec![0.0; x.np];
+        self.weighted_log_probs(x, &mut lp);
+        kernels::normalise(&mut lp, self.components(), x.np, &mut lse);
+        lse.truncate(x.n);
+        lse
     }
 
     /// Per-sample log-likelihoods of the `n` rows of `x`.
     pub fn score_samples(&self, x: &[f64], n: usize) -> Vec<f64> {
-        let p = self.components();
-        let mut lp = vec![0.0; n * p];
-        self.weighted_log_probs(x, n, &mut lp);
-        lp.chunks_exact(p).map(log_sum_exp).collect()
+        self.score_columns(&Columns::from_rows(x, n, self.d))
     }
 
     /// Mean log-likelihood.
     pub fn score(&self, x: &[f64], n: usize) -> f64 {
         self.score_samples(x, n).iter().sum::<f64>() / n as f64
-    }
-
-    /// E-step: responsibilities (n × P, row-major) and the mean log-likelihood.
-    fn e_step(&self, x: &[f64], n: usize, resp: &mut [f64]) -> f64 {
-        let p = self.components();
-        self.weighted_log_probs(x, n, resp);
-        let mut total = 0.0;
-        for r in resp.chunks_exact_mut(p) {
-            let lse = log_sum_exp(r);
-            for v in r.iter_mut() {
-                *v = (*v - lse).exp();
-            }
-            total += lse;
-        }
-        total / n as f64
     }
 
     /// `count` draws, each clamped into [lo, hi]; returns them (row-major) and, per
@@ -279,63 +209,51 @@ impl Gmm {
     }
 }
 
-fn log_sum_exp(v: &[f64]) -> f64 {
-    let m = v.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-    if m == f64::NEG_INFINITY {
-        return m;
-    }
-    m + v.iter().map(|a| (a - m).exp()).sum::<f64>().ln()
+/// A component's responsibilities below this fraction of its total are left out of
+/// its scatter (Σ_k). Dropping them perturbs Σ_k by less than n·1e-30 relative (times
+/// the dropped samples' squared Mahalanobis distance, which their tiny responsibility
+/// bounds), far below double rounding; in 24-D mixtures they are most of the samples,
+/// so the scatter, the M-step's O(N·d²) part, does a fraction of the dense work.
+const NEGLIGIBLE: f64 = 1e-30;
+
+/// Buffers the M-step reuses across iterations.
+#[derive(Default)]
+struct Scratch {
+    kept: Vec<u32>,
+    w: Vec<f64>,
 }
 
-/// M-step from responsibilities.
-fn m_step(x: &[f64], n: usize, d: usize, resp: &[f64], p: usize, reg: f64) -> Result<Gmm, GmmError> {
-    let mut nk = vec![10.0 * f64::EPSILON; p];
-    for i in 0..n {
-        for k in 0..p {
-            nk[k] += resp[i * p + k];
-        }
-    }
+/// M-step from responsibilities (P rows of np, zero for the padding).
+fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) -> Result<Gmm, GmmError> {
+    let (d, dp) = (x.d, x.dp);
+    let mut nk = vec![0.0; p];
     let mut means = vec![0.0; p * d];
-    for i in 0..n {
-        let xi = &x[i * d..(i + 1) * d];
-        for k in 0..p {
-            let r = resp[i * p + k];
-            if r == 0.0 {
-                continue;
-            }
-            for (m, v) in means[k * d..(k + 1) * d].iter_mut().zip(xi) {
-                *m += r * v;
-            }
-        }
-    }
-    for k in 0..p {
-        for m in &mut means[k * d..(k + 1) * d] {
-            *m /= nk[k];
-        }
-    }
     let mut cov = vec![0.0; p * d * d];
-    let mut w = vec![0.0; n * d];
-    for k in 0..p {
-        let mu = &means[k * d..(k + 1) * d];
-        // W = √r ∘ (X − μ), then Σ = WᵀW / N_k + reg·I.
-        for (i, (wr, xr)) in w.chunks_exact_mut(d).zip(x.chunks_exact(d)).enumerate() {
-            let s = resp[i * p + k].sqrt();
-            for ((wv, a), m) in wr.iter_mut().zip(xr).zip(mu) {
-                *wv = s * (a - m);
-            }
+    let mut sums = vec![0.0; p * dp];
+    let mut scatter = vec![0.0; dp * dp];
+    kernels::weighted_sums(x, resp, &mut nk, &mut sums);
+    for (k, r) in resp.chunks_exact(x.np).enumerate() {
+        nk[k] += 10.0 * f64::EPSILON;
+        let mu = &mut sums[k * dp..(k + 1) * dp];
+        for s in mu.iter_mut() {
+            *s /= nk[k];
         }
+        means[k * d..(k + 1) * d].copy_from_slice(&mu[..d]);
+        let cutoff = NEGLIGIBLE * nk[k];
+        scratch.kept.clear();
+        scratch.kept.extend((0..x.n as u32).filter(|&i| r[i as usize] >= cutoff));
+        // Σ = Σ_i r_i (x_i − μ)(x_i − μ)ᵀ / N_k + reg·I, from the lower triangle.
+        kernels::weighted_scatter(x, r, &scratch.kept, mu, &mut scatter, &mut scratch.w);
         let c = &mut cov[k * d * d..(k + 1) * d * d];
-        gemm(d, n, d, &w, (1, d as isize), &w, (d as isize, 1), c);
         for a in 0..d {
             for b in 0..=a {
-                // Symmetrise exactly: the product's two triangles may differ in the last bit.
-                let v = 0.5 * (c[a * d + b] + c[b * d + a]) / nk[k] + if a == b { reg } else { 0.0 };
+                let v = scatter[a * dp + b] / nk[k] + if a == b { reg } else { 0.0 };
                 c[a * d + b] = v;
                 c[b * d + a] = v;
             }
         }
     }
-    let weights = nk.iter().map(|v| v / n as f64).collect();
+    let weights = nk.iter().map(|v| v / x.n as f64).collect();
     Gmm::from_parts(d, weights, means, cov)
 }
 
@@ -348,35 +266,41 @@ pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRn
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
         return Err(GmmError::NotFinite { row: i / d });
     }
+    let cols = Columns::from_rows(x, n, d);
+    let np = cols.np;
     let mut best: Option<Fit> = None;
+    let mut lse = vec![0.0; np];
+    let mut scratch = Scratch::default();
     for _ in 0..params.n_init.max(1) {
-        let mut resp = vec![0.0; n * p];
+        let mut resp = vec![0.0; p * np];
         match params.init {
             Init::Kmeans => {
-                for (i, l) in kmeans_labels(x, n, d, p, rng).into_iter().enumerate() {
-                    resp[i * p + l] = 1.0;
+                for (i, l) in kmeans_labels(&cols, p, rng).into_iter().enumerate() {
+                    resp[l * np + i] = 1.0;
                 }
             }
             Init::Random => {
+                let mut row = vec![0.0; p];
                 for i in 0..n {
-                    let row = &mut resp[i * p..(i + 1) * p];
                     for v in row.iter_mut() {
                         *v = rng.random_range(0.0..1.0);
                     }
                     let s: f64 = row.iter().sum();
-                    row.iter_mut().for_each(|v| *v /= s);
+                    for (k, v) in row.iter().enumerate() {
+                        resp[k * np + i] = v / s;
+                    }
                 }
             }
         }
-        let mut gmm = m_step(x, n, d, &resp, p, params.reg_covar)?;
+        let mut gmm = m_step(&cols, &resp, p, params.reg_covar, &mut scratch)?;
         let mut lower = f64::NEG_INFINITY;
         let mut converged = false;
         let mut iterations = 0;
         let mut history = Vec::new();
         for it in 1..=params.max_iter {
             let prev = lower;
-            lower = gmm.e_step(x, n, &mut resp);
-            gmm = m_step(x, n, d, &resp, p, params.reg_covar)?;
+            lower = gmm.e_step(&cols, &mut resp, &mut lse);
+            gmm = m_step(&cols, &resp, p, params.reg_covar, &mut scratch)?;
             history.push(lower);
             iterations = it;
             if (lower - prev).abs() < params.tol {
@@ -384,7 +308,7 @@ pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRn
                 break;
             }
         }
-        let log_likelihood = gmm.score(x, n);
+        let log_likelihood = gmm.score_columns(&cols).iter().sum::<f64>() / n as f64;
         let candidate = Fit { gmm, lower_bound: lower, log_likelihood, iterations, converged, history };
         if best.as_ref().is_none_or(|b| candidate.lower_bound > b.lower_bound) {
             best = Some(candidate);

@@ -5,69 +5,77 @@
 
 use rand::RngExt;
 
+use crate::kernels::{Columns, nearest, sq_dists};
 use babble_seeds::StreamRng;
 
-fn sqdist(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
-}
-
-/// Cluster labels of the `n` rows (`d` columns, row-major) of `x` into `k` clusters.
-pub fn kmeans_labels(x: &[f64], n: usize, d: usize, k: usize, rng: &mut StreamRng) -> Vec<usize> {
-    let row = |i: usize| &x[i * d..(i + 1) * d];
+/// Cluster labels of the `n` samples of `x` into `k` clusters.
+pub fn kmeans_labels(x: &Columns, k: usize, rng: &mut StreamRng) -> Vec<usize> {
+    let (n, d, dp, np) = (x.n, x.d, x.dp, x.np);
+    let point = |i: usize| -> Vec<f64> { (0..dp).map(|b| x.data[b * np + i]).collect() };
     // k-means++ (greedy): each new centre is the best of a few D²-weighted candidates.
-    let mut centres: Vec<Vec<f64>> = vec![row(rng.random_range(0..n)).to_vec()];
-    let mut closest: Vec<f64> = (0..n).map(|i| sqdist(row(i), &centres[0])).collect();
+    let mut centres = point(rng.random_range(0..n));
+    let mut dist = vec![0.0; np];
+    sq_dists(x, &centres, 1, &mut dist);
+    let mut closest = dist[..n].to_vec();
     let trials = 2 + (k as f64).ln().floor() as usize;
-    while centres.len() < k {
+    for _ in 1..k {
         let total: f64 = closest.iter().sum();
-        let mut best: Option<(f64, usize, Vec<f64>)> = None;
-        for _ in 0..trials {
-            let pick = if total > 0.0 {
-                let mut r = rng.random_range(0.0..total);
-                let mut chosen = n - 1;
-                for (i, c) in closest.iter().enumerate() {
-                    if r < *c {
-                        chosen = i;
-                        break;
+        let picks: Vec<usize> = (0..trials)
+            .map(|_| {
+                if total > 0.0 {
+                    let mut r = rng.random_range(0.0..total);
+                    for (i, c) in closest.iter().enumerate() {
+                        if r < *c {
+                            return i;
+                        }
+                        r -= c;
                     }
-                    r -= c;
+                    n - 1
+                } else {
+                    rng.random_range(0..n)
                 }
-                chosen
-            } else {
-                rng.random_range(0..n)
-            };
-            let candidate: Vec<f64> = (0..n).map(|i| closest[i].min(sqdist(row(i), row(pick)))).collect();
-            let potential: f64 = candidate.iter().sum();
-            if best.as_ref().is_none_or(|b| potential < b.0) {
-                best = Some((potential, pick, candidate));
+            })
+            .collect();
+        // All the candidates' distances in one pass over the data.
+        let candidates: Vec<f64> = picks.iter().flat_map(|&i| point(i)).collect();
+        let mut dists = vec![0.0; trials * np];
+        sq_dists(x, &candidates, trials, &mut dists);
+        let mut best: Option<(f64, usize)> = None;
+        for t in 0..trials {
+            let potential: f64 = closest.iter().zip(&dists[t * np..]).map(|(c, v)| c.min(*v)).sum();
+            if best.is_none_or(|b| potential < b.0) {
+                best = Some((potential, t));
             }
         }
-        let (_, pick, candidate) = best.expect("at least one trial");
-        centres.push(row(pick).to_vec());
-        closest = candidate;
+        let (_, t) = best.expect("at least one trial");
+        for (c, v) in closest.iter_mut().zip(&dists[t * np..]) {
+            *c = c.min(*v);
+        }
+        centres.extend_from_slice(&candidates[t * dp..(t + 1) * dp]);
     }
     // Lloyd.
-    let mean_var = {
-        let mut v = 0.0;
-        for j in 0..d {
-            let m = (0..n).map(|i| x[i * d + j]).sum::<f64>() / n as f64;
-            v += (0..n).map(|i| (x[i * d + j] - m).powi(2)).sum::<f64>() / n as f64;
-        }
-        v / d as f64
-    };
+    let mean_var = (0..d)
+        .map(|b| {
+            let row = &x.row(b)[..n];
+            let m = row.iter().sum::<f64>() / n as f64;
+            row.iter().map(|v| (v - m).powi(2)).sum::<f64>() / n as f64
+        })
+        .sum::<f64>()
+        / d as f64;
     let tol = 1e-4 * mean_var;
-    let mut labels = vec![0usize; n];
+    let mut labels = vec![0usize; np];
+    let mut sums = vec![0.0; k * dp];
+    let mut counts = vec![0usize; k];
     for _ in 0..300 {
-        for (i, l) in labels.iter_mut().enumerate() {
-            let r = row(i);
-            *l = (0..k).min_by(|&a, &b| sqdist(r, &centres[a]).total_cmp(&sqdist(r, &centres[b]))).expect("k ≥ 1");
-        }
-        let mut sums = vec![vec![0.0; d]; k];
-        let mut counts = vec![0usize; k];
-        for (i, &l) in labels.iter().enumerate() {
+        nearest(x, &centres, k, &mut labels, &mut dist);
+        sums.fill(0.0);
+        counts.fill(0);
+        for &l in &labels[..n] {
             counts[l] += 1;
-            for (s, v) in sums[l].iter_mut().zip(row(i)) {
-                *s += v;
+        }
+        for b in 0..d {
+            for (&l, v) in labels[..n].iter().zip(x.row(b)) {
+                sums[l * dp + b] += v;
             }
         }
         let mut shift = 0.0;
@@ -75,17 +83,17 @@ pub fn kmeans_labels(x: &[f64], n: usize, d: usize, k: usize, rng: &mut StreamRn
             if counts[c] == 0 {
                 continue; // an empty cluster keeps its centre
             }
-            let new: Vec<f64> = sums[c].iter().map(|s| s / counts[c] as f64).collect();
-            shift += sqdist(&new, &centres[c]);
-            centres[c] = new;
+            for b in 0..d {
+                let new = sums[c * dp + b] / counts[c] as f64;
+                shift += (new - centres[c * dp + b]).powi(2);
+                centres[c * dp + b] = new;
+            }
         }
         if shift <= tol {
             break;
         }
     }
-    for (i, l) in labels.iter_mut().enumerate() {
-        let r = row(i);
-        *l = (0..k).min_by(|&a, &b| sqdist(r, &centres[a]).total_cmp(&sqdist(r, &centres[b]))).expect("k ≥ 1");
-    }
+    nearest(x, &centres, k, &mut labels, &mut dist);
+    labels.truncate(n);
     labels
 }

@@ -8,6 +8,7 @@
 
 pub mod em;
 mod evaluate;
+pub mod kernels;
 pub mod kmeans;
 mod stage;
 pub mod sweep;
