@@ -4,7 +4,9 @@ Usage: python tests/peers/gmm_vs_sklearn.py path/to/babble [RUN_DIR]
 Installs scikit-learn when missing. Data sets: 24-D three-component mixtures in
 [0, 0.4] with N = 200, 1000, 5000, and (with RUN_DIR) the largest Q_x and Q_cma of a
 run's cma-babbling stage. For each: P = 1..10, full covariances, sklearn single-threaded
-against `babble gmm` with 1 and 2 threads; prints the chosen P, BIC per P, the chosen
+against `babble gmm` with 1 and 2 threads (best of three runs each on the N = 200 and
+1000 sets, where the speed targets apply; babble must give the same fits every run and on
+either thread count); prints the chosen P, BIC per P, the chosen
 fit's mean log-likelihood and the wall times with ratios. Exits non-zero when babble's
 results disagree on a synthetic data set: a different chosen P, or a log-likelihood
 more than 1e-3 below sklearn's. On a run's real Q_x/Q_cma the same comparison is
@@ -68,26 +70,36 @@ if run_dir is not None:
         datasets.append((f"{label} goal {biggest} N={len(x)}", write(f"{table}_{biggest}", x), 10))
 
 
-def sklearn_sweep(x, n_init):
-    out = []
-    with threadpool_limits(1):
-        start = time.perf_counter()
-        for p in range(1, P_MAX + 1):
-            if p > len(x):
-                out.append(None)
-                continue
-            g = GaussianMixture(p, covariance_type="full", random_state=0, n_init=n_init).fit(x)
-            out.append((g.bic(x), g.score(x)))
-        seconds = time.perf_counter() - start
-    return out, seconds
+def sklearn_sweep(x, n_init, repeats):
+    """The sweep's results and its best wall time over `repeats` runs."""
+    best = float("inf")
+    for _ in range(repeats):
+        out = []
+        with threadpool_limits(1):
+            start = time.perf_counter()
+            for p in range(1, P_MAX + 1):
+                if p > len(x):
+                    out.append(None)
+                    continue
+                g = GaussianMixture(p, covariance_type="full", random_state=0, n_init=n_init).fit(x)
+                out.append((g.bic(x), g.score(x)))
+            best = min(best, time.perf_counter() - start)
+    return out, best
 
 
-def babble_sweep(path, threads, n_init):
-    r = json.loads(subprocess.run([babble, "gmm", str(path), "--column", "q", "--components", f"1..{P_MAX}",
-                                   "--n-init", str(n_init), "--threads", str(threads), "--json"],
-                                  check=True, capture_output=True, text=True).stdout)
-    fits = {f["components"]: f for f in r["fits"]}
-    return fits, r["chosen"], r["seconds"]
+def babble_sweep(path, threads, n_init, repeats):
+    """As sklearn_sweep; every repeat must give the same fits (babble is deterministic)."""
+    best, first = float("inf"), None
+    for _ in range(repeats):
+        r = json.loads(subprocess.run([babble, "gmm", str(path), "--column", "q", "--components", f"1..{P_MAX}",
+                                       "--n-init", str(n_init), "--threads", str(threads), "--json"],
+                                      check=True, capture_output=True, text=True).stdout)
+        if first is not None and r["fits"] != first["fits"]:
+            sys.exit(f"{path}: babble gmm gave different fits on a rerun with {threads} threads")
+        first = first or r
+        best = min(best, r["seconds"])
+    fits = {f["components"]: f for f in first["fits"]}
+    return fits, first["chosen"], best
 
 
 failures, disagreements, speed = [], [], []
@@ -96,9 +108,14 @@ print(f"{'data set':<28} {'P sk':>4} {'P bb':>4} {'ll sklearn':>11} {'ll babble'
 details = []
 for label, path, n_init in datasets:
     x = pq.read_table(path).column("q").combine_chunks().flatten().to_numpy().reshape(-1, 24)
-    sk, sk_s = sklearn_sweep(x, n_init)
-    fits, chosen, b1 = babble_sweep(path, 1, n_init)
-    _, _, b2 = babble_sweep(path, 2, n_init)
+    # Best of three runs where the speed targets apply, so one slow run on a shared
+    # machine does not decide the ratio; once elsewhere.
+    repeats = 3 if label.startswith("mixture") and "N=5000" not in label else 1
+    sk, sk_s = sklearn_sweep(x, n_init, repeats)
+    fits, chosen, b1 = babble_sweep(path, 1, n_init, repeats)
+    fits2, chosen2, b2 = babble_sweep(path, 2, n_init, repeats)
+    if fits2 != fits or chosen2 != chosen:
+        failures.append(f"{label}: babble's fits differ between 1 and 2 threads")
     sk_bic = [s[0] if s else np.inf for s in sk]
     sk_p = int(np.argmin(sk_bic)) + 1
     ll_sk, ll_bb = sk[sk_p - 1][1], fits[sk_p]["log_likelihood"]
