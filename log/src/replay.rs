@@ -105,7 +105,11 @@ impl Plant for ReplayPlant {
                 .iter()
                 .zip(command)
                 .position(|(a, b)| a.to_bits() != b.to_bits())
-                .map(|i| format!(" (first difference at {})", self.info.muscles.get(i).map_or("?", |m| &m.name)))
+                .map(|i| {
+                    // In full: the six-decimal lists below may look the same.
+                    let name = self.info.muscles.get(i).map_or("?", |m| &m.name);
+                    format!(" (first difference at {name}: {:?} sent, {:?} recorded)", command[i], recorded.command[i])
+                })
                 .unwrap_or_default();
             return Err(ArmError::Replay(format!(
                 "{}: command {step} differs from the recorded one{muscle}: the stage sent {}, the log has {}; \
