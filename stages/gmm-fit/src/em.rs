@@ -217,10 +217,17 @@ impl Gmm {
 const NEGLIGIBLE: f64 = 1e-30;
 
 /// Buffers the M-step reuses across iterations.
-#[derive(Default)]
 struct Scratch {
+    /// The fraction of N_k below which a responsibility is left out of Σ_k.
+    negligible: f64,
     kept: Vec<u32>,
     w: Vec<f64>,
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Scratch { negligible: NEGLIGIBLE, kept: Vec::new(), w: Vec::new() }
+    }
 }
 
 /// M-step from responsibilities (P rows of np, zero for the padding).
@@ -239,7 +246,7 @@ fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) 
             *s /= nk[k];
         }
         means[k * d..(k + 1) * d].copy_from_slice(&mu[..d]);
-        let cutoff = NEGLIGIBLE * nk[k];
+        let cutoff = scratch.negligible * nk[k];
         scratch.kept.clear();
         scratch.kept.extend((0..x.n as u32).filter(|&i| r[i as usize] >= cutoff));
         // Σ = Σ_i r_i (x_i − μ)(x_i − μ)ᵀ / N_k + reg·I, from the lower triangle.
@@ -366,6 +373,28 @@ mod tests {
         centres.sort_by(f64::total_cmp);
         assert!((centres[0] - 0.1).abs() < 0.005 && (centres[1] - 0.3).abs() < 0.005, "{centres:?}");
         assert!((two.weights[0] - 0.5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn leaving_out_negligible_responsibilities_changes_nothing_measurable() {
+        let mut rng = babble_seeds::stream!(6, "gmm-test");
+        let (n, d) = (600, 24);
+        let mut x = gaussian_data(&mut rng, 200, &[0.1; 24], 0.01);
+        x.extend(gaussian_data(&mut rng, 200, &[0.2; 24], 0.02));
+        x.extend(gaussian_data(&mut rng, 200, &[0.3; 24], 0.005));
+        let cols = Columns::from_rows(&x, n, d);
+        // Responsibilities from a three-component fit: most are far below 1e-30·N_k.
+        let f = fit(&x, n, d, &GmmParams::new(3), &mut rng).unwrap();
+        let (mut resp, mut lse) = (vec![0.0; 3 * cols.np], vec![0.0; cols.np]);
+        f.gmm.e_step(&cols, &mut resp, &mut lse);
+        let tiny = resp.iter().filter(|&&r| r > 0.0 && r < 1e-30).count();
+        assert!(tiny > 300, "only {tiny} negligible responsibilities: the test shows nothing");
+        let sparse = m_step(&cols, &resp, 3, 1e-6, &mut Scratch::default()).unwrap();
+        let dense = m_step(&cols, &resp, 3, 1e-6, &mut Scratch { negligible: 0.0, ..Scratch::default() }).unwrap();
+        assert_eq!(sparse.means, dense.means, "the means use every sample either way");
+        for (a, b) in sparse.covariances.iter().zip(&dense.covariances) {
+            assert!((a - b).abs() <= 1e-15 * b.abs().max(1e-6), "{a} against {b}");
+        }
     }
 
     #[test]

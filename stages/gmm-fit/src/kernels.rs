@@ -790,6 +790,44 @@ mod tests {
         }
     }
 
+    proptest! {
+        #[test]
+        fn cholesky_and_inverse_reconstruct(d in 1usize..30, seed in 0u64..1000, ridge in 1e-6f64..1.0) {
+            let b = lower(d, d, seed);
+            // A = B·Bᵀ + ridge·I is symmetric positive definite.
+            let a: Vec<f64> = (0..d * d)
+                .map(|e| {
+                    let (i, j) = (e / d, e % d);
+                    (0..d).map(|k| b[i * d + k] * b[j * d + k]).sum::<f64>() + if i == j { ridge } else { 0.0 }
+                })
+                .collect();
+            let (mut l, mut u) = (vec![0.0; d * d], vec![0.0; d * d]);
+            prop_assert!(cholesky(&a, d, &mut l));
+            invert_lower(&l, d, &mut u);
+            let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            for i in 0..d {
+                for j in 0..d {
+                    let llt: f64 = (0..d).map(|k| l[i * d + k] * l[j * d + k]).sum();
+                    prop_assert!((llt - a[i * d + j]).abs() <= 1e-12 * scale, "LLᵀ ≠ A at ({i},{j})");
+                    let ul: f64 = (0..d).map(|k| u[i * d + k] * l[k * d + j]).sum();
+                    let want = if i == j { 1.0 } else { 0.0 };
+                    prop_assert!((ul - want).abs() <= 1e-9 * (1.0 + scale / ridge), "UL ≠ I at ({i},{j}): {ul}");
+                    if j > i {
+                        prop_assert!(l[i * d + j] == 0.0 && u[i * d + j] == 0.0);
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn cholesky_refuses_what_is_not_positive_definite() {
+        let mut l = vec![0.0; 4];
+        assert!(!cholesky(&[1.0, 2.0, 2.0, 1.0], 2, &mut l));
+        assert!(!cholesky(&[1.0, f64::NAN, f64::NAN, 1.0], 2, &mut l));
+        assert!(!cholesky(&[0.0, 0.0, 0.0, 1.0], 2, &mut l));
+    }
+
     #[test]
     fn exp_edges() {
         assert_eq!(exp_nonpositive(0.0), 1.0);
