@@ -1,8 +1,9 @@
 //! The model-selection sweep: P = 1..P_max, n_init restarts each, every (P, init)
 //! an independent task with its own derived random stream, so the result is the same
-//! however the tasks are scheduled (rayon, 1 or many threads).
+//! however the tasks are scheduled (rayon's pool, 1 or many threads).
 
-use rayon::prelude::*;
+use std::sync::OnceLock;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::em::{Fit, GmmError, GmmParams, fit};
 
@@ -26,15 +27,30 @@ pub fn sweep(datasets: &[Dataset<'_>], p_max: usize, base: &GmmParams, seed: u64
     let inits = base.n_init.max(1);
     let tasks: Vec<(usize, usize, usize)> =
         (0..datasets.len()).flat_map(|s| (1..=p_max).flat_map(move |p| (0..inits).map(move |i| (s, p, i)))).collect();
-    let results: Vec<Result<Fit, GmmError>> = tasks
-        .par_iter()
-        .map(|&(s, p, i)| {
-            let ds = &datasets[s];
-            let params = GmmParams { components: p, n_init: 1, ..*base };
-            let mut rng = babble_seeds::stream!(seed, "gmm", ds.key, p as u64, i as u64);
-            fit(ds.x, ds.n, ds.d, &params, &mut rng)
-        })
-        .collect();
+    let run = |(s, p, i): (usize, usize, usize)| {
+        let ds = &datasets[s];
+        let params = GmmParams { components: p, n_init: 1, ..*base };
+        let mut rng = babble_seeds::stream!(seed, "gmm", ds.key, p as u64, i as u64);
+        fit(ds.x, ds.n, ds.d, &params, &mut rng)
+    };
+    // Largest first (cost ∝ P·N), each worker taking the next task when it is free:
+    // splitting the task list in halves, as a parallel iterator does, can leave one
+    // thread finishing the biggest fits alone. Who runs a task never changes its result.
+    let mut order: Vec<usize> = (0..tasks.len()).collect();
+    order.sort_by_key(|&t| std::cmp::Reverse(tasks[t].1 * datasets[tasks[t].0].n));
+    let next = AtomicUsize::new(0);
+    let slots: Vec<OnceLock<Result<Fit, GmmError>>> = tasks.iter().map(|_| OnceLock::new()).collect();
+    rayon::scope(|scope| {
+        for _ in 0..rayon::current_num_threads().min(tasks.len()) {
+            scope.spawn(|_| {
+                while let Some(&t) = order.get(next.fetch_add(1, Ordering::Relaxed)) {
+                    // Each slot is set once, by the one worker that drew its index.
+                    let _ = slots[t].set(run(tasks[t]));
+                }
+            });
+        }
+    });
+    let results = slots.into_iter().map(|slot| slot.into_inner().expect("every task ran"));
     let mut out: Vec<Vec<Selection>> = (0..datasets.len()).map(|_| Vec::new()).collect();
     let mut it = tasks.into_iter().zip(results);
     for (s, per) in out.iter_mut().enumerate() {
