@@ -9,7 +9,8 @@
 //! log N(x) = −½(d ln 2π + ‖Ux − Uμ‖²) − Σ ln L_ii, responsibilities by log-sum-exp.
 //! The two O(N·d²) products per component and iteration — U applied to every sample
 //! in the E-step, the weighted scatter in the M-step — are fused, triangular loops
-//! over feature-major data ([`crate::kernels`]), bit-identical on every CPU.
+//! over feature-major data ([`crate::kernels`]), whose bits do not depend on the
+//! CPU's instruction set.
 
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};

@@ -12,7 +12,8 @@
 //! operations, whatever the register blocking: `mul_add` (IEEE fused, so the same
 //! bits with or without hardware FMA) and sums over samples split into [`LANES`]
 //! partial sums combined in a fixed tree. The AVX-512, AVX2 and baseline builds of
-//! each kernel therefore give bit-identical results (tested below), on any machine.
+//! each kernel therefore give bit-identical results (tested below), so a fit does not
+//! depend on the CPU's instruction set; only `ln` comes from the system's libm.
 
 // The kernels index lanes, rows and groups by position on purpose: written as
 // fixed-count index loops over small arrays, LLVM turns them into SIMD registers.
@@ -250,9 +251,9 @@ const EXP_TAYLOR: [f64; 13] = [
 
 /// e^x for x ≤ 0, within 2 ulp, written so it vectorises (no table, no branch):
 /// x = k ln 2 + r with |r| ≤ ln 2 / 2, e^r by its degree-12 Taylor polynomial
-/// (truncation < 2e-16 relative), 2^k assembled in the exponent bits. Results
-/// below 2⁻¹⁰²² are flushed to zero: as responsibilities they are below any weight
-/// the M-step can resolve.
+/// (truncation < 2e-16 relative), 2^k assembled in the exponent bits. For x < −708
+/// (results below about 3e-308, the bottom of the normal range) it returns zero: as
+/// responsibilities such values are below anything the M-step can resolve.
 pub fn exp_nonpositive(x: f64) -> f64 {
     V::splat(x).exp_nonpositive().0[0]
 }
