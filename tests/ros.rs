@@ -306,8 +306,10 @@ fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_la
     let mut arm = RosArm::connect(&config).unwrap();
     let q = vec![0.25; 24];
     let o = arm.apply(&q).unwrap();
-    assert_eq!(o.x, [0.2, -0.1, -0.3]);
-    assert_eq!(o.q, vec![0.2; 24]);
+    // Means over the window: how many poses it caught varies, and so does the last bit.
+    let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-12);
+    assert!(close(&o.x, &[0.2, -0.1, -0.3]), "{:?}", o.x);
+    assert!(close(&o.q, &[0.2; 24]), "{:?}", o.q);
     mode.store(1, Ordering::SeqCst);
     assert!(matches!(arm.apply(&[0.3; 24]), Err(ArmError::MarkerLost { .. })), "a NaN marker is a lost marker");
     mode.store(2, Ordering::SeqCst);

@@ -105,7 +105,7 @@ impl Columns {
     pub fn from_rows(x: &[f64], n: usize, d: usize) -> Self {
         assert_eq!(x.len(), n * d);
         let mut np = n.div_ceil(BLOCK) * BLOCK;
-        if np.is_multiple_of(256) {
+        if np > 0 && np.is_multiple_of(256) {
             // A row stride of a multiple of 2 KiB maps a sample block's rows onto a few
             // L1 sets, which then evict each other; one more block spreads them out.
             np += BLOCK;
