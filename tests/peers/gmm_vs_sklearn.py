@@ -12,7 +12,8 @@ results disagree on a synthetic data set: a different chosen P, or a log-likelih
 more than 1e-3 below sklearn's. On a run's real Q_x/Q_cma the same comparison is
 printed: there the larger P have more parameters than samples (24-D full covariances:
 324 per component), EM's optimum depends on the k-means seeds, and the two libraries'
-seeds differ. The speed targets (at N = 200 and 1000: 5x faster on one thread, 8x on two)
+seeds differ; to show how much, each library's chosen P is also printed for seeds 1
+and 2 (scikit-learn's own choice moves between seeds there). The speed targets (at N = 200 and 1000: 5x faster on one thread, 8x on two)
 are printed as met or missed; speed is measured here, not asserted.
 """
 import json
@@ -70,7 +71,7 @@ if run_dir is not None:
         datasets.append((f"{label} goal {biggest} N={len(x)}", write(f"{table}_{biggest}", x), 10))
 
 
-def sklearn_sweep(x, n_init, repeats):
+def sklearn_sweep(x, n_init, repeats, seed=0):
     """The sweep's results and its best wall time over `repeats` runs."""
     best = float("inf")
     for _ in range(repeats):
@@ -81,18 +82,19 @@ def sklearn_sweep(x, n_init, repeats):
                 if p > len(x):
                     out.append(None)
                     continue
-                g = GaussianMixture(p, covariance_type="full", random_state=0, n_init=n_init).fit(x)
+                g = GaussianMixture(p, covariance_type="full", random_state=seed, n_init=n_init).fit(x)
                 out.append((g.bic(x), g.score(x)))
             best = min(best, time.perf_counter() - start)
     return out, best
 
 
-def babble_sweep(path, threads, n_init, repeats):
+def babble_sweep(path, threads, n_init, repeats, seed=0):
     """As sklearn_sweep; every repeat must give the same fits (babble is deterministic)."""
     best, first = float("inf"), None
     for _ in range(repeats):
         r = json.loads(subprocess.run([babble, "gmm", str(path), "--column", "q", "--components", f"1..{P_MAX}",
-                                       "--n-init", str(n_init), "--threads", str(threads), "--json"],
+                                       "--n-init", str(n_init), "--threads", str(threads), "--seed", str(seed),
+                                       "--json"],
                                       check=True, capture_output=True, text=True).stdout)
         if first is not None and r["fits"] != first["fits"]:
             sys.exit(f"{path}: babble gmm gave different fits on a rerun with {threads} threads")
@@ -100,6 +102,11 @@ def babble_sweep(path, threads, n_init, repeats):
         best = min(best, r["seconds"])
     fits = {f["components"]: f for f in first["fits"]}
     return fits, first["chosen"], best
+
+
+def best_p(sweep):
+    """The lowest-BIC P of an sklearn sweep (None where P > N)."""
+    return int(np.argmin([s[0] if s else np.inf for s in sweep])) + 1
 
 
 failures, disagreements, speed = [], [], []
@@ -117,7 +124,7 @@ for label, path, n_init in datasets:
     if fits2 != fits or chosen2 != chosen:
         failures.append(f"{label}: babble's fits differ between 1 and 2 threads")
     sk_bic = [s[0] if s else np.inf for s in sk]
-    sk_p = int(np.argmin(sk_bic)) + 1
+    sk_p = best_p(sk)
     ll_sk, ll_bb = sk[sk_p - 1][1], fits[sk_p]["log_likelihood"]
     r1, r2 = sk_s / b1, sk_s / b2
     print(f"{label:<28} {sk_p:>4} {chosen:>4} {ll_sk:>11.5f} {ll_bb:>11.5f} {sk_s:>9.3f} {b1:>9.3f} {r1:>6.1f} {b2:>9.3f} {r2:>6.1f}")
@@ -127,6 +134,11 @@ for label, path, n_init in datasets:
         problems.append(f"{label}: babble chose P = {chosen}, sklearn P = {sk_p}")
     if ll_bb < ll_sk - 1e-3:
         problems.append(f"{label}: log-likelihood {ll_bb:.5f} below sklearn's {ll_sk:.5f} at P = {sk_p}")
+    if not label.startswith("mixture"):
+        # How stable is the choice at all? Each library with two more seeds.
+        sk_ps = [sk_p] + [best_p(sklearn_sweep(x, n_init, 1, seed)[0]) for seed in (1, 2)]
+        bb_ps = [chosen] + [babble_sweep(path, 2, n_init, 1, seed)[1] for seed in (1, 2)]
+        disagreements.append(f"{label}: chosen P with seeds 0, 1, 2: sklearn {sk_ps}, babble {bb_ps}")
     if label.startswith("mixture") and ("N=200" in label or "N=1000" in label):
         speed.append(f"{label}: {r1:.1f}x on one thread (target 5x: {'met' if r1 >= 5 else 'MISSED'}), "
                      f"{r2:.1f}x on two (target 8x: {'met' if r2 >= 8 else 'MISSED'})")
