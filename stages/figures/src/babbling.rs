@@ -6,7 +6,7 @@ use babble_schemas::goal_space::GOALS;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, ring, span};
+use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
 
 struct Errors {
@@ -87,12 +87,7 @@ impl Draw for ErrorCurve {
                 .label(format!("{label}: {m:.2} cm"))
                 .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .label_font(caption(15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, 15, SeriesLabelPosition::MiddleRight)?;
         Ok(())
     }
 }
@@ -148,12 +143,7 @@ impl Draw for ErrorHistograms {
                 .label(label)
                 .legend(move |(x, y)| Rectangle::new([(x - 6, y - 6), (x + 6, y + 6)], colour.filled()));
         }
-        chart
-            .configure_series_labels()
-            .label_font(caption(15))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, 15, SeriesLabelPosition::MiddleRight)?;
         Ok(())
     }
 }
@@ -203,12 +193,7 @@ impl Draw for Prototypes {
                 .draw_series(self.xs.iter().map(|p| Circle::new((p[a], p[b]), 4, BASELINE.filled())))?
                 .label(format!("X_S ({} goals inside S)", self.xs.len()))
                 .legend(|(x, y)| Circle::new((x, y), 4, BASELINE.filled()));
-            chart
-                .configure_series_labels()
-                .label_font(caption(13))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
         }
         Ok(())
     }

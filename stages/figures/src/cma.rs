@@ -9,7 +9,7 @@ use babble_schemas::goal_babbling::XS;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, ring, span};
+use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
 
 pub struct SelectedGoals {
@@ -157,13 +157,7 @@ impl Draw for ErrorVariance {
                     ErrorBar::new_vertical(i as f64 + off, (m - s).max(0.0), m, m + s, BLACK.stroke_width(1), 6)
                 }))?;
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperLeft)
-                .label_font(caption(13))
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .draw()?;
+            legend(&mut chart, 13, SeriesLabelPosition::UpperLeft)?;
         }
         Ok(())
     }
@@ -232,12 +226,7 @@ impl Draw for CmaTrial {
                 .label(label)
                 .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .label_font(caption(13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
         let f_top = finite_max(self.rows.iter().map(|r| r.4).chain(self.f_target)) * 1.1;
         let mut chart = ChartBuilder::on(&panels[1])
             .caption("best f = c·‖x* − x‖ per generation", caption(20))
@@ -262,12 +251,7 @@ impl Draw for CmaTrial {
                 .label(format!("f* = {f}"))
                 .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED.stroke_width(2)));
         }
-        chart
-            .configure_series_labels()
-            .label_font(caption(13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()?;
+        legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
         Ok(())
     }
 }

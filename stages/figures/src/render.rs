@@ -54,6 +54,25 @@ pub fn caption(size: u32) -> (&'static str, u32) {
     (FONT, size)
 }
 
+/// The series legend every chart uses: labels at `size` on translucent white, framed.
+pub fn legend<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    size: u32,
+    position: SeriesLabelPosition,
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font(caption(size))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
 /// Baseline (goal babbling) and CMA-ES, everywhere.
 pub const BASELINE: RGBColor = RGBColor(70, 110, 200);
 pub const CMA: RGBColor = RGBColor(220, 90, 40);
