@@ -155,6 +155,13 @@ impl Node {
         &self.inner.api
     }
 
+    /// registerPublisher / registerSubscriber: this node's name, the topic, its type
+    /// and this node's API.
+    fn register(&self, method: &str, topic: &str, ty: &MsgType) -> Result<Value, RosError> {
+        let (name, api) = (self.inner.name.as_str(), self.inner.api.as_str());
+        self.master_call(method, vec![Value::from(name), Value::from(topic), Value::from(ty.name), Value::from(api)])
+    }
+
     fn master_call(&self, method: &str, params: Vec<Value>) -> Result<Value, RosError> {
         let master = self.inner.master.clone();
         let v = xmlrpc::call(&master, method, &params, self.inner.timeout)
@@ -194,15 +201,7 @@ impl Node {
             }
         });
         self.inner.pubs.lock().expect("no panics under the lock").insert(topic.into(), state.clone());
-        self.master_call(
-            "registerPublisher",
-            vec![
-                Value::from(self.inner.name.as_str()),
-                Value::from(topic),
-                Value::from(ty.name),
-                Value::from(self.inner.api.as_str()),
-            ],
-        )?;
+        self.register("registerPublisher", topic, ty)?;
         Ok(Publisher { state })
     }
 
@@ -217,15 +216,7 @@ impl Node {
             live: live.clone(),
         });
         self.inner.subs.lock().expect("no panics under the lock").insert(topic.into(), state.clone());
-        let publishers = self.master_call(
-            "registerSubscriber",
-            vec![
-                Value::from(self.inner.name.as_str()),
-                Value::from(topic),
-                Value::from(ty.name),
-                Value::from(self.inner.api.as_str()),
-            ],
-        )?;
+        let publishers = self.register("registerSubscriber", topic, ty)?;
         connect_publishers(&self.inner, &state, &publishers);
         Ok(Subscription { rx, live })
     }
