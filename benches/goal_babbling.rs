@@ -32,7 +32,7 @@ fn main() {
         s["prototypes"],
         s["curve"].as_array().unwrap().last().unwrap()["mean_m"].as_f64().unwrap() * 100.0,
         s["xc_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
-        s["xs_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
+        report.stages[2].summary["xs_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
     );
     println!("goal-babbling + outlier-cut rerun: {secs:.2} s wall");
     let _ = std::fs::remove_dir_all(&dir);

@@ -32,7 +32,7 @@ fn cma_babbling_reaches_f_target_and_widens_the_motor_variance() {
     let (q, _) =
         babble_schemas::read_table(&out.join("cma-babbling/q_cma.parquet"), &babble_schemas::cma_babbling::QCMA)
             .unwrap();
-    assert!(q.rows() > 0 && q.f64("error").iter().all(|e| *e < 0.02));
+    assert!(q.rows() > 0 && q.get(babble_schemas::cma_babbling::qcma::ERROR).unwrap().iter().all(|e| *e < 0.02));
 }
 
 #[test]
@@ -53,8 +53,8 @@ fn queries_by_id_and_by_coordinates_and_rejects_unknown_goals() {
     let xs = first["stages"][2]["summary"]["goals_xs"].as_u64().unwrap();
     assert!(xs > 2);
     let (g, _) =
-        babble_schemas::read_table(&out.join("outlier-cut/goals.parquet"), &babble_schemas::goal_babbling::XS).unwrap();
-    let id = g.u32("goal")[1];
+        babble_schemas::read_table(&out.join("outlier-cut/goals.parquet"), &babble_schemas::outlier_cut::XS).unwrap();
+    let id = g.get(babble_schemas::outlier_cut::xs::GOAL).unwrap()[1];
     let mut args = small.to_vec();
     let goals = format!("cma-babbling.goals=[{id}]");
     let positions = "cma-babbling.positions=[[0.15, -0.2, -0.22]]".to_string();

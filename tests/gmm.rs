@@ -23,7 +23,7 @@ fn the_pipeline_compares_baseline_and_cma_mixtures() {
     assert!(paper * 2 > compared, "{paper}/{compared}");
     let (fits, _) = babble_schemas::read_table(&out.join("gmm-fit/fits.parquet"), &babble_schemas::gmm::FITS).unwrap();
     assert_eq!(fits.rows(), 10 * 2 * 10, "goal × data set × P");
-    assert_eq!(fits.bool("chosen").iter().filter(|c| **c).count(), 20, "one chosen P per goal and data set");
+    assert_eq!(fits.get(babble_schemas::gmm::fits::CHOSEN).unwrap().iter().filter(|c| **c).count(), 20, "one chosen P per goal and data set");
     let (draws, _) =
         babble_schemas::read_table(&out.join("gmm-fit/samples.parquet"), &babble_schemas::gmm::DRAWS).unwrap();
     assert_eq!(draws.rows(), 20 * 200);

@@ -17,10 +17,10 @@ fn the_paper_relations_hold_on_the_simulated_arm() {
     let gb = summary(&report, "goal-babbling");
     let cut = summary(&report, "outlier-cut");
     let curve: Vec<f64> = gb["curve"].as_array().unwrap().iter().map(|c| c["mean_m"].as_f64().unwrap()).collect();
-    let (xc, xs) = (gb["goals_xc"].as_u64().unwrap(), gb["goals_xs"].as_u64().unwrap());
+    let (xc, xs) = (gb["goals_xc"].as_u64().unwrap(), cut["goals_xs"].as_u64().unwrap());
     let xc_fb = gb["xc_feedback"]["mean_m"].as_f64().unwrap();
-    let xs_fb = gb["xs_feedback"]["mean_m"].as_f64().unwrap();
-    let xs_open = gb["xs_open_loop"]["mean_m"].as_f64().unwrap();
+    let xs_fb = cut["xs_feedback"]["mean_m"].as_f64().unwrap();
+    let xs_open = cut["xs_open_loop"]["mean_m"].as_f64().unwrap();
     let robot_h = gb["robot_time_s"].as_f64().unwrap() / 3600.0;
     println!("|X_C| = {xc}, |X_S| = {xs} (paper: 179, 94)");
     println!(
@@ -38,8 +38,8 @@ fn the_paper_relations_hold_on_the_simulated_arm() {
     assert_eq!(curve.len(), 6, "checkpoints 0, 4000, …, 20000");
     assert!(curve[1] < 0.6 * curve[0], "{curve:?}");
     assert!(curve[5] < curve[1], "{curve:?}");
-    // The cut removes a large share of X_C (paper: about half), and agrees with outlier-cut.
-    assert_eq!(cut["goals_xs"], gb["goals_xs"]);
+    // The cut removes a large share of X_C (paper: about half).
+    assert_eq!(cut["goals_xc"], gb["goals_xc"]);
     let removed = 1.0 - xs as f64 / xc as f64;
     assert!((0.25..=0.75).contains(&removed), "removed share {removed}");
     // X_S with feedback beats X_C with feedback, within a small multiple of D ≈ 1.2 cm.

@@ -4,6 +4,9 @@
 
 mod common;
 
+use babble_schemas::goal_space::postures as pc;
+use babble_schemas::ingest::samples as ic;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -40,13 +43,13 @@ fn check_rows(out: &Path, expected: &serde_json::Value, label: &str) {
     assert!(!rows.is_empty());
     let f = |v: &serde_json::Value| v.as_f64().unwrap();
     for (i, r) in rows.iter().enumerate() {
-        assert!((table.f64("t")[i] - f(&r["t"])).abs() < 1e-9, "{label}: t of row {i}");
+        assert!((table.get(ic::T).unwrap()[i] - f(&r["t"])).abs() < 1e-9, "{label}: t of row {i}");
         let qc: Vec<f64> = r["q_command"].as_array().unwrap().iter().map(f).collect();
         let q: Vec<f64> = r["q"].as_array().unwrap().iter().map(f).collect();
-        assert_eq!(table.posture("q_command", i), qc.as_slice(), "{label}: q_command of row {i}");
-        assert_eq!(table.posture("q", i), q.as_slice(), "{label}: q of row {i}");
+        assert_eq!(table.get(ic::Q_COMMAND).unwrap().row(i), qc.as_slice(), "{label}: q_command of row {i}");
+        assert_eq!(table.get(ic::Q).unwrap().row(i), q.as_slice(), "{label}: q of row {i}");
         let x: Vec<f64> = r["x"].as_array().unwrap().iter().map(f).collect();
-        assert_eq!(table.positions()[i].to_vec(), x, "{label}: x of row {i}");
+        assert_eq!(table.points(ic::X, ic::Y, ic::Z).unwrap()[i].to_vec(), x, "{label}: x of row {i}");
     }
 }
 
@@ -120,9 +123,9 @@ fn a_stage_log_ingests_to_the_stage_table() {
             .unwrap();
     // Every posture's final command is an ingested row with the same measured q and x.
     let rows: Vec<(Vec<f64>, [f64; 3])> =
-        (0..ing.rows()).map(|i| (ing.posture("q", i).to_vec(), ing.positions()[i])).collect();
+        (0..ing.rows()).map(|i| (ing.get(ic::Q).unwrap().row(i).to_vec(), ing.points(ic::X, ic::Y, ic::Z).unwrap()[i])).collect();
     for i in 0..postures.rows() {
-        let want = (postures.posture("q", i).to_vec(), postures.positions()[i]);
+        let want = (postures.get(pc::Q).unwrap().row(i).to_vec(), postures.points(pc::X, pc::Y, pc::Z).unwrap()[i]);
         assert!(rows.contains(&want), "posture {i} not among the ingested rows");
     }
 }

@@ -1,3 +1,4 @@
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use anyhow::{Result, bail};
@@ -12,13 +13,26 @@ pub struct FiguresArgs {
     /// Where to write the figures (default: RUN/figures).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Draw KIND's tables from instance NAME (e.g. gmm-fit=gmm-fit-b); by default each
+    /// kind's canonical instance, RUN/<kind>/. Repeatable.
+    #[arg(long = "instance", value_name = "KIND=NAME", value_parser = parse_instance)]
+    instances: Vec<(String, String)>,
+}
+
+fn parse_instance(s: &str) -> Result<(String, String), String> {
+    let (k, n) = s.split_once('=').ok_or_else(|| format!("{s}: give KIND=NAME, e.g. gmm-fit=gmm-fit-b"))?;
+    if k.is_empty() || n.is_empty() {
+        return Err(format!("{s}: give KIND=NAME, e.g. gmm-fit=gmm-fit-b"));
+    }
+    Ok((k.to_string(), n.to_string()))
 }
 
 pub fn run(args: FiguresArgs) -> Result<()> {
     if !args.run.is_dir() {
         bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
     }
-    let tables = RunTables::load(&args.run, &inputs()).map_err(anyhow::Error::msg)?;
+    let instances: BTreeMap<String, String> = args.instances.iter().cloned().collect();
+    let tables = RunTables::load(&args.run, &inputs(), &instances).map_err(anyhow::Error::msg)?;
     if tables.is_empty() {
         bail!(
             "{}: no stage tables found (expected <stage>/<table>.parquet); run a pipeline into it first",
@@ -41,6 +55,9 @@ pub fn run(args: FiguresArgs) -> Result<()> {
 #[derive(Args)]
 pub struct ReportArgs {
     run: PathBuf,
+    /// Report KIND from instance NAME (e.g. gmm-fit=gmm-fit-b). Repeatable.
+    #[arg(long = "instance", value_name = "KIND=NAME", value_parser = parse_instance)]
+    instances: Vec<(String, String)>,
     /// Print the JSON on stdout too.
     #[arg(long)]
     json: bool,
@@ -50,18 +67,18 @@ pub fn report(args: ReportArgs) -> Result<()> {
     if !args.run.is_dir() {
         bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
     }
-    let tables = RunTables::load(&args.run, &inputs()).map_err(anyhow::Error::msg)?;
+    let instances: BTreeMap<String, String> = args.instances.iter().cloned().collect();
+    let tables = RunTables::load(&args.run, &inputs(), &instances).map_err(anyhow::Error::msg)?;
     if tables.is_empty() {
         bail!("{}: no stage tables found; run a pipeline into it first", args.run.display());
     }
     let (figures, _) = render_all(&tables, &args.run.join("figures")).map_err(anyhow::Error::msg)?;
-    let report = babble_figures::report::build(&args.run, &tables, &figures);
+    let report = babble_figures::report::build(&args.run, &tables, &figures, &instances)?;
     let md = args.run.join("report.md");
     let js = args.run.join("report.json");
     let json = serde_json::to_string_pretty(&report)?;
-    std::fs::write(&md, babble_figures::report::markdown(&report))
-        .map_err(|e| anyhow::anyhow!("{}: {e}", md.display()))?;
-    std::fs::write(&js, &json).map_err(|e| anyhow::anyhow!("{}: {e}", js.display()))?;
+    babble_schemas::write_atomic(&md, babble_figures::report::markdown(&report).as_bytes())?;
+    babble_schemas::write_atomic(&js, json.as_bytes())?;
     if args.json {
         println!("{json}");
     } else {

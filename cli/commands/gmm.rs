@@ -3,9 +3,10 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use babble_gmm_fit::em::{GmmParams, Init};
-use babble_gmm_fit::sweep::{Dataset, chosen, sweep};
+use babble_gmm_fit::sweep::fit_range;
 use babble_gmm_fit::tables::{FitRow, components_table, fits_table};
-use babble_schemas::{BABBLE_VERSION, Provenance, canonical_json, file_hash, read_matrix, sha256_hex, write_table};
+use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
+use babble_schemas::{Origin, file_hash, read_matrix};
 use clap::Args;
 
 /// Fit Gaussian mixtures P = a..b to any Parquet table with a posture column (or float
@@ -82,11 +83,8 @@ pub fn run(args: GmmArgs) -> Result<()> {
         init,
     };
     let start = Instant::now();
-    let all = sweep(&[Dataset { key: 0, x: &x, n, d }], hi, &base, args.seed);
+    let (selections, best) = fit_range(&x, n, d, lo, hi, &base, args.seed);
     let seconds = start.elapsed().as_secs_f64();
-    let selections: Vec<_> =
-        all.into_iter().next().expect("one data set").into_iter().filter(|s| s.components >= lo).collect();
-    let best = chosen(&selections, n);
     let label = args.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     let rows: Vec<FitRow> = selections
         .iter()
@@ -94,23 +92,20 @@ pub fn run(args: GmmArgs) -> Result<()> {
         .map(|(i, s)| FitRow { goal: 0, dataset: label.clone(), selection: s, chosen: Some(i) == best, samples: n })
         .collect();
     if let Some(dir) = &args.out {
-        let config = canonical_json(&serde_json::json!({
-            "column": args.column, "components": [lo, hi], "n_init": args.n_init, "reg_covar": args.reg_covar,
-            "tol": args.tol, "max_iter": args.max_iter, "init": args.init,
-        }));
-        let provenance = |table: &str, width: usize| Provenance {
-            table: table.into(),
-            stage: "gmm-fit".into(),
-            config: config.clone(),
-            config_hash: sha256_hex(config.as_bytes()),
-            inputs: [(args.input.display().to_string(), input_hash.clone())].into(),
-            seed: args.seed,
-            version: BABBLE_VERSION.into(),
-            n_muscles: width,
-            arm: String::new(),
-        };
-        write_table(&dir.join("fits.parquet"), &fits_table(&rows)?, &provenance("fits", 0))?;
-        write_table(&dir.join("components.parquet"), &components_table(&rows, d)?, &provenance("components", d))?;
+        // A command, not a stage instance: labelled as what it is; its tables follow the
+        // contracts of `gmm-table`, the stage kind that does the same within a pipeline.
+        let mut origin = Origin::new(
+            "babble gmm",
+            "gmm-table",
+            &serde_json::json!({
+                "column": args.column, "components": [lo, hi], "n_init": args.n_init, "reg_covar": args.reg_covar,
+                "tol": args.tol, "max_iter": args.max_iter, "init": args.init,
+            }),
+        );
+        origin.inputs = [(args.input.display().to_string(), input_hash)].into();
+        origin.seed = args.seed;
+        origin.write(dir, &fits_table(&TABLE_FITS, &rows)?)?;
+        origin.write(dir, &components_table(&TABLE_COMPONENTS, &rows, d)?)?;
     }
     let table: Vec<serde_json::Value> = rows
         .iter()

@@ -133,7 +133,7 @@ pub struct StageArms {
     pub mode: ArmMode,
     /// The arm the stage talks to: the configured one, or the recorded one when replaying.
     pub spec: ArmSpec,
-    pub stage: &'static str,
+    pub stage: String,
     /// Where this run's logs go.
     pub dir: PathBuf,
     pub logs: Logs,
@@ -169,7 +169,7 @@ impl StageArms {
         let meta = self.metadata(base, segment, plant.info(), plant.current_command());
         let path = segment_path(&self.dir, base, segment);
         let recorded =
-            RecordingPlant::new(plant, &path, self.stage, &meta).map_err(|e| ArmError::Recording(e.to_string()))?;
+            RecordingPlant::new(plant, &path, &self.stage, &meta).map_err(|e| ArmError::Recording(e.to_string()))?;
         Ok(Box::new(recorded))
     }
 
@@ -197,7 +197,7 @@ impl StageArms {
                 let next = next_segment(&self.dir, base);
                 let meta = self.metadata(base, next, live.info(), live.current_command());
                 let path = segment_path(&self.dir, base, next);
-                Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, self.stage, &meta)?)
+                Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, &self.stage, &meta)?)
             }
             (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant(seed)?, base, 0)?,
         };

@@ -5,7 +5,8 @@ use std::path::Path;
 
 use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, open_plant};
 use babble_ros::{RosArm, RosConfig};
-use babble_stage::Stage;
+use babble_schemas::TableSchema;
+use babble_stage::{Stage, StageKind};
 use serde::{Deserialize, Serialize};
 
 use crate::RunError;
@@ -104,22 +105,64 @@ impl ArmSpec {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct PipelineFile {
-    /// Pipeline seed; every stage's seed is derived from it and the stage's name.
+    /// Pipeline seed; every stage's seed is derived from it and the instance's name.
     seed: u64,
     #[serde(default)]
     arm: ArmSpec,
+    /// `[stages.NAME]` tables in file order (ties of the execution order follow it).
     #[serde(default)]
-    stages: BTreeMap<String, toml::Value>,
+    stages: toml::Table,
 }
 
-/// A parsed and fully validated pipeline: every stage built from its config.
+/// One `[stages.NAME]` of a pipeline: an instance of a stage kind, built from its
+/// configuration, with every input contract bound to the instance that produces it.
+pub struct Instance {
+    pub name: String,
+    pub kind: &'static StageKind,
+    pub stage: Box<dyn Stage>,
+    /// Each input contract and the instance it is read from, in the stage's input order.
+    pub bindings: Vec<(&'static TableSchema, String)>,
+}
+
+impl Instance {
+    /// The instance an input contract is read from.
+    pub fn producer(&self, schema: &TableSchema) -> Option<&str> {
+        self.bindings.iter().find(|(s, _)| s.kind == schema.kind && s.name == schema.name).map(|(_, p)| p.as_str())
+    }
+}
+
+/// A parsed and fully validated pipeline: every instance built from its config, every
+/// input bound, the order derived, the arm checked — before anything moves.
 pub struct Pipeline {
     pub seed: u64,
     pub arm: ArmSpec,
-    /// Stages in execution order.
-    pub stages: Vec<Box<dyn Stage>>,
+    /// Instances in execution order (topological over the bindings; ties in file order).
+    pub instances: Vec<Instance>,
     /// SHA-256 of the file as given plus the overrides.
     pub source_hash: String,
+}
+
+/// What is wrong with a pipeline's stage graph; each names the instance and the table.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum GraphError {
+    #[error("[stages.{instance}]: unknown stage kind `{kind}`; valid kinds: {}", known.join(", "))]
+    UnknownKind { instance: String, kind: String, known: Vec<&'static str> },
+    #[error("[stages.{instance}]: `{name}` is not a valid instance name; use lower-case letters, digits, `-` and `_`")]
+    BadName { instance: String, name: String },
+    #[error(
+        "[stages.{instance}] reads `{table}`, but no instance of kind `{kind}` is in the pipeline; add [stages.{kind}]"
+    )]
+    MissingProducer { instance: String, table: String, kind: String },
+    #[error(
+        "[stages.{instance}] reads `{table}`, which instances {} produce; bind one with \
+         [stages.{instance}.inputs] \"{table}\" = \"NAME\"",
+        candidates.iter().map(|c| format!("`{c}`")).collect::<Vec<_>>().join(", ")
+    )]
+    Ambiguous { instance: String, table: String, candidates: Vec<String> },
+    #[error("[stages.{instance}.inputs] \"{table}\" = \"{target}\": {why}")]
+    BadBinding { instance: String, table: String, target: String, why: String },
+    #[error("the stages form a cycle: {}", instances.join(" → "))]
+    Cycle { instances: Vec<String> },
 }
 
 impl Pipeline {
@@ -131,29 +174,161 @@ impl Pipeline {
 
     pub fn parse(text: &str, origin: &str, sets: &[String]) -> Result<Self, RunError> {
         let bad = |msg: String| RunError::Pipeline(format!("{origin}: {msg}"));
+        let graph = |error: GraphError| RunError::Graph { origin: origin.to_string(), error };
         let mut file: PipelineFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
         for set in sets {
             apply_set(&mut file, set).map_err(bad)?;
         }
-        let known: Vec<&str> = registry::KINDS.iter().map(|k| k.name).collect();
-        if let Some(name) = file.stages.keys().find(|n| !known.contains(&n.as_str())) {
-            return Err(bad(format!("unknown stage `{name}`; valid stages: {}", known.join(", "))));
-        }
         // Check the arm now, before any stage moves it.
         file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
-        let mut stages = Vec::new();
-        for kind in registry::KINDS {
-            if let Some(value) = file.stages.get(kind.name) {
-                let json = serde_json::to_value(value).map_err(|e| bad(e.to_string()))?;
-                stages.push((kind.build)(json).map_err(bad)?);
-            }
-        }
-        if stages.is_empty() {
+        if file.stages.is_empty() {
             return Err(bad(format!(
-                "no stages; add a table such as [stages.goal-space] (valid: {})",
-                known.join(", ")
+                "no stages; add a table such as [stages.goal-space] (valid kinds: {})",
+                registry::names().join(", ")
             )));
         }
+        struct Declared {
+            name: String,
+            kind: &'static StageKind,
+            stage: Box<dyn Stage>,
+            explicit: BTreeMap<String, String>,
+        }
+        let mut declared = Vec::new();
+        for (name, value) in &file.stages {
+            if name.is_empty() || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_')
+            {
+                return Err(graph(GraphError::BadName { instance: name.clone(), name: name.clone() }));
+            }
+            let mut table = value
+                .as_table()
+                .cloned()
+                .ok_or_else(|| bad(format!("[stages.{name}] must be a table of the stage's settings")))?;
+            let kind_name = match table.remove("kind") {
+                None => name.clone(),
+                Some(toml::Value::String(k)) => k,
+                Some(other) => return Err(bad(format!("[stages.{name}] kind = {other}: give the kind as a string"))),
+            };
+            let kind = registry::find(&kind_name).ok_or_else(|| {
+                graph(GraphError::UnknownKind { instance: name.clone(), kind: kind_name.clone(), known: registry::names() })
+            })?;
+            let mut explicit = BTreeMap::new();
+            if let Some(inputs) = table.remove("inputs") {
+                let inputs = inputs.as_table().ok_or_else(|| {
+                    bad(format!("[stages.{name}.inputs] must map contracts to instances, e.g. \"gmm-fit/fits\" = \"gmm-fit-b\""))
+                })?;
+                for (contract, target) in inputs {
+                    let target = target.as_str().ok_or_else(|| {
+                        bad(format!("[stages.{name}.inputs] \"{contract}\" = {target}: give an instance name as a string"))
+                    })?;
+                    explicit.insert(contract.clone(), target.to_string());
+                }
+            }
+            let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
+            let stage = (kind.build)(json).map_err(|e| bad(format!("[stages.{name}] {e}")))?;
+            if let Some(out) = stage.outputs().iter().find(|s| s.kind != kind.name) {
+                return Err(bad(format!(
+                    "[stages.{name}]: kind `{}` declares output `{}` of another kind (a bug in the stage kind)",
+                    kind.name,
+                    out.id()
+                )));
+            }
+            declared.push(Declared { name: name.clone(), kind, stage, explicit });
+        }
+
+        // Bind every input contract to the instance producing it.
+        let kinds: Vec<(&str, &str)> = declared.iter().map(|d| (d.name.as_str(), d.kind.name)).collect();
+        let mut bound: Vec<Vec<(&'static TableSchema, String)>> = Vec::new();
+        for d in &declared {
+            let inputs = d.stage.inputs();
+            for (contract, target) in &d.explicit {
+                if !inputs.iter().any(|s| &s.id() == contract) {
+                    return Err(graph(GraphError::BadBinding {
+                        instance: d.name.clone(),
+                        table: contract.clone(),
+                        target: target.clone(),
+                        why: format!(
+                            "kind `{}` does not read `{contract}`; it reads {}",
+                            d.kind.name,
+                            inputs.iter().map(|s| format!("`{}`", s.id())).collect::<Vec<_>>().join(", ")
+                        ),
+                    }));
+                }
+            }
+            let mut bindings = Vec::new();
+            for schema in inputs {
+                let id = schema.id();
+                let producer = if let Some(target) = d.explicit.get(&id) {
+                    match kinds.iter().find(|(n, _)| n == target) {
+                        None => {
+                            return Err(graph(GraphError::BadBinding {
+                                instance: d.name.clone(),
+                                table: id,
+                                target: target.clone(),
+                                why: format!(
+                                    "no instance `{target}` in the pipeline; its instances: {}",
+                                    kinds.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
+                                ),
+                            }));
+                        }
+                        Some((_, k)) if *k != schema.kind => {
+                            return Err(graph(GraphError::BadBinding {
+                                instance: d.name.clone(),
+                                table: id,
+                                target: target.clone(),
+                                why: format!("`{target}` is of kind `{k}`, which does not write it"),
+                            }));
+                        }
+                        Some((n, _)) => n.to_string(),
+                    }
+                } else if kinds.iter().any(|(n, k)| *n == schema.kind && *k == schema.kind) {
+                    schema.kind.to_string()
+                } else {
+                    let candidates: Vec<String> =
+                        kinds.iter().filter(|(_, k)| *k == schema.kind).map(|(n, _)| n.to_string()).collect();
+                    match candidates.len() {
+                        0 => {
+                            return Err(graph(GraphError::MissingProducer {
+                                instance: d.name.clone(),
+                                table: id,
+                                kind: schema.kind.to_string(),
+                            }));
+                        }
+                        1 => candidates[0].clone(),
+                        _ => return Err(graph(GraphError::Ambiguous { instance: d.name.clone(), table: id, candidates })),
+                    }
+                };
+                bindings.push((schema, producer));
+            }
+            bound.push(bindings);
+        }
+
+        // Execution order: each instance after its producers; ties in file order.
+        let index = |name: &str| declared.iter().position(|d| d.name == name).expect("bound to a declared instance");
+        let deps: Vec<Vec<usize>> = bound.iter().map(|b| b.iter().map(|(_, p)| index(p)).collect()).collect();
+        let mut placed = vec![false; declared.len()];
+        let mut order = Vec::with_capacity(declared.len());
+        while order.len() < declared.len() {
+            let next = (0..declared.len()).find(|&i| !placed[i] && deps[i].iter().all(|&d| placed[d]));
+            match next {
+                Some(i) => {
+                    placed[i] = true;
+                    order.push(i);
+                }
+                None => {
+                    return Err(graph(GraphError::Cycle { instances: cycle(&deps, &placed, &declared.iter().map(|d| d.name.clone()).collect::<Vec<_>>()) }));
+                }
+            }
+        }
+        let mut slots: Vec<Option<(Declared, Vec<(&'static TableSchema, String)>)>> =
+            declared.into_iter().zip(bound).map(Some).collect();
+        let instances = order
+            .into_iter()
+            .map(|i| {
+                let (d, bindings) = slots[i].take().expect("each placed once");
+                Instance { name: d.name, kind: d.kind, stage: d.stage, bindings }
+            })
+            .collect();
+
         let mut hashed = text.to_string();
         for s in sets {
             hashed.push('\n');
@@ -162,18 +337,68 @@ impl Pipeline {
         Ok(Pipeline {
             seed: file.seed,
             arm: file.arm,
-            stages,
+            instances,
             source_hash: babble_schemas::sha256_hex(hashed.as_bytes()),
         })
     }
 
-    pub fn stage_names(&self) -> Vec<&'static str> {
-        self.stages.iter().map(|s| s.name()).collect()
+    pub fn instance_names(&self) -> Vec<&str> {
+        self.instances.iter().map(|s| s.name.as_str()).collect()
+    }
+
+    pub fn instance(&self, name: &str) -> Option<&Instance> {
+        self.instances.iter().find(|i| i.name == name)
+    }
+
+    /// `name` and every instance that reads, directly or not, what it writes.
+    pub fn downstream<'a>(&'a self, name: &'a str) -> Vec<&'a str> {
+        let mut out = vec![name];
+        for i in &self.instances {
+            if i.bindings.iter().any(|(_, p)| out.contains(&p.as_str())) && !out.contains(&i.name.as_str()) {
+                out.push(&i.name);
+            }
+        }
+        out
+    }
+
+    /// Every instance `name` reads from, directly or not.
+    pub fn upstream<'a>(&'a self, name: &'a str) -> Vec<&'a str> {
+        let mut out: Vec<&str> = Vec::new();
+        let mut todo = vec![name];
+        while let Some(n) = todo.pop() {
+            if let Some(i) = self.instance(n) {
+                for (_, p) in &i.bindings {
+                    if !out.contains(&p.as_str()) {
+                        out.push(p);
+                        todo.push(p);
+                    }
+                }
+            }
+        }
+        out
     }
 }
 
-/// `--set stage.key=value` (or `arm.key=value`, `seed=value`): the value is read as
-/// TOML (numbers, booleans, arrays), or taken as a string when it is not TOML.
+/// One cycle among the unplaced instances, for the message: follow unplaced
+/// producers until a name repeats.
+fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> {
+    let start = (0..deps.len()).find(|&i| !placed[i]).expect("something is unplaced");
+    let mut path = vec![start];
+    loop {
+        let at = *path.last().expect("non-empty");
+        let next = deps[at].iter().copied().find(|&d| !placed[d]).expect("an unplaced instance waits on another");
+        if let Some(pos) = path.iter().position(|&p| p == next) {
+            let mut c: Vec<String> = path[pos..].iter().rev().map(|&i| names[i].clone()).collect();
+            c.push(names[next].clone());
+            return c;
+        }
+        path.push(next);
+    }
+}
+
+/// `--set NAME.key=value` (or `arm.key=value`, `seed=value`): the value is read as
+/// TOML (numbers, booleans, arrays), or taken as a string when it is not TOML. NAME is
+/// an instance of the pipeline, or a stage kind, which adds its canonical instance.
 fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
     let (path, raw) = set.split_once('=').ok_or_else(|| format!("--set {set}: expected stage.key=value"))?;
     let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
@@ -194,9 +419,13 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
             file.arm = arm.try_into().map_err(|e: toml::de::Error| format!("--set {set}: [arm]: {e}"))?;
         }
         [stage, rest @ ..] if !rest.is_empty() => {
-            let known: Vec<&str> = registry::KINDS.iter().map(|k| k.name).collect();
-            if !known.contains(stage) {
-                return Err(format!("--set {set}: unknown stage `{stage}`; valid stages: {}", known.join(", ")));
+            if !file.stages.contains_key(*stage) && registry::find(stage).is_none() {
+                let names: Vec<&str> = file.stages.keys().map(String::as_str).collect();
+                return Err(format!(
+                    "--set {set}: unknown stage `{stage}`; the pipeline's instances: {}; kinds: {}",
+                    names.join(", "),
+                    registry::names().join(", ")
+                ));
             }
             let entry = file.stages.entry(stage.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
             insert(entry, rest, value)?;
@@ -226,14 +455,14 @@ mod tests {
     fn parses_and_overrides() {
         let p = Pipeline::parse(MINI, "mini", &["goal-space.grid_spacing=0.05".into(), "seed=9".into()]).unwrap();
         assert_eq!(p.seed, 9);
-        assert!(p.stages[0].config_json().contains("\"grid_spacing\":0.05"));
+        assert!(p.instances[0].stage.config_json().contains("\"grid_spacing\":0.05"));
         assert_eq!(p.arm, ArmSpec::default());
     }
 
     #[test]
     fn unknown_stage_and_key_list_the_valid_ones() {
         let e = Pipeline::parse("seed = 1\n[stages.goal-spaces]\n", "x", &[]).err().unwrap().to_string();
-        assert!(e.contains("unknown stage `goal-spaces`") && e.contains("goal-space"), "{e}");
+        assert!(e.contains("unknown stage kind `goal-spaces`") && e.contains("goal-space"), "{e}");
         let e = Pipeline::parse(MINI, "x", &["goal-space.n_posture=3".into()]).err().unwrap().to_string();
         assert!(e.contains("unknown field `n_posture`") && e.contains("n_postures"), "{e}");
         let e = Pipeline::parse(MINI, "x", &["nostage.a=1".into()]).err().unwrap().to_string();
@@ -242,5 +471,67 @@ mod tests {
         assert!(e.contains("unknown field `colour`"), "{e}");
         let e = Pipeline::parse(MINI, "x", &["arm.preset=moon".into()]).err().unwrap().to_string();
         assert!(e.contains("valid: paper, stationary"), "{e}");
+    }
+
+    fn graph_error(text: &str) -> GraphError {
+        match Pipeline::parse(text, "x", &[]) {
+            Err(RunError::Graph { error, .. }) => error,
+            Err(e) => panic!("not a graph error: {e}"),
+            Ok(_) => panic!("accepted"),
+        }
+    }
+
+    const FIT: &str = "seed = 1\n[stages.cma-babbling]\n";
+
+    #[test]
+    fn unknown_kinds_missing_producers_and_bad_bindings_are_named() {
+        let e = graph_error("seed = 1\n[stages.fit-b]\nkind = \"gmm-fits\"\n");
+        assert!(matches!(&e, GraphError::UnknownKind { instance, kind, .. } if instance == "fit-b" && kind == "gmm-fits"));
+        assert!(e.to_string().contains("gmm-fit, gmm-evaluate"), "{e}");
+        let e = graph_error("seed = 1\n[stages.gmm-fit]\n");
+        assert_eq!(
+            e,
+            GraphError::MissingProducer {
+                instance: "gmm-fit".into(),
+                table: "cma-babbling/q_local".into(),
+                kind: "cma-babbling".into()
+            }
+        );
+        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"cma-babbling/q_cma\" = \"nobody\"\n"));
+        assert!(matches!(&e, GraphError::BadBinding { target, .. } if target == "nobody"), "{e}");
+        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"cma-babbling/q_cma\" = \"gmm-fit\"\n"));
+        assert!(e.to_string().contains("is of kind `gmm-fit`, which does not write it"), "{e}");
+        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"goal-space/goals\" = \"cma-babbling\"\n"));
+        assert!(e.to_string().contains("does not read `goal-space/goals`"), "{e}");
+        let e = graph_error("seed = 1\n[stages.Fit]\n");
+        assert!(matches!(e, GraphError::BadName { .. }));
+    }
+
+    #[test]
+    fn an_input_binds_to_the_instance_named_after_its_kind_else_the_only_one() {
+        let p = Pipeline::parse(
+            "seed = 1\n[stages.gmm-fit]\n[stages.cma-babbling]\n[stages.cma-b]\nkind = \"cma-babbling\"\n",
+            "x",
+            &[],
+        )
+        .unwrap();
+        // Order follows the bindings, not the file: the producer first.
+        assert_eq!(p.instance_names(), vec!["cma-babbling", "gmm-fit", "cma-b"]);
+        assert!(p.instance("gmm-fit").unwrap().bindings.iter().all(|(_, b)| b == "cma-babbling"));
+        let p = Pipeline::parse("seed = 1\n[stages.gmm-fit]\n[stages.cma-b]\nkind = \"cma-babbling\"\n", "x", &[]).unwrap();
+        assert!(p.instance("gmm-fit").unwrap().bindings.iter().all(|(_, b)| b == "cma-b"));
+        assert_eq!(p.downstream("cma-b"), vec!["cma-b", "gmm-fit"]);
+        assert_eq!(p.upstream("gmm-fit"), vec!["cma-b"]);
+    }
+
+    #[test]
+    fn a_cycle_is_reported_with_its_instances() {
+        let e = graph_error(
+            "seed = 1\n[stages.g1]\nkind = \"gmm-table\"\ntable = \"gmm-table/components\"\ncolumn = \"mean\"\n\
+             [stages.g1.inputs]\n\"gmm-table/components\" = \"g2\"\n\
+             [stages.g2]\nkind = \"gmm-table\"\ntable = \"gmm-table/components\"\ncolumn = \"mean\"\n\
+             [stages.g2.inputs]\n\"gmm-table/components\" = \"g1\"\n",
+        );
+        assert_eq!(e, GraphError::Cycle { instances: vec!["g1".into(), "g2".into(), "g1".into()] }, "{e}");
     }
 }

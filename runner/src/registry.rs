@@ -1,4 +1,5 @@
-//! Every stage kind the runner knows, in pipeline order.
+//! Every stage kind the runner knows. Adding a kind: its crate under `stages/`, one
+//! dependency line in `runner/Cargo.toml`, one line here.
 
 use babble_stage::StageKind;
 
@@ -9,5 +10,15 @@ pub const KINDS: &[StageKind] = &[
     babble_cma_babbling::KIND,
     babble_gmm_fit::FIT_KIND,
     babble_gmm_fit::EVALUATE_KIND,
+    babble_gmm_fit::TABLE_KIND,
     babble_figures::KIND,
+    babble_ingest::KIND,
 ];
+
+pub fn find(name: &str) -> Option<&'static StageKind> {
+    KINDS.iter().find(|k| k.name == name)
+}
+
+pub fn names() -> Vec<&'static str> {
+    KINDS.iter().map(|k| k.name).collect()
+}

@@ -5,24 +5,22 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use babble_arm::Arm;
-use babble_schemas::{
-    BABBLE_VERSION, Provenance, Table, TableSchema, canonical_json, file_hash, read_table, sha256_hex, write_table,
-};
-use babble_stage::{Context, Progress, Stage, StageError};
+use babble_schemas::{BABBLE_VERSION, Origin, Table, TableSchema, canonical_json, file_hash, read_table, sha256_hex};
+use babble_stage::{Context, Progress, StageError};
 use serde::{Deserialize, Serialize};
 
 use crate::RunError;
 use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
-use crate::pipeline::Pipeline;
+use crate::pipeline::{Instance, Pipeline};
 use crate::progress;
 use crate::store::{StageRecord, Store, write_json_atomic};
 
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
     pub out: PathBuf,
-    /// Rerun this stage and every later one; earlier ones are used as stored.
+    /// Rerun this instance and every instance downstream of it; the others are used as stored.
     pub from: Option<String>,
-    /// Rerun only this stage, from stored inputs.
+    /// Rerun only this instance, from stored inputs.
     pub only: Option<String>,
     /// No progress bars.
     pub quiet: bool,
@@ -36,7 +34,9 @@ pub struct RunOptions {
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StageOutcome {
+    /// The instance.
     pub stage: String,
+    pub kind: String,
     /// `ran`, `cached` (stored result matched), or `kept` (stored result used because of --from/--only).
     pub status: String,
     pub key: String,
@@ -59,24 +59,25 @@ pub struct RunReport {
 }
 
 struct RunContext {
-    stage: &'static str,
+    stage: String,
     seed: u64,
-    inputs: BTreeMap<(&'static str, &'static str), Table>,
+    /// Input contract id → the table read from the instance it is bound to.
+    inputs: BTreeMap<String, Table>,
     arms: StageArms,
     quiet: bool,
 }
 
 impl Context for RunContext {
+    fn instance(&self) -> &str {
+        &self.stage
+    }
+
     fn seed(&self) -> u64 {
         self.seed
     }
 
     fn input(&self, schema: &'static TableSchema) -> Result<&Table, StageError> {
-        self.inputs.get(&(schema.stage, schema.name)).ok_or(StageError::MissingInput {
-            stage: self.stage,
-            from: schema.stage,
-            table: schema.name,
-        })
+        self.inputs.get(&schema.id()).ok_or_else(|| StageError::UndeclaredInput { table: schema.id() })
     }
 
     fn open_arm(&mut self) -> Result<Arm, StageError> {
@@ -98,7 +99,7 @@ impl Context for RunContext {
     }
 
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress> {
-        progress::bar(self.stage, len, unit, self.quiet)
+        progress::bar(&self.stage, len, unit, self.quiet)
     }
 }
 
@@ -111,42 +112,59 @@ enum Mode {
 }
 
 pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunError> {
-    let names = pipeline.stage_names();
-    let position = |flag: &str, name: &str| {
-        names.iter().position(|n| *n == name).ok_or_else(|| {
-            RunError::Options(format!("{flag} {name}: not a stage of this pipeline; its stages: {}", names.join(", ")))
-        })
+    let names = pipeline.instance_names();
+    let check = |flag: &str, name: &str| {
+        if names.contains(&name) {
+            Ok(())
+        } else {
+            Err(RunError::Options(format!(
+                "{flag} {name}: not a stage of this pipeline; its stages: {}",
+                names.join(", ")
+            )))
+        }
     };
     if options.from.is_some() && options.only.is_some() {
         return Err(RunError::Options("--from and --only exclude each other".into()));
     }
-    let from = options.from.as_deref().map(|s| position("--from", s)).transpose()?;
-    let only = options.only.as_deref().map(|s| position("--only", s)).transpose()?;
     let store = Store::new(&options.out);
-    let mut outcomes = Vec::new();
+    // What --from/--only rerun, and what they take as stored (checked before anything runs,
+    // so a missing table is found before a live stage moves the arm).
+    let (rerun, stored): (Vec<&str>, Vec<&str>) = match (&options.from, &options.only) {
+        (Some(f), _) => {
+            check("--from", f)?;
+            let rerun = pipeline.downstream(f);
+            (rerun.clone(), names.iter().copied().filter(|n| !rerun.contains(n)).collect())
+        }
+        (_, Some(o)) => {
+            check("--only", o)?;
+            (vec![o.as_str()], pipeline.upstream(o))
+        }
+        _ => (names.clone(), Vec::new()),
+    };
+    let needed: Vec<&str> = rerun.iter().flat_map(|r| pipeline.upstream(r)).filter(|u| stored.contains(u)).collect();
+    for name in &needed {
+        let instance = pipeline.instance(name).expect("a pipeline instance");
+        if store.intact(name, &instance.stage.outputs()).is_none() {
+            let flag = if options.from.is_some() { "--from" } else { "--only" };
+            let target = options.from.as_deref().or(options.only.as_deref()).unwrap_or_default();
+            return Err(RunError::Options(format!(
+                "{flag} {target}: stage `{name}` has no intact stored tables in {}; run the pipeline without {flag} first",
+                options.out.display()
+            )));
+        }
+    }
 
-    for (i, stage) in pipeline.stages.iter().enumerate() {
-        let name = stage.name();
-        let mode = match (from, only) {
-            (_, Some(o)) if i != o => {
-                continue;
-            }
-            (_, Some(_)) => Mode::Force,
-            (Some(f), _) if i < f => {
-                let record = store.intact(name, &stage.outputs()).ok_or_else(|| {
-                    RunError::Options(format!(
-                        "--from {}: stage `{name}` has no intact stored tables in {}; run the pipeline without --from first",
-                        names[f],
-                        options.out.display()
-                    ))
-                })?;
-                outcomes.push(outcome(&record, "kept"));
-                continue;
-            }
-            (Some(_), _) => Mode::Force,
-            _ => Mode::Auto,
-        };
-        outcomes.push(run_stage(pipeline, stage.as_ref(), &store, mode, options)?);
+    let mut outcomes = Vec::new();
+    for instance in &pipeline.instances {
+        let name = instance.name.as_str();
+        if rerun.contains(&name) {
+            let mode = if options.from.is_some() || options.only.is_some() { Mode::Force } else { Mode::Auto };
+            outcomes.push(run_stage(pipeline, instance, &store, mode, options)?);
+        } else if options.from.is_some()
+            && let Some(record) = store.intact(name, &instance.stage.outputs())
+        {
+            outcomes.push(outcome(&record, "kept"));
+        }
     }
 
     let report = RunReport {
@@ -164,6 +182,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
 fn outcome(record: &StageRecord, status: &str) -> StageOutcome {
     StageOutcome {
         stage: record.stage.clone(),
+        kind: record.kind.clone(),
         status: status.into(),
         key: record.key.clone(),
         outputs: record.outputs.clone(),
@@ -175,36 +194,44 @@ fn outcome(record: &StageRecord, status: &str) -> StageOutcome {
 
 fn run_stage(
     pipeline: &Pipeline,
-    stage: &dyn Stage,
+    instance: &Instance,
     store: &Store,
     mode: Mode,
     options: &RunOptions,
 ) -> Result<StageOutcome, RunError> {
-    let name = stage.name();
-    let fail = |source: StageError| RunError::Stage { stage: name, source };
+    let name = instance.name.as_str();
+    let stage = instance.stage.as_ref();
+    let fail = |source: StageError| RunError::Stage { stage: name.to_string(), source };
 
     // Inputs come from the run directory even when their stage just ran, so a
     // rerun from stored tables takes exactly the path a full run takes.
     let mut input_hashes = BTreeMap::new();
     let mut inputs = BTreeMap::new();
-    for schema in stage.inputs() {
-        let path = store.table_path(schema);
-        let hash = file_hash(&path)
-            .map_err(|_| fail(StageError::MissingInput { stage: name, from: schema.stage, table: schema.name }))?;
+    for (schema, producer) in &instance.bindings {
+        let path = store.table_path(producer, schema);
+        let hash = file_hash(&path).map_err(|_| {
+            RunError::Options(format!(
+                "{}: stage `{name}` reads `{}` from `{producer}`, which has not written it; run `{producer}` first",
+                path.display(),
+                schema.id()
+            ))
+        })?;
         // Only tables of a finished run of their stage: never a mix of an interrupted
         // rerun's new and old files, nor a file changed since.
-        if store.record(schema.stage).as_ref().and_then(|r| r.outputs.get(schema.name)) != Some(&hash) {
+        if store.record(producer).as_ref().and_then(|r| r.outputs.get(schema.name)) != Some(&hash) {
             return Err(RunError::Options(format!(
-                "{}: not the table stage `{}` last finished writing (it was interrupted, or the file changed); \
-                 rerun `{}` first",
+                "{}: not the table stage `{producer}` last finished writing (it was interrupted, or the file changed); \
+                 rerun `{producer}` first",
                 path.display(),
-                schema.stage,
-                schema.stage
             )));
         }
         let (table, _) = read_table(&path, schema)?;
-        input_hashes.insert(format!("{}/{}", schema.stage, schema.name), hash);
-        inputs.insert((schema.stage, schema.name), table);
+        input_hashes.insert(format!("{producer}/{}", schema.name), hash);
+        inputs.insert(schema.id(), table);
+    }
+    for file in stage.files() {
+        let hash = file_hash(&file).map_err(|e| fail(StageError::File { file: file.display().to_string(), message: e.to_string() }))?;
+        input_hashes.insert(format!("file:{}", file.display()), hash);
     }
 
     // A replay stands in for the recorded arm, so its key and provenance are the
@@ -226,13 +253,16 @@ fn run_stage(
     let arm = if stage.live() { spec.label() } else { String::new() };
     let arm_config =
         if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
+    let kind = instance.kind.name;
+    let code = instance.kind.code;
     let key = sha256_hex(
         canonical_json(&serde_json::json!({
-            "stage": name,
+            "kind": kind,
             "config": serde_json::from_str::<serde_json::Value>(&config).expect("canonical JSON"),
             "inputs": input_hashes,
             "seed": seed,
             "version": BABBLE_VERSION,
+            "code": code,
             "arm": arm_config,
         }))
         .as_bytes(),
@@ -292,13 +322,13 @@ fn run_stage(
     let arms = StageArms {
         mode: arm_mode,
         spec,
-        stage: name,
+        stage: name.to_string(),
         dir: store.stage_dir(name),
         logs,
         record: !in_place,
         used: Default::default(),
     };
-    let mut ctx = RunContext { stage: name, seed, inputs, arms, quiet: options.quiet };
+    let mut ctx = RunContext { stage: name.to_string(), seed, inputs, arms, quiet: options.quiet };
     let out = stage.run(&mut ctx).map_err(fail)?;
     if ctx.arms.mode == ArmMode::Replay {
         ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
@@ -315,30 +345,21 @@ fn run_stage(
             "stage `{name}` produced tables {written:?} but declares {declared:?} (a bug in the stage)"
         ))));
     }
+    let origin = Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };
     let mut outputs = BTreeMap::new();
     for table in &out.tables {
-        let provenance = Provenance {
-            table: table.schema.name.into(),
-            stage: name.into(),
-            config: config.clone(),
-            config_hash: sha256_hex(config.as_bytes()),
-            inputs: input_hashes.clone(),
-            seed,
-            version: BABBLE_VERSION.into(),
-            n_muscles: table.width,
-            arm: arm.clone(),
-        };
-        let hash = write_table(&store.table_path(table.schema), table, &provenance)?;
-        outputs.insert(table.schema.name.to_string(), hash);
+        outputs.insert(table.schema.name.to_string(), origin.write(&store.stage_dir(name), table)?);
     }
     let record = StageRecord {
         stage: name.into(),
+        kind: kind.into(),
+        code: code.into(),
         key,
         config: serde_json::from_str(&config).expect("canonical JSON"),
         seed,
         version: BABBLE_VERSION.into(),
-        arm,
-        inputs: input_hashes,
+        arm: origin.arm,
+        inputs: origin.inputs,
         outputs,
         summary: out.summary,
         wall_seconds,

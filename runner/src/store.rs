@@ -1,5 +1,5 @@
-//! The run directory: `RUN_DIR/<stage>/<table>.parquet`, one `stage.json` per stage
-//! (written last, so a stage without one never finished), and `manifest.json`.
+//! The run directory: `RUN_DIR/<instance>/<table>.parquet`, one `stage.json` per
+//! instance (written last, so an instance without one never finished), and `manifest.json`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -12,8 +12,15 @@ use crate::RunError;
 /// What a finished stage left behind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StageRecord {
+    /// The instance.
     pub stage: String,
-    /// Cache key: hash of (stage, config, input hashes, seed, version, arm if live).
+    /// Its stage kind.
+    #[serde(default)]
+    pub kind: String,
+    /// The hash of the kind's code when it ran (see babble-codehash).
+    #[serde(default)]
+    pub code: String,
+    /// Cache key: hash of (kind, config, input hashes, seed, version, code, arm if live).
     pub key: String,
     pub config: serde_json::Value,
     pub seed: u64,
@@ -39,8 +46,9 @@ impl Store {
         self.root.join(stage)
     }
 
-    pub fn table_path(&self, schema: &TableSchema) -> PathBuf {
-        self.stage_dir(schema.stage).join(schema.file_name())
+    /// Where `instance` keeps its table of contract `schema`.
+    pub fn table_path(&self, instance: &str, schema: &TableSchema) -> PathBuf {
+        self.stage_dir(instance).join(schema.file_name())
     }
 
     fn record_path(&self, stage: &str) -> PathBuf {
@@ -79,7 +87,7 @@ impl Store {
     /// With `keep_logs` (a resumed stage) the logs stay: they are what it continues from.
     pub fn invalidate(&self, stage: &str, outputs: &[&TableSchema], keep_logs: bool) -> Result<(), RunError> {
         let mut paths = vec![self.record_path(stage)];
-        paths.extend(outputs.iter().map(|s| self.table_path(s)));
+        paths.extend(outputs.iter().map(|s| self.table_path(stage, s)));
         // The arm logs of the previous run of this stage (their number varies with the config).
         if !keep_logs && let Ok(entries) = std::fs::read_dir(self.stage_dir(stage)) {
             paths.extend(entries.flatten().map(|e| e.path()).filter(|p| {
@@ -99,20 +107,5 @@ impl Store {
 }
 
 pub fn write_json_atomic<T: Serialize>(path: &Path, value: &T) -> Result<(), RunError> {
-    let io = |e: std::io::Error| RunError::Io(format!("{}: cannot write: {e}", path.display()));
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    let text = serde_json::to_string_pretty(value).expect("records serialise");
-    let tmp = path.with_extension(format!("json.{}", babble_schemas::temp_suffix()));
-    let result = (|| {
-        let mut f = std::fs::File::create(&tmp)?;
-        std::io::Write::write_all(&mut f, text.as_bytes())?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    result.map_err(io)
+    Ok(babble_schemas::write_json_atomic(path, value)?)
 }

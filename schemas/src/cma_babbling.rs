@@ -6,7 +6,7 @@ const P_MAX: f64 = 0.4;
 
 pub const TRIALS: TableSchema = TableSchema {
     name: "trials",
-    stage: "cma-babbling",
+    kind: "cma-babbling",
     meaning: "One row per CMA-ES trial: the queried goal, the neighbour it started from, its initialisation and outcome.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id (X_C id; u32::MAX for a goal given by coordinates)"),
@@ -41,7 +41,7 @@ pub const TRIALS: TableSchema = TableSchema {
 
 pub const GENERATIONS: TableSchema = TableSchema {
     name: "generations",
-    stage: "cma-babbling",
+    kind: "cma-babbling",
     meaning: "One row per CMA-ES generation: the search distribution and the f-values (the paper's Fig. 8).",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -58,7 +58,7 @@ pub const GENERATIONS: TableSchema = TableSchema {
 
 pub const EVALUATIONS: TableSchema = TableSchema {
     name: "evaluations",
-    stage: "cma-babbling",
+    kind: "cma-babbling",
     meaning: "Every posture CMA-ES evaluated on the arm.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -78,7 +78,7 @@ pub const EVALUATIONS: TableSchema = TableSchema {
 
 pub const QCMA: TableSchema = TableSchema {
     name: "q_cma",
-    stage: "cma-babbling",
+    kind: "cma-babbling",
     meaning: "Q_cma: every evaluated posture whose marker landed within r of its goal — the motor abundance found.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -94,7 +94,7 @@ pub const QCMA: TableSchema = TableSchema {
 
 pub const QX: TableSchema = TableSchema {
     name: "q_local",
-    stage: "cma-babbling",
+    kind: "cma-babbling",
     meaning: "Q_x̂: the goal-babbling samples within r of each queried goal (the baseline motor abundance).",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -108,3 +108,72 @@ pub const QX: TableSchema = TableSchema {
 };
 
 pub const TABLES: [&TableSchema; 5] = [&TRIALS, &GENERATIONS, &EVALUATIONS, &QCMA, &QX];
+
+// Typed column handles: what stages read tables through.
+crate::columns!(TRIALS => trials {
+    GOAL: U32 = "goal",
+    GX: F64 = "gx",
+    GY: F64 = "gy",
+    GZ: F64 = "gz",
+    TRIAL: U32 = "trial",
+    NEIGHBOUR: U32 = "neighbour",
+    LOCAL_SAMPLES: U32 = "local_samples",
+    FEEDBACK_SAMPLES: U32 = "feedback_samples",
+    FEEDBACK_BEST_ERROR: F64 = "feedback_best_error",
+    SIGMA0: F64 = "sigma0",
+    INIT: Utf8 = "init",
+    GENERATIONS: U32 = "generations",
+    EVALUATIONS: U32 = "evaluations",
+    BEST_F: F64 = "best_f",
+    REACHED: Bool = "reached",
+    STOP: Utf8 = "stop",
+    COLLECTED: U32 = "collected",
+});
+
+crate::columns!(GENERATIONS => generations {
+    GOAL: U32 = "goal",
+    TRIAL: U32 = "trial",
+    GENERATION: U32 = "generation",
+    SIGMA: F64 = "sigma",
+    BEST_F: F64 = "best_f",
+    MEAN_F: F64 = "mean_f",
+    MIN_STD: F64 = "min_std",
+    MAX_STD: F64 = "max_std",
+    EVALUATIONS: U32 = "evaluations",
+});
+
+crate::columns!(EVALUATIONS => evaluations {
+    GOAL: U32 = "goal",
+    TRIAL: U32 = "trial",
+    GENERATION: U32 = "generation",
+    INDEX: U32 = "index",
+    Q_CMD: Posture = "q_cmd",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    F: F64 = "f",
+    COLLECTED: Bool = "collected",
+    T: F64 = "t",
+});
+
+crate::columns!(QCMA => qcma {
+    GOAL: U32 = "goal",
+    TRIAL: U32 = "trial",
+    Q: Posture = "q",
+    Q_MEASURED: Posture = "q_measured",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    ERROR: F64 = "error",
+});
+
+crate::columns!(QX => qx {
+    GOAL: U32 = "goal",
+    SAMPLE: U32 = "sample",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    ERROR: F64 = "error",
+});

@@ -86,8 +86,9 @@ impl Column {
 #[derive(Debug, PartialEq)]
 pub struct TableSchema {
     pub name: &'static str,
-    /// Which stage writes it.
-    pub stage: &'static str,
+    /// The stage kind whose contract this is (an instance of that kind writes it; which
+    /// instance did is provenance, not contract).
+    pub kind: &'static str,
     pub meaning: &'static str,
     pub columns: &'static [Column],
 }
@@ -95,6 +96,11 @@ pub struct TableSchema {
 impl TableSchema {
     pub fn column(&self, name: &str) -> Option<&Column> {
         self.columns.iter().find(|c| c.name == name)
+    }
+
+    /// `kind/table`, how pipeline files and messages name a contract.
+    pub fn id(&self) -> String {
+        format!("{}/{}", self.kind, self.name)
     }
 
     pub fn file_name(&self) -> String {

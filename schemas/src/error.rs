@@ -16,13 +16,15 @@ pub enum SchemaError {
     #[error("{file}: not a babble table (no `babble.table` metadata); babble reads the tables its stages wrote")]
     NotBabble { file: String },
     #[error("{file}: holds table `{found}`, but `{expected}` was expected here")]
-    WrongTable { file: String, expected: &'static str, found: String },
+    WrongTable { file: String, expected: String, found: String },
     #[error(
         "{file}: table `{table}` lacks column `{column}`; it was written by another version or tool — rerun its stage"
     )]
     MissingColumn { file: String, table: &'static str, column: &'static str },
     #[error("{file}: table `{table}` has unexpected column `{column}`")]
     UnexpectedColumn { file: String, table: &'static str, column: String },
+    #[error("table `{table}` has no column `{column}` of the type asked (a handle of `{asked}`): a bug in the stage")]
+    NoColumn { table: String, column: &'static str, asked: String },
     #[error("{file}: column `{column}` should be {expected} but is {found}")]
     WrongType { file: String, column: &'static str, expected: String, found: String },
     #[error("{file}: column `{column}` has {rows} rows where the table has {expected}")]

@@ -4,7 +4,7 @@ use crate::column::{Column, ColumnType::*, TableSchema};
 
 pub const FIGURES: TableSchema = TableSchema {
     name: "figures",
-    stage: "figures",
+    kind: "figures",
     meaning: "The paper's figures regenerated from the run's tables, each as PNG and SVG beside this table.",
     columns: &[
         Column::new("figure", Utf8, "", "file stem, e.g. `fig03_error_curve`"),
@@ -18,3 +18,14 @@ pub const FIGURES: TableSchema = TableSchema {
 };
 
 pub const TABLES: [&TableSchema; 1] = [&FIGURES];
+
+// Typed column handles: what stages read tables through.
+crate::columns!(FIGURES => figures {
+    FIGURE: Utf8 = "figure",
+    PAPER: Utf8 = "paper",
+    TITLE: Utf8 = "title",
+    PNG: Utf8 = "png",
+    SVG: Utf8 = "svg",
+    PNG_SHA256: Utf8 = "png_sha256",
+    SVG_SHA256: Utf8 = "svg_sha256",
+});

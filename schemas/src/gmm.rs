@@ -1,4 +1,5 @@
-//! Tables of stages `gmm-fit` and `gmm-evaluate` (paper §V-B, V-C).
+//! Tables of stages `gmm-fit` and `gmm-evaluate` (paper §V-B, V-C), and of `gmm-table`
+//! (the same fits on one posture column of any table).
 
 use crate::column::{Column, ColumnType::*, TableSchema};
 
@@ -6,7 +7,7 @@ const P_MAX: f64 = 0.4;
 
 pub const FITS: TableSchema = TableSchema {
     name: "fits",
-    stage: "gmm-fit",
+    kind: "gmm-fit",
     meaning: "Every mixture fitted: per goal, data set and number of components P, its BIC and fit diagnostics.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id (0 for a standalone `babble gmm` input)"),
@@ -25,7 +26,7 @@ pub const FITS: TableSchema = TableSchema {
 
 pub const COMPONENTS: TableSchema = TableSchema {
     name: "components",
-    stage: "gmm-fit",
+    kind: "gmm-fit",
     meaning: "The parameters of every fitted mixture, one row per component.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -40,7 +41,7 @@ pub const COMPONENTS: TableSchema = TableSchema {
 
 pub const DRAWS: TableSchema = TableSchema {
     name: "samples",
-    stage: "gmm-fit",
+    kind: "gmm-fit",
     meaning: "Postures sampled from each chosen mixture, clamped to the actuation range.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -53,7 +54,7 @@ pub const DRAWS: TableSchema = TableSchema {
 
 pub const REACHES: TableSchema = TableSchema {
     name: "reaches",
-    stage: "gmm-evaluate",
+    kind: "gmm-evaluate",
     meaning: "Every sampled posture forwarded on the arm and where the marker went.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -70,7 +71,7 @@ pub const REACHES: TableSchema = TableSchema {
 
 pub const SUMMARY: TableSchema = TableSchema {
     name: "summary",
-    stage: "gmm-evaluate",
+    kind: "gmm-evaluate",
     meaning: "Per goal and data set: reaching error and muscle-pressure variance of the sampled postures (the paper's Fig. 7). Mixtures are fitted to measured pressures (Q_x̂ `q`, Q_cma `q_measured`).",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -86,7 +87,7 @@ pub const SUMMARY: TableSchema = TableSchema {
 
 pub const COVARIANCES: TableSchema = TableSchema {
     name: "covariances",
-    stage: "gmm-evaluate",
+    kind: "gmm-evaluate",
     meaning: "Empirical covariance of each goal's sampled postures: `baseline`, `cma`, and `difference` (cma − baseline).",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -97,7 +98,7 @@ pub const COVARIANCES: TableSchema = TableSchema {
 
 pub const CHANGES: TableSchema = TableSchema {
     name: "changes",
-    stage: "gmm-evaluate",
+    kind: "gmm-evaluate",
     meaning: "Per goal, the muscle pairs whose covariance changed most from baseline to CMA-ES (the paper's Fig. 9).",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
@@ -112,4 +113,119 @@ pub const CHANGES: TableSchema = TableSchema {
     ],
 };
 
+pub const TABLE_FITS: TableSchema = TableSchema {
+    name: "fits",
+    kind: "gmm-table",
+    meaning: "Every mixture fitted to the postures of one input table (the columns of `gmm-fit/fits`; `goal` 0, \
+              `dataset` the input contract).",
+    columns: FITS.columns,
+};
+
+pub const TABLE_COMPONENTS: TableSchema = TableSchema {
+    name: "components",
+    kind: "gmm-table",
+    meaning: "The parameters of every mixture of `gmm-table/fits` (the columns of `gmm-fit/components`).",
+    columns: COMPONENTS.columns,
+};
+
 pub const TABLES: [&TableSchema; 7] = [&FITS, &COMPONENTS, &DRAWS, &REACHES, &SUMMARY, &COVARIANCES, &CHANGES];
+
+pub const TABLE_TABLES: [&TableSchema; 2] = [&TABLE_FITS, &TABLE_COMPONENTS];
+
+// Typed column handles: what stages read tables through.
+crate::columns!(FITS => fits {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COMPONENTS: U32 = "components",
+    SAMPLES: U32 = "samples",
+    BIC: F64 = "bic",
+    AIC: F64 = "aic",
+    LOG_LIKELIHOOD: F64 = "log_likelihood",
+    ITERATIONS: U32 = "iterations",
+    CONVERGED: Bool = "converged",
+    CHOSEN: Bool = "chosen",
+    SKIPPED: Utf8 = "skipped",
+});
+
+crate::columns!(COMPONENTS => components {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COMPONENTS: U32 = "components",
+    COMPONENT: U32 = "component",
+    WEIGHT: F64 = "weight",
+    MEAN: Posture = "mean",
+    COVARIANCE: Matrix = "covariance",
+});
+
+crate::columns!(DRAWS => draws {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    SAMPLE: U32 = "sample",
+    Q: Posture = "q",
+    CLAMPED: U32 = "clamped",
+});
+
+crate::columns!(REACHES => reaches {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    SAMPLE: U32 = "sample",
+    Q_CMD: Posture = "q_cmd",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    ERROR: F64 = "error",
+});
+
+crate::columns!(SUMMARY => summary {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COMPONENTS: U32 = "components",
+    SAMPLES: U32 = "samples",
+    ERROR_MEAN: F64 = "error_mean",
+    ERROR_STD: F64 = "error_std",
+    VARIANCE_MEAN: F64 = "variance_mean",
+    VARIANCE_STD: F64 = "variance_std",
+});
+
+crate::columns!(COVARIANCES => covariances {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COVARIANCE: Matrix = "covariance",
+});
+
+crate::columns!(CHANGES => changes {
+    GOAL: U32 = "goal",
+    RANK: U32 = "rank",
+    MUSCLE_A: U32 = "muscle_a",
+    MUSCLE_B: U32 = "muscle_b",
+    LABEL_A: Utf8 = "label_a",
+    LABEL_B: Utf8 = "label_b",
+    BASELINE: F64 = "baseline",
+    CMA: F64 = "cma",
+    CHANGE: F64 = "change",
+});
+
+crate::columns!(TABLE_FITS => table_fits {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COMPONENTS: U32 = "components",
+    SAMPLES: U32 = "samples",
+    BIC: F64 = "bic",
+    AIC: F64 = "aic",
+    LOG_LIKELIHOOD: F64 = "log_likelihood",
+    ITERATIONS: U32 = "iterations",
+    CONVERGED: Bool = "converged",
+    CHOSEN: Bool = "chosen",
+    SKIPPED: Utf8 = "skipped",
+});
+
+crate::columns!(TABLE_COMPONENTS => table_components {
+    GOAL: U32 = "goal",
+    DATASET: Utf8 = "dataset",
+    COMPONENTS: U32 = "components",
+    COMPONENT: U32 = "component",
+    WEIGHT: F64 = "weight",
+    MEAN: Posture = "mean",
+    COVARIANCE: Matrix = "covariance",
+});

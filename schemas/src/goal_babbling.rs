@@ -1,4 +1,4 @@
-//! Tables of stages `goal-babbling` and `outlier-cut` (paper §II, §IV-B).
+//! Tables of stage `goal-babbling` (paper §II, §IV-B).
 
 use crate::column::{Column, ColumnType::*, TableSchema};
 
@@ -6,7 +6,7 @@ const P_MAX: f64 = 0.4;
 
 pub const SAMPLES: TableSchema = TableSchema {
     name: "samples",
-    stage: "goal-babbling",
+    kind: "goal-babbling",
     meaning: "Every learned sample of directed goal babbling, in order.",
     columns: &[
         Column::new("sample", U32, "", "sample index t, 0..T"),
@@ -39,7 +39,7 @@ pub const SAMPLES: TableSchema = TableSchema {
 
 pub const MODEL: TableSchema = TableSchema {
     name: "model",
-    stage: "goal-babbling",
+    kind: "goal-babbling",
     meaning: "The learned inverse model g(x): one local linear model per prototype. Loading it gives bit-identical predictions.",
     columns: &[
         Column::new("prototype", U32, "", "prototype id, in creation order"),
@@ -56,11 +56,11 @@ pub const MODEL: TableSchema = TableSchema {
 
 pub const EVALUATION: TableSchema = TableSchema {
     name: "evaluation",
-    stage: "goal-babbling",
-    meaning: "Reaching errors of the model: open loop on X_C at every checkpoint, then with feedback on X_C and on X_S.",
+    kind: "goal-babbling",
+    meaning: "Reaching errors of the model: open loop on X_C at every checkpoint, then with feedback on X_C.",
     columns: &[
         Column::new("checkpoint", U32, "", "samples learned when evaluated"),
-        Column::new("goal_set", Utf8, "", "`X_C` or `X_S`"),
+        Column::new("goal_set", Utf8, "", "`X_C` (here), `X_S` (in `outlier-cut/evaluation`)"),
         Column::new("feedback", Bool, "", "whether the target-shifting feedback controller was used"),
         Column::new("goal", U32, "", "X_C goal id"),
         Column::new("gx", F64, "m", "goal position, depth axis"),
@@ -75,17 +75,54 @@ pub const EVALUATION: TableSchema = TableSchema {
     ],
 };
 
-pub const XS: TableSchema = TableSchema {
-    name: "goals",
-    stage: "outlier-cut",
-    meaning: "X_S = S ∩ X_C: the goals of X_C inside the union S of the model's prototype spheres; ids kept from X_C.",
-    columns: &[
-        Column::new("goal", U32, "", "X_C goal id"),
-        Column::new("x", F64, "m", "goal position, depth axis"),
-        Column::new("y", F64, "m", "goal position, lateral axis"),
-        Column::new("z", F64, "m", "goal position, vertical axis"),
-        Column::new("nearest", F64, "m", "distance to the nearest prototype centre (≤ r)"),
-    ],
-};
+pub const TABLES: [&TableSchema; 3] = [&SAMPLES, &MODEL, &EVALUATION];
 
-pub const TABLES: [&TableSchema; 4] = [&SAMPLES, &MODEL, &EVALUATION, &XS];
+// Typed column handles: what stages read tables through.
+crate::columns!(SAMPLES => samples {
+    SAMPLE: U32 = "sample",
+    T: F64 = "t",
+    PHASE: Utf8 = "phase",
+    GOAL: U32 = "goal",
+    TX: F64 = "tx",
+    TY: F64 = "ty",
+    TZ: F64 = "tz",
+    Q_CMD: Posture = "q_cmd",
+    Q_SENT: Posture = "q_sent",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    W_DIR: F64 = "w_dir",
+    W_EFF: F64 = "w_eff",
+    W: F64 = "w",
+    PROTOTYPES: U32 = "prototypes",
+    COMMANDS: U32 = "commands",
+});
+
+crate::columns!(MODEL => model {
+    PROTOTYPE: U32 = "prototype",
+    CX: F64 = "cx",
+    CY: F64 = "cy",
+    CZ: F64 = "cz",
+    OFFSET: Posture = "offset",
+    JACOBIAN: Jacobian = "jacobian",
+    RADIUS: F64 = "radius",
+    WIDTH: F64 = "width",
+    RATE: F64 = "rate",
+});
+
+crate::columns!(EVALUATION => evaluation {
+    CHECKPOINT: U32 = "checkpoint",
+    GOAL_SET: Utf8 = "goal_set",
+    FEEDBACK: Bool = "feedback",
+    GOAL: U32 = "goal",
+    GX: F64 = "gx",
+    GY: F64 = "gy",
+    GZ: F64 = "gz",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    ERROR: F64 = "error",
+    STEPS: U32 = "steps",
+    T: F64 = "t",
+});

@@ -6,7 +6,7 @@ const P_MAX: f64 = 0.4;
 
 pub const POSTURES: TableSchema = TableSchema {
     name: "postures",
-    stage: "goal-space",
+    kind: "goal-space",
     meaning: "The N uniform random postures sent through the arm boundary and where the marker went.",
     columns: &[
         Column::new("sample", U32, "", "index of the random posture, 0..N"),
@@ -25,7 +25,7 @@ pub const POSTURES: TableSchema = TableSchema {
 
 pub const HULL_VERTICES: TableSchema = TableSchema {
     name: "hull_vertices",
-    stage: "goal-space",
+    kind: "goal-space",
     meaning: "Vertices of X_E, the convex hull of the reached positions.",
     columns: &[
         Column::new("vertex", U32, "", "vertex id, referenced by hull_faces"),
@@ -37,7 +37,7 @@ pub const HULL_VERTICES: TableSchema = TableSchema {
 
 pub const HULL_FACES: TableSchema = TableSchema {
     name: "hull_faces",
-    stage: "goal-space",
+    kind: "goal-space",
     meaning: "Triangles of X_E, wound counter-clockwise seen from outside.",
     columns: &[
         Column::new("face", U32, "", "face id"),
@@ -49,7 +49,7 @@ pub const HULL_FACES: TableSchema = TableSchema {
 
 pub const GOALS: TableSchema = TableSchema {
     name: "goals",
-    stage: "goal-space",
+    kind: "goal-space",
     meaning: "X_C = X_E ∩ C: the cube-grid points inside the hull. Goal ids are kept by every later stage.",
     columns: &[
         Column::new("goal", U32, "", "goal id in X_C, in grid order (x fastest, then y, then z)"),
@@ -64,7 +64,7 @@ pub const GOALS: TableSchema = TableSchema {
 
 pub const HOME: TableSchema = TableSchema {
     name: "home",
-    stage: "goal-space",
+    kind: "goal-space",
     meaning: "The home pair (x_home, q_home), observed when the stage opened the arm.",
     columns: &[
         Column::new("q_home", Posture, "MPa", "the home posture commanded").within(0.0, P_MAX),
@@ -77,3 +77,50 @@ pub const HOME: TableSchema = TableSchema {
 };
 
 pub const TABLES: [&TableSchema; 5] = [&POSTURES, &HULL_VERTICES, &HULL_FACES, &GOALS, &HOME];
+
+// Typed column handles: what stages read tables through.
+crate::columns!(POSTURES => postures {
+    SAMPLE: U32 = "sample",
+    T: F64 = "t",
+    Q_TARGET: Posture = "q_target",
+    Q_SENT: Posture = "q_sent",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    COMMANDS: U32 = "commands",
+    CLAMPS: U32 = "clamps",
+});
+
+crate::columns!(HULL_VERTICES => hull_vertices {
+    VERTEX: U32 = "vertex",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+});
+
+crate::columns!(HULL_FACES => hull_faces {
+    FACE: U32 = "face",
+    A: U32 = "a",
+    B: U32 = "b",
+    C: U32 = "c",
+});
+
+crate::columns!(GOALS => goals {
+    GOAL: U32 = "goal",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    I: U32 = "i",
+    J: U32 = "j",
+    K: U32 = "k",
+});
+
+crate::columns!(HOME => home {
+    Q_HOME: Posture = "q_home",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    T: F64 = "t",
+});

@@ -4,7 +4,7 @@ use crate::column::{Column, ColumnType::*, TableSchema};
 
 pub const SAMPLES: TableSchema = TableSchema {
     name: "samples",
-    stage: "ingest",
+    kind: "ingest",
     meaning: "One row per pressure command in the recording, with the measured state and the marker pose that \
               followed it: the latest of each received after the command and no later than the settle time \
               after it (or the next command, if that came first). Commands no state or pose answered are \
@@ -23,3 +23,16 @@ pub const SAMPLES: TableSchema = TableSchema {
 };
 
 pub const TABLES: [&TableSchema; 1] = [&SAMPLES];
+
+// Typed column handles: what stages read tables through.
+crate::columns!(SAMPLES => samples {
+    SAMPLE: U32 = "sample",
+    T: F64 = "t",
+    Q_COMMAND: Posture = "q_command",
+    Q: Posture = "q",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    STATE_DELAY: F64 = "state_delay",
+    POSE_DELAY: F64 = "pose_delay",
+});

@@ -51,7 +51,7 @@ pub fn inspect(path: &Path, rows: usize) -> Result<String, SchemaError> {
         .map(|kv| kv.iter().map(|k| (k.key.clone(), k.value.clone().unwrap_or_default())).collect())
         .unwrap_or_default();
     let get = |k: &str| kv.iter().find(|(key, _)| key == k).map(|(_, v)| v.clone());
-    let contract = match (get("babble.stage"), get("babble.table")) {
+    let contract = match (get("babble.kind").or_else(|| get("babble.stage")), get("babble.table")) {
         (Some(s), Some(t)) => crate::find(&s, &t),
         _ => None,
     };
@@ -60,7 +60,7 @@ pub fn inspect(path: &Path, rows: usize) -> Result<String, SchemaError> {
     let _ = writeln!(out, "file     {shown}");
     let _ = writeln!(out, "rows     {}", meta.num_rows());
     if let Some(c) = contract {
-        let _ = writeln!(out, "table    {}/{} — {}", c.stage, c.name, c.meaning);
+        let _ = writeln!(out, "table    {}/{} — {}", c.kind, c.name, c.meaning);
     }
     let _ = writeln!(out, "\nschema");
     for f in schema.fields() {

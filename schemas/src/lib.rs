@@ -21,33 +21,46 @@ pub mod gmm;
 pub mod goal_babbling;
 pub mod goal_space;
 pub mod ingest;
+pub mod outlier_cut;
 pub mod inspect;
 mod parquet_io;
 pub mod provenance;
 mod table;
+pub mod typed;
 
 pub use column::{Column, ColumnType, TableSchema};
 pub use error::SchemaError;
-pub use parquet_io::{file_hash, read_matrix, read_provenance, read_table, temp_suffix, write_table};
-pub use provenance::{BABBLE_VERSION, Provenance, canonical_json, sha256_hex};
+pub use parquet_io::{
+    file_hash, read_matrix, read_provenance, read_table, temp_suffix, write_atomic, write_json_atomic, write_table,
+};
+pub use provenance::{BABBLE_VERSION, Origin, Provenance, canonical_json, sha256_hex};
 pub use table::{Table, Values};
+pub use typed::{Col, Rows};
 
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {
     goal_space::TABLES
         .iter()
         .chain(goal_babbling::TABLES.iter())
+        .chain(outlier_cut::TABLES.iter())
         .chain(cma_babbling::TABLES.iter())
         .chain(gmm::TABLES.iter())
+        .chain(gmm::TABLE_TABLES.iter())
         .chain(figures::TABLES.iter())
         .chain(ingest::TABLES.iter())
         .copied()
         .collect()
 }
 
-/// Look a contract up by stage and table name.
-pub fn find(stage: &str, table: &str) -> Option<&'static TableSchema> {
-    all_tables().into_iter().find(|t| t.stage == stage && t.name == table)
+/// Look a contract up by its kind and table name.
+pub fn find(kind: &str, table: &str) -> Option<&'static TableSchema> {
+    all_tables().into_iter().find(|t| t.kind == kind && t.name == table)
+}
+
+/// Look a contract up by its id, `kind/table`.
+pub fn find_id(id: &str) -> Option<&'static TableSchema> {
+    let (kind, table) = id.split_once('/')?;
+    find(kind, table)
 }
 
 /// The Markdown catalogue of every table (the body of `schemas/README.md`).
@@ -58,15 +71,17 @@ pub fn catalogue_markdown() -> String {
          Conventions: units are metres, MPa and seconds; a posture is one `FixedSizeList<Float64, n_muscles>` column \
          in muscle order (`muscle_1` first); a position is three `Float64` columns `x`, `y`, `z` relative to the base \
          marker (x = camera depth); ids are `UInt32` and keep their meaning across stages; no nulls, no NaN.\n\n\
-         Every file carries its provenance as Parquet key-value metadata: `babble.table`, `babble.stage`, \
+         Every file carries its provenance as Parquet key-value metadata: `babble.table`, `babble.stage` (the instance that wrote it), `babble.kind` (its stage kind, whose contract the table follows), \
          `babble.config` (canonical JSON), `babble.config_hash` (SHA-256), `babble.inputs` (JSON map of input table → \
          SHA-256 of its file), `babble.seed`, `babble.version`, `babble.n_muscles`, `babble.arm`.\n\n\
-         Files live at `RUN_DIR/<stage>/<table>.parquet`.\n",
+         A contract is named `kind/table`: what the table holds, whichever instance of that stage kind wrote it. \
+         Files live at `RUN_DIR/<instance>/<table>.parquet`; an instance named after its kind (the canonical one) \
+         writes to `RUN_DIR/<kind>/`.\n",
     );
     for t in all_tables() {
         out.push_str(&format!(
             "\n## `{}/{}`\n\n{}\n\n| column | type | unit | meaning |\n|---|---|---|---|\n",
-            t.stage, t.name, t.meaning
+            t.kind, t.name, t.meaning
         ));
         for c in t.columns {
             let range = c.range.map(|(lo, hi)| format!(" (in [{lo}, {hi}])")).unwrap_or_default();

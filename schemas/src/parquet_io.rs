@@ -81,19 +81,35 @@ pub fn write_table(path: &Path, table: &Table, provenance: &Provenance) -> Resul
         writer.write(&batch).map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
         writer.close().map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
     }
+    write_atomic(path, &bytes)?;
+    Ok(sha256_hex(&bytes))
+}
+
+/// Write `bytes` to `path` atomically: into a hidden temporary file beside it, synced,
+/// then renamed over `path`. A reader never sees a partial file, and a failed write
+/// leaves the previous file as it was. Every file babble writes goes through here.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), SchemaError> {
+    let io = |action: &'static str| move |source| SchemaError::Io { file: shown(path), action, source };
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir).map_err(io("create its directory"))?;
     let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = dir.join(format!(".{name}.{}", temp_suffix()));
     let result = (|| {
         let mut f = File::create(&tmp).map_err(io("create a temporary file"))?;
-        f.write_all(&bytes).map_err(io("write"))?;
+        f.write_all(bytes).map_err(io("write"))?;
         f.sync_all().map_err(io("sync"))?;
         std::fs::rename(&tmp, path).map_err(io("rename the temporary file into place"))
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
-    result?;
-    Ok(sha256_hex(&bytes))
+    result
+}
+
+/// [`write_atomic`] of a value as pretty JSON (records, reports, manifests).
+pub fn write_json_atomic<T: serde::Serialize>(path: &Path, value: &T) -> Result<(), SchemaError> {
+    let text = serde_json::to_string_pretty(value).expect("records serialise");
+    write_atomic(path, text.as_bytes())
 }
 
 /// A suffix for temporary files unique within this process and across processes:
@@ -145,8 +161,12 @@ fn open(path: &Path) -> Result<Opened, SchemaError> {
 pub fn read_table(path: &Path, schema: &'static TableSchema) -> Result<(Table, Provenance), SchemaError> {
     let file = shown(path);
     let (builder, provenance, _) = open(path)?;
-    if provenance.table != schema.name {
-        return Err(SchemaError::WrongTable { file, expected: schema.name, found: provenance.table });
+    if provenance.table != schema.name || provenance.kind != schema.kind {
+        return Err(SchemaError::WrongTable {
+            file,
+            expected: schema.id(),
+            found: format!("{}/{}", provenance.kind, provenance.table),
+        });
     }
     let width = provenance.n_muscles;
     let arrow = builder.schema().clone();

@@ -12,8 +12,11 @@ pub const BABBLE_VERSION: &str = env!("CARGO_PKG_VERSION");
 pub struct Provenance {
     /// Table kind (the contract's name).
     pub table: String,
-    /// Stage that wrote it.
+    /// The stage instance that wrote it (its name in the pipeline, also its directory).
     pub stage: String,
+    /// The instance's stage kind: whose contract the table follows (`gmm-fit` for an
+    /// instance `gmm-fit-b` of kind `gmm-fit`).
+    pub kind: String,
     /// The stage's configuration as canonical JSON (keys sorted, no whitespace).
     pub config: String,
     /// SHA-256 of `config`.
@@ -29,7 +32,7 @@ pub struct Provenance {
     pub arm: String,
 }
 
-pub const KEYS: [&str; 9] = [
+pub const KEYS: [&str; 10] = [
     "babble.table",
     "babble.stage",
     "babble.config",
@@ -39,6 +42,7 @@ pub const KEYS: [&str; 9] = [
     "babble.version",
     "babble.n_muscles",
     "babble.arm",
+    "babble.kind",
 ];
 
 /// Canonical JSON of any serialisable config: serde_json's map is ordered by key,
@@ -53,6 +57,62 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     digest.iter().map(|b| format!("{b:02x}")).collect()
 }
 
+/// What every table one run of a stage instance (or of a command such as `babble gmm`)
+/// writes has in common: the one place provenance is put together.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Origin {
+    /// The instance (or command) that writes.
+    pub stage: String,
+    /// Its stage kind (for a command: what it is, e.g. `gmm`).
+    pub kind: String,
+    /// Any serialisable configuration; stored as canonical JSON.
+    pub config: String,
+    /// `instance/table` (or a file path) → SHA-256 of every input read.
+    pub inputs: BTreeMap<String, String>,
+    pub seed: u64,
+    /// The arm a live stage talked to; empty for offline work.
+    pub arm: String,
+}
+
+impl Origin {
+    pub fn new<C: Serialize>(stage: &str, kind: &str, config: &C) -> Self {
+        Origin {
+            stage: stage.into(),
+            kind: kind.into(),
+            config: canonical_json(config),
+            inputs: BTreeMap::new(),
+            seed: 0,
+            arm: String::new(),
+        }
+    }
+
+    pub fn config_hash(&self) -> String {
+        sha256_hex(self.config.as_bytes())
+    }
+
+    /// The provenance of `table`, one of this origin's outputs.
+    pub fn provenance(&self, table: &crate::Table) -> Provenance {
+        Provenance {
+            table: table.schema.name.into(),
+            stage: self.stage.clone(),
+            kind: self.kind.clone(),
+            config: self.config.clone(),
+            config_hash: self.config_hash(),
+            inputs: self.inputs.clone(),
+            seed: self.seed,
+            version: BABBLE_VERSION.into(),
+            n_muscles: table.width,
+            arm: self.arm.clone(),
+        }
+    }
+
+    /// Write `table` atomically to `dir/<table>.parquet` with this origin's provenance;
+    /// returns the file's SHA-256.
+    pub fn write(&self, dir: &std::path::Path, table: &crate::Table) -> Result<String, crate::SchemaError> {
+        crate::write_table(&dir.join(table.schema.file_name()), table, &self.provenance(table))
+    }
+}
+
 impl Provenance {
     pub fn to_pairs(&self) -> Vec<(String, String)> {
         vec![
@@ -65,15 +125,19 @@ impl Provenance {
             (KEYS[6].into(), self.version.clone()),
             (KEYS[7].into(), self.n_muscles.to_string()),
             (KEYS[8].into(), self.arm.clone()),
+            (KEYS[9].into(), self.kind.clone()),
         ]
     }
 
     /// Parse from metadata pairs; `Err((key, message))` names the bad key.
     pub fn from_pairs(pairs: &BTreeMap<String, String>) -> Result<Self, (&'static str, String)> {
         let get = |k: &'static str| pairs.get(k).cloned().ok_or((k, "missing".to_string()));
+        let stage = get(KEYS[1])?;
         Ok(Provenance {
             table: get(KEYS[0])?,
-            stage: get(KEYS[1])?,
+            // Tables written before stage instances existed: the stage was its own kind.
+            kind: pairs.get(KEYS[9]).cloned().unwrap_or_else(|| stage.clone()),
+            stage,
             config: get(KEYS[2])?,
             config_hash: get(KEYS[3])?,
             inputs: serde_json::from_str(&get(KEYS[4])?).map_err(|e| (KEYS[4], e.to_string()))?,
@@ -104,6 +168,7 @@ mod tests {
         let p = Provenance {
             table: "goals".into(),
             stage: "goal-space".into(),
+            kind: "goal-space".into(),
             config: "{}".into(),
             config_hash: sha256_hex(b"{}"),
             inputs: BTreeMap::from([("a/b".to_string(), "00".to_string())]),

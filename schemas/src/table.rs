@@ -2,6 +2,7 @@
 
 use crate::column::{ColumnType, TableSchema};
 use crate::error::SchemaError;
+use crate::typed::{Col, F64, Kind};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Values {
@@ -145,82 +146,22 @@ impl Table {
         &self.columns
     }
 
-    fn get(&self, name: &str) -> &Values {
-        let i = self.schema.columns.iter().position(|c| c.name == name).unwrap_or_else(|| {
-            panic!("table {} has no column {name}: a stage asked for a column its contract lacks", self.schema.name)
-        });
-        &self.columns[i]
+    /// The values of a typed column. A handle of another contract is looked up by name
+    /// (contracts can share columns); a column this table lacks is an error naming both.
+    pub fn get<T: Kind>(&self, c: Col<T>) -> Result<T::Out<'_>, SchemaError> {
+        let index = if c.table.kind == self.schema.kind && c.table.name == self.schema.name {
+            Some(c.index)
+        } else {
+            self.schema.columns.iter().position(|col| col.name == c.name())
+        };
+        index
+            .and_then(|i| T::view(&self.columns[i], self.width))
+            .ok_or_else(|| SchemaError::NoColumn { table: self.schema.id(), column: c.name(), asked: c.table.id() })
     }
 
-    pub fn f64(&self, name: &str) -> &[f64] {
-        match self.get(name) {
-            Values::F64(v) => v,
-            _ => panic!("column {name} of {} is not Float64", self.schema.name),
-        }
-    }
-
-    pub fn u32(&self, name: &str) -> &[u32] {
-        match self.get(name) {
-            Values::U32(v) => v,
-            _ => panic!("column {name} of {} is not UInt32", self.schema.name),
-        }
-    }
-
-    pub fn i64(&self, name: &str) -> &[i64] {
-        match self.get(name) {
-            Values::I64(v) => v,
-            _ => panic!("column {name} of {} is not Int64", self.schema.name),
-        }
-    }
-
-    pub fn bool(&self, name: &str) -> &[bool] {
-        match self.get(name) {
-            Values::Bool(v) => v,
-            _ => panic!("column {name} of {} is not Boolean", self.schema.name),
-        }
-    }
-
-    pub fn utf8(&self, name: &str) -> &[String] {
-        match self.get(name) {
-            Values::Utf8(v) => v,
-            _ => panic!("column {name} of {} is not Utf8", self.schema.name),
-        }
-    }
-
-    /// Row `row` of posture column `name`.
-    pub fn posture(&self, name: &str, row: usize) -> &[f64] {
-        match self.get(name) {
-            Values::Posture(v) => &v[row * self.width..(row + 1) * self.width],
-            _ => panic!("column {name} of {} is not a posture", self.schema.name),
-        }
-    }
-
-    /// Row `row` of Jacobian column `name`, muscles × 3 row-major.
-    pub fn jacobian(&self, name: &str, row: usize) -> &[f64] {
-        let n = 3 * self.width;
-        match self.get(name) {
-            Values::Jacobian(v) => &v[row * n..(row + 1) * n],
-            _ => panic!("column {name} of {} is not a Jacobian", self.schema.name),
-        }
-    }
-
-    /// Row `row` of matrix column `name`, muscles × muscles row-major.
-    pub fn matrix(&self, name: &str, row: usize) -> &[f64] {
-        let n = self.width * self.width;
-        match self.get(name) {
-            Values::Matrix(v) => &v[row * n..(row + 1) * n],
-            _ => panic!("column {name} of {} is not a matrix", self.schema.name),
-        }
-    }
-
-    /// Positions from the `x`, `y`, `z` columns.
-    pub fn positions(&self) -> Vec<[f64; 3]> {
-        self.positions_of("x", "y", "z")
-    }
-
-    /// Positions from three named Float64 columns.
-    pub fn positions_of(&self, x: &str, y: &str, z: &str) -> Vec<[f64; 3]> {
-        let (x, y, z) = (self.f64(x), self.f64(y), self.f64(z));
-        (0..self.rows).map(|i| [x[i], y[i], z[i]]).collect()
+    /// Positions from three typed Float64 columns.
+    pub fn points(&self, x: Col<F64>, y: Col<F64>, z: Col<F64>) -> Result<Vec<[f64; 3]>, SchemaError> {
+        let (x, y, z) = (self.get(x)?, self.get(y)?, self.get(z)?);
+        Ok((0..self.rows).map(|i| [x[i], y[i], z[i]]).collect())
     }
 }

@@ -14,6 +14,7 @@ fn provenance(table: &str, n: usize) -> Provenance {
     Provenance {
         table: table.into(),
         stage: "goal-space".into(),
+        kind: "goal-space".into(),
         config: "{}".into(),
         config_hash: sha256_hex(b"{}"),
         inputs: BTreeMap::new(),
@@ -74,7 +75,7 @@ fn round_trip_is_exact_and_bytes_are_deterministic() {
     let h = home((0..24).map(|i| i as f64 / 60.0).collect()).unwrap();
     write_table(&a, &h, &provenance("home", 24)).unwrap();
     let (back, _) = read_table(&a, &HOME).unwrap();
-    assert_eq!(back.posture("q", 0), h.posture("q", 0));
+    assert_eq!(back.get(crate::goal_space::home::Q).unwrap().row(0), h.get(crate::goal_space::home::Q).unwrap().row(0));
     assert_eq!(back, h);
 }
 

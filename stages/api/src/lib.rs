@@ -1,9 +1,80 @@
 //! # babble-stage: what a stage is
 //!
-//! A stage is a function from validated parameters and typed input tables to output
-//! tables. The runner owns everything around it — reading and hashing inputs,
-//! opening the arm, progress, writing, caching — so a stage holds only its algorithm
+//! A stage kind is a function from validated parameters and typed input tables to
+//! output tables. A pipeline file declares *instances* of kinds (`[stages.NAME]`,
+//! `kind = "KIND"`), and the runner owns everything around them — binding each input
+//! contract to the instance that produces it, reading and hashing inputs, opening the
+//! arm, progress, provenance, writing, caching — so a stage holds only its algorithm
 //! and the adaptation of it to tables (the numerics live in plain modules beside it).
+//!
+//! ## Adding a stage kind
+//!
+//! A crate under `stages/` with a `build.rs` that calls `babble_codehash::emit()` (so
+//! the runner's cache knows the kind's code), a [`StageKind`] made with [`kind!`], one
+//! dependency line in `runner/Cargo.toml`, one line in `runner/src/registry.rs`, and a
+//! pipeline file that uses it. A whole offline stage, reading a contract through its
+//! typed columns and writing another:
+//!
+//! ```
+//! use babble_schemas::goal_space::{GOALS, goals};
+//! use babble_schemas::typed::U32;
+//! use babble_schemas::{Col, Table, TableSchema, Values};
+//! use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+//! use serde::{Deserialize, Serialize};
+//!
+//! #[derive(Debug, Default, Serialize, Deserialize)]
+//! #[serde(deny_unknown_fields, default)]
+//! struct Config {
+//!     /// Keep the goals at least this high (m).
+//!     z_min: f64,
+//! }
+//!
+//! struct HighGoals(Config);
+//!
+//! // Its output contract: here the goal table's columns under the new kind; a real
+//! // stage declares its contracts in `schemas/`.
+//! static HIGH: TableSchema = TableSchema { kind: "high-goals", ..GOALS };
+//!
+//! fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+//!     let c: Config = parse_config(value)?;
+//!     if !c.z_min.is_finite() {
+//!         return Err(ConfigError::key("z_min", "give a height in metres"));
+//!     }
+//!     Ok(Box::new(HighGoals(c)))
+//! }
+//!
+//! // In a stage crate with the build script: `babble_stage::kind!("high-goals", build)`.
+//! const KIND: StageKind = StageKind { name: "high-goals", build, code: "example" };
+//!
+//! impl Stage for HighGoals {
+//!     fn inputs(&self) -> Vec<&'static TableSchema> { vec![&GOALS] }
+//!     fn outputs(&self) -> Vec<&'static TableSchema> { vec![&HIGH] }
+//!     fn live(&self) -> bool { false }
+//!     fn config_json(&self) -> String { config_json(&self.0) }
+//!     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
+//!         let t = ctx.input(&GOALS)?;
+//!         let p = t.points(goals::X, goals::Y, goals::Z)?;
+//!         let keep: Vec<usize> = (0..t.rows()).filter(|&r| p[r][2] >= self.0.z_min).collect();
+//!         let axis = |k: usize| Values::F64(keep.iter().map(|&r| p[r][k]).collect());
+//!         let ids = |c: Col<U32>| -> Result<Values, StageError> {
+//!             let v = t.get(c)?;
+//!             Ok(Values::U32(keep.iter().map(|&r| v[r]).collect()))
+//!         };
+//!         let table = Table::new(&HIGH, 0, vec![
+//!             ("goal", ids(goals::GOAL)?), ("i", ids(goals::I)?), ("j", ids(goals::J)?), ("k", ids(goals::K)?),
+//!             ("x", axis(0)), ("y", axis(1)), ("z", axis(2)),
+//!         ])?;
+//!         Ok(Outputs { tables: vec![table], summary: serde_json::json!({ "kept": keep.len() }) })
+//!     }
+//! }
+//!
+//! let stage = (KIND.build)(serde_json::json!({ "z_min": -0.3 })).unwrap();
+//! assert_eq!(stage.inputs()[0].id(), "goal-space/goals");
+//! let e = (KIND.build)(serde_json::json!({ "z_mni": 0.1 })).err().unwrap();
+//! assert!(e.to_string().contains("unknown field `z_mni`"), "{e}");
+//! ```
+
+use std::path::PathBuf;
 
 use babble_arm::{Arm, ArmError};
 use babble_schemas::{SchemaError, Table, TableSchema};
@@ -17,12 +88,47 @@ pub enum StageError {
     Schema(#[from] SchemaError),
     #[error("arm: {0}")]
     Arm(#[from] ArmError),
-    #[error("stage `{stage}` needs table `{table}` of stage `{from}`, which is not available; run `{from}` first")]
-    MissingInput { stage: &'static str, from: &'static str, table: &'static str },
-    #[error("stage `{0}` talks to the arm, but no arm is configured")]
-    NoArm(&'static str),
+    /// The runner checks every binding before anything runs, so this means a stage asked
+    /// for a table it did not declare among its inputs.
+    #[error("the stage read table `{table}`, which it does not declare among its inputs (a bug in the stage)")]
+    UndeclaredInput { table: String },
+    #[error("the stage talks to the arm, but no arm is configured")]
+    NoArm,
+    /// An input table that is valid but holds too little to work on.
+    #[error("input `{table}`: {message}")]
+    Insufficient { table: String, message: String },
+    /// A file the stage reads besides tables (a recording).
+    #[error("{file}: {message}")]
+    File { file: String, message: String },
     #[error("{0}")]
     Failed(String),
+}
+
+/// A configuration the stage kind refuses: the key (when one is to blame) and why.
+/// The runner names the instance (`[stages.NAME] key `k`: …`).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub struct ConfigError {
+    pub key: Option<String>,
+    pub message: String,
+}
+
+impl ConfigError {
+    pub fn key(key: &str, message: impl Into<String>) -> Self {
+        ConfigError { key: Some(key.into()), message: message.into() }
+    }
+
+    pub fn whole(message: impl Into<String>) -> Self {
+        ConfigError { key: None, message: message.into() }
+    }
+}
+
+impl std::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.key {
+            Some(k) => write!(f, "key `{k}`: {}", self.message),
+            None => f.write_str(&self.message),
+        }
+    }
 }
 
 /// A progress indicator handed to a stage; the runner decides how (or whether) it shows.
@@ -33,9 +139,11 @@ pub trait Progress: Send + Sync {
 
 /// What the runner lends a stage while it runs.
 pub trait Context {
-    /// The stage's seed (derived from the pipeline seed and the stage name unless configured).
+    /// The instance's name in the pipeline (for messages).
+    fn instance(&self) -> &str;
+    /// The stage's seed (derived from the pipeline seed and the instance name unless configured).
     fn seed(&self) -> u64;
-    /// An input table, read from the run directory and validated against its contract.
+    /// An input table, read from the instance it is bound to and validated against its contract.
     fn input(&self, schema: &'static TableSchema) -> Result<&Table, StageError>;
     /// Open the configured arm at its home posture. Live stages only.
     fn open_arm(&mut self) -> Result<Arm, StageError>;
@@ -45,7 +153,7 @@ pub trait Context {
     /// Open an independent arm whose noise stream is derived from the stage seed and `stream`.
     fn open_arm_stream(&mut self, stream: u64) -> Result<Arm, StageError>;
     /// The stage's own directory in the run, for files that are not tables (figures).
-    fn stage_dir(&self) -> std::path::PathBuf;
+    fn stage_dir(&self) -> PathBuf;
     /// A progress bar of `len` steps counting `unit`s.
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress>;
 }
@@ -57,10 +165,9 @@ pub struct Outputs {
 }
 
 pub trait Stage: Send + Sync {
-    fn name(&self) -> &'static str;
-    /// Tables this stage reads (each names its writing stage).
+    /// Contracts this stage reads (`kind/table`); the runner binds each to an instance.
     fn inputs(&self) -> Vec<&'static TableSchema>;
-    /// Tables this stage writes.
+    /// Contracts this stage writes (of its own kind).
     fn outputs(&self) -> Vec<&'static TableSchema>;
     /// Whether the stage moves the arm (its cache key then includes the arm).
     fn live(&self) -> bool;
@@ -70,6 +177,11 @@ pub trait Stage: Send + Sync {
     fn seed_override(&self) -> Option<u64> {
         None
     }
+    /// Files outside the run directory the stage reads (a recording): their content
+    /// hashes join the cache key and the tables' provenance.
+    fn files(&self) -> Vec<PathBuf> {
+        Vec::new()
+    }
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError>;
 }
 
@@ -77,17 +189,28 @@ pub trait Stage: Send + Sync {
 pub struct StageKind {
     pub name: &'static str,
     /// Parse and validate a configuration (JSON object); errors name the bad key and list the valid ones.
-    pub build: fn(serde_json::Value) -> Result<Box<dyn Stage>, String>,
+    pub build: fn(serde_json::Value) -> Result<Box<dyn Stage>, ConfigError>,
+    /// SHA-256 of the sources that can change this kind's output: its crate and every
+    /// babble crate it uses, hashed at build time (`babble_codehash`). Part of the cache key.
+    pub code: &'static str,
 }
 
-/// Deserialize a stage configuration with a message that names the stage and the key.
-pub fn parse_config<T: DeserializeOwned>(stage: &str, value: serde_json::Value) -> Result<T, String> {
+/// A [`StageKind`] whose code hash is the calling crate's (set by its build script).
+#[macro_export]
+macro_rules! kind {
+    ($name:literal, $build:expr) => {
+        $crate::StageKind { name: $name, build: $build, code: env!("BABBLE_SOURCE_HASH") }
+    };
+}
+
+/// Deserialize a stage configuration with a message that names the key.
+pub fn parse_config<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, ConfigError> {
     serde_path_to_error::deserialize(value).map_err(|e| {
         let path = e.path().to_string();
         if path == "." || path.is_empty() {
-            format!("[stages.{stage}]: {}", e.inner())
+            ConfigError::whole(e.inner().to_string())
         } else {
-            format!("[stages.{stage}] key `{path}`: {}", e.inner())
+            ConfigError::key(&path, e.inner().to_string())
         }
     })
 }

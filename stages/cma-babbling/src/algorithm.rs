@@ -2,8 +2,7 @@
 //! Pure of tables and files: the stage adapts it.
 
 use babble_arm::{Arm, ArmError, PRESSURE_MAX, PRESSURE_MIN};
-use babble_goal_babbling::evaluate::{Feedback, feedback_from};
-use babble_goal_babbling::llm::{Llm, dist2};
+use babble_model::{Feedback, Llm, dist2, feedback_from};
 use serde::{Deserialize, Serialize};
 
 use crate::cmaes::{Cmaes, Options, StopOptions};
@@ -120,7 +119,7 @@ pub fn run_goal(
         let fb = Feedback { gain: p.alpha, steps: p.feedback_steps, max_shift: f64::INFINITY };
         let trace = feedback_from(arm, model, x_star, start, fb)?;
         let q_fb: Vec<_> = trace.iter().filter(|r| r.error < p.radius).collect();
-        let best_of = |rs: &mut dyn Iterator<Item = &babble_goal_babbling::evaluate::Reach>| {
+        let best_of = |rs: &mut dyn Iterator<Item = &babble_model::Reach>| {
             rs.min_by(|a, b| a.error.total_cmp(&b.error)).cloned().expect("the controller reaches at least once")
         };
         let (start_reach, mut init) = if q_fb.is_empty() {

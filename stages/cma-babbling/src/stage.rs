@@ -1,9 +1,9 @@
-use babble_goal_babbling::llm::dist2;
-use babble_goal_babbling::load_model;
+use babble_model::{dist2, load_model};
 use babble_schemas::cma_babbling::{EVALUATIONS, GENERATIONS, QCMA, QX, TRIALS};
-use babble_schemas::goal_babbling::{MODEL, SAMPLES, XS};
+use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples as babbled};
+use babble_schemas::outlier_cut::{XS, xs as cut};
 use babble_schemas::{SchemaError, Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -78,10 +78,10 @@ pub struct CmaBabbling {
     pub config: CmaBabblingConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "cma-babbling", build };
+pub const KIND: StageKind = babble_stage::kind!("cma-babbling", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    let c: CmaBabblingConfig = parse_config("cma-babbling", value)?;
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let c: CmaBabblingConfig = parse_config(value)?;
     for (key, v) in [
         ("alpha", c.alpha),
         ("radius", c.radius),
@@ -90,14 +90,14 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
         ("default_sigma", c.default_sigma),
     ] {
         if !(v.is_finite() && v > 0.0) {
-            return Err(format!("[stages.cma-babbling] {key} = {v}: must be a positive number"));
+            return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
         }
     }
     if c.trials == 0 || c.feedback_steps == 0 || c.popsize < 2 || c.max_generations == 0 {
-        return Err("[stages.cma-babbling] trials, feedback_steps, max_generations must be ≥ 1 and popsize ≥ 2".into());
+        return Err(ConfigError::whole("trials, feedback_steps, max_generations must be ≥ 1 and popsize ≥ 2"));
     }
     if let Some(p) = c.positions.iter().flatten().find(|p| p.iter().any(|v| !v.is_finite())) {
-        return Err(format!("[stages.cma-babbling] positions: {p:?} is not a finite position"));
+        return Err(ConfigError::key("positions", format!("{p:?} is not a finite position")));
     }
     Ok(Box::new(CmaBabbling { config: c }))
 }
@@ -135,10 +135,6 @@ struct GoalRun {
 }
 
 impl Stage for CmaBabbling {
-    fn name(&self) -> &'static str {
-        "cma-babbling"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&XS, &MODEL, &SAMPLES]
     }
@@ -162,16 +158,19 @@ impl Stage for CmaBabbling {
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let xs_table = ctx.input(&XS)?;
-        let xs: Vec<(u32, [f64; 3])> = xs_table.u32("goal").iter().copied().zip(xs_table.positions()).collect();
+        let xs: Vec<(u32, [f64; 3])> =
+            xs_table.get(cut::GOAL)?.iter().copied().zip(xs_table.points(cut::X, cut::Y, cut::Z)?).collect();
         if xs.len() < 2 {
-            return Err(StageError::Failed(format!(
-                "cma-babbling: X_S has {} goals; Algorithm 1 needs neighbours",
-                xs.len()
-            )));
+            return Err(StageError::Insufficient {
+                table: XS.id(),
+                message: format!("X_S has {} goals; Algorithm 1 needs neighbours", xs.len()),
+            });
         }
-        let model = load_model(ctx.input(&MODEL)?)?;
+        let model = load_model(ctx.input(&MODEL)?)
+            .map_err(|e| StageError::Insufficient { table: MODEL.id(), message: e.to_string() })?;
         let samples = ctx.input(&SAMPLES)?;
-        let positions = samples.positions();
+        let positions = samples.points(babbled::X, babbled::Y, babbled::Z)?;
+        let sample_q = samples.get(babbled::Q)?;
 
         let mut queried = match &c.goals {
             Some(ids) => ids
@@ -179,7 +178,7 @@ impl Stage for CmaBabbling {
                 .map(|id| {
                     xs.iter().find(|g| g.0 == *id).copied().ok_or_else(|| {
                         StageError::Failed(format!(
-                            "cma-babbling: goal {id} is not in X_S (outlier-cut/goals.parquet); X_S holds {} goals, ids {}…{}",
+                            "goal {id} is not in X_S (outlier-cut/goals); X_S holds {} goals, ids {}…{}",
                             xs.len(),
                             xs[0].0,
                             xs[xs.len() - 1].0
@@ -203,7 +202,7 @@ impl Stage for CmaBabbling {
                 .iter()
                 .enumerate()
                 .filter(|(_, p)| dist2(**p, x).sqrt() < params.radius)
-                .map(|(i, p)| Sample { id: i as u32, q: samples.posture("q", i).to_vec(), x: *p })
+                .map(|(i, p)| Sample { id: i as u32, q: sample_q.row(i).to_vec(), x: *p })
                 .collect();
             (id, x, near, local)
         };
@@ -538,7 +537,7 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_named() {
-        assert!(build(serde_json::json!({ "f_target": -1.0 })).err().unwrap().contains("f_target"));
-        assert!(build(serde_json::json!({ "trial": 3 })).err().unwrap().contains("unknown field `trial`"));
+        assert!(build(serde_json::json!({ "f_target": -1.0 })).err().unwrap().to_string().contains("f_target"));
+        assert!(build(serde_json::json!({ "trial": 3 })).err().unwrap().to_string().contains("unknown field `trial`"));
     }
 }

@@ -1,13 +1,15 @@
 //! Paper Fig. 3 (error over samples), Fig. 4 (error histograms of X_C and X_S) and
 //! Fig. 5 (prototype spheres S around X_S).
 
-use babble_schemas::goal_babbling::{EVALUATION, MODEL, XS};
-use babble_schemas::goal_space::GOALS;
+use babble_schemas::goal_babbling::{EVALUATION, MODEL, evaluation, model};
+use babble_schemas::goal_space::{GOALS, goals};
+use babble_schemas::outlier_cut::{self, evaluation as cut_evaluation, xs as cut_xs};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
+use crate::{Built, Unbuilt::Missing};
 
 struct Errors {
     /// (checkpoint, mean error in cm) of the open-loop model on X_C.
@@ -17,11 +19,18 @@ struct Errors {
     xs_fb: Vec<f64>,
 }
 
-fn errors(t: &RunTables) -> Option<Errors> {
-    let e = t.get(&EVALUATION)?;
-    let (cp, set, fb, err) = (e.u32("checkpoint"), e.utf8("goal_set"), e.bool("feedback"), e.f64("error"));
+/// X_C from goal babbling's own evaluation; X_S, when the run has cut it, from the
+/// outlier cut's (a run without one draws X_C alone).
+fn errors(t: &RunTables) -> Built<Errors> {
+    let e = t.need(&EVALUATION)?;
+    let (cp, set, fb, err) = (
+        e.get(evaluation::CHECKPOINT)?,
+        e.get(evaluation::GOAL_SET)?,
+        e.get(evaluation::FEEDBACK)?,
+        e.get(evaluation::ERROR)?,
+    );
     let mut by_cp: std::collections::BTreeMap<u32, (f64, usize)> = Default::default();
-    let (mut xc_fb, mut xs_fb) = (Vec::new(), Vec::new());
+    let mut xc_fb = Vec::new();
     for i in 0..e.rows() {
         match (set[i].as_str(), fb[i]) {
             ("X_C", false) => {
@@ -30,12 +39,19 @@ fn errors(t: &RunTables) -> Option<Errors> {
                 s.1 += 1;
             }
             ("X_C", true) => xc_fb.push(100.0 * err[i]),
-            ("X_S", true) => xs_fb.push(100.0 * err[i]),
             _ => {}
         }
     }
+    let xs_fb: Vec<f64> = match t.get(&outlier_cut::EVALUATION) {
+        Some(e) => {
+            let (set, fb, err) =
+                (e.get(cut_evaluation::GOAL_SET)?, e.get(cut_evaluation::FEEDBACK)?, e.get(cut_evaluation::ERROR)?);
+            (0..e.rows()).filter(|&i| set[i] == "X_S" && fb[i]).map(|i| 100.0 * err[i]).collect()
+        }
+        None => Vec::new(),
+    };
     let curve = by_cp.iter().map(|(c, (s, n))| (*c as f64, 100.0 * s / *n as f64)).collect();
-    Some(Errors { curve, xc_fb, xs_fb })
+    Ok(Errors { curve, xc_fb, xs_fb })
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -45,8 +61,12 @@ fn mean(v: &[f64]) -> f64 {
 pub struct ErrorCurve(Errors);
 
 impl ErrorCurve {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        errors(t).filter(|e| !e.curve.is_empty()).map(ErrorCurve)
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let e = errors(t)?;
+        if e.curve.is_empty() {
+            return Err(Missing);
+        }
+        Ok(ErrorCurve(e))
     }
 }
 
@@ -95,8 +115,12 @@ impl Draw for ErrorCurve {
 pub struct ErrorHistograms(Errors);
 
 impl ErrorHistograms {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        errors(t).filter(|e| !e.xc_fb.is_empty()).map(ErrorHistograms)
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let e = errors(t)?;
+        if e.xc_fb.is_empty() {
+            return Err(Missing);
+        }
+        Ok(ErrorHistograms(e))
     }
 }
 
@@ -156,11 +180,13 @@ pub struct Prototypes {
 }
 
 impl Prototypes {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let m = t.get(&MODEL)?;
-        let centres = m.positions_of("cx", "cy", "cz");
-        let radius = m.f64("radius").first().copied()?;
-        Some(Prototypes { centres, radius, xs: t.get(&XS)?.positions(), xc: t.get(&GOALS)?.positions() })
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let m = t.need(&MODEL)?;
+        let centres = m.points(model::CX, model::CY, model::CZ)?;
+        let radius = m.get(model::RADIUS)?.first().copied().ok_or(Missing)?;
+        let xs = t.need(&outlier_cut::XS)?.points(cut_xs::X, cut_xs::Y, cut_xs::Z)?;
+        let xc = t.need(&GOALS)?.points(goals::X, goals::Y, goals::Z)?;
+        Ok(Prototypes { centres, radius, xs, xc })
     }
 }
 

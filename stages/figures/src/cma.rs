@@ -3,14 +3,15 @@
 
 use std::collections::BTreeMap;
 
-use babble_schemas::cma_babbling::{GENERATIONS, QX, TRIALS};
-use babble_schemas::gmm::SUMMARY;
-use babble_schemas::goal_babbling::XS;
+use babble_schemas::cma_babbling::{GENERATIONS, QX, TRIALS, generations, qx, trials};
+use babble_schemas::gmm::{SUMMARY, summary};
+use babble_schemas::outlier_cut::{XS, xs};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
+use crate::{Built, Unbuilt::Missing};
 
 pub struct SelectedGoals {
     goals: Vec<(u32, [f64; 3])>,
@@ -20,21 +21,21 @@ pub struct SelectedGoals {
 }
 
 impl SelectedGoals {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let tr = t.get(&TRIALS)?;
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let tr = t.need(&TRIALS)?;
         let mut goals: BTreeMap<u32, [f64; 3]> = BTreeMap::new();
-        for (i, p) in tr.positions_of("gx", "gy", "gz").into_iter().enumerate() {
-            goals.insert(tr.u32("goal")[i], p);
+        for (g, p) in tr.get(trials::GOAL)?.iter().zip(tr.points(trials::GX, trials::GY, trials::GZ)?) {
+            goals.insert(*g, p);
         }
-        let q = t.get(&QX)?;
-        let local = q.u32("goal").iter().copied().zip(q.positions()).collect();
+        let q = t.need(&QX)?;
+        let local = q.get(qx::GOAL)?.iter().copied().zip(q.points(qx::X, qx::Y, qx::Z)?).collect();
         let radius = t.config(&TRIALS, "radius").and_then(|v| v.as_f64()).unwrap_or(0.02);
-        Some(SelectedGoals {
-            goals: goals.into_iter().collect(),
-            local,
-            xs: t.get(&XS).map(|x| x.positions()).unwrap_or_default(),
-            radius,
-        })
+        // X_S is only the backdrop: without an outlier cut the goals are drawn alone.
+        let xs = match t.get(&XS) {
+            Some(x) => x.points(xs::X, xs::Y, xs::Z)?,
+            None => Vec::new(),
+        };
+        Ok(SelectedGoals { goals: goals.into_iter().collect(), local, xs, radius })
     }
 }
 
@@ -91,17 +92,23 @@ struct Bar {
 pub struct ErrorVariance(Vec<Bar>);
 
 impl ErrorVariance {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let s = t.get(&SUMMARY)?;
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let s = t.need(&SUMMARY)?;
+        let (goal, dataset) = (s.get(summary::GOAL)?, s.get(summary::DATASET)?);
+        let (error_mean, error_std) = (s.get(summary::ERROR_MEAN)?, s.get(summary::ERROR_STD)?);
+        let (variance_mean, variance_std) = (s.get(summary::VARIANCE_MEAN)?, s.get(summary::VARIANCE_STD)?);
         let mut bars: BTreeMap<u32, Bar> = BTreeMap::new();
         for i in 0..s.rows() {
-            let g = s.u32("goal")[i];
-            let k = if s.utf8("dataset")[i] == "cma" { 1 } else { 0 };
+            let g = goal[i];
+            let k = if dataset[i] == "cma" { 1 } else { 0 };
             let b = bars.entry(g).or_insert(Bar { goal: g, error: [(0.0, 0.0); 2], variance: [(0.0, 0.0); 2] });
-            b.error[k] = (100.0 * s.f64("error_mean")[i], 100.0 * s.f64("error_std")[i]);
-            b.variance[k] = (1e3 * s.f64("variance_mean")[i], 1e3 * s.f64("variance_std")[i]);
+            b.error[k] = (100.0 * error_mean[i], 100.0 * error_std[i]);
+            b.variance[k] = (1e3 * variance_mean[i], 1e3 * variance_std[i]);
         }
-        (!bars.is_empty()).then(|| ErrorVariance(bars.into_values().collect()))
+        if bars.is_empty() {
+            return Err(Missing);
+        }
+        Ok(ErrorVariance(bars.into_values().collect()))
     }
 }
 
@@ -175,21 +182,26 @@ pub struct CmaTrial {
 
 impl CmaTrial {
     /// The longest trial of the run (the most generations), the most telling one.
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let g = t.get(&GENERATIONS)?;
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let g = t.need(&GENERATIONS)?;
+        let (goal, trial, generation) =
+            (g.get(generations::GOAL)?, g.get(generations::TRIAL)?, g.get(generations::GENERATION)?);
+        let (sigma, min_std) = (g.get(generations::SIGMA)?, g.get(generations::MIN_STD)?);
+        let (max_std, best_f) = (g.get(generations::MAX_STD)?, g.get(generations::BEST_F)?);
         let mut by: BTreeMap<(u32, u32), Vec<GenerationRow>> = BTreeMap::new();
         for i in 0..g.rows() {
-            by.entry((g.u32("goal")[i], g.u32("trial")[i])).or_default().push((
-                g.u32("generation")[i] as f64,
-                g.f64("sigma")[i],
-                g.f64("min_std")[i],
-                g.f64("max_std")[i],
-                g.f64("best_f")[i],
+            by.entry((goal[i], trial[i])).or_default().push((
+                generation[i] as f64,
+                sigma[i],
+                min_std[i],
+                max_std[i],
+                best_f[i],
             ));
         }
-        let ((goal, trial), rows) = by.into_iter().max_by_key(|(k, r)| (r.len(), std::cmp::Reverse(*k)))?;
+        let ((goal, trial), rows) =
+            by.into_iter().max_by_key(|(k, r)| (r.len(), std::cmp::Reverse(*k))).ok_or(Missing)?;
         let f_target = t.config(&GENERATIONS, "f_target").and_then(|v| v.as_f64());
-        Some(CmaTrial { goal, trial, rows, f_target })
+        Ok(CmaTrial { goal, trial, rows, f_target })
     }
 }
 

@@ -1,30 +1,31 @@
 //! Paper Fig. 9 (baseline vs CMA-ES covariance) and Fig. 10 (static muscle synergies:
 //! two postures drawn from the CMA-ES mixture that reach the same point).
 
-use babble_schemas::gmm::{CHANGES, COVARIANCES, REACHES};
+use babble_schemas::gmm::{CHANGES, COVARIANCES, REACHES, changes, covariances, reaches};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::render::{BASELINE, Draw, DrawResult, caption, diverging, pressure_colour, span};
 use crate::skeleton::{self, Skeleton};
 use crate::tables::RunTables;
+use crate::{Built, Unbuilt::Missing};
 
 /// The goal with the largest covariance change, and its rank-1 pair.
-fn headline(t: &RunTables) -> Option<(u32, u32, u32, String, String, f64)> {
-    let c = t.get(&CHANGES)?;
-    (0..c.rows())
-        .filter(|&i| c.u32("rank")[i] == 1)
-        .max_by(|&a, &b| c.f64("change")[a].abs().total_cmp(&c.f64("change")[b].abs()))
-        .map(|i| {
-            (
-                c.u32("goal")[i],
-                c.u32("muscle_a")[i],
-                c.u32("muscle_b")[i],
-                c.utf8("label_a")[i].clone(),
-                c.utf8("label_b")[i].clone(),
-                c.f64("change")[i],
-            )
-        })
+fn headline(t: &RunTables) -> Built<(u32, u32, u32, String, String, f64)> {
+    let c = t.need(&CHANGES)?;
+    let (rank, change) = (c.get(changes::RANK)?, c.get(changes::CHANGE)?);
+    let i = (0..c.rows())
+        .filter(|&i| rank[i] == 1)
+        .max_by(|&a, &b| change[a].abs().total_cmp(&change[b].abs()))
+        .ok_or(Missing)?;
+    Ok((
+        c.get(changes::GOAL)?[i],
+        c.get(changes::MUSCLE_A)?[i],
+        c.get(changes::MUSCLE_B)?[i],
+        c.get(changes::LABEL_A)?[i].clone(),
+        c.get(changes::LABEL_B)?[i].clone(),
+        change[i],
+    ))
 }
 
 pub struct Covariances {
@@ -35,16 +36,18 @@ pub struct Covariances {
 }
 
 impl Covariances {
-    pub fn from(t: &RunTables) -> Option<Self> {
+    pub fn from(t: &RunTables) -> Built<Self> {
         let (goal, a, b, la, lb, change) = headline(t)?;
-        let cov = t.get(&COVARIANCES)?;
+        let cov = t.need(&COVARIANCES)?;
         let n = cov.width;
+        let (goals, datasets) = (cov.get(covariances::GOAL)?, cov.get(covariances::DATASET)?);
+        let covariance = cov.get(covariances::COVARIANCE)?;
         let mut matrices = Vec::new();
         for name in ["baseline", "cma", "difference"] {
-            let i = (0..cov.rows()).find(|&i| cov.u32("goal")[i] == goal && cov.utf8("dataset")[i] == name)?;
-            matrices.push((name.to_string(), cov.matrix("covariance", i).to_vec()));
+            let i = (0..cov.rows()).find(|&i| goals[i] == goal && datasets[i] == name).ok_or(Missing)?;
+            matrices.push((name.to_string(), covariance.row(i).to_vec()));
         }
-        Some(Covariances { goal, n, matrices, pair: (a, b, la, lb, change) })
+        Ok(Covariances { goal, n, matrices, pair: (a, b, la, lb, change) })
     }
 }
 
@@ -106,31 +109,32 @@ pub struct Synergy {
 }
 
 impl Synergy {
-    pub fn from(t: &RunTables) -> Option<Self> {
+    pub fn from(t: &RunTables) -> Built<Self> {
         let (goal, ..) = headline(t)?;
-        let r = t.get(&REACHES)?;
-        let mut rows: Vec<usize> =
-            (0..r.rows()).filter(|&i| r.u32("goal")[i] == goal && r.utf8("dataset")[i] == "cma").collect();
-        rows.sort_by(|&a, &b| r.f64("error")[a].total_cmp(&r.f64("error")[b]));
+        let r = t.need(&REACHES)?;
+        let (goals, datasets) = (r.get(reaches::GOAL)?, r.get(reaches::DATASET)?);
+        let (error, q_cmd) = (r.get(reaches::ERROR)?, r.get(reaches::Q_CMD)?);
+        let mut rows: Vec<usize> = (0..r.rows()).filter(|&i| goals[i] == goal && datasets[i] == "cma").collect();
+        rows.sort_by(|&a, &b| error[a].total_cmp(&error[b]));
         rows.truncate(30);
-        let xs = r.positions();
+        let xs = r.points(reaches::X, reaches::Y, reaches::Z)?;
         // Of the best reaches, the two most different postures that end within 1 cm of each other.
         let mut best: Option<(f64, usize, usize)> = None;
         for (k, &i) in rows.iter().enumerate() {
             for &j in &rows[k + 1..] {
                 let dx = (0..3).map(|d| (xs[i][d] - xs[j][d]).powi(2)).sum::<f64>().sqrt();
-                let dq: f64 =
-                    r.posture("q_cmd", i).iter().zip(r.posture("q_cmd", j)).map(|(a, b)| (a - b).powi(2)).sum();
+                let dq: f64 = q_cmd.row(i).iter().zip(q_cmd.row(j)).map(|(a, b)| (a - b).powi(2)).sum();
                 if dx < 0.01 && best.is_none_or(|b| dq > b.0) {
                     best = Some((dq, i, j));
                 }
             }
         }
-        let (_, i, j) = best?;
-        let p = |k: usize| (r.posture("q_cmd", k).to_vec(), xs[k], r.f64("error")[k]);
+        let (_, i, j) = best.ok_or(Missing)?;
+        let p = |k: usize| (q_cmd.row(k).to_vec(), xs[k], error[k]);
         let postures = [p(i), p(j)];
-        let skeletons = [skeleton::at(&postures[0].0)?, skeleton::at(&postures[1].0)?];
-        Some(Synergy { goal, postures, skeletons })
+        let skeletons =
+            [skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?];
+        Ok(Synergy { goal, postures, skeletons })
     }
 }
 

@@ -1,12 +1,15 @@
 //! Paper Fig. 1 (the arm and its goal space) and Fig. 2 (X_E and X_C).
 
-use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
+use babble_schemas::goal_space::{
+    GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES, goals, home, hull_faces, hull_vertices, postures,
+};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::render::{BASELINE, Draw, DrawResult, GREY, caption, span};
 use crate::skeleton;
 use crate::tables::RunTables;
+use crate::{Built, Unbuilt::Missing};
 
 type P3 = [f64; 3];
 
@@ -21,12 +24,12 @@ pub struct ArmGoalSpace {
 }
 
 impl ArmGoalSpace {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let goals = t.get(&GOALS)?.positions();
-        let reached = t.get(&POSTURES)?.positions();
-        let home = t.get(&HOME).filter(|h| h.rows() > 0)?;
-        let arm = skeleton::at(home.posture("q_home", 0)).map(|s| s.chain).unwrap_or_default();
-        Some(ArmGoalSpace { reached, goals, arm })
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let goals = t.need(&GOALS)?.points(goals::X, goals::Y, goals::Z)?;
+        let reached = t.need(&POSTURES)?.points(postures::X, postures::Y, postures::Z)?;
+        let h = t.get(&HOME).filter(|h| h.rows() > 0).ok_or(Missing)?;
+        let arm = skeleton::at(h.get(home::Q_HOME)?.row(0)).map(|s| s.chain).unwrap_or_default();
+        Ok(ArmGoalSpace { reached, goals, arm })
     }
 }
 
@@ -78,14 +81,16 @@ pub struct HullAndGrid {
 }
 
 impl HullAndGrid {
-    pub fn from(t: &RunTables) -> Option<Self> {
-        let v = t.get(&HULL_VERTICES)?;
-        let f = t.get(&HULL_FACES)?;
+    pub fn from(t: &RunTables) -> Built<Self> {
+        let v = t.need(&HULL_VERTICES)?;
+        let f = t.need(&HULL_FACES)?;
+        let (a, b, c) = (f.get(hull_faces::A)?, f.get(hull_faces::B)?, f.get(hull_faces::C)?);
         let faces = (0..f.rows())
-            .map(|i| [f.u32("a")[i] as usize, f.u32("b")[i] as usize, f.u32("c")[i] as usize])
+            .map(|i| [a[i] as usize, b[i] as usize, c[i] as usize])
             .filter(|t| t.iter().all(|&k| k < v.rows()))
             .collect();
-        Some(HullAndGrid { vertices: v.positions(), faces, goals: t.get(&GOALS)?.positions() })
+        let vertices = v.points(hull_vertices::X, hull_vertices::Y, hull_vertices::Z)?;
+        Ok(HullAndGrid { vertices, faces, goals: t.need(&GOALS)?.points(goals::X, goals::Y, goals::Z)? })
     }
 }
 

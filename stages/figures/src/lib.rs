@@ -16,7 +16,7 @@ mod tables;
 
 use std::path::{Path, PathBuf};
 
-use babble_schemas::TableSchema;
+use babble_schemas::{SchemaError, TableSchema};
 
 pub use stage::{FiguresStage, KIND};
 pub use tables::RunTables;
@@ -30,9 +30,26 @@ pub struct Figure {
     pub svg: PathBuf,
 }
 
+/// Why a figure was not built.
+#[derive(Debug)]
+pub(crate) enum Unbuilt {
+    /// The run lacks what the figure is drawn from: it is skipped, not an error.
+    Missing,
+    /// A stored table lacks a column the figure reads: a bug, so the figures fail.
+    Schema(SchemaError),
+}
+
+impl From<SchemaError> for Unbuilt {
+    fn from(e: SchemaError) -> Self {
+        Unbuilt::Schema(e)
+    }
+}
+
+pub(crate) type Built<T> = Result<T, Unbuilt>;
+
 /// Every table a figure is drawn from.
 pub fn inputs() -> Vec<&'static TableSchema> {
-    use babble_schemas::{cma_babbling as c, gmm as g, goal_babbling as b, goal_space as s};
+    use babble_schemas::{cma_babbling as c, gmm as g, goal_babbling as b, goal_space as s, outlier_cut as o};
     vec![
         &s::POSTURES,
         &s::HULL_VERTICES,
@@ -41,7 +58,8 @@ pub fn inputs() -> Vec<&'static TableSchema> {
         &s::HOME,
         &b::MODEL,
         &b::EVALUATION,
-        &b::XS,
+        &o::XS,
+        &o::EVALUATION,
         &c::TRIALS,
         &c::GENERATIONS,
         &c::QX,
@@ -52,22 +70,24 @@ pub fn inputs() -> Vec<&'static TableSchema> {
     ]
 }
 
-/// Draw every figure whose tables are present into `out`; returns the figures drawn
-/// and, for the others, why not.
 /// A figure not drawn, and why (its tables are missing).
 pub type Skipped = (&'static str, String);
 
+/// Draw every figure whose tables are present into `out`; returns the figures drawn
+/// and, for the others, why not. A present table lacking a column a figure reads is
+/// an error, not a skip: it means a stage and this crate disagree on a contract.
 pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), String> {
     let mut done = Vec::new();
     let mut skipped = Vec::new();
     macro_rules! figure {
         ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
             match $build {
-                Some(f) => {
+                Ok(f) => {
                     let (png, svg) = render::render(out, $name, $size, &f)?;
                     done.push(Figure { name: $name, paper: $paper, title: $title, png, svg });
                 }
-                None => skipped.push(($name, format!("needs {}", $needs))),
+                Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
+                Err(Unbuilt::Schema(e)) => return Err(format!("{}: {e}", $name)),
             }
         };
     }

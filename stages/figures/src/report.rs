@@ -7,10 +7,12 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use babble_schemas::gmm::{CHANGES, SUMMARY};
+use babble_schemas::SchemaError;
+use babble_schemas::gmm::{CHANGES, SUMMARY, changes, summary};
 use serde::Serialize;
 use serde_json::Value;
 
+use crate::tables::instance_dir;
 use crate::{Figure, RunTables};
 
 #[derive(Debug, Clone, Serialize)]
@@ -44,8 +46,10 @@ pub struct Report {
     pub figures: Vec<(String, String, String)>,
 }
 
-fn record(run: &Path, stage: &str) -> Option<Value> {
-    serde_json::from_str(&std::fs::read_to_string(run.join(stage).join("stage.json")).ok()?).ok()
+/// The stage record of kind `kind`, from the instance `instances` names for it.
+fn record(run: &Path, instances: &BTreeMap<String, String>, kind: &str) -> Option<Value> {
+    let path = run.join(instance_dir(instances, kind)).join("stage.json");
+    serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
 }
 
 fn num(v: &Value, path: &[&str]) -> Option<f64> {
@@ -71,12 +75,20 @@ fn repeatability(arm: &str) -> Option<f64> {
     babble_arm::repeatability::measure(&mut arm, 20, 20, 1).ok().map(|r| r.d)
 }
 
-pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
-    let gs = record(run, "goal-space").unwrap_or(Value::Null);
-    let gb = record(run, "goal-babbling").unwrap_or(Value::Null);
-    let cut = record(run, "outlier-cut").unwrap_or(Value::Null);
-    let cma = record(run, "cma-babbling").unwrap_or(Value::Null);
-    let ev = record(run, "gmm-evaluate").unwrap_or(Value::Null);
+/// The report of the run in `run`, each stage record read from the instance `instances`
+/// names for its kind (the canonical one, named after the kind, when it names none).
+pub fn build(
+    run: &Path,
+    tables: &RunTables,
+    figures: &[Figure],
+    instances: &BTreeMap<String, String>,
+) -> Result<Report, SchemaError> {
+    let read = |kind: &str| record(run, instances, kind).unwrap_or(Value::Null);
+    let gs = read("goal-space");
+    let gb = read("goal-babbling");
+    let cut = read("outlier-cut");
+    let cma = read("cma-babbling");
+    let ev = read("gmm-evaluate");
     let arm = gb["arm"].as_str().or(gs["arm"].as_str()).unwrap_or("").to_string();
     let mut rows = Vec::new();
     let mut row = |q: &str, paper: &str, run: String, note: &str| {
@@ -102,7 +114,7 @@ pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
         }
     }
     row("mean error on X_C with feedback", "3.5 cm", cm(num(&gb, &["summary", "xc_feedback", "mean_m"])), "");
-    row("mean error on X_S with feedback", "1.8 cm", cm(num(&gb, &["summary", "xs_feedback", "mean_m"])), "");
+    row("mean error on X_S with feedback", "1.8 cm", cm(num(&cut, &["summary", "xs_feedback", "mean_m"])), "");
     row(
         "robot time of goal babbling incl. evaluations",
         "< 2 h",
@@ -122,36 +134,39 @@ pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
         "",
     );
     if let Some(c) = tables.get(&CHANGES) {
-        let best = (0..c.rows())
-            .filter(|&i| c.u32("rank")[i] == 1)
-            .max_by(|&a, &b| c.f64("change")[a].abs().total_cmp(&c.f64("change")[b].abs()));
+        let (rank, change) = (c.get(changes::RANK)?, c.get(changes::CHANGE)?);
+        let best =
+            (0..c.rows()).filter(|&i| rank[i] == 1).max_by(|&a, &b| change[a].abs().total_cmp(&change[b].abs()));
         if let Some(i) = best {
             row(
                 "largest covariance change: muscle pair",
                 "(8, 20)",
                 format!(
                     "({}, {}) {} / {}, goal {}",
-                    c.u32("muscle_a")[i],
-                    c.u32("muscle_b")[i],
-                    c.utf8("label_a")[i],
-                    c.utf8("label_b")[i],
-                    c.u32("goal")[i]
+                    c.get(changes::MUSCLE_A)?[i],
+                    c.get(changes::MUSCLE_B)?[i],
+                    c.get(changes::LABEL_A)?[i],
+                    c.get(changes::LABEL_B)?[i],
+                    c.get(changes::GOAL)?[i]
                 ),
                 "",
             );
             row(
                 "largest covariance change: baseline → CMA-ES (MPa²)",
                 "0.003 → −0.01",
-                format!("{:.4} → {:.4}", c.f64("baseline")[i], c.f64("cma")[i]),
+                format!("{:.4} → {:.4}", c.get(changes::BASELINE)?[i], c.get(changes::CMA)?[i]),
                 "",
             );
         }
     }
     let mut goals: BTreeMap<u32, GoalRow> = BTreeMap::new();
     if let Some(s) = tables.get(&SUMMARY) {
+        let (goal, dataset, components) =
+            (s.get(summary::GOAL)?, s.get(summary::DATASET)?, s.get(summary::COMPONENTS)?);
+        let (error_mean, variance_mean) = (s.get(summary::ERROR_MEAN)?, s.get(summary::VARIANCE_MEAN)?);
         for i in 0..s.rows() {
-            let g = goals.entry(s.u32("goal")[i]).or_insert(GoalRow {
-                goal: s.u32("goal")[i],
+            let g = goals.entry(goal[i]).or_insert(GoalRow {
+                goal: goal[i],
                 baseline_error_cm: 0.0,
                 cma_error_cm: 0.0,
                 baseline_variance: 0.0,
@@ -160,8 +175,8 @@ pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
                 cma_components: 0,
                 paper_result: false,
             });
-            let (e, v, p) = (100.0 * s.f64("error_mean")[i], s.f64("variance_mean")[i], s.u32("components")[i]);
-            if s.utf8("dataset")[i] == "cma" {
+            let (e, v, p) = (100.0 * error_mean[i], variance_mean[i], components[i]);
+            if dataset[i] == "cma" {
                 (g.cma_error_cm, g.cma_variance, g.cma_components) = (e, v, p);
             } else {
                 (g.baseline_error_cm, g.baseline_variance, g.baseline_components) = (e, v, p);
@@ -171,7 +186,7 @@ pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
     for g in goals.values_mut() {
         g.paper_result = g.cma_error_cm < g.baseline_error_cm && g.cma_variance > g.baseline_variance;
     }
-    Report {
+    Ok(Report {
         run: run.display().to_string(),
         arm,
         version: babble_schemas::BABBLE_VERSION.into(),
@@ -184,7 +199,7 @@ pub fn build(run: &Path, tables: &RunTables, figures: &[Figure]) -> Report {
                 (f.paper.to_string(), f.title.to_string(), rel)
             })
             .collect(),
-    }
+    })
 }
 
 pub fn markdown(r: &Report) -> String {

@@ -16,13 +16,9 @@ pub struct FiguresStage {
 }
 
 pub const KIND: StageKind =
-    StageKind { name: "figures", build: |v| Ok(Box::new(FiguresStage { config: parse_config("figures", v)? })) };
+    babble_stage::kind!("figures", |v| Ok(Box::new(FiguresStage { config: parse_config(v)? })));
 
 impl Stage for FiguresStage {
-    fn name(&self) -> &'static str {
-        "figures"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         inputs()
     }

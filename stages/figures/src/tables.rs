@@ -5,39 +5,57 @@ use std::path::Path;
 
 use babble_schemas::{Provenance, Table, TableSchema, read_table};
 
+use crate::{Built, Unbuilt};
+
 /// Every table found in a run directory (or handed over by the runner), by contract.
 #[derive(Default)]
 pub struct RunTables {
     tables: BTreeMap<(&'static str, &'static str), (Table, Option<Provenance>)>,
 }
 
+/// The directory under a run that holds what stage kind `kind` produced: the instance
+/// `instances` names for it, else the canonical instance (named after the kind).
+pub(crate) fn instance_dir<'a>(instances: &'a BTreeMap<String, String>, kind: &'a str) -> &'a str {
+    instances.get(kind).map_or(kind, String::as_str)
+}
+
 impl RunTables {
-    /// Read every table of `schemas` present under `run` (`RUN/<stage>/<table>.parquet`);
+    /// Read every table of `schemas` present under `run` (`RUN/<instance>/<table>.parquet`,
+    /// the instance being `instances[kind]`, or the kind itself when it has no entry);
     /// absent ones are left out (their figures are skipped), unreadable ones are errors.
-    pub fn load(run: &Path, schemas: &[&'static TableSchema]) -> Result<Self, String> {
+    pub fn load(
+        run: &Path,
+        schemas: &[&'static TableSchema],
+        instances: &BTreeMap<String, String>,
+    ) -> Result<Self, String> {
         let mut t = RunTables::default();
         for s in schemas {
-            let path = run.join(s.stage).join(s.file_name());
+            let path = run.join(instance_dir(instances, s.kind)).join(s.file_name());
             if !path.exists() {
                 continue;
             }
             let (table, provenance) = read_table(&path, s).map_err(|e| e.to_string())?;
-            t.tables.insert((s.stage, s.name), (table, Some(provenance)));
+            t.tables.insert((s.kind, s.name), (table, Some(provenance)));
         }
         Ok(t)
     }
 
     pub fn insert(&mut self, schema: &'static TableSchema, table: Table, provenance: Option<Provenance>) {
-        self.tables.insert((schema.stage, schema.name), (table, provenance));
+        self.tables.insert((schema.kind, schema.name), (table, provenance));
     }
 
     pub fn get(&self, schema: &TableSchema) -> Option<&Table> {
-        self.tables.get(&(schema.stage, schema.name)).map(|(t, _)| t)
+        self.tables.get(&(schema.kind, schema.name)).map(|(t, _)| t)
+    }
+
+    /// A table a figure cannot do without: its absence skips the figure.
+    pub(crate) fn need(&self, schema: &TableSchema) -> Built<&Table> {
+        self.get(schema).ok_or(Unbuilt::Missing)
     }
 
     /// A key of the writing stage's configuration, from the table's provenance.
     pub fn config(&self, schema: &TableSchema, key: &str) -> Option<serde_json::Value> {
-        let (_, p) = self.tables.get(&(schema.stage, schema.name))?;
+        let (_, p) = self.tables.get(&(schema.kind, schema.name))?;
         let config: serde_json::Value = serde_json::from_str(&p.as_ref()?.config).ok()?;
         config.get(key).cloned()
     }

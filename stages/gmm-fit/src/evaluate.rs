@@ -2,10 +2,10 @@
 //! error and muscle variance per goal and data set; the covariance comparison.
 
 use babble_arm::Arm;
-use babble_schemas::cma_babbling::TRIALS;
-use babble_schemas::gmm::{CHANGES, COVARIANCES, DRAWS, FITS, REACHES, SUMMARY};
+use babble_schemas::cma_babbling::{TRIALS, trials as trial};
+use babble_schemas::gmm::{CHANGES, COVARIANCES, DRAWS, FITS, REACHES, SUMMARY, draws as drawn, fits as fit};
 use babble_schemas::{Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -28,10 +28,10 @@ pub struct GmmEvaluate {
     pub config: GmmEvaluateConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "gmm-evaluate", build };
+pub const KIND: StageKind = babble_stage::kind!("gmm-evaluate", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    Ok(Box::new(GmmEvaluate { config: parse_config("gmm-evaluate", value)? }))
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    Ok(Box::new(GmmEvaluate { config: parse_config(value)? }))
 }
 
 fn mean_std(v: &[f64]) -> (f64, f64) {
@@ -83,10 +83,6 @@ fn forward_all(arm: &mut Arm, g: &Group, d: usize) -> Result<Vec<Reached>, Stage
 }
 
 impl Stage for GmmEvaluate {
-    fn name(&self) -> &'static str {
-        "gmm-evaluate"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&DRAWS, &FITS, &TRIALS]
     }
@@ -105,36 +101,37 @@ impl Stage for GmmEvaluate {
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let fits = ctx.input(&FITS)?;
-        let chosen: Vec<(u32, String, u32)> = (0..fits.rows())
-            .filter(|&i| fits.bool("chosen")[i])
-            .map(|i| (fits.u32("goal")[i], fits.utf8("dataset")[i].clone(), fits.u32("components")[i]))
-            .collect();
+        let (is_chosen, fit_goal, fit_set, fit_p) =
+            (fits.get(fit::CHOSEN)?, fits.get(fit::GOAL)?, fits.get(fit::DATASET)?, fits.get(fit::COMPONENTS)?);
+        let chosen: Vec<(u32, String, u32)> =
+            (0..fits.rows()).filter(|&i| is_chosen[i]).map(|i| (fit_goal[i], fit_set[i].clone(), fit_p[i])).collect();
         let chosen_p = |g: u32, s: usize| chosen.iter().find(|c| c.0 == g && c.1 == DATASETS[s]).map_or(0, |c| c.2);
         let trials = ctx.input(&TRIALS)?.clone();
         let draws = ctx.input(&DRAWS)?.clone();
         let d = draws.width;
-        let goal_position = |g: u32| {
-            let i = trials.u32("goal").iter().position(|t| *t == g)?;
-            Some([trials.f64("gx")[i], trials.f64("gy")[i], trials.f64("gz")[i]])
-        };
+        let (trial_goal, trial_x) = (trials.get(trial::GOAL)?, trials.points(trial::GX, trial::GY, trial::GZ)?);
+        let goal_position = |g: u32| Some(trial_x[trial_goal.iter().position(|t| *t == g)?]);
+        let (draw_goal, draw_set, draw_q) = (draws.get(drawn::GOAL)?, draws.get(drawn::DATASET)?, draws.get(drawn::Q)?);
         let mut groups: Vec<Group> = Vec::new();
         for i in 0..draws.rows() {
-            let g = draws.u32("goal")[i];
-            let name = &draws.utf8("dataset")[i];
+            let g = draw_goal[i];
+            let name = &draw_set[i];
             let s = DATASETS.iter().position(|n| n == name).ok_or_else(|| {
-                StageError::Failed(format!(
-                    "gmm-evaluate: gmm-fit/samples names data set `{name}`; valid: baseline, cma"
-                ))
+                StageError::Insufficient {
+                    table: DRAWS.id(),
+                    message: format!("names data set `{name}`; valid: baseline, cma"),
+                }
             })?;
             if groups.last().is_none_or(|l| l.goal != g || l.dataset != s) {
                 let x_star = goal_position(g).ok_or_else(|| {
-                    StageError::Failed(format!(
-                        "gmm-evaluate: goal {g} of gmm-fit/samples has no trial in cma-babbling/trials"
-                    ))
+                    StageError::Insufficient {
+                        table: TRIALS.id(),
+                        message: format!("goal {g} of {} has no trial here", DRAWS.id()),
+                    }
                 })?;
                 groups.push(Group { goal: g, dataset: s, x_star, draws: Vec::new() });
             }
-            groups.last_mut().expect("pushed").draws.extend_from_slice(draws.posture("q", i));
+            groups.last_mut().expect("pushed").draws.extend_from_slice(draw_q.row(i));
         }
         let bar = ctx.progress(groups.len() as u64, "mixtures");
         let (reached, arm_info): (Vec<Vec<Reached>>, _) = if ctx.arms_are_independent() {

@@ -2,10 +2,11 @@
 //! and draws from the chosen mixtures.
 
 use babble_arm::{PRESSURE_MAX, PRESSURE_MIN};
-use babble_schemas::cma_babbling::{QCMA, QX};
+use babble_schemas::cma_babbling::{QCMA, QX, qcma, qx};
 use babble_schemas::gmm::{COMPONENTS, DRAWS, FITS};
-use babble_schemas::{Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_schemas::typed::{Posture, U32};
+use babble_schemas::{Col, SchemaError, Table, TableSchema, Values};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
 use crate::em::{GmmParams, Init};
@@ -47,15 +48,29 @@ pub struct GmmFit {
     pub config: GmmFitConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "gmm-fit", build };
+pub const KIND: StageKind = babble_stage::kind!("gmm-fit", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    let c: GmmFitConfig = parse_config("gmm-fit", value)?;
-    if c.components_max == 0 || c.n_init == 0 || c.max_iter == 0 || c.draws == 0 {
-        return Err("[stages.gmm-fit] components_max, n_init, max_iter and draws must be at least 1".into());
+/// The EM settings every mixture stage shares, checked once.
+pub fn check_em(components_max: usize, n_init: usize, max_iter: usize, reg_covar: f64, tol: f64) -> Result<(), ConfigError> {
+    for (key, v) in [("components_max", components_max), ("n_init", n_init), ("max_iter", max_iter)] {
+        if v == 0 {
+            return Err(ConfigError::key(key, "must be at least 1"));
+        }
     }
-    if !(c.reg_covar.is_finite() && c.reg_covar >= 0.0 && c.tol.is_finite() && c.tol > 0.0) {
-        return Err(format!("[stages.gmm-fit] reg_covar = {} must be ≥ 0 and tol = {} > 0", c.reg_covar, c.tol));
+    if !(reg_covar.is_finite() && reg_covar >= 0.0) {
+        return Err(ConfigError::key("reg_covar", format!("{reg_covar}: must be ≥ 0")));
+    }
+    if !(tol.is_finite() && tol > 0.0) {
+        return Err(ConfigError::key("tol", format!("{tol}: must be > 0")));
+    }
+    Ok(())
+}
+
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let c: GmmFitConfig = parse_config(value)?;
+    check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
+    if c.draws == 0 {
+        return Err(ConfigError::key("draws", "must be at least 1"));
     }
     Ok(Box::new(GmmFit { config: c }))
 }
@@ -63,23 +78,20 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
 pub const DATASETS: [&str; 2] = ["baseline", "cma"];
 
 /// Every goal's postures (posture column `column`) of one table, in goal order.
-fn by_goal(table: &Table, column: &str) -> Vec<(u32, Vec<f64>)> {
+fn by_goal(table: &Table, goal: Col<U32>, column: Col<Posture>) -> Result<Vec<(u32, Vec<f64>)>, SchemaError> {
+    let (goals, q) = (table.get(goal)?, table.get(column)?);
     let mut out: Vec<(u32, Vec<f64>)> = Vec::new();
-    for (i, g) in table.u32("goal").iter().enumerate() {
+    for (i, g) in goals.iter().enumerate() {
         match out.iter_mut().find(|(id, _)| id == g) {
-            Some((_, rows)) => rows.extend_from_slice(table.posture(column, i)),
-            None => out.push((*g, table.posture(column, i).to_vec())),
+            Some((_, rows)) => rows.extend_from_slice(q.row(i)),
+            None => out.push((*g, q.row(i).to_vec())),
         }
     }
     out.sort_by_key(|(g, _)| *g);
-    out
+    Ok(out)
 }
 
 impl Stage for GmmFit {
-    fn name(&self) -> &'static str {
-        "gmm-fit"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&QX, &QCMA]
     }
@@ -106,7 +118,7 @@ impl Stage for GmmFit {
         let d = qx.width.max(qcma.width);
         // Measured pressures on both sides: Q_x̂ holds goal babbling's measured q_t, so
         // Q_cma is compared by what the regulators reached too.
-        let (base, cma) = (by_goal(qx, "q"), by_goal(qcma, "q_measured"));
+        let (base, cma) = (by_goal(qx, qx::GOAL, qx::Q)?, by_goal(qcma, qcma::GOAL, qcma::Q_MEASURED)?);
         let mut goals: Vec<u32> = base.iter().chain(&cma).map(|(g, _)| *g).collect();
         goals.sort_unstable();
         goals.dedup();
@@ -176,8 +188,8 @@ impl Stage for GmmFit {
                 ("clamped", Values::U32(dc)),
             ],
         )?;
-        let fits = fits_table(&rows)?;
-        let components = components_table(&rows, d)?;
+        let fits = fits_table(&FITS, &rows)?;
+        let components = components_table(&COMPONENTS, &rows, d)?;
         Ok(Outputs {
             tables: vec![fits, components, draws],
             summary: serde_json::json!({ "goals": goals.len(), "fits": summary }),

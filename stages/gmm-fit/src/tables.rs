@@ -1,7 +1,6 @@
 //! Fit results as the `gmm-fit` tables, shared by the stage and `babble gmm`.
 
-use babble_schemas::gmm::{COMPONENTS, FITS};
-use babble_schemas::{SchemaError, Table, Values};
+use babble_schemas::{SchemaError, Table, TableSchema, Values};
 
 use crate::em::Fit;
 use crate::sweep::Selection;
@@ -14,12 +13,13 @@ pub struct FitRow<'a> {
     pub samples: usize,
 }
 
-pub fn fits_table(rows: &[FitRow<'_>]) -> Result<Table, SchemaError> {
+/// `schema`: `gmm-fit/fits` or `gmm-table/fits` (the same columns).
+pub fn fits_table(schema: &'static TableSchema, rows: &[FitRow<'_>]) -> Result<Table, SchemaError> {
     let num = |f: &dyn Fn(&Fit, usize) -> f64| {
         Values::F64(rows.iter().map(|r| r.selection.fit.as_ref().map_or(0.0, |x| f(x, r.samples))).collect())
     };
     Table::new(
-        &FITS,
+        schema,
         0,
         vec![
             ("goal", Values::U32(rows.iter().map(|r| r.goal).collect())),
@@ -50,7 +50,8 @@ pub fn fits_table(rows: &[FitRow<'_>]) -> Result<Table, SchemaError> {
     )
 }
 
-pub fn components_table(rows: &[FitRow<'_>], d: usize) -> Result<Table, SchemaError> {
+/// `schema`: `gmm-fit/components` or `gmm-table/components` (the same columns).
+pub fn components_table(schema: &'static TableSchema, rows: &[FitRow<'_>], d: usize) -> Result<Table, SchemaError> {
     let (mut goal, mut dataset, mut comps, mut comp, mut weight, mut mean, mut cov) =
         (vec![], vec![], vec![], vec![], vec![], vec![], vec![]);
     for r in rows {
@@ -66,7 +67,7 @@ pub fn components_table(rows: &[FitRow<'_>], d: usize) -> Result<Table, SchemaEr
         }
     }
     Table::new(
-        &COMPONENTS,
+        schema,
         d,
         vec![
             ("goal", Values::U32(goal)),

@@ -11,7 +11,7 @@ use babble_arm::{Arm, ArmError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
-use crate::llm::{Llm, LlmParams, dist2};
+use babble_model::{Llm, LlmParams, dist2};
 use crate::noise::ExplorationNoise;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -233,7 +233,7 @@ impl Babbler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::evaluate::reach;
+    use babble_model::reach;
     use babble_arm::{PlanarArm, Plant, SafetyConfig};
 
     fn planar_goals(arm: &PlanarArm) -> Vec<[f64; 3]> {

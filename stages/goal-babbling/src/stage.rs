@@ -1,14 +1,14 @@
 use babble_arm::Annotation;
 use babble_arm::Arm;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
-use babble_schemas::goal_space::{GOALS, HOME};
+use babble_schemas::goal_space::{GOALS, HOME, goals, home};
 use babble_schemas::{SchemaError, Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
+use babble_model::{Feedback, Llm, LlmParams, feedback, model_table, reach};
+
 use crate::babbling::{Babbler, BabblingParams, Sample};
-use crate::evaluate::{Feedback, feedback, reach};
-use crate::llm::{Llm, LlmParams};
 
 /// Parameters of stage `goal-babbling`. Defaults: the paper where it says (T, δx,
 /// 4000-sample evaluation, r = 0.02 m, 5 Hz); elsewhere values in the range of Rolf
@@ -83,7 +83,7 @@ impl GoalBabblingConfig {
         }
     }
 
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), ConfigError> {
         let positive = [
             ("step_x", self.step_x),
             ("step_q", self.step_q),
@@ -95,21 +95,21 @@ impl GoalBabblingConfig {
         ];
         for (key, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err(format!("[stages.goal-babbling] {key} = {v}: must be a positive number"));
+                return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
             }
         }
         for (key, v) in
             [("sigma", self.sigma), ("sigma_delta", self.sigma_delta), ("feedback_gain", self.feedback_gain)]
         {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(format!("[stages.goal-babbling] {key} = {v}: must be a number ≥ 0"));
+                return Err(ConfigError::key(key, format!("{v}: must be a number ≥ 0")));
             }
         }
         if !(0.0..=1.0).contains(&self.p_home) {
-            return Err(format!("[stages.goal-babbling] p_home = {}: a probability in [0, 1]", self.p_home));
+            return Err(ConfigError::key("p_home", format!("{}: a probability in [0, 1]", self.p_home)));
         }
         if self.eval_every == 0 || self.feedback_steps == 0 {
-            return Err("[stages.goal-babbling] eval_every and feedback_steps must be at least 1".into());
+            return Err(ConfigError::whole("eval_every and feedback_steps must be at least 1"));
         }
         Ok(())
     }
@@ -119,48 +119,12 @@ pub struct GoalBabbling {
     pub config: GoalBabblingConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "goal-babbling", build };
+pub const KIND: StageKind = babble_stage::kind!("goal-babbling", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    let config: GoalBabblingConfig = parse_config("goal-babbling", value)?;
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let config: GoalBabblingConfig = parse_config(value)?;
     config.validate()?;
     Ok(Box::new(GoalBabbling { config }))
-}
-
-/// Rebuild g(x) from a model table.
-pub fn load_model(table: &Table) -> Result<Llm, StageError> {
-    if table.rows() == 0 {
-        return Err(StageError::Failed("the model table has no prototypes".into()));
-    }
-    let params = LlmParams { radius: table.f64("radius")[0], width: table.f64("width")[0], rate: table.f64("rate")[0] };
-    let centres = table.positions_of("cx", "cy", "cz");
-    let mut offsets = Vec::with_capacity(table.rows() * table.width);
-    let mut jacobians = Vec::with_capacity(table.rows() * table.width * 3);
-    for r in 0..table.rows() {
-        offsets.extend_from_slice(table.posture("offset", r));
-        jacobians.extend_from_slice(table.jacobian("jacobian", r));
-    }
-    Ok(Llm::from_parts(params, table.width, centres, offsets, jacobians))
-}
-
-pub fn model_table(model: &Llm) -> Result<Table, SchemaError> {
-    let k = model.len();
-    let col = |i: usize| Values::F64(model.centres.iter().map(|c| c[i]).collect());
-    Table::new(
-        &MODEL,
-        model.dim,
-        vec![
-            ("prototype", Values::U32((0..k as u32).collect())),
-            ("cx", col(0)),
-            ("cy", col(1)),
-            ("cz", col(2)),
-            ("offset", Values::Posture(model.offsets.clone())),
-            ("jacobian", Values::Jacobian(model.jacobians.clone())),
-            ("radius", Values::F64(vec![model.params.radius; k])),
-            ("width", Values::F64(vec![model.params.width; k])),
-            ("rate", Values::F64(vec![model.params.rate; k])),
-        ],
-    )
 }
 
 fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError> {
@@ -303,10 +267,6 @@ fn stats(errors: &[f64]) -> serde_json::Value {
 }
 
 impl Stage for GoalBabbling {
-    fn name(&self) -> &'static str {
-        "goal-babbling"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&GOALS, &HOME]
     }
@@ -330,21 +290,29 @@ impl Stage for GoalBabbling {
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let goals_table = ctx.input(&GOALS)?;
-        let xc: Vec<(u32, [f64; 3])> = goals_table.u32("goal").iter().copied().zip(goals_table.positions()).collect();
-        let home = ctx.input(&HOME)?;
-        if xc.is_empty() || home.rows() == 0 {
-            return Err(StageError::Failed(format!(
-                "goal-babbling: goal-space left {} goals and {} home rows; it needs goals and a home posture",
-                xc.len(),
-                home.rows()
-            )));
+        let xc: Vec<(u32, [f64; 3])> = goals_table
+            .get(goals::GOAL)?
+            .iter()
+            .copied()
+            .zip(goals_table.points(goals::X, goals::Y, goals::Z)?)
+            .collect();
+        let home_table = ctx.input(&HOME)?;
+        if xc.is_empty() || home_table.rows() == 0 {
+            return Err(StageError::Insufficient {
+                table: "goal-space/goals, goal-space/home".into(),
+                message: format!(
+                    "{} goals and {} home rows; goal babbling needs goals and a home posture",
+                    xc.len(),
+                    home_table.rows()
+                ),
+            });
         }
-        let x_home = home.positions()[0];
-        let q_home = home.posture("q_home", 0).to_vec();
+        let x_home = home_table.points(home::X, home::Y, home::Z)?[0];
+        let q_home = home_table.get(home::Q_HOME)?.row(0).to_vec();
         let mut arm = ctx.open_arm()?;
         if arm.info().n_muscles() != q_home.len() {
             return Err(StageError::Failed(format!(
-                "goal-babbling: the home posture has {} muscles but the arm {} has {}; rerun goal-space on this arm",
+                "the home posture has {} muscles but the arm {} has {}; rerun goal-space on this arm",
                 q_home.len(),
                 arm.info().name,
                 arm.info().n_muscles()
@@ -397,31 +365,13 @@ impl Stage for GoalBabbling {
         })?;
         phase(&mut arm, "feedback", "X_C", c.samples)?;
         let xc_fb = eval.run(&mut arm, model, c.samples, "X_C", &xc, fb)?;
-        let xs: Vec<(u32, [f64; 3])> = xc.iter().copied().filter(|(_, g)| model.covers(*g)).collect();
-        let xs_points: Vec<[f64; 3]> = xs.iter().map(|g| g.1).collect();
-        arm.annotate(&Annotation::Spheres {
-            ns: "goal_space/X_S",
-            centres: &xs_points,
-            radii: &vec![0.006; xs_points.len()],
-            rgba: [0.1, 0.8, 0.2, 0.9],
-        })?;
-        phase(&mut arm, "feedback", "X_S", c.samples)?;
-        let xs_fb = eval.run(&mut arm, model, c.samples, "X_S", &xs, fb)?;
-
-        // Open loop on X_S, from the last checkpoint's X_C rows, to set feedback against.
-        let last_open = &eval.error[eval.error.len() - xc.len() - xc_fb.len() - xs_fb.len()..][..xc.len()];
-        let xs_open: Vec<f64> =
-            xc.iter().zip(last_open).filter(|((_, g), _)| model.covers(*g)).map(|(_, e)| *e).collect();
         let period = arm.info().command_period();
         let stats_arm = arm.stats();
         let summary = serde_json::json!({
             "goals_xc": xc.len(),
-            "goals_xs": xs.len(),
             "prototypes": model.len(),
             "curve": curve,
             "xc_feedback": stats(&xc_fb),
-            "xs_feedback": stats(&xs_fb),
-            "xs_open_loop": stats(&xs_open),
             "robot_time_s": stats_arm.commands as f64 * period,
             "learning_time_s": learning_commands as f64 * period,
             "commands": stats_arm.commands,
@@ -434,51 +384,14 @@ impl Stage for GoalBabbling {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use babble_schemas::{Provenance, read_table, write_table};
-
-    #[test]
-    fn a_stored_model_predicts_bit_identically() {
-        let mut rng = babble_seeds::stream!(3, "model-test");
-        let mut m = Llm::new(LlmParams { radius: 0.02, width: 0.04, rate: 1.0 }, [0.1, -0.2, -0.2], &[0.2; 24]);
-        for _ in 0..2000 {
-            let x = [
-                0.1 + rand::RngExt::random_range(&mut rng, -0.1..0.1),
-                -0.2,
-                -0.2 + rand::RngExt::random_range(&mut rng, -0.1..0.1),
-            ];
-            let q: Vec<f64> = (0..24).map(|i| 0.2 + 0.1 * (x[0] * (i as f64 + 1.0)).sin()).collect();
-            m.learn(x, &q, 0.5);
-        }
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("model.parquet");
-        let prov = Provenance {
-            table: "model".into(),
-            stage: "goal-babbling".into(),
-            config: "{}".into(),
-            config_hash: String::new(),
-            inputs: Default::default(),
-            seed: 0,
-            version: babble_schemas::BABBLE_VERSION.into(),
-            n_muscles: 24,
-            arm: String::new(),
-        };
-        write_table(&path, &model_table(&m).unwrap(), &prov).unwrap();
-        let loaded = load_model(&read_table(&path, &MODEL).unwrap().0).unwrap();
-        assert_eq!(loaded, m);
-        for i in 0..50 {
-            let x = [0.05 + 0.003 * i as f64, -0.2, -0.25 + 0.002 * i as f64];
-            let (a, b) = (m.predict(x), loaded.predict(x));
-            assert!(a.iter().zip(&b).all(|(p, q)| p.to_bits() == q.to_bits()));
-        }
-    }
 
     #[test]
     fn bad_parameters_are_named() {
         let e = build(serde_json::json!({ "p_home": 1.5 })).err().unwrap();
-        assert!(e.contains("p_home"), "{e}");
+        assert_eq!(e.key.as_deref(), Some("p_home"), "{e}");
         let e = build(serde_json::json!({ "radius": 0.0 })).err().unwrap();
-        assert!(e.contains("radius"), "{e}");
-        let e = build(serde_json::json!({ "sigmaa": 0.1 })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("radius"), "{e}");
+        let e = build(serde_json::json!({ "sigmaa": 0.1 })).err().unwrap().to_string();
         assert!(e.contains("unknown field `sigmaa`") && e.contains("sigma_delta"), "{e}");
     }
 }

@@ -1,7 +1,7 @@
 use babble_arm::Annotation;
 use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
 use babble_schemas::{Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
@@ -29,34 +29,30 @@ pub struct GoalSpace {
     pub config: GoalSpaceConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "goal-space", build };
+pub const KIND: StageKind = babble_stage::kind!("goal-space", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    let config: GoalSpaceConfig = parse_config("goal-space", value)?;
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let config: GoalSpaceConfig = parse_config(value)?;
     if config.n_postures < 4 {
-        return Err(format!(
-            "[stages.goal-space] n_postures = {}: a 3-D hull needs at least 4 postures",
-            config.n_postures
+        return Err(ConfigError::key(
+            "n_postures",
+            format!("{}: a 3-D hull needs at least 4 postures", config.n_postures),
         ));
     }
     if !(config.grid_spacing.is_finite() && config.grid_spacing > 0.001) {
-        return Err(format!(
-            "[stages.goal-space] grid_spacing = {}: give a spacing in metres above 0.001",
-            config.grid_spacing
+        return Err(ConfigError::key(
+            "grid_spacing",
+            format!("{}: give a spacing in metres above 0.001", config.grid_spacing),
         ));
     }
     Ok(Box::new(GoalSpace { config }))
 }
 
 fn stage_failed(e: impl std::fmt::Display) -> StageError {
-    StageError::Failed(format!("goal-space: {e}"))
+    StageError::Failed(e.to_string())
 }
 
 impl Stage for GoalSpace {
-    fn name(&self) -> &'static str {
-        "goal-space"
-    }
-
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![]
     }

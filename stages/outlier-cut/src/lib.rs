@@ -2,55 +2,103 @@
 //!
 //! Forcing a convex hull on a non-convex workspace puts unreachable goals into X_C.
 //! The learned prototypes show where the arm actually went: with S the union of the
-//! prototype spheres (radius r), X_S = S ∩ X_C. Offline: a pure function of the
-//! stored model and goal tables, so rerunning it reproduces X_S bit for bit.
+//! prototype spheres (radius r), X_S = S ∩ X_C. This stage is the only place X_S is
+//! cut. The cut is a pure function of the stored model and goal tables; the stage then
+//! evaluates the model with the feedback controller on X_S, as the paper does with its
+//! 94 goals, on the arm.
 
-use babble_goal_babbling::load_model;
-use babble_schemas::goal_babbling::{MODEL, XS};
-use babble_schemas::goal_space::GOALS;
+use babble_arm::Annotation;
+use babble_model::{Feedback, dist2, feedback, load_model};
+use babble_schemas::goal_babbling::{EVALUATION as XC_EVALUATION, MODEL, evaluation};
+use babble_schemas::goal_space::{GOALS, goals};
+use babble_schemas::outlier_cut::{EVALUATION, XS};
 use babble_schemas::{Table, TableSchema, Values};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OutlierCutConfig {
     /// Sphere radius (m); the model's prototype radius r when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
+    /// Feedback controller gain α (eq. 8) of the evaluation on X_S.
+    pub feedback_gain: f64,
+    /// Feedback controller steps per goal.
+    pub feedback_steps: usize,
+    /// Anti-windup: largest target shift of the feedback controller (m).
+    pub feedback_max_shift: f64,
+}
+
+impl Default for OutlierCutConfig {
+    fn default() -> Self {
+        // The settings goal babbling evaluates X_C with, so the two errors compare.
+        OutlierCutConfig { radius: None, feedback_gain: 0.3, feedback_steps: 3, feedback_max_shift: 0.02 }
+    }
 }
 
 pub struct OutlierCut {
     pub config: OutlierCutConfig,
 }
 
-pub const KIND: StageKind = StageKind { name: "outlier-cut", build };
+pub const KIND: StageKind = babble_stage::kind!("outlier-cut", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, String> {
-    let config: OutlierCutConfig = parse_config("outlier-cut", value)?;
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let config: OutlierCutConfig = parse_config(value)?;
     if let Some(r) = config.radius
         && !(r.is_finite() && r > 0.0)
     {
-        return Err(format!("[stages.outlier-cut] radius = {r}: give a positive radius in metres"));
+        return Err(ConfigError::key("radius", format!("{r}: give a positive radius in metres")));
+    }
+    if !(config.feedback_gain.is_finite() && config.feedback_gain >= 0.0) {
+        return Err(ConfigError::key("feedback_gain", format!("{}: must be a number ≥ 0", config.feedback_gain)));
+    }
+    if !(config.feedback_max_shift.is_finite() && config.feedback_max_shift > 0.0) {
+        return Err(ConfigError::key(
+            "feedback_max_shift",
+            format!("{}: must be a positive number", config.feedback_max_shift),
+        ));
+    }
+    if config.feedback_steps == 0 {
+        return Err(ConfigError::key("feedback_steps", "must be at least 1"));
     }
     Ok(Box::new(OutlierCut { config }))
 }
 
-impl Stage for OutlierCut {
-    fn name(&self) -> &'static str {
-        "outlier-cut"
-    }
+/// X_S: the goals within `radius` of a prototype centre, with that distance.
+pub fn cut(goals: &[(u32, [f64; 3])], centres: &[[f64; 3]], radius: f64) -> Vec<(u32, [f64; 3], f64)> {
+    goals
+        .iter()
+        .filter_map(|&(id, p)| {
+            let d = centres.iter().map(|c| dist2(p, *c)).fold(f64::INFINITY, f64::min).sqrt();
+            (d <= radius).then_some((id, p, d))
+        })
+        .collect()
+}
 
+fn stats(errors: &[f64]) -> serde_json::Value {
+    let mut s = errors.to_vec();
+    s.sort_by(f64::total_cmp);
+    let n = s.len();
+    let median = match n {
+        0 => f64::NAN,
+        _ if n % 2 == 1 => s[n / 2],
+        _ => 0.5 * (s[n / 2 - 1] + s[n / 2]),
+    };
+    serde_json::json!({ "mean_m": s.iter().sum::<f64>() / n.max(1) as f64, "median_m": median, "goals": n })
+}
+
+impl Stage for OutlierCut {
     fn inputs(&self) -> Vec<&'static TableSchema> {
-        vec![&GOALS, &MODEL]
+        vec![&GOALS, &MODEL, &XC_EVALUATION]
     }
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
-        vec![&XS]
+        vec![&XS, &EVALUATION]
     }
 
     fn live(&self) -> bool {
-        false
+        true
     }
 
     fn config_json(&self) -> String {
@@ -58,37 +106,120 @@ impl Stage for OutlierCut {
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
-        let model = load_model(ctx.input(&MODEL)?)?;
-        let radius = self.config.radius.unwrap_or(model.params.radius);
-        let goals = ctx.input(&GOALS)?;
-        let (mut id, mut x, mut y, mut z, mut nearest) = (vec![], vec![], vec![], vec![], vec![]);
-        for (g, p) in goals.u32("goal").iter().zip(goals.positions()) {
-            let d = model.nearest_distance(p);
-            if d <= radius {
-                id.push(*g);
-                x.push(p[0]);
-                y.push(p[1]);
-                z.push(p[2]);
-                nearest.push(d);
+        let c = &self.config;
+        let model = load_model(ctx.input(&MODEL)?).map_err(|e| StageError::Insufficient {
+            table: MODEL.id(),
+            message: e.to_string(),
+        })?;
+        let radius = c.radius.unwrap_or(model.params.radius);
+        let goal_table = ctx.input(&GOALS)?;
+        let xc: Vec<(u32, [f64; 3])> = goal_table
+            .get(goals::GOAL)?
+            .iter()
+            .copied()
+            .zip(goal_table.points(goals::X, goals::Y, goals::Z)?)
+            .collect();
+        let xs = cut(&xc, &model.centres, radius);
+
+        // Open loop on X_S, from goal babbling's last checkpoint, to set feedback against.
+        let e = ctx.input(&XC_EVALUATION)?;
+        let (checkpoint, fb, goal, error) =
+            (e.get(evaluation::CHECKPOINT)?, e.get(evaluation::FEEDBACK)?, e.get(evaluation::GOAL)?, e.get(evaluation::ERROR)?);
+        let last = checkpoint.iter().copied().max().unwrap_or(0);
+        let xs_open: Vec<f64> = (0..e.rows())
+            .filter(|&r| checkpoint[r] == last && !fb[r] && xs.iter().any(|g| g.0 == goal[r]))
+            .map(|r| error[r])
+            .collect();
+
+        let mut arm = ctx.open_arm()?;
+        let points: Vec<[f64; 3]> = xs.iter().map(|g| g.1).collect();
+        arm.annotate(&Annotation::Spheres {
+            ns: "goal_space/X_S",
+            centres: &points,
+            radii: &vec![0.006; points.len()],
+            rgba: [0.1, 0.8, 0.2, 0.9],
+        })?;
+        arm.event("phase", serde_json::json!({ "phase": "feedback", "set": "X_S", "samples": last }).to_string())?;
+        let settings = Feedback { gain: c.feedback_gain, steps: c.feedback_steps, max_shift: c.feedback_max_shift };
+        let mut rows: [Vec<f64>; 8] = Default::default();
+        let mut steps = Vec::with_capacity(xs.len());
+        for &(_, g, _) in &xs {
+            let trace = feedback(&mut arm, &model, g, settings)?;
+            let r = trace.last().expect("at least one step");
+            for k in 0..3 {
+                rows[k].push(g[k]);
+                rows[3 + k].push(r.x[k]);
             }
+            rows[6].push(r.error);
+            rows[7].push(r.t);
+            steps.push(trace.len() as u32);
         }
+        let [gx, gy, gz, x, y, z, err, t] = rows;
+        let n = xs.len();
+        let ids: Vec<u32> = xs.iter().map(|g| g.0).collect();
         let summary = serde_json::json!({
-            "goals_xc": goals.rows(),
-            "goals_xs": id.len(),
-            "removed_share": if goals.rows() == 0 { 0.0 } else { 1.0 - id.len() as f64 / goals.rows() as f64 },
+            "goals_xc": xc.len(),
+            "goals_xs": n,
+            "removed_share": if xc.is_empty() { 0.0 } else { 1.0 - n as f64 / xc.len() as f64 },
             "radius_m": radius,
+            "xs_feedback": stats(&err),
+            "xs_open_loop": stats(&xs_open),
+            "robot_time_s": arm.stats().commands as f64 * arm.info().command_period(),
         });
-        let table = Table::new(
+        let goals_xs = Table::new(
             &XS,
             0,
             vec![
-                ("goal", Values::U32(id)),
+                ("goal", Values::U32(ids.clone())),
+                ("x", Values::F64(points.iter().map(|p| p[0]).collect())),
+                ("y", Values::F64(points.iter().map(|p| p[1]).collect())),
+                ("z", Values::F64(points.iter().map(|p| p[2]).collect())),
+                ("nearest", Values::F64(xs.iter().map(|g| g.2).collect())),
+            ],
+        )?;
+        let evaluation = Table::new(
+            &EVALUATION,
+            0,
+            vec![
+                ("checkpoint", Values::U32(vec![last; n])),
+                ("goal_set", Values::Utf8(vec!["X_S".into(); n])),
+                ("feedback", Values::Bool(vec![true; n])),
+                ("goal", Values::U32(ids)),
+                ("gx", Values::F64(gx)),
+                ("gy", Values::F64(gy)),
+                ("gz", Values::F64(gz)),
                 ("x", Values::F64(x)),
                 ("y", Values::F64(y)),
                 ("z", Values::F64(z)),
-                ("nearest", Values::F64(nearest)),
+                ("error", Values::F64(err)),
+                ("steps", Values::U32(steps)),
+                ("t", Values::F64(t)),
             ],
         )?;
-        Ok(Outputs { tables: vec![table], summary })
+        Ok(Outputs { tables: vec![goals_xs, evaluation], summary })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cut_keeps_the_goals_inside_some_sphere_with_their_distance() {
+        let goals = [(0, [0.0, 0.0, 0.0]), (1, [0.05, 0.0, 0.0]), (7, [0.0, 0.021, 0.0])];
+        let centres = [[0.0, 0.0, 0.01], [0.05, 0.0, 0.019]];
+        let xs = cut(&goals, &centres, 0.02);
+        assert_eq!(xs.iter().map(|g| g.0).collect::<Vec<_>>(), vec![0, 1]);
+        assert!((xs[0].2 - 0.01).abs() < 1e-15 && (xs[1].2 - 0.019).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_settings_are_named() {
+        for (key, value) in [("radius", -1.0), ("feedback_gain", -0.1), ("feedback_max_shift", 0.0)] {
+            let e = build(serde_json::json!({ key: value })).err().unwrap();
+            assert_eq!(e.key.as_deref(), Some(key), "{e}");
+        }
+        let e = build(serde_json::json!({ "feedback_steps": 0 })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("feedback_steps"));
     }
 }

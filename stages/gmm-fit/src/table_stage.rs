@@ -1,0 +1,166 @@
+//! Stage `gmm-table` (offline): Gaussian mixtures, P by the lowest BIC, fitted to one
+//! posture column of any table a pipeline produces — the postures of an ingested
+//! real-arm recording, goal babbling's samples, CMA-ES's Q_cma as a whole.
+
+use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
+use babble_schemas::typed::{Posture, find};
+use babble_schemas::{ColumnType, TableSchema, all_tables, find_id};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use serde::{Deserialize, Serialize};
+
+use crate::em::{GmmParams, Init};
+use crate::sweep::fit_range;
+use crate::tables::{FitRow, components_table, fits_table};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GmmTableConfig {
+    /// The contract to read, `kind/table` (e.g. `ingest/samples`).
+    pub table: String,
+    /// Its posture column.
+    pub column: String,
+    pub components_min: usize,
+    pub components_max: usize,
+    pub n_init: usize,
+    pub reg_covar: f64,
+    pub tol: f64,
+    pub max_iter: usize,
+    pub init: Init,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+impl Default for GmmTableConfig {
+    fn default() -> Self {
+        let p = GmmParams::new(1);
+        GmmTableConfig {
+            table: String::new(),
+            column: "q".into(),
+            components_min: 1,
+            components_max: 10,
+            n_init: p.n_init,
+            reg_covar: p.reg_covar,
+            tol: p.tol,
+            max_iter: p.max_iter,
+            init: p.init,
+            seed: None,
+        }
+    }
+}
+
+pub struct GmmTable {
+    pub config: GmmTableConfig,
+    input: &'static TableSchema,
+}
+
+pub const KIND: StageKind = babble_stage::kind!("gmm-table", build);
+
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let c: GmmTableConfig = parse_config(value)?;
+    let with_postures = || {
+        all_tables()
+            .into_iter()
+            .filter(|t| t.columns.iter().any(|c| c.ty == ColumnType::Posture))
+            .map(|t| t.id())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let input = find_id(&c.table).ok_or_else(|| {
+        ConfigError::key("table", format!("`{}` is not a contract; tables with postures: {}", c.table, with_postures()))
+    })?;
+    if find::<Posture>(input, &c.column).is_none() {
+        let columns: Vec<&str> =
+            input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
+        return Err(ConfigError::key(
+            "column",
+            format!("`{}` is not a posture column of `{}`; its posture columns: {}", c.column, c.table, columns.join(", ")),
+        ));
+    }
+    crate::check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
+    if c.components_min == 0 || c.components_min > c.components_max {
+        return Err(ConfigError::key("components_min", format!("{}: give 1 ≤ components_min ≤ components_max", c.components_min)));
+    }
+    Ok(Box::new(GmmTable { config: c, input }))
+}
+
+impl Stage for GmmTable {
+    fn inputs(&self) -> Vec<&'static TableSchema> {
+        vec![self.input]
+    }
+
+    fn outputs(&self) -> Vec<&'static TableSchema> {
+        vec![&TABLE_FITS, &TABLE_COMPONENTS]
+    }
+
+    fn live(&self) -> bool {
+        false
+    }
+
+    fn config_json(&self) -> String {
+        config_json(&self.config)
+    }
+
+    fn seed_override(&self) -> Option<u64> {
+        self.config.seed
+    }
+
+    fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
+        let c = &self.config;
+        let table = ctx.input(self.input)?;
+        let column = find::<Posture>(self.input, &c.column).expect("checked when built");
+        let q = table.get(column)?;
+        let (n, d) = (q.count(), q.width());
+        if n == 0 {
+            return Err(StageError::Insufficient { table: self.input.id(), message: "no rows to fit".into() });
+        }
+        let base = GmmParams {
+            components: 1,
+            reg_covar: c.reg_covar,
+            tol: c.tol,
+            max_iter: c.max_iter,
+            n_init: c.n_init,
+            init: c.init,
+        };
+        let bar = ctx.progress(1, "data sets");
+        let (selections, best) = fit_range(q.flat(), n, d, c.components_min, c.components_max, &base, ctx.seed());
+        bar.inc(1);
+        bar.finish();
+        let rows: Vec<FitRow> = selections
+            .iter()
+            .enumerate()
+            .map(|(i, s)| FitRow { goal: 0, dataset: c.table.clone(), selection: s, chosen: Some(i) == best, samples: n })
+            .collect();
+        let bics: Vec<serde_json::Value> = selections
+            .iter()
+            .map(|s| serde_json::json!({ "components": s.components, "bic": s.fit.as_ref().ok().map(|f| f.bic(n)) }))
+            .collect();
+        let summary = serde_json::json!({
+            "samples": n,
+            "dim": d,
+            "chosen_components": best.map(|i| selections[i].components),
+            "fits": bics,
+        });
+        Ok(Outputs {
+            tables: vec![fits_table(&TABLE_FITS, &rows)?, components_table(&TABLE_COMPONENTS, &rows, d)?],
+            summary,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_table_and_column_are_checked_when_built() {
+        let ok = build(serde_json::json!({ "table": "ingest/samples", "column": "q_command" })).unwrap();
+        assert_eq!(ok.inputs()[0].id(), "ingest/samples");
+        let e = build(serde_json::json!({ "table": "ingest/sample" })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("table"));
+        assert!(e.message.contains("ingest/samples"), "{e}");
+        let e = build(serde_json::json!({ "table": "ingest/samples", "column": "x" })).err().unwrap();
+        assert!(e.message.contains("q_command, q"), "{e}");
+        let e = build(serde_json::json!({ "table": "ingest/samples", "components_min": 11 })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("components_min"));
+    }
+}

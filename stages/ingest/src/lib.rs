@@ -1,0 +1,161 @@
+//! # Stage `ingest`: a recording of the arm stack as samples
+//!
+//! Reads a recording (ours, or `rosbag record` of the real arm's topics; MCAP or ROS 1
+//! bag) and aligns every pressure command with the measured state and marker pose that
+//! answered it (`babble_log::ingest`), into `ingest/samples`. A pipeline can begin
+//! here, so its offline stages work on what the real arm did
+//! (`pipelines/from-recording.toml`). The recording is an input file: its hash joins
+//! the cache key and the table's provenance. `babble ingest` runs this stage alone.
+
+use std::path::PathBuf;
+
+use babble_log::ingest::{IngestConfig, IngestReport, Row, ingest};
+use babble_schemas::ingest::SAMPLES;
+use babble_schemas::{Table, TableSchema, Values, write_json_atomic};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct IngestStageConfig {
+    /// The recording: an MCAP file (ours or any ros1-encoded one) or a ROS 1 bag (format 2.0).
+    pub recording: PathBuf,
+    pub command_topic: String,
+    pub state_topic: String,
+    pub pose_topic: String,
+    /// `arl_hand_tracker_msgs/TrainingData`: used when the state or pose topic is absent.
+    pub training_topic: String,
+    /// Seconds after a command within which the state and pose answering it are taken.
+    pub settle: f64,
+    /// Muscle order of the table; empty: the first command's order.
+    pub muscles: Vec<String>,
+}
+
+impl Default for IngestStageConfig {
+    fn default() -> Self {
+        let d = IngestConfig::default();
+        IngestStageConfig {
+            recording: PathBuf::new(),
+            command_topic: d.command_topic,
+            state_topic: d.state_topic,
+            pose_topic: d.pose_topic,
+            training_topic: d.training_topic,
+            settle: d.settle,
+            muscles: d.muscles,
+        }
+    }
+}
+
+impl IngestStageConfig {
+    fn ingest_config(&self) -> IngestConfig {
+        IngestConfig {
+            command_topic: self.command_topic.clone(),
+            state_topic: self.state_topic.clone(),
+            pose_topic: self.pose_topic.clone(),
+            training_topic: self.training_topic.clone(),
+            settle: self.settle,
+            muscles: self.muscles.clone(),
+        }
+    }
+}
+
+pub struct Ingest {
+    pub config: IngestStageConfig,
+}
+
+pub const KIND: StageKind = babble_stage::kind!("ingest", build);
+
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let config: IngestStageConfig = parse_config(value)?;
+    if config.recording.as_os_str().is_empty() {
+        return Err(ConfigError::key("recording", "missing: give the .mcap or .bag file to ingest"));
+    }
+    if !(config.settle.is_finite() && config.settle > 0.0) {
+        return Err(ConfigError::key("settle", format!("{}: give a positive time in seconds", config.settle)));
+    }
+    Ok(Box::new(Ingest { config }))
+}
+
+/// The aligned rows as the `ingest/samples` table.
+pub fn samples_table(rows: &[Row], width: usize) -> Result<Table, babble_schemas::SchemaError> {
+    let mut q_command = Vec::with_capacity(rows.len() * width);
+    let mut q = Vec::with_capacity(rows.len() * width);
+    for r in rows {
+        q_command.extend_from_slice(&r.q_command);
+        q.extend_from_slice(&r.q);
+    }
+    let col = |f: &dyn Fn(&Row) -> f64| Values::F64(rows.iter().map(f).collect());
+    Table::new(
+        &SAMPLES,
+        width,
+        vec![
+            ("sample", Values::U32((0..rows.len() as u32).collect())),
+            ("t", col(&|r| r.t)),
+            ("q_command", Values::Posture(q_command)),
+            ("q", Values::Posture(q)),
+            ("x", col(&|r| r.x[0])),
+            ("y", col(&|r| r.x[1])),
+            ("z", col(&|r| r.x[2])),
+            ("state_delay", col(&|r| r.state_delay)),
+            ("pose_delay", col(&|r| r.pose_delay)),
+        ],
+    )
+}
+
+impl Stage for Ingest {
+    fn inputs(&self) -> Vec<&'static TableSchema> {
+        Vec::new()
+    }
+
+    fn outputs(&self) -> Vec<&'static TableSchema> {
+        vec![&SAMPLES]
+    }
+
+    fn live(&self) -> bool {
+        false
+    }
+
+    fn config_json(&self) -> String {
+        config_json(&self.config)
+    }
+
+    fn files(&self) -> Vec<PathBuf> {
+        vec![self.config.recording.clone()]
+    }
+
+    fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
+        let started = std::time::Instant::now();
+        let file = self.config.recording.display().to_string();
+        let bytes = std::fs::read(&self.config.recording)
+            .map_err(|e| StageError::File { file: file.clone(), message: format!("cannot read the recording: {e}") })?;
+        let (rows, report): (Vec<Row>, IngestReport) =
+            ingest(&bytes, &file, &self.config.ingest_config()).map_err(|e| StageError::File {
+                file: file.clone(),
+                message: e.to_string(),
+            })?;
+        let table = samples_table(&rows, report.muscles.len())?;
+        let elapsed = started.elapsed().as_secs_f64();
+        let mut summary = serde_json::to_value(&report).expect("plain data");
+        summary["wall_seconds"] = serde_json::json!(elapsed);
+        summary["mb_per_s"] = serde_json::json!(bytes.len() as f64 / 1e6 / elapsed);
+        summary["messages_per_s"] = serde_json::json!(report.messages as f64 / elapsed);
+        summary["table"] = serde_json::json!(ctx.stage_dir().join(SAMPLES.file_name()));
+        write_json_atomic(&ctx.stage_dir().join("report.json"), &summary)?;
+        Ok(Outputs { tables: vec![table], summary })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_recording_and_a_bad_settle_are_named() {
+        let e = build(serde_json::json!({})).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("recording"));
+        let e = build(serde_json::json!({ "recording": "a.bag", "settle": -1.0 })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("settle"));
+        let e = build(serde_json::json!({ "recording": "a.bag", "setle": 1.0 })).err().unwrap().to_string();
+        assert!(e.contains("unknown field `setle`"), "{e}");
+    }
+}

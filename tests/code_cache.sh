@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# The cache knows the code: editing one stage's source and rebuilding reruns that
+# stage and what its changed tables feed, and nothing else. Run by tests/run after the
+# release build; it edits two sources in this checkout, rebuilds, and restores them
+# (also on failure or Ctrl-C), then rebuilds once more.
+#   tests/code_cache.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+babble="${CARGO_TARGET_DIR:-target}/release/babble"
+run="$(mktemp -d)"
+cut_src=stages/outlier-cut/src/lib.rs
+cma_src=stages/cma-babbling/src/cmaes/engine.rs
+cp "$cut_src" "$run/cut.rs"
+cp "$cma_src" "$run/cma.rs"
+restore() {
+  cp "$run/cut.rs" "$cut_src"
+  cp "$run/cma.rs" "$cma_src"
+  rm -rf "$run"
+}
+trap restore EXIT
+
+small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set goal-babbling.eval_every=1000
+  --set cma-babbling.n_goals=3 --set cma-babbling.trials=2 --set cma-babbling.max_generations=15
+  --set gmm-fit.components_max=3 --set gmm-fit.draws=40)
+build() { cargo build --release --quiet --bin babble; }
+# "instance status" lines of a run, in pipeline order.
+statuses() {
+  "$babble" run pipelines/paper.toml --out "$run/paper" "${small[@]}" --json |
+    python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
+}
+expect() {
+  local got="$1" want="$2" what="$3"
+  if [ "$got" != "$want" ]; then
+    printf 'code cache: %s\n  want %s\n  got  %s\n' "$what" "$want" "$got" >&2
+    exit 1
+  fi
+  printf 'code cache: %s: %s\n' "$what" "$got"
+}
+
+build
+statuses >/dev/null
+expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
+
+# A comment in outlier-cut: the stage reruns; its tables come out byte-identical, so
+# nothing downstream does.
+printf '\n// edited by tests/code_cache.sh\n' >> "$cut_src"
+build
+expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "outlier-cut edited"
+
+# A constant of the CMA-ES engine: cma-babbling reruns with other results, and so does
+# everything downstream of it; the stages upstream stay cached.
+grep -q '^const EIGEN_LAZINESS: f64 = 5.0;' "$cma_src"
+sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "$cma_src"
+build
+expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
+
+restore
+trap - EXIT
+build
+echo "code cache: 3 passed, 0 failed"
