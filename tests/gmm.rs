@@ -23,7 +23,11 @@ fn the_pipeline_compares_baseline_and_cma_mixtures() {
     assert!(paper * 2 > compared, "{paper}/{compared}");
     let (fits, _) = babble_schemas::read_table(&out.join("gmm-fit/fits.parquet"), &babble_schemas::gmm::FITS).unwrap();
     assert_eq!(fits.rows(), 10 * 2 * 10, "goal × data set × P");
-    assert_eq!(fits.get(babble_schemas::gmm::fits::CHOSEN).unwrap().iter().filter(|c| **c).count(), 20, "one chosen P per goal and data set");
+    assert_eq!(
+        fits.get(babble_schemas::gmm::fits::CHOSEN).unwrap().iter().filter(|c| **c).count(),
+        20,
+        "one chosen P per goal and data set"
+    );
     let (draws, _) =
         babble_schemas::read_table(&out.join("gmm-fit/samples.parquet"), &babble_schemas::gmm::DRAWS).unwrap();
     assert_eq!(draws.rows(), 20 * 200);
@@ -98,7 +102,8 @@ fn babble_gmm_fits_any_stored_table_and_names_bad_columns() {
     let r: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     assert_eq!(r["samples"], 2000);
     assert_eq!(r["fits"].as_array().unwrap().len(), 4);
-    let (fits, prov) = babble_schemas::read_table(&fits_dir.join("fits.parquet"), &babble_schemas::gmm::FITS).unwrap();
+    let (fits, prov) =
+        babble_schemas::read_table(&fits_dir.join("fits.parquet"), &babble_schemas::gmm::TABLE_FITS).unwrap();
     assert_eq!(fits.rows(), 4);
     assert!(prov.inputs.contains_key(&input.display().to_string()));
     // Float columns side by side work too.

@@ -122,8 +122,9 @@ fn a_stage_log_ingests_to_the_stage_table() {
         babble_schemas::read_table(&run.join("goal-space/postures.parquet"), &babble_schemas::goal_space::POSTURES)
             .unwrap();
     // Every posture's final command is an ingested row with the same measured q and x.
-    let rows: Vec<(Vec<f64>, [f64; 3])> =
-        (0..ing.rows()).map(|i| (ing.get(ic::Q).unwrap().row(i).to_vec(), ing.points(ic::X, ic::Y, ic::Z).unwrap()[i])).collect();
+    let rows: Vec<(Vec<f64>, [f64; 3])> = (0..ing.rows())
+        .map(|i| (ing.get(ic::Q).unwrap().row(i).to_vec(), ing.points(ic::X, ic::Y, ic::Z).unwrap()[i]))
+        .collect();
     for i in 0..postures.rows() {
         let want = (postures.get(pc::Q).unwrap().row(i).to_vec(), postures.points(pc::X, pc::Y, pc::Z).unwrap()[i]);
         assert!(rows.contains(&want), "posture {i} not among the ingested rows");

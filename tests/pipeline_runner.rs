@@ -16,7 +16,7 @@ fn runs_are_bit_identical_across_thread_counts_and_the_second_run_is_cached() {
     assert_eq!(ra["stages"][0]["key"], rb["stages"][0]["key"]);
     assert!(statuses(&ra).iter().all(|(_, s)| s == "ran"));
     let (ha, hb) = (table_hashes(&a), table_hashes(&b));
-    assert_eq!(ha.len(), 22, "{ha:?}");
+    assert_eq!(ha.len(), 23, "{ha:?}");
     assert_eq!(ha, hb, "tables differ between --threads 1 and --threads 2");
 
     let again = run_json(PAPER, &a, &[]);

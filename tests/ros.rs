@@ -201,7 +201,9 @@ fn live_smoke_over_ros_recorded_and_resumed() {
         logged.extend(rec.interactions.iter().map(|i| i.command.clone()));
     }
     assert_eq!(report["commands"].as_u64().unwrap() as usize, logged.len(), "{report}");
-    let bag_commands: Vec<Vec<f64>> = (0..ingested.rows()).map(|i| ingested.get(babble_schemas::ingest::samples::Q_COMMAND).unwrap().row(i).to_vec()).collect();
+    let bag_commands: Vec<Vec<f64>> = (0..ingested.rows())
+        .map(|i| ingested.get(babble_schemas::ingest::samples::Q_COMMAND).unwrap().row(i).to_vec())
+        .collect();
     // rosbag stamps messages when they reach it, over separate connections: on a
     // loaded machine two commands can arrive back to back with the answer to the
     // first behind them, and that command has no answer in its window. A few of
@@ -215,7 +217,13 @@ fn live_smoke_over_ros_recorded_and_resumed() {
     assert!(bag_commands.iter().flatten().all(|p| (0.0..=0.4).contains(p)));
     // … and the ingested observations agree with the goal-space table.
     let (postures, _) = babble_schemas::read_table(&out.join("goal-space/postures.parquet"), &POSTURES).unwrap();
-    let xs = ingested.points(babble_schemas::ingest::samples::X, babble_schemas::ingest::samples::Y, babble_schemas::ingest::samples::Z).unwrap();
+    let xs = ingested
+        .points(
+            babble_schemas::ingest::samples::X,
+            babble_schemas::ingest::samples::Y,
+            babble_schemas::ingest::samples::Z,
+        )
+        .unwrap();
     let mut off: Vec<f64> = Vec::new();
     use babble_schemas::goal_space::postures as pc;
     for (i, p) in postures.points(pc::X, pc::Y, pc::Z).unwrap().iter().enumerate() {

@@ -56,14 +56,21 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
         assert!(b.contains_key(&format!("gmm-evaluate-b/{t}.parquet")), "gmm-evaluate-b/{t}");
     }
     // The variant's own settings, and its provenance names the instance and its kind.
-    let (fits, prov) = babble_schemas::read_table(&both.join("gmm-fit-b/fits.parquet"), &babble_schemas::gmm::FITS).unwrap();
+    let (fits, prov) =
+        babble_schemas::read_table(&both.join("gmm-fit-b/fits.parquet"), &babble_schemas::gmm::FITS).unwrap();
     assert_eq!((prov.stage.as_str(), prov.kind.as_str()), ("gmm-fit-b", "gmm-fit"));
     assert!(fits.get(babble_schemas::gmm::fits::COMPONENTS).unwrap().iter().all(|p| *p <= 4));
     let record: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(both.join("gmm-evaluate-b/stage.json")).unwrap()).unwrap();
     let inputs: Vec<&String> = record["inputs"].as_object().unwrap().keys().collect();
-    assert!(inputs.contains(&&"gmm-fit-b/fits".to_string()) && inputs.contains(&&"gmm-fit-b/samples".to_string()), "{inputs:?}");
-    assert!(inputs.contains(&&"cma-babbling/trials".to_string()), "unbound inputs use the canonical instance: {inputs:?}");
+    assert!(
+        inputs.contains(&&"gmm-fit-b/fits".to_string()) && inputs.contains(&&"gmm-fit-b/samples".to_string()),
+        "{inputs:?}"
+    );
+    assert!(
+        inputs.contains(&&"cma-babbling/trials".to_string()),
+        "unbound inputs use the canonical instance: {inputs:?}"
+    );
     assert_eq!(record["kind"], "gmm-evaluate");
 
     // Reruns by instance name: --only the variant, --from the variant (downstream only).
@@ -117,7 +124,9 @@ fn a_pipeline_begins_from_a_recording_and_fits_mixtures_to_its_postures() {
     assert_eq!(report["stages"][1]["summary"]["samples"].as_u64(), Some(samples.rows() as u64));
 
     // Unchanged recording and settings: cached; the recording changed: ingested again.
-    assert!(statuses(&run_json("pipelines/from-recording.toml", &rec, &["--set", &set])).iter().all(|(_, s)| s == "cached"));
+    assert!(
+        statuses(&run_json("pipelines/from-recording.toml", &rec, &["--set", &set])).iter().all(|(_, s)| s == "cached")
+    );
     let mut bytes = std::fs::read(&recording).unwrap();
     bytes.truncate(bytes.len() * 3 / 4);
     std::fs::write(&recording, bytes).unwrap();

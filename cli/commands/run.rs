@@ -8,10 +8,10 @@ use clap::Args;
 pub struct RunArgs {
     /// Pipeline file, e.g. pipelines/paper.toml.
     pipeline: PathBuf,
-    /// Run directory: each stage's tables land in OUT/<stage>/.
+    /// Run directory: each instance's tables land in OUT/<instance>/.
     #[arg(long, default_value = "runs/paper")]
     out: PathBuf,
-    /// Rerun STAGE and everything after it; earlier stages are taken from OUT as stored.
+    /// Rerun STAGE (an instance name) and everything downstream of it; the others are taken from OUT as stored.
     #[arg(long, value_name = "STAGE", conflicts_with = "only")]
     from: Option<String>,
     /// Rerun only STAGE, from the tables stored in OUT.

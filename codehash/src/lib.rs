@@ -229,7 +229,10 @@ mod tests {
     #[test]
     fn an_unknown_workspace_dependency_is_named() {
         let t = workspace();
-        write(&t.path().join("c/Cargo.toml"), "[package]\nname = \"babble-c\"\n[dependencies]\nbabble-z.workspace = true\n");
+        write(
+            &t.path().join("c/Cargo.toml"),
+            "[package]\nname = \"babble-c\"\n[dependencies]\nbabble-z.workspace = true\n",
+        );
         let e = source_hash(&t.path().join("c")).unwrap_err();
         assert!(e.contains("babble-z"), "{e}");
     }

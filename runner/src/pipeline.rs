@@ -161,7 +161,7 @@ pub enum GraphError {
     Ambiguous { instance: String, table: String, candidates: Vec<String> },
     #[error("[stages.{instance}.inputs] \"{table}\" = \"{target}\": {why}")]
     BadBinding { instance: String, table: String, target: String, why: String },
-    #[error("the stages form a cycle: {}", instances.join(" → "))]
+    #[error("the stages form a cycle, each reading the next: {}", instances.join(" → "))]
     Cycle { instances: Vec<String> },
 }
 
@@ -195,7 +195,8 @@ impl Pipeline {
         }
         let mut declared = Vec::new();
         for (name, value) in &file.stages {
-            if name.is_empty() || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_')
+            if name.is_empty()
+                || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_')
             {
                 return Err(graph(GraphError::BadName { instance: name.clone(), name: name.clone() }));
             }
@@ -209,16 +210,24 @@ impl Pipeline {
                 Some(other) => return Err(bad(format!("[stages.{name}] kind = {other}: give the kind as a string"))),
             };
             let kind = registry::find(&kind_name).ok_or_else(|| {
-                graph(GraphError::UnknownKind { instance: name.clone(), kind: kind_name.clone(), known: registry::names() })
+                graph(GraphError::UnknownKind {
+                    instance: name.clone(),
+                    kind: kind_name.clone(),
+                    known: registry::names(),
+                })
             })?;
             let mut explicit = BTreeMap::new();
             if let Some(inputs) = table.remove("inputs") {
                 let inputs = inputs.as_table().ok_or_else(|| {
-                    bad(format!("[stages.{name}.inputs] must map contracts to instances, e.g. \"gmm-fit/fits\" = \"gmm-fit-b\""))
+                    bad(format!(
+                        "[stages.{name}.inputs] must map contracts to instances, e.g. \"gmm-fit/fits\" = \"gmm-fit-b\""
+                    ))
                 })?;
                 for (contract, target) in inputs {
                     let target = target.as_str().ok_or_else(|| {
-                        bad(format!("[stages.{name}.inputs] \"{contract}\" = {target}: give an instance name as a string"))
+                        bad(format!(
+                            "[stages.{name}.inputs] \"{contract}\" = {target}: give an instance name as a string"
+                        ))
                     })?;
                     explicit.insert(contract.clone(), target.to_string());
                 }
@@ -294,7 +303,13 @@ impl Pipeline {
                             }));
                         }
                         1 => candidates[0].clone(),
-                        _ => return Err(graph(GraphError::Ambiguous { instance: d.name.clone(), table: id, candidates })),
+                        _ => {
+                            return Err(graph(GraphError::Ambiguous {
+                                instance: d.name.clone(),
+                                table: id,
+                                candidates,
+                            }));
+                        }
                     }
                 };
                 bindings.push((schema, producer));
@@ -315,7 +330,9 @@ impl Pipeline {
                     order.push(i);
                 }
                 None => {
-                    return Err(graph(GraphError::Cycle { instances: cycle(&deps, &placed, &declared.iter().map(|d| d.name.clone()).collect::<Vec<_>>()) }));
+                    return Err(graph(GraphError::Cycle {
+                        instances: cycle(&deps, &placed, &declared.iter().map(|d| d.name.clone()).collect::<Vec<_>>()),
+                    }));
                 }
             }
         }
@@ -388,7 +405,7 @@ fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> 
         let at = *path.last().expect("non-empty");
         let next = deps[at].iter().copied().find(|&d| !placed[d]).expect("an unplaced instance waits on another");
         if let Some(pos) = path.iter().position(|&p| p == next) {
-            let mut c: Vec<String> = path[pos..].iter().rev().map(|&i| names[i].clone()).collect();
+            let mut c: Vec<String> = path[pos..].iter().map(|&i| names[i].clone()).collect();
             c.push(names[next].clone());
             return c;
         }
@@ -481,47 +498,58 @@ mod tests {
         }
     }
 
-    const FIT: &str = "seed = 1\n[stages.cma-babbling]\n";
+    const TABLE: &str = "[stages.gmm-table]\ntable = \"ingest/samples\"\n";
+    const INGEST: &str = "[stages.ingest]\nrecording = \"a.bag\"\n";
 
     #[test]
     fn unknown_kinds_missing_producers_and_bad_bindings_are_named() {
         let e = graph_error("seed = 1\n[stages.fit-b]\nkind = \"gmm-fits\"\n");
-        assert!(matches!(&e, GraphError::UnknownKind { instance, kind, .. } if instance == "fit-b" && kind == "gmm-fits"));
+        assert!(
+            matches!(&e, GraphError::UnknownKind { instance, kind, .. } if instance == "fit-b" && kind == "gmm-fits")
+        );
         assert!(e.to_string().contains("gmm-fit, gmm-evaluate"), "{e}");
-        let e = graph_error("seed = 1\n[stages.gmm-fit]\n");
+        let e = graph_error(&format!("seed = 1\n{TABLE}"));
         assert_eq!(
             e,
             GraphError::MissingProducer {
-                instance: "gmm-fit".into(),
-                table: "cma-babbling/q_local".into(),
-                kind: "cma-babbling".into()
+                instance: "gmm-table".into(),
+                table: "ingest/samples".into(),
+                kind: "ingest".into()
             }
         );
-        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"cma-babbling/q_cma\" = \"nobody\"\n"));
+        let bind = |target: &str| format!("seed = 1\n{INGEST}{TABLE}[stages.gmm-table.inputs]\n{target}\n");
+        let e = graph_error(&bind("\"ingest/samples\" = \"nobody\""));
         assert!(matches!(&e, GraphError::BadBinding { target, .. } if target == "nobody"), "{e}");
-        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"cma-babbling/q_cma\" = \"gmm-fit\"\n"));
-        assert!(e.to_string().contains("is of kind `gmm-fit`, which does not write it"), "{e}");
-        let e = graph_error(&format!("{FIT}[stages.gmm-fit]\n[stages.gmm-fit.inputs]\n\"goal-space/goals\" = \"cma-babbling\"\n"));
-        assert!(e.to_string().contains("does not read `goal-space/goals`"), "{e}");
+        let e = graph_error(&bind("\"ingest/samples\" = \"gmm-table\""));
+        assert!(e.to_string().contains("is of kind `gmm-table`, which does not write it"), "{e}");
+        let e = graph_error(&bind("\"goal-space/goals\" = \"ingest\""));
+        assert!(e.to_string().contains("does not read `goal-space/goals`; it reads `ingest/samples`"), "{e}");
         let e = graph_error("seed = 1\n[stages.Fit]\n");
         assert!(matches!(e, GraphError::BadName { .. }));
     }
 
     #[test]
     fn an_input_binds_to_the_instance_named_after_its_kind_else_the_only_one() {
-        let p = Pipeline::parse(
-            "seed = 1\n[stages.gmm-fit]\n[stages.cma-babbling]\n[stages.cma-b]\nkind = \"cma-babbling\"\n",
-            "x",
-            &[],
-        )
-        .unwrap();
-        // Order follows the bindings, not the file: the producer first.
-        assert_eq!(p.instance_names(), vec!["cma-babbling", "gmm-fit", "cma-b"]);
-        assert!(p.instance("gmm-fit").unwrap().bindings.iter().all(|(_, b)| b == "cma-babbling"));
-        let p = Pipeline::parse("seed = 1\n[stages.gmm-fit]\n[stages.cma-b]\nkind = \"cma-babbling\"\n", "x", &[]).unwrap();
-        assert!(p.instance("gmm-fit").unwrap().bindings.iter().all(|(_, b)| b == "cma-b"));
-        assert_eq!(p.downstream("cma-b"), vec!["cma-b", "gmm-fit"]);
-        assert_eq!(p.upstream("gmm-fit"), vec!["cma-b"]);
+        let b = "[stages.ing-b]\nkind = \"ingest\"\nrecording = \"b.bag\"\n";
+        let p = Pipeline::parse(&format!("seed = 1\n{TABLE}{INGEST}{b}"), "x", &[]).unwrap();
+        // Order follows the bindings, not the file: the producer first, ties in file order.
+        assert_eq!(p.instance_names(), vec!["ingest", "gmm-table", "ing-b"]);
+        assert_eq!(p.instance("gmm-table").unwrap().bindings[0].1, "ingest");
+        let p = Pipeline::parse(&format!("seed = 1\n{TABLE}{b}"), "x", &[]).unwrap();
+        assert_eq!(p.instance("gmm-table").unwrap().bindings[0].1, "ing-b");
+        assert_eq!(p.downstream("ing-b"), vec!["ing-b", "gmm-table"]);
+        assert_eq!(p.upstream("gmm-table"), vec!["ing-b"]);
+        // Two instances of the kind and none named after it: ambiguous, both named.
+        let c = "[stages.ing-c]\nkind = \"ingest\"\nrecording = \"c.bag\"\n";
+        let e = graph_error(&format!("seed = 1\n{TABLE}{b}{c}"));
+        assert_eq!(
+            e,
+            GraphError::Ambiguous {
+                instance: "gmm-table".into(),
+                table: "ingest/samples".into(),
+                candidates: vec!["ing-b".into(), "ing-c".into()]
+            }
+        );
     }
 
     #[test]

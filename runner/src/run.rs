@@ -144,16 +144,15 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     let needed: Vec<&str> = rerun.iter().flat_map(|r| pipeline.upstream(r)).filter(|u| stored.contains(u)).collect();
     for name in &needed {
         let instance = pipeline.instance(name).expect("a pipeline instance");
-        if store.intact(name, &instance.stage.outputs()).is_none() {
+        if let Err(problem) = store.check(name, &instance.stage.outputs()) {
             let flag = if options.from.is_some() { "--from" } else { "--only" };
             let target = options.from.as_deref().or(options.only.as_deref()).unwrap_or_default();
             return Err(RunError::Options(format!(
-                "{flag} {target}: stage `{name}` has no intact stored tables in {}; run the pipeline without {flag} first",
-                options.out.display()
+                "{flag} {target} uses the stored tables of stage `{name}`, but {problem}; \
+                 rerun `{name}` first (or the pipeline without {flag})"
             )));
         }
     }
-
     let mut outcomes = Vec::new();
     for instance in &pipeline.instances {
         let name = instance.name.as_str();
@@ -230,7 +229,8 @@ fn run_stage(
         inputs.insert(schema.id(), table);
     }
     for file in stage.files() {
-        let hash = file_hash(&file).map_err(|e| fail(StageError::File { file: file.display().to_string(), message: e.to_string() }))?;
+        let hash = file_hash(&file)
+            .map_err(|e| fail(StageError::File { file: file.display().to_string(), message: e.to_string() }))?;
         input_hashes.insert(format!("file:{}", file.display()), hash);
     }
 
@@ -345,7 +345,8 @@ fn run_stage(
             "stage `{name}` produced tables {written:?} but declares {declared:?} (a bug in the stage)"
         ))));
     }
-    let origin = Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };
+    let origin =
+        Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };
     let mut outputs = BTreeMap::new();
     for table in &out.tables {
         outputs.insert(table.schema.name.to_string(), origin.write(&store.stage_dir(name), table)?);

@@ -63,17 +63,29 @@ impl Store {
     /// The stored record if it lists exactly the tables `outputs` names and every one is
     /// present with the recorded hash.
     pub fn intact(&self, stage: &str, outputs: &[&TableSchema]) -> Option<StageRecord> {
-        let record = self.record(stage)?;
-        let dir = self.stage_dir(stage);
+        self.check(stage, outputs).ok()
+    }
+
+    /// [`Store::intact`], or what is wrong: the file that is missing or changed.
+    pub fn check(&self, stage: &str, outputs: &[&TableSchema]) -> Result<StageRecord, String> {
+        let record_path = self.record_path(stage);
+        let record = self.record(stage).ok_or_else(|| format!("{} is missing or unreadable", record_path.display()))?;
         let names: Vec<&str> = record.outputs.keys().map(String::as_str).collect();
         let mut expected: Vec<&str> = outputs.iter().map(|s| s.name).collect();
         expected.sort_unstable();
-        let ok = names == expected
-            && record
-                .outputs
-                .iter()
-                .all(|(table, hash)| file_hash(&dir.join(format!("{table}.parquet"))).is_ok_and(|h| &h == hash));
-        ok.then_some(record)
+        if names != expected {
+            return Err(format!(
+                "{} lists tables {names:?}, not {expected:?} (written by another version)",
+                record_path.display()
+            ));
+        }
+        for (table, hash) in &record.outputs {
+            let path = self.stage_dir(stage).join(format!("{table}.parquet"));
+            if file_hash(&path).ok().as_ref() != Some(hash) {
+                return Err(format!("{} is missing or changed since the stage finished", path.display()));
+            }
+        }
+        Ok(record)
     }
 
     pub fn write_record(&self, record: &StageRecord) -> Result<(), RunError> {

@@ -63,7 +63,7 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 pub struct Origin {
     /// The instance (or command) that writes.
     pub stage: String,
-    /// Its stage kind (for a command: what it is, e.g. `gmm`).
+    /// Its stage kind: whose contracts the tables follow (`babble gmm` writes `gmm-table`'s).
     pub kind: String,
     /// Any serialisable configuration; stored as canonical JSON.
     pub config: String,

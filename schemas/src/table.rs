@@ -154,9 +154,11 @@ impl Table {
         } else {
             self.schema.columns.iter().position(|col| col.name == c.name())
         };
-        index
-            .and_then(|i| T::view(&self.columns[i], self.width))
-            .ok_or_else(|| SchemaError::NoColumn { table: self.schema.id(), column: c.name(), asked: c.table.id() })
+        index.and_then(|i| T::view(&self.columns[i], self.width)).ok_or_else(|| SchemaError::NoColumn {
+            table: self.schema.id(),
+            column: c.name(),
+            asked: c.table.id(),
+        })
     }
 
     /// Positions from three typed Float64 columns.

@@ -148,7 +148,7 @@ fn other_tables_truncated_files_and_foreign_parquet_are_refused() {
     let p = dir.path().join("t.parquet");
     write_table(&p, &goals(3), &provenance("goals", 0)).unwrap();
     let e = read_table(&p, &POSTURES).unwrap_err().to_string();
-    assert!(e.contains("holds table `goals`, but `postures` was expected"), "{e}");
+    assert!(e.contains("holds table `goal-space/goals`, but `goal-space/postures` was expected"), "{e}");
 
     let bytes = std::fs::read(&p).unwrap();
     std::fs::write(&p, &bytes[..bytes.len() / 2]).unwrap();

@@ -132,8 +132,7 @@ impl Synergy {
         let (_, i, j) = best.ok_or(Missing)?;
         let p = |k: usize| (q_cmd.row(k).to_vec(), xs[k], error[k]);
         let postures = [p(i), p(j)];
-        let skeletons =
-            [skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?];
+        let skeletons = [skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?];
         Ok(Synergy { goal, postures, skeletons })
     }
 }

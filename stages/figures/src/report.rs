@@ -135,8 +135,7 @@ pub fn build(
     );
     if let Some(c) = tables.get(&CHANGES) {
         let (rank, change) = (c.get(changes::RANK)?, c.get(changes::CHANGE)?);
-        let best =
-            (0..c.rows()).filter(|&i| rank[i] == 1).max_by(|&a, &b| change[a].abs().total_cmp(&change[b].abs()));
+        let best = (0..c.rows()).filter(|&i| rank[i] == 1).max_by(|&a, &b| change[a].abs().total_cmp(&change[b].abs()));
         if let Some(i) = best {
             row(
                 "largest covariance change: muscle pair",

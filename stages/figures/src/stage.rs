@@ -15,8 +15,7 @@ pub struct FiguresStage {
     pub config: FiguresConfig,
 }
 
-pub const KIND: StageKind =
-    babble_stage::kind!("figures", |v| Ok(Box::new(FiguresStage { config: parse_config(v)? })));
+pub const KIND: StageKind = babble_stage::kind!("figures", |v| Ok(Box::new(FiguresStage { config: parse_config(v)? })));
 
 impl Stage for FiguresStage {
     fn inputs(&self) -> Vec<&'static TableSchema> {

@@ -116,18 +116,14 @@ impl Stage for GmmEvaluate {
         for i in 0..draws.rows() {
             let g = draw_goal[i];
             let name = &draw_set[i];
-            let s = DATASETS.iter().position(|n| n == name).ok_or_else(|| {
-                StageError::Insufficient {
-                    table: DRAWS.id(),
-                    message: format!("names data set `{name}`; valid: baseline, cma"),
-                }
+            let s = DATASETS.iter().position(|n| n == name).ok_or_else(|| StageError::Insufficient {
+                table: DRAWS.id(),
+                message: format!("names data set `{name}`; valid: baseline, cma"),
             })?;
             if groups.last().is_none_or(|l| l.goal != g || l.dataset != s) {
-                let x_star = goal_position(g).ok_or_else(|| {
-                    StageError::Insufficient {
-                        table: TRIALS.id(),
-                        message: format!("goal {g} of {} has no trial here", DRAWS.id()),
-                    }
+                let x_star = goal_position(g).ok_or_else(|| StageError::Insufficient {
+                    table: TRIALS.id(),
+                    message: format!("goal {g} of {} has no trial here", DRAWS.id()),
                 })?;
                 groups.push(Group { goal: g, dataset: s, x_star, draws: Vec::new() });
             }

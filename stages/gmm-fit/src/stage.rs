@@ -51,7 +51,13 @@ pub struct GmmFit {
 pub const KIND: StageKind = babble_stage::kind!("gmm-fit", build);
 
 /// The EM settings every mixture stage shares, checked once.
-pub fn check_em(components_max: usize, n_init: usize, max_iter: usize, reg_covar: f64, tol: f64) -> Result<(), ConfigError> {
+pub fn check_em(
+    components_max: usize,
+    n_init: usize,
+    max_iter: usize,
+    reg_covar: f64,
+    tol: f64,
+) -> Result<(), ConfigError> {
     for (key, v) in [("components_max", components_max), ("n_init", n_init), ("max_iter", max_iter)] {
         if v == 0 {
             return Err(ConfigError::key(key, "must be at least 1"));

@@ -76,7 +76,15 @@ pub fn sweep(datasets: &[Dataset<'_>], p_max: usize, base: &GmmParams, seed: u64
 
 /// One data set (`n` rows of `d` values) fitted with P = `lo..=hi`: the selections and
 /// the index of the lowest BIC among them. What `babble gmm` and `gmm-table` do.
-pub fn fit_range(x: &[f64], n: usize, d: usize, lo: usize, hi: usize, base: &GmmParams, seed: u64) -> (Vec<Selection>, Option<usize>) {
+pub fn fit_range(
+    x: &[f64],
+    n: usize,
+    d: usize,
+    lo: usize,
+    hi: usize,
+    base: &GmmParams,
+    seed: u64,
+) -> (Vec<Selection>, Option<usize>) {
     let all = sweep(&[Dataset { key: 0, x, n, d }], hi, base, seed);
     let selections: Vec<Selection> =
         all.into_iter().next().expect("one data set").into_iter().filter(|s| s.components >= lo).collect();

@@ -69,16 +69,23 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
         ConfigError::key("table", format!("`{}` is not a contract; tables with postures: {}", c.table, with_postures()))
     })?;
     if find::<Posture>(input, &c.column).is_none() {
-        let columns: Vec<&str> =
-            input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
+        let columns: Vec<&str> = input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
         return Err(ConfigError::key(
             "column",
-            format!("`{}` is not a posture column of `{}`; its posture columns: {}", c.column, c.table, columns.join(", ")),
+            format!(
+                "`{}` is not a posture column of `{}`; its posture columns: {}",
+                c.column,
+                c.table,
+                columns.join(", ")
+            ),
         ));
     }
     crate::check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
     if c.components_min == 0 || c.components_min > c.components_max {
-        return Err(ConfigError::key("components_min", format!("{}: give 1 ≤ components_min ≤ components_max", c.components_min)));
+        return Err(ConfigError::key(
+            "components_min",
+            format!("{}: give 1 ≤ components_min ≤ components_max", c.components_min),
+        ));
     }
     Ok(Box::new(GmmTable { config: c, input }))
 }
@@ -128,7 +135,13 @@ impl Stage for GmmTable {
         let rows: Vec<FitRow> = selections
             .iter()
             .enumerate()
-            .map(|(i, s)| FitRow { goal: 0, dataset: c.table.clone(), selection: s, chosen: Some(i) == best, samples: n })
+            .map(|(i, s)| FitRow {
+                goal: 0,
+                dataset: c.table.clone(),
+                selection: s,
+                chosen: Some(i) == best,
+                samples: n,
+            })
             .collect();
         let bics: Vec<serde_json::Value> = selections
             .iter()

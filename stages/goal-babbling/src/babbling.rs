@@ -11,8 +11,8 @@ use babble_arm::{Arm, ArmError};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
-use babble_model::{Llm, LlmParams, dist2};
 use crate::noise::ExplorationNoise;
+use babble_model::{Llm, LlmParams, dist2};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -233,8 +233,8 @@ impl Babbler {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use babble_model::reach;
     use babble_arm::{PlanarArm, Plant, SafetyConfig};
+    use babble_model::reach;
 
     fn planar_goals(arm: &PlanarArm) -> Vec<[f64; 3]> {
         // A 5 cm grid over the region a 10-link arm reaches around its home posture.

@@ -107,10 +107,8 @@ impl Stage for OutlierCut {
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
-        let model = load_model(ctx.input(&MODEL)?).map_err(|e| StageError::Insufficient {
-            table: MODEL.id(),
-            message: e.to_string(),
-        })?;
+        let model = load_model(ctx.input(&MODEL)?)
+            .map_err(|e| StageError::Insufficient { table: MODEL.id(), message: e.to_string() })?;
         let radius = c.radius.unwrap_or(model.params.radius);
         let goal_table = ctx.input(&GOALS)?;
         let xc: Vec<(u32, [f64; 3])> = goal_table
@@ -123,8 +121,12 @@ impl Stage for OutlierCut {
 
         // Open loop on X_S, from goal babbling's last checkpoint, to set feedback against.
         let e = ctx.input(&XC_EVALUATION)?;
-        let (checkpoint, fb, goal, error) =
-            (e.get(evaluation::CHECKPOINT)?, e.get(evaluation::FEEDBACK)?, e.get(evaluation::GOAL)?, e.get(evaluation::ERROR)?);
+        let (checkpoint, fb, goal, error) = (
+            e.get(evaluation::CHECKPOINT)?,
+            e.get(evaluation::FEEDBACK)?,
+            e.get(evaluation::GOAL)?,
+            e.get(evaluation::ERROR)?,
+        );
         let last = checkpoint.iter().copied().max().unwrap_or(0);
         let xs_open: Vec<f64> = (0..e.rows())
             .filter(|&r| checkpoint[r] == last && !fb[r] && xs.iter().any(|g| g.0 == goal[r]))
