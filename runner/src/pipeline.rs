@@ -336,8 +336,8 @@ impl Pipeline {
                 }
             }
         }
-        let mut slots: Vec<Option<(Declared, Vec<(&'static TableSchema, String)>)>> =
-            declared.into_iter().zip(bound).map(Some).collect();
+        type Bound = Vec<(&'static TableSchema, String)>;
+        let mut slots: Vec<Option<(Declared, Bound)>> = declared.into_iter().zip(bound).map(Some).collect();
         let instances = order
             .into_iter()
             .map(|i| {
