@@ -194,9 +194,9 @@ fn live_smoke_over_ros_recorded_and_resumed() {
     let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
 
-    // The bag holds exactly the commands the stages sent (their MCAP logs agree), …
+    // The bag holds exactly the commands the live stages sent (their MCAP logs agree), …
     let mut logged: Vec<Vec<f64>> = Vec::new();
-    for stage in ["goal-space", "goal-babbling"] {
+    for stage in ["goal-space", "goal-babbling", "outlier-cut"] {
         let rec = babble_log::read_recording(&out.join(stage).join("arm.mcap")).unwrap();
         logged.extend(rec.interactions.iter().map(|i| i.command.clone()));
     }
