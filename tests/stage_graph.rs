@@ -82,6 +82,36 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
         assert_eq!(status, expect, "{name}");
     }
     assert_eq!(table_hashes(&both).get("gmm-fit/fits.parquet"), p.get("gmm-fit/fits.parquet"));
+
+    // Replay answers every live instance, the variant's too, from its own logs.
+    let replayed = dir.path().join("replayed");
+    let source = format!("replay:{}", both.display());
+    let r = run_json(&pipeline, &replayed, &["--arm", &source, "--set", "gmm-fit-b.components_max=3"]);
+    assert!(statuses(&r).iter().all(|(_, s)| s == "ran"), "{r}");
+    assert_eq!(table_hashes(&replayed), table_hashes(&both), "a replay of the variant pipeline differs");
+}
+
+#[test]
+fn the_figures_stage_draws_what_a_shorter_pipeline_produces() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("short.toml");
+    std::fs::write(
+        &path,
+        "seed = 3\n[stages.goal-space]\nn_postures = 300\n[stages.goal-babbling]\nsamples = 1000\n\
+         eval_every = 500\n[stages.outlier-cut]\n[stages.figures]\n",
+    )
+    .unwrap();
+    let out = dir.path().join("run");
+    let r = run_json(path.to_str().unwrap(), &out, &[]);
+    let figures = &r["stages"].as_array().unwrap().iter().find(|s| s["stage"] == "figures").unwrap()["summary"];
+    let skipped: Vec<&str> =
+        figures["skipped"].as_array().unwrap().iter().map(|s| s["figure"].as_str().unwrap()).collect();
+    assert!(figures["figures"].as_u64().unwrap() >= 4, "{figures}");
+    assert!(skipped.iter().any(|f| f.contains("fig07")), "Fig. 7 needs CMA-ES tables: {skipped:?}");
+    assert!(out.join("figures/fig03_error_curve.png").exists());
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("figures/stage.json")).unwrap()).unwrap();
+    assert!(record["inputs"].as_object().unwrap().keys().all(|k| !k.starts_with("cma-babbling/")), "{record}");
 }
 
 #[test]

@@ -6,13 +6,15 @@
 
 use std::collections::BTreeMap;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::decode::{self, MuscleField};
 use crate::read::{self, ReadError};
 use crate::ros1;
 
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// How a recording is read (the `ingest` stage's settings besides the recording itself).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct IngestConfig {
     pub command_topic: String,
     pub state_topic: String,

@@ -3,8 +3,9 @@
 //! One owner for the model that goal babbling learns and outlier cutting and CMA-ES
 //! babbling use: the local linear map ([`llm`]), its table (`goal-babbling/model`,
 //! [`table`]), and reaching with it on the arm, open loop or with the target-shifting
-//! feedback controller of eq. 8 ([`feedback`]).
+//! feedback controller of eq. 8 ([`feedback`]), and the summaries of its errors ([`errors`]).
 
+pub mod errors;
 pub mod feedback;
 pub mod llm;
 pub mod table;

@@ -2,7 +2,7 @@
 //! bit-identical predictions.
 
 use babble_schemas::goal_babbling::{MODEL, model};
-use babble_schemas::{SchemaError, Table, Values};
+use babble_schemas::{SchemaError, Table};
 use thiserror::Error;
 
 use crate::llm::{Llm, LlmParams};
@@ -33,20 +33,20 @@ pub fn load_model(table: &Table) -> Result<Llm, ModelTableError> {
 
 pub fn model_table(model: &Llm) -> Result<Table, SchemaError> {
     let k = model.len();
-    let col = |i: usize| Values::F64(model.centres.iter().map(|c| c[i]).collect());
+    let col = |i: usize| model.centres.iter().map(|c| c[i]).collect();
     Table::new(
         &MODEL,
         model.dim,
         vec![
-            ("prototype", Values::U32((0..k as u32).collect())),
-            ("cx", col(0)),
-            ("cy", col(1)),
-            ("cz", col(2)),
-            ("offset", Values::Posture(model.offsets.clone())),
-            ("jacobian", Values::Jacobian(model.jacobians.clone())),
-            ("radius", Values::F64(vec![model.params.radius; k])),
-            ("width", Values::F64(vec![model.params.width; k])),
-            ("rate", Values::F64(vec![model.params.rate; k])),
+            model::PROTOTYPE.with((0..k as u32).collect()),
+            model::CX.with(col(0)),
+            model::CY.with(col(1)),
+            model::CZ.with(col(2)),
+            model::OFFSET.with(model.offsets.clone()),
+            model::JACOBIAN.with(model.jacobians.clone()),
+            model::RADIUS.with(vec![model.params.radius; k]),
+            model::WIDTH.with(vec![model.params.width; k]),
+            model::RATE.with(vec![model.params.rate; k]),
         ],
     )
 }

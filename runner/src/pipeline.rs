@@ -248,7 +248,9 @@ impl Pipeline {
         let kinds: Vec<(&str, &str)> = declared.iter().map(|d| (d.name.as_str(), d.kind.name)).collect();
         let mut bound: Vec<Vec<(&'static TableSchema, String)>> = Vec::new();
         for d in &declared {
-            let inputs = d.stage.inputs();
+            let required = d.stage.inputs();
+            let optional = d.stage.optional_inputs();
+            let inputs: Vec<&'static TableSchema> = required.iter().chain(&optional).copied().collect();
             for (contract, target) in &d.explicit {
                 if !inputs.iter().any(|s| &s.id() == contract) {
                     return Err(graph(GraphError::BadBinding {
@@ -266,6 +268,7 @@ impl Pipeline {
             let mut bindings = Vec::new();
             for schema in inputs {
                 let id = schema.id();
+                let is_optional = !required.iter().any(|r| r.id() == id);
                 let producer = if let Some(target) = d.explicit.get(&id) {
                     match kinds.iter().find(|(n, _)| n == target) {
                         None => {
@@ -295,6 +298,8 @@ impl Pipeline {
                     let candidates: Vec<String> =
                         kinds.iter().filter(|(_, k)| *k == schema.kind).map(|(n, _)| n.to_string()).collect();
                     match candidates.len() {
+                        // An optional input nothing produces is left unbound.
+                        0 if is_optional => continue,
                         0 => {
                             return Err(graph(GraphError::MissingProducer {
                                 instance: d.name.clone(),
@@ -550,6 +555,16 @@ mod tests {
                 candidates: vec!["ing-b".into(), "ing-c".into()]
             }
         );
+    }
+
+    #[test]
+    fn optional_inputs_bind_when_produced_and_are_left_out_otherwise() {
+        let p = Pipeline::parse("seed = 1\n[stages.figures]\n", "x", &[]).unwrap();
+        assert!(p.instances[0].bindings.is_empty());
+        let p = Pipeline::parse("seed = 1\n[stages.figures]\n[stages.goal-space]\n", "x", &[]).unwrap();
+        assert_eq!(p.instance_names(), vec!["goal-space", "figures"]);
+        let bound = &p.instance("figures").unwrap().bindings;
+        assert!(!bound.is_empty() && bound.iter().all(|(s, b)| s.kind == "goal-space" && b == "goal-space"));
     }
 
     #[test]

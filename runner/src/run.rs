@@ -80,6 +80,10 @@ impl Context for RunContext {
         self.inputs.get(&schema.id()).ok_or_else(|| StageError::UndeclaredInput { table: schema.id() })
     }
 
+    fn optional_input(&self, schema: &'static TableSchema) -> Option<&Table> {
+        self.inputs.get(&schema.id())
+    }
+
     fn open_arm(&mut self) -> Result<Arm, StageError> {
         Ok(self.arms.open("arm", babble_seeds::derive(self.seed, &["arm".into()]))?)
     }
@@ -336,14 +340,12 @@ fn run_stage(
     drop(ctx);
     let wall_seconds = started.elapsed().as_secs_f64();
 
-    let mut declared: Vec<&str> = stage.outputs().iter().map(|s| s.name).collect();
-    let mut written: Vec<&str> = out.tables.iter().map(|t| t.schema.name).collect();
+    let mut declared: Vec<String> = stage.outputs().iter().map(|s| s.id()).collect();
+    let mut written: Vec<String> = out.tables.iter().map(|t| t.schema.id()).collect();
     declared.sort_unstable();
     written.sort_unstable();
     if declared != written {
-        return Err(fail(StageError::Failed(format!(
-            "stage `{name}` produced tables {written:?} but declares {declared:?} (a bug in the stage)"
-        ))));
+        return Err(fail(StageError::WrongOutputs { written, declared }));
     }
     let origin =
         Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };

@@ -206,26 +206,8 @@ crate::columns!(CHANGES => changes {
     CHANGE: F64 = "change",
 });
 
-crate::columns!(TABLE_FITS => table_fits {
-    GOAL: U32 = "goal",
-    DATASET: Utf8 = "dataset",
-    COMPONENTS: U32 = "components",
-    SAMPLES: U32 = "samples",
-    BIC: F64 = "bic",
-    AIC: F64 = "aic",
-    LOG_LIKELIHOOD: F64 = "log_likelihood",
-    ITERATIONS: U32 = "iterations",
-    CONVERGED: Bool = "converged",
-    CHOSEN: Bool = "chosen",
-    SKIPPED: Utf8 = "skipped",
-});
+/// The columns of `gmm-fit/fits`, which this contract shares.
+pub use fits as table_fits;
 
-crate::columns!(TABLE_COMPONENTS => table_components {
-    GOAL: U32 = "goal",
-    DATASET: Utf8 = "dataset",
-    COMPONENTS: U32 = "components",
-    COMPONENT: U32 = "component",
-    WEIGHT: F64 = "weight",
-    MEAN: Posture = "mean",
-    COVARIANCE: Matrix = "covariance",
-});
+/// The columns of `gmm-fit/components`, which this contract shares.
+pub use components as table_components;

@@ -35,7 +35,7 @@ pub use parquet_io::{
 };
 pub use provenance::{BABBLE_VERSION, Origin, Provenance, canonical_json, sha256_hex};
 pub use table::{Table, Values};
-pub use typed::{Col, Rows};
+pub use typed::{Cell, Col, Rows};
 
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {

@@ -36,18 +36,5 @@ crate::columns!(XS => xs {
     NEAREST: F64 = "nearest",
 });
 
-crate::columns!(EVALUATION => evaluation {
-    CHECKPOINT: U32 = "checkpoint",
-    GOAL_SET: Utf8 = "goal_set",
-    FEEDBACK: Bool = "feedback",
-    GOAL: U32 = "goal",
-    GX: F64 = "gx",
-    GY: F64 = "gy",
-    GZ: F64 = "gz",
-    X: F64 = "x",
-    Y: F64 = "y",
-    Z: F64 = "z",
-    ERROR: F64 = "error",
-    STEPS: U32 = "steps",
-    T: F64 = "t",
-});
+/// The columns of `goal-babbling/evaluation`, which this contract shares.
+pub use crate::goal_babbling::evaluation;

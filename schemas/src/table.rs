@@ -2,7 +2,7 @@
 
 use crate::column::{ColumnType, TableSchema};
 use crate::error::SchemaError;
-use crate::typed::{Col, F64, Kind};
+use crate::typed::{Cell, Col, F64, Kind};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Values {
@@ -59,9 +59,10 @@ pub struct Table {
 }
 
 impl Table {
-    /// `columns` in any order, by name; every column of the contract must be given once.
-    pub fn new(schema: &'static TableSchema, width: usize, columns: Vec<(&str, Values)>) -> Result<Self, SchemaError> {
-        Self::build(schema, width, columns, "<memory>")
+    /// `columns` in any order, each made by a typed handle of the contract; every
+    /// column must be given once.
+    pub fn new(schema: &'static TableSchema, width: usize, columns: Vec<Cell>) -> Result<Self, SchemaError> {
+        Self::build(schema, width, columns.into_iter().map(|c| (c.name, c.values)).collect(), "<memory>")
     }
 
     pub(crate) fn build(

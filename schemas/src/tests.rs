@@ -1,3 +1,4 @@
+use crate::goal_space::{goals, home, postures};
 use std::collections::BTreeMap;
 use std::sync::Arc;
 
@@ -32,13 +33,13 @@ fn goals(n: usize) -> Table {
         &GOALS,
         0,
         vec![
-            ("goal", Values::U32(u(1))),
-            ("x", Values::F64(f(0.1))),
-            ("y", Values::F64(f(-0.2))),
-            ("z", Values::F64(f(0.3))),
-            ("i", Values::U32(u(1))),
-            ("j", Values::U32(u(2))),
-            ("k", Values::U32(u(3))),
+            goals::GOAL.with(u(1)),
+            goals::X.with(f(0.1)),
+            goals::Y.with(f(-0.2)),
+            goals::Z.with(f(0.3)),
+            goals::I.with(u(1)),
+            goals::J.with(u(2)),
+            goals::K.with(u(3)),
         ],
     )
     .unwrap()
@@ -49,12 +50,12 @@ fn home(q: Vec<f64>) -> Result<Table, SchemaError> {
         &HOME,
         q.len(),
         vec![
-            ("q_home", Values::Posture(q.clone())),
-            ("q", Values::Posture(q)),
-            ("x", Values::F64(vec![0.1])),
-            ("y", Values::F64(vec![0.2])),
-            ("z", Values::F64(vec![0.3])),
-            ("t", Values::F64(vec![0.2])),
+            home::Q_HOME.with(q.clone()),
+            home::Q.with(q),
+            home::X.with(vec![0.1]),
+            home::Y.with(vec![0.2]),
+            home::Z.with(vec![0.3]),
+            home::T.with(vec![0.2]),
         ],
     )
 }
@@ -88,7 +89,7 @@ fn invalid_tables_cannot_be_built() {
     q[5] = 0.41;
     let err = home(q).unwrap_err();
     assert!(matches!(err, SchemaError::OutOfRange { column: "q_home", .. }), "{err}");
-    let missing = Table::new(&GOALS, 0, vec![("goal", Values::U32(vec![1]))]).unwrap_err();
+    let missing = Table::new(&GOALS, 0, vec![goals::GOAL.with(vec![1])]).unwrap_err();
     assert!(missing.to_string().contains("lacks column `x`"), "{missing}");
 }
 
@@ -201,16 +202,16 @@ proptest::proptest! {
         let flat: Vec<f64> = rows.concat();
         let xs: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
         let t = Table::new(&POSTURES, 3, vec![
-            ("sample", Values::U32((0..n as u32).collect())),
-            ("t", Values::F64(xs.clone())),
-            ("q_target", Values::Posture(flat.clone())),
-            ("q_sent", Values::Posture(flat.clone())),
-            ("q", Values::Posture(flat)),
-            ("x", Values::F64(xs.clone())),
-            ("y", Values::F64(xs.clone())),
-            ("z", Values::F64(xs)),
-            ("commands", Values::U32(vec![1; n])),
-            ("clamps", Values::U32(vec![0; n])),
+            postures::SAMPLE.with((0..n as u32).collect()),
+            postures::T.with(xs.clone()),
+            postures::Q_TARGET.with(flat.clone()),
+            postures::Q_SENT.with(flat.clone()),
+            postures::Q.with(flat),
+            postures::X.with(xs.clone()),
+            postures::Y.with(xs.clone()),
+            postures::Z.with(xs),
+            postures::COMMANDS.with(vec![1; n]),
+            postures::CLAMPS.with(vec![0; n]),
         ]).unwrap();
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join("postures.parquet");

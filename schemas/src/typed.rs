@@ -4,10 +4,10 @@
 //!
 //! ```
 //! use babble_schemas::goal_space::{GOALS, goals};
-//! use babble_schemas::{Table, Values};
+//! use babble_schemas::Table;
 //! let t = Table::new(&GOALS, 0, vec![
-//!     ("goal", Values::U32(vec![7])), ("i", Values::U32(vec![0])), ("j", Values::U32(vec![1])), ("k", Values::U32(vec![2])),
-//!     ("x", Values::F64(vec![0.1])), ("y", Values::F64(vec![0.2])), ("z", Values::F64(vec![0.3])),
+//!     goals::GOAL.with(vec![7]), goals::I.with(vec![0]), goals::J.with(vec![1]), goals::K.with(vec![2]),
+//!     goals::X.with(vec![0.1]), goals::Y.with(vec![0.2]), goals::Z.with(vec![0.3]),
 //! ]).unwrap();
 //! assert_eq!(t.get(goals::GOAL).unwrap(), &[7]);
 //! assert_eq!(t.points(goals::X, goals::Y, goals::Z).unwrap(), vec![[0.1, 0.2, 0.3]]);
@@ -31,7 +31,19 @@ use crate::table::Values;
 pub trait Kind {
     const TYPE: ColumnType;
     type Out<'a>;
+    /// What a stage writes into such a column (list columns: rows back to back).
+    type Owned;
     fn view(values: &Values, width: usize) -> Option<Self::Out<'_>>;
+    fn wrap(values: Self::Owned) -> Values;
+}
+
+/// One column of a table being built: made only through a typed handle
+/// (`goals::X.with(values)`), so [`crate::Table::new`] cannot be handed a misspelt
+/// column or values of another type.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Cell {
+    pub(crate) name: &'static str,
+    pub(crate) values: Values,
 }
 
 /// Rows of a list column (postures, Jacobians, matrices): row `r` is a slice.
@@ -77,11 +89,15 @@ macro_rules! scalar {
         impl Kind for $marker {
             const TYPE: ColumnType = ColumnType::$variant;
             type Out<'a> = &'a [$ty];
+            type Owned = Vec<$ty>;
             fn view(values: &Values, _: usize) -> Option<Self::Out<'_>> {
                 match values {
                     Values::$variant(v) => Some(v),
                     _ => None,
                 }
+            }
+            fn wrap(values: Self::Owned) -> Values {
+                Values::$variant(values)
             }
         }
     };
@@ -100,11 +116,15 @@ macro_rules! list {
         impl Kind for $marker {
             const TYPE: ColumnType = ColumnType::$marker;
             type Out<'a> = Rows<'a>;
+            type Owned = Vec<f64>;
             fn view(values: &Values, width: usize) -> Option<Self::Out<'_>> {
                 match values {
                     Values::$marker(v) => Some(Rows { flat: v, len: Self::TYPE.list_len(width).unwrap_or(0) }),
                     _ => None,
                 }
+            }
+            fn wrap(values: Self::Owned) -> Values {
+                Values::$marker(values)
             }
         }
     };
@@ -138,6 +158,13 @@ impl<T> std::fmt::Debug for Col<T> {
 impl<T> Col<T> {
     pub fn name(&self) -> &'static str {
         self.table.columns[self.index].name
+    }
+}
+
+impl<T: Kind> Col<T> {
+    /// This column's values, for [`crate::Table::new`].
+    pub fn with(self, values: T::Owned) -> Cell {
+        Cell { name: self.name(), values: T::wrap(values) }
     }
 }
 

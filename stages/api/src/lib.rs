@@ -18,7 +18,7 @@
 //! ```
 //! use babble_schemas::goal_space::{GOALS, goals};
 //! use babble_schemas::typed::U32;
-//! use babble_schemas::{Col, Table, TableSchema, Values};
+//! use babble_schemas::{Cell, Col, Table, TableSchema};
 //! use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 //! use serde::{Deserialize, Serialize};
 //!
@@ -55,14 +55,15 @@
 //!         let t = ctx.input(&GOALS)?;
 //!         let p = t.points(goals::X, goals::Y, goals::Z)?;
 //!         let keep: Vec<usize> = (0..t.rows()).filter(|&r| p[r][2] >= self.0.z_min).collect();
-//!         let axis = |k: usize| Values::F64(keep.iter().map(|&r| p[r][k]).collect());
-//!         let ids = |c: Col<U32>| -> Result<Values, StageError> {
+//!         let axis = |k: usize| keep.iter().map(|&r| p[r][k]).collect();
+//!         let ids = |c: Col<U32>| -> Result<Cell, StageError> {
 //!             let v = t.get(c)?;
-//!             Ok(Values::U32(keep.iter().map(|&r| v[r]).collect()))
+//!             Ok(c.with(keep.iter().map(|&r| v[r]).collect()))
 //!         };
+//!         // Columns are written through the same typed handles: a typo does not compile.
 //!         let table = Table::new(&HIGH, 0, vec![
-//!             ("goal", ids(goals::GOAL)?), ("i", ids(goals::I)?), ("j", ids(goals::J)?), ("k", ids(goals::K)?),
-//!             ("x", axis(0)), ("y", axis(1)), ("z", axis(2)),
+//!             ids(goals::GOAL)?, ids(goals::I)?, ids(goals::J)?, ids(goals::K)?,
+//!             goals::X.with(axis(0)), goals::Y.with(axis(1)), goals::Z.with(axis(2)),
 //!         ])?;
 //!         Ok(Outputs { tables: vec![table], summary: serde_json::json!({ "kept": keep.len() }) })
 //!     }
@@ -97,11 +98,24 @@ pub enum StageError {
     /// An input table that is valid but holds too little to work on.
     #[error("input `{table}`: {message}")]
     Insufficient { table: String, message: String },
-    /// A file the stage reads besides tables (a recording).
+    /// A file the stage reads or writes besides tables (a recording, a figure).
     #[error("{file}: {message}")]
     File { file: String, message: String },
-    #[error("{0}")]
-    Failed(String),
+    /// A configuration value that the input tables cannot satisfy (a goal id X_S lacks).
+    #[error("input `{table}`: {message}; change the stage's `{key}`")]
+    NotInInput { table: String, key: String, message: String },
+    /// Tables recorded on one arm, and another arm to continue on.
+    #[error(
+        "`{table}` is for an arm of {table_muscles} muscles but the arm {arm} has {arm_muscles}; \
+         rerun its stage on this arm"
+    )]
+    ArmMismatch { table: String, table_muscles: usize, arm: String, arm_muscles: usize },
+    /// Drawing a figure failed (the plotting backend's message).
+    #[error("drawing {message}")]
+    Render { message: String },
+    /// The stage returned other tables than it declares: a bug in the stage.
+    #[error("the stage wrote tables {written:?} but declares {declared:?} (a bug in the stage)")]
+    WrongOutputs { written: Vec<String>, declared: Vec<String> },
 }
 
 /// A configuration the stage kind refuses: the key (when one is to blame) and why.
@@ -145,6 +159,8 @@ pub trait Context {
     fn seed(&self) -> u64;
     /// An input table, read from the instance it is bound to and validated against its contract.
     fn input(&self, schema: &'static TableSchema) -> Result<&Table, StageError>;
+    /// An optional input: `None` when the pipeline has no instance producing it.
+    fn optional_input(&self, schema: &'static TableSchema) -> Option<&Table>;
     /// Open the configured arm at its home posture. Live stages only.
     fn open_arm(&mut self) -> Result<Arm, StageError>;
     /// Whether the configured arm can be opened many times independently (a simulator):
@@ -167,6 +183,12 @@ pub struct Outputs {
 pub trait Stage: Send + Sync {
     /// Contracts this stage reads (`kind/table`); the runner binds each to an instance.
     fn inputs(&self) -> Vec<&'static TableSchema>;
+    /// Contracts the stage reads when the pipeline produces them (bound by the same
+    /// rules; one that no instance produces is left out, and [`Context::optional_input`]
+    /// gives `None`).
+    fn optional_inputs(&self) -> Vec<&'static TableSchema> {
+        Vec::new()
+    }
     /// Contracts this stage writes (of its own kind).
     fn outputs(&self) -> Vec<&'static TableSchema>;
     /// Whether the stage moves the arm (its cache key then includes the arm).

@@ -1,8 +1,9 @@
 use babble_model::{dist2, load_model};
 use babble_schemas::cma_babbling::{EVALUATIONS, GENERATIONS, QCMA, QX, TRIALS};
+use babble_schemas::cma_babbling::{evaluations, generations, qcma, qx, trials};
 use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples as babbled};
 use babble_schemas::outlier_cut::{XS, xs as cut};
-use babble_schemas::{SchemaError, Table, TableSchema, Values};
+use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -176,13 +177,15 @@ impl Stage for CmaBabbling {
             Some(ids) => ids
                 .iter()
                 .map(|id| {
-                    xs.iter().find(|g| g.0 == *id).copied().ok_or_else(|| {
-                        StageError::Failed(format!(
-                            "goal {id} is not in X_S (outlier-cut/goals); X_S holds {} goals, ids {}…{}",
+                    xs.iter().find(|g| g.0 == *id).copied().ok_or_else(|| StageError::NotInInput {
+                        table: XS.id(),
+                        key: "goals".into(),
+                        message: format!(
+                            "goal {id} is not in X_S, which holds {} goals, ids {}…{}",
                             xs.len(),
                             xs[0].0,
                             xs[xs.len() - 1].0
-                        ))
+                        ),
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?,
@@ -348,89 +351,89 @@ fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
             }
         }
     }
-    let xyz = |v: &[[f64; 3]], k: usize| Values::F64(v.iter().map(|p| p[k]).collect());
+    let xyz = |v: &[[f64; 3]], k: usize| v.iter().map(|p| p[k]).collect();
     Ok(vec![
         Table::new(
             &TRIALS,
             0,
             vec![
-                ("goal", Values::U32(t.goal)),
-                ("gx", xyz(&t.g, 0)),
-                ("gy", xyz(&t.g, 1)),
-                ("gz", xyz(&t.g, 2)),
-                ("trial", Values::U32(t.trial)),
-                ("neighbour", Values::U32(t.neighbour)),
-                ("local_samples", Values::U32(t.local)),
-                ("feedback_samples", Values::U32(t.fb)),
-                ("feedback_best_error", Values::F64(t.fb_err)),
-                ("sigma0", Values::F64(t.sigma0)),
-                ("init", Values::Utf8(t.init)),
-                ("generations", Values::U32(t.generations)),
-                ("evaluations", Values::U32(t.evaluations)),
-                ("best_f", Values::F64(t.best_f)),
-                ("reached", Values::Bool(t.reached)),
-                ("stop", Values::Utf8(t.stop)),
-                ("collected", Values::U32(t.collected)),
+                trials::GOAL.with(t.goal),
+                trials::GX.with(xyz(&t.g, 0)),
+                trials::GY.with(xyz(&t.g, 1)),
+                trials::GZ.with(xyz(&t.g, 2)),
+                trials::TRIAL.with(t.trial),
+                trials::NEIGHBOUR.with(t.neighbour),
+                trials::LOCAL_SAMPLES.with(t.local),
+                trials::FEEDBACK_SAMPLES.with(t.fb),
+                trials::FEEDBACK_BEST_ERROR.with(t.fb_err),
+                trials::SIGMA0.with(t.sigma0),
+                trials::INIT.with(t.init),
+                trials::GENERATIONS.with(t.generations),
+                trials::EVALUATIONS.with(t.evaluations),
+                trials::BEST_F.with(t.best_f),
+                trials::REACHED.with(t.reached),
+                trials::STOP.with(t.stop),
+                trials::COLLECTED.with(t.collected),
             ],
         )?,
         Table::new(
             &GENERATIONS,
             0,
             vec![
-                ("goal", Values::U32(g.goal)),
-                ("trial", Values::U32(g.trial)),
-                ("generation", Values::U32(g.generation)),
-                ("sigma", Values::F64(g.sigma)),
-                ("best_f", Values::F64(g.best_f)),
-                ("mean_f", Values::F64(g.mean_f)),
-                ("min_std", Values::F64(g.min_std)),
-                ("max_std", Values::F64(g.max_std)),
-                ("evaluations", Values::U32(g.evaluations)),
+                generations::GOAL.with(g.goal),
+                generations::TRIAL.with(g.trial),
+                generations::GENERATION.with(g.generation),
+                generations::SIGMA.with(g.sigma),
+                generations::BEST_F.with(g.best_f),
+                generations::MEAN_F.with(g.mean_f),
+                generations::MIN_STD.with(g.min_std),
+                generations::MAX_STD.with(g.max_std),
+                generations::EVALUATIONS.with(g.evaluations),
             ],
         )?,
         Table::new(
             &EVALUATIONS,
             width,
             vec![
-                ("goal", Values::U32(e.goal)),
-                ("trial", Values::U32(e.trial)),
-                ("generation", Values::U32(e.generation)),
-                ("index", Values::U32(e.index)),
-                ("q_cmd", Values::Posture(e.q_cmd)),
-                ("q", Values::Posture(e.q)),
-                ("x", xyz(&e.x, 0)),
-                ("y", xyz(&e.x, 1)),
-                ("z", xyz(&e.x, 2)),
-                ("f", Values::F64(e.f)),
-                ("collected", Values::Bool(e.collected)),
-                ("t", Values::F64(e.t)),
+                evaluations::GOAL.with(e.goal),
+                evaluations::TRIAL.with(e.trial),
+                evaluations::GENERATION.with(e.generation),
+                evaluations::INDEX.with(e.index),
+                evaluations::Q_CMD.with(e.q_cmd),
+                evaluations::Q.with(e.q),
+                evaluations::X.with(xyz(&e.x, 0)),
+                evaluations::Y.with(xyz(&e.x, 1)),
+                evaluations::Z.with(xyz(&e.x, 2)),
+                evaluations::F.with(e.f),
+                evaluations::COLLECTED.with(e.collected),
+                evaluations::T.with(e.t),
             ],
         )?,
         Table::new(
             &QCMA,
             width,
             vec![
-                ("goal", Values::U32(q.goal)),
-                ("trial", Values::U32(q.trial)),
-                ("q", Values::Posture(q.q)),
-                ("q_measured", Values::Posture(q.q_measured)),
-                ("x", xyz(&q.x, 0)),
-                ("y", xyz(&q.x, 1)),
-                ("z", xyz(&q.x, 2)),
-                ("error", Values::F64(q.error)),
+                qcma::GOAL.with(q.goal),
+                qcma::TRIAL.with(q.trial),
+                qcma::Q.with(q.q),
+                qcma::Q_MEASURED.with(q.q_measured),
+                qcma::X.with(xyz(&q.x, 0)),
+                qcma::Y.with(xyz(&q.x, 1)),
+                qcma::Z.with(xyz(&q.x, 2)),
+                qcma::ERROR.with(q.error),
             ],
         )?,
         Table::new(
             &QX,
             width,
             vec![
-                ("goal", Values::U32(l.goal)),
-                ("sample", Values::U32(l.sample)),
-                ("q", Values::Posture(l.q)),
-                ("x", xyz(&l.x, 0)),
-                ("y", xyz(&l.x, 1)),
-                ("z", xyz(&l.x, 2)),
-                ("error", Values::F64(l.error)),
+                qx::GOAL.with(l.goal),
+                qx::SAMPLE.with(l.sample),
+                qx::Q.with(l.q),
+                qx::X.with(xyz(&l.x, 0)),
+                qx::Y.with(xyz(&l.x, 1)),
+                qx::Z.with(xyz(&l.x, 2)),
+                qx::ERROR.with(l.error),
             ],
         )?,
     ])

@@ -1,7 +1,7 @@
 //! Stage `figures`: every paper figure from the run's tables, into the stage directory.
 
-use babble_schemas::figures::FIGURES;
-use babble_schemas::{Table, TableSchema, Values, sha256_hex};
+use babble_schemas::figures::{FIGURES, figures};
+use babble_schemas::{Table, TableSchema, sha256_hex};
 use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
@@ -19,6 +19,13 @@ pub const KIND: StageKind = babble_stage::kind!("figures", |v| Ok(Box::new(Figur
 
 impl Stage for FiguresStage {
     fn inputs(&self) -> Vec<&'static TableSchema> {
+        Vec::new()
+    }
+
+    /// Every paper table the pipeline produces: a figure whose tables are absent is
+    /// skipped (and listed in the summary), so a pipeline without CMA-ES still draws
+    /// the goal-babbling figures.
+    fn optional_inputs(&self) -> Vec<&'static TableSchema> {
         inputs()
     }
 
@@ -37,12 +44,16 @@ impl Stage for FiguresStage {
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let mut tables = RunTables::default();
         for s in inputs() {
-            tables.insert(s, ctx.input(s)?.clone(), None);
+            if let Some(t) = ctx.optional_input(s) {
+                tables.insert(s, t.clone(), None);
+            }
         }
         let dir = ctx.stage_dir();
-        let (figures, skipped) = render_all(&tables, &dir).map_err(StageError::Failed)?;
+        let (figures, skipped) = render_all(&tables, &dir).map_err(|message| StageError::Render { message })?;
         let hash = |p: &std::path::Path| {
-            std::fs::read(p).map(|b| sha256_hex(&b)).map_err(|e| StageError::Failed(format!("{}: {e}", p.display())))
+            std::fs::read(p)
+                .map(|b| sha256_hex(&b))
+                .map_err(|e| StageError::File { file: p.display().to_string(), message: e.to_string() })
         };
         let file = |p: &std::path::Path| p.file_name().map(|f| f.to_string_lossy().into_owned()).unwrap_or_default();
         let mut cols: [Vec<String>; 7] = Default::default();
@@ -60,13 +71,13 @@ impl Stage for FiguresStage {
             &FIGURES,
             0,
             vec![
-                ("figure", Values::Utf8(a)),
-                ("paper", Values::Utf8(b)),
-                ("title", Values::Utf8(c)),
-                ("png", Values::Utf8(d)),
-                ("svg", Values::Utf8(e)),
-                ("png_sha256", Values::Utf8(f)),
-                ("svg_sha256", Values::Utf8(g)),
+                figures::FIGURE.with(a),
+                figures::PAPER.with(b),
+                figures::TITLE.with(c),
+                figures::PNG.with(d),
+                figures::SVG.with(e),
+                figures::PNG_SHA256.with(f),
+                figures::SVG_SHA256.with(g),
             ],
         )?;
         let summary = serde_json::json!({

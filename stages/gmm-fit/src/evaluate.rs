@@ -4,7 +4,8 @@
 use babble_arm::Arm;
 use babble_schemas::cma_babbling::{TRIALS, trials as trial};
 use babble_schemas::gmm::{CHANGES, COVARIANCES, DRAWS, FITS, REACHES, SUMMARY, draws as drawn, fits as fit};
-use babble_schemas::{Table, TableSchema, Values};
+use babble_schemas::gmm::{changes, covariances, reaches, summary};
+use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -246,7 +247,7 @@ impl Stage for GmmEvaluate {
             Table::new(
                 &COVARIANCES,
                 d,
-                vec![("goal", Values::U32(cg)), ("dataset", Values::Utf8(cd)), ("covariance", Values::Matrix(cm))],
+                vec![covariances::GOAL.with(cg), covariances::DATASET.with(cd), covariances::COVARIANCE.with(cm)],
             )?,
             ch.table()?,
         ];
@@ -285,15 +286,15 @@ impl ReachCols {
             &REACHES,
             d,
             vec![
-                ("goal", Values::U32(self.goal)),
-                ("dataset", Values::Utf8(self.dataset)),
-                ("sample", Values::U32(self.sample)),
-                ("q_cmd", Values::Posture(self.q_cmd)),
-                ("q", Values::Posture(self.q)),
-                ("x", Values::F64(x)),
-                ("y", Values::F64(y)),
-                ("z", Values::F64(z)),
-                ("error", Values::F64(self.error)),
+                reaches::GOAL.with(self.goal),
+                reaches::DATASET.with(self.dataset),
+                reaches::SAMPLE.with(self.sample),
+                reaches::Q_CMD.with(self.q_cmd),
+                reaches::Q.with(self.q),
+                reaches::X.with(x),
+                reaches::Y.with(y),
+                reaches::Z.with(z),
+                reaches::ERROR.with(self.error),
             ],
         )
     }
@@ -333,14 +334,14 @@ impl SummaryCols {
             &SUMMARY,
             0,
             vec![
-                ("goal", Values::U32(self.goal)),
-                ("dataset", Values::Utf8(self.dataset)),
-                ("components", Values::U32(self.components)),
-                ("samples", Values::U32(self.samples)),
-                ("error_mean", Values::F64(self.error_mean)),
-                ("error_std", Values::F64(self.error_std)),
-                ("variance_mean", Values::F64(self.variance_mean)),
-                ("variance_std", Values::F64(self.variance_std)),
+                summary::GOAL.with(self.goal),
+                summary::DATASET.with(self.dataset),
+                summary::COMPONENTS.with(self.components),
+                summary::SAMPLES.with(self.samples),
+                summary::ERROR_MEAN.with(self.error_mean),
+                summary::ERROR_STD.with(self.error_std),
+                summary::VARIANCE_MEAN.with(self.variance_mean),
+                summary::VARIANCE_STD.with(self.variance_std),
             ],
         )
     }
@@ -389,15 +390,15 @@ impl ChangeCols {
             &CHANGES,
             0,
             vec![
-                ("goal", Values::U32(self.goal)),
-                ("rank", Values::U32(self.rank)),
-                ("muscle_a", Values::U32(self.a)),
-                ("muscle_b", Values::U32(self.b)),
-                ("label_a", Values::Utf8(self.la)),
-                ("label_b", Values::Utf8(self.lb)),
-                ("baseline", Values::F64(self.base)),
-                ("cma", Values::F64(self.cma)),
-                ("change", Values::F64(self.change)),
+                changes::GOAL.with(self.goal),
+                changes::RANK.with(self.rank),
+                changes::MUSCLE_A.with(self.a),
+                changes::MUSCLE_B.with(self.b),
+                changes::LABEL_A.with(self.la),
+                changes::LABEL_B.with(self.lb),
+                changes::BASELINE.with(self.base),
+                changes::CMA.with(self.cma),
+                changes::CHANGE.with(self.change),
             ],
         )
     }

@@ -3,9 +3,10 @@
 
 use babble_arm::{PRESSURE_MAX, PRESSURE_MIN};
 use babble_schemas::cma_babbling::{QCMA, QX, qcma, qx};
+use babble_schemas::gmm::draws;
 use babble_schemas::gmm::{COMPONENTS, DRAWS, FITS};
 use babble_schemas::typed::{Posture, U32};
-use babble_schemas::{Col, SchemaError, Table, TableSchema, Values};
+use babble_schemas::{Col, SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
@@ -187,11 +188,11 @@ impl Stage for GmmFit {
             &DRAWS,
             d,
             vec![
-                ("goal", Values::U32(dg)),
-                ("dataset", Values::Utf8(dds)),
-                ("sample", Values::U32(di)),
-                ("q", Values::Posture(dq)),
-                ("clamped", Values::U32(dc)),
+                draws::GOAL.with(dg),
+                draws::DATASET.with(dds),
+                draws::SAMPLE.with(di),
+                draws::Q.with(dq),
+                draws::CLAMPED.with(dc),
             ],
         )?;
         let fits = fits_table(&FITS, &rows)?;

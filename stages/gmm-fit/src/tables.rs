@@ -1,6 +1,7 @@
 //! Fit results as the `gmm-fit` tables, shared by the stage and `babble gmm`.
 
-use babble_schemas::{SchemaError, Table, TableSchema, Values};
+use babble_schemas::gmm::{components, fits};
+use babble_schemas::{SchemaError, Table, TableSchema};
 
 use crate::em::Fit;
 use crate::sweep::Selection;
@@ -16,35 +17,27 @@ pub struct FitRow<'a> {
 /// `schema`: `gmm-fit/fits` or `gmm-table/fits` (the same columns).
 pub fn fits_table(schema: &'static TableSchema, rows: &[FitRow<'_>]) -> Result<Table, SchemaError> {
     let num = |f: &dyn Fn(&Fit, usize) -> f64| {
-        Values::F64(rows.iter().map(|r| r.selection.fit.as_ref().map_or(0.0, |x| f(x, r.samples))).collect())
+        rows.iter().map(|r| r.selection.fit.as_ref().map_or(0.0, |x| f(x, r.samples))).collect()
     };
     Table::new(
         schema,
         0,
         vec![
-            ("goal", Values::U32(rows.iter().map(|r| r.goal).collect())),
-            ("dataset", Values::Utf8(rows.iter().map(|r| r.dataset.clone()).collect())),
-            ("components", Values::U32(rows.iter().map(|r| r.selection.components as u32).collect())),
-            ("samples", Values::U32(rows.iter().map(|r| r.samples as u32).collect())),
-            ("bic", num(&|f, n| f.bic(n))),
-            ("aic", num(&|f, n| f.aic(n))),
-            ("log_likelihood", num(&|f, _| f.log_likelihood)),
-            (
-                "iterations",
-                Values::U32(rows.iter().map(|r| r.selection.fit.as_ref().map_or(0, |f| f.iterations as u32)).collect()),
-            ),
-            (
-                "converged",
-                Values::Bool(rows.iter().map(|r| r.selection.fit.as_ref().is_ok_and(|f| f.converged)).collect()),
-            ),
-            ("chosen", Values::Bool(rows.iter().map(|r| r.chosen).collect())),
-            (
-                "skipped",
-                Values::Utf8(
-                    rows.iter()
-                        .map(|r| r.selection.fit.as_ref().err().map(|e| e.to_string()).unwrap_or_default())
-                        .collect(),
-                ),
+            fits::GOAL.with(rows.iter().map(|r| r.goal).collect()),
+            fits::DATASET.with(rows.iter().map(|r| r.dataset.clone()).collect()),
+            fits::COMPONENTS.with(rows.iter().map(|r| r.selection.components as u32).collect()),
+            fits::SAMPLES.with(rows.iter().map(|r| r.samples as u32).collect()),
+            fits::BIC.with(num(&|f, n| f.bic(n))),
+            fits::AIC.with(num(&|f, n| f.aic(n))),
+            fits::LOG_LIKELIHOOD.with(num(&|f, _| f.log_likelihood)),
+            fits::ITERATIONS
+                .with(rows.iter().map(|r| r.selection.fit.as_ref().map_or(0, |f| f.iterations as u32)).collect()),
+            fits::CONVERGED.with(rows.iter().map(|r| r.selection.fit.as_ref().is_ok_and(|f| f.converged)).collect()),
+            fits::CHOSEN.with(rows.iter().map(|r| r.chosen).collect()),
+            fits::SKIPPED.with(
+                rows.iter()
+                    .map(|r| r.selection.fit.as_ref().err().map(|e| e.to_string()).unwrap_or_default())
+                    .collect(),
             ),
         ],
     )
@@ -70,13 +63,13 @@ pub fn components_table(schema: &'static TableSchema, rows: &[FitRow<'_>], d: us
         schema,
         d,
         vec![
-            ("goal", Values::U32(goal)),
-            ("dataset", Values::Utf8(dataset)),
-            ("components", Values::U32(comps)),
-            ("component", Values::U32(comp)),
-            ("weight", Values::F64(weight)),
-            ("mean", Values::Posture(mean)),
-            ("covariance", Values::Matrix(cov)),
+            components::GOAL.with(goal),
+            components::DATASET.with(dataset),
+            components::COMPONENTS.with(comps),
+            components::COMPONENT.with(comp),
+            components::WEIGHT.with(weight),
+            components::MEAN.with(mean),
+            components::COVARIANCE.with(cov),
         ],
     )
 }

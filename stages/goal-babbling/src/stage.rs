@@ -1,11 +1,13 @@
 use babble_arm::Annotation;
 use babble_arm::Arm;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
+use babble_schemas::goal_babbling::{evaluation, samples};
 use babble_schemas::goal_space::{GOALS, HOME, goals, home};
-use babble_schemas::{SchemaError, Table, TableSchema, Values};
+use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
+use babble_model::errors::{mean, median, summary as stats};
 use babble_model::{Feedback, Llm, LlmParams, feedback, model_table, reach};
 
 use crate::babbling::{Babbler, BabblingParams, Sample};
@@ -128,31 +130,30 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
 }
 
 fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError> {
-    let f = |g: &dyn Fn(&Sample) -> f64| Values::F64(samples.iter().map(g).collect());
-    let post =
-        |g: &dyn Fn(&Sample) -> &Vec<f64>| Values::Posture(samples.iter().flat_map(|s| g(s).iter().copied()).collect());
+    let f = |g: &dyn Fn(&Sample) -> f64| samples.iter().map(g).collect();
+    let post = |g: &dyn Fn(&Sample) -> &Vec<f64>| samples.iter().flat_map(|s| g(s).iter().copied()).collect();
     Table::new(
         &SAMPLES,
         width,
         vec![
-            ("sample", Values::U32((0..samples.len() as u32).collect())),
-            ("t", f(&|s| s.t)),
-            ("phase", Values::Utf8(samples.iter().map(|s| s.phase.label().to_string()).collect())),
-            ("goal", Values::U32(samples.iter().map(|s| s.goal).collect())),
-            ("tx", f(&|s| s.target[0])),
-            ("ty", f(&|s| s.target[1])),
-            ("tz", f(&|s| s.target[2])),
-            ("q_cmd", post(&|s| &s.q_cmd)),
-            ("q_sent", post(&|s| &s.q_sent)),
-            ("q", post(&|s| &s.q)),
-            ("x", f(&|s| s.x[0])),
-            ("y", f(&|s| s.x[1])),
-            ("z", f(&|s| s.x[2])),
-            ("w_dir", f(&|s| s.w_dir)),
-            ("w_eff", f(&|s| s.w_eff)),
-            ("w", f(&|s| s.w())),
-            ("prototypes", Values::U32(samples.iter().map(|s| s.prototypes).collect())),
-            ("commands", Values::U32(samples.iter().map(|s| s.commands).collect())),
+            samples::SAMPLE.with((0..samples.len() as u32).collect()),
+            samples::T.with(f(&|s| s.t)),
+            samples::PHASE.with(samples.iter().map(|s| s.phase.label().to_string()).collect()),
+            samples::GOAL.with(samples.iter().map(|s| s.goal).collect()),
+            samples::TX.with(f(&|s| s.target[0])),
+            samples::TY.with(f(&|s| s.target[1])),
+            samples::TZ.with(f(&|s| s.target[2])),
+            samples::Q_CMD.with(post(&|s| &s.q_cmd)),
+            samples::Q_SENT.with(post(&|s| &s.q_sent)),
+            samples::Q.with(post(&|s| &s.q)),
+            samples::X.with(f(&|s| s.x[0])),
+            samples::Y.with(f(&|s| s.x[1])),
+            samples::Z.with(f(&|s| s.x[2])),
+            samples::W_DIR.with(f(&|s| s.w_dir)),
+            samples::W_EFF.with(f(&|s| s.w_eff)),
+            samples::W.with(f(&|s| s.w())),
+            samples::PROTOTYPES.with(samples.iter().map(|s| s.prototypes).collect()),
+            samples::COMMANDS.with(samples.iter().map(|s| s.commands).collect()),
         ],
     )
 }
@@ -230,40 +231,22 @@ impl Evaluation {
             &EVALUATION,
             0,
             vec![
-                ("checkpoint", Values::U32(self.checkpoint)),
-                ("goal_set", Values::Utf8(self.goal_set)),
-                ("feedback", Values::Bool(self.feedback)),
-                ("goal", Values::U32(self.goal)),
-                ("gx", Values::F64(gx)),
-                ("gy", Values::F64(gy)),
-                ("gz", Values::F64(gz)),
-                ("x", Values::F64(x)),
-                ("y", Values::F64(y)),
-                ("z", Values::F64(z)),
-                ("error", Values::F64(self.error)),
-                ("steps", Values::U32(self.steps)),
-                ("t", Values::F64(self.t)),
+                evaluation::CHECKPOINT.with(self.checkpoint),
+                evaluation::GOAL_SET.with(self.goal_set),
+                evaluation::FEEDBACK.with(self.feedback),
+                evaluation::GOAL.with(self.goal),
+                evaluation::GX.with(gx),
+                evaluation::GY.with(gy),
+                evaluation::GZ.with(gz),
+                evaluation::X.with(x),
+                evaluation::Y.with(y),
+                evaluation::Z.with(z),
+                evaluation::ERROR.with(self.error),
+                evaluation::STEPS.with(self.steps),
+                evaluation::T.with(self.t),
             ],
         )
     }
-}
-
-pub fn mean(v: &[f64]) -> f64 {
-    v.iter().sum::<f64>() / v.len().max(1) as f64
-}
-
-pub fn median(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    let mut s = v.to_vec();
-    s.sort_by(f64::total_cmp);
-    let n = s.len();
-    if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
-}
-
-fn stats(errors: &[f64]) -> serde_json::Value {
-    serde_json::json!({ "mean_m": mean(errors), "median_m": median(errors), "goals": errors.len() })
 }
 
 impl Stage for GoalBabbling {
@@ -311,12 +294,12 @@ impl Stage for GoalBabbling {
         let q_home = home_table.get(home::Q_HOME)?.row(0).to_vec();
         let mut arm = ctx.open_arm()?;
         if arm.info().n_muscles() != q_home.len() {
-            return Err(StageError::Failed(format!(
-                "the home posture has {} muscles but the arm {} has {}; rerun goal-space on this arm",
-                q_home.len(),
-                arm.info().name,
-                arm.info().n_muscles()
-            )));
+            return Err(StageError::ArmMismatch {
+                table: HOME.id(),
+                table_muscles: q_home.len(),
+                arm: arm.info().name.clone(),
+                arm_muscles: arm.info().n_muscles(),
+            });
         }
         let seed = ctx.seed();
         let mut babbler = Babbler::new(c.params(), xc.iter().map(|g| g.1).collect(), x_home, q_home, seed);

@@ -1,6 +1,7 @@
 use babble_arm::Annotation;
 use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
-use babble_schemas::{Table, TableSchema, Values};
+use babble_schemas::goal_space::{goals, home, hull_faces, hull_vertices, postures};
+use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -48,8 +49,9 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     Ok(Box::new(GoalSpace { config }))
 }
 
-fn stage_failed(e: impl std::fmt::Display) -> StageError {
-    StageError::Failed(e.to_string())
+/// The random postures reached too little for a goal space.
+fn too_little(message: impl std::fmt::Display) -> StageError {
+    StageError::Insufficient { table: POSTURES.id(), message: message.to_string() }
 }
 
 impl Stage for GoalSpace {
@@ -104,7 +106,7 @@ impl Stage for GoalSpace {
         let positions: Vec<[f64; 3]> = (0..count).map(|i| [x[i], y[i], z[i]]).collect();
         let robot_time = t.last().copied().unwrap_or(home.observation.t);
 
-        let hull = ConvexHull::of(&positions).map_err(stage_failed)?;
+        let hull = ConvexHull::of(&positions).map_err(too_little)?;
         arm.annotate(&Annotation::Spheres {
             ns: "goal_space/reached",
             centres: &positions,
@@ -113,59 +115,64 @@ impl Stage for GoalSpace {
         })?;
         let goals = grid_points_inside(&hull, self.config.grid_spacing);
         if goals.is_empty() {
-            return Err(stage_failed(format!(
+            return Err(too_little(format!(
                 "no grid point of spacing {} m falls inside the hull; lower grid_spacing",
                 self.config.grid_spacing
             )));
         }
 
-        let ids = |len: usize| Values::U32((0..len as u32).collect());
-        let coord = |k: usize, pts: &[[f64; 3]]| Values::F64(pts.iter().map(|p| p[k]).collect());
+        let ids = |len: usize| (0..len as u32).collect();
+        let coord = |k: usize, pts: &[[f64; 3]]| pts.iter().map(|p| p[k]).collect();
         let postures = Table::new(
             &POSTURES,
             n,
             vec![
-                ("sample", ids(count)),
-                ("t", Values::F64(t)),
-                ("q_target", Values::Posture(q_target)),
-                ("q_sent", Values::Posture(q_sent)),
-                ("q", Values::Posture(q)),
-                ("x", Values::F64(x)),
-                ("y", Values::F64(y)),
-                ("z", Values::F64(z)),
-                ("commands", Values::U32(commands)),
-                ("clamps", Values::U32(clamps)),
+                postures::SAMPLE.with(ids(count)),
+                postures::T.with(t),
+                postures::Q_TARGET.with(q_target),
+                postures::Q_SENT.with(q_sent),
+                postures::Q.with(q),
+                postures::X.with(x),
+                postures::Y.with(y),
+                postures::Z.with(z),
+                postures::COMMANDS.with(commands),
+                postures::CLAMPS.with(clamps),
             ],
         )?;
         let vertices = Table::new(
             &HULL_VERTICES,
             0,
             vec![
-                ("vertex", ids(hull.vertices.len())),
-                ("x", coord(0, &hull.vertices)),
-                ("y", coord(1, &hull.vertices)),
-                ("z", coord(2, &hull.vertices)),
+                hull_vertices::VERTEX.with(ids(hull.vertices.len())),
+                hull_vertices::X.with(coord(0, &hull.vertices)),
+                hull_vertices::Y.with(coord(1, &hull.vertices)),
+                hull_vertices::Z.with(coord(2, &hull.vertices)),
             ],
         )?;
-        let face = |k: usize| Values::U32(hull.faces.iter().map(|f| f[k]).collect());
+        let face = |k: usize| hull.faces.iter().map(|f| f[k]).collect();
         let faces = Table::new(
             &HULL_FACES,
             0,
-            vec![("face", ids(hull.faces.len())), ("a", face(0)), ("b", face(1)), ("c", face(2))],
+            vec![
+                hull_faces::FACE.with(ids(hull.faces.len())),
+                hull_faces::A.with(face(0)),
+                hull_faces::B.with(face(1)),
+                hull_faces::C.with(face(2)),
+            ],
         )?;
         let goal_positions: Vec<[f64; 3]> = goals.iter().map(|g| g.position).collect();
-        let index = |k: usize| Values::U32(goals.iter().map(|g| g.index[k]).collect());
+        let index = |k: usize| goals.iter().map(|g| g.index[k]).collect();
         let goal_table = Table::new(
             &GOALS,
             0,
             vec![
-                ("goal", ids(goals.len())),
-                ("x", coord(0, &goal_positions)),
-                ("y", coord(1, &goal_positions)),
-                ("z", coord(2, &goal_positions)),
-                ("i", index(0)),
-                ("j", index(1)),
-                ("k", index(2)),
+                goals::GOAL.with(ids(goals.len())),
+                goals::X.with(coord(0, &goal_positions)),
+                goals::Y.with(coord(1, &goal_positions)),
+                goals::Z.with(coord(2, &goal_positions)),
+                goals::I.with(index(0)),
+                goals::J.with(index(1)),
+                goals::K.with(index(2)),
             ],
         )?;
         let o = &home.observation;
@@ -173,12 +180,12 @@ impl Stage for GoalSpace {
             &HOME,
             n,
             vec![
-                ("q_home", Values::Posture(q_home)),
-                ("q", Values::Posture(o.q.clone())),
-                ("x", Values::F64(vec![o.x[0]])),
-                ("y", Values::F64(vec![o.x[1]])),
-                ("z", Values::F64(vec![o.x[2]])),
-                ("t", Values::F64(vec![o.t])),
+                home::Q_HOME.with(q_home),
+                home::Q.with(o.q.clone()),
+                home::X.with(vec![o.x[0]]),
+                home::Y.with(vec![o.x[1]]),
+                home::Z.with(vec![o.x[2]]),
+                home::T.with(vec![o.t]),
             ],
         )?;
         let stats = arm.stats();

@@ -7,73 +7,45 @@
 //! (`pipelines/from-recording.toml`). The recording is an input file: its hash joins
 //! the cache key and the table's provenance. `babble ingest` runs this stage alone.
 
+use babble_schemas::ingest::samples;
 use std::path::PathBuf;
 
 use babble_log::ingest::{IngestConfig, IngestReport, Row, ingest};
 use babble_schemas::ingest::SAMPLES;
-use babble_schemas::{Table, TableSchema, Values, write_json_atomic};
+use babble_schemas::{Table, TableSchema, write_json_atomic};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
-use serde::{Deserialize, Serialize};
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct IngestStageConfig {
-    /// The recording: an MCAP file (ours or any ros1-encoded one) or a ROS 1 bag (format 2.0).
-    pub recording: PathBuf,
-    pub command_topic: String,
-    pub state_topic: String,
-    pub pose_topic: String,
-    /// `arl_hand_tracker_msgs/TrainingData`: used when the state or pose topic is absent.
-    pub training_topic: String,
-    /// Seconds after a command within which the state and pose answering it are taken.
-    pub settle: f64,
-    /// Muscle order of the table; empty: the first command's order.
-    pub muscles: Vec<String>,
-}
-
-impl Default for IngestStageConfig {
-    fn default() -> Self {
-        let d = IngestConfig::default();
-        IngestStageConfig {
-            recording: PathBuf::new(),
-            command_topic: d.command_topic,
-            state_topic: d.state_topic,
-            pose_topic: d.pose_topic,
-            training_topic: d.training_topic,
-            settle: d.settle,
-            muscles: d.muscles,
-        }
-    }
-}
-
-impl IngestStageConfig {
-    fn ingest_config(&self) -> IngestConfig {
-        IngestConfig {
-            command_topic: self.command_topic.clone(),
-            state_topic: self.state_topic.clone(),
-            pose_topic: self.pose_topic.clone(),
-            training_topic: self.training_topic.clone(),
-            settle: self.settle,
-            muscles: self.muscles.clone(),
-        }
-    }
-}
+use serde::Serialize;
 
 pub struct Ingest {
-    pub config: IngestStageConfig,
+    /// The recording: an MCAP file (ours or any ros1-encoded one) or a ROS 1 bag (format 2.0).
+    pub recording: PathBuf,
+    /// Topics, settle time and muscle order (see `IngestConfig`).
+    pub config: IngestConfig,
+}
+
+/// The configuration as stored: the recording beside the reading settings.
+#[derive(Serialize)]
+struct Stored<'a> {
+    recording: &'a std::path::Path,
+    #[serde(flatten)]
+    config: &'a IngestConfig,
 }
 
 pub const KIND: StageKind = babble_stage::kind!("ingest", build);
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: IngestStageConfig = parse_config(value)?;
-    if config.recording.as_os_str().is_empty() {
-        return Err(ConfigError::key("recording", "missing: give the .mcap or .bag file to ingest"));
-    }
+fn build(mut value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let recording = match value.as_object_mut().and_then(|m| m.remove("recording")) {
+        Some(serde_json::Value::String(p)) if !p.is_empty() => PathBuf::from(p),
+        Some(serde_json::Value::String(_)) | None => {
+            return Err(ConfigError::key("recording", "missing: give the .mcap or .bag file to ingest"));
+        }
+        Some(other) => return Err(ConfigError::key("recording", format!("{other}: give a file path as a string"))),
+    };
+    let config: IngestConfig = parse_config(value)?;
     if !(config.settle.is_finite() && config.settle > 0.0) {
         return Err(ConfigError::key("settle", format!("{}: give a positive time in seconds", config.settle)));
     }
-    Ok(Box::new(Ingest { config }))
+    Ok(Box::new(Ingest { recording, config }))
 }
 
 /// The aligned rows as the `ingest/samples` table.
@@ -84,20 +56,20 @@ pub fn samples_table(rows: &[Row], width: usize) -> Result<Table, babble_schemas
         q_command.extend_from_slice(&r.q_command);
         q.extend_from_slice(&r.q);
     }
-    let col = |f: &dyn Fn(&Row) -> f64| Values::F64(rows.iter().map(f).collect());
+    let col = |f: &dyn Fn(&Row) -> f64| rows.iter().map(f).collect();
     Table::new(
         &SAMPLES,
         width,
         vec![
-            ("sample", Values::U32((0..rows.len() as u32).collect())),
-            ("t", col(&|r| r.t)),
-            ("q_command", Values::Posture(q_command)),
-            ("q", Values::Posture(q)),
-            ("x", col(&|r| r.x[0])),
-            ("y", col(&|r| r.x[1])),
-            ("z", col(&|r| r.x[2])),
-            ("state_delay", col(&|r| r.state_delay)),
-            ("pose_delay", col(&|r| r.pose_delay)),
+            samples::SAMPLE.with((0..rows.len() as u32).collect()),
+            samples::T.with(col(&|r| r.t)),
+            samples::Q_COMMAND.with(q_command),
+            samples::Q.with(q),
+            samples::X.with(col(&|r| r.x[0])),
+            samples::Y.with(col(&|r| r.x[1])),
+            samples::Z.with(col(&|r| r.x[2])),
+            samples::STATE_DELAY.with(col(&|r| r.state_delay)),
+            samples::POSE_DELAY.with(col(&|r| r.pose_delay)),
         ],
     )
 }
@@ -116,19 +88,19 @@ impl Stage for Ingest {
     }
 
     fn config_json(&self) -> String {
-        config_json(&self.config)
+        config_json(&Stored { recording: &self.recording, config: &self.config })
     }
 
     fn files(&self) -> Vec<PathBuf> {
-        vec![self.config.recording.clone()]
+        vec![self.recording.clone()]
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let started = std::time::Instant::now();
-        let file = self.config.recording.display().to_string();
-        let bytes = std::fs::read(&self.config.recording)
+        let file = self.recording.display().to_string();
+        let bytes = std::fs::read(&self.recording)
             .map_err(|e| StageError::File { file: file.clone(), message: format!("cannot read the recording: {e}") })?;
-        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config.ingest_config())
+        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config)
             .map_err(|e| StageError::File { file: file.clone(), message: e.to_string() })?;
         let table = samples_table(&rows, report.muscles.len())?;
         let elapsed = started.elapsed().as_secs_f64();

@@ -8,11 +8,13 @@
 //! 94 goals, on the arm.
 
 use babble_arm::Annotation;
+use babble_model::errors::summary as stats;
 use babble_model::{Feedback, dist2, feedback, load_model};
 use babble_schemas::goal_babbling::{EVALUATION as XC_EVALUATION, MODEL, evaluation};
 use babble_schemas::goal_space::{GOALS, goals};
+use babble_schemas::outlier_cut::xs;
 use babble_schemas::outlier_cut::{EVALUATION, XS};
-use babble_schemas::{Table, TableSchema, Values};
+use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
@@ -74,18 +76,6 @@ pub fn cut(goals: &[(u32, [f64; 3])], centres: &[[f64; 3]], radius: f64) -> Vec<
             (d <= radius).then_some((id, p, d))
         })
         .collect()
-}
-
-fn stats(errors: &[f64]) -> serde_json::Value {
-    let mut s = errors.to_vec();
-    s.sort_by(f64::total_cmp);
-    let n = s.len();
-    let median = match n {
-        0 => f64::NAN,
-        _ if n % 2 == 1 => s[n / 2],
-        _ => 0.5 * (s[n / 2 - 1] + s[n / 2]),
-    };
-    serde_json::json!({ "mean_m": s.iter().sum::<f64>() / n.max(1) as f64, "median_m": median, "goals": n })
 }
 
 impl Stage for OutlierCut {
@@ -172,30 +162,30 @@ impl Stage for OutlierCut {
             &XS,
             0,
             vec![
-                ("goal", Values::U32(ids.clone())),
-                ("x", Values::F64(points.iter().map(|p| p[0]).collect())),
-                ("y", Values::F64(points.iter().map(|p| p[1]).collect())),
-                ("z", Values::F64(points.iter().map(|p| p[2]).collect())),
-                ("nearest", Values::F64(xs.iter().map(|g| g.2).collect())),
+                xs::GOAL.with(ids.clone()),
+                xs::X.with(points.iter().map(|p| p[0]).collect()),
+                xs::Y.with(points.iter().map(|p| p[1]).collect()),
+                xs::Z.with(points.iter().map(|p| p[2]).collect()),
+                xs::NEAREST.with(xs.iter().map(|g| g.2).collect()),
             ],
         )?;
         let evaluation = Table::new(
             &EVALUATION,
             0,
             vec![
-                ("checkpoint", Values::U32(vec![last; n])),
-                ("goal_set", Values::Utf8(vec!["X_S".into(); n])),
-                ("feedback", Values::Bool(vec![true; n])),
-                ("goal", Values::U32(ids)),
-                ("gx", Values::F64(gx)),
-                ("gy", Values::F64(gy)),
-                ("gz", Values::F64(gz)),
-                ("x", Values::F64(x)),
-                ("y", Values::F64(y)),
-                ("z", Values::F64(z)),
-                ("error", Values::F64(err)),
-                ("steps", Values::U32(steps)),
-                ("t", Values::F64(t)),
+                evaluation::CHECKPOINT.with(vec![last; n]),
+                evaluation::GOAL_SET.with(vec!["X_S".into(); n]),
+                evaluation::FEEDBACK.with(vec![true; n]),
+                evaluation::GOAL.with(ids),
+                evaluation::GX.with(gx),
+                evaluation::GY.with(gy),
+                evaluation::GZ.with(gz),
+                evaluation::X.with(x),
+                evaluation::Y.with(y),
+                evaluation::Z.with(z),
+                evaluation::ERROR.with(err),
+                evaluation::STEPS.with(steps),
+                evaluation::T.with(t),
             ],
         )?;
         Ok(Outputs { tables: vec![goals_xs, evaluation], summary })
