@@ -64,6 +64,8 @@ struct RunContext {
     /// Input contract id → the table read from the instance it is bound to.
     inputs: BTreeMap<String, Table>,
     arms: StageArms,
+    /// Whether the stage declared itself live: only then may it open the arm.
+    live: bool,
     quiet: bool,
 }
 
@@ -85,6 +87,9 @@ impl Context for RunContext {
     }
 
     fn open_arm(&mut self) -> Result<Arm, StageError> {
+        if !self.live {
+            return Err(StageError::NoArm);
+        }
         Ok(self.arms.open("arm", babble_seeds::derive(self.seed, &["arm".into()]))?)
     }
 
@@ -94,6 +99,9 @@ impl Context for RunContext {
     }
 
     fn open_arm_stream(&mut self, stream: u64) -> Result<Arm, StageError> {
+        if !self.live {
+            return Err(StageError::NoArm);
+        }
         let seed = babble_seeds::derive(self.seed, &["arm".into(), stream.into()]);
         Ok(self.arms.open(&format!("arm-{stream}"), seed)?)
     }
@@ -145,7 +153,10 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         }
         _ => (names.clone(), Vec::new()),
     };
-    let needed: Vec<&str> = rerun.iter().flat_map(|r| pipeline.upstream(r)).filter(|u| stored.contains(u)).collect();
+    let mut needed: Vec<&str> =
+        rerun.iter().flat_map(|r| pipeline.upstream(r)).filter(|u| stored.contains(u)).collect();
+    needed.sort_unstable();
+    needed.dedup();
     for name in &needed {
         let instance = pipeline.instance(name).expect("a pipeline instance");
         if let Err(problem) = store.check(name, &instance.stage.outputs()) {
@@ -332,7 +343,7 @@ fn run_stage(
         record: !in_place,
         used: Default::default(),
     };
-    let mut ctx = RunContext { stage: name.to_string(), seed, inputs, arms, quiet: options.quiet };
+    let mut ctx = RunContext { stage: name.to_string(), seed, inputs, arms, live: stage.live(), quiet: options.quiet };
     let out = stage.run(&mut ctx).map_err(fail)?;
     if ctx.arms.mode == ArmMode::Replay {
         ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
@@ -378,5 +389,31 @@ fn same_dir(a: &std::path::Path, b: &std::path::Path) -> bool {
     match (a.canonicalize(), b.canonicalize()) {
         (Ok(a), Ok(b)) => a == b,
         _ => a == b,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::ArmSpec;
+
+    #[test]
+    fn only_a_live_stage_opens_the_arm() {
+        let dir = tempfile::tempdir().unwrap();
+        let arms = StageArms {
+            mode: ArmMode::Live,
+            spec: ArmSpec::default(),
+            stage: "x".into(),
+            dir: dir.path().into(),
+            logs: Logs::new(),
+            record: true,
+            used: Default::default(),
+        };
+        let mut ctx =
+            RunContext { stage: "x".into(), seed: 1, inputs: BTreeMap::new(), arms, live: false, quiet: true };
+        assert!(matches!(ctx.open_arm(), Err(StageError::NoArm)));
+        assert!(matches!(ctx.open_arm_stream(3), Err(StageError::NoArm)));
+        ctx.live = true;
+        assert!(ctx.open_arm().is_ok());
     }
 }

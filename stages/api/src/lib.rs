@@ -93,7 +93,9 @@ pub enum StageError {
     /// for a table it did not declare among its inputs.
     #[error("the stage read table `{table}`, which it does not declare among its inputs (a bug in the stage)")]
     UndeclaredInput { table: String },
-    #[error("the stage talks to the arm, but no arm is configured")]
+    /// Only stages whose kind declares `live()` may open the arm (offline stages rerun
+    /// from stored tables alone, so they must never move it).
+    #[error("the stage opened the arm, but its kind is offline (live() is false): a bug in the stage")]
     NoArm,
     /// An input table that is valid but holds too little to work on.
     #[error("input `{table}`: {message}")]
