@@ -187,162 +187,20 @@ impl Pipeline {
                 registry::names().join(", ")
             )));
         }
-        struct Declared {
-            name: String,
-            kind: &'static StageKind,
-            stage: Box<dyn Stage>,
-            explicit: BTreeMap<String, String>,
-        }
         let mut declared = Vec::new();
         for (name, value) in &file.stages {
-            if name.is_empty()
-                || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_')
-            {
-                return Err(graph(GraphError::BadName { instance: name.clone(), name: name.clone() }));
-            }
-            let mut table = value
-                .as_table()
-                .cloned()
-                .ok_or_else(|| bad(format!("[stages.{name}] must be a table of the stage's settings")))?;
-            let kind_name = match table.remove("kind") {
-                None => name.clone(),
-                Some(toml::Value::String(k)) => k,
-                Some(other) => return Err(bad(format!("[stages.{name}] kind = {other}: give the kind as a string"))),
-            };
-            let kind = registry::find(&kind_name).ok_or_else(|| {
-                graph(GraphError::UnknownKind {
-                    instance: name.clone(),
-                    kind: kind_name.clone(),
-                    known: registry::names(),
-                })
-            })?;
-            let mut explicit = BTreeMap::new();
-            if let Some(inputs) = table.remove("inputs") {
-                let inputs = inputs.as_table().ok_or_else(|| {
-                    bad(format!(
-                        "[stages.{name}.inputs] must map contracts to instances, e.g. \"gmm-fit/fits\" = \"gmm-fit-b\""
-                    ))
-                })?;
-                for (contract, target) in inputs {
-                    let target = target.as_str().ok_or_else(|| {
-                        bad(format!(
-                            "[stages.{name}.inputs] \"{contract}\" = {target}: give an instance name as a string"
-                        ))
-                    })?;
-                    explicit.insert(contract.clone(), target.to_string());
-                }
-            }
-            let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
-            let stage = (kind.build)(json).map_err(|e| bad(format!("[stages.{name}] {e}")))?;
-            if let Some(out) = stage.outputs().iter().find(|s| s.kind != kind.name) {
-                return Err(bad(format!(
-                    "[stages.{name}]: kind `{}` declares output `{}` of another kind (a bug in the stage kind)",
-                    kind.name,
-                    out.id()
-                )));
-            }
-            declared.push(Declared { name: name.clone(), kind, stage, explicit });
+            declared.push(declare(name, value).map_err(|e| match e {
+                Declare::Graph(error) => graph(error),
+                Declare::Bad(msg) => bad(msg),
+            })?);
         }
-
-        // Bind every input contract to the instance producing it.
         let kinds: Vec<(&str, &str)> = declared.iter().map(|d| (d.name.as_str(), d.kind.name)).collect();
-        let mut bound: Vec<Vec<(&'static TableSchema, String)>> = Vec::new();
-        for d in &declared {
-            let required = d.stage.inputs();
-            let optional = d.stage.optional_inputs();
-            let inputs: Vec<&'static TableSchema> = required.iter().chain(&optional).copied().collect();
-            for (contract, target) in &d.explicit {
-                if !inputs.iter().any(|s| &s.id() == contract) {
-                    return Err(graph(GraphError::BadBinding {
-                        instance: d.name.clone(),
-                        table: contract.clone(),
-                        target: target.clone(),
-                        why: format!(
-                            "kind `{}` does not read `{contract}`; it reads {}",
-                            d.kind.name,
-                            inputs.iter().map(|s| format!("`{}`", s.id())).collect::<Vec<_>>().join(", ")
-                        ),
-                    }));
-                }
-            }
-            let mut bindings = Vec::new();
-            for schema in inputs {
-                let id = schema.id();
-                let is_optional = !required.iter().any(|r| r.id() == id);
-                let producer = if let Some(target) = d.explicit.get(&id) {
-                    match kinds.iter().find(|(n, _)| n == target) {
-                        None => {
-                            return Err(graph(GraphError::BadBinding {
-                                instance: d.name.clone(),
-                                table: id,
-                                target: target.clone(),
-                                why: format!(
-                                    "no instance `{target}` in the pipeline; its instances: {}",
-                                    kinds.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", ")
-                                ),
-                            }));
-                        }
-                        Some((_, k)) if *k != schema.kind => {
-                            return Err(graph(GraphError::BadBinding {
-                                instance: d.name.clone(),
-                                table: id,
-                                target: target.clone(),
-                                why: format!("`{target}` is of kind `{k}`, which does not write it"),
-                            }));
-                        }
-                        Some((n, _)) => n.to_string(),
-                    }
-                } else if kinds.iter().any(|(n, k)| *n == schema.kind && *k == schema.kind) {
-                    schema.kind.to_string()
-                } else {
-                    let candidates: Vec<String> =
-                        kinds.iter().filter(|(_, k)| *k == schema.kind).map(|(n, _)| n.to_string()).collect();
-                    match candidates.len() {
-                        // An optional input nothing produces is left unbound.
-                        0 if is_optional => continue,
-                        0 => {
-                            return Err(graph(GraphError::MissingProducer {
-                                instance: d.name.clone(),
-                                table: id,
-                                kind: schema.kind.to_string(),
-                            }));
-                        }
-                        1 => candidates[0].clone(),
-                        _ => {
-                            return Err(graph(GraphError::Ambiguous {
-                                instance: d.name.clone(),
-                                table: id,
-                                candidates,
-                            }));
-                        }
-                    }
-                };
-                bindings.push((schema, producer));
-            }
-            bound.push(bindings);
-        }
-
-        // Execution order: each instance after its producers; ties in file order.
+        let bound: Vec<Bindings> = declared.iter().map(|d| bind(d, &kinds)).collect::<Result<_, _>>().map_err(graph)?;
         let index = |name: &str| declared.iter().position(|d| d.name == name).expect("bound to a declared instance");
         let deps: Vec<Vec<usize>> = bound.iter().map(|b| b.iter().map(|(_, p)| index(p)).collect()).collect();
-        let mut placed = vec![false; declared.len()];
-        let mut order = Vec::with_capacity(declared.len());
-        while order.len() < declared.len() {
-            let next = (0..declared.len()).find(|&i| !placed[i] && deps[i].iter().all(|&d| placed[d]));
-            match next {
-                Some(i) => {
-                    placed[i] = true;
-                    order.push(i);
-                }
-                None => {
-                    return Err(graph(GraphError::Cycle {
-                        instances: cycle(&deps, &placed, &declared.iter().map(|d| d.name.clone()).collect::<Vec<_>>()),
-                    }));
-                }
-            }
-        }
-        type Bound = Vec<(&'static TableSchema, String)>;
-        let mut slots: Vec<Option<(Declared, Bound)>> = declared.into_iter().zip(bound).map(Some).collect();
+        let names: Vec<String> = declared.iter().map(|d| d.name.clone()).collect();
+        let order = order(&deps, &names).map_err(graph)?;
+        let mut slots: Vec<Option<(Declared, Bindings)>> = declared.into_iter().zip(bound).map(Some).collect();
         let instances = order
             .into_iter()
             .map(|i| {
@@ -399,6 +257,145 @@ impl Pipeline {
         }
         out
     }
+}
+
+type Bindings = Vec<(&'static TableSchema, String)>;
+
+/// A `[stages.NAME]` table built into its stage, before its inputs are bound.
+struct Declared {
+    name: String,
+    kind: &'static StageKind,
+    stage: Box<dyn Stage>,
+    /// `[stages.NAME.inputs]`: contract id → instance.
+    explicit: BTreeMap<String, String>,
+}
+
+enum Declare {
+    Graph(GraphError),
+    Bad(String),
+}
+
+fn declare(name: &str, value: &toml::Value) -> Result<Declared, Declare> {
+    let bad = |msg: String| Declare::Bad(msg);
+    if name.is_empty() || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_') {
+        return Err(Declare::Graph(GraphError::BadName { instance: name.into(), name: name.into() }));
+    }
+    let mut table = value
+        .as_table()
+        .cloned()
+        .ok_or_else(|| bad(format!("[stages.{name}] must be a table of the stage's settings")))?;
+    let kind_name = match table.remove("kind") {
+        None => name.to_string(),
+        Some(toml::Value::String(k)) => k,
+        Some(other) => return Err(bad(format!("[stages.{name}] kind = {other}: give the kind as a string"))),
+    };
+    let kind = registry::find(&kind_name).ok_or_else(|| {
+        Declare::Graph(GraphError::UnknownKind {
+            instance: name.into(),
+            kind: kind_name.clone(),
+            known: registry::names(),
+        })
+    })?;
+    let mut explicit = BTreeMap::new();
+    if let Some(inputs) = table.remove("inputs") {
+        let inputs = inputs.as_table().ok_or_else(|| {
+            bad(format!(
+                "[stages.{name}.inputs] must map contracts to instances, e.g. \"gmm-fit/fits\" = \"gmm-fit-b\""
+            ))
+        })?;
+        for (contract, target) in inputs {
+            let target = target.as_str().ok_or_else(|| {
+                bad(format!("[stages.{name}.inputs] \"{contract}\" = {target}: give an instance name as a string"))
+            })?;
+            explicit.insert(contract.clone(), target.to_string());
+        }
+    }
+    let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
+    let stage = (kind.build)(json).map_err(|e| bad(format!("[stages.{name}] {e}")))?;
+    if let Some(out) = stage.outputs().iter().find(|s| s.kind != kind.name) {
+        return Err(bad(format!(
+            "[stages.{name}]: kind `{}` declares output `{}` of another kind (a bug in the stage kind)",
+            kind.name,
+            out.id()
+        )));
+    }
+    Ok(Declared { name: name.into(), kind, stage, explicit })
+}
+
+/// Bind every input contract of `d` to the instance producing it: the explicit
+/// binding, else the instance named after the contract's kind, else the only instance
+/// of that kind. `kinds`: every instance with its kind.
+fn bind(d: &Declared, kinds: &[(&str, &str)]) -> Result<Bindings, GraphError> {
+    let required = d.stage.inputs();
+    let optional = d.stage.optional_inputs();
+    let inputs: Vec<&'static TableSchema> = required.iter().chain(&optional).copied().collect();
+    let bad_binding = |table: &str, target: &str, why: String| GraphError::BadBinding {
+        instance: d.name.clone(),
+        table: table.into(),
+        target: target.into(),
+        why,
+    };
+    for (contract, target) in &d.explicit {
+        if !inputs.iter().any(|s| &s.id() == contract) {
+            let reads: Vec<String> = inputs.iter().map(|s| format!("`{}`", s.id())).collect();
+            let why = format!("kind `{}` does not read `{contract}`; it reads {}", d.kind.name, reads.join(", "));
+            return Err(bad_binding(contract, target, why));
+        }
+    }
+    let mut bindings = Vec::new();
+    for schema in inputs {
+        let id = schema.id();
+        let producer = if let Some(target) = d.explicit.get(&id) {
+            match kinds.iter().find(|(n, _)| n == target) {
+                None => {
+                    let all: Vec<&str> = kinds.iter().map(|(n, _)| *n).collect();
+                    let why = format!("no instance `{target}` in the pipeline; its instances: {}", all.join(", "));
+                    return Err(bad_binding(&id, target, why));
+                }
+                Some((_, k)) if *k != schema.kind => {
+                    return Err(bad_binding(
+                        &id,
+                        target,
+                        format!("`{target}` is of kind `{k}`, which does not write it"),
+                    ));
+                }
+                Some((n, _)) => n.to_string(),
+            }
+        } else if kinds.iter().any(|(n, k)| *n == schema.kind && *k == schema.kind) {
+            schema.kind.to_string()
+        } else {
+            let candidates: Vec<String> =
+                kinds.iter().filter(|(_, k)| *k == schema.kind).map(|(n, _)| n.to_string()).collect();
+            match candidates.len() {
+                // An optional input nothing produces is left unbound.
+                0 if optional.iter().any(|o| o.id() == id) => continue,
+                0 => {
+                    let kind = schema.kind.to_string();
+                    return Err(GraphError::MissingProducer { instance: d.name.clone(), table: id, kind });
+                }
+                1 => candidates[0].clone(),
+                _ => return Err(GraphError::Ambiguous { instance: d.name.clone(), table: id, candidates }),
+            }
+        };
+        bindings.push((schema, producer));
+    }
+    Ok(bindings)
+}
+
+/// Execution order: each instance after its producers (`deps`), ties in file order.
+fn order(deps: &[Vec<usize>], names: &[String]) -> Result<Vec<usize>, GraphError> {
+    let mut placed = vec![false; deps.len()];
+    let mut order = Vec::with_capacity(deps.len());
+    while order.len() < deps.len() {
+        match (0..deps.len()).find(|&i| !placed[i] && deps[i].iter().all(|&d| placed[d])) {
+            Some(i) => {
+                placed[i] = true;
+                order.push(i);
+            }
+            None => return Err(GraphError::Cycle { instances: cycle(deps, &placed, names) }),
+        }
+    }
+    Ok(order)
 }
 
 /// One cycle among the unplaced instances, for the message: follow unplaced
