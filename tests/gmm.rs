@@ -105,7 +105,7 @@ fn babble_gmm_fits_any_stored_table_and_names_bad_columns() {
     let (fits, prov) =
         babble_schemas::read_table(&fits_dir.join("fits.parquet"), &babble_schemas::gmm::TABLE_FITS).unwrap();
     assert_eq!(fits.rows(), 4);
-    assert!(prov.inputs.contains_key(&input.display().to_string()));
+    assert!(prov.inputs.contains_key(&format!("file:{}", input.display())), "{:?}", prov.inputs);
     // Float columns side by side work too.
     let o = babble(&["gmm", input.to_str().unwrap(), "--column", "x,y,z", "--components", "2"]);
     assert!(o.ok && o.stdout.contains("chosen P = 2"), "{}{}", o.stdout, o.stderr);

@@ -89,6 +89,42 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     let r = run_json(&pipeline, &replayed, &["--arm", &source, "--set", "gmm-fit-b.components_max=3"]);
     assert!(statuses(&r).iter().all(|(_, s)| s == "ran"), "{r}");
     assert_eq!(table_hashes(&replayed), table_hashes(&both), "a replay of the variant pipeline differs");
+
+    // A crash in the variant's live stage: its logs torn, its record gone. --resume
+    // recovers each log's complete prefix and ends with the uninterrupted tables.
+    let crashed = dir.path().join("crashed");
+    copy_dir(&both, &crashed);
+    let stage = crashed.join("gmm-evaluate-b");
+    let logs: Vec<_> = stage
+        .read_dir()
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .collect();
+    assert!(!logs.is_empty(), "gmm-evaluate-b records its arms");
+    for log in &logs {
+        let len = std::fs::metadata(log).unwrap().len();
+        std::fs::OpenOptions::new().write(true).open(log).unwrap().set_len(len * 2 / 3).unwrap();
+    }
+    std::fs::remove_file(stage.join("stage.json")).unwrap();
+    let r = run_json(&pipeline, &crashed, &["--resume", "--set", "gmm-fit-b.components_max=3"]);
+    let resumed = r["stages"].as_array().unwrap().iter().find(|s| s["stage"] == "gmm-evaluate-b").unwrap();
+    assert_eq!(resumed["status"], "ran");
+    assert!(resumed["notes"].to_string().contains("resumed"), "{resumed}");
+    assert_eq!(table_hashes(&crashed), table_hashes(&both), "resumed variant differs");
+}
+
+fn copy_dir(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for e in std::fs::read_dir(from).unwrap().flatten() {
+        let target = to.join(e.file_name());
+        if e.path().is_dir() {
+            copy_dir(&e.path(), &target);
+        } else {
+            std::fs::copy(e.path(), target).unwrap();
+        }
+    }
 }
 
 #[test]

@@ -102,7 +102,8 @@ pub fn run(args: GmmArgs) -> Result<()> {
                 "tol": args.tol, "max_iter": args.max_iter, "init": args.init,
             }),
         );
-        origin.inputs = [(args.input.display().to_string(), input_hash)].into();
+        // Keyed as the runner keys files a stage reads.
+        origin.inputs = [(format!("file:{}", args.input.display()), input_hash)].into();
         origin.seed = args.seed;
         origin.write(dir, &fits_table(&TABLE_FITS, &rows)?)?;
         origin.write(dir, &components_table(&TABLE_COMPONENTS, &rows, d)?)?;

@@ -4,7 +4,7 @@
 
 use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
 use babble_schemas::typed::{Posture, find};
-use babble_schemas::{ColumnType, TableSchema, all_tables, find_id};
+use babble_schemas::{Col, ColumnType, TableSchema, all_tables, find_id};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
@@ -51,6 +51,7 @@ impl Default for GmmTableConfig {
 pub struct GmmTable {
     pub config: GmmTableConfig,
     input: &'static TableSchema,
+    column: Col<Posture>,
 }
 
 pub const KIND: StageKind = babble_stage::kind!("gmm-table", build);
@@ -68,7 +69,7 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     let input = find_id(&c.table).ok_or_else(|| {
         ConfigError::key("table", format!("`{}` is not a contract; tables with postures: {}", c.table, with_postures()))
     })?;
-    if find::<Posture>(input, &c.column).is_none() {
+    let Some(column) = find::<Posture>(input, &c.column) else {
         let columns: Vec<&str> = input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
         return Err(ConfigError::key(
             "column",
@@ -79,7 +80,7 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
                 columns.join(", ")
             ),
         ));
-    }
+    };
     crate::check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
     if c.components_min == 0 || c.components_min > c.components_max {
         return Err(ConfigError::key(
@@ -87,7 +88,7 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
             format!("{}: give 1 ≤ components_min ≤ components_max", c.components_min),
         ));
     }
-    Ok(Box::new(GmmTable { config: c, input }))
+    Ok(Box::new(GmmTable { config: c, input, column }))
 }
 
 impl Stage for GmmTable {
@@ -114,8 +115,7 @@ impl Stage for GmmTable {
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let table = ctx.input(self.input)?;
-        let column = find::<Posture>(self.input, &c.column).expect("checked when built");
-        let q = table.get(column)?;
+        let q = table.get(self.column)?;
         let (n, d) = (q.count(), q.width());
         if n == 0 {
             return Err(StageError::Insufficient { table: self.input.id(), message: "no rows to fit".into() });
