@@ -83,6 +83,23 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     }
     assert_eq!(table_hashes(&both).get("gmm-fit/fits.parquet"), p.get("gmm-fit/fits.parquet"));
 
+    // The report and figures of the variant: --instance reads its tables, not the canonical ones.
+    let report = |extra: &[&str]| {
+        let mut args = vec!["report", both.to_str().unwrap(), "--json"];
+        args.extend_from_slice(extra);
+        let o = babble(&args);
+        assert!(o.ok, "{}", o.stderr);
+        let v: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+        v["goals"].clone()
+    };
+    let variant = ["--instance", "gmm-fit=gmm-fit-b", "--instance", "gmm-evaluate=gmm-evaluate-b"];
+    assert_ne!(report(&variant), report(&[]), "--instance had no effect on the per-goal results");
+    let figs = dir.path().join("figs-b");
+    let mut args = vec!["figures", both.to_str().unwrap(), "--out", figs.to_str().unwrap()];
+    args.extend_from_slice(&variant);
+    let o = babble(&args);
+    assert!(o.ok && figs.join("fig07_error_variance.png").exists(), "{}", o.stderr);
+
     // Replay answers every live instance, the variant's too, from its own logs.
     let replayed = dir.path().join("replayed");
     let source = format!("replay:{}", both.display());
