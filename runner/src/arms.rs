@@ -58,7 +58,7 @@ pub fn load_logs(dir: &Path) -> Result<(Logs, Vec<String>), RunError> {
                 notes.push(format!("{}: empty (the process ended before writing it); skipped", path.display()));
                 continue;
             }
-            let s = babble_log::read_recording(&path).map_err(|e| RunError::Io(e.to_string()))?;
+            let s = babble_log::read_recording(&path).map_err(|e| RunError::Log(e.to_string()))?;
             notes.extend(s.scan.recovery_note(&s.file));
             if s.interactions.is_empty() && !s.metadata.contains_key("arm_info") {
                 notes.push(format!("{}: holds no babble metadata and no interactions; skipped", s.file));
@@ -82,14 +82,14 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
     segments.sort_by_key(|(k, _)| *k);
     for (_, segment) in segments {
         let text = segment.metadata.get("arm_spec").ok_or_else(|| {
-            RunError::Io(format!("{}: no `arm_spec` in its babble metadata; it cannot be replayed", segment.file))
+            RunError::Log(format!("{}: no `arm_spec` in its babble metadata; it cannot be replayed", segment.file))
         })?;
         let this: ArmSpec = serde_json::from_str(text)
-            .map_err(|e| RunError::Io(format!("{}: its arm_spec metadata does not parse: {e}", segment.file)))?;
+            .map_err(|e| RunError::Log(format!("{}: its arm_spec metadata does not parse: {e}", segment.file)))?;
         if let Some((first, s)) = &spec
             && (s.label() != this.label() || s.safety != this.safety)
         {
-            return Err(RunError::Io(format!(
+            return Err(RunError::Log(format!(
                 "{first} and {} were recorded on different arms or safety settings ({} and {})",
                 segment.file,
                 s.label(),
@@ -98,12 +98,7 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
         }
         spec = Some((segment.file.clone(), this));
     }
-    spec.map(|(_, s)| s).ok_or_else(|| {
-        RunError::Options(format!(
-            "{}: no arm logs (arm*.mcap) to replay; run this stage on an arm first",
-            dir.display()
-        ))
-    })
+    spec.map(|(_, s)| s).ok_or_else(|| RunError::NoLogs { dir: dir.display().to_string() })
 }
 
 impl StageArms {

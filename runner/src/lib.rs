@@ -22,6 +22,7 @@ use thiserror::Error;
 
 #[derive(Debug, Error)]
 pub enum RunError {
+    /// The pipeline file cannot be read or is not a pipeline (TOML, `[arm]`, a table's shape).
     #[error("{0}")]
     Pipeline(String),
     #[error("{origin}: {error}")]
@@ -30,8 +31,14 @@ pub enum RunError {
         #[source]
         error: GraphError,
     },
-    #[error("{0}")]
-    Io(String),
+    /// A stage kind refused an instance's configuration.
+    #[error("{origin}: [stages.{instance}] {error}")]
+    Config {
+        origin: String,
+        instance: String,
+        #[source]
+        error: babble_stage::ConfigError,
+    },
     #[error("stage `{stage}` failed: {source}")]
     Stage {
         stage: String,
@@ -40,6 +47,39 @@ pub enum RunError {
     },
     #[error("{0}")]
     Schema(#[from] babble_schemas::SchemaError),
+    #[error("{path}: cannot {action}: {source}")]
+    Io {
+        path: String,
+        action: &'static str,
+        #[source]
+        source: std::io::Error,
+    },
+    /// A recorded arm log that cannot be read or replayed.
     #[error("{0}")]
-    Options(String),
+    Log(String),
+    #[error("{flag} {name}: not a stage of this pipeline; its stages: {}", instances.join(", "))]
+    UnknownInstance { flag: &'static str, name: String, instances: Vec<String> },
+    #[error("--from and --only exclude each other")]
+    FromAndOnly,
+    #[error(
+        "{flag} {target} uses the stored tables of stage `{instance}`, but {problem}; \
+         rerun `{instance}` first (or the pipeline without {flag})"
+    )]
+    NotStored { flag: &'static str, target: String, instance: String, problem: String },
+    #[error(
+        "{path}: stage `{instance}` reads `{table}` from `{producer}`, which has not written it; run `{producer}` first"
+    )]
+    InputMissing { instance: String, table: String, producer: String, path: String },
+    #[error(
+        "{path}: not the table stage `{producer}` last finished writing (it was interrupted, or the file changed); \
+         rerun `{producer}` first"
+    )]
+    InputChanged { producer: String, path: String },
+    #[error(
+        "--resume: stage `{instance}` was recorded on {recorded} but the pipeline's arm is {configured}; \
+         resume with the arm it was recorded on, or rerun the stage without --resume"
+    )]
+    ResumeArmChanged { instance: String, recorded: String, configured: String },
+    #[error("{dir}: no arm logs (arm*.mcap) to replay; run this stage on an arm first")]
+    NoLogs { dir: String },
 }

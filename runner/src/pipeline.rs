@@ -167,8 +167,11 @@ pub enum GraphError {
 
 impl Pipeline {
     pub fn load(path: &Path, sets: &[String]) -> Result<Self, RunError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| RunError::Pipeline(format!("{}: cannot read the pipeline file: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|source| RunError::Io {
+            path: path.display().to_string(),
+            action: "read the pipeline file",
+            source,
+        })?;
         Self::parse(&text, &path.display().to_string(), sets)
     }
 
@@ -191,6 +194,7 @@ impl Pipeline {
         for (name, value) in &file.stages {
             declared.push(declare(name, value).map_err(|e| match e {
                 Declare::Graph(error) => graph(error),
+                Declare::Config(error) => RunError::Config { origin: origin.into(), instance: name.clone(), error },
                 Declare::Bad(msg) => bad(msg),
             })?);
         }
@@ -272,6 +276,7 @@ struct Declared {
 
 enum Declare {
     Graph(GraphError),
+    Config(babble_stage::ConfigError),
     Bad(String),
 }
 
@@ -311,7 +316,7 @@ fn declare(name: &str, value: &toml::Value) -> Result<Declared, Declare> {
         }
     }
     let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
-    let stage = (kind.build)(json).map_err(|e| bad(format!("[stages.{name}] {e}")))?;
+    let stage = (kind.build)(json).map_err(Declare::Config)?;
     if let Some(out) = stage.outputs().iter().find(|s| s.kind != kind.name) {
         return Err(bad(format!(
             "[stages.{name}]: kind `{}` declares output `{}` of another kind (a bug in the stage kind)",

@@ -125,18 +125,19 @@ enum Mode {
 
 pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunError> {
     let names = pipeline.instance_names();
-    let check = |flag: &str, name: &str| {
+    let check = |flag: &'static str, name: &str| {
         if names.contains(&name) {
             Ok(())
         } else {
-            Err(RunError::Options(format!(
-                "{flag} {name}: not a stage of this pipeline; its stages: {}",
-                names.join(", ")
-            )))
+            Err(RunError::UnknownInstance {
+                flag,
+                name: name.to_string(),
+                instances: names.iter().map(|n| n.to_string()).collect(),
+            })
         }
     };
     if options.from.is_some() && options.only.is_some() {
-        return Err(RunError::Options("--from and --only exclude each other".into()));
+        return Err(RunError::FromAndOnly);
     }
     let store = Store::new(&options.out);
     // What --from/--only rerun, and what they take as stored (checked before anything runs,
@@ -162,10 +163,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         if let Err(problem) = store.check(name, &instance.stage.outputs()) {
             let flag = if options.from.is_some() { "--from" } else { "--only" };
             let target = options.from.as_deref().or(options.only.as_deref()).unwrap_or_default();
-            return Err(RunError::Options(format!(
-                "{flag} {target} uses the stored tables of stage `{name}`, but {problem}; \
-                 rerun `{name}` first (or the pipeline without {flag})"
-            )));
+            return Err(RunError::NotStored { flag, target: target.to_string(), instance: name.to_string(), problem });
         }
     }
     let mut outcomes = Vec::new();
@@ -223,21 +221,16 @@ fn run_stage(
     let mut inputs = BTreeMap::new();
     for (schema, producer) in &instance.bindings {
         let path = store.table_path(producer, schema);
-        let hash = file_hash(&path).map_err(|_| {
-            RunError::Options(format!(
-                "{}: stage `{name}` reads `{}` from `{producer}`, which has not written it; run `{producer}` first",
-                path.display(),
-                schema.id()
-            ))
+        let hash = file_hash(&path).map_err(|_| RunError::InputMissing {
+            instance: name.into(),
+            table: schema.id(),
+            producer: producer.clone(),
+            path: path.display().to_string(),
         })?;
         // Only tables of a finished run of their stage: never a mix of an interrupted
         // rerun's new and old files, nor a file changed since.
         if store.record(producer).as_ref().and_then(|r| r.outputs.get(schema.name)) != Some(&hash) {
-            return Err(RunError::Options(format!(
-                "{}: not the table stage `{producer}` last finished writing (it was interrupted, or the file changed); \
-                 rerun `{producer}` first",
-                path.display(),
-            )));
+            return Err(RunError::InputChanged { producer: producer.clone(), path: path.display().to_string() });
         }
         let (table, _) = read_table(&path, schema)?;
         input_hashes.insert(format!("{producer}/{}", schema.name), hash);
@@ -296,14 +289,11 @@ fn run_stage(
             // The prefix must have been recorded on this arm, with these safety settings.
             let was = recorded_spec(&recorded, &store.stage_dir(name))?;
             if was.label() != spec.label() || was.safety != spec.safety {
-                return Err(RunError::Options(format!(
-                    "--resume: stage `{name}` was recorded on {} (safety {:?}) but the pipeline's arm is {} (safety {:?}); \
-                     resume with the arm it was recorded on, or rerun the stage without --resume",
-                    was.label(),
-                    was.safety,
-                    spec.label(),
-                    spec.safety
-                )));
+                return Err(RunError::ResumeArmChanged {
+                    instance: name.into(),
+                    recorded: format!("{} (safety {:?})", was.label(), was.safety),
+                    configured: format!("{} (safety {:?})", spec.label(), spec.safety),
+                });
             }
             notes.extend(recovered);
             for (base, segments) in &recorded {

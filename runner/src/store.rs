@@ -111,7 +111,9 @@ impl Store {
             match std::fs::remove_file(&path) {
                 Ok(()) => {}
                 Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
-                Err(e) => return Err(RunError::Io(format!("{}: cannot remove: {e}", path.display()))),
+                Err(source) => {
+                    return Err(RunError::Io { path: path.display().to_string(), action: "remove", source });
+                }
             }
         }
         Ok(())
