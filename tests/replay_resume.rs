@@ -7,7 +7,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{babble, run_json, statuses, table_hashes};
+use common::{babble, copy_dir, run_json, statuses, table_hashes};
 use rand::{RngExt, SeedableRng};
 
 /// The paper pipeline at a tenth of its size: every live stage, a few seconds.
@@ -41,18 +41,6 @@ fn run_fails(out: &Path, extra: &[&str]) -> String {
     assert!(!o.ok, "expected babble {args:?} to fail");
     assert!(!o.stderr.contains("panicked"), "{}", o.stderr);
     o.stderr
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap().flatten() {
-        let target = to.join(e.file_name());
-        if e.path().is_dir() {
-            copy_dir(&e.path(), &target);
-        } else {
-            std::fs::copy(e.path(), target).unwrap();
-        }
-    }
 }
 
 #[test]

@@ -6,7 +6,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{babble, root, run_json, statuses, table_hashes};
+use common::{babble, copy_dir, root, run_json, statuses, table_hashes};
 
 const PAPER: &str = "pipelines/paper.toml";
 
@@ -130,18 +130,6 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     assert_eq!(resumed["status"], "ran");
     assert!(resumed["notes"].to_string().contains("resumed"), "{resumed}");
     assert_eq!(table_hashes(&crashed), table_hashes(&both), "resumed variant differs");
-}
-
-fn copy_dir(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for e in std::fs::read_dir(from).unwrap().flatten() {
-        let target = to.join(e.file_name());
-        if e.path().is_dir() {
-            copy_dir(&e.path(), &target);
-        } else {
-            std::fs::copy(e.path(), target).unwrap();
-        }
-    }
 }
 
 #[test]

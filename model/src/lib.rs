@@ -6,10 +6,12 @@
 //! feedback controller of eq. 8 ([`feedback`]), and the summaries of its errors ([`errors`]).
 
 pub mod errors;
+pub mod evaluation;
 pub mod feedback;
 pub mod llm;
 pub mod table;
 
+pub use evaluation::Evaluation;
 pub use feedback::{Feedback, Reach, feedback, feedback_from, reach};
 pub use llm::{Llm, LlmParams, dist2};
 pub use table::{ModelTableError, load_model, model_table};

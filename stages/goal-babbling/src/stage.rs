@@ -1,14 +1,13 @@
 use babble_arm::Annotation;
-use babble_arm::Arm;
+use babble_schemas::goal_babbling::samples;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
-use babble_schemas::goal_babbling::{evaluation, samples};
 use babble_schemas::goal_space::{GOALS, HOME, goals, home};
 use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
 use babble_model::errors::{mean, median, summary as stats};
-use babble_model::{Feedback, Llm, LlmParams, feedback, model_table, reach};
+use babble_model::{Evaluation, Feedback, LlmParams, model_table};
 
 use crate::babbling::{Babbler, BabblingParams, Sample};
 
@@ -158,97 +157,6 @@ fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError>
     )
 }
 
-/// Rows of the evaluation table, built up as the stage goes.
-#[derive(Default)]
-struct Evaluation {
-    checkpoint: Vec<u32>,
-    goal_set: Vec<String>,
-    feedback: Vec<bool>,
-    goal: Vec<u32>,
-    g: [Vec<f64>; 3],
-    x: [Vec<f64>; 3],
-    error: Vec<f64>,
-    steps: Vec<u32>,
-    t: Vec<f64>,
-}
-
-impl Evaluation {
-    #[allow(clippy::too_many_arguments)]
-    fn push(
-        &mut self,
-        checkpoint: usize,
-        set: &str,
-        fb: bool,
-        id: u32,
-        goal: [f64; 3],
-        x: [f64; 3],
-        error: f64,
-        steps: usize,
-        t: f64,
-    ) {
-        self.checkpoint.push(checkpoint as u32);
-        self.goal_set.push(set.into());
-        self.feedback.push(fb);
-        self.goal.push(id);
-        for k in 0..3 {
-            self.g[k].push(goal[k]);
-            self.x[k].push(x[k]);
-        }
-        self.error.push(error);
-        self.steps.push(steps as u32);
-        self.t.push(t);
-    }
-
-    /// Evaluate every goal of `set`; returns the errors.
-    fn run(
-        &mut self,
-        arm: &mut Arm,
-        model: &Llm,
-        checkpoint: usize,
-        set: &str,
-        goals: &[(u32, [f64; 3])],
-        fb: Option<Feedback>,
-    ) -> Result<Vec<f64>, StageError> {
-        let mut errors = Vec::with_capacity(goals.len());
-        for &(id, goal) in goals {
-            let (last, steps) = match fb {
-                None => (reach(arm, model, goal)?, 1),
-                Some(fb) => {
-                    let trace = feedback(arm, model, goal, fb)?;
-                    (trace.last().expect("at least one step").clone(), trace.len())
-                }
-            };
-            self.push(checkpoint, set, fb.is_some(), id, goal, last.x, last.error, steps, last.t);
-            errors.push(last.error);
-        }
-        Ok(errors)
-    }
-
-    fn table(self) -> Result<Table, SchemaError> {
-        let [gx, gy, gz] = self.g;
-        let [x, y, z] = self.x;
-        Table::new(
-            &EVALUATION,
-            0,
-            vec![
-                evaluation::CHECKPOINT.with(self.checkpoint),
-                evaluation::GOAL_SET.with(self.goal_set),
-                evaluation::FEEDBACK.with(self.feedback),
-                evaluation::GOAL.with(self.goal),
-                evaluation::GX.with(gx),
-                evaluation::GY.with(gy),
-                evaluation::GZ.with(gz),
-                evaluation::X.with(x),
-                evaluation::Y.with(y),
-                evaluation::Z.with(z),
-                evaluation::ERROR.with(self.error),
-                evaluation::STEPS.with(self.steps),
-                evaluation::T.with(self.t),
-            ],
-        )
-    }
-}
-
 impl Stage for GoalBabbling {
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&GOALS, &HOME]
@@ -360,7 +268,10 @@ impl Stage for GoalBabbling {
             "commands": stats_arm.commands,
             "clamps": stats_arm.clamps.range + stats_arm.clamps.step,
         });
-        Ok(Outputs { tables: vec![samples_table(&samples, model.dim)?, model_table(model)?, eval.table()?], summary })
+        Ok(Outputs {
+            tables: vec![samples_table(&samples, model.dim)?, model_table(model)?, eval.table(&EVALUATION)?],
+            summary,
+        })
     }
 }
 

@@ -9,7 +9,7 @@
 
 use babble_arm::Annotation;
 use babble_model::errors::summary as stats;
-use babble_model::{Feedback, dist2, feedback, load_model};
+use babble_model::{Evaluation, Feedback, dist2, load_model};
 use babble_schemas::goal_babbling::{EVALUATION as XC_EVALUATION, MODEL, evaluation};
 use babble_schemas::goal_space::{GOALS, goals};
 use babble_schemas::outlier_cut::xs;
@@ -133,20 +133,9 @@ impl Stage for OutlierCut {
         })?;
         arm.event("phase", serde_json::json!({ "phase": "feedback", "set": "X_S", "samples": last }).to_string())?;
         let settings = Feedback { gain: c.feedback_gain, steps: c.feedback_steps, max_shift: c.feedback_max_shift };
-        let mut rows: [Vec<f64>; 8] = Default::default();
-        let mut steps = Vec::with_capacity(xs.len());
-        for &(_, g, _) in &xs {
-            let trace = feedback(&mut arm, &model, g, settings)?;
-            let r = trace.last().expect("at least one step");
-            for k in 0..3 {
-                rows[k].push(g[k]);
-                rows[3 + k].push(r.x[k]);
-            }
-            rows[6].push(r.error);
-            rows[7].push(r.t);
-            steps.push(trace.len() as u32);
-        }
-        let [gx, gy, gz, x, y, z, err, t] = rows;
+        let goals_xs: Vec<(u32, [f64; 3])> = xs.iter().map(|&(id, p, _)| (id, p)).collect();
+        let mut evaluation = Evaluation::default();
+        let err = evaluation.run(&mut arm, &model, last as usize, "X_S", &goals_xs, Some(settings))?;
         let n = xs.len();
         let ids: Vec<u32> = xs.iter().map(|g| g.0).collect();
         let summary = serde_json::json!({
@@ -158,37 +147,18 @@ impl Stage for OutlierCut {
             "xs_open_loop": stats(&xs_open),
             "robot_time_s": arm.stats().commands as f64 * arm.info().command_period(),
         });
-        let goals_xs = Table::new(
+        let xs_table = Table::new(
             &XS,
             0,
             vec![
-                xs::GOAL.with(ids.clone()),
+                xs::GOAL.with(ids),
                 xs::X.with(points.iter().map(|p| p[0]).collect()),
                 xs::Y.with(points.iter().map(|p| p[1]).collect()),
                 xs::Z.with(points.iter().map(|p| p[2]).collect()),
                 xs::NEAREST.with(xs.iter().map(|g| g.2).collect()),
             ],
         )?;
-        let evaluation = Table::new(
-            &EVALUATION,
-            0,
-            vec![
-                evaluation::CHECKPOINT.with(vec![last; n]),
-                evaluation::GOAL_SET.with(vec!["X_S".into(); n]),
-                evaluation::FEEDBACK.with(vec![true; n]),
-                evaluation::GOAL.with(ids),
-                evaluation::GX.with(gx),
-                evaluation::GY.with(gy),
-                evaluation::GZ.with(gz),
-                evaluation::X.with(x),
-                evaluation::Y.with(y),
-                evaluation::Z.with(z),
-                evaluation::ERROR.with(err),
-                evaluation::STEPS.with(steps),
-                evaluation::T.with(t),
-            ],
-        )?;
-        Ok(Outputs { tables: vec![goals_xs, evaluation], summary })
+        Ok(Outputs { tables: vec![xs_table, evaluation.table(&EVALUATION)?], summary })
     }
 }
 
