@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{babble, run_json, table_hashes};
+use common::{babble, run_json, stage, table_hashes};
 
 #[test]
 fn cma_babbling_reaches_f_target_and_widens_the_motor_variance() {
@@ -50,7 +50,7 @@ fn queries_by_id_and_by_coordinates_and_rejects_unknown_goals() {
         "cma-babbling.max_generations=20",
     ];
     let first = run_json("pipelines/paper.toml", &out, &small);
-    let xs = first["stages"][2]["summary"]["goals_xs"].as_u64().unwrap();
+    let xs = stage(&first, "outlier-cut")["summary"]["goals_xs"].as_u64().unwrap();
     assert!(xs > 2);
     let (g, _) =
         babble_schemas::read_table(&out.join("outlier-cut/goals.parquet"), &babble_schemas::outlier_cut::XS).unwrap();
@@ -60,7 +60,7 @@ fn queries_by_id_and_by_coordinates_and_rejects_unknown_goals() {
     let positions = "cma-babbling.positions=[[0.15, -0.2, -0.22]]".to_string();
     args.extend(["--set", goals.as_str(), "--set", positions.as_str()]);
     let r = run_json("pipelines/paper.toml", &out, &args);
-    let per_goal = r["stages"][3]["summary"]["per_goal"].as_array().unwrap().clone();
+    let per_goal = stage(&r, "cma-babbling")["summary"]["per_goal"].as_array().unwrap().clone();
     assert_eq!(per_goal.len(), 2);
     assert_eq!(per_goal[0]["goal"], id);
     assert_eq!(per_goal[1]["goal"], u32::MAX);

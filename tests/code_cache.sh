@@ -39,20 +39,20 @@ expect() {
 
 build
 statuses >/dev/null
-expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
 
 # A comment in outlier-cut: the stage reruns; its tables come out byte-identical, so
 # nothing downstream does.
 printf '\n// edited by tests/code_cache.sh\n' >> "$cut_src"
 build
-expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "outlier-cut edited"
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "outlier-cut edited"
 
 # A constant of the CMA-ES engine: cma-babbling reruns with other results, and so does
 # everything downstream of it; the stages upstream stay cached.
 grep -q '^const EIGEN_LAZINESS: f64 = 5.0;' "$cma_src"
 sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "$cma_src"
 build
-expect "$(statuses)" "goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
 
 restore
 trap - EXIT

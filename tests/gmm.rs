@@ -60,8 +60,8 @@ fn rerunning_the_analysis_with_other_settings_touches_only_the_gmm_stages() {
     ]);
     let r = run_json("pipelines/paper.toml", &out, &args);
     let st = statuses(&r);
-    assert!(st[..4].iter().all(|(_, s)| s == "kept"), "{st:?}");
-    assert!(st[4..].iter().all(|(_, s)| s == "ran"), "{st:?}");
+    assert!(st[..5].iter().all(|(_, s)| s == "kept"), "{st:?}");
+    assert!(st[5..].iter().all(|(_, s)| s == "ran"), "{st:?}");
     let after = table_hashes(&out);
     for (k, v) in &before {
         // The GMM stages and the figures drawn from them rerun; nothing upstream may change.

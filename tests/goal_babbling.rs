@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{run_json, statuses, table_hashes};
+use common::{run_json, status, statuses, table_hashes};
 
 fn summary<'a>(report: &'a serde_json::Value, stage: &str) -> &'a serde_json::Value {
     &report["stages"].as_array().unwrap().iter().find(|s| s["stage"] == stage).unwrap()["summary"]
@@ -70,14 +70,15 @@ fn outlier_cut_alone_reproduces_xs_bit_identically() {
     let r = run_json("pipelines/paper.toml", &out, &args);
     let st = statuses(&r);
     assert_eq!(
-        st[..3],
+        st[..4],
         [
+            ("repeatability".into(), "kept".into()),
             ("goal-space".into(), "kept".into()),
             ("goal-babbling".into(), "kept".into()),
             ("outlier-cut".into(), "ran".into())
         ]
     );
-    assert!(st[3..].iter().all(|(_, s)| s == "ran"), "everything after the cut reruns: {st:?}");
+    assert!(st[4..].iter().all(|(_, s)| s == "ran"), "everything after the cut reruns: {st:?}");
     assert_eq!(table_hashes(&out), before);
     // Goal babbling rerun from the stored goal space is deterministic too.
     args.truncate(small.len());
@@ -98,6 +99,7 @@ fn outlier_cut_alone_reproduces_xs_bit_identically() {
         ],
     );
     let st = statuses(&r);
-    assert_eq!(st[0], ("goal-space".into(), "cached".into()));
-    assert!(st[1..].iter().all(|(_, s)| s == "ran"), "{st:?}");
+    assert_eq!(status(&r, "goal-space"), "cached");
+    let after: Vec<_> = st.iter().skip_while(|(n, _)| n != "goal-babbling").collect();
+    assert!(after.iter().all(|(_, s)| s == "ran"), "{st:?}");
 }

@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{babble, root, run_json, statuses, table_hashes};
+use common::{babble, root, run_json, stage, status, statuses, table_hashes};
 
 const PAPER: &str = "pipelines/paper.toml";
 
@@ -13,17 +13,17 @@ fn runs_are_bit_identical_across_thread_counts_and_the_second_run_is_cached() {
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
     let ra = run_json(PAPER, &a, &["--threads", "1"]);
     let rb = run_json(PAPER, &b, &["--threads", "2"]);
-    assert_eq!(ra["stages"][0]["key"], rb["stages"][0]["key"]);
+    assert_eq!(stage(&ra, "goal-space")["key"], stage(&rb, "goal-space")["key"]);
     assert!(statuses(&ra).iter().all(|(_, s)| s == "ran"));
     let (ha, hb) = (table_hashes(&a), table_hashes(&b));
-    assert_eq!(ha.len(), 23, "{ha:?}");
+    assert_eq!(ha.len(), 24, "{ha:?}");
     assert_eq!(ha, hb, "tables differ between --threads 1 and --threads 2");
 
     let again = run_json(PAPER, &a, &[]);
     assert!(statuses(&again).iter().all(|(_, s)| s == "cached"), "{:?}", statuses(&again));
     assert_eq!(table_hashes(&a), ha);
 
-    let goals = ra["stages"][0]["summary"]["goals_xc"].as_u64().unwrap();
+    let goals = stage(&ra, "goal-space")["summary"]["goals_xc"].as_u64().unwrap();
     println!("|X_C| = {goals} (paper: 179)");
     assert!((120..=260).contains(&goals), "|X_C| = {goals}");
 }
@@ -35,13 +35,15 @@ fn a_changed_parameter_reruns_and_changes_the_tables() {
     run_json(PAPER, &out, &[]);
     let before = table_hashes(&out);
     let r = run_json(PAPER, &out, &["--set", "goal-space.n_postures=500"]);
-    // The goal space changed, so everything downstream of it reruns too.
-    assert!(statuses(&r).iter().all(|(_, s)| s == "ran"), "{:?}", statuses(&r));
+    // The goal space changed, so everything downstream of it reruns too (the
+    // repeatability test reads nothing and stays).
+    let st = statuses(&r);
+    assert!(st.iter().all(|(n, s)| s == if n == "repeatability" { "cached" } else { "ran" }), "{st:?}");
     assert_ne!(table_hashes(&out), before);
-    assert_eq!(r["stages"][0]["summary"]["postures"], 500);
+    assert_eq!(stage(&r, "goal-space")["summary"]["postures"], 500);
     // Back to the file's value: recomputed (the store holds the 500 run), same bytes as the first time.
     let r = run_json(PAPER, &out, &[]);
-    assert_eq!(statuses(&r)[0].1, "ran");
+    assert_eq!(status(&r, "goal-space"), "ran");
     assert_eq!(table_hashes(&out), before);
 }
 
@@ -58,7 +60,7 @@ fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["key"] = serde_json::json!("written-by-babble-0.0.1");
     std::fs::write(&record, serde_json::to_string(&v).unwrap()).unwrap();
-    assert_eq!(statuses(&run_json(PAPER, &out, &[]))[0].1, "ran");
+    assert_eq!(status(&run_json(PAPER, &out, &[]), "goal-space"), "ran");
 
     // A table changed behind the runner's back.
     let goals = out.join("goal-space/goals.parquet");
@@ -66,7 +68,7 @@ fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     let mid = bytes.len() / 2;
     bytes[mid] ^= 0xff;
     std::fs::write(&goals, bytes).unwrap();
-    assert_eq!(statuses(&run_json(PAPER, &out, &[]))[0].1, "ran");
+    assert_eq!(status(&run_json(PAPER, &out, &[]), "goal-space"), "ran");
     assert_eq!(table_hashes(&out), hashes);
 }
 
@@ -80,8 +82,9 @@ fn only_and_from_rerun_from_stored_tables() {
     assert_eq!(statuses(&r), vec![("goal-space".into(), "ran".into())]);
     assert_eq!(table_hashes(&out), hashes, "a forced rerun must reproduce the tables");
     let r = run_json(PAPER, &out, &["--from", "goal-space"]);
-    assert!(statuses(&r).iter().all(|(_, s)| s == "ran"));
-    assert_eq!(r["stages"][0]["key"], first["stages"][0]["key"]);
+    let st = statuses(&r);
+    assert!(st.iter().all(|(n, s)| s == if n == "repeatability" { "kept" } else { "ran" }), "{st:?}");
+    assert_eq!(stage(&r, "goal-space")["key"], stage(&first, "goal-space")["key"]);
     assert_eq!(table_hashes(&out), hashes);
 }
 
@@ -110,7 +113,7 @@ fn stage_seeds_do_not_depend_on_other_stages() {
     let dir = tempfile::tempdir().unwrap();
     let a = run_json(PAPER, &dir.path().join("a"), &["--set", "goal-space.n_postures=200", "--set", "seed=1"]);
     let b = run_json(PAPER, &dir.path().join("b"), &["--set", "goal-space.n_postures=200", "--set", "seed=2"]);
-    assert_ne!(a["stages"][0]["key"], b["stages"][0]["key"]);
+    assert_ne!(stage(&a, "goal-space")["key"], stage(&b, "goal-space")["key"]);
     let c = run_json(
         PAPER,
         &dir.path().join("c"),
@@ -125,9 +128,9 @@ fn stage_seeds_do_not_depend_on_other_stages() {
         table_hashes(&dir.path().join(run)).into_iter().filter(|(k, _)| k.starts_with("goal-space")).collect::<Vec<_>>()
     };
     assert_eq!(goal_space("c"), goal_space("d"));
-    assert_eq!(c["stages"][0]["key"], d["stages"][0]["key"]);
+    assert_eq!(stage(&c, "goal-space")["key"], stage(&d, "goal-space")["key"]);
     // …while the stages without a pinned seed follow the pipeline seed.
-    assert_ne!(c["stages"][1]["key"], d["stages"][1]["key"]);
+    assert_ne!(stage(&c, "goal-babbling")["key"], stage(&d, "goal-babbling")["key"]);
 }
 
 #[test]

@@ -7,7 +7,7 @@ mod common;
 
 use std::path::Path;
 
-use common::{babble, copy_dir, run_json, statuses, table_hashes};
+use common::{babble, copy_dir, run_json, stage, status, statuses, table_hashes};
 use rand::{RngExt, SeedableRng};
 
 /// The paper pipeline at a tenth of its size: every live stage, a few seconds.
@@ -70,7 +70,7 @@ fn replay_resume_and_their_errors() {
     // 2. In place, from goal babbling on: the recording is answered from and left as it is.
     let log_before = std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap();
     let report = run(&replayed, &["--arm", "replay", "--from", "goal-babbling"]);
-    assert_eq!(statuses(&report)[1], ("goal-babbling".to_string(), "ran".to_string()));
+    assert_eq!(status(&report, "goal-babbling"), "ran");
     assert_eq!(table_hashes(&replayed), reference);
     assert_eq!(std::fs::read(replayed.join("goal-babbling/arm.mcap")).unwrap(), log_before);
 
@@ -101,10 +101,9 @@ fn replay_resume_and_their_errors() {
     // An empty segment a crash left behind is skipped (and reused).
     std::fs::write(dropped.join("goal-babbling/arm.1.mcap"), b"").unwrap();
     let report = run(&dropped, &["--resume"]);
-    let st = statuses(&report);
-    assert_eq!(st[0].1, "cached");
-    assert_eq!(st[1].1, "ran");
-    let notes = report["stages"][1]["notes"].to_string();
+    assert_eq!(status(&report, "goal-space"), "cached");
+    assert_eq!(status(&report, "goal-babbling"), "ran");
+    let notes = stage(&report, "goal-babbling")["notes"].to_string();
     assert!(notes.contains(&format!("resumed arm: {cut_at} answered commands")), "{notes}");
     assert!(dropped.join("goal-babbling/arm.1.mcap").exists(), "a new segment");
     assert_eq!(table_hashes(&dropped), reference, "resumed after a dropped connection");
@@ -127,7 +126,7 @@ fn replay_resume_and_their_errors() {
             std::fs::remove_file(crashed.join(stage).join("stage.json")).unwrap();
         }
         let report = run(&crashed, &["--resume"]);
-        let notes = report["stages"][1]["notes"].to_string();
+        let notes = stage(&report, "goal-babbling")["notes"].to_string();
         assert!(notes.contains("the file is incomplete") && notes.contains("recovered"), "{notes}");
         assert_eq!(table_hashes(&crashed), reference, "resumed after a crash at byte {keep} of {len}");
     }

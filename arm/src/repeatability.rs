@@ -18,9 +18,25 @@ pub struct Repeatability {
     pub d: f64,
     /// Per posture: mean distance to its mean position (m).
     pub per_posture: Vec<f64>,
+    /// Every reach, in the order commanded.
+    pub reaches: Vec<Reach>,
     /// Commands sent, via-points included, and the robot time they took (s).
     pub commands: u64,
     pub robot_time: f64,
+}
+
+/// One commanded posture and where the marker settled.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Reach {
+    pub posture: usize,
+    /// The round, 0..R.
+    pub repeat: usize,
+    pub q_target: Vec<f64>,
+    /// Measured pressures at the end of the reach.
+    pub q: Vec<f64>,
+    pub x: [f64; 3],
+    /// Robot time at the end of the reach (s).
+    pub t: f64,
 }
 
 pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Result<Repeatability, ArmError> {
@@ -33,7 +49,8 @@ pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Res
     let mut t0 = None;
     let mut t1 = 0.0;
     let mut order: Vec<usize> = (0..postures).collect();
-    for _ in 0..repeats {
+    let mut reaches = Vec::with_capacity(postures * repeats);
+    for repeat in 0..repeats {
         shuffle(&mut order, &mut rng);
         for &p in &order {
             let target = &targets[p];
@@ -43,6 +60,14 @@ pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Res
             let last = &steps[steps.len() - 1].observation;
             t1 = last.t;
             reached[p].push(last.x);
+            reaches.push(Reach {
+                posture: p,
+                repeat,
+                q_target: target.clone(),
+                q: last.q.clone(),
+                x: last.x,
+                t: last.t,
+            });
         }
     }
     let per_posture: Vec<f64> = reached.iter().map(|xs| mean_distance_to_mean(xs)).collect();
@@ -52,6 +77,7 @@ pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Res
         repeats,
         d,
         per_posture,
+        reaches,
         commands: arm.stats().commands - start_commands,
         robot_time: t1 - t0.unwrap_or(t1),
     })

@@ -4,6 +4,7 @@
 use babble_stage::StageKind;
 
 pub const KINDS: &[StageKind] = &[
+    babble_repeatability::KIND,
     babble_goal_space::KIND,
     babble_goal_babbling::KIND,
     babble_outlier_cut::KIND,

@@ -33,6 +33,19 @@ pub fn run_json(pipeline: &str, out: &Path, extra: &[&str]) -> serde_json::Value
     serde_json::from_str(&o.stdout).unwrap_or_else(|e| panic!("not JSON ({e}): {}", o.stdout))
 }
 
+/// The outcome of instance `name` in a run report.
+pub fn stage<'a>(report: &'a serde_json::Value, name: &str) -> &'a serde_json::Value {
+    report["stages"]
+        .as_array()
+        .and_then(|s| s.iter().find(|s| s["stage"] == name))
+        .unwrap_or_else(|| panic!("no stage `{name}` in {report}"))
+}
+
+/// The status of instance `name` in a run report.
+pub fn status(report: &serde_json::Value, name: &str) -> String {
+    stage(report, name)["status"].as_str().unwrap().to_string()
+}
+
 pub fn statuses(report: &serde_json::Value) -> Vec<(String, String)> {
     report["stages"]
         .as_array()

@@ -1,8 +1,7 @@
 //! `babble report RUN_DIR`: the reproduction table — the paper's value beside this
 //! run's for every headline number — per-goal results, and the figures, as Markdown
-//! and as JSON. Everything comes from the run's stage records and tables, except
-//! the repeatability D of a simulated arm, which is measured by the paper's protocol
-//! on the arm the run names (the run itself does not measure it).
+//! and as JSON. Everything comes from the run's stage records and tables; the
+//! repeatability D is the `repeatability` stage's, measured on the run's own arm.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -64,17 +63,6 @@ fn cm(v: Option<f64>) -> String {
     v.map_or("—".into(), |m| format!("{:.2} cm", m * 100.0))
 }
 
-/// Measure D on a simulated arm by the paper's protocol (20 postures × 20 repeats).
-fn repeatability(arm: &str) -> Option<f64> {
-    let (plant, preset) = arm.split_once(':')?;
-    if plant != "sim" {
-        return None;
-    }
-    let plant = babble_arm::open_plant(plant, preset, 1).ok()?;
-    let mut arm = babble_arm::Arm::new(plant, babble_arm::SafetyConfig::default());
-    babble_arm::repeatability::measure(&mut arm, 20, 20, 1).ok().map(|r| r.d)
-}
-
 /// The report of the run in `run`, each stage record read from the instance `instances`
 /// names for its kind (the canonical one, named after the kind, when it names none).
 pub fn build(
@@ -94,11 +82,20 @@ pub fn build(
     let mut row = |q: &str, paper: &str, run: String, note: &str| {
         rows.push(Row { quantity: q.into(), paper: paper.into(), run, note: note.into() })
     };
+    let rep = read("repeatability");
     row(
-        "repeatability D (20 postures × 20 repeats)",
+        &format!(
+            "repeatability D ({} postures × {} repeats)",
+            rep["config"]["postures"].as_u64().unwrap_or(20),
+            rep["config"]["repeats"].as_u64().unwrap_or(20)
+        ),
         "1.2 cm",
-        cm(repeatability(&arm)),
-        "measured on the run's simulated arm by the paper's protocol; not measured for other arms",
+        cm(rep["summary"]["d_m"].as_f64()),
+        if rep.is_null() {
+            "not measured in this run: add a `[stages.repeatability]` to its pipeline"
+        } else {
+            "measured on the run's arm by stage `repeatability` (paper §III protocol)"
+        },
     );
     row("random postures for X_E", "2000", gs["config"]["n_postures"].to_string(), "");
     row("|X_C| (3 cm grid inside X_E)", "179", gs["summary"]["goals_xc"].to_string(), "");
