@@ -22,6 +22,9 @@ enum Command {
     Report(commands::figures::ReportArgs),
     /// Show a Parquet table: schema with units, row count, provenance, first rows.
     Inspect(commands::inspect::InspectArgs),
+    /// Run a pipeline over many seeds and settings in parallel (or in shards), then the
+    /// paper's claims with confidence intervals: study.parquet, study.md, figures.
+    Study(commands::study::StudyArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
     Arm(commands::arm::ArmArgs),
     /// Run the CMA-ES engine on a pycma test function (benchmark entry), printing JSON.
@@ -52,6 +55,7 @@ fn main() {
     }
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
+        Command::Study(args) => commands::study::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
         Command::Figures(args) => commands::figures::run(args),
         Command::Report(args) => commands::figures::report(args),

@@ -7,3 +7,4 @@ pub mod inspect;
 pub mod log;
 pub mod run;
 pub mod sim_arm;
+pub mod study;

@@ -29,6 +29,10 @@ pub struct RunArgs {
     /// arm, appending a new log segment. Finished stages are kept as they are.
     #[arg(long, conflicts_with_all = ["from", "only"])]
     resume: bool,
+    /// With --from/--only: keep a stage whose stored result has the same cache key
+    /// (configuration, inputs, seed, arm, code) instead of forcing it to rerun.
+    #[arg(long)]
+    reuse_matching: bool,
     /// Start from a stored run or dataset: its tables, records and logs are copied into
     /// OUT (nothing already in OUT is overwritten), so e.g. `--data datasets/sim-paper-small
     /// --from gmm-fit` reruns the analysis on shipped data without any live stage.
@@ -73,6 +77,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         quiet: args.quiet || args.json,
         replay,
         resume: args.resume,
+        reuse_matching: args.reuse_matching,
     };
     let report = babble_runner::run(&pipeline, &options)?;
     if args.json {

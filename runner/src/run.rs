@@ -30,6 +30,10 @@ pub struct RunOptions {
     /// Continue interrupted live stages: replay what their logs recorded, then go on
     /// on the arm, recording a new log segment.
     pub resume: bool,
+    /// With `from`/`only`: keep a rerun instance whose stored result has the same cache
+    /// key (configuration, inputs, seed, arm, code) instead of forcing it, so a study
+    /// that reruns the analysis of stored data does not redo finished runs.
+    pub reuse_matching: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -170,7 +174,8 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     for instance in &pipeline.instances {
         let name = instance.name.as_str();
         if rerun.contains(&name) {
-            let mode = if options.from.is_some() || options.only.is_some() { Mode::Force } else { Mode::Auto };
+            let forced = (options.from.is_some() || options.only.is_some()) && !options.reuse_matching;
+            let mode = if forced { Mode::Force } else { Mode::Auto };
             outcomes.push(run_stage(pipeline, instance, &store, mode, options)?);
         } else if options.from.is_some()
             && let Some(record) = store.intact(name, &instance.stage.outputs())

@@ -11,6 +11,7 @@ pub enum ColumnType {
     F64,
     U32,
     I64,
+    U64,
     Bool,
     Utf8,
     /// One pressure per muscle, in muscle order (`muscle_1` first).
@@ -37,6 +38,7 @@ impl ColumnType {
             ColumnType::F64 => DataType::Float64,
             ColumnType::U32 => DataType::UInt32,
             ColumnType::I64 => DataType::Int64,
+            ColumnType::U64 => DataType::UInt64,
             ColumnType::Bool => DataType::Boolean,
             ColumnType::Utf8 => DataType::Utf8,
             ColumnType::Posture | ColumnType::Jacobian | ColumnType::Matrix => DataType::FixedSizeList(
@@ -51,6 +53,7 @@ impl ColumnType {
             ColumnType::F64 => "Float64",
             ColumnType::U32 => "UInt32",
             ColumnType::I64 => "Int64",
+            ColumnType::U64 => "UInt64",
             ColumnType::Bool => "Boolean",
             ColumnType::Utf8 => "Utf8",
             ColumnType::Posture => "FixedSizeList<Float64, n_muscles>",

@@ -35,6 +35,8 @@ pub enum SchemaError {
     OutOfRange { file: String, column: &'static str, row: usize, value: f64, lo: f64, hi: f64 },
     #[error("{file}: column `{column}` has nulls (row {row}); babble tables have none")]
     Null { file: String, column: &'static str, row: usize },
+    #[error("{file}: column `{column}`: {message}")]
+    BadColumn { file: String, column: String, message: String },
     #[error("{file}: provenance metadata `{key}` is malformed: {message}")]
     BadMetadata { file: String, key: &'static str, message: String },
 }

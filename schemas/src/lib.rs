@@ -25,13 +25,16 @@ pub mod inspect;
 pub mod outlier_cut;
 mod parquet_io;
 pub mod provenance;
+pub mod repeatability;
+pub mod study;
 mod table;
 pub mod typed;
 
 pub use column::{Column, ColumnType, TableSchema};
 pub use error::SchemaError;
 pub use parquet_io::{
-    file_hash, read_matrix, read_provenance, read_table, temp_suffix, write_atomic, write_json_atomic, write_table,
+    OpenColumns, file_hash, read_matrix, read_open_table, read_provenance, read_table, temp_suffix, write_atomic,
+    write_json_atomic, write_open_table, write_table,
 };
 pub use provenance::{BABBLE_VERSION, Origin, Provenance, canonical_json, sha256_hex};
 pub use table::{Table, Values};
@@ -39,8 +42,9 @@ pub use typed::{Cell, Col, Rows};
 
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {
-    goal_space::TABLES
+    repeatability::TABLES
         .iter()
+        .chain(goal_space::TABLES.iter())
         .chain(goal_babbling::TABLES.iter())
         .chain(outlier_cut::TABLES.iter())
         .chain(cma_babbling::TABLES.iter())
@@ -48,6 +52,7 @@ pub fn all_tables() -> Vec<&'static TableSchema> {
         .chain(gmm::TABLE_TABLES.iter())
         .chain(figures::TABLES.iter())
         .chain(ingest::TABLES.iter())
+        .chain(study::TABLES.iter())
         .copied()
         .collect()
 }

@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use arrow_array::{
     Array, ArrayRef, BooleanArray, FixedSizeListArray, Float64Array, Int64Array, RecordBatch, StringArray, UInt32Array,
+    UInt64Array,
 };
 use arrow_schema::{DataType, Field, Schema};
 use parquet::arrow::ArrowWriter;
@@ -40,6 +41,7 @@ fn to_arrays(table: &Table) -> Vec<ArrayRef> {
                 Values::F64(x) => Arc::new(Float64Array::from(x.clone())),
                 Values::U32(x) => Arc::new(UInt32Array::from(x.clone())),
                 Values::I64(x) => Arc::new(Int64Array::from(x.clone())),
+                Values::U64(x) => Arc::new(UInt64Array::from(x.clone())),
                 Values::Bool(x) => Arc::new(BooleanArray::from(x.clone())),
                 Values::Utf8(x) => Arc::new(StringArray::from(x.clone())),
                 Values::Posture(x) => list(x, table.width),
@@ -64,10 +66,49 @@ fn list(values: &[f64], len: usize) -> ArrayRef {
 /// reader (or the cache) never sees a partial table, and a failed write leaves the
 /// previous file as it was. Returns the SHA-256 of the written file.
 pub fn write_table(path: &Path, table: &Table, provenance: &Provenance) -> Result<String, SchemaError> {
+    write_open_table(path, table, &OpenColumns::default(), provenance)
+}
+
+/// [`write_table`] of a table whose contract is open: the contract's columns, with
+/// `extra.varied` (Utf8, one per study setting) inserted after the first
+/// `extra.after` columns and `extra.scalars` (nullable Float64) appended.
+pub fn write_open_table(
+    path: &Path,
+    table: &Table,
+    extra: &OpenColumns,
+    provenance: &Provenance,
+) -> Result<String, SchemaError> {
     let io = |action: &'static str| move |source| SchemaError::Io { file: shown(path), action, source };
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(io("create its directory"))?;
-    let batch = RecordBatch::try_new(arrow_schema(table), to_arrays(table))
+    let mut fields: Vec<Field> = arrow_schema(table).fields().iter().map(|f| f.as_ref().clone()).collect();
+    let mut arrays = to_arrays(table);
+    let rows = table.rows();
+    let at = extra.after.min(fields.len());
+    for (i, (name, values)) in extra.varied.iter().enumerate() {
+        if values.len() != rows {
+            return Err(SchemaError::BadColumn { file: shown(path), column: name.clone(), message: "ragged".into() });
+        }
+        fields.insert(at + i, Field::new(name, DataType::Utf8, false));
+        arrays.insert(at + i, Arc::new(StringArray::from(values.clone())));
+    }
+    for (name, values) in &extra.scalars {
+        if values.len() != rows {
+            return Err(SchemaError::BadColumn { file: shown(path), column: name.clone(), message: "ragged".into() });
+        }
+        fields.push(Field::new(name, DataType::Float64, true));
+        arrays.push(Arc::new(Float64Array::from(values.clone())));
+    }
+    let mut names: Vec<&str> = fields.iter().map(|f| f.name().as_str()).collect();
+    names.sort_unstable();
+    if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+        return Err(SchemaError::BadColumn {
+            file: shown(path),
+            column: w[0].to_string(),
+            message: "named twice (a varied key and a summary scalar share the name)".into(),
+        });
+    }
+    let batch = RecordBatch::try_new(Arc::new(Schema::new(fields)), arrays)
         .map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
     let props = WriterProperties::builder()
         .set_compression(Compression::ZSTD(ZstdLevel::try_new(3).expect("valid level")))
@@ -83,6 +124,17 @@ pub fn write_table(path: &Path, table: &Table, provenance: &Provenance) -> Resul
     }
     write_atomic(path, &bytes)?;
     Ok(sha256_hex(&bytes))
+}
+
+/// The columns an open contract (a study's tables) holds beyond its fixed ones.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct OpenColumns {
+    /// How many of the contract's columns come before `varied`.
+    pub after: usize,
+    /// Utf8 columns, no nulls: one per varied setting, named by its key.
+    pub varied: Vec<(String, Vec<String>)>,
+    /// Float64 columns, null where a row has no value.
+    pub scalars: Vec<(String, Vec<Option<f64>>)>,
 }
 
 /// Write `bytes` to `path` atomically: into a hidden temporary file beside it, synced,
@@ -159,6 +211,26 @@ fn open(path: &Path) -> Result<Opened, SchemaError> {
 /// Read a table of kind `schema`, validating kind, columns, types, nulls,
 /// finiteness and ranges. Every error names the file and the column.
 pub fn read_table(path: &Path, schema: &'static TableSchema) -> Result<(Table, Provenance), SchemaError> {
+    let (table, _, provenance) = read_columns(path, schema, None)?;
+    Ok((table, provenance))
+}
+
+/// Read a table of an open contract (see [`write_open_table`]): the contract's
+/// columns validated as [`read_table`] does; every other column must be a non-null
+/// Utf8 column (a varied setting) or a Float64 column (a scalar, nulls allowed, finite).
+pub fn read_open_table(
+    path: &Path,
+    schema: &'static TableSchema,
+    after: usize,
+) -> Result<(Table, OpenColumns, Provenance), SchemaError> {
+    read_columns(path, schema, Some(after))
+}
+
+fn read_columns(
+    path: &Path,
+    schema: &'static TableSchema,
+    open_after: Option<usize>,
+) -> Result<(Table, OpenColumns, Provenance), SchemaError> {
     let file = shown(path);
     let (builder, provenance, _) = open(path)?;
     if provenance.table != schema.name || provenance.kind != schema.kind {
@@ -192,8 +264,29 @@ pub fn read_table(path: &Path, schema: &'static TableSchema) -> Result<(Table, P
             });
         }
     }
-    if let Some(extra) = arrow.fields().iter().find(|f| schema.column(f.name()).is_none()) {
+    let extras: Vec<Field> =
+        arrow.fields().iter().filter(|f| schema.column(f.name()).is_none()).map(|f| f.as_ref().clone()).collect();
+    if let Some(extra) = extras.first()
+        && open_after.is_none()
+    {
         return Err(SchemaError::UnexpectedColumn { file, table: schema.name, column: extra.name().clone() });
+    }
+    for f in &extras {
+        if !matches!(f.data_type(), DataType::Utf8 | DataType::Float64) {
+            return Err(SchemaError::UnexpectedColumn {
+                file,
+                table: schema.name,
+                column: format!("{} ({}; a study column is Utf8 or Float64)", f.name(), f.data_type()),
+            });
+        }
+    }
+    let mut extra = OpenColumns { after: open_after.unwrap_or(0), ..Default::default() };
+    for f in &extras {
+        if f.data_type() == &DataType::Utf8 {
+            extra.varied.push((f.name().clone(), Vec::new()));
+        } else {
+            extra.scalars.push((f.name().clone(), Vec::new()));
+        }
     }
     let reader = builder.build().map_err(|e| SchemaError::Parquet { file: file.clone(), message: e.to_string() })?;
     let mut acc: Vec<Values> = schema
@@ -203,6 +296,7 @@ pub fn read_table(path: &Path, schema: &'static TableSchema) -> Result<(Table, P
             ColumnType::F64 => Values::F64(Vec::new()),
             ColumnType::U32 => Values::U32(Vec::new()),
             ColumnType::I64 => Values::I64(Vec::new()),
+            ColumnType::U64 => Values::U64(Vec::new()),
             ColumnType::Bool => Values::Bool(Vec::new()),
             ColumnType::Utf8 => Values::Utf8(Vec::new()),
             ColumnType::Posture => Values::Posture(Vec::new()),
@@ -228,11 +322,39 @@ pub fn read_table(path: &Path, schema: &'static TableSchema) -> Result<(Table, P
             }
             append(&mut acc[i], array.as_ref());
         }
+        for (name, values) in &mut extra.varied {
+            let array = batch.column_by_name(name).expect("listed above");
+            if array.null_count() > 0 {
+                let row = (0..array.len()).find(|r| array.is_null(*r)).unwrap_or(0);
+                return Err(SchemaError::BadColumn {
+                    file: file.clone(),
+                    column: name.clone(),
+                    message: format!("null at row {}; a varied setting has a value in every row", seen + row),
+                });
+            }
+            let s = array.as_any().downcast_ref::<StringArray>().expect("type checked");
+            values.extend((0..s.len()).map(|i| s.value(i).to_string()));
+        }
+        for (name, values) in &mut extra.scalars {
+            let array = batch.column_by_name(name).expect("listed above");
+            let f = array.as_any().downcast_ref::<Float64Array>().expect("type checked");
+            for i in 0..f.len() {
+                let v = (!f.is_null(i)).then(|| f.value(i));
+                if v.is_some_and(|v| !v.is_finite()) {
+                    return Err(SchemaError::BadColumn {
+                        file: file.clone(),
+                        column: name.clone(),
+                        message: format!("NaN or infinity at row {} (an absent value is null)", seen + i),
+                    });
+                }
+                values.push(v);
+            }
+        }
         seen += batch.num_rows();
     }
     let columns = schema.columns.iter().map(|c| c.name).zip(acc).collect();
     let table = Table::build(schema, width, columns, &file)?;
-    Ok((table, provenance))
+    Ok((table, extra, provenance))
 }
 
 fn append(acc: &mut Values, array: &dyn Array) {
@@ -241,6 +363,7 @@ fn append(acc: &mut Values, array: &dyn Array) {
         Values::F64(v) => v.extend_from_slice(any.downcast_ref::<Float64Array>().expect("type checked").values()),
         Values::U32(v) => v.extend_from_slice(any.downcast_ref::<UInt32Array>().expect("type checked").values()),
         Values::I64(v) => v.extend_from_slice(any.downcast_ref::<Int64Array>().expect("type checked").values()),
+        Values::U64(v) => v.extend_from_slice(any.downcast_ref::<UInt64Array>().expect("type checked").values()),
         Values::Bool(v) => v.extend(any.downcast_ref::<BooleanArray>().expect("type checked").values().iter()),
         Values::Utf8(v) => {
             let s = any.downcast_ref::<StringArray>().expect("type checked");

@@ -9,6 +9,7 @@ pub enum Values {
     F64(Vec<f64>),
     U32(Vec<u32>),
     I64(Vec<i64>),
+    U64(Vec<u64>),
     Bool(Vec<bool>),
     Utf8(Vec<String>),
     /// Row-major: row r is `values[r*width..(r+1)*width]`.
@@ -25,6 +26,7 @@ impl Values {
             Values::F64(_) => ColumnType::F64,
             Values::U32(_) => ColumnType::U32,
             Values::I64(_) => ColumnType::I64,
+            Values::U64(_) => ColumnType::U64,
             Values::Bool(_) => ColumnType::Bool,
             Values::Utf8(_) => ColumnType::Utf8,
             Values::Posture(_) => ColumnType::Posture,
@@ -38,6 +40,7 @@ impl Values {
             Values::F64(v) => v.len(),
             Values::U32(v) => v.len(),
             Values::I64(v) => v.len(),
+            Values::U64(v) => v.len(),
             Values::Bool(v) => v.len(),
             Values::Utf8(v) => v.len(),
             Values::Posture(v) => v.len() / width.max(1),

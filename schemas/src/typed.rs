@@ -106,6 +106,7 @@ macro_rules! scalar {
 scalar!(F64, F64, f64, "A `Float64` column.");
 scalar!(U32, U32, u32, "A `UInt32` column.");
 scalar!(I64, I64, i64, "An `Int64` column.");
+scalar!(U64, U64, u64, "A `UInt64` column.");
 scalar!(Bool, Bool, bool, "A `Boolean` column.");
 scalar!(Utf8, Utf8, String, "A `Utf8` column.");
 
@@ -212,7 +213,7 @@ macro_rules! columns {
         #[doc = concat!("Typed columns of [`", stringify!($schema), "`].")]
         pub mod $module {
             #[allow(unused_imports)]
-            use $crate::typed::{Bool, Col, F64, I64, Jacobian, Matrix, Posture, U32, Utf8, col};
+            use $crate::typed::{Bool, Col, F64, I64, Jacobian, Matrix, Posture, U32, U64, Utf8, col};
             $(
                 #[doc = concat!("Column `", $name, "`.")]
                 pub const $handle: Col<$kind> = col(&super::$schema, $name);

@@ -8,7 +8,7 @@ mod babbling;
 mod cma;
 mod gmm;
 mod goal_space;
-mod render;
+pub mod render;
 pub mod report;
 mod skeleton;
 mod stage;

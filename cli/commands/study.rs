@@ -1,0 +1,161 @@
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use babble_study::{Exec, Request, Shard, parse_seeds, parse_vary};
+use clap::Args;
+
+#[derive(Args)]
+pub struct StudyArgs {
+    /// Pipeline file, e.g. pipelines/paper.toml (not needed with --collect).
+    #[arg(required_unless_present = "collect")]
+    pipeline: Option<PathBuf>,
+    /// Study directory: runs in OUT/runs/<variant>/<seed>/, tables and report in OUT.
+    #[arg(long, default_value = "runs/study")]
+    out: PathBuf,
+    /// Seeds: A..B (inclusive), a list 1,2,5, or both (1..4,9). Default: the pipeline's seed.
+    #[arg(long)]
+    seeds: Option<String>,
+    /// Vary a setting over values: KEY=V1,V2,… (keys as for --set). Repeatable: the
+    /// study runs every combination.
+    #[arg(long = "vary", value_name = "KEY=V1,V2")]
+    vary: Vec<String>,
+    /// A fixed override for every run: KEY=VALUE, as `babble run --set`. Repeatable.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Start every run from a stored run or dataset (see `babble run --data`).
+    #[arg(long, value_name = "DIR")]
+    data: Option<PathBuf>,
+    /// Rerun STAGE and what is downstream of it in every run; the rest as stored.
+    #[arg(long, value_name = "STAGE", conflicts_with = "only")]
+    from: Option<String>,
+    /// Rerun only STAGE in every run, from stored tables.
+    #[arg(long, value_name = "STAGE")]
+    only: Option<String>,
+    /// Runs at a time (default: the machine's cores). Tables do not depend on it.
+    #[arg(long)]
+    jobs: Option<usize>,
+    /// Run only the K-th of N slices of the study (K = 1..N), e.g. from a Slurm array
+    /// job; then `babble study --collect OUT` once all have finished.
+    #[arg(long, value_name = "K/N")]
+    shard: Option<String>,
+    /// Build the tables, report and figures from the runs present in DIR (naming missing ones).
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["seeds", "vary", "sets", "data", "from", "only", "shard"])]
+    collect: Option<PathBuf>,
+    /// No progress bar, no summary lines.
+    #[arg(long, short)]
+    quiet: bool,
+    /// Print the study report as JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: StudyArgs) -> Result<()> {
+    let started = std::time::Instant::now();
+    if let Some(dir) = &args.collect {
+        let report = babble_study::collect(dir)?;
+        return print(&report, &[], &args, dir, started);
+    }
+    let pipeline = args.pipeline.clone().expect("clap requires it without --collect");
+    let request = Request {
+        pipeline,
+        seeds: args.seeds.as_deref().map(parse_seeds).transpose()?,
+        vary: args.vary.iter().map(|v| parse_vary(v)).collect::<Result<_, _>>()?,
+        sets: args.sets.clone(),
+        data: args.data.clone(),
+        from: args.from.clone(),
+        only: args.only.clone(),
+    };
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let jobs = args.jobs.unwrap_or(cores);
+    if jobs == 0 {
+        bail!("--jobs 0: give at least 1");
+    }
+    let exec = Exec {
+        babble: std::env::current_exe().context("finding the babble executable to start runs with")?,
+        jobs,
+        threads: (cores / jobs).max(1),
+        quiet: args.quiet || args.json,
+    };
+    let outcome = babble_study::run(&request, &args.out, shard, &exec)?;
+    for n in &outcome.notes {
+        eprintln!("study: {n}");
+    }
+    let failed: Vec<String> = outcome
+        .runs
+        .iter()
+        .filter(|r| r.status == "failed")
+        .map(|r| format!("{}/{}: {}", r.variant, r.seed, r.error))
+        .collect();
+    match &outcome.report {
+        Some(report) => print(report, &outcome.runs, &args, &args.out, started)?,
+        None if !args.quiet => {
+            let ran = outcome.runs.iter().filter(|r| r.status == "ran").count();
+            let cached = outcome.runs.iter().filter(|r| r.status == "cached").count();
+            println!(
+                "shard {}: {} runs ({ran} ran, {cached} cached, {} failed); collect with `babble study --collect {}`",
+                args.shard.as_deref().unwrap_or_default(),
+                outcome.runs.len(),
+                failed.len(),
+                args.out.display()
+            );
+        }
+        None => {}
+    }
+    if !failed.is_empty() {
+        bail!(
+            "{} of {} runs failed (rerun the study to retry them):\n  {}",
+            failed.len(),
+            outcome.runs.len(),
+            failed.join("\n  ")
+        );
+    }
+    Ok(())
+}
+
+fn print(
+    report: &babble_study::StudyReport,
+    runs: &[babble_study::RunOutcome],
+    args: &StudyArgs,
+    dir: &std::path::Path,
+    started: std::time::Instant,
+) -> Result<()> {
+    if args.json {
+        let value = serde_json::json!({
+            "report": report,
+            "runs": runs,
+            "wall_seconds": started.elapsed().as_secs_f64(),
+            "peak_rss_bytes": peak_rss_bytes(),
+        });
+        println!("{}", serde_json::to_string_pretty(&value)?);
+        return Ok(());
+    }
+    if args.quiet {
+        return Ok(());
+    }
+    let ran = runs.iter().filter(|r| r.status == "ran").count();
+    let cached = runs.iter().filter(|r| r.status == "cached").count();
+    if !runs.is_empty() {
+        println!("study: {} runs ({ran} ran, {cached} cached) in {:.1} s", runs.len(), started.elapsed().as_secs_f64());
+    }
+    for m in &report.missing {
+        println!("missing  {m}");
+    }
+    for v in &report.variants {
+        let holds: Vec<String> =
+            v.claims.iter().filter(|c| c.of > 0).map(|c| format!("{}={}/{}", c.id, c.holds, c.of)).collect();
+        println!("{:<24} n={:<3} {}", v.variant, v.runs, holds.join("  "));
+    }
+    for f in ["study.md", "study.json", "study.parquet", "study_goals.parquet"] {
+        println!("{}", dir.join(f).display());
+    }
+    Ok(())
+}
+
+/// The study process's own peak resident memory (Linux: VmHWM), not its runs'.
+fn peak_rss_bytes() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}

@@ -1,0 +1,241 @@
+//! The paper's claims as predicates over one run, each with the paper's wording and
+//! where it stands, and the headline numbers a study shows the spread of. One place,
+//! so a claim is stated once and every study report and test reads the same one.
+//!
+//! A predicate returns None when the run cannot say (its pipeline lacks the stage, or
+//! a `--only` rerun left that stage behind its inputs): such runs are not counted.
+
+use crate::collect::RunFacts;
+
+pub struct Claim {
+    pub id: &'static str,
+    /// Where the paper says it.
+    pub section: &'static str,
+    /// The paper's words.
+    pub wording: &'static str,
+    /// What is tested on a run, in words.
+    pub test: &'static str,
+    pub holds: fn(&RunFacts) -> Option<bool>,
+}
+
+pub const CLAIMS: &[Claim] = &[
+    Claim {
+        id: "xs_share",
+        section: "§IV-B",
+        wording: "the number of goals has been reduced from 179 in X_C to 94 in X_S",
+        test: "|X_S| / |X_C| lies in [0.4, 0.7] (the paper's 94/179 = 0.53)",
+        holds: |r| {
+            let share = r.number("outlier-cut", "goals_xs")? / r.number("outlier-cut", "goals_xc")?;
+            Some((0.4..=0.7).contains(&share))
+        },
+    },
+    Claim {
+        id: "xs_below_xc",
+        section: "§IV-B, Fig. 3",
+        wording: "We then evaluate again these 94 goals with the feedback controller, the performance error reduces \
+                  further to an average of 1.8 cm",
+        test: "mean error with feedback on X_S < mean error with feedback on X_C",
+        holds: |r| {
+            Some(r.number("outlier-cut", "xs_feedback.mean_m")? < r.number("goal-babbling", "xc_feedback.mean_m")?)
+        },
+    },
+    Claim {
+        id: "error_falls",
+        section: "§IV-B, Fig. 3",
+        wording: "the learning bootstraps quite fast in the first 4000 samples, followed by a slow convergence",
+        test: "the open-loop mean error on X_C at the last evaluation < at the first (before learning)",
+        holds: |r| {
+            let curve = r.canonical("goal-babbling")?.summary["curve"].as_array()?;
+            let (first, last) = (curve.first()?["mean_m"].as_f64()?, curve.last()?["mean_m"].as_f64()?);
+            (curve.len() >= 2).then_some(last < first)
+        },
+    },
+    Claim {
+        id: "d_range",
+        section: "§III",
+        wording: "By repeating P=20 random postures for R=20 times each, the average Euclidean norm error is computed \
+                  to be D=1.2 cm",
+        test: "D lies in [0.8, 1.6] cm",
+        holds: |r| Some((0.008..=0.016).contains(&r.number("repeatability", "d_m")?)),
+    },
+    Claim {
+        id: "fig7_most",
+        section: "§V-C, Fig. 7",
+        wording: "CMA-ES outperforms the baseline in terms of both larger muscle pressure variance and smaller goal \
+                  reaching error",
+        test: "CMA-ES gives a smaller mean error and a larger mean variance on at least 9 of 10 goals (90 %)",
+        holds: |r| {
+            let (k, n) =
+                (r.number("gmm-evaluate", "goals_with_paper_result")?, r.number("gmm-evaluate", "goals_compared")?);
+            (n > 0.0).then_some(k >= 0.9 * n)
+        },
+    },
+    Claim {
+        id: "fig7_all",
+        section: "§V-C, Fig. 7",
+        wording: "CMA-ES outperforms the baseline in terms of both larger muscle pressure variance and smaller goal \
+                  reaching error",
+        test: "…on every goal compared",
+        holds: |r| {
+            let (k, n) =
+                (r.number("gmm-evaluate", "goals_with_paper_result")?, r.number("gmm-evaluate", "goals_compared")?);
+            (n > 0.0).then_some(k == n)
+        },
+    },
+    Claim {
+        id: "all_muscles_wider",
+        section: "Fig. 7 caption",
+        wording: "CMA-ES not only increased the means and standard deviations of all 24 muscle variances for the 10 \
+                  queried goals",
+        test: "every muscle's pressure variance is larger in the CMA-ES draws than in the baseline draws, on every goal",
+        holds: |r| {
+            let goals = r.canonical_goals();
+            let cma: Vec<_> = goals.iter().filter(|g| g.dataset == "cma").collect();
+            (!cma.is_empty()).then(|| cma.iter().all(|g| g.muscles_wider == g.muscles))
+        },
+    },
+    Claim {
+        id: "largest_change_negative",
+        section: "§V-C, Fig. 9",
+        wording: "the largest change of variance occurs at muscle pair (8,20), changing from 0.003 to -0.01",
+        test: "the covariance entry that changes most from baseline to CMA-ES changes downwards (cma − baseline < 0)",
+        holds: |r| Some(r.number("gmm-evaluate", "largest_change.change")? < 0.0),
+    },
+];
+
+/// A number whose spread over seeds a study shows.
+pub struct Headline {
+    pub id: &'static str,
+    pub label: &'static str,
+    /// Shown as value × scale with this unit.
+    pub unit: &'static str,
+    pub scale: f64,
+    /// The paper's value, in the shown unit.
+    pub paper: Option<f64>,
+    pub value: fn(&RunFacts) -> Option<f64>,
+}
+
+pub const HEADLINES: &[Headline] = &[
+    Headline {
+        id: "d",
+        label: "repeatability D",
+        unit: "cm",
+        scale: 100.0,
+        paper: Some(1.2),
+        value: |r| r.number("repeatability", "d_m"),
+    },
+    Headline {
+        id: "goals_xc",
+        label: "|X_C|",
+        unit: "goals",
+        scale: 1.0,
+        paper: Some(179.0),
+        value: |r| r.number("goal-space", "goals_xc"),
+    },
+    Headline {
+        id: "goals_xs",
+        label: "|X_S|",
+        unit: "goals",
+        scale: 1.0,
+        paper: Some(94.0),
+        value: |r| r.number("outlier-cut", "goals_xs"),
+    },
+    Headline {
+        id: "xs_share",
+        label: "|X_S| / |X_C|",
+        unit: "",
+        scale: 1.0,
+        paper: Some(94.0 / 179.0),
+        value: |r| Some(r.number("outlier-cut", "goals_xs")? / r.number("outlier-cut", "goals_xc")?),
+    },
+    Headline {
+        id: "xc_feedback",
+        label: "error on X_C with feedback",
+        unit: "cm",
+        scale: 100.0,
+        paper: Some(3.4),
+        value: |r| r.number("goal-babbling", "xc_feedback.mean_m"),
+    },
+    Headline {
+        id: "xs_feedback",
+        label: "error on X_S with feedback",
+        unit: "cm",
+        scale: 100.0,
+        paper: Some(1.8),
+        value: |r| r.number("outlier-cut", "xs_feedback.mean_m"),
+    },
+    Headline {
+        id: "fig7_goals",
+        label: "goals with the Fig. 7 result",
+        unit: "goals",
+        scale: 1.0,
+        paper: Some(10.0),
+        value: |r| r.number("gmm-evaluate", "goals_with_paper_result"),
+    },
+    Headline {
+        id: "cma_error",
+        label: "CMA-ES draws' mean error over goals",
+        unit: "cm",
+        scale: 100.0,
+        paper: None,
+        value: |r| mean(r, "cma", |g| g.error_mean),
+    },
+    Headline {
+        id: "baseline_error",
+        label: "baseline draws' mean error over goals",
+        unit: "cm",
+        scale: 100.0,
+        paper: None,
+        value: |r| mean(r, "baseline", |g| g.error_mean),
+    },
+    Headline {
+        id: "p_baseline",
+        label: "BIC-chosen P of the baseline mixtures, mean over goals",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| mean_p(r, "baseline"),
+    },
+    Headline {
+        id: "p_cma",
+        label: "BIC-chosen P of the CMA-ES mixtures, mean over goals",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| mean_p(r, "cma"),
+    },
+    Headline {
+        id: "trials_reached",
+        label: "share of CMA-ES trials reaching f*",
+        unit: "",
+        scale: 1.0,
+        paper: Some(1.0),
+        value: |r| Some(r.number("cma-babbling", "trials_reached_f_target")? / r.number("cma-babbling", "trials")?),
+    },
+];
+
+fn mean_p(r: &RunFacts, dataset: &str) -> Option<f64> {
+    let p: Vec<f64> =
+        r.chosen_fits().into_iter().filter(|f| f.dataset == dataset).map(|f| f.components as f64).collect();
+    (!p.is_empty()).then(|| p.iter().sum::<f64>() / p.len() as f64)
+}
+
+fn mean(r: &RunFacts, dataset: &str, f: fn(&crate::collect::GoalFacts) -> f64) -> Option<f64> {
+    let v: Vec<f64> = r.canonical_goals().into_iter().filter(|g| g.dataset == dataset).map(f).collect();
+    (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ids_are_unique() {
+        for mut ids in [CLAIMS.iter().map(|c| c.id).collect::<Vec<_>>(), HEADLINES.iter().map(|h| h.id).collect()] {
+            ids.sort_unstable();
+            let n = ids.len();
+            ids.dedup();
+            assert_eq!(ids.len(), n);
+        }
+    }
+}

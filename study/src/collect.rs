@@ -1,0 +1,315 @@
+//! Reading a finished run back: the stage records that form a consistent chain (each
+//! table as its stage last wrote it, each input the table its producer holds now), the
+//! summaries' scalars, and per goal the Fig. 7 numbers from `gmm-evaluate`'s tables.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use babble_runner::{StageRecord, Store};
+use babble_schemas::gmm::{COVARIANCES, FITS, SUMMARY, covariances, fits, summary};
+use babble_schemas::{canonical_json, file_hash, read_table, sha256_hex};
+use serde_json::Value;
+
+use crate::StudyError;
+use crate::exec::{MARKER, Marker};
+use crate::plan::PlannedRun;
+
+/// One run as the study sees it.
+#[derive(Debug, Clone)]
+pub struct RunFacts {
+    pub run: PlannedRun,
+    /// The consistent instances, in pipeline order: (instance, kind, record).
+    pub records: Vec<StageRecord>,
+    /// Per `gmm-evaluate` instance, goal and data set.
+    pub goals: Vec<GoalFacts>,
+    /// Per `gmm-fit` instance, goal, data set and P.
+    pub fits: Vec<FitFacts>,
+    /// Hash of every table the study read from this run (its provenance input).
+    pub hash: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct GoalFacts {
+    pub evaluate: String,
+    pub goal: u32,
+    pub dataset: String,
+    pub components: u32,
+    pub draws: u32,
+    pub error_mean: f64,
+    pub error_std: f64,
+    pub variance_mean: f64,
+    pub variance_std: f64,
+    pub muscles_wider: u32,
+    pub muscles: u32,
+    pub paper_result: bool,
+    pub fitted: u32,
+    pub trials: u32,
+    pub trials_reached: u32,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitFacts {
+    pub fit: String,
+    pub goal: u32,
+    pub dataset: String,
+    pub components: u32,
+    pub samples: u32,
+    pub bic: f64,
+    pub converged: bool,
+    pub chosen: bool,
+    pub skipped: String,
+}
+
+/// Why a planned run is not part of the study's tables.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Missing {
+    NotRun,
+    /// The directory holds a run of other settings (an older plan), or one that was
+    /// interrupted: it has no marker of this plan's run.
+    Unfinished,
+}
+
+impl RunFacts {
+    /// The record of the instance of `kind` that claims report on: the one named
+    /// after its kind, else the only one of that kind.
+    pub fn canonical(&self, kind: &str) -> Option<&StageRecord> {
+        self.records.iter().find(|r| r.stage == kind).or_else(|| {
+            let of_kind: Vec<&StageRecord> = self.records.iter().filter(|r| r.kind == kind).collect();
+            (of_kind.len() == 1).then(|| of_kind[0])
+        })
+    }
+
+    /// A number of the canonical `kind` instance's summary, by dotted path.
+    pub fn number(&self, kind: &str, path: &str) -> Option<f64> {
+        let mut v = &self.canonical(kind)?.summary;
+        for key in path.split('.') {
+            v = match v {
+                Value::Array(items) => items.get(key.parse::<usize>().ok()?)?,
+                other => other.get(key)?,
+            };
+        }
+        v.as_f64()
+    }
+
+    /// Every scalar of every summary: `<instance>.<key>` → value.
+    pub fn scalars(&self) -> Vec<(String, f64)> {
+        let mut out = Vec::new();
+        for r in &self.records {
+            flatten(&r.stage, &r.summary, &mut out);
+        }
+        out
+    }
+
+    /// The chosen fits of the canonical `gmm-fit` instance.
+    pub fn chosen_fits(&self) -> Vec<&FitFacts> {
+        let Some(fit) = self.canonical("gmm-fit") else { return Vec::new() };
+        self.fits.iter().filter(|f| f.fit == fit.stage && f.chosen).collect()
+    }
+
+    /// The goals of the canonical `gmm-evaluate` instance.
+    pub fn canonical_goals(&self) -> Vec<&GoalFacts> {
+        let Some(ev) = self.canonical("gmm-evaluate") else { return Vec::new() };
+        self.goals.iter().filter(|g| g.evaluate == ev.stage).collect()
+    }
+}
+
+/// Numbers as they are, booleans as 0/1, objects by dotted keys, arrays by index;
+/// per-item lists (`per_goal`, `fits`) are left to the goal table.
+fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, f64)>) {
+    match v {
+        Value::Object(map) => {
+            for (k, v) in map {
+                if k == "per_goal" || k == "fits" {
+                    continue;
+                }
+                flatten(&format!("{prefix}.{k}"), v, out);
+            }
+        }
+        Value::Array(items) => {
+            for (i, v) in items.iter().enumerate() {
+                flatten(&format!("{prefix}.{i}"), v, out);
+            }
+        }
+        Value::Number(n) => {
+            if let Some(f) = n.as_f64().filter(|f| f.is_finite()) {
+                out.push((prefix.to_string(), f));
+            }
+        }
+        Value::Bool(b) => out.push((prefix.to_string(), if *b { 1.0 } else { 0.0 })),
+        _ => {}
+    }
+}
+
+/// Read run `run` of the study in `dir`, or say why it is missing.
+pub fn collect(dir: &Path, run: &PlannedRun, instances: &[String]) -> Result<Result<RunFacts, Missing>, StudyError> {
+    let root = dir.join(&run.dir);
+    if !root.is_dir() {
+        return Ok(Err(Missing::NotRun));
+    }
+    let marker: Option<Marker> =
+        std::fs::read_to_string(root.join(MARKER)).ok().and_then(|t| serde_json::from_str(&t).ok());
+    if marker.as_ref().map(|m| &m.spec) != Some(&run.spec) {
+        return Ok(Err(Missing::Unfinished));
+    }
+    let store = Store::new(&root);
+    let mut records: Vec<StageRecord> = Vec::new();
+    for name in instances {
+        let Some(record) = store.record(name) else { continue };
+        if consistent(&store, &record, &records) {
+            records.push(record);
+        }
+    }
+    let mut goals = Vec::new();
+    for ev in records.iter().filter(|r| r.kind == "gmm-evaluate") {
+        goals.extend(goal_facts(&store, ev, &records)?);
+    }
+    let mut fits = Vec::new();
+    for fit in records.iter().filter(|r| r.kind == "gmm-fit") {
+        fits.extend(fit_facts(&store, fit)?);
+    }
+    let tables: BTreeMap<&str, &BTreeMap<String, String>> =
+        records.iter().map(|r| (r.stage.as_str(), &r.outputs)).collect();
+    let hash = sha256_hex(canonical_json(&tables).as_bytes());
+    Ok(Ok(RunFacts { run: run.clone(), records, goals, fits, hash }))
+}
+
+/// Whether `record`'s tables are as it wrote them and each of its inputs is the table
+/// its producer (already found consistent) holds now. A stage left from stored data
+/// whose inputs were rerun since (e.g. `gmm-evaluate` after `--only gmm-fit`) is not.
+fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bool {
+    let intact = record.outputs.iter().all(|(table, hash)| {
+        file_hash(&store.stage_dir(&record.stage).join(format!("{table}.parquet"))).ok().as_ref() == Some(hash)
+    });
+    intact
+        && record.inputs.iter().all(|(input, hash)| {
+            if input.starts_with("file:") {
+                return true;
+            }
+            let Some((producer, table)) = input.split_once('/') else { return false };
+            before.iter().any(|p| p.stage == producer && p.outputs.get(table) == Some(hash))
+        })
+}
+
+/// The records `record` read from, transitively, of kind `kind`.
+fn upstream<'a>(record: &StageRecord, records: &'a [StageRecord], kind: &str) -> Option<&'a StageRecord> {
+    let mut queue: Vec<&str> = record.inputs.keys().filter_map(|k| k.split_once('/').map(|(p, _)| p)).collect();
+    let mut seen: Vec<&str> = Vec::new();
+    while let Some(name) = queue.pop() {
+        if seen.contains(&name) {
+            continue;
+        }
+        seen.push(name);
+        let r = records.iter().find(|r| r.stage == name)?;
+        if r.kind == kind {
+            return Some(r);
+        }
+        queue.extend(r.inputs.keys().filter_map(|k| k.split_once('/').map(|(p, _)| p)));
+    }
+    None
+}
+
+fn fit_facts(store: &Store, fit: &StageRecord) -> Result<Vec<FitFacts>, StudyError> {
+    let schema = |e: babble_schemas::SchemaError| StudyError::Run(e.to_string());
+    let (t, _) = read_table(&store.table_path(&fit.stage, &FITS), &FITS).map_err(schema)?;
+    let (goal, dataset) = (t.get(fits::GOAL).map_err(schema)?, t.get(fits::DATASET).map_err(schema)?);
+    let (p, n) = (t.get(fits::COMPONENTS).map_err(schema)?, t.get(fits::SAMPLES).map_err(schema)?);
+    let (bic, converged) = (t.get(fits::BIC).map_err(schema)?, t.get(fits::CONVERGED).map_err(schema)?);
+    let (chosen, skipped) = (t.get(fits::CHOSEN).map_err(schema)?, t.get(fits::SKIPPED).map_err(schema)?);
+    Ok((0..t.rows())
+        .map(|i| FitFacts {
+            fit: fit.stage.clone(),
+            goal: goal[i],
+            dataset: dataset[i].clone(),
+            components: p[i],
+            samples: n[i],
+            bic: bic[i],
+            converged: converged[i],
+            chosen: chosen[i],
+            skipped: skipped[i].clone(),
+        })
+        .collect())
+}
+
+fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Result<Vec<GoalFacts>, StudyError> {
+    let schema = |e: babble_schemas::SchemaError| StudyError::Run(e.to_string());
+    let (su, _) = read_table(&store.table_path(&ev.stage, &SUMMARY), &SUMMARY).map_err(schema)?;
+    let (cov, _) = read_table(&store.table_path(&ev.stage, &COVARIANCES), &COVARIANCES).map_err(schema)?;
+    let n = cov.width;
+    let (cg, cd, cm) = (
+        cov.get(covariances::GOAL).map_err(schema)?,
+        cov.get(covariances::DATASET).map_err(schema)?,
+        cov.get(covariances::COVARIANCE).map_err(schema)?,
+    );
+    let diagonal = |goal: u32, dataset: &str| -> Option<Vec<f64>> {
+        let i = (0..cov.rows()).find(|&i| cg[i] == goal && cd[i] == dataset)?;
+        let m = cm.row(i);
+        Some((0..n).map(|k| m[k * n + k]).collect())
+    };
+    let per_goal = |summary: &Value, goal: u32| -> Option<Value> {
+        summary["per_goal"].as_array()?.iter().find(|g| g["goal"].as_u64() == Some(goal as u64)).cloned()
+    };
+    let fit = upstream(ev, records, "gmm-fit");
+    let cma = upstream(ev, records, "cma-babbling");
+    let trials = cma.and_then(|c| c.config["trials"].as_u64()).unwrap_or(0) as u32;
+    let goals = su.get(summary::GOAL).map_err(schema)?;
+    let datasets = su.get(summary::DATASET).map_err(schema)?;
+    let (components, samples) =
+        (su.get(summary::COMPONENTS).map_err(schema)?, su.get(summary::SAMPLES).map_err(schema)?);
+    let (em, es) = (su.get(summary::ERROR_MEAN).map_err(schema)?, su.get(summary::ERROR_STD).map_err(schema)?);
+    let (vm, vs) = (su.get(summary::VARIANCE_MEAN).map_err(schema)?, su.get(summary::VARIANCE_STD).map_err(schema)?);
+    let mut out = Vec::new();
+    for i in 0..su.rows() {
+        let goal = goals[i];
+        let wider = match (diagonal(goal, "baseline"), diagonal(goal, "cma")) {
+            (Some(b), Some(c)) => b.iter().zip(&c).filter(|(b, c)| c > b).count() as u32,
+            _ => 0,
+        };
+        let fitted = fit
+            .and_then(|f| {
+                f.summary["fits"].as_array()?.iter().find(|x| {
+                    x["goal"].as_u64() == Some(goal as u64) && x["dataset"].as_str() == Some(datasets[i].as_str())
+                })?["samples"]
+                    .as_u64()
+            })
+            .unwrap_or(0) as u32;
+        let reached =
+            cma.and_then(|c| per_goal(&c.summary, goal)).and_then(|g| g["trials_reached"].as_u64()).unwrap_or(0) as u32;
+        out.push(GoalFacts {
+            evaluate: ev.stage.clone(),
+            goal,
+            dataset: datasets[i].clone(),
+            components: components[i],
+            draws: samples[i],
+            error_mean: em[i],
+            error_std: es[i],
+            variance_mean: vm[i],
+            variance_std: vs[i],
+            muscles_wider: wider,
+            muscles: n as u32,
+            paper_result: per_goal(&ev.summary, goal).is_some_and(|g| g["paper_result"] == true),
+            fitted,
+            trials,
+            trials_reached: reached,
+        });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn summaries_flatten_to_dotted_scalars() {
+        let v = serde_json::json!({
+            "goals": 10, "ok": true, "name": "x",
+            "curve": [{"mean_m": 0.1}, {"mean_m": 0.05}],
+            "xs": {"mean_m": 0.013}, "per_goal": [{"goal": 1}],
+        });
+        let mut out = Vec::new();
+        flatten("s", &v, &mut out);
+        let keys: Vec<&str> = out.iter().map(|(k, _)| k.as_str()).collect();
+        assert_eq!(keys, ["s.curve.0.mean_m", "s.curve.1.mean_m", "s.goals", "s.ok", "s.xs.mean_m"]);
+        assert_eq!(out[3].1, 1.0);
+    }
+}

@@ -1,0 +1,142 @@
+//! Running the study's runs: each an ordinary `babble run` in its own process, up to
+//! `jobs` at a time. A process per run keeps the study's own memory flat however many
+//! runs it has (each run streams its tables to disk and exits), isolates a failing
+//! run from the others, and is exactly what a single `babble run` with the same
+//! settings does, so a study's run and a hand-started one cannot differ.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::{Deserialize, Serialize};
+
+use crate::StudyError;
+use crate::plan::{Plan, PlannedRun};
+
+/// How to run: the `babble` executable, parallel runs, threads per run.
+#[derive(Debug, Clone)]
+pub struct Exec {
+    pub babble: PathBuf,
+    pub jobs: usize,
+    /// Worker threads each run may use (`babble run --threads`).
+    pub threads: usize,
+    pub quiet: bool,
+}
+
+/// What one run did.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunOutcome {
+    pub variant: String,
+    pub seed: u64,
+    /// `ran` (some stage ran), `cached` (every stage was stored), or `failed`.
+    pub status: String,
+    pub wall_seconds: f64,
+    /// The run's error, for a failed run.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub error: String,
+}
+
+/// Written into a run directory when its run finished: which planned run it holds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Marker {
+    pub variant: String,
+    pub seed: u64,
+    pub spec: String,
+}
+
+pub const MARKER: &str = "study-run.json";
+
+/// Run `selected` (indices into the plan's runs), `exec.jobs` at a time.
+pub fn execute(plan: &Plan, dir: &Path, selected: &[usize], exec: &Exec) -> Vec<RunOutcome> {
+    let bar = if exec.quiet { ProgressBar::hidden() } else { ProgressBar::new(selected.len() as u64) };
+    bar.set_style(
+        ProgressStyle::with_template("{prefix:>14} [{bar:32}] {pos}/{len} runs · {per_sec} · ETA {eta} · {msg}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix("study");
+    let next = AtomicUsize::new(0);
+    let outcomes: Mutex<Vec<(usize, RunOutcome)>> = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..exec.jobs.max(1).min(selected.len().max(1)) {
+            scope.spawn(|| {
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(&index) = selected.get(i) else { break };
+                    let run = &plan.runs[index];
+                    let outcome = run_one(plan, run, dir, exec);
+                    bar.set_message(format!("{}/{}: {}", run.variant, run.seed, outcome.status));
+                    if outcome.status == "failed" {
+                        bar.suspend(|| eprintln!("study: run {}/{} failed: {}", run.variant, run.seed, outcome.error));
+                    }
+                    bar.inc(1);
+                    outcomes.lock().expect("no panics while held").push((i, outcome));
+                }
+            });
+        }
+    });
+    bar.finish_and_clear();
+    let mut outcomes = outcomes.into_inner().expect("no panics while held");
+    outcomes.sort_by_key(|(i, _)| *i);
+    outcomes.into_iter().map(|(_, o)| o).collect()
+}
+
+fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome {
+    let started = Instant::now();
+    let out = dir.join(&run.dir);
+    let result = (|| -> Result<String, String> {
+        // A run that starts over must not pass for finished if it is killed again.
+        let marker = out.join(MARKER);
+        if marker.exists() {
+            std::fs::remove_file(&marker).map_err(|e| format!("{}: {e}", marker.display()))?;
+        }
+        let mut cmd = Command::new(&exec.babble);
+        cmd.arg("run").arg(&plan.pipeline).arg("--out").arg(&out).arg("--json");
+        cmd.args(["--threads", &exec.threads.max(1).to_string()]);
+        cmd.args(run.args(plan));
+        cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        let child = cmd.output().map_err(|e| format!("cannot start {}: {e}", exec.babble.display()))?;
+        if !child.status.success() {
+            let stderr = String::from_utf8_lossy(&child.stderr);
+            let last: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
+            return Err(last.last().copied().unwrap_or("exited without a message").to_string());
+        }
+        let report: serde_json::Value =
+            serde_json::from_slice(&child.stdout).map_err(|e| format!("`babble run` printed no report ({e})"))?;
+        let ran = report["stages"].as_array().is_some_and(|s| s.iter().any(|s| s["status"] == "ran"));
+        let marker_value = Marker { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
+        babble_schemas::write_json_atomic(&marker, &marker_value).map_err(|e| e.to_string())?;
+        Ok(if ran { "ran" } else { "cached" }.to_string())
+    })();
+    let wall_seconds = started.elapsed().as_secs_f64();
+    match result {
+        Ok(status) => {
+            RunOutcome { variant: run.variant.clone(), seed: run.seed, status, wall_seconds, error: String::new() }
+        }
+        Err(error) => {
+            RunOutcome { variant: run.variant.clone(), seed: run.seed, status: "failed".into(), wall_seconds, error }
+        }
+    }
+}
+
+/// Write the plan into the study directory; a different plan already there is replaced
+/// (a study that grows, e.g. more seeds, keeps the runs it shares), and the caller is told.
+pub fn write_plan(plan: &Plan, dir: &Path) -> Result<Option<String>, StudyError> {
+    let path = Plan::path(dir);
+    let note = match Plan::load(dir) {
+        Ok(old) if old == *plan => None,
+        Ok(old) => Some(format!(
+            "{}: replacing the previous plan ({} runs) with this one ({} runs); runs they share are kept",
+            path.display(),
+            old.runs.len(),
+            plan.runs.len()
+        )),
+        Err(_) => None,
+    };
+    babble_schemas::write_json_atomic(&path, plan)
+        .map_err(|e| StudyError::Io { path: path.display().to_string(), message: e.to_string() })?;
+    Ok(note)
+}

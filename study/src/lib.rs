@@ -1,0 +1,114 @@
+//! # babble-study: one pipeline over many seeds and settings
+//!
+//! A study is the grid of variants (every combination of the `--vary` values) times
+//! the seeds. Each (variant, seed) is an ordinary run directory
+//! `DIR/runs/<variant>/<seed>/`, made by an ordinary `babble run` with the same
+//! settings, so it is cached like any run and an interrupted study continues where it
+//! stopped. Runs go in parallel, `jobs` at a time, or as deterministic shards on a
+//! cluster (`--shard K/N`, then `--collect`). Collecting reads every finished run back
+//! into `study.parquet` (a row per run, every summary scalar a column) and
+//! `study_goals.parquet` (a row per run, goal and data set), checks the paper's claims
+//! on each run, and writes `study.md`/`study.json` with hold-rates, Wilson intervals,
+//! medians and quartiles, and strip plots of the headline numbers.
+
+pub mod claims;
+mod collect;
+mod exec;
+mod figures;
+pub mod plan;
+pub mod report;
+pub mod stats;
+mod tables;
+
+use std::path::{Path, PathBuf};
+
+pub use collect::{GoalFacts, Missing, RunFacts};
+pub use exec::{Exec, RunOutcome};
+pub use plan::{Plan, PlannedRun, Request, Shard, parse_seeds, parse_vary};
+pub use report::StudyReport;
+use thiserror::Error;
+
+#[derive(Debug, Error)]
+pub enum StudyError {
+    /// The study asked for is not one (seeds, `--vary`, `--shard`, flags).
+    #[error("{0}")]
+    Request(String),
+    #[error("{0}")]
+    Pipeline(#[source] babble_runner::RunError),
+    #[error("{path}: {message}")]
+    Io { path: String, message: String },
+    /// A finished run's tables cannot be read back.
+    #[error("{0}")]
+    Run(String),
+    #[error("{dir}: no finished run of its plan ({planned} planned); run the study first")]
+    NoRuns { dir: String, planned: usize },
+    #[error("{0}")]
+    Figures(String),
+}
+
+/// What running (part of) a study did.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    pub runs: Vec<RunOutcome>,
+    /// The collected report; None for a shard (shards leave collecting to `--collect`).
+    pub report: Option<StudyReport>,
+    /// What the user should know (a replaced plan).
+    pub notes: Vec<String>,
+}
+
+/// Run the study `request` into `dir` (only the shard's runs with `shard`), then,
+/// without a shard, collect it.
+pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> Result<Outcome, StudyError> {
+    let plan = Plan::new(request)?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| StudyError::Io { path: dir.display().to_string(), message: e.to_string() })?;
+    let notes: Vec<String> = exec::write_plan(&plan, dir)?.into_iter().collect();
+    let selected: Vec<usize> = (0..plan.runs.len()).filter(|&i| shard.is_none_or(|s| s.takes(i))).collect();
+    let runs = exec::execute(&plan, dir, &selected, exec);
+    let report = match shard {
+        Some(_) => None,
+        None => Some(collect_plan(&plan, dir)?),
+    };
+    Ok(Outcome { runs, report, notes })
+}
+
+/// Build the study's tables, report and figures from the runs present in `dir`.
+pub fn collect(dir: &Path) -> Result<StudyReport, StudyError> {
+    collect_plan(&Plan::load(dir)?, dir)
+}
+
+fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
+    let mut present = Vec::new();
+    let mut missing = Vec::new();
+    for run in &plan.runs {
+        match collect::collect(dir, run, &plan.instances)? {
+            Ok(facts) => present.push(facts),
+            Err(why) => missing.push(format!(
+                "{}/{} ({}): {}",
+                run.variant,
+                run.seed,
+                run.dir,
+                match why {
+                    Missing::NotRun => "not run",
+                    Missing::Unfinished => "not finished with these settings",
+                }
+            )),
+        }
+    }
+    if present.is_empty() {
+        return Err(StudyError::NoRuns { dir: dir.display().to_string(), planned: plan.runs.len() });
+    }
+    tables::write(plan, &present, dir)?;
+    let figures = figures::draw_all(plan, &present, &dir.join("figures")).map_err(StudyError::Figures)?;
+    let report = report::build(plan, &present, missing, figures);
+    let io = |path: PathBuf| {
+        move |e: babble_schemas::SchemaError| StudyError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        }
+    };
+    babble_schemas::write_atomic(&dir.join("study.md"), report::markdown(&report).as_bytes())
+        .map_err(io(dir.join("study.md")))?;
+    babble_schemas::write_json_atomic(&dir.join("study.json"), &report).map_err(io(dir.join("study.json")))?;
+    Ok(report)
+}

@@ -1,0 +1,426 @@
+//! What a study runs: the grid of variants (every combination of the `--vary` values)
+//! times the seeds, each an ordinary run directory `DIR/runs/<variant>/<seed>/`, and
+//! the deterministic slices of it that shards on a cluster take.
+
+use std::path::{Path, PathBuf};
+
+use babble_runner::Pipeline;
+use babble_schemas::{BABBLE_VERSION, canonical_json, sha256_hex};
+use serde::{Deserialize, Serialize};
+
+use crate::StudyError;
+
+/// A study as asked for on the command line.
+#[derive(Debug, Clone, Default)]
+pub struct Request {
+    pub pipeline: PathBuf,
+    /// None: the pipeline's own seed.
+    pub seeds: Option<Vec<u64>>,
+    /// `KEY`, its values, in the order given (the first varies slowest).
+    pub vary: Vec<(String, Vec<String>)>,
+    /// Fixed overrides, `KEY=VALUE`, as `babble run --set`.
+    pub sets: Vec<String>,
+    pub data: Option<PathBuf>,
+    pub from: Option<String>,
+    pub only: Option<String>,
+}
+
+/// The study written down: what `--collect` and every shard agree on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    pub version: String,
+    /// The pipeline file, as given (runs are started from the same working directory).
+    pub pipeline: String,
+    pub pipeline_hash: String,
+    /// Its instances in pipeline order.
+    pub instances: Vec<String>,
+    pub seeds: Vec<u64>,
+    pub vary: Vec<(String, Vec<String>)>,
+    pub sets: Vec<String>,
+    pub data: Option<String>,
+    pub from: Option<String>,
+    pub only: Option<String>,
+    pub runs: Vec<PlannedRun>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PlannedRun {
+    pub variant: String,
+    /// The varied settings of this run, in `--vary` order.
+    pub settings: Vec<(String, String)>,
+    pub seed: u64,
+    /// Relative to the study directory.
+    pub dir: String,
+    /// Hash of everything that makes this run what it is; a run directory counts as
+    /// this run's only if it finished with the same hash.
+    pub spec: String,
+}
+
+impl PlannedRun {
+    /// The `babble run` arguments of this run after the pipeline and `--out`.
+    pub fn args(&self, plan: &Plan) -> Vec<String> {
+        let mut args = vec!["--set".to_string(), format!("seed={}", self.seed)];
+        for s in &plan.sets {
+            args.extend(["--set".into(), s.clone()]);
+        }
+        for (k, v) in &self.settings {
+            args.extend(["--set".into(), format!("{k}={v}")]);
+        }
+        if let Some(d) = &plan.data {
+            args.extend(["--data".into(), d.clone()]);
+        }
+        if let Some(f) = &plan.from {
+            args.extend(["--from".into(), f.clone(), "--reuse-matching".into()]);
+        }
+        if let Some(o) = &plan.only {
+            args.extend(["--only".into(), o.clone(), "--reuse-matching".into()]);
+        }
+        args
+    }
+
+    /// Every `--set` of the run, as `babble run` applies them.
+    pub fn sets(&self, plan: &Plan) -> Vec<String> {
+        let mut sets = vec![format!("seed={}", self.seed)];
+        sets.extend(plan.sets.iter().cloned());
+        sets.extend(self.settings.iter().map(|(k, v)| format!("{k}={v}")));
+        sets
+    }
+}
+
+impl Plan {
+    /// Check the request and lay the runs out. Every variant's pipeline is loaded with
+    /// its settings, so an unknown key or a bad value fails here, before any run starts.
+    pub fn new(request: &Request) -> Result<Plan, StudyError> {
+        let bad = |m: String| StudyError::Request(m);
+        if request.from.is_some() && request.only.is_some() {
+            return Err(bad("--from and --only exclude each other".into()));
+        }
+        let mut keys: Vec<&str> = Vec::new();
+        for (key, values) in &request.vary {
+            if key == "seed" {
+                return Err(bad("--vary seed=…: give the seeds with --seeds".into()));
+            }
+            if keys.contains(&key.as_str()) {
+                return Err(bad(format!("--vary {key}: the key is varied twice; give all its values in one --vary")));
+            }
+            if values.is_empty() {
+                return Err(bad(format!("--vary {key}=: no values; give them as {key}=V1,V2")));
+            }
+            if let Some(s) = request.sets.iter().find(|s| s.split_once('=').is_some_and(|(k, _)| k.trim() == key)) {
+                return Err(bad(format!("--vary {key} and --set {s} name the same key; keep one")));
+            }
+            keys.push(key);
+        }
+        let base = Pipeline::load(&request.pipeline, &request.sets).map_err(StudyError::Pipeline)?;
+        let seeds = request.seeds.clone().unwrap_or_else(|| vec![base.seed]);
+        if seeds.is_empty() {
+            return Err(bad("--seeds: no seeds".into()));
+        }
+        let instances: Vec<String> = base.instance_names().iter().map(|s| s.to_string()).collect();
+        for flag in [("--from", &request.from), ("--only", &request.only)] {
+            if let (name, Some(stage)) = flag
+                && !instances.contains(stage)
+            {
+                return Err(bad(format!(
+                    "{name} {stage}: not a stage of this pipeline; its stages: {}",
+                    instances.join(", ")
+                )));
+            }
+        }
+        let pipeline_text = std::fs::read(&request.pipeline)
+            .map_err(|e| StudyError::Io { path: request.pipeline.display().to_string(), message: e.to_string() })?;
+        let mut plan = Plan {
+            version: BABBLE_VERSION.into(),
+            pipeline: request.pipeline.display().to_string(),
+            pipeline_hash: sha256_hex(&pipeline_text),
+            instances,
+            seeds: seeds.clone(),
+            vary: request.vary.clone(),
+            sets: request.sets.clone(),
+            data: request.data.as_ref().map(|d| d.display().to_string()),
+            from: request.from.clone(),
+            only: request.only.clone(),
+            runs: Vec::new(),
+        };
+        for settings in grid(&request.vary) {
+            let variant = variant_name(&settings);
+            // Validate this variant's settings once (seeds do not change what a key means).
+            let mut sets = request.sets.clone();
+            sets.extend(settings.iter().map(|(k, v)| format!("{k}={v}")));
+            Pipeline::load(&request.pipeline, &sets)
+                .map_err(|e| StudyError::Request(format!("--vary, variant {variant}: {e}")))?;
+            for &seed in &seeds {
+                let mut run = PlannedRun {
+                    dir: format!("runs/{}/{seed}", dir_name(&variant)),
+                    variant: variant.clone(),
+                    settings: settings.clone(),
+                    seed,
+                    spec: String::new(),
+                };
+                run.spec = sha256_hex(
+                    canonical_json(&serde_json::json!({
+                        "pipeline_hash": plan.pipeline_hash,
+                        "sets": run.sets(&plan),
+                        "data": plan.data,
+                        "from": plan.from,
+                        "only": plan.only,
+                        "version": plan.version,
+                    }))
+                    .as_bytes(),
+                );
+                plan.runs.push(run);
+            }
+        }
+        Ok(plan)
+    }
+
+    /// The plan without its runs: what the study's tables name as their configuration.
+    pub fn config(&self) -> serde_json::Value {
+        serde_json::json!({
+            "pipeline": self.pipeline,
+            "pipeline_hash": self.pipeline_hash,
+            "seeds": self.seeds,
+            "vary": self.vary,
+            "sets": self.sets,
+            "data": self.data,
+            "from": self.from,
+            "only": self.only,
+        })
+    }
+
+    pub fn varied_keys(&self) -> Vec<&str> {
+        self.vary.iter().map(|(k, _)| k.as_str()).collect()
+    }
+
+    /// The variants in grid order.
+    pub fn variants(&self) -> Vec<&str> {
+        let mut out: Vec<&str> = Vec::new();
+        for r in &self.runs {
+            if !out.contains(&r.variant.as_str()) {
+                out.push(&r.variant);
+            }
+        }
+        out
+    }
+
+    pub fn path(dir: &Path) -> PathBuf {
+        dir.join("plan.json")
+    }
+
+    pub fn load(dir: &Path) -> Result<Plan, StudyError> {
+        let path = Plan::path(dir);
+        let text = std::fs::read_to_string(&path).map_err(|e| {
+            StudyError::Request(format!(
+                "{}: {e}; --collect reads the plan a `babble study … --out {}` wrote there",
+                path.display(),
+                dir.display()
+            ))
+        })?;
+        serde_json::from_str(&text)
+            .map_err(|e| StudyError::Request(format!("{}: not a study plan ({e})", path.display())))
+    }
+}
+
+/// Every combination of the varied values, the first key varying slowest.
+fn grid(vary: &[(String, Vec<String>)]) -> Vec<Vec<(String, String)>> {
+    let mut out = vec![Vec::new()];
+    for (key, values) in vary {
+        out = out
+            .into_iter()
+            .flat_map(|prefix: Vec<(String, String)>| {
+                values.iter().map(move |v| {
+                    let mut p = prefix.clone();
+                    p.push((key.clone(), v.clone()));
+                    p
+                })
+            })
+            .collect();
+    }
+    out
+}
+
+/// `key=value` pairs joined by `,`; `base` when nothing is varied.
+pub fn variant_name(settings: &[(String, String)]) -> String {
+    if settings.is_empty() {
+        return "base".into();
+    }
+    settings.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",")
+}
+
+/// A variant as a directory name: characters other than letters, digits and
+/// `._=,+-` are percent-encoded, so values such as `[1, 2]` or a path stay one name.
+pub fn dir_name(variant: &str) -> String {
+    let mut out = String::new();
+    for (i, c) in variant.chars().enumerate() {
+        // A leading dot would hide the directory (or make `..`).
+        if c.is_ascii_alphanumeric() || "=,+-".contains(c) || (c == '.' && i > 0) || (c == '_' && i > 0) {
+            out.push(c);
+        } else {
+            let mut buf = [0u8; 4];
+            for b in c.encode_utf8(&mut buf).bytes() {
+                out.push_str(&format!("%{b:02X}"));
+            }
+        }
+    }
+    out
+}
+
+/// `--seeds`: `A..B` (inclusive), a list `1,2,5`, or both (`1..4,9`).
+pub fn parse_seeds(text: &str) -> Result<Vec<u64>, StudyError> {
+    let bad = |m: String| StudyError::Request(format!("--seeds {text}: {m}"));
+    let mut seeds = Vec::new();
+    for part in text.split(',').map(str::trim) {
+        if part.is_empty() {
+            return Err(bad("an empty item; give A..B or a list such as 1,2,5".into()));
+        }
+        let number =
+            |s: &str| s.trim().parse::<u64>().map_err(|_| bad(format!("`{s}` is not a seed (a whole number ≥ 0)")));
+        if let Some((a, b)) = part.split_once("..") {
+            let (a, b) = (number(a)?, number(b.trim_start_matches('='))?);
+            if b < a {
+                return Err(bad(format!("{part}: the range is empty (give A..B with A ≤ B)")));
+            }
+            if b - a >= 100_000 {
+                return Err(bad(format!("{part}: more than 100 000 seeds")));
+            }
+            seeds.extend(a..=b);
+        } else {
+            seeds.push(number(part)?);
+        }
+    }
+    let mut sorted = seeds.clone();
+    sorted.sort_unstable();
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(bad(format!("seed {} is given twice", w[0])));
+    }
+    Ok(seeds)
+}
+
+/// `--vary KEY=V1,V2,…`. Commas inside brackets, braces or quotes belong to a value,
+/// so `cma-babbling.goals=[1,2],[3]` has two values.
+pub fn parse_vary(text: &str) -> Result<(String, Vec<String>), StudyError> {
+    let bad = |m: String| StudyError::Request(format!("--vary {text}: {m}"));
+    let (key, values) = text.split_once('=').ok_or_else(|| bad("give KEY=V1,V2,… (e.g. gmm-fit.n_init=1,5)".into()))?;
+    let key = key.trim();
+    if key.is_empty() {
+        return Err(bad("no key before `=`".into()));
+    }
+    if values.trim().is_empty() {
+        return Err(bad(format!("no values after `=`; give {key}=V1,V2")));
+    }
+    let (mut depth, mut quote) = (0i32, None::<char>);
+    let mut items = vec![String::new()];
+    for c in values.chars() {
+        match (quote, c) {
+            (Some(q), c) if c == q => quote = None,
+            (Some(_), _) => {}
+            (None, '"' | '\'') => quote = Some(c),
+            (None, '[' | '{') => depth += 1,
+            (None, ']' | '}') => depth -= 1,
+            (None, ',') if depth == 0 => {
+                items.push(String::new());
+                continue;
+            }
+            _ => {}
+        }
+        items.last_mut().expect("never empty").push(c);
+    }
+    if depth != 0 || quote.is_some() {
+        return Err(bad("unbalanced brackets or quotes".into()));
+    }
+    let items: Vec<String> = items.into_iter().map(|s| s.trim().to_string()).collect();
+    if items.iter().any(String::is_empty) {
+        return Err(bad("an empty value; give V1,V2 without empty items".into()));
+    }
+    let mut sorted = items.clone();
+    sorted.sort();
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(bad(format!("value {} is given twice", w[0])));
+    }
+    Ok((key.to_string(), items))
+}
+
+/// `--shard K/N`: the K-th (1-based) of N slices, runs K, K+N, K+2N, … in plan order,
+/// so every shard gets a share of every variant.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    pub k: usize,
+    pub n: usize,
+}
+
+impl Shard {
+    pub fn parse(text: &str) -> Result<Shard, StudyError> {
+        let bad = |m: &str| StudyError::Request(format!("--shard {text}: {m}"));
+        let (k, n) = text.split_once('/').ok_or_else(|| bad("give K/N, e.g. 2/8 (K counts from 1)"))?;
+        let k: usize = k.trim().parse().map_err(|_| bad("K is not a whole number"))?;
+        let n: usize = n.trim().parse().map_err(|_| bad("N is not a whole number"))?;
+        if n == 0 {
+            return Err(bad("N must be at least 1"));
+        }
+        if k == 0 || k > n {
+            return Err(bad(&format!(
+                "K must be 1..{n} (with Slurm, use --array=1-{n} so $SLURM_ARRAY_TASK_ID counts from 1)"
+            )));
+        }
+        Ok(Shard { k, n })
+    }
+
+    pub fn takes(&self, index: usize) -> bool {
+        index % self.n == self.k - 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn seeds_parse_ranges_and_lists() {
+        assert_eq!(parse_seeds("1..4").unwrap(), vec![1, 2, 3, 4]);
+        assert_eq!(parse_seeds("1..=3,9").unwrap(), vec![1, 2, 3, 9]);
+        assert_eq!(parse_seeds("7").unwrap(), vec![7]);
+        for bad in ["", "4..1", "1,,2", "x", "1..3,2", "-1"] {
+            assert!(parse_seeds(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn vary_splits_values_outside_brackets() {
+        let (k, v) = parse_vary("cma-babbling.goals=[1,2],[3]").unwrap();
+        assert_eq!((k.as_str(), v), ("cma-babbling.goals", vec!["[1,2]".to_string(), "[3]".to_string()]));
+        assert_eq!(parse_vary("gmm-fit.reg_covar=1e-6, 1e-5").unwrap().1, vec!["1e-6", "1e-5"]);
+        for bad in ["gmm-fit.n_init", "gmm-fit.n_init=", "=1,2", "k=1,,2", "k=[1,2", "k=1,1"] {
+            assert!(parse_vary(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn shards_partition_the_runs() {
+        assert!(Shard::parse("3/2").is_err());
+        assert!(Shard::parse("0/2").is_err());
+        assert!(Shard::parse("1/0").is_err());
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard::parse(&format!("{k}/3")).unwrap()).collect();
+        for i in 0..10 {
+            assert_eq!(shards.iter().filter(|s| s.takes(i)).count(), 1);
+        }
+    }
+
+    #[test]
+    fn the_grid_is_every_combination_first_key_slowest() {
+        let g = grid(&[("a".into(), vec!["1".into(), "2".into()]), ("b".into(), vec!["x".into(), "y".into()])]);
+        let names: Vec<String> = g.iter().map(|s| variant_name(s)).collect();
+        assert_eq!(names, ["a=1,b=x", "a=1,b=y", "a=2,b=x", "a=2,b=y"]);
+        assert_eq!(variant_name(&[]), "base");
+        assert_eq!(dir_name("k=[1, 2]"), "k=%5B1%2C%202%5D".replace("%2C", ","));
+    }
+
+    proptest! {
+        #[test]
+        fn dir_names_are_single_path_components(s in "\\PC{0,40}") {
+            let d = dir_name(&s);
+            prop_assert!(!d.starts_with('.') && !d.is_empty() || s.is_empty());
+            prop_assert!(d.chars().all(|c| c.is_ascii_alphanumeric() || "._=,+-%".contains(c)));
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! `study.parquet` and `study_goals.parquet` (contracts in `babble_schemas::study`).
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use babble_schemas::study::{FITS, GOALS, IDENTITY, RUNS, fits, goals, runs};
+use babble_schemas::{OpenColumns, Origin, Table, write_open_table};
+
+use crate::StudyError;
+use crate::collect::RunFacts;
+use crate::plan::Plan;
+
+fn origin(plan: &Plan, runs: &[RunFacts]) -> Origin {
+    let mut o = Origin::new("study", "study", &plan.config());
+    o.inputs = runs.iter().map(|r| (r.run.dir.clone(), r.hash.clone())).collect();
+    o
+}
+
+fn varied(plan: &Plan, rows: &[&RunFacts]) -> Vec<(String, Vec<String>)> {
+    plan.varied_keys()
+        .iter()
+        .map(|k| {
+            let values = rows
+                .iter()
+                .map(|r| r.run.settings.iter().find(|(key, _)| key == k).map(|(_, v)| v.clone()).unwrap_or_default())
+                .collect();
+            (k.to_string(), values)
+        })
+        .collect()
+}
+
+/// Write the study's tables into `dir`.
+pub fn write(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<(), StudyError> {
+    let schema =
+        |e: babble_schemas::SchemaError| StudyError::Io { path: dir.display().to_string(), message: e.to_string() };
+    let origin = origin(plan, runs);
+
+    // One row per run; the scalar columns in order of first appearance (pipeline order).
+    let mut names: Vec<String> = Vec::new();
+    let mut per_run: Vec<BTreeMap<String, f64>> = Vec::new();
+    for r in runs {
+        let scalars = r.scalars();
+        for (k, _) in &scalars {
+            if !names.contains(k) {
+                names.push(k.clone());
+            }
+        }
+        per_run.push(scalars.into_iter().collect());
+    }
+    let all: Vec<&RunFacts> = runs.iter().collect();
+    let table = Table::new(
+        &RUNS,
+        0,
+        vec![
+            runs::VARIANT.with(runs.iter().map(|r| r.run.variant.clone()).collect()),
+            runs::SEED.with(runs.iter().map(|r| r.run.seed).collect()),
+        ],
+    )
+    .map_err(schema)?;
+    let extra = OpenColumns {
+        after: IDENTITY,
+        varied: varied(plan, &all),
+        scalars: names.iter().map(|n| (n.clone(), per_run.iter().map(|m| m.get(n).copied()).collect())).collect(),
+    };
+    write_open_table(&dir.join("study.parquet"), &table, &extra, &origin.provenance(&table)).map_err(schema)?;
+
+    let rows: Vec<(&RunFacts, &crate::collect::GoalFacts)> =
+        runs.iter().flat_map(|r| r.goals.iter().map(move |g| (r, g))).collect();
+    let col = |f: fn(&crate::collect::GoalFacts) -> u32| rows.iter().map(|(_, g)| f(g)).collect::<Vec<u32>>();
+    let colf = |f: fn(&crate::collect::GoalFacts) -> f64| rows.iter().map(|(_, g)| f(g)).collect::<Vec<f64>>();
+    let table = Table::new(
+        &GOALS,
+        0,
+        vec![
+            goals::VARIANT.with(rows.iter().map(|(r, _)| r.run.variant.clone()).collect()),
+            goals::SEED.with(rows.iter().map(|(r, _)| r.run.seed).collect()),
+            goals::EVALUATE.with(rows.iter().map(|(_, g)| g.evaluate.clone()).collect()),
+            goals::GOAL.with(col(|g| g.goal)),
+            goals::DATASET.with(rows.iter().map(|(_, g)| g.dataset.clone()).collect()),
+            goals::COMPONENTS.with(col(|g| g.components)),
+            goals::DRAWS.with(col(|g| g.draws)),
+            goals::ERROR_MEAN.with(colf(|g| g.error_mean)),
+            goals::ERROR_STD.with(colf(|g| g.error_std)),
+            goals::VARIANCE_MEAN.with(colf(|g| g.variance_mean)),
+            goals::VARIANCE_STD.with(colf(|g| g.variance_std)),
+            goals::MUSCLES_WIDER.with(col(|g| g.muscles_wider)),
+            goals::MUSCLES.with(col(|g| g.muscles)),
+            goals::PAPER_RESULT.with(rows.iter().map(|(_, g)| g.paper_result).collect()),
+            goals::FITTED.with(col(|g| g.fitted)),
+            goals::TRIALS.with(col(|g| g.trials)),
+            goals::TRIALS_REACHED.with(col(|g| g.trials_reached)),
+        ],
+    )
+    .map_err(schema)?;
+    let goal_runs: Vec<&RunFacts> = rows.iter().map(|(r, _)| *r).collect();
+    let extra = OpenColumns { after: IDENTITY, varied: varied(plan, &goal_runs), scalars: Vec::new() };
+    write_open_table(&dir.join("study_goals.parquet"), &table, &extra, &origin.provenance(&table)).map_err(schema)?;
+
+    let rows: Vec<(&RunFacts, &crate::collect::FitFacts)> =
+        runs.iter().flat_map(|r| r.fits.iter().map(move |f| (r, f))).collect();
+    let table = Table::new(
+        &FITS,
+        0,
+        vec![
+            fits::VARIANT.with(rows.iter().map(|(r, _)| r.run.variant.clone()).collect()),
+            fits::SEED.with(rows.iter().map(|(r, _)| r.run.seed).collect()),
+            fits::FIT.with(rows.iter().map(|(_, f)| f.fit.clone()).collect()),
+            fits::GOAL.with(rows.iter().map(|(_, f)| f.goal).collect()),
+            fits::DATASET.with(rows.iter().map(|(_, f)| f.dataset.clone()).collect()),
+            fits::COMPONENTS.with(rows.iter().map(|(_, f)| f.components).collect()),
+            fits::SAMPLES.with(rows.iter().map(|(_, f)| f.samples).collect()),
+            fits::BIC.with(rows.iter().map(|(_, f)| f.bic).collect()),
+            fits::CONVERGED.with(rows.iter().map(|(_, f)| f.converged).collect()),
+            fits::CHOSEN.with(rows.iter().map(|(_, f)| f.chosen).collect()),
+            fits::SKIPPED.with(rows.iter().map(|(_, f)| f.skipped.clone()).collect()),
+        ],
+    )
+    .map_err(schema)?;
+    let fit_runs: Vec<&RunFacts> = rows.iter().map(|(r, _)| *r).collect();
+    let extra = OpenColumns { after: IDENTITY, varied: varied(plan, &fit_runs), scalars: Vec::new() };
+    write_open_table(&dir.join("study_fits.parquet"), &table, &extra, &origin.provenance(&table)).map_err(schema)?;
+    Ok(())
+}
