@@ -96,6 +96,13 @@ pub fn write_open_table(
         if values.len() != rows {
             return Err(SchemaError::BadColumn { file: shown(path), column: name.clone(), message: "ragged".into() });
         }
+        if let Some(row) = values.iter().position(|v| v.is_some_and(|v| !v.is_finite())) {
+            return Err(SchemaError::BadColumn {
+                file: shown(path),
+                column: name.clone(),
+                message: format!("NaN or infinity at row {row} (an absent value is null)"),
+            });
+        }
         fields.push(Field::new(name, DataType::Float64, true));
         arrays.push(Arc::new(Float64Array::from(values.clone())));
     }
@@ -174,9 +181,24 @@ pub fn temp_suffix() -> String {
 }
 
 /// SHA-256 of a file's bytes: the content hash tables are cached and compared by.
+/// Streamed in 64 KiB blocks: hashing a run's tables (the cache, a study collecting
+/// hundreds of runs) holds one block in memory, not the largest file.
 pub fn file_hash(path: &Path) -> Result<String, SchemaError> {
-    let bytes = std::fs::read(path).map_err(|source| SchemaError::Io { file: shown(path), action: "read", source })?;
-    Ok(sha256_hex(&bytes))
+    use sha2::{Digest, Sha256};
+    use std::io::Read;
+    let io = |source| SchemaError::Io { file: shown(path), action: "read", source };
+    let mut file = File::open(path).map_err(io)?;
+    let mut hasher = Sha256::new();
+    let mut block = vec![0u8; 64 * 1024];
+    loop {
+        match file.read(&mut block) {
+            Ok(0) => break,
+            Ok(n) => hasher.update(&block[..n]),
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(io(e)),
+        }
+    }
+    Ok(hasher.finalize().iter().map(|b| format!("{b:02x}")).collect())
 }
 
 /// Only the provenance, without reading or validating the data.

@@ -220,3 +220,84 @@ proptest::proptest! {
         proptest::prop_assert_eq!(back, t);
     }
 }
+
+#[test]
+fn streamed_file_hash_equals_the_hash_of_the_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    for len in [0usize, 1, 65_535, 65_536, 200_001] {
+        let bytes: Vec<u8> = (0..len).map(|i| (i * 31 % 251) as u8).collect();
+        let p = dir.path().join(format!("f{len}"));
+        std::fs::write(&p, &bytes).unwrap();
+        assert_eq!(file_hash(&p).unwrap(), sha256_hex(&bytes), "{len} bytes");
+    }
+}
+
+fn study_table(seeds: Vec<u64>) -> Table {
+    use crate::study::{RUNS, runs};
+    let variants = seeds.iter().map(|s| format!("k={}", s % 2)).collect();
+    Table::new(&RUNS, 0, vec![runs::VARIANT.with(variants), runs::SEED.with(seeds)]).unwrap()
+}
+
+#[test]
+fn open_study_tables_round_trip_with_their_extra_columns() {
+    use crate::study::{IDENTITY, RUNS};
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("study.parquet");
+    let table = study_table(vec![1, 2, 3]);
+    let extra = OpenColumns {
+        after: IDENTITY,
+        varied: vec![("gmm-fit.reg_covar".into(), vec!["1e-6".into(), "1e-5".into(), "1e-6".into()])],
+        scalars: vec![("goal-space.goals_xc".into(), vec![Some(180.0), None, Some(171.0)])],
+    };
+    let mut prov = provenance("study", 0);
+    prov.kind = "study".into();
+    prov.stage = "study".into();
+    write_open_table(&p, &table, &extra, &prov).unwrap();
+    let (back, open, _) = read_open_table(&p, &RUNS, IDENTITY).unwrap();
+    assert_eq!((back, open), (table.clone(), extra.clone()));
+    // The varied columns sit right after the identity columns, as documented.
+    let names: Vec<String> = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(
+        std::fs::File::open(&p).unwrap(),
+    )
+    .unwrap()
+    .schema()
+    .fields()
+    .iter()
+    .map(|f| f.name().clone())
+    .collect();
+    assert_eq!(names, ["variant", "seed", "gmm-fit.reg_covar", "goal-space.goals_xc"]);
+    // A closed reader refuses the extra columns.
+    assert!(matches!(read_table(&p, &RUNS), Err(SchemaError::UnexpectedColumn { .. })));
+    // An infinite scalar is refused on write, and on read in a file another tool wrote.
+    let mut bad = extra.clone();
+    bad.scalars[0].1[1] = Some(f64::INFINITY);
+    let e = write_open_table(&p, &table, &bad, &prov).unwrap_err().to_string();
+    assert!(e.contains("goal-space.goals_xc") && e.contains("NaN or infinity"), "{e}");
+    let foreign = dir.path().join("foreign.parquet");
+    let schema = Arc::new(Schema::new(vec![
+        Field::new("variant", DataType::Utf8, false),
+        Field::new("seed", DataType::UInt64, false),
+        Field::new("x.y", DataType::Float64, true),
+    ]));
+    let batch = RecordBatch::try_new(
+        schema.clone(),
+        vec![
+            Arc::new(arrow_array::StringArray::from(vec!["base"])),
+            Arc::new(arrow_array::UInt64Array::from(vec![1u64])),
+            Arc::new(Float64Array::from(vec![f64::NAN])),
+        ],
+    )
+    .unwrap();
+    let props = WriterProperties::builder()
+        .set_key_value_metadata(Some(prov.to_pairs().into_iter().map(|(k, v)| KeyValue::new(k, v)).collect()))
+        .build();
+    let mut w = ArrowWriter::try_new(std::fs::File::create(&foreign).unwrap(), schema, Some(props)).unwrap();
+    w.write(&batch).unwrap();
+    w.close().unwrap();
+    let e = read_open_table(&foreign, &RUNS, IDENTITY).unwrap_err().to_string();
+    assert!(e.contains("x.y") && e.contains("NaN or infinity"), "{e}");
+    let mut clash = extra;
+    clash.scalars[0].0 = "gmm-fit.reg_covar".into();
+    let e = write_open_table(&p, &table, &clash, &prov).unwrap_err().to_string();
+    assert!(e.contains("named twice"), "{e}");
+}

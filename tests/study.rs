@@ -1,0 +1,299 @@
+//! `babble study` end to end: per-run tables equal single runs whatever `--jobs`,
+//! shards collected equal the whole study, the GMM/BIC variant study on the shipped
+//! dataset runs no live stage, a killed study continues, bad requests are clear errors,
+//! and the study tables open in polars as they are.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use babble_schemas::study::{FITS, GOALS, IDENTITY, RUNS};
+use common::{babble, root, run_json, statuses, table_hashes};
+
+const PAPER: &str = "pipelines/paper.toml";
+const DATASET: &str = "datasets/sim-paper-small";
+
+/// The paper pipeline, small enough for a few seconds per run.
+const SMALL: [&str; 20] = [
+    "--set",
+    "goal-space.n_postures=400",
+    "--set",
+    "goal-babbling.samples=2000",
+    "--set",
+    "goal-babbling.eval_every=1000",
+    "--set",
+    "cma-babbling.n_goals=3",
+    "--set",
+    "cma-babbling.trials=2",
+    "--set",
+    "cma-babbling.max_generations=15",
+    "--set",
+    "gmm-fit.components_max=3",
+    "--set",
+    "gmm-fit.draws=40",
+    "--set",
+    "repeatability.postures=5",
+    "--set",
+    "repeatability.repeats=4",
+];
+
+fn study(out: &Path, extra: &[&str]) -> serde_json::Value {
+    let out_s = out.display().to_string();
+    let mut args = vec!["study", PAPER, "--out", &out_s, "--json"];
+    args.extend_from_slice(&SMALL);
+    args.extend_from_slice(extra);
+    let o = babble(&args);
+    assert!(o.ok, "babble {args:?} failed:\n{}", o.stderr);
+    serde_json::from_str(&o.stdout).unwrap_or_else(|e| panic!("not JSON ({e}): {}", o.stdout))
+}
+
+fn bytes(path: &Path) -> Vec<u8> {
+    std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+#[test]
+fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
+    let dir = tempfile::tempdir().unwrap();
+    let whole = dir.path().join("whole");
+    let report = study(&whole, &["--seeds", "1..3", "--jobs", "2"]);
+    assert_eq!(report["report"]["runs_present"], 3);
+    assert!(report["runs"].as_array().unwrap().iter().all(|r| r["status"] == "ran"), "{report}");
+
+    // Seed 2's run directory holds exactly what `babble run --set seed=2` writes.
+    let single = dir.path().join("single");
+    let mut args: Vec<&str> = SMALL.to_vec();
+    args.extend(["--set", "seed=2", "--threads", "1"]);
+    let manifest = run_json(PAPER, &single, &args);
+    let in_study = whole.join("runs/base/2");
+    assert_eq!(table_hashes(&in_study), table_hashes(&single), "a study run differs from the single run");
+
+    // …and study.parquet carries that run's summary numbers, one Float64 column per scalar.
+    let (table, open, prov) = babble_schemas::read_open_table(&whole.join("study.parquet"), &RUNS, IDENTITY).unwrap();
+    assert_eq!(prov.kind, "study");
+    assert_eq!(table.get(babble_schemas::study::runs::SEED).unwrap(), &[1, 2, 3]);
+    assert!(open.scalars.len() > 30, "{:?}", open.scalars.iter().map(|s| &s.0).collect::<Vec<_>>());
+    let mut checked = 0;
+    for stage in manifest["stages"].as_array().unwrap() {
+        let name = stage["stage"].as_str().unwrap();
+        for (key, value) in stage["summary"].as_object().unwrap() {
+            let Some(v) = value.as_f64() else { continue };
+            let column = format!("{name}.{key}");
+            let (_, values) = open.scalars.iter().find(|(c, _)| *c == column).unwrap_or_else(|| panic!("no {column}"));
+            assert_eq!(values[1], Some(v), "{column}");
+            checked += 1;
+        }
+    }
+    assert!(checked >= 25, "{checked} scalars compared");
+    assert!(open.scalars.iter().any(|(c, _)| c == "goal-babbling.curve.1.mean_m"), "array items by index");
+    let (goals, _, _) = babble_schemas::read_open_table(&whole.join("study_goals.parquet"), &GOALS, IDENTITY).unwrap();
+    assert_eq!(goals.rows(), 3 * 3 * 2, "3 runs × 3 goals × 2 data sets");
+    let (fits, _, _) = babble_schemas::read_open_table(&whole.join("study_fits.parquet"), &FITS, IDENTITY).unwrap();
+    assert_eq!(fits.rows(), 3 * 3 * 2 * 3, "… × 3 values of P");
+    let md = std::fs::read_to_string(whole.join("study.md")).unwrap();
+    assert!(md.contains("| `fig7_all` |") && md.contains("base (n=3)"), "{md}");
+    for f in ["study_fig7_goals", "study_xs_feedback", "study_d"] {
+        assert!(whole.join(format!("figures/{f}.png")).exists() && whole.join(format!("figures/{f}.svg")).exists());
+    }
+
+    // Two shards as separate processes at once, with another --jobs, then --collect.
+    let sharded = dir.path().join("sharded");
+    let out_s = sharded.display().to_string();
+    let children: Vec<_> = ["1/2", "2/2"]
+        .iter()
+        .map(|shard| {
+            let mut cmd = Command::new(env!("CARGO_BIN_EXE_babble"));
+            cmd.current_dir(root()).args(["study", PAPER, "--out", &out_s, "--seeds", "1..3", "-q", "--jobs", "1"]);
+            cmd.args(SMALL).args(["--shard", shard]);
+            cmd.spawn().unwrap()
+        })
+        .collect();
+    for mut c in children {
+        assert!(c.wait().unwrap().success());
+    }
+    assert!(!sharded.join("study.parquet").exists(), "a shard leaves collecting to --collect");
+    let o = babble(&["study", "--collect", &out_s]);
+    assert!(o.ok, "{}", o.stderr);
+    for t in ["study.parquet", "study_goals.parquet", "study_fits.parquet", "study.md", "study.json"] {
+        assert!(bytes(&whole.join(t)) == bytes(&sharded.join(t)), "{t} differs between the shards and the whole study");
+    }
+
+    // A shard alone collects what is there and names what is missing.
+    let part = dir.path().join("part");
+    let part_s = part.display().to_string();
+    let mut args = vec!["study", PAPER, "--out", &part_s, "--seeds", "1..3", "-q", "--shard", "2/3"];
+    args.extend_from_slice(&SMALL);
+    assert!(babble(&args).ok);
+    let o = babble(&["study", "--collect", &part_s]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(o.stdout.contains("missing  base/1") && o.stdout.contains("missing  base/3"), "{}", o.stdout);
+    assert!(!o.stdout.contains("missing  base/2"), "{}", o.stdout);
+}
+
+#[test]
+fn the_gmm_bic_study_on_the_dataset_reruns_only_the_fits() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("gmm");
+    let out_s = out.display().to_string();
+    let args = [
+        "study",
+        PAPER,
+        "--data",
+        DATASET,
+        "--only",
+        "gmm-fit",
+        "--vary",
+        "gmm-fit.reg_covar=1e-6,1e-4",
+        "--vary",
+        "gmm-fit.n_init=1,2",
+        "--out",
+        &out_s,
+        "--json",
+    ];
+    let o = babble(&args);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(report["report"]["runs_present"], 4);
+    let logs = |run: &Path| -> Vec<(String, String)> {
+        let mut logs = Vec::new();
+        for stage in std::fs::read_dir(run).unwrap().flatten() {
+            for f in std::fs::read_dir(stage.path()).into_iter().flatten().flatten() {
+                if f.path().extension().is_some_and(|e| e == "mcap") {
+                    let name = format!("{}/{}", stage.file_name().to_string_lossy(), f.file_name().to_string_lossy());
+                    logs.push((name, babble_schemas::file_hash(&f.path()).unwrap()));
+                }
+            }
+        }
+        logs.sort();
+        logs
+    };
+    let shipped = logs(&root().join(DATASET));
+    for variant in ["gmm-fit.reg_covar=1e-6,gmm-fit.n_init=1", "gmm-fit.reg_covar=1e-4,gmm-fit.n_init=2"] {
+        let run = out.join("runs").join(variant).join("2026");
+        let manifest: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(run.join("manifest.json")).unwrap()).unwrap();
+        assert_eq!(statuses(&manifest), vec![("gmm-fit".to_string(), "ran".to_string())]);
+        assert_eq!(logs(&run), shipped, "no live stage ran: the arm logs are the dataset's");
+    }
+    // The fits moved with the settings, and the report shows it per goal.
+    let (fits, open, _) = babble_schemas::read_open_table(&out.join("study_fits.parquet"), &FITS, IDENTITY).unwrap();
+    assert_eq!(open.varied.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>(), ["gmm-fit.reg_covar", "gmm-fit.n_init"]);
+    assert!(fits.rows() > 0);
+    let md = std::fs::read_to_string(out.join("study.md")).unwrap();
+    assert!(md.contains("## The BIC-chosen P per goal"), "{md}");
+    // A stale downstream stage (gmm-evaluate of the dataset's own fits) is not reported.
+    assert!(!out.join("study_goals.parquet").exists() || {
+        let (g, _, _) = babble_schemas::read_open_table(&out.join("study_goals.parquet"), &GOALS, IDENTITY).unwrap();
+        g.rows() == 0
+    });
+    // Rerun: nothing is redone.
+    let o = babble(&args);
+    let again: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert!(again["runs"].as_array().unwrap().iter().all(|r| r["status"] == "cached"), "{again}");
+}
+
+#[test]
+fn a_killed_study_continues_without_redoing_finished_runs() {
+    use std::os::unix::process::CommandExt;
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("killed");
+    let out_s = out.display().to_string();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_babble"));
+    cmd.current_dir(root()).args(["study", PAPER, "--out", &out_s, "--seeds", "1..4", "--jobs", "1", "-q"]).args(SMALL);
+    // Its own process group, so the kill takes the running `babble run` with it.
+    let mut child = cmd.process_group(0).spawn().unwrap();
+    let marker = |seed: u32| out.join(format!("runs/base/{seed}/study-run.json"));
+    let started = std::time::Instant::now();
+    while !marker(2).exists() {
+        assert!(started.elapsed().as_secs() < 120, "two runs did not finish");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let pgid = child.id() as i32;
+    let _ = Command::new("kill").args(["-KILL", "--", &format!("-{pgid}")]).status();
+    let _ = child.wait();
+    let finished: Vec<u32> = (1..=4).filter(|s| marker(*s).exists()).collect();
+    assert!(finished.len() < 4, "the study ended before the kill");
+    let before: Vec<_> = finished.iter().map(|s| table_hashes(&out.join(format!("runs/base/{s}")))).collect();
+
+    let report = study(&out, &["--seeds", "1..4", "--jobs", "2"]);
+    for r in report["runs"].as_array().unwrap() {
+        let seed = r["seed"].as_u64().unwrap() as u32;
+        let want = if finished.contains(&seed) { "cached" } else { "ran" };
+        assert_eq!(r["status"], want, "seed {seed}: {report}");
+    }
+    for (s, hashes) in finished.iter().zip(before) {
+        assert_eq!(table_hashes(&out.join(format!("runs/base/{s}"))), hashes);
+    }
+    assert_eq!(report["report"]["runs_present"], 4);
+}
+
+#[test]
+fn bad_requests_are_clear_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("bad");
+    let out_s = out.display().to_string();
+    let fails = |extra: &[&str], wants: &[&str]| {
+        let mut args = vec!["study", PAPER, "--out", &out_s];
+        args.extend_from_slice(extra);
+        let o = babble(&args);
+        assert!(!o.ok, "{args:?} succeeded");
+        for w in wants {
+            assert!(o.stderr.contains(w), "{args:?}: `{w}` not in:\n{}", o.stderr);
+        }
+        assert!(!o.stderr.contains("panicked"), "{}", o.stderr);
+    };
+    fails(&["--vary", "gmm-fit.no_such_key=1,2"], &["no_such_key", "gmm-fit"]);
+    fails(&["--vary", "gmm-fit.n_init="], &["no values"]);
+    fails(&["--vary", "gmm-fit.n_init=1,,2"], &["empty value"]);
+    fails(&["--vary", "seed=1,2"], &["--seeds"]);
+    fails(&["--vary", "gmm-fit.n_init=1,2", "--set", "gmm-fit.n_init=3"], &["same key"]);
+    fails(&["--shard", "3/2"], &["--shard 3/2", "K must be 1..2"]);
+    fails(&["--seeds", "5..1"], &["--seeds 5..1", "empty"]);
+    fails(&["--only", "no-such-stage"], &["no-such-stage", "not a stage"]);
+    assert!(!out.join("runs").exists(), "nothing ran");
+
+    let empty = dir.path().join("empty");
+    std::fs::create_dir_all(&empty).unwrap();
+    let o = babble(&["study", "--collect", &empty.display().to_string()]);
+    assert!(!o.ok && o.stderr.contains("plan.json"), "{}", o.stderr);
+    // A plan whose runs never ran.
+    std::fs::copy(root().join(DATASET).join("pipeline.toml"), dir.path().join("p.toml")).unwrap();
+    let planned = dir.path().join("planned");
+    let planned_s = planned.display().to_string();
+    let p = dir.path().join("p.toml").display().to_string();
+    assert!(babble(&["study", &p, "--out", &planned_s, "--shard", "1/1", "--seeds", "1", "-q", "--only", "gmm-fit"]).ok == false);
+    let o = babble(&["study", "--collect", &planned_s]);
+    assert!(!o.ok && o.stderr.contains("no finished run"), "{}", o.stderr);
+}
+
+#[test]
+fn polars_reads_the_study_tables_as_they_are() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("gmm");
+    let out_s = out.display().to_string();
+    let o = babble(&[
+        "study", PAPER, "--data", DATASET, "--from", "gmm-fit", "--vary", "gmm-fit.reg_covar=1e-6,1e-4", "--out", &out_s,
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let script = r#"
+import sys, polars as pl
+d = sys.argv[1]
+runs = pl.read_parquet(f"{d}/study.parquet")
+goals = pl.read_parquet(f"{d}/study_goals.parquet")
+fits = pl.read_parquet(f"{d}/study_fits.parquet")
+assert runs.schema["seed"] == pl.UInt64 and runs.schema["gmm-fit.reg_covar"] == pl.String, runs.schema
+assert runs.schema["gmm-evaluate.goals_with_paper_result"] == pl.Float64
+assert runs.height == 2 and goals.height > 0 and fits.height > 0
+chosen = fits.filter(pl.col("chosen")).group_by("gmm-fit.reg_covar").agg(pl.col("components").mean())
+print(chosen.sort("gmm-fit.reg_covar"))
+print(goals.group_by("gmm-fit.reg_covar", "dataset").agg(pl.col("error_mean").mean()).sort("gmm-fit.reg_covar", "dataset"))
+print("study tables read by polars")
+"#;
+    let python = common::peer_python();
+    let o = Command::new(&python).arg("-c").arg(script).arg(&out).output().unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    println!("{stdout}");
+    assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("study tables read by polars"));
+}
