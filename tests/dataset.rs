@@ -18,7 +18,7 @@ fn the_dataset_tables_are_what_its_logs_replay_to() {
     let report = run_json(&format!("{DATASET}/pipeline.toml"), &out, &["--arm", &source]);
     assert!(statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
     let shipped = table_hashes(&root().join(DATASET));
-    assert_eq!(shipped.len(), 23, "every stage's tables are shipped: {:?}", shipped.keys());
+    assert_eq!(shipped.len(), 24, "every stage's tables are shipped: {:?}", shipped.keys());
     assert_eq!(table_hashes(&out), shipped, "the dataset is stale: regenerate it as its README says");
 }
 

@@ -98,6 +98,7 @@ fn replay_resume_and_their_errors() {
     // Resuming on another arm than the prefix was recorded on is refused.
     let e = run_fails(&dropped, &["--resume", "--set", "arm.preset=stationary"]);
     assert!(e.contains("was recorded on sim:paper") && e.contains("sim:stationary"), "{e}");
+    assert!(!dropped.join("repeatability/stage.json").exists(), "refused before any stage moved the arm");
     // An empty segment a crash left behind is skipped (and reused).
     std::fs::write(dropped.join("goal-babbling/arm.1.mcap"), b"").unwrap();
     let report = run(&dropped, &["--resume"]);

@@ -177,15 +177,21 @@ fn the_gmm_bic_study_on_the_dataset_reruns_only_the_fits() {
     }
     // The fits moved with the settings, and the report shows it per goal.
     let (fits, open, _) = babble_schemas::read_open_table(&out.join("study_fits.parquet"), &FITS, IDENTITY).unwrap();
-    assert_eq!(open.varied.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>(), ["gmm-fit.reg_covar", "gmm-fit.n_init"]);
+    assert_eq!(
+        open.varied.iter().map(|(k, _)| k.as_str()).collect::<Vec<_>>(),
+        ["gmm-fit.reg_covar", "gmm-fit.n_init"]
+    );
     assert!(fits.rows() > 0);
     let md = std::fs::read_to_string(out.join("study.md")).unwrap();
     assert!(md.contains("## The BIC-chosen P per goal"), "{md}");
     // A stale downstream stage (gmm-evaluate of the dataset's own fits) is not reported.
-    assert!(!out.join("study_goals.parquet").exists() || {
-        let (g, _, _) = babble_schemas::read_open_table(&out.join("study_goals.parquet"), &GOALS, IDENTITY).unwrap();
-        g.rows() == 0
-    });
+    assert!(
+        !out.join("study_goals.parquet").exists() || {
+            let (g, _, _) =
+                babble_schemas::read_open_table(&out.join("study_goals.parquet"), &GOALS, IDENTITY).unwrap();
+            g.rows() == 0
+        }
+    );
     // Rerun: nothing is redone.
     let o = babble(&args);
     let again: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
@@ -252,6 +258,14 @@ fn bad_requests_are_clear_errors() {
     fails(&["--only", "no-such-stage"], &["no-such-stage", "not a stage"]);
     assert!(!out.join("runs").exists(), "nothing ran");
 
+    // Runs on the real arm cannot share it: a study moving it goes one run at a time.
+    let robot = dir.path().join("robot.toml");
+    std::fs::write(&robot, "seed = 1\n[arm]\nplant = \"ros\"\n[stages.goal-space]\nn_postures = 10\n").unwrap();
+    let robot_s = robot.display().to_string();
+    let o = babble(&["study", &robot_s, "--out", &out_s, "--seeds", "1..2", "--jobs", "2"]);
+    assert!(!o.ok && o.stderr.contains("--jobs 1") && o.stderr.contains("ros"), "{}", o.stderr);
+    assert!(!out.join("runs").exists(), "nothing ran");
+
     let empty = dir.path().join("empty");
     std::fs::create_dir_all(&empty).unwrap();
     let o = babble(&["study", "--collect", &empty.display().to_string()]);
@@ -261,7 +275,9 @@ fn bad_requests_are_clear_errors() {
     let planned = dir.path().join("planned");
     let planned_s = planned.display().to_string();
     let p = dir.path().join("p.toml").display().to_string();
-    assert!(babble(&["study", &p, "--out", &planned_s, "--shard", "1/1", "--seeds", "1", "-q", "--only", "gmm-fit"]).ok == false);
+    // `--only gmm-fit` without stored tables: the run fails (named), the plan stays.
+    let o = babble(&["study", &p, "--out", &planned_s, "--shard", "1/1", "--seeds", "1", "-q", "--only", "gmm-fit"]);
+    assert!(!o.ok && o.stderr.contains("1 of 1 runs failed") && o.stderr.contains("base/1"), "{}", o.stderr);
     let o = babble(&["study", "--collect", &planned_s]);
     assert!(!o.ok && o.stderr.contains("no finished run"), "{}", o.stderr);
 }
@@ -272,7 +288,16 @@ fn polars_reads_the_study_tables_as_they_are() {
     let out = dir.path().join("gmm");
     let out_s = out.display().to_string();
     let o = babble(&[
-        "study", PAPER, "--data", DATASET, "--from", "gmm-fit", "--vary", "gmm-fit.reg_covar=1e-6,1e-4", "--out", &out_s,
+        "study",
+        PAPER,
+        "--data",
+        DATASET,
+        "--from",
+        "gmm-fit",
+        "--vary",
+        "gmm-fit.reg_covar=1e-6,1e-4",
+        "--out",
+        &out_s,
         "-q",
     ]);
     assert!(o.ok, "{}", o.stderr);

@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::RunError;
 use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
-use crate::pipeline::{Instance, Pipeline};
+use crate::pipeline::{ArmSpec, Instance, Pipeline};
 use crate::progress;
 use crate::store::{StageRecord, Store, write_json_atomic};
 
@@ -170,6 +170,13 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
             return Err(RunError::NotStored { flag, target: target.to_string(), instance: name.to_string(), problem });
         }
     }
+    // Every interrupted live stage --resume continues must have been recorded on this
+    // arm: checked for all of them before any stage moves it.
+    if options.resume && options.replay.is_none() {
+        for instance in pipeline.instances.iter().filter(|i| i.stage.live() && rerun.contains(&i.name.as_str())) {
+            resume_prefix(&store, &instance.name, &pipeline.arm)?;
+        }
+    }
     let mut outcomes = Vec::new();
     for instance in &pipeline.instances {
         let name = instance.name.as_str();
@@ -288,35 +295,14 @@ fn run_stage(
         return Ok(outcome(&record, "cached"));
     }
 
-    if options.resume && stage.live() && arm_mode == ArmMode::Live {
-        let (recorded, recovered) = load_logs(&store.stage_dir(name))?;
-        if !recorded.is_empty() {
-            // The prefix must have been recorded on this arm, with these safety settings.
-            let was = recorded_spec(&recorded, &store.stage_dir(name))?;
-            if was.label() != spec.label() || was.safety != spec.safety {
-                return Err(RunError::ResumeArmChanged {
-                    instance: name.into(),
-                    recorded: format!("{} (safety {:?})", was.label(), was.safety),
-                    configured: format!("{} (safety {:?})", spec.label(), spec.safety),
-                });
-            }
-            notes.extend(recovered);
-            for (base, segments) in &recorded {
-                let answered = |s: &babble_log::Recording| {
-                    s.interactions.iter().filter(|i| matches!(i.outcome, babble_log::Outcome::Observed(_))).count()
-                };
-                let commands: usize = segments.iter().map(answered).sum();
-                notes.push(format!(
-                    "resumed {base}: {commands} answered commands in {} segment(s) replayed, continuing on {} in {}",
-                    segments.len(),
-                    spec.label(),
-                    babble_log::segment_path(&store.stage_dir(name), base, next_segment(&store.stage_dir(name), base))
-                        .display()
-                ));
-            }
-            arm_mode = ArmMode::Resume;
-            logs = recorded;
-        }
+    if options.resume
+        && stage.live()
+        && arm_mode == ArmMode::Live
+        && let Some((recorded, resumed)) = resume_prefix(store, name, &spec)?
+    {
+        notes.extend(resumed);
+        arm_mode = ArmMode::Resume;
+        logs = recorded;
     }
     if !options.quiet {
         for n in &notes {
@@ -377,6 +363,41 @@ fn run_stage(
     let mut done = outcome(&record, "ran");
     done.notes = notes;
     Ok(done)
+}
+
+/// What `--resume` continues `name` from: its recorded logs, if the stage was
+/// interrupted (it has logs but no record; a finished stage reruns afresh when its key
+/// changed), after checking they were recorded on this arm with these safety settings.
+fn resume_prefix(store: &Store, name: &str, spec: &ArmSpec) -> Result<Option<(Logs, Vec<String>)>, RunError> {
+    if store.record(name).is_some() {
+        return Ok(None);
+    }
+    let dir = store.stage_dir(name);
+    let (recorded, mut notes) = load_logs(&dir)?;
+    if recorded.is_empty() {
+        return Ok(None);
+    }
+    let was = recorded_spec(&recorded, &dir)?;
+    if was.label() != spec.label() || was.safety != spec.safety {
+        return Err(RunError::ResumeArmChanged {
+            instance: name.into(),
+            recorded: format!("{} (safety {:?})", was.label(), was.safety),
+            configured: format!("{} (safety {:?})", spec.label(), spec.safety),
+        });
+    }
+    for (base, segments) in &recorded {
+        let answered = |s: &babble_log::Recording| {
+            s.interactions.iter().filter(|i| matches!(i.outcome, babble_log::Outcome::Observed(_))).count()
+        };
+        let commands: usize = segments.iter().map(answered).sum();
+        notes.push(format!(
+            "resumed {base}: {commands} answered commands in {} segment(s) replayed, continuing on {} in {}",
+            segments.len(),
+            spec.label(),
+            babble_log::segment_path(&dir, base, next_segment(&dir, base)).display()
+        ));
+    }
+    Ok(Some((recorded, notes)))
 }
 
 /// Whether two paths name the same directory (after resolving links and `..`).

@@ -256,15 +256,14 @@ fn open_study_tables_round_trip_with_their_extra_columns() {
     let (back, open, _) = read_open_table(&p, &RUNS, IDENTITY).unwrap();
     assert_eq!((back, open), (table.clone(), extra.clone()));
     // The varied columns sit right after the identity columns, as documented.
-    let names: Vec<String> = parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(
-        std::fs::File::open(&p).unwrap(),
-    )
-    .unwrap()
-    .schema()
-    .fields()
-    .iter()
-    .map(|f| f.name().clone())
-    .collect();
+    let names: Vec<String> =
+        parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder::try_new(std::fs::File::open(&p).unwrap())
+            .unwrap()
+            .schema()
+            .fields()
+            .iter()
+            .map(|f| f.name().clone())
+            .collect();
     assert_eq!(names, ["variant", "seed", "gmm-fit.reg_covar", "goal-space.goals_xc"]);
     // A closed reader refuses the extra columns.
     assert!(matches!(read_table(&p, &RUNS), Err(SchemaError::UnexpectedColumn { .. })));

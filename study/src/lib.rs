@@ -60,6 +60,14 @@ pub struct Outcome {
 /// without a shard, collect it.
 pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> Result<Outcome, StudyError> {
     let plan = Plan::new(request)?;
+    if let Some(arm) = &plan.hardware
+        && exec.jobs > 1
+    {
+        return Err(StudyError::Request(format!(
+            "the study's live stages move {arm}, which parallel runs cannot share; give --jobs 1 \
+             (or rerun only offline stages with --only/--from on stored --data)"
+        )));
+    }
     std::fs::create_dir_all(dir)
         .map_err(|e| StudyError::Io { path: dir.display().to_string(), message: e.to_string() })?;
     let notes: Vec<String> = exec::write_plan(&plan, dir)?.into_iter().collect();

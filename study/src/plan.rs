@@ -40,6 +40,9 @@ pub struct Plan {
     pub data: Option<String>,
     pub from: Option<String>,
     pub only: Option<String>,
+    /// The arm a live stage of some run would move, when it is not simulated (the real
+    /// arm over ROS): such runs cannot share it, so they go one at a time.
+    pub hardware: Option<String>,
     pub runs: Vec<PlannedRun>,
 }
 
@@ -140,6 +143,7 @@ impl Plan {
             data: request.data.as_ref().map(|d| d.display().to_string()),
             from: request.from.clone(),
             only: request.only.clone(),
+            hardware: None,
             runs: Vec::new(),
         };
         for settings in grid(&request.vary) {
@@ -147,8 +151,17 @@ impl Plan {
             // Validate this variant's settings once (seeds do not change what a key means).
             let mut sets = request.sets.clone();
             sets.extend(settings.iter().map(|(k, v)| format!("{k}={v}")));
-            Pipeline::load(&request.pipeline, &sets)
+            let pipeline = Pipeline::load(&request.pipeline, &sets)
                 .map_err(|e| StudyError::Request(format!("--vary, variant {variant}: {e}")))?;
+            let rerun: Vec<&str> = match (&request.from, &request.only) {
+                (Some(f), _) => pipeline.downstream(f),
+                (_, Some(o)) => vec![o.as_str()],
+                _ => pipeline.instance_names(),
+            };
+            let live = rerun.iter().any(|n| pipeline.instance(n).is_some_and(|i| i.stage.live()));
+            if live && !pipeline.arm.is_simulated() {
+                plan.hardware = Some(pipeline.arm.label());
+            }
             for &seed in &seeds {
                 let mut run = PlannedRun {
                     dir: format!("runs/{}/{seed}", dir_name(&variant)),

@@ -81,8 +81,8 @@ impl Stage for Repeatability {
 
         let mut mean = vec![[0.0; 3]; p];
         for reach in &measured.reaches {
-            for k in 0..3 {
-                mean[reach.posture][k] += reach.x[k] / r as f64;
+            for (m, x) in mean[reach.posture].iter_mut().zip(reach.x) {
+                *m += x / r as f64;
             }
         }
         let spread = |reach: &babble_arm::repeatability::Reach| {
