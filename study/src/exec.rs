@@ -94,7 +94,7 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             std::fs::remove_file(&marker).map_err(|e| format!("{}: {e}", marker.display()))?;
         }
         let mut cmd = Command::new(&exec.babble);
-        cmd.arg("run").arg(&plan.pipeline).arg("--out").arg(&out).arg("--json");
+        cmd.arg("run").arg(&plan.settings.pipeline).arg("--out").arg(&out).arg("--json");
         cmd.args(["--threads", &exec.threads.max(1).to_string()]);
         cmd.args(run.args(plan));
         cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());

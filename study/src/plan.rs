@@ -25,21 +25,28 @@ pub struct Request {
     pub only: Option<String>,
 }
 
-/// The study written down: what `--collect` and every shard agree on.
+/// What a study varies and fixes, as the plan stores it and the report shows it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Plan {
-    pub version: String,
+pub struct Settings {
     /// The pipeline file, as given (runs are started from the same working directory).
     pub pipeline: String,
-    pub pipeline_hash: String,
-    /// Its instances in pipeline order.
-    pub instances: Vec<String>,
     pub seeds: Vec<u64>,
     pub vary: Vec<(String, Vec<String>)>,
     pub sets: Vec<String>,
     pub data: Option<String>,
     pub from: Option<String>,
     pub only: Option<String>,
+}
+
+/// The study written down: what `--collect` and every shard agree on.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    pub version: String,
+    pub pipeline_hash: String,
+    /// Its instances in pipeline order.
+    pub instances: Vec<String>,
+    #[serde(flatten)]
+    pub settings: Settings,
     /// The arm a live stage of some run would move, when it is not simulated (the real
     /// arm over ROS): such runs cannot share it, so they go one at a time.
     pub hardware: Option<String>,
@@ -63,19 +70,19 @@ impl PlannedRun {
     /// The `babble run` arguments of this run after the pipeline and `--out`.
     pub fn args(&self, plan: &Plan) -> Vec<String> {
         let mut args = vec!["--set".to_string(), format!("seed={}", self.seed)];
-        for s in &plan.sets {
+        for s in &plan.settings.sets {
             args.extend(["--set".into(), s.clone()]);
         }
         for (k, v) in &self.settings {
             args.extend(["--set".into(), format!("{k}={v}")]);
         }
-        if let Some(d) = &plan.data {
+        if let Some(d) = &plan.settings.data {
             args.extend(["--data".into(), d.clone()]);
         }
-        if let Some(f) = &plan.from {
+        if let Some(f) = &plan.settings.from {
             args.extend(["--from".into(), f.clone(), "--reuse-matching".into()]);
         }
-        if let Some(o) = &plan.only {
+        if let Some(o) = &plan.settings.only {
             args.extend(["--only".into(), o.clone(), "--reuse-matching".into()]);
         }
         args
@@ -84,7 +91,7 @@ impl PlannedRun {
     /// Every `--set` of the run, as `babble run` applies them.
     pub fn sets(&self, plan: &Plan) -> Vec<String> {
         let mut sets = vec![format!("seed={}", self.seed)];
-        sets.extend(plan.sets.iter().cloned());
+        sets.extend(plan.settings.sets.iter().cloned());
         sets.extend(self.settings.iter().map(|(k, v)| format!("{k}={v}")));
         sets
     }
@@ -134,15 +141,17 @@ impl Plan {
             .map_err(|e| StudyError::Io { path: request.pipeline.display().to_string(), message: e.to_string() })?;
         let mut plan = Plan {
             version: BABBLE_VERSION.into(),
-            pipeline: request.pipeline.display().to_string(),
             pipeline_hash: sha256_hex(&pipeline_text),
             instances,
-            seeds: seeds.clone(),
-            vary: request.vary.clone(),
-            sets: request.sets.clone(),
-            data: request.data.as_ref().map(|d| d.display().to_string()),
-            from: request.from.clone(),
-            only: request.only.clone(),
+            settings: Settings {
+                pipeline: request.pipeline.display().to_string(),
+                seeds: seeds.clone(),
+                vary: request.vary.clone(),
+                sets: request.sets.clone(),
+                data: request.data.as_ref().map(|d| d.display().to_string()),
+                from: request.from.clone(),
+                only: request.only.clone(),
+            },
             hardware: None,
             runs: Vec::new(),
         };
@@ -174,9 +183,9 @@ impl Plan {
                     canonical_json(&serde_json::json!({
                         "pipeline_hash": plan.pipeline_hash,
                         "sets": run.sets(&plan),
-                        "data": plan.data,
-                        "from": plan.from,
-                        "only": plan.only,
+                        "data": plan.settings.data,
+                        "from": plan.settings.from,
+                        "only": plan.settings.only,
                         "version": plan.version,
                     }))
                     .as_bytes(),
@@ -189,20 +198,13 @@ impl Plan {
 
     /// The plan without its runs: what the study's tables name as their configuration.
     pub fn config(&self) -> serde_json::Value {
-        serde_json::json!({
-            "pipeline": self.pipeline,
-            "pipeline_hash": self.pipeline_hash,
-            "seeds": self.seeds,
-            "vary": self.vary,
-            "sets": self.sets,
-            "data": self.data,
-            "from": self.from,
-            "only": self.only,
-        })
+        let mut config = serde_json::to_value(&self.settings).expect("plain data");
+        config["pipeline_hash"] = self.pipeline_hash.clone().into();
+        config
     }
 
     pub fn varied_keys(&self) -> Vec<&str> {
-        self.vary.iter().map(|(k, _)| k.as_str()).collect()
+        self.settings.vary.iter().map(|(k, _)| k.as_str()).collect()
     }
 
     /// The variants in grid order.

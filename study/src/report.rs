@@ -8,18 +8,13 @@ use serde::Serialize;
 
 use crate::claims::{CLAIMS, HEADLINES};
 use crate::collect::RunFacts;
-use crate::plan::Plan;
+use crate::plan::{Plan, Settings};
 use crate::stats::{quantile, wilson};
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StudyReport {
-    pub pipeline: String,
-    pub seeds: Vec<u64>,
-    pub vary: Vec<(String, Vec<String>)>,
-    pub sets: Vec<String>,
-    pub data: Option<String>,
-    pub from: Option<String>,
-    pub only: Option<String>,
+    #[serde(flatten)]
+    pub settings: Settings,
     pub runs_planned: usize,
     pub runs_present: usize,
     /// `variant/seed: why`, for every planned run not in the tables.
@@ -122,8 +117,8 @@ pub fn build(plan: &Plan, runs: &[RunFacts], missing: Vec<String>, figures: Vec<
         })
         .collect();
     let mut chosen_p = Vec::new();
-    if plan.seeds.len() <= CHOSEN_P_SEEDS {
-        for &seed in &plan.seeds {
+    if plan.settings.seeds.len() <= CHOSEN_P_SEEDS {
+        for &seed in &plan.settings.seeds {
             let of_seed: Vec<Option<&RunFacts>> = plan
                 .variants()
                 .iter()
@@ -154,13 +149,7 @@ pub fn build(plan: &Plan, runs: &[RunFacts], missing: Vec<String>, figures: Vec<
     }
     StudyReport {
         chosen_p,
-        pipeline: plan.pipeline.clone(),
-        seeds: plan.seeds.clone(),
-        vary: plan.vary.clone(),
-        sets: plan.sets.clone(),
-        data: plan.data.clone(),
-        from: plan.from.clone(),
-        only: plan.only.clone(),
+        settings: plan.settings.clone(),
         runs_planned: plan.runs.len(),
         runs_present: runs.len(),
         missing,
@@ -180,20 +169,22 @@ pub fn num(v: Option<f64>) -> String {
 
 pub fn markdown(r: &StudyReport) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "# Study: `{}`\n", r.pipeline);
-    let seeds = match (r.seeds.first(), r.seeds.last()) {
-        (Some(a), Some(b)) if r.seeds.len() > 2 && r.seeds.windows(2).all(|w| w[1] == w[0] + 1) => format!("{a}..{b}"),
-        _ => r.seeds.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", "),
+    let _ = writeln!(md, "# Study: `{}`\n", r.settings.pipeline);
+    let seeds = match (r.settings.seeds.first(), r.settings.seeds.last()) {
+        (Some(a), Some(b)) if r.settings.seeds.len() > 2 && r.settings.seeds.windows(2).all(|w| w[1] == w[0] + 1) => {
+            format!("{a}..{b}")
+        }
+        _ => r.settings.seeds.iter().map(|s| s.to_string()).collect::<Vec<_>>().join(", "),
     };
-    let _ = writeln!(md, "- seeds: {seeds} ({} per variant)", r.seeds.len());
-    for (k, v) in &r.vary {
+    let _ = writeln!(md, "- seeds: {seeds} ({} per variant)", r.settings.seeds.len());
+    for (k, v) in &r.settings.vary {
         let _ = writeln!(md, "- varied: `{k}` = {}", v.join(", "));
     }
-    for s in &r.sets {
+    for s in &r.settings.sets {
         let _ = writeln!(md, "- fixed: `{s}`");
     }
-    if let Some(d) = &r.data {
-        let how = match (&r.from, &r.only) {
+    if let Some(d) = &r.settings.data {
+        let how = match (&r.settings.from, &r.settings.only) {
             (Some(f), _) => format!(", rerun from `{f}` on"),
             (_, Some(o)) => format!(", only `{o}` rerun on"),
             _ => String::new(),

@@ -1,4 +1,5 @@
-//! `study.parquet` and `study_goals.parquet` (contracts in `babble_schemas::study`).
+//! `study.parquet`, `study_goals.parquet` and `study_fits.parquet` (contracts in
+//! `babble_schemas::study`).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -27,6 +28,14 @@ fn varied(plan: &Plan, rows: &[&RunFacts]) -> Vec<(String, Vec<String>)> {
             (k.to_string(), values)
         })
         .collect()
+}
+
+/// Write `table`, whose row r belongs to run `rows[r]`, with the varied-setting columns.
+fn write_rows(plan: &Plan, origin: &Origin, table: &Table, rows: &[&RunFacts], path: &Path) -> Result<(), StudyError> {
+    let extra = OpenColumns { after: IDENTITY, varied: varied(plan, rows), scalars: Vec::new() };
+    write_open_table(path, table, &extra, &origin.provenance(table))
+        .map_err(|e| StudyError::Io { path: path.display().to_string(), message: e.to_string() })?;
+    Ok(())
 }
 
 /// Write the study's tables into `dir`.
@@ -93,8 +102,7 @@ pub fn write(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<(), StudyErro
     )
     .map_err(schema)?;
     let goal_runs: Vec<&RunFacts> = rows.iter().map(|(r, _)| *r).collect();
-    let extra = OpenColumns { after: IDENTITY, varied: varied(plan, &goal_runs), scalars: Vec::new() };
-    write_open_table(&dir.join("study_goals.parquet"), &table, &extra, &origin.provenance(&table)).map_err(schema)?;
+    write_rows(plan, &origin, &table, &goal_runs, &dir.join("study_goals.parquet"))?;
 
     let rows: Vec<(&RunFacts, &crate::collect::FitFacts)> =
         runs.iter().flat_map(|r| r.fits.iter().map(move |f| (r, f))).collect();
@@ -117,7 +125,6 @@ pub fn write(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<(), StudyErro
     )
     .map_err(schema)?;
     let fit_runs: Vec<&RunFacts> = rows.iter().map(|(r, _)| *r).collect();
-    let extra = OpenColumns { after: IDENTITY, varied: varied(plan, &fit_runs), scalars: Vec::new() };
-    write_open_table(&dir.join("study_fits.parquet"), &table, &extra, &origin.provenance(&table)).map_err(schema)?;
+    write_rows(plan, &origin, &table, &fit_runs, &dir.join("study_fits.parquet"))?;
     Ok(())
 }
