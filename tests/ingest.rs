@@ -114,7 +114,12 @@ fn recordings_from_mcap_ros1_support_and_rosbag() {
 fn a_stage_log_ingests_to_the_stage_table() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    run_json("pipelines/paper.toml", &run, &["--only", "goal-space", "--set", "goal-space.n_postures=300"]);
+    // A fresh arm: goal-space alone, without the repeatability stage it would continue.
+    run_json(
+        "pipelines/paper.toml",
+        &run,
+        &["--only", "goal-space", "--set", "goal-space.n_postures=300", "--set", "arm.fresh_per_stage=true"],
+    );
     let report = ingest(&run.join("goal-space/arm.mcap"), &dir.path().join("ing"), &[]);
     assert_eq!(report["unmatched_commands"], 0);
     let (ing, _) = babble_schemas::read_table(&dir.path().join("ing/ingest/samples.parquet"), &SAMPLES).unwrap();

@@ -110,6 +110,8 @@ fn provenance_is_in_every_file() {
 #[test]
 fn stage_seeds_do_not_depend_on_other_stages() {
     // Changing the pipeline seed changes the stage's seed; a stage-level seed pins it.
+    // The arm a stage continues comes from the stages before it, so pinning goal-space
+    // also takes pinning repeatability (the first live stage, whose seed seeds the arm).
     let dir = tempfile::tempdir().unwrap();
     let a = run_json(PAPER, &dir.path().join("a"), &["--set", "goal-space.n_postures=200", "--set", "seed=1"]);
     let b = run_json(PAPER, &dir.path().join("b"), &["--set", "goal-space.n_postures=200", "--set", "seed=2"]);
@@ -117,12 +119,30 @@ fn stage_seeds_do_not_depend_on_other_stages() {
     let c = run_json(
         PAPER,
         &dir.path().join("c"),
-        &["--set", "goal-space.n_postures=200", "--set", "goal-space.seed=5", "--set", "seed=1"],
+        &[
+            "--set",
+            "goal-space.n_postures=200",
+            "--set",
+            "goal-space.seed=5",
+            "--set",
+            "repeatability.seed=5",
+            "--set",
+            "seed=1",
+        ],
     );
     let d = run_json(
         PAPER,
         &dir.path().join("d"),
-        &["--set", "goal-space.n_postures=200", "--set", "goal-space.seed=5", "--set", "seed=2"],
+        &[
+            "--set",
+            "goal-space.n_postures=200",
+            "--set",
+            "goal-space.seed=5",
+            "--set",
+            "repeatability.seed=5",
+            "--set",
+            "seed=2",
+        ],
     );
     let goal_space = |run: &str| {
         table_hashes(&dir.path().join(run)).into_iter().filter(|(k, _)| k.starts_with("goal-space")).collect::<Vec<_>>()

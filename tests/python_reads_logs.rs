@@ -10,7 +10,9 @@ use std::process::Command;
 fn mcap_ros1_support_decodes_the_goal_space_log() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    common::run_json("pipelines/paper.toml", &out, &["--set", "goal-space.n_postures=300", "--only", "goal-space"]);
+    // A fresh arm: goal-space alone, without the repeatability stage it would continue.
+    let args = ["--set", "goal-space.n_postures=300", "--only", "goal-space", "--set", "arm.fresh_per_stage=true"];
+    common::run_json("pipelines/paper.toml", &out, &args);
     let python = common::peer_python();
     let o = Command::new(&python).arg(common::root().join("tests/peers/read_log.py")).arg(&out).output().unwrap();
     let stdout = String::from_utf8_lossy(&o.stdout);
@@ -22,7 +24,7 @@ fn mcap_ros1_support_decodes_the_goal_space_log() {
 #[test]
 fn logs_of_a_simulated_run_are_byte_identical() {
     let dir = tempfile::tempdir().unwrap();
-    let small = ["--set", "goal-space.n_postures=200", "--only", "goal-space"];
+    let small = ["--set", "goal-space.n_postures=200", "--only", "goal-space", "--set", "arm.fresh_per_stage=true"];
     common::run_json("pipelines/paper.toml", &dir.path().join("a"), &small);
     common::run_json("pipelines/paper.toml", &dir.path().join("b"), &small);
     let read = |run: &str| std::fs::read(dir.path().join(run).join("goal-space/arm.mcap")).unwrap();

@@ -10,8 +10,11 @@ use std::path::Path;
 use common::{babble, copy_dir, run_json, stage, status, statuses, table_hashes};
 use rand::{RngExt, SeedableRng};
 
-/// The paper pipeline at a tenth of its size: every live stage, a few seconds.
-const SMALL: [&str; 12] = [
+/// The paper pipeline at a tenth of its size: every live stage, a few seconds. CMA-ES
+/// runs its goals on independent arms (`parallel_arms`), so the replay of per-stream
+/// logs is covered here; the shipped dataset (tests/dataset.rs) replays the default,
+/// one continuing arm.
+const SMALL: [&str; 14] = [
     "--set",
     "goal-space.n_postures=400",
     "--set",
@@ -24,6 +27,8 @@ const SMALL: [&str; 12] = [
     "cma-babbling.trials=2",
     "--set",
     "gmm-fit.components_max=3",
+    "--set",
+    "cma-babbling.parallel_arms=true",
 ];
 
 fn run(out: &Path, extra: &[&str]) -> serde_json::Value {
@@ -91,14 +96,17 @@ fn replay_resume_and_their_errors() {
     let mut rng = rand_chacha::ChaCha12Rng::seed_from_u64(7);
     let cut_at: u64 = rng.random_range(100..3000);
     let dropped = dir.path().join("dropped");
+    run(&dropped, &["--only", "repeatability"]);
     run(&dropped, &["--only", "goal-space"]);
     let e = run_fails(&dropped, &["--from", "goal-babbling", "--set", &format!("arm.disconnect_after={cut_at}")]);
     assert!(e.contains("rehearsed disconnection"), "{e}");
     assert!(!dropped.join("goal-babbling/stage.json").exists());
-    // Resuming on another arm than the prefix was recorded on is refused.
+    // Resuming on another arm than the prefix was recorded on is refused, before any
+    // stage moves the arm (repeatability would rerun on the other arm).
+    let first = std::fs::read(dropped.join("repeatability/stage.json")).unwrap();
     let e = run_fails(&dropped, &["--resume", "--set", "arm.preset=stationary"]);
     assert!(e.contains("was recorded on sim:paper") && e.contains("sim:stationary"), "{e}");
-    assert!(!dropped.join("repeatability/stage.json").exists(), "refused before any stage moved the arm");
+    assert_eq!(std::fs::read(dropped.join("repeatability/stage.json")).unwrap(), first, "nothing ran");
     // An empty segment a crash left behind is skipped (and reused).
     std::fs::write(dropped.join("goal-babbling/arm.1.mcap"), b"").unwrap();
     let report = run(&dropped, &["--resume"]);

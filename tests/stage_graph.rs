@@ -177,7 +177,8 @@ fn an_ambiguous_input_fails_at_load_before_any_stage_runs() {
 fn a_pipeline_begins_from_a_recording_and_fits_mixtures_to_its_postures() {
     let dir = tempfile::tempdir().unwrap();
     let live = dir.path().join("live");
-    run_json(PAPER, &live, &["--only", "goal-space", "--set", "goal-space.n_postures=400"]);
+    let fresh = ["--only", "goal-space", "--set", "goal-space.n_postures=400", "--set", "arm.fresh_per_stage=true"];
+    run_json(PAPER, &live, &fresh);
     let recording = live.join("goal-space/arm.mcap");
     let rec = dir.path().join("rec");
     let set = format!("ingest.recording={}", recording.display());

@@ -61,6 +61,11 @@ impl Arm {
         self.stats
     }
 
+    /// The plant's state, to continue the same arm later ([`Plant::save_state`]).
+    pub fn save_state(&self) -> Option<String> {
+        self.plant.save_state()
+    }
+
     /// The last command that reached the plant.
     pub fn last_sent(&self) -> &[f64] {
         self.safety.last_sent().expect("set at construction")

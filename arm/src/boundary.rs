@@ -104,6 +104,13 @@ pub trait Plant: Send {
         None
     }
 
+    /// The plant's state as JSON, so a later stage can continue the same arm: a
+    /// simulator's clock, creep, friction state, pressures and noise stream. None for a
+    /// physical arm (it carries its own state from stage to stage) and for a replay.
+    fn save_state(&self) -> Option<String> {
+        None
+    }
+
     /// Pass a stage's annotation on (a recording plant logs it; the others ignore it).
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         let _ = annotation;

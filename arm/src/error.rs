@@ -19,6 +19,9 @@ pub enum ArmError {
     Interrupted,
     #[error("replay: {0}")]
     Replay(String),
+    /// A stored arm state that cannot be continued from.
+    #[error("cannot continue the simulated arm from its stored state: {0}")]
+    State(String),
     #[error("unknown {kind} `{name}`; valid: {valid}")]
     Unknown { kind: &'static str, name: String, valid: String },
 }

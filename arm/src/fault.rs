@@ -45,6 +45,10 @@ impl Plant for DropsConnection {
         self.inner.current_command()
     }
 
+    fn save_state(&self) -> Option<String> {
+        self.inner.save_state()
+    }
+
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         self.inner.annotate(annotation)
     }

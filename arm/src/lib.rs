@@ -34,8 +34,17 @@ pub const PLANTS: [&str; 2] = ["sim", "planar"];
 /// Open a plant by name: `sim` with a preset (`paper`, `stationary`), or `planar`
 /// with its number of links as the preset (e.g. `10`).
 pub fn open_plant(plant: &str, preset: &str, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
+    open_plant_at(plant, preset, seed, None)
+}
+
+/// [`open_plant`], continuing from a state [`Plant::save_state`] returned (the seed is
+/// then unused: the noise stream continues). A plant without state ignores it.
+pub fn open_plant_at(plant: &str, preset: &str, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
     match plant {
-        "sim" => Ok(Box::new(SimArm::new(preset, SimParams::preset(preset)?, seed))),
+        "sim" => match state {
+            Some(state) => Ok(Box::new(SimArm::restore(preset, SimParams::preset(preset)?, state)?)),
+            None => Ok(Box::new(SimArm::new(preset, SimParams::preset(preset)?, seed))),
+        },
         "planar" => {
             let links = preset.parse::<usize>().ok().filter(|&n| (1..=64).contains(&n)).ok_or_else(|| {
                 ArmError::Unknown { kind: "planar link count", name: preset.into(), valid: "1..=64".into() }

@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use babble_study::{Exec, Request, Shard, parse_seeds, parse_vary};
+use babble_study::{Exec, Request, Shard, parse_seeds, parse_variant, parse_vary};
 use clap::Args;
 
 #[derive(Args)]
@@ -19,6 +19,11 @@ pub struct StudyArgs {
     /// study runs every combination.
     #[arg(long = "vary", value_name = "KEY=V1,V2")]
     vary: Vec<String>,
+    /// One variant setting several keys: KEY=V;KEY=V… (`base`: the pipeline as it is).
+    /// Repeatable: each is one variant (crossed with --vary), e.g. for an ablation
+    /// that switches one setting at a time.
+    #[arg(long = "variant", value_name = "KEY=V;KEY=V")]
+    variants: Vec<String>,
     /// A fixed override for every run: KEY=VALUE, as `babble run --set`. Repeatable.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
@@ -39,7 +44,7 @@ pub struct StudyArgs {
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
     /// Build the tables, report and figures from the runs present in DIR (naming missing ones).
-    #[arg(long, value_name = "DIR", conflicts_with_all = ["seeds", "vary", "sets", "data", "from", "only", "shard"])]
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["seeds", "vary", "variants", "sets", "data", "from", "only", "shard"])]
     collect: Option<PathBuf>,
     /// No progress bar, no summary lines.
     #[arg(long, short)]
@@ -60,6 +65,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         pipeline,
         seeds: args.seeds.as_deref().map(parse_seeds).transpose()?,
         vary: args.vary.iter().map(|v| parse_vary(v)).collect::<Result<_, _>>()?,
+        variants: args.variants.iter().map(|v| parse_variant(v)).collect::<Result<_, _>>()?,
         sets: args.sets.clone(),
         data: args.data.clone(),
         from: args.from.clone(),

@@ -237,6 +237,10 @@ impl Plant for RecordingPlant {
         self.inner.current_command()
     }
 
+    fn save_state(&self) -> Option<String> {
+        self.inner.save_state()
+    }
+
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         match annotation {
             Annotation::Event { name, data } => self.log.event(self.t, &self.stage, name, data),

@@ -158,6 +158,10 @@ impl Plant for Shifted {
         self.inner.clock()
     }
 
+    fn save_state(&self) -> Option<String> {
+        self.inner.save_state()
+    }
+
     fn current_command(&self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
@@ -261,6 +265,11 @@ impl Plant for ResumePlant {
 
     fn clock(&self) -> Clock {
         if self.replay.remaining() > 0 { Clock::Simulated } else { self.live.clock() }
+    }
+
+    /// The live simulator was driven through the prefix, so its state is the run's.
+    fn save_state(&self) -> Option<String> {
+        self.live.save_state()
     }
 
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {

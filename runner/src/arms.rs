@@ -8,6 +8,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 use babble_arm::{Arm, ArmError, ArmInfo, Plant};
 use babble_log::recording::{log_bases, segment_path};
@@ -137,6 +138,59 @@ pub struct StageArms {
     pub record: bool,
     /// Per replayed log: its name, recorded commands, and how many the stage used.
     pub used: std::sync::Mutex<Vec<(String, usize, std::sync::Arc<std::sync::atomic::AtomicUsize>)>>,
+    /// The simulated arm's state where the previous live stage left it: the stage's
+    /// arm (`arm`) continues from it. None: a fresh arm (or one that keeps its own state).
+    pub start_state: Option<String>,
+    /// The stage's arm's state when the stage let go of it.
+    pub end_state: EndState,
+}
+
+/// Where a stage's continuing arm leaves its state when the stage drops it.
+pub type EndState = Arc<Mutex<Option<String>>>;
+
+/// Passes everything on to the plant; when the stage drops its arm, keeps the plant's
+/// state for the next live stage.
+struct Tracked {
+    inner: Box<dyn Plant>,
+    slot: EndState,
+}
+
+impl Drop for Tracked {
+    fn drop(&mut self) {
+        if let Ok(mut slot) = self.slot.lock() {
+            *slot = self.inner.save_state();
+        }
+    }
+}
+
+impl Plant for Tracked {
+    fn info(&self) -> &ArmInfo {
+        self.inner.info()
+    }
+
+    fn apply(&mut self, command: &[f64]) -> Result<babble_arm::Observation, ArmError> {
+        self.inner.apply(command)
+    }
+
+    fn hold(&mut self) -> Result<(), ArmError> {
+        self.inner.hold()
+    }
+
+    fn clock(&self) -> babble_arm::Clock {
+        self.inner.clock()
+    }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.inner.current_command()
+    }
+
+    fn save_state(&self) -> Option<String> {
+        self.inner.save_state()
+    }
+
+    fn annotate(&mut self, annotation: &babble_arm::Annotation) -> Result<(), ArmError> {
+        self.inner.annotate(annotation)
+    }
 }
 
 impl StageArms {
@@ -168,8 +222,11 @@ impl StageArms {
         Ok(Box::new(recorded))
     }
 
-    /// Open the arm whose log is `base`, with the noise seed `seed` (simulators).
+    /// Open the arm whose log is `base`, with the noise seed `seed` (simulators). The
+    /// stage's own arm (`arm`) continues from [`Self::start_state`]; streams are fresh.
     pub fn open(&self, base: &str, seed: u64) -> Result<Arm, ArmError> {
+        let continuing = base == "arm";
+        let state = if continuing { self.start_state.as_deref() } else { None };
         let plant: Box<dyn Plant> = match (self.mode, self.logs.get(base)) {
             (ArmMode::Replay, None) => {
                 return Err(ArmError::Replay(format!(
@@ -188,14 +245,16 @@ impl StageArms {
                 if self.record { self.recorded(Box::new(replay), base, 0)? } else { Box::new(replay) }
             }
             (ArmMode::Resume, Some(segments)) => {
-                let live = self.spec.open_plant(seed)?;
+                let live = self.spec.open_plant_at(seed, state)?;
                 let next = next_segment(&self.dir, base);
                 let meta = self.metadata(base, next, live.info(), live.current_command());
                 let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, &self.stage, &meta)?)
             }
-            (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant(seed)?, base, 0)?,
+            (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant_at(seed, state)?, base, 0)?,
         };
+        let plant: Box<dyn Plant> =
+            if continuing { Box::new(Tracked { inner: plant, slot: self.end_state.clone() }) } else { plant };
         Ok(Arm::new(plant, self.spec.safety.clone()))
     }
 }

@@ -3,7 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, open_plant};
+use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig};
 use babble_ros::{RosArm, RosConfig};
 use babble_schemas::TableSchema;
 use babble_stage::{Stage, StageKind};
@@ -32,6 +32,11 @@ pub struct ArmSpec {
     /// (plant `ros`); see babble_ros::RosConfig for every key and its default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ros: Option<RosConfig>,
+    /// Open a fresh simulated arm (robot time 0, new creep phases and noise) for every
+    /// live stage instead of continuing one arm through the experiment. A deviation
+    /// from the robot, kept to measure what the continuity changes.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub fresh_per_stage: bool,
 }
 
 fn default_plant() -> String {
@@ -50,6 +55,7 @@ impl Default for ArmSpec {
             safety: SafetyConfig::default(),
             disconnect_after: None,
             ros: None,
+            fresh_per_stage: false,
         }
     }
 }
@@ -57,10 +63,15 @@ impl Default for ArmSpec {
 impl ArmSpec {
     /// The configured backend, without the safety layer.
     pub fn open_plant(&self, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
+        self.open_plant_at(seed, None)
+    }
+
+    /// The configured backend continuing from `state` (a simulator's saved state).
+    pub fn open_plant_at(&self, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
         let plant: Box<dyn Plant> = if self.plant == "ros" {
             Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?)
         } else {
-            open_plant(&self.plant, &self.preset, seed)?
+            babble_arm::open_plant_at(&self.plant, &self.preset, seed, state)?
         };
         Ok(match self.disconnect_after {
             Some(n) => Box::new(DropsConnection::new(plant, n)),
@@ -234,11 +245,37 @@ impl Pipeline {
         self.instances.iter().find(|i| i.name == name)
     }
 
-    /// `name` and every instance that reads, directly or not, what it writes.
+    /// Whether live stages continue one simulated arm from stage to stage (the `sim`
+    /// plant): each starts from the state its predecessor's arm stopped in, as one robot
+    /// runs the whole experiment. A real arm carries its state by itself.
+    pub fn arm_continues(&self) -> bool {
+        self.arm.plant == "sim" && !self.arm.fresh_per_stage
+    }
+
+    /// The live instance whose arm `name` continues: the previous live instance in
+    /// pipeline order (None for the first, or when the arm does not continue).
+    pub fn arm_predecessor(&self, name: &str) -> Option<&str> {
+        if !self.arm_continues() {
+            return None;
+        }
+        let at = self.instances.iter().position(|i| i.name == name)?;
+        if !self.instances[at].stage.live() {
+            return None;
+        }
+        self.instances[..at].iter().rev().find(|i| i.stage.live()).map(|i| i.name.as_str())
+    }
+
+    /// What `instance` depends on: the producers of its inputs and the arm it continues.
+    fn reads<'a>(&'a self, instance: &'a Instance) -> impl Iterator<Item = &'a str> {
+        instance.bindings.iter().map(|(_, p)| p.as_str()).chain(self.arm_predecessor(&instance.name))
+    }
+
+    /// `name` and every instance that reads, directly or not, what it writes (its
+    /// tables, or the arm state it left).
     pub fn downstream<'a>(&'a self, name: &'a str) -> Vec<&'a str> {
         let mut out = vec![name];
         for i in &self.instances {
-            if i.bindings.iter().any(|(_, p)| out.contains(&p.as_str())) && !out.contains(&i.name.as_str()) {
+            if self.reads(i).any(|p| out.contains(&p)) && !out.contains(&i.name.as_str()) {
                 out.push(&i.name);
             }
         }
@@ -251,8 +288,8 @@ impl Pipeline {
         let mut todo = vec![name];
         while let Some(n) = todo.pop() {
             if let Some(i) = self.instance(n) {
-                for (_, p) in &i.bindings {
-                    if !out.contains(&p.as_str()) {
+                for p in self.reads(i) {
+                    if !out.contains(&p) {
                         out.push(p);
                         todo.push(p);
                     }

@@ -70,6 +70,8 @@ struct RunContext {
     arms: StageArms,
     /// Whether the stage declared itself live: only then may it open the arm.
     live: bool,
+    /// Whether the stage has opened its (continuing) arm: it has one arm, opened once.
+    opened: bool,
     quiet: bool,
 }
 
@@ -94,6 +96,14 @@ impl Context for RunContext {
         if !self.live {
             return Err(StageError::NoArm);
         }
+        if self.opened {
+            return Err(StageError::Arm(babble_arm::ArmError::State(format!(
+                "stage `{}` opened its arm twice; a stage has one arm (it continues where the previous live \
+                 stage's arm stopped), so keep the first",
+                self.stage
+            ))));
+        }
+        self.opened = true;
         Ok(self.arms.open("arm", babble_seeds::derive(self.seed, &["arm".into()]))?)
     }
 
@@ -254,6 +264,35 @@ fn run_stage(
         input_hashes.insert(format!("file:{}", file.display()), hash);
     }
 
+    // The simulated arm continues where the previous live stage left it, so that
+    // stage's end state is an input like a table (in the key and the provenance).
+    let mut start_state = None;
+    if stage.live()
+        && let Some(pred) = pipeline.arm_predecessor(name)
+    {
+        let path = store.arm_state_path(pred);
+        match std::fs::read_to_string(&path) {
+            Ok(text) => {
+                let hash = babble_schemas::sha256_hex(text.as_bytes());
+                if store.record(pred).and_then(|r| r.arm_state).as_ref() != Some(&hash) {
+                    return Err(RunError::InputChanged { producer: pred.into(), path: path.display().to_string() });
+                }
+                input_hashes.insert(format!("arm:{pred}"), hash);
+                start_state = Some(text);
+            }
+            // A recording made before arms continued has no state to replay from.
+            Err(_) if options.replay.is_some() => {}
+            Err(_) => {
+                return Err(RunError::InputMissing {
+                    instance: name.into(),
+                    table: "the arm state it continues from (arm_state.json)".into(),
+                    producer: pred.into(),
+                    path: path.display().to_string(),
+                });
+            }
+        }
+    }
+
     // A replay stands in for the recorded arm, so its key and provenance are the
     // recording's and the replayed tables are byte-identical to the recorded run's.
     let mut notes = Vec::new();
@@ -313,6 +352,13 @@ fn run_stage(
     // replay in place: the logs it answers from are the recording.
     let in_place = arm_mode == ArmMode::Replay
         && options.replay.as_ref().is_some_and(|src| same_dir(&src.join(name), &store.stage_dir(name)));
+    // What a replayed stage's arm ended in is what the recorded one ended in.
+    let replayed_state = match &options.replay {
+        Some(source) if arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
+            std::fs::read_to_string(source.join(name).join(crate::store::ARM_STATE)).ok()
+        }
+        _ => None,
+    };
     store.invalidate(name, &stage.outputs(), arm_mode == ArmMode::Resume || in_place)?;
     let started = Instant::now();
     let arms = StageArms {
@@ -323,8 +369,19 @@ fn run_stage(
         logs,
         record: !in_place,
         used: Default::default(),
+        start_state: start_state.clone(),
+        end_state: Default::default(),
     };
-    let mut ctx = RunContext { stage: name.to_string(), seed, inputs, arms, live: stage.live(), quiet: options.quiet };
+    let end_state = arms.end_state.clone();
+    let mut ctx = RunContext {
+        stage: name.to_string(),
+        seed,
+        inputs,
+        arms,
+        live: stage.live(),
+        opened: false,
+        quiet: options.quiet,
+    };
     let out = stage.run(&mut ctx).map_err(fail)?;
     if ctx.arms.mode == ArmMode::Replay {
         ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
@@ -339,6 +396,25 @@ fn run_stage(
     if declared != written {
         return Err(fail(StageError::WrongOutputs { written, declared }));
     }
+    // The arm state the next live stage continues from: where this stage's arm stopped
+    // (or, if it never opened it, where it was handed over).
+    let arm_state = if stage.live() && pipeline.arm_continues() {
+        let ended = if arm_mode == ArmMode::Replay {
+            replayed_state
+        } else {
+            end_state.lock().ok().and_then(|mut s| s.take()).or(start_state)
+        };
+        match ended {
+            Some(text) => {
+                let path = store.arm_state_path(name);
+                babble_schemas::write_atomic(&path, text.as_bytes())?;
+                Some(babble_schemas::sha256_hex(text.as_bytes()))
+            }
+            None => None,
+        }
+    } else {
+        None
+    };
     let origin =
         Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };
     let mut outputs = BTreeMap::new();
@@ -356,6 +432,7 @@ fn run_stage(
         arm: origin.arm,
         inputs: origin.inputs,
         outputs,
+        arm_state,
         summary: out.summary,
         wall_seconds,
     };
@@ -424,12 +501,22 @@ mod tests {
             logs: Logs::new(),
             record: true,
             used: Default::default(),
+            start_state: None,
+            end_state: Default::default(),
         };
-        let mut ctx =
-            RunContext { stage: "x".into(), seed: 1, inputs: BTreeMap::new(), arms, live: false, quiet: true };
+        let mut ctx = RunContext {
+            stage: "x".into(),
+            seed: 1,
+            inputs: BTreeMap::new(),
+            arms,
+            live: false,
+            opened: false,
+            quiet: true,
+        };
         assert!(matches!(ctx.open_arm(), Err(StageError::NoArm)));
         assert!(matches!(ctx.open_arm_stream(3), Err(StageError::NoArm)));
         ctx.live = true;
         assert!(ctx.open_arm().is_ok());
+        assert!(matches!(ctx.open_arm(), Err(StageError::Arm(_))), "one arm per stage");
     }
 }

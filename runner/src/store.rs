@@ -29,9 +29,16 @@ pub struct StageRecord {
     pub inputs: BTreeMap<String, String>,
     /// Table name → SHA-256 of its file.
     pub outputs: BTreeMap<String, String>,
+    /// SHA-256 of `arm_state.json`, the simulated arm's state when the stage ended
+    /// (what the next live stage continues from); None when the arm keeps its own.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm_state: Option<String>,
     pub summary: serde_json::Value,
     pub wall_seconds: f64,
 }
+
+/// The file a live stage leaves its simulated arm's end state in.
+pub const ARM_STATE: &str = "arm_state.json";
 
 pub struct Store {
     pub root: PathBuf,
@@ -49,6 +56,11 @@ impl Store {
     /// Where `instance` keeps its table of contract `schema`.
     pub fn table_path(&self, instance: &str, schema: &TableSchema) -> PathBuf {
         self.stage_dir(instance).join(schema.file_name())
+    }
+
+    /// Where `instance` keeps the arm state it ended with.
+    pub fn arm_state_path(&self, instance: &str) -> PathBuf {
+        self.stage_dir(instance).join(ARM_STATE)
     }
 
     fn record_path(&self, stage: &str) -> PathBuf {
@@ -85,6 +97,12 @@ impl Store {
                 return Err(format!("{} is missing or changed since the stage finished", path.display()));
             }
         }
+        if let Some(hash) = &record.arm_state {
+            let path = self.arm_state_path(stage);
+            if file_hash(&path).ok().as_ref() != Some(hash) {
+                return Err(format!("{} is missing or changed since the stage finished", path.display()));
+            }
+        }
         Ok(record)
     }
 
@@ -98,7 +116,7 @@ impl Store {
     /// run is left for a later stage (or a person) to read.
     /// With `keep_logs` (a resumed stage) the logs stay: they are what it continues from.
     pub fn invalidate(&self, stage: &str, outputs: &[&TableSchema], keep_logs: bool) -> Result<(), RunError> {
-        let mut paths = vec![self.record_path(stage)];
+        let mut paths = vec![self.record_path(stage), self.arm_state_path(stage)];
         paths.extend(outputs.iter().map(|s| self.table_path(stage, s)));
         // The arm logs of the previous run of this stage (their number varies with the config).
         if !keep_logs && let Ok(entries) = std::fs::read_dir(self.stage_dir(stage)) {

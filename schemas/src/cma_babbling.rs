@@ -34,7 +34,12 @@ pub const TRIALS: TableSchema = TableSchema {
         Column::new("evaluations", U32, "", "postures evaluated on the arm"),
         Column::new("best_f", F64, "", "best f = c·‖x* − x‖ reached"),
         Column::new("reached", Bool, "", "whether best_f ≤ f*"),
-        Column::new("stop", Utf8, "", "why the trial stopped (`ftarget`, `max_generations`, or a CMA-ES criterion)"),
+        Column::new(
+            "stop",
+            Utf8,
+            "",
+            "why the trial stopped (`ftarget`, `max_trial_robot_s`, `max_generations`, or a CMA-ES criterion)",
+        ),
         Column::new("collected", U32, "", "postures this trial added to Q_cma"),
     ],
 };
@@ -72,7 +77,7 @@ pub const EVALUATIONS: TableSchema = TableSchema {
         Column::new("z", F64, "m", "reached marker position, vertical axis"),
         Column::new("f", F64, "", "c·‖x* − x‖"),
         Column::new("collected", Bool, "", "whether ‖x* − x‖ < r, i.e. the posture is in Q_cma"),
-        Column::new("t", F64, "s", "robot time of the observation (per goal's arm)"),
+        Column::new("t", F64, "s", "robot time of the observation (the arm's clock; per goal with `parallel_arms`)"),
     ],
 };
 

@@ -10,7 +10,12 @@ pub const POSTURES: TableSchema = TableSchema {
     meaning: "The N uniform random postures sent through the arm boundary and where the marker went.",
     columns: &[
         Column::new("sample", U32, "", "index of the random posture, 0..N"),
-        Column::new("t", F64, "s", "robot time of the observation, since the stage opened the arm"),
+        Column::new(
+            "t",
+            F64,
+            "s",
+            "robot time of the observation (the arm's clock, continued from the previous live stage)",
+        ),
         Column::new("q_target", Posture, "MPa", "the random posture q*, each muscle uniform in [0, 0.4]")
             .within(0.0, P_MAX),
         Column::new("q_sent", Posture, "MPa", "the last command sent, after the safety layer").within(0.0, P_MAX),

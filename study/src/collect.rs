@@ -185,6 +185,9 @@ fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bo
             if input.starts_with("file:") {
                 return true;
             }
+            if let Some(producer) = input.strip_prefix("arm:") {
+                return before.iter().any(|p| p.stage == producer && p.arm_state.as_ref() == Some(hash));
+            }
             let Some((producer, table)) = input.split_once('/') else { return false };
             before.iter().any(|p| p.stage == producer && p.outputs.get(table) == Some(hash))
         })

@@ -24,7 +24,7 @@ use std::path::{Path, PathBuf};
 
 pub use collect::{GoalFacts, Missing, RunFacts};
 pub use exec::{Exec, RunOutcome};
-pub use plan::{Plan, PlannedRun, Request, Settings, Shard, parse_seeds, parse_vary};
+pub use plan::{Plan, PlannedRun, Request, Settings, Shard, parse_seeds, parse_variant, parse_vary};
 pub use report::StudyReport;
 use thiserror::Error;
 

@@ -18,6 +18,8 @@ pub struct Request {
     pub seeds: Option<Vec<u64>>,
     /// `KEY`, its values, in the order given (the first varies slowest).
     pub vary: Vec<(String, Vec<String>)>,
+    /// Named sets of overrides, each one variant (`--variant`), crossed with `vary`.
+    pub variants: Vec<Vec<(String, String)>>,
     /// Fixed overrides, `KEY=VALUE`, as `babble run --set`.
     pub sets: Vec<String>,
     pub data: Option<PathBuf>,
@@ -32,6 +34,9 @@ pub struct Settings {
     pub pipeline: String,
     pub seeds: Vec<u64>,
     pub vary: Vec<(String, Vec<String>)>,
+    /// The `--variant` sets of overrides.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub variant_sets: Vec<Vec<(String, String)>>,
     pub sets: Vec<String>,
     pub data: Option<String>,
     pub from: Option<String>,
@@ -147,6 +152,7 @@ impl Plan {
                 pipeline: request.pipeline.display().to_string(),
                 seeds: seeds.clone(),
                 vary: request.vary.clone(),
+                variant_sets: request.variants.clone(),
                 sets: request.sets.clone(),
                 data: request.data.as_ref().map(|d| d.display().to_string()),
                 from: request.from.clone(),
@@ -155,7 +161,28 @@ impl Plan {
             hardware: None,
             runs: Vec::new(),
         };
-        for settings in grid(&request.vary) {
+        for v in &request.variants {
+            for (key, _) in v {
+                if key == "seed" {
+                    return Err(bad("--variant seed=…: give the seeds with --seeds".into()));
+                }
+                if request.vary.iter().any(|(k, _)| k == key) {
+                    return Err(bad(format!("--variant and --vary both set {key}; keep one")));
+                }
+            }
+        }
+        let bases: Vec<Vec<(String, String)>> =
+            if request.variants.is_empty() { vec![Vec::new()] } else { request.variants.clone() };
+        let combinations: Vec<Vec<(String, String)>> = bases
+            .iter()
+            .flat_map(|b| grid(&request.vary).into_iter().map(move |g| b.iter().cloned().chain(g).collect::<Vec<_>>()))
+            .collect();
+        let mut names: Vec<String> = combinations.iter().map(|c| variant_name(c)).collect();
+        names.sort();
+        if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+            return Err(bad(format!("two variants are the same ({}); give each once", w[0])));
+        }
+        for settings in combinations {
             let variant = variant_name(&settings);
             // Validate this variant's settings once (seeds do not change what a key means).
             let mut sets = request.sets.clone();
@@ -203,8 +230,17 @@ impl Plan {
         config
     }
 
+    /// Every key some variant sets, in order of first appearance.
     pub fn varied_keys(&self) -> Vec<&str> {
-        self.settings.vary.iter().map(|(k, _)| k.as_str()).collect()
+        let mut keys: Vec<&str> = Vec::new();
+        for r in &self.runs {
+            for (k, _) in &r.settings {
+                if !keys.contains(&k.as_str()) {
+                    keys.push(k);
+                }
+            }
+        }
+        keys
     }
 
     /// The variants in grid order.
@@ -264,7 +300,24 @@ pub fn variant_name(settings: &[(String, String)]) -> String {
 
 /// A variant as a directory name: characters other than letters, digits and
 /// `._=,+-` are percent-encoded, so values such as `[1, 2]` or a path stay one name.
+/// A name longer than [`MAX_DIR_NAME`] bytes (file systems allow 255) keeps its first
+/// part and ends in a hash of the whole variant, so it stays unique.
 pub fn dir_name(variant: &str) -> String {
+    let full = encoded(variant);
+    if full.len() <= MAX_DIR_NAME {
+        return full;
+    }
+    let mut cut = MAX_DIR_NAME - 18;
+    while !full.is_char_boundary(cut) {
+        cut -= 1;
+    }
+    format!("{}~{}", &full[..cut], &sha256_hex(variant.as_bytes())[..16])
+}
+
+/// The longest variant directory name kept whole.
+pub const MAX_DIR_NAME: usize = 120;
+
+fn encoded(variant: &str) -> String {
     let mut out = String::new();
     for (i, c) in variant.chars().enumerate() {
         // A leading dot would hide the directory (or make `..`).
@@ -323,16 +376,49 @@ pub fn parse_vary(text: &str) -> Result<(String, Vec<String>), StudyError> {
     if values.trim().is_empty() {
         return Err(bad(format!("no values after `=`; give {key}=V1,V2")));
     }
+    let items = split_outside(values, ',').map_err(|m| bad(m.replace("an empty item", "an empty value")))?;
+    let mut sorted = items.clone();
+    sorted.sort();
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(bad(format!("value {} is given twice", w[0])));
+    }
+    Ok((key.to_string(), items))
+}
+
+/// `--variant KEY=V;KEY=V…`: one variant setting several keys (`;` inside brackets or
+/// quotes belongs to a value); `base` for the pipeline as it is.
+pub fn parse_variant(text: &str) -> Result<Vec<(String, String)>, StudyError> {
+    let bad = |m: String| StudyError::Request(format!("--variant {text}: {m}"));
+    if text.trim() == "base" {
+        return Ok(Vec::new());
+    }
+    let mut out: Vec<(String, String)> = Vec::new();
+    for item in split_outside(text, ';').map_err(bad)? {
+        let (k, v) = item.split_once('=').ok_or_else(|| bad(format!("`{item}`: give KEY=VALUE")))?;
+        let (k, v) = (k.trim(), v.trim());
+        if k.is_empty() || v.is_empty() {
+            return Err(bad(format!("`{item}`: give KEY=VALUE")));
+        }
+        if out.iter().any(|(key, _)| key == k) {
+            return Err(bad(format!("{k} is set twice")));
+        }
+        out.push((k.to_string(), v.to_string()));
+    }
+    Ok(out)
+}
+
+/// `text` split at `sep` outside brackets, braces and quotes.
+fn split_outside(text: &str, sep: char) -> Result<Vec<String>, String> {
     let (mut depth, mut quote) = (0i32, None::<char>);
     let mut items = vec![String::new()];
-    for c in values.chars() {
+    for c in text.chars() {
         match (quote, c) {
             (Some(q), c) if c == q => quote = None,
             (Some(_), _) => {}
             (None, '"' | '\'') => quote = Some(c),
             (None, '[' | '{') => depth += 1,
             (None, ']' | '}') => depth -= 1,
-            (None, ',') if depth == 0 => {
+            (None, c) if c == sep && depth == 0 => {
                 items.push(String::new());
                 continue;
             }
@@ -341,18 +427,13 @@ pub fn parse_vary(text: &str) -> Result<(String, Vec<String>), StudyError> {
         items.last_mut().expect("never empty").push(c);
     }
     if depth != 0 || quote.is_some() {
-        return Err(bad("unbalanced brackets or quotes".into()));
+        return Err("unbalanced brackets or quotes".into());
     }
     let items: Vec<String> = items.into_iter().map(|s| s.trim().to_string()).collect();
     if items.iter().any(String::is_empty) {
-        return Err(bad("an empty value; give V1,V2 without empty items".into()));
+        return Err(format!("an empty item between `{sep}`s"));
     }
-    let mut sorted = items.clone();
-    sorted.sort();
-    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
-        return Err(bad(format!("value {} is given twice", w[0])));
-    }
-    Ok((key.to_string(), items))
+    Ok(items)
 }
 
 /// `--shard K/N`: the K-th (1-based) of N slices, runs K, K+N, K+2N, … in plan order,
@@ -401,6 +482,21 @@ mod tests {
     }
 
     #[test]
+    fn variants_set_several_keys() {
+        assert_eq!(
+            parse_variant("cma-babbling.sigma0_rule=\"std\"; cma-babbling.goals=[1;2]").unwrap(),
+            vec![
+                ("cma-babbling.sigma0_rule".to_string(), "\"std\"".to_string()),
+                ("cma-babbling.goals".to_string(), "[1;2]".to_string())
+            ]
+        );
+        assert!(parse_variant("base").unwrap().is_empty());
+        for bad in ["k", "k=", "=1", "k=1;k=2", "k=1;;j=2"] {
+            assert!(parse_variant(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
     fn vary_splits_values_outside_brackets() {
         let (k, v) = parse_vary("cma-babbling.goals=[1,2],[3]").unwrap();
         assert_eq!((k.as_str(), v), ("cma-babbling.goals", vec!["[1,2]".to_string(), "[3]".to_string()]));
@@ -430,12 +526,23 @@ mod tests {
         assert_eq!(dir_name("k=[1, 2]"), "k=%5B1%2C%202%5D".replace("%2C", ","));
     }
 
+    #[test]
+    fn long_variants_get_short_unique_directory_names() {
+        let long = |v: &str| format!("goal-babbling.feedback_gain=0.3,{}", "x.y=1,".repeat(60)) + v;
+        let (a, b) = (dir_name(&long("a")), dir_name(&long("b")));
+        assert!(a.len() <= MAX_DIR_NAME && b.len() <= MAX_DIR_NAME, "{a}");
+        assert_ne!(a, b);
+        assert!(a.starts_with("goal-babbling.feedback_gain=0.3,"));
+        assert_eq!(dir_name("k=1"), "k=1");
+    }
+
     proptest! {
         #[test]
         fn dir_names_are_single_path_components(s in "\\PC{0,40}") {
             let d = dir_name(&s);
             prop_assert!(!d.starts_with('.') && !d.is_empty() || s.is_empty());
-            prop_assert!(d.chars().all(|c| c.is_ascii_alphanumeric() || "._=,+-%".contains(c)));
+            prop_assert!(d.len() <= MAX_DIR_NAME);
+            prop_assert!(d.chars().all(|c| c.is_ascii_alphanumeric() || "._=,+-%~".contains(c)));
         }
     }
 }

@@ -180,6 +180,9 @@ pub fn markdown(r: &StudyReport) -> String {
     for (k, v) in &r.settings.vary {
         let _ = writeln!(md, "- varied: `{k}` = {}", v.join(", "));
     }
+    for v in &r.settings.variant_sets {
+        let _ = writeln!(md, "- variant: `{}`", crate::plan::variant_name(v));
+    }
     for s in &r.settings.sets {
         let _ = writeln!(md, "- fixed: `{s}`");
     }

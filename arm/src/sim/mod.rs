@@ -108,12 +108,16 @@ pub struct SolverStats {
 }
 
 pub struct SimArm {
+    preset: String,
     info: ArmInfo,
     params: SimParams,
     statics: Statics,
     theta: Angles,
     measured: [f64; N_MUSCLES],
     creep: [(f64, f64); N_MUSCLES],
+    /// The last command applied (None until the first): where a continued arm's
+    /// safety layer bounds its first step from.
+    commanded: Option<Vec<f64>>,
     /// Robot time in nanoseconds.
     t_ns: u64,
     rng: babble_seeds::StreamRng,
@@ -144,18 +148,73 @@ impl SimArm {
             (period, phase)
         });
         let mut arm = SimArm {
+            preset: preset.to_string(),
             info,
             params,
             statics,
             theta: Angles::zeros(),
             measured: [0.0; N_MUSCLES],
             creep,
+            commanded: None,
             t_ns: 0,
             rng: babble_seeds::stream!(seed, "sim", "noise"),
             stats: SolverStats::default(),
         };
         arm.settle_home();
         arm
+    }
+
+    /// The arm as [`Plant::save_state`] left it, continuing its clock, creep, friction
+    /// state, pressures and noise stream exactly.
+    pub fn restore(preset: &str, params: SimParams, state: &str) -> Result<Self, ArmError> {
+        let bad = |m: String| ArmError::State(m);
+        let s: SimState = serde_json::from_str(state).map_err(|e| bad(format!("not a simulated arm's state: {e}")))?;
+        if s.preset != preset {
+            return Err(bad(format!("the state is of preset `{}`, the arm is `{preset}`", s.preset)));
+        }
+        if s.theta.len() != N_JOINTS || s.measured.len() != N_MUSCLES || s.creep.len() != N_MUSCLES {
+            return Err(bad(format!(
+                "{} joints, {} muscles and {} creep terms; the arm has {N_JOINTS} joints and {N_MUSCLES} muscles",
+                s.theta.len(),
+                s.measured.len(),
+                s.creep.len()
+            )));
+        }
+        if s.measured.iter().chain(&s.theta).any(|v| !v.is_finite()) {
+            return Err(bad("a pressure or joint angle is not finite".into()));
+        }
+        let seed = decode_seed(&s.rng_seed).ok_or_else(|| bad("rng_seed is not 64 hex digits".into()))?;
+        let word_pos: u128 = s.rng_word_pos.parse().map_err(|_| bad("rng_word_pos is not a number".into()))?;
+        let mut arm = SimArm::new(preset, params, 0);
+        if s.commanded.as_ref().is_some_and(|c| c.len() != N_MUSCLES || c.iter().any(|v| !v.is_finite())) {
+            return Err(bad(format!("the last command is not {N_MUSCLES} finite pressures")));
+        }
+        arm.commanded = s.commanded;
+        arm.t_ns = s.t_ns;
+        arm.theta = Angles::from_iterator(s.theta.iter().copied());
+        arm.measured.copy_from_slice(&s.measured);
+        for (c, v) in arm.creep.iter_mut().zip(&s.creep) {
+            *c = *v;
+        }
+        let mut rng = <babble_seeds::StreamRng as rand::SeedableRng>::from_seed(seed);
+        rng.set_stream(s.rng_stream);
+        rng.set_word_pos(word_pos);
+        arm.rng = rng;
+        Ok(arm)
+    }
+
+    fn state(&self) -> SimState {
+        SimState {
+            preset: self.preset.clone(),
+            t_ns: self.t_ns,
+            theta: self.theta.iter().copied().collect(),
+            measured: self.measured.to_vec(),
+            creep: self.creep.to_vec(),
+            commanded: self.commanded.clone(),
+            rng_seed: self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect(),
+            rng_stream: self.rng.get_stream(),
+            rng_word_pos: self.rng.get_word_pos().to_string(),
+        }
     }
 
     /// The arm at rest at its home posture, as after power-up.
@@ -206,9 +265,49 @@ impl SimArm {
     }
 }
 
+/// What continues a simulated arm: everything [`SimArm::apply`] reads that changes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SimState {
+    preset: String,
+    /// Robot time (ns).
+    t_ns: u64,
+    /// Joint angles (rad): where friction holds the skeleton.
+    theta: Vec<f64>,
+    /// Measured pressures (MPa): the regulators' state.
+    measured: Vec<f64>,
+    /// Per muscle (period s, phase rad) of the creep.
+    creep: Vec<(f64, f64)>,
+    /// The last command (MPa), None before the first.
+    commanded: Option<Vec<f64>>,
+    /// The noise stream: ChaCha key, stream and word position (a decimal u128).
+    rng_seed: String,
+    rng_stream: u64,
+    rng_word_pos: String,
+}
+
+fn decode_seed(hex: &str) -> Option<[u8; 32]> {
+    if hex.len() != 64 || !hex.is_ascii() {
+        return None;
+    }
+    let mut out = [0u8; 32];
+    for (i, b) in out.iter_mut().enumerate() {
+        *b = u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).ok()?;
+    }
+    Some(out)
+}
+
 impl Plant for SimArm {
     fn info(&self) -> &ArmInfo {
         &self.info
+    }
+
+    fn save_state(&self) -> Option<String> {
+        Some(serde_json::to_string(&self.state()).expect("plain data"))
+    }
+
+    fn current_command(&self) -> Option<Vec<f64>> {
+        self.commanded.clone()
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -223,6 +322,7 @@ impl Plant for SimArm {
             let c = c.clamp(PRESSURE_MIN, PRESSURE_MAX);
             self.measured[i] = (c + (self.measured[i] - c) * lag + noise).clamp(PRESSURE_MIN, PRESSURE_MAX);
         }
+        self.commanded = Some(command.iter().map(|c| c.clamp(PRESSURE_MIN, PRESSURE_MAX)).collect());
         let p = self.effective_pressures();
         let eq = self.statics.solve(&self.theta, &p);
         self.stats.solves += 1;
@@ -266,6 +366,30 @@ mod tests {
                 arm.apply(&q).unwrap()
             })
             .collect()
+    }
+
+    #[test]
+    fn a_restored_arm_continues_exactly_where_the_saved_one_stopped() {
+        let mut rng = babble_seeds::stream!(4, "commands");
+        let mut commands = || -> Vec<f64> { (0..N_MUSCLES).map(|_| rng.random_range(0.0..=0.4)).collect() };
+        let mut a = SimArm::new("paper", SimParams::paper(), 11);
+        for _ in 0..37 {
+            a.apply(&commands()).unwrap();
+        }
+        let state = a.save_state().unwrap();
+        let mut b = SimArm::restore("paper", SimParams::paper(), &state).unwrap();
+        for _ in 0..50 {
+            let q = commands();
+            assert_eq!(a.apply(&q).unwrap(), b.apply(&q).unwrap());
+        }
+        assert_eq!(a.save_state(), b.save_state());
+        assert!((b.apply(&commands()).unwrap().t - 88.0 * 0.2).abs() < 1e-9, "robot time carried over");
+        // A state of another preset, or garbage, is refused with a reason.
+        assert!(SimArm::restore("stationary", SimParams::stationary(), &state).is_err());
+        assert!(SimArm::restore("paper", SimParams::paper(), "{}").is_err());
+        let mut v: serde_json::Value = serde_json::from_str(&state).unwrap();
+        v["measured"] = serde_json::json!([0.1]);
+        assert!(SimArm::restore("paper", SimParams::paper(), &v.to_string()).is_err());
     }
 
     #[test]

@@ -23,8 +23,13 @@ pub struct Params {
     pub c: f64,
     /// Target f* (paper: 0.03, i.e. 3 mm).
     pub f_target: f64,
-    /// Cap on generations for goals where f* is never reached.
-    pub max_generations: u64,
+    /// Cap on generations (None: Algorithm 1, which has none).
+    pub max_generations: Option<u64>,
+    /// Safety cap on a trial's robot time (s), feedback phase included: Algorithm 1
+    /// runs a trial until f*, which a goal at the edge of the task space may never give.
+    pub max_trial_robot_s: f64,
+    /// Which criteria besides f* end a trial.
+    pub stopping: Stopping,
     /// σ0 when Q_x̂ ∪ Q_fb has fewer than two postures.
     pub default_sigma: f64,
     /// How σ0 follows from the mean per-muscle variance v of Q_x̂ ∪ Q_fb.
@@ -39,6 +44,17 @@ pub struct Params {
 pub enum Sigma0Rule {
     Variance,
     Std,
+}
+
+/// `Paper`: Algorithm 1 stops a trial at f* only; besides it, only the robot-time cap
+/// and the engine's guards against numerical breakdown (an ill-conditioned covariance,
+/// a diverging σ) end a trial. `Pycma`: also pycma's convergence and stagnation
+/// criteria (tolfun, tolx, tolstagnation, …) and its default iteration cap.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stopping {
+    Paper,
+    Pycma,
 }
 
 /// A posture with where it put the marker.
@@ -118,6 +134,8 @@ pub fn run_goal(
         // Feedback controller from the neighbour towards x* (no anti-windup: as in Algorithm 1).
         let fb = Feedback { gain: p.alpha, steps: p.feedback_steps, max_shift: f64::INFINITY };
         let trace = feedback_from(arm, model, x_star, start, fb)?;
+        // Robot time at the trial's start: its first observation, less one command period.
+        let t_start = trace.first().map(|r| r.t - 1.0 / arm.info().command_rate_hz);
         let q_fb: Vec<_> = trace.iter().filter(|r| r.error < p.radius).collect();
         let best_of = |rs: &mut dyn Iterator<Item = &babble_model::Reach>| {
             rs.min_by(|a, b| a.error.total_cmp(&b.error)).cloned().expect("the controller reaches at least once")
@@ -142,7 +160,12 @@ pub fn run_goal(
         let options = Options {
             lambda: Some(p.popsize),
             bounds: Some((vec![PRESSURE_MIN; n_muscles], vec![PRESSURE_MAX; n_muscles])),
-            stop: StopOptions { ftarget: Some(p.f_target), maxiter: Some(p.max_generations), ..StopOptions::default() },
+            stop: StopOptions {
+                ftarget: Some(p.f_target),
+                maxiter: p.max_generations.or(if p.stopping == Stopping::Paper { Some(u64::MAX) } else { None }),
+                convergence: p.stopping == Stopping::Pycma,
+                ..StopOptions::default()
+            },
             seed: babble_seeds::derive(seed, &["trial".into(), (trial as u64).into()]),
         };
         let mut es = Cmaes::new(&start_reach.q, sigma0, options).expect("a finite start in range and a positive σ0");
@@ -153,7 +176,8 @@ pub fn run_goal(
         )?;
         let mut generations = Vec::new();
         let mut evaluations = Vec::new();
-        while es.stop().is_none() {
+        let mut capped = false;
+        while es.stop().is_none() && !capped {
             let candidates = es.ask();
             let mut fs = Vec::with_capacity(candidates.len());
             let generation = es.generation() as u32 + 1;
@@ -175,6 +199,8 @@ pub fn run_goal(
                 });
             }
             es.tell(&fs).expect("λ finite f-values");
+            let t_now = evaluations.last().map_or(0.0, |e: &Evaluation| e.t);
+            capped = es.stop().is_none() && t_now - t_start.unwrap_or(t_now) >= p.max_trial_robot_s;
             let (min_std, max_std) = es.std_range();
             let best_f = fs.iter().cloned().fold(f64::INFINITY, f64::min);
             arm.event(
@@ -193,8 +219,11 @@ pub fn run_goal(
             });
         }
         let best_f = es.best().1;
-        let reason = es.stop().expect("loop ended on a stop");
-        let stop = if reason == crate::cmaes::StopReason::Maxiter { "max_generations" } else { reason.label() };
+        let stop = match es.stop() {
+            None => "max_trial_robot_s",
+            Some(crate::cmaes::StopReason::Maxiter) => "max_generations",
+            Some(reason) => reason.label(),
+        };
         trials.push(Trial {
             trial: trial as u32,
             neighbour,

@@ -9,4 +9,4 @@ pub mod algorithm;
 pub mod cmaes;
 mod stage;
 
-pub use stage::{CmaBabbling, CmaBabblingConfig, KIND, select_goals};
+pub use stage::{CmaBabbling, CmaBabblingConfig, GoalSelection, KIND, select_goals, select_goals_paper};

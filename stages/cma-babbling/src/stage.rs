@@ -2,13 +2,14 @@ use babble_model::{dist2, load_model};
 use babble_schemas::cma_babbling::{EVALUATIONS, GENERATIONS, QCMA, QX, TRIALS};
 use babble_schemas::cma_babbling::{evaluations, generations, qcma, qx, trials};
 use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples as babbled};
+use babble_schemas::goal_space::{HOME, home};
 use babble_schemas::outlier_cut::{XS, xs as cut};
 use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::algorithm::{Params, Sample, Sigma0Rule, Trial, mean_variance, run_goal};
+use crate::algorithm::{Params, Sample, Sigma0Rule, Stopping, Trial, mean_variance, run_goal};
 
 /// Parameters of stage `cma-babbling`; the defaults are Algorithm 1's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -29,10 +30,25 @@ pub struct CmaBabblingConfig {
     pub radius: f64,
     pub c: f64,
     pub f_target: f64,
-    pub max_generations: u64,
+    /// A cap on generations per trial; none by default (Algorithm 1 has none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_generations: Option<u64>,
+    /// Safety cap on one trial's robot time (s; the paper's trials took 5 min on average).
+    pub max_trial_robot_s: f64,
+    /// `paper` (a trial ends at f*, or at the robot-time cap) or `pycma` (also pycma's
+    /// convergence and stagnation criteria).
+    pub stopping: Stopping,
     pub default_sigma: f64,
-    /// `variance` (Algorithm 1 as written) or `std` (its square root, in MPa).
+    /// `variance` (Algorithm 1 as written) or `std` (its square root, in MPa). The
+    /// default is `std`, a measured departure: with the literal rule σ0 is about
+    /// 0.003 MPa and over 20 seeds no goal's variance widens (docs/fidelity.md).
     pub sigma0_rule: Sigma0Rule,
+    /// `paper` (2 goals nearest home, 4 at the edges of X_S, 4 in between, spread
+    /// evenly) or `farthest` (farthest-point sampling from the centroid).
+    pub goal_selection: GoalSelection,
+    /// Run the goals in parallel, each on its own freshly opened simulated arm, instead
+    /// of one after another on the arm the experiment continues (the robot's way).
+    pub parallel_arms: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
 }
@@ -50,9 +66,13 @@ impl Default for CmaBabblingConfig {
             radius: 0.02,
             c: 10.0,
             f_target: 0.03,
-            max_generations: 100,
+            max_generations: None,
+            max_trial_robot_s: 900.0,
+            stopping: Stopping::Paper,
             default_sigma: 0.01,
             sigma0_rule: Sigma0Rule::Std,
+            goal_selection: GoalSelection::Paper,
+            parallel_arms: false,
             seed: None,
         }
     }
@@ -69,6 +89,8 @@ impl CmaBabblingConfig {
             c: self.c,
             f_target: self.f_target,
             max_generations: self.max_generations,
+            max_trial_robot_s: self.max_trial_robot_s,
+            stopping: self.stopping,
             default_sigma: self.default_sigma,
             sigma0_rule: self.sigma0_rule,
         }
@@ -89,12 +111,13 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
         ("c", c.c),
         ("f_target", c.f_target),
         ("default_sigma", c.default_sigma),
+        ("max_trial_robot_s", c.max_trial_robot_s),
     ] {
         if !(v.is_finite() && v > 0.0) {
             return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
         }
     }
-    if c.trials == 0 || c.feedback_steps == 0 || c.popsize < 2 || c.max_generations == 0 {
+    if c.trials == 0 || c.feedback_steps == 0 || c.popsize < 2 || c.max_generations == Some(0) {
         return Err(ConfigError::whole("trials, feedback_steps, max_generations must be ≥ 1 and popsize ≥ 2"));
     }
     if let Some(p) = c.positions.iter().flatten().find(|p| p.iter().any(|v| !v.is_finite())) {
@@ -103,28 +126,82 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     Ok(Box::new(CmaBabbling { config: c }))
 }
 
+/// How the queried goals are chosen over X_S.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GoalSelection {
+    Paper,
+    Farthest,
+}
+
 /// Spread `n` goals over X_S: start with the goal nearest the centroid, then keep
-/// adding the goal farthest from those chosen (ties: the lower id). This covers the
-/// centre and reaches out to the edges, as the paper's hand-picked goals do.
+/// adding the goal farthest from those chosen (ties: the lower id). Mostly extremes.
 pub fn select_goals(xs: &[(u32, [f64; 3])], n: usize) -> Vec<(u32, [f64; 3])> {
     if xs.is_empty() || n == 0 {
         return vec![];
     }
-    let k = xs.len() as f64;
-    let centroid = xs.iter().fold([0.0; 3], |c, (_, p)| [c[0] + p[0] / k, c[1] + p[1] / k, c[2] + p[2] / k]);
+    let centroid = centroid(xs);
     let first =
         xs.iter().min_by(|a, b| dist2(a.1, centroid).total_cmp(&dist2(b.1, centroid))).copied().expect("non-empty");
-    let mut chosen = vec![first];
-    while chosen.len() < n.min(xs.len()) {
-        let next = xs
+    spread(xs, vec![first], n)
+}
+
+fn centroid(xs: &[(u32, [f64; 3])]) -> [f64; 3] {
+    let k = xs.len() as f64;
+    xs.iter().fold([0.0; 3], |c, (_, p)| [c[0] + p[0] / k, c[1] + p[1] / k, c[2] + p[2] / k])
+}
+
+/// Add goals of `pool` to `chosen` until it has `n` (or `pool` runs out), each the one
+/// farthest from those chosen (ties: the lower id): an even spread.
+fn spread(pool: &[(u32, [f64; 3])], mut chosen: Vec<(u32, [f64; 3])>, n: usize) -> Vec<(u32, [f64; 3])> {
+    while chosen.len() < n {
+        let Some(next) = pool
             .iter()
             .filter(|g| !chosen.iter().any(|c| c.0 == g.0))
             .map(|g| (g, chosen.iter().map(|c| dist2(c.1, g.1)).fold(f64::INFINITY, f64::min)))
             .max_by(|a, b| a.1.total_cmp(&b.1).then(b.0.0.cmp(&a.0.0)))
             .map(|(g, _)| *g)
-            .expect("goals left");
+        else {
+            break;
+        };
         chosen.push(next);
     }
+    chosen
+}
+
+/// The paper's choice (§V-C): of `n` goals (10), a fifth nearest the home position
+/// (2), two fifths at the edges of X_S (4), the rest in between (4), each group spread
+/// evenly. "Edges" are the outer quarter of X_S by distance from its centroid, "in
+/// between" the middle half; within each group goals are added farthest-first from
+/// those already chosen, so the groups do not bunch.
+pub fn select_goals_paper(xs: &[(u32, [f64; 3])], home: [f64; 3], n: usize) -> Vec<(u32, [f64; 3])> {
+    if xs.is_empty() || n == 0 {
+        return vec![];
+    }
+    let n = n.min(xs.len());
+    let n_home = ((n as f64) * 0.2).round().max(1.0) as usize;
+    let n_edge = ((n as f64) * 0.4).round() as usize;
+    let mut by_home = xs.to_vec();
+    by_home.sort_by(|a, b| dist2(a.1, home).total_cmp(&dist2(b.1, home)).then(a.0.cmp(&b.0)));
+    let mut chosen: Vec<(u32, [f64; 3])> = by_home.into_iter().take(n_home.min(n)).collect();
+    let c = centroid(xs);
+    let mut by_centre = xs.to_vec();
+    by_centre.sort_by(|a, b| dist2(a.1, c).total_cmp(&dist2(b.1, c)).then(a.0.cmp(&b.0)));
+    let k = by_centre.len();
+    let outer: Vec<_> = by_centre[k - (k / 4).max(n_edge).min(k)..].to_vec();
+    let middle: Vec<_> = by_centre[k / 4..k - k / 4].to_vec();
+    // Edges: first the goal farthest from the centroid, then spread from all chosen.
+    if let Some(first) = outer.iter().rev().find(|g| !chosen.iter().any(|c| c.0 == g.0)).copied()
+        && n_edge > 0
+        && chosen.len() < n
+    {
+        let target = (chosen.len() + n_edge).min(n);
+        chosen.push(first);
+        chosen = spread(&outer, chosen, target);
+    }
+    chosen = spread(&middle, chosen, n);
+    // A small X_S: fill from all of it.
+    chosen = spread(xs, chosen, n);
     chosen
 }
 
@@ -138,6 +215,11 @@ struct GoalRun {
 impl Stage for CmaBabbling {
     fn inputs(&self) -> Vec<&'static TableSchema> {
         vec![&XS, &MODEL, &SAMPLES]
+    }
+
+    fn optional_inputs(&self) -> Vec<&'static TableSchema> {
+        // The home position, for the paper's goal choice.
+        vec![&HOME]
     }
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
@@ -189,7 +271,19 @@ impl Stage for CmaBabbling {
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()?,
-            None if c.positions.is_none() => select_goals(&xs, c.n_goals),
+            None if c.positions.is_none() => match c.goal_selection {
+                GoalSelection::Farthest => select_goals(&xs, c.n_goals),
+                GoalSelection::Paper => {
+                    let home = ctx.optional_input(&HOME).ok_or_else(|| StageError::Insufficient {
+                        table: HOME.id(),
+                        message: "goal_selection = \"paper\" picks goals near the home position, which no stage \
+                                  of this pipeline provides; add goal-space or set goal_selection = \"farthest\""
+                            .into(),
+                    })?;
+                    let at = home.points(home::X, home::Y, home::Z)?;
+                    select_goals_paper(&xs, at[0], c.n_goals)
+                }
+            },
             None => vec![],
         };
         for (i, p) in c.positions.iter().flatten().enumerate() {
@@ -212,7 +306,7 @@ impl Stage for CmaBabbling {
         let work: Vec<_> = queried.iter().map(prepare).collect();
         let bar = ctx.progress(work.len() as u64, "goals");
         let goal_seed = |id: u32| babble_seeds::derive(seed, &["goal".into(), u64::from(id).into()]);
-        let runs: Vec<GoalRun> = if ctx.arms_are_independent() {
+        let runs: Vec<GoalRun> = if c.parallel_arms && ctx.arms_are_independent() {
             // A simulator: one arm per goal, trials of different goals in parallel;
             // each goal's stream depends only on its id, so threads do not matter.
             let mut arms = Vec::with_capacity(work.len());
@@ -536,6 +630,37 @@ mod tests {
             assert!(corners.contains(&c), "{corners:?}");
         }
         assert_eq!(select_goals(&xs, 5), chosen, "deterministic");
+    }
+
+    #[test]
+    fn the_paper_selection_takes_goals_near_home_at_the_edges_and_between() {
+        let xs: Vec<(u32, [f64; 3])> =
+            (0..9).flat_map(|i| (0..9).map(move |j| (i * 9 + j, [i as f64 * 0.03, j as f64 * 0.03, 0.0]))).collect();
+        let home = [0.06, 0.12, 0.0];
+        let chosen = select_goals_paper(&xs, home, 10);
+        assert_eq!(chosen.len(), 10);
+        let ids: Vec<u32> = chosen.iter().map(|g| g.0).collect();
+        let mut unique = ids.clone();
+        unique.sort_unstable();
+        unique.dedup();
+        assert_eq!(unique.len(), 10, "no goal twice: {ids:?}");
+        // The two nearest home first.
+        let d = |p: [f64; 3], q: [f64; 3]| dist2(p, q).sqrt();
+        assert!(d(chosen[0].1, home) < 1e-9 && d(chosen[1].1, home) <= 0.03 + 1e-9, "{chosen:?}");
+        // Four in the outer quarter by distance from the centroid, four in the middle half.
+        let c = centroid(&xs);
+        let mut r: Vec<f64> = xs.iter().map(|g| d(g.1, c)).collect();
+        r.sort_by(f64::total_cmp);
+        let (q1, q3) = (r[r.len() / 4], r[r.len() - r.len() / 4]);
+        assert!(chosen[2..6].iter().all(|g| d(g.1, c) >= q3 - 1e-9), "edges: {:?}", &chosen[2..6]);
+        assert!(
+            chosen[6..].iter().all(|g| (q1 - 1e-9..=q3 + 1e-9).contains(&d(g.1, c))),
+            "between: {:?}",
+            &chosen[6..]
+        );
+        assert_eq!(select_goals_paper(&xs, home, 10), chosen, "deterministic");
+        // Fewer goals than asked: all of them.
+        assert_eq!(select_goals_paper(&xs[..3], home, 10).len(), 3);
     }
 
     #[test]

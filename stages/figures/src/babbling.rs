@@ -198,8 +198,13 @@ impl Draw for Prototypes {
         let panels = root.split_evenly((1, 2));
         let all: Vec<[f64; 3]> = self.centres.iter().chain(&self.xc).copied().collect();
         for (panel, (a, b, name)) in panels.iter().zip([(0usize, 2usize, "x (m)"), (1, 2, "y (m)")]) {
-            let ra = span(all.iter().map(|p| p[a]), 0.1);
-            let rb = span(all.iter().map(|p| p[b]), 0.1);
+            // The plot area: the panel less its margins, label areas and caption.
+            let (w, h) = panel.dim_in_pixel();
+            let (ra, rb) = crate::render::equal_aspect(
+                span(all.iter().map(|p| p[a]), 0.1),
+                span(all.iter().map(|p| p[b]), 0.1),
+                (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 30)),
+            );
             let title = if a == 0 { "Prototype spheres S and X_S, side view" } else { "front view" };
             let mut chart = ChartBuilder::on(panel)
                 .caption(title, caption(20))

@@ -60,12 +60,19 @@ impl Draw for SelectedGoals {
             } else {
                 "front view".to_string()
             };
+            // Equal scales, so the 2 cm spheres are drawn round.
+            let (w, h) = panel.dim_in_pixel();
+            let (ra, rb) = crate::render::equal_aspect(
+                span(all.iter().map(|p| p[a]), 0.15),
+                span(all.iter().map(|p| p[b]), 0.15),
+                (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 25)),
+            );
             let mut chart = ChartBuilder::on(panel)
                 .caption(title, caption(18))
                 .margin(15)
                 .x_label_area_size(40)
                 .y_label_area_size(55)
-                .build_cartesian_2d(span(all.iter().map(|p| p[a]), 0.15), span(all.iter().map(|p| p[b]), 0.15))?;
+                .build_cartesian_2d(ra, rb)?;
             chart.configure_mesh().x_desc(name).y_desc("z (m)").label_style(caption(12)).draw()?;
             chart.draw_series(self.xs.iter().map(|p| Cross::new((p[a], p[b]), 3, GREY.mix(0.7))))?;
             chart.draw_series(self.local.iter().map(|(g, p)| Circle::new((p[a], p[b]), 2, colour(*g).filled())))?;
@@ -89,7 +96,8 @@ struct Bar {
     variance: [(f64, f64); 2],
 }
 
-pub struct ErrorVariance(Vec<Bar>);
+/// The bars, and how many postures each mixture's were drawn from (the run's `draws`).
+pub struct ErrorVariance(Vec<Bar>, u32);
 
 impl ErrorVariance {
     pub fn from(t: &RunTables) -> Built<Self> {
@@ -108,7 +116,8 @@ impl ErrorVariance {
         if bars.is_empty() {
             return Err(Missing);
         }
-        Ok(ErrorVariance(bars.into_values().collect()))
+        let draws = s.get(summary::SAMPLES)?.first().copied().unwrap_or(0);
+        Ok(ErrorVariance(bars.into_values().collect(), draws))
     }
 }
 
@@ -129,9 +138,15 @@ impl Draw for ErrorVariance {
                 .filter(|v| v.is_finite())
                 .fold(1e-6, f64::max);
             let (title, unit) = if p == 0 {
-                ("Reaching error of 200 postures drawn from each goal's mixture (mean ± std)", "error (cm)")
+                (
+                    format!("Reaching error of {} postures drawn from each goal's mixture (mean ± std)", self.1),
+                    "error (cm)",
+                )
             } else {
-                ("Muscle-pressure variance of the drawn postures (mean ± std over muscles)", "variance (10⁻³ MPa²)")
+                (
+                    "Muscle-pressure variance of the drawn postures (mean ± std over muscles)".to_string(),
+                    "variance (10⁻³ MPa²)",
+                )
             };
             let mut chart = ChartBuilder::on(panel)
                 .caption(title, caption(18))

@@ -65,8 +65,30 @@ impl Draw for Covariances {
             ),
             caption(18),
         )?;
+        let (body, scale) = body.split_horizontally(body.dim_in_pixel().0.saturating_sub(110));
         let panels = body.split_evenly((1, 3));
         let limit = crate::render::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
+        // The colour scale every panel shares: blue negative, white 0, red positive.
+        let mut bar = ChartBuilder::on(&scale)
+            .caption("MPa²", caption(14))
+            .margin(8)
+            .margin_top(40)
+            .x_label_area_size(30)
+            .y_label_area_size(62)
+            .build_cartesian_2d(0.0..1.0, -limit..limit)?;
+        bar.configure_mesh()
+            .disable_mesh()
+            .disable_x_axis()
+            .y_labels(7)
+            .y_label_formatter(&|v| format!("{v:+.3}"))
+            .label_style(caption(11))
+            .draw()?;
+        let steps = 64;
+        bar.draw_series((0..steps).map(|k| {
+            let lo = -limit + 2.0 * limit * k as f64 / steps as f64;
+            let hi = -limit + 2.0 * limit * (k + 1) as f64 / steps as f64;
+            Rectangle::new([(0.0, lo), (1.0, hi)], diverging(0.5 * (lo + hi), limit).filled())
+        }))?;
         let n = self.n as f64;
         for (panel, (name, m)) in panels.iter().zip(&self.matrices) {
             let title = match name.as_str() {

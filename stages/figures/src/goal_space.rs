@@ -4,6 +4,8 @@ use babble_schemas::goal_space::{
     GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES, goals, home, hull_faces, hull_vertices, postures,
 };
 use plotters::coord::Shift;
+use plotters::coord::ranged3d::Cartesian3d;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 use crate::render::{BASELINE, Draw, DrawResult, GREY, caption, span};
@@ -33,6 +35,31 @@ impl ArmGoalSpace {
     }
 }
 
+/// The axis names with units at the far end of each axis (plotters' 3-D axes have no
+/// descriptions). The charts are built (x, z, y): depth, vertical, lateral.
+fn axis_names<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian3d<RangedCoordf64, RangedCoordf64, RangedCoordf64>>,
+    xr: &std::ops::Range<f64>,
+    yr: &std::ops::Range<f64>,
+    zr: &std::ops::Range<f64>,
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    // Beside the middle of the edge each axis's ticks are drawn on, pushed outwards
+    // past the tick labels: x's ticks run along the edge at the lateral maximum, y's
+    // along the edge at the depth maximum.
+    let style = caption(15);
+    let mid = |r: &std::ops::Range<f64>| 0.5 * (r.start + r.end);
+    let out = |r: &std::ops::Range<f64>| r.end + 0.22 * (r.end - r.start);
+    chart.draw_series([
+        Text::new("x (m, depth)", (mid(xr), zr.start, out(yr)), style),
+        Text::new("y (m, lateral)", (out(xr), zr.start, mid(yr)), style),
+        Text::new("z (m, up)", (xr.start, zr.end, yr.start), style),
+    ])?;
+    Ok(())
+}
+
 impl Draw for ArmGoalSpace {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
     where
@@ -43,7 +70,7 @@ impl Draw for ArmGoalSpace {
         let mut chart = ChartBuilder::on(root)
             .caption("The simulated arm at home and its goal space (m)", caption(22))
             .margin(20)
-            .build_cartesian_3d(xr, zr, yr)?;
+            .build_cartesian_3d(xr.clone(), zr.clone(), yr.clone())?;
         chart.with_projection(|mut p| {
             p.yaw = 0.6;
             p.pitch = 0.25;
@@ -51,6 +78,7 @@ impl Draw for ArmGoalSpace {
             p.into_matrix()
         });
         chart.configure_axes().label_style(caption(12)).draw()?;
+        axis_names(&mut chart, &xr, &yr, &zr)?;
         chart
             .draw_series(self.reached.iter().map(|p| Circle::new((p[0], p[2], p[1]), 1, GREY.mix(0.5).filled())))?
             .label(format!("reached positions ({})", self.reached.len()))
@@ -116,6 +144,7 @@ impl Draw for HullAndGrid {
                 p.into_matrix()
             });
             chart.configure_axes().label_style(caption(11)).draw()?;
+            axis_names(&mut chart, &xr, &yr, &zr)?;
             let edge = if i == 0 { BASELINE.mix(0.6) } else { GREY.mix(0.35) };
             for f in &self.faces {
                 let pts: Vec<(f64, f64, f64)> = [f[0], f[1], f[2], f[0]]

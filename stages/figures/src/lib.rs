@@ -8,6 +8,7 @@ mod babbling;
 mod cma;
 mod gmm;
 mod goal_space;
+pub mod ledger;
 pub mod render;
 pub mod report;
 mod skeleton;

@@ -119,6 +119,25 @@ pub fn span(values: impl Iterator<Item = f64>, margin: f64) -> std::ops::Range<f
     (lo - pad)..(hi + pad)
 }
 
+/// Widen the shorter of two data ranges so one metre spans as many pixels on both
+/// axes of a plot area `pixels` large (width, height): circles in data units (the
+/// 2 cm spheres) are then drawn round, and distances read the same both ways.
+pub fn equal_aspect(
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    pixels: (u32, u32),
+) -> (std::ops::Range<f64>, std::ops::Range<f64>) {
+    let (w, h) = (f64::from(pixels.0.max(1)), f64::from(pixels.1.max(1)));
+    let (dx, dy) = (x.end - x.start, y.end - y.start);
+    if dx / w > dy / h {
+        let pad = (dx / w * h - dy) / 2.0;
+        (x, (y.start - pad)..(y.end + pad))
+    } else {
+        let pad = (dy / h * w - dx) / 2.0;
+        ((x.start - pad)..(x.end + pad), y)
+    }
+}
+
 /// A circle of radius `r` around `c` as a closed polyline (data units, not pixels).
 pub fn ring(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
     (0..=32)

@@ -42,6 +42,9 @@ pub struct Report {
     pub version: String,
     pub rows: Vec<Row>,
     pub goals: Vec<GoalRow>,
+    /// Postures drawn per mixture (gmm-fit's `draws`), for the per-goal table.
+    pub draws: Option<u64>,
+    pub ledger: Vec<crate::ledger::Entry>,
     pub figures: Vec<(String, String, String)>,
 }
 
@@ -182,12 +185,24 @@ pub fn build(
     for g in goals.values_mut() {
         g.paper_result = g.cma_error_cm < g.baseline_error_cm && g.cma_variance > g.baseline_variance;
     }
+    let fit = read("gmm-fit");
+    let ledger = crate::ledger::entries(&crate::ledger::Records {
+        repeatability: &rep,
+        goal_space: &gs,
+        goal_babbling: &gb,
+        outlier_cut: &cut,
+        cma: &cma,
+        gmm_fit: &fit,
+        gmm_evaluate: &ev,
+    });
     Ok(Report {
         run: run.display().to_string(),
         arm,
         version: babble_schemas::BABBLE_VERSION.into(),
         rows,
         goals: goals.into_values().collect(),
+        draws: fit["config"]["draws"].as_u64(),
+        ledger,
         figures: figures
             .iter()
             .map(|f| {
@@ -216,11 +231,12 @@ pub fn markdown(r: &Report) -> String {
         ));
     }
     if !r.goals.is_empty() {
-        s.push_str(
-            "\n## Per goal: 200 postures drawn from the BIC-chosen mixture, forwarded on the arm\n\n\
+        let draws = r.draws.map_or("the".to_string(), |d| d.to_string());
+        s.push_str(&format!(
+            "\n## Per goal: {draws} postures drawn from the BIC-chosen mixture, forwarded on the arm\n\n\
              | goal | error baseline (cm) | error CMA-ES (cm) | variance baseline (MPa²) | variance CMA-ES (MPa²) \
              | P baseline | P CMA-ES | paper's result |\n|---|---|---|---|---|---|---|---|\n",
-        );
+        ));
         for g in &r.goals {
             s.push_str(&format!(
                 "| {} | {:.2} | {:.2} | {:.5} | {:.5} | {} | {} | {} |\n",
@@ -235,6 +251,7 @@ pub fn markdown(r: &Report) -> String {
             ));
         }
     }
+    s.push_str(&crate::ledger::markdown(&r.ledger));
     if !r.figures.is_empty() {
         s.push_str("\n## Figures\n\n");
         for (paper, title, png) in &r.figures {

@@ -17,11 +17,15 @@ use crate::stage::DATASETS;
 pub struct GmmEvaluateConfig {
     /// Muscle pairs of largest covariance change reported per goal.
     pub top_pairs: usize,
+    /// Forward each (goal, data set) on its own freshly opened simulated arm, in
+    /// parallel, instead of one after another (per goal the baseline draws, then the
+    /// CMA-ES draws) on the arm the experiment continues.
+    pub parallel_arms: bool,
 }
 
 impl Default for GmmEvaluateConfig {
     fn default() -> Self {
-        GmmEvaluateConfig { top_pairs: 5 }
+        GmmEvaluateConfig { top_pairs: 5, parallel_arms: false }
     }
 }
 
@@ -131,7 +135,7 @@ impl Stage for GmmEvaluate {
             groups.last_mut().expect("pushed").draws.extend_from_slice(draw_q.row(i));
         }
         let bar = ctx.progress(groups.len() as u64, "mixtures");
-        let (reached, arm_info): (Vec<Vec<Reached>>, _) = if ctx.arms_are_independent() {
+        let (reached, arm_info): (Vec<Vec<Reached>>, _) = if self.config.parallel_arms && ctx.arms_are_independent() {
             let mut arms = Vec::with_capacity(groups.len());
             for g in &groups {
                 arms.push(ctx.open_arm_stream(u64::from(g.goal) * 2 + g.dataset as u64)?);

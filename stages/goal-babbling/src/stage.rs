@@ -39,12 +39,14 @@ pub struct GoalBabblingConfig {
     pub width: f64,
     /// Learning rate η.
     pub learning_rate: f64,
-    /// Feedback controller gain α (eq. 8).
+    /// Feedback controller gain α (eq. 8; paper: 0.05, the α of §V).
     pub feedback_gain: f64,
-    /// Feedback controller steps per goal.
+    /// Feedback controller steps per goal (paper: T = 30).
     pub feedback_steps: usize,
-    /// Anti-windup: largest target shift of the feedback controller (m).
-    pub feedback_max_shift: f64,
+    /// Anti-windup: largest target shift of the feedback controller (m). None: eq. 8
+    /// as written, which has no bound.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feedback_max_shift: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
 }
@@ -63,9 +65,9 @@ impl Default for GoalBabblingConfig {
             radius: 0.02,
             width: 0.04,
             learning_rate: 1.0,
-            feedback_gain: 0.3,
-            feedback_steps: 3,
-            feedback_max_shift: 0.02,
+            feedback_gain: 0.05,
+            feedback_steps: 30,
+            feedback_max_shift: None,
             seed: None,
         }
     }
@@ -92,7 +94,7 @@ impl GoalBabblingConfig {
             ("width", self.width),
             ("learning_rate", self.learning_rate),
             ("w_eff_cap", self.w_eff_cap),
-            ("feedback_max_shift", self.feedback_max_shift),
+            ("feedback_max_shift", self.feedback_max_shift.unwrap_or(1.0)),
         ];
         for (key, v) in positive {
             if !(v.is_finite() && v > 0.0) {
@@ -247,7 +249,11 @@ impl Stage for GoalBabbling {
         bar.finish();
 
         let model = &babbler.model;
-        let fb = Some(Feedback { gain: c.feedback_gain, steps: c.feedback_steps, max_shift: c.feedback_max_shift });
+        let fb = Some(Feedback {
+            gain: c.feedback_gain,
+            steps: c.feedback_steps,
+            max_shift: c.feedback_max_shift.unwrap_or(f64::INFINITY),
+        });
         arm.annotate(&Annotation::Spheres {
             ns: "prototypes",
             centres: &model.centres,

@@ -24,18 +24,20 @@ pub struct OutlierCutConfig {
     /// Sphere radius (m); the model's prototype radius r when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub radius: Option<f64>,
-    /// Feedback controller gain α (eq. 8) of the evaluation on X_S.
+    /// Feedback controller gain α (eq. 8) of the evaluation on X_S (paper: 0.05).
     pub feedback_gain: f64,
-    /// Feedback controller steps per goal.
+    /// Feedback controller steps per goal (paper: T = 30).
     pub feedback_steps: usize,
-    /// Anti-windup: largest target shift of the feedback controller (m).
-    pub feedback_max_shift: f64,
+    /// Anti-windup: largest target shift of the feedback controller (m). None: eq. 8
+    /// as written, which has no bound.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feedback_max_shift: Option<f64>,
 }
 
 impl Default for OutlierCutConfig {
     fn default() -> Self {
         // The settings goal babbling evaluates X_C with, so the two errors compare.
-        OutlierCutConfig { radius: None, feedback_gain: 0.3, feedback_steps: 3, feedback_max_shift: 0.02 }
+        OutlierCutConfig { radius: None, feedback_gain: 0.05, feedback_steps: 30, feedback_max_shift: None }
     }
 }
 
@@ -55,11 +57,10 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     if !(config.feedback_gain.is_finite() && config.feedback_gain >= 0.0) {
         return Err(ConfigError::key("feedback_gain", format!("{}: must be a number ≥ 0", config.feedback_gain)));
     }
-    if !(config.feedback_max_shift.is_finite() && config.feedback_max_shift > 0.0) {
-        return Err(ConfigError::key(
-            "feedback_max_shift",
-            format!("{}: must be a positive number", config.feedback_max_shift),
-        ));
+    if let Some(m) = config.feedback_max_shift
+        && !(m.is_finite() && m > 0.0)
+    {
+        return Err(ConfigError::key("feedback_max_shift", format!("{m}: must be a positive number")));
     }
     if config.feedback_steps == 0 {
         return Err(ConfigError::key("feedback_steps", "must be at least 1"));
@@ -132,7 +133,11 @@ impl Stage for OutlierCut {
             rgba: [0.1, 0.8, 0.2, 0.9],
         })?;
         arm.event("phase", serde_json::json!({ "phase": "feedback", "set": "X_S", "samples": last }).to_string())?;
-        let settings = Feedback { gain: c.feedback_gain, steps: c.feedback_steps, max_shift: c.feedback_max_shift };
+        let settings = Feedback {
+            gain: c.feedback_gain,
+            steps: c.feedback_steps,
+            max_shift: c.feedback_max_shift.unwrap_or(f64::INFINITY),
+        };
         let goals_xs: Vec<(u32, [f64; 3])> = xs.iter().map(|&(id, p, _)| (id, p)).collect();
         let mut evaluation = Evaluation::default();
         let err = evaluation.run(&mut arm, &model, last as usize, "X_S", &goals_xs, Some(settings))?;

@@ -69,6 +69,11 @@ pub struct StopOptions {
     pub maxfevals: Option<u64>,
     /// Generations; pycma's `⌊100 + 100 n^1.5 / (4 + 3 ln n)⌋` when absent.
     pub tolstagnation: Option<u64>,
+    /// pycma's convergence and stagnation criteria (tolx, tolfun, tolfunhist,
+    /// tolstagnation, tolxstagnation, noeffectaxis/coord, tolflatfitness). Off: only
+    /// ftarget, maxfevals, maxiter and the guards against numerical breakdown
+    /// (tolfacupx, tolupsigma, tolconditioncov) stop the search.
+    pub convergence: bool,
 }
 
 impl Default for StopOptions {
@@ -82,6 +87,7 @@ impl Default for StopOptions {
             maxiter: None,
             maxfevals: None,
             tolstagnation: None,
+            convergence: true,
         }
     }
 }
@@ -189,6 +195,17 @@ pub fn check(es: &Cmaes, o: &StopOptions, h: &History) -> Option<StopReason> {
     let stds: Vec<f64> = (0..n).map(|i| sigma * c[i * n + i].sqrt()).collect();
     if stds.iter().any(|s| *s > es.sigma0() * 1e3) {
         return Some(StopReason::Tolfacupx);
+    }
+    if !o.convergence {
+        let dmax = d.iter().cloned().fold(0.0, f64::max);
+        let dmin = d.iter().cloned().fold(f64::INFINITY, f64::min);
+        if sigma / es.sigma0() / dmax > 1e20 {
+            return Some(StopReason::Tolupsigma);
+        }
+        if dmax > o.tolconditioncov.sqrt() * dmin {
+            return Some(StopReason::Tolconditioncov);
+        }
+        return None;
     }
     // As pycma: σ·p_c is compared signed.
     if stds.iter().all(|s| *s < o.tolx) && pc.iter().all(|v| sigma * v < o.tolx) {

@@ -1,0 +1,259 @@
+//! The fidelity ledger: every element of the paper's experiment (§III–V, Algorithm 1,
+//! the evaluation), the paper's value or rule, the run's (read from its stage records),
+//! whether they agree, and for each departure why and what it measurably changes
+//! (`docs/fidelity.md`, a 20-seed ablation).
+
+use serde::Serialize;
+use serde_json::Value;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Entry {
+    pub section: &'static str,
+    pub element: &'static str,
+    pub paper: &'static str,
+    /// The run's value; `—` when the run has no stage that sets it.
+    pub run: String,
+    /// None: the run cannot tell (its pipeline lacks the stage).
+    pub agrees: Option<bool>,
+    /// Why the run departs, and the measured effect; or what "agrees" rests on.
+    pub note: &'static str,
+}
+
+/// The records the ledger reads, by kind (`Value::Null` when absent).
+pub struct Records<'a> {
+    pub repeatability: &'a Value,
+    pub goal_space: &'a Value,
+    pub goal_babbling: &'a Value,
+    pub outlier_cut: &'a Value,
+    pub cma: &'a Value,
+    pub gmm_fit: &'a Value,
+    pub gmm_evaluate: &'a Value,
+}
+
+fn shown(v: &Value) -> String {
+    match v {
+        Value::Null => "none".into(),
+        Value::String(s) => s.clone(),
+        other => other.to_string(),
+    }
+}
+
+pub fn entries(r: &Records) -> Vec<Entry> {
+    let mut out = Vec::new();
+    // (record, config key, paper value as JSON, …): an element the run sets by a key.
+    let key =
+        |section, element, paper: &'static str, record: &Value, key: &str, expected: Value, note: &'static str| {
+            let (run, agrees) = if record.is_null() {
+                ("—".to_string(), None)
+            } else {
+                let v = record["config"].get(key).cloned().unwrap_or(Value::Null);
+                let same = match (&v, &expected) {
+                    (Value::Number(a), Value::Number(b)) => {
+                        (a.as_f64().unwrap_or(f64::NAN) - b.as_f64().unwrap_or(0.0)).abs() < 1e-12
+                    }
+                    (a, b) => a == b,
+                };
+                (shown(&v), Some(same))
+            };
+            Entry { section, element, paper, run, agrees, note }
+        };
+    use serde_json::json;
+    out.push(key("§III", "repeatability protocol: postures P", "20", r.repeatability, "postures", json!(20), ""));
+    out.push(key("§III", "repeatability protocol: repeats R", "20", r.repeatability, "repeats", json!(20), ""));
+    out.push(key(
+        "§IV-A",
+        "random postures for X_E",
+        "2000, uniform in [0, 0.4] MPa",
+        r.goal_space,
+        "n_postures",
+        json!(2000),
+        "",
+    ));
+    out.push(key("§IV-A", "goal grid spacing", "3 cm", r.goal_space, "grid_spacing", json!(0.03), ""));
+    out.push(key("§IV-B", "goal-babbling samples T", "20 000", r.goal_babbling, "samples", json!(20000), ""));
+    out.push(key("§IV-B", "target step δ_x", "0.02 m (2 cm/s at 5 Hz)", r.goal_babbling, "step_x", json!(0.02), ""));
+    out.push(key("§IV-B", "evaluation every", "4000 samples", r.goal_babbling, "eval_every", json!(4000), ""));
+    out.push(key("§II, §IV-B", "prototype sphere radius r", "0.02 m", r.goal_babbling, "radius", json!(0.02), ""));
+    let fb_note = "for both evaluations (X_C and X_S): eq. (8) as written, α and T of §V (the paper gives no others for the evaluation), no bound on \
+                   the target shift. The former defaults (α 0.3, 3 steps, 2 cm bound) were tuned before a bug in \
+                   the error was fixed; docs/fidelity.md measures them";
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation feedback gain α on X_C",
+        "0.05",
+        r.goal_babbling,
+        "feedback_gain",
+        json!(0.05),
+        fb_note,
+    ));
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation feedback steps on X_C",
+        "30",
+        r.goal_babbling,
+        "feedback_steps",
+        json!(30),
+        "",
+    ));
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation target-shift bound on X_C",
+        "none",
+        r.goal_babbling,
+        "feedback_max_shift",
+        Value::Null,
+        "",
+    ));
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation feedback gain α on X_S",
+        "0.05",
+        r.outlier_cut,
+        "feedback_gain",
+        json!(0.05),
+        "",
+    ));
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation feedback steps on X_S",
+        "30",
+        r.outlier_cut,
+        "feedback_steps",
+        json!(30),
+        "",
+    ));
+    out.push(key(
+        "§II eq. (8)",
+        "evaluation target-shift bound on X_S",
+        "none",
+        r.outlier_cut,
+        "feedback_max_shift",
+        Value::Null,
+        "",
+    ));
+    out.push(key(
+        "§IV-B",
+        "outlier cut radius (X_S = S ∩ X_C)",
+        "the prototype radius r",
+        r.outlier_cut,
+        "radius",
+        Value::Null,
+        "none = the model's r",
+    ));
+    out.push(key("§V, Alg. 1", "feedback gain α", "0.05", r.cma, "alpha", json!(0.05), ""));
+    out.push(key("§V, Alg. 1", "feedback iterations T", "30", r.cma, "feedback_steps", json!(30), ""));
+    out.push(key("§V, Alg. 1", "trials N per goal", "5", r.cma, "trials", json!(5), ""));
+    out.push(key("§V, Alg. 1", "local radius r", "0.02 m", r.cma, "radius", json!(0.02), ""));
+    out.push(key("§V, Alg. 1", "objective scale c", "10", r.cma, "c", json!(10.0), ""));
+    out.push(key("§V, Alg. 1", "target f*", "0.03 (3 mm)", r.cma, "f_target", json!(0.03), ""));
+    out.push(key("§V, Alg. 1", "population λ", "pycma's default: 4 + ⌊3 ln 24⌋ = 13", r.cma, "popsize", json!(13), ""));
+    out.push(key(
+        "§V, Alg. 1",
+        "σ0",
+        "σ = mean(var(Q_x̂ ∪ Q_fb)) (a variance)",
+        r.cma,
+        "sigma0_rule",
+        json!("variance"),
+        "the default `std` takes the square root, a step in MPa: with the literal rule σ0 ≈ 0.003 MPa, and over 20 \
+         seeds no goal's variance widens and no goal shows Fig. 7 (median 0 of 10, against 7 with `std`; \
+         docs/fidelity.md)",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "stopping",
+        "a trial ends at f* only",
+        r.cma,
+        "stopping",
+        json!("paper"),
+        "`paper`: f*, plus the robot-time cap below and the engine's guards against numerical breakdown; `pycma` \
+         adds pycma's convergence and stagnation criteria",
+    ));
+    out.push(key("§V, Alg. 1", "generation cap", "none", r.cma, "max_generations", Value::Null, ""));
+    out.push(Entry {
+        section: "—",
+        element: "safety cap on a trial's robot time",
+        paper: "none (trials took 5 min on average)",
+        run: if r.cma.is_null() { "—".into() } else { format!("{} s", shown(&r.cma["config"]["max_trial_robot_s"])) },
+        agrees: if r.cma.is_null() { None } else { Some(false) },
+        note: "a goal at the edge of the task space may never give f*; on the robot a person would stop the trial. \
+               Named so the report says when it ended a trial (stop = max_trial_robot_s in cma-babbling/trials)",
+    });
+    out.push(key("§V-C", "queried goals", "10", r.cma, "n_goals", json!(10), ""));
+    out.push(key(
+        "§V-C",
+        "goal choice",
+        "spread evenly over X_S: 2 near home, 4 at the edges, 4 in between",
+        r.cma,
+        "goal_selection",
+        json!("paper"),
+        "`farthest` (farthest-point from the centroid) takes mostly extremes",
+    ));
+    out.push(key("§V-B", "mixture components P", "1..10, the lowest BIC", r.gmm_fit, "components_max", json!(10), ""));
+    out.push(key("§V-B", "postures drawn per mixture", "200", r.gmm_fit, "draws", json!(200), ""));
+    // One robot: the arm continues from stage to stage, and trials run one after another.
+    let continues = |record: &Value| record["inputs"].as_object().map(|m| m.keys().any(|k| k.starts_with("arm:")));
+    let (run, agrees) = match continues(r.goal_space) {
+        None => ("—".to_string(), None),
+        Some(true) => ("continued from the previous live stage".into(), Some(true)),
+        Some(false) => ("a fresh simulated arm".into(), Some(false)),
+    };
+    out.push(Entry {
+        section: "§IV–V",
+        element: "one arm through the experiment",
+        paper: "one robot for hours: robot time, creep and friction state carry over",
+        run,
+        agrees,
+        note: "`[arm] fresh_per_stage = true` restores a fresh simulated arm per stage (docs/fidelity.md)",
+    });
+    for (record, element) in [(r.cma, "CMA-ES goals on that arm"), (r.gmm_evaluate, "GMM draws forwarded on that arm")]
+    {
+        let (run, agrees) = match record["config"]["parallel_arms"].as_bool() {
+            None => ("—".to_string(), None),
+            Some(false) => ("one after another on the continuing arm".into(), Some(true)),
+            Some(true) => ("in parallel, each on a fresh simulated arm".into(), Some(false)),
+        };
+        out.push(Entry {
+            section: "§V",
+            element,
+            paper: "one after another on the robot",
+            run,
+            agrees,
+            note: "`parallel_arms = true` runs them in parallel on independent simulated arms (faster, not the robot)",
+        });
+    }
+    out.push(Entry {
+        section: "—",
+        element: "safety layer",
+        paper: "not described",
+        run: "pressures clamped to [0, 0.4] MPa, a bounded step per command (via-points), the command rate".into(),
+        agrees: None,
+        note: "every command of every stage passes it; a larger posture change is split into via-points, each \
+               logged and counted as robot time",
+    });
+    out
+}
+
+pub fn markdown(entries: &[Entry]) -> String {
+    let mut s = String::from(
+        "\n## Fidelity ledger\n\nEvery element of the paper's experiment, the paper's value or rule beside this \
+         run's (from its stage records), and where they differ, why; the measured effect of each departure over 20 \
+         seeds is in `docs/fidelity.md`.\n\n| § | element | paper | this run | agrees | note |\n|---|---|---|---|---|---|\n",
+    );
+    let cell = |t: &str| t.replace('|', "\\|");
+    for e in entries {
+        let agrees = match e.agrees {
+            Some(true) => "yes",
+            Some(false) => "**no**",
+            None => "—",
+        };
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {agrees} | {} |\n",
+            e.section,
+            cell(e.element),
+            cell(e.paper),
+            cell(&e.run),
+            cell(e.note)
+        ));
+    }
+    s
+}

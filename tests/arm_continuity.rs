@@ -1,0 +1,131 @@
+//! One simulated arm through the experiment, as one robot runs it: every live stage
+//! continues the arm where the previous one stopped (robot time, creep, friction,
+//! pressures, noise), each stage stores that state with its tables, and a stage rerun
+//! from stored data continues from the stored state and reproduces its tables.
+
+mod common;
+
+use std::path::Path;
+
+use babble_schemas::{cma_babbling, goal_babbling, goal_space, read_table, repeatability};
+use common::{run_json, status, table_hashes};
+
+const PAPER: &str = "pipelines/paper.toml";
+const SMALL: [&str; 18] = [
+    "--set",
+    "goal-space.n_postures=300",
+    "--set",
+    "goal-babbling.samples=1500",
+    "--set",
+    "goal-babbling.eval_every=750",
+    "--set",
+    "cma-babbling.n_goals=3",
+    "--set",
+    "cma-babbling.trials=2",
+    "--set",
+    "cma-babbling.max_trial_robot_s=60",
+    "--set",
+    "gmm-fit.components_max=2",
+    "--set",
+    "gmm-fit.draws=20",
+    "--set",
+    "repeatability.postures=4",
+];
+const LIVE: [&str; 6] = ["repeatability", "goal-space", "goal-babbling", "outlier-cut", "cma-babbling", "gmm-evaluate"];
+
+/// Robot time (s) of the arm state a stage ended with.
+fn end_time(run: &Path, stage: &str) -> f64 {
+    let text = std::fs::read_to_string(run.join(stage).join("arm_state.json"))
+        .unwrap_or_else(|e| panic!("{stage}: no arm state ({e})"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    v["t_ns"].as_u64().unwrap() as f64 * 1e-9
+}
+
+/// Robot times of the observations a stage's arm log holds, in order.
+fn log_times(run: &Path, stage: &str) -> Vec<f64> {
+    let r = babble_log::read_recording(&run.join(stage).join("arm.mcap")).unwrap();
+    r.interactions
+        .iter()
+        .filter_map(|i| match &i.outcome {
+            babble_log::Outcome::Observed(o) => Some(o.t),
+            babble_log::Outcome::Failed(_) => None,
+        })
+        .collect()
+}
+
+/// Every robot time a stage's tables hold.
+fn table_times(run: &Path, stage: &str) -> Vec<f64> {
+    let read = |schema: &'static babble_schemas::TableSchema, col: babble_schemas::Col<babble_schemas::typed::F64>| {
+        let (t, _) = read_table(&run.join(stage).join(schema.file_name()), schema).unwrap();
+        t.get(col).unwrap().to_vec()
+    };
+    match stage {
+        "repeatability" => read(&repeatability::REACHES, repeatability::reaches::T),
+        "goal-space" => read(&goal_space::POSTURES, goal_space::postures::T),
+        "goal-babbling" => read(&goal_babbling::EVALUATION, goal_babbling::evaluation::T),
+        "outlier-cut" => read(&babble_schemas::outlier_cut::EVALUATION, babble_schemas::outlier_cut::evaluation::T),
+        "cma-babbling" => read(&cma_babbling::EVALUATIONS, cma_babbling::evaluations::T),
+        _ => Vec::new(),
+    }
+}
+
+#[test]
+fn robot_time_continues_from_stage_to_stage_and_reruns_reproduce_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    run_json(PAPER, &run, &SMALL);
+    let period = 0.2;
+    for pair in LIVE.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        let ended = end_time(&run, a);
+        let (ta, tb) = (log_times(&run, a), log_times(&run, b));
+        assert!((ta.last().unwrap() - ended).abs() < 1e-9, "{a}'s state is where its log ends");
+        assert!(
+            (tb[0] - (ended + period)).abs() < 1e-9,
+            "{b}'s first command follows {a}'s last: {} after {ended}",
+            tb[0]
+        );
+        // The tables say the same: all of a's times up to its end, all of b's after it.
+        assert!(table_times(&run, a).iter().all(|t| *t <= ended + 1e-9), "{a}");
+        assert!(table_times(&run, b).iter().all(|t| *t > ended), "{b} restarts its clock");
+    }
+
+    // A stage rerun from stored data continues from the stored state: same tables,
+    // same state, and what follows it is unchanged.
+    let before = table_hashes(&run);
+    let state = |s: &str| std::fs::read(run.join(s).join("arm_state.json")).unwrap();
+    let states: Vec<Vec<u8>> = LIVE.iter().map(|s| state(s)).collect();
+    let mut args: Vec<&str> = SMALL.to_vec();
+    args.extend(["--only", "cma-babbling"]);
+    run_json(PAPER, &run, &args);
+    assert_eq!(table_hashes(&run), before);
+    args.truncate(SMALL.len());
+    args.extend(["--from", "outlier-cut"]);
+    let r = run_json(PAPER, &run, &args);
+    assert_eq!(status(&r, "gmm-evaluate"), "ran");
+    assert_eq!(table_hashes(&run), before);
+    assert_eq!(LIVE.iter().map(|s| state(s)).collect::<Vec<_>>(), states);
+
+    // A changed upstream arm (more repeats) changes where every later stage starts.
+    let mut args: Vec<&str> = SMALL.to_vec();
+    args.extend(["--set", "repeatability.repeats=3"]);
+    let r = run_json(PAPER, &run, &args);
+    assert_eq!(status(&r, "goal-space"), "ran", "goal-space continues another arm now");
+    assert!(end_time(&run, "repeatability") < states_time(&states[0]));
+}
+
+fn states_time(state: &[u8]) -> f64 {
+    let v: serde_json::Value = serde_json::from_slice(state).unwrap();
+    v["t_ns"].as_u64().unwrap() as f64 * 1e-9
+}
+
+#[test]
+fn a_fresh_arm_per_stage_is_an_explicit_option() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let mut args: Vec<&str> = SMALL.to_vec();
+    args.extend(["--set", "arm.fresh_per_stage=true", "--only", "goal-space"]);
+    run_json(PAPER, &run, &args);
+    assert!((log_times(&run, "goal-space")[0] - 0.2).abs() < 1e-9, "robot time restarts at 0");
+    assert!(!run.join("goal-space/arm_state.json").exists());
+}
