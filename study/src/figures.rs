@@ -110,13 +110,24 @@ fn label(plan: &Plan, variant: &str) -> String {
         .unwrap_or_else(|| variant.to_string())
 }
 
+/// A label that fits under its strip: the values, or `V<n>` (the report's numbering)
+/// when they are long.
+fn short_label(plan: &Plan, variant: &str, index: usize) -> String {
+    let l = label(plan, variant);
+    if l.chars().count() <= 16 { l } else { format!("V{}", index + 1) }
+}
+
 /// Draw every headline number that some run has into `dir` as `study_<id>.png/.svg`;
 /// returns the file stems drawn.
 pub fn draw_all(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<Vec<String>, String> {
     let mut drawn = Vec::new();
     for h in HEADLINES {
-        let strips: Vec<(String, Vec<f64>)> =
-            plan.variants().into_iter().map(|v| (label(plan, v), values(runs, v, h.id))).collect();
+        let strips: Vec<(String, Vec<f64>)> = plan
+            .variants()
+            .into_iter()
+            .enumerate()
+            .map(|(i, v)| (short_label(plan, v, i), values(runs, v, h.id)))
+            .collect();
         if strips.iter().all(|(_, v)| v.is_empty()) {
             continue;
         }

@@ -180,9 +180,6 @@ pub fn markdown(r: &StudyReport) -> String {
     for (k, v) in &r.settings.vary {
         let _ = writeln!(md, "- varied: `{k}` = {}", v.join(", "));
     }
-    for v in &r.settings.variant_sets {
-        let _ = writeln!(md, "- variant: `{}`", crate::plan::variant_name(v));
-    }
     for s in &r.settings.sets {
         let _ = writeln!(md, "- fixed: `{s}`");
     }
@@ -193,6 +190,12 @@ pub fn markdown(r: &StudyReport) -> String {
             _ => String::new(),
         };
         let _ = writeln!(md, "- data: `{d}`{how} its stored tables");
+    }
+    if r.variants.len() > 1 {
+        let _ = writeln!(md, "- variants, numbered as in the tables and figures:");
+        for (i, v) in r.variants.iter().enumerate() {
+            let _ = writeln!(md, "  - V{}: `{}`", i + 1, v.variant);
+        }
     }
     let _ = writeln!(md, "- runs: {} of {} present", r.runs_present, r.runs_planned);
     if !r.missing.is_empty() {
@@ -287,7 +290,19 @@ pub fn markdown(r: &StudyReport) -> String {
 }
 
 fn header(r: &StudyReport) -> String {
-    r.variants.iter().map(|v| format!("{} (n={})", cell(&v.variant), v.runs)).collect::<Vec<_>>().join(" | ")
+    r.variants
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            // Long variant names are numbered (as in the figures) and listed above.
+            if v.variant.chars().count() > 40 {
+                format!("V{} (n={})", i + 1, v.runs)
+            } else {
+                format!("{} (n={})", cell(&v.variant), v.runs)
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" | ")
 }
 
 /// Text for a Markdown table cell: a `|` (as in |X_S|) would end the cell.

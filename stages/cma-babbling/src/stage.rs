@@ -372,10 +372,12 @@ fn summarise(runs: &[GoalRun], p: &Params) -> serde_json::Value {
             "evaluations": r.trials.iter().map(|t| t.evaluations.len()).sum::<usize>(),
         }));
     }
+    let capped = runs.iter().flat_map(|r| &r.trials).filter(|t| t.stop == "max_trial_robot_s").count();
     serde_json::json!({
         "goals": runs.len(),
         "trials": trials,
         "trials_reached_f_target": reached,
+        "trials_ended_by_robot_time_cap": capped,
         "f_target": p.f_target,
         "goals_with_wider_variance": wider,
         "per_goal": per_goal,

@@ -75,8 +75,9 @@ pub fn entries(r: &Records) -> Vec<Entry> {
     out.push(key("§IV-B", "evaluation every", "4000 samples", r.goal_babbling, "eval_every", json!(4000), ""));
     out.push(key("§II, §IV-B", "prototype sphere radius r", "0.02 m", r.goal_babbling, "radius", json!(0.02), ""));
     let fb_note = "for both evaluations (X_C and X_S): eq. (8) as written, α and T of §V (the paper gives no others for the evaluation), no bound on \
-                   the target shift. The former defaults (α 0.3, 3 steps, 2 cm bound) were tuned before a bug in \
-                   the error was fixed; docs/fidelity.md measures them";
+                   the target shift. The former defaults (α 0.3, 3 steps, 2 cm bound), tuned before a bug in \
+                   the error was fixed, give 1.37 cm on X_S and 2.49 cm on X_C (medians over 20 seeds) where eq. \
+                   (8) gives 0.98 and 1.95 cm (docs/fidelity.md)";
     out.push(key(
         "§II eq. (8)",
         "evaluation feedback gain α on X_C",
@@ -165,15 +166,25 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         "stopping",
         json!("paper"),
-        "`paper`: f*, plus the robot-time cap below and the engine's guards against numerical breakdown; `pycma` \
-         adds pycma's convergence and stagnation criteria",
+        "`paper`: f*, plus the robot-time cap below and the engine's guards against numerical breakdown. \
+         `pycma` with a 100-generation cap (the former default) ends more trials early: 75 % reach f* against \
+         85 %, and the median number of Fig. 7 goals is 6 against 7 (docs/fidelity.md)",
     ));
     out.push(key("§V, Alg. 1", "generation cap", "none", r.cma, "max_generations", Value::Null, ""));
     out.push(Entry {
         section: "—",
         element: "safety cap on a trial's robot time",
         paper: "none (trials took 5 min on average)",
-        run: if r.cma.is_null() { "—".into() } else { format!("{} s", shown(&r.cma["config"]["max_trial_robot_s"])) },
+        run: if r.cma.is_null() {
+            "—".into()
+        } else {
+            format!(
+                "{} s; it ended {} of the {} trials",
+                shown(&r.cma["config"]["max_trial_robot_s"]),
+                shown(&r.cma["summary"]["trials_ended_by_robot_time_cap"]),
+                shown(&r.cma["summary"]["trials"])
+            )
+        },
         agrees: if r.cma.is_null() { None } else { Some(false) },
         note: "a goal at the edge of the task space may never give f*; on the robot a person would stop the trial. \
                Named so the report says when it ended a trial (stop = max_trial_robot_s in cma-babbling/trials)",
@@ -186,7 +197,9 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         "goal_selection",
         json!("paper"),
-        "`farthest` (farthest-point from the centroid) takes mostly extremes",
+        "`farthest` (farthest-point from the centroid, the former default) takes mostly extremes, where goal \
+         babbling left fewer samples: Fig. 7 then holds on more goals (median 8 against 7), so the paper's choice \
+         is the harder test (docs/fidelity.md)",
     ));
     out.push(key("§V-B", "mixture components P", "1..10, the lowest BIC", r.gmm_fit, "components_max", json!(10), ""));
     out.push(key("§V-B", "postures drawn per mixture", "200", r.gmm_fit, "draws", json!(200), ""));
@@ -203,7 +216,8 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         paper: "one robot for hours: robot time, creep and friction state carry over",
         run,
         agrees,
-        note: "`[arm] fresh_per_stage = true` restores a fresh simulated arm per stage (docs/fidelity.md)",
+        note: "`[arm] fresh_per_stage = true` with `parallel_arms` restores the former fresh arm per stage and per \
+               goal: median 6.5 Fig. 7 goals against 7 (docs/fidelity.md)",
     });
     for (record, element) in [(r.cma, "CMA-ES goals on that arm"), (r.gmm_evaluate, "GMM draws forwarded on that arm")]
     {

@@ -1,0 +1,73 @@
+//! The fidelity ledger of `babble report`: every paper element beside the run's value,
+//! read from the run's records (a changed setting shows up as a departure), and the
+//! report's other statements come from the run too (the number of draws, D).
+
+mod common;
+
+use common::{babble, run_json};
+
+#[test]
+fn the_ledger_reports_the_runs_own_settings_and_departures() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    let args = [
+        "--set",
+        "goal-space.n_postures=300",
+        "--set",
+        "goal-babbling.samples=1500",
+        "--set",
+        "goal-babbling.eval_every=750",
+        "--set",
+        "cma-babbling.n_goals=3",
+        "--set",
+        "cma-babbling.trials=2",
+        "--set",
+        "cma-babbling.max_trial_robot_s=60",
+        "--set",
+        "cma-babbling.goal_selection=\"farthest\"",
+        "--set",
+        "gmm-fit.components_max=2",
+        "--set",
+        "gmm-fit.draws=30",
+        "--set",
+        "repeatability.postures=4",
+    ];
+    run_json("pipelines/paper.toml", &run, &args);
+    let o = babble(&["report", &run.display().to_string()]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("report.json")).unwrap()).unwrap();
+    let ledger = report["ledger"].as_array().unwrap();
+    let row = |element: &str| {
+        ledger.iter().find(|e| e["element"] == element).unwrap_or_else(|| panic!("no ledger row `{element}`"))
+    };
+    assert!(ledger.len() >= 30, "{} rows", ledger.len());
+    assert_eq!(row("goal choice")["run"], "farthest");
+    assert_eq!(row("goal choice")["agrees"], false);
+    assert_eq!(row("random postures for X_E")["run"], "300");
+    assert_eq!(row("random postures for X_E")["agrees"], false);
+    assert_eq!(row("trials N per goal")["agrees"], false);
+    assert_eq!(row("stopping")["agrees"], true);
+    assert_eq!(row("σ0")["agrees"], false, "the default takes the square root: a named departure");
+    assert_eq!(row("one arm through the experiment")["agrees"], true);
+    assert_eq!(row("CMA-ES goals on that arm")["agrees"], true);
+    assert!(row("safety cap on a trial's robot time")["run"].as_str().unwrap().starts_with("60"));
+    assert_eq!(row("postures drawn per mixture")["run"], "30");
+
+    let md = std::fs::read_to_string(run.join("report.md")).unwrap();
+    assert!(md.contains("## Fidelity ledger"), "{md}");
+    assert!(md.contains("## Per goal: 30 postures drawn"), "the draws count is the run's");
+    assert!(md.contains("repeatability D (4 postures × 20 repeats)"), "D is the run's own stage");
+    assert!(!md.contains("200 postures"), "{md}");
+
+    // With a fresh arm per stage the ledger says so.
+    let mut fresh: Vec<&str> = args.to_vec();
+    fresh.extend(["--set", "arm.fresh_per_stage=true"]);
+    let other = dir.path().join("fresh");
+    run_json("pipelines/paper.toml", &other, &fresh);
+    assert!(babble(&["report", &other.display().to_string()]).ok);
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(other.join("report.json")).unwrap()).unwrap();
+    let one_arm = report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == "one arm through the experiment");
+    assert_eq!(one_arm.unwrap()["agrees"], false);
+}
