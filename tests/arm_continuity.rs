@@ -129,3 +129,34 @@ fn a_fresh_arm_per_stage_is_an_explicit_option() {
     assert!((log_times(&run, "goal-space")[0] - 0.2).abs() < 1e-9, "robot time restarts at 0");
     assert!(!run.join("goal-space/arm_state.json").exists());
 }
+
+#[test]
+fn a_run_without_arm_states_or_with_a_changed_start_is_refused_clearly() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    run_json(PAPER, &run, &SMALL);
+    let out_s = run.display().to_string();
+    let fails = |extra: &[&str]| {
+        let mut args = vec!["run", PAPER, "--out", &out_s, "-q"];
+        args.extend_from_slice(&SMALL);
+        args.extend_from_slice(extra);
+        let o = common::babble(&args);
+        assert!(!o.ok, "{args:?} succeeded");
+        o.stderr
+    };
+
+    // Resuming a stage whose predecessor's arm changed since the prefix was recorded.
+    let e = fails(&["--from", "goal-babbling", "--set", "arm.disconnect_after=200"]);
+    assert!(e.contains("rehearsed disconnection"), "{e}");
+    let e = fails(&["--resume", "--set", "goal-space.n_postures=310"]);
+    assert!(e.contains("continued from state") && e.contains("goal-babbling"), "{e}");
+
+    // A record from before arms continued (no arm state): --only names the fix.
+    run_json(PAPER, &run, &SMALL);
+    let record = run.join("goal-space/stage.json");
+    let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
+    v.as_object_mut().unwrap().remove("arm_state");
+    std::fs::write(&record, serde_json::to_string(&v).unwrap()).unwrap();
+    let e = fails(&["--only", "goal-babbling"]);
+    assert!(e.contains("no arm state") && e.contains("fresh_per_stage"), "{e}");
+}

@@ -68,6 +68,7 @@ fn the_ledger_reports_the_runs_own_settings_and_departures() {
     assert!(babble(&["report", &other.display().to_string()]).ok);
     let report: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(other.join("report.json")).unwrap()).unwrap();
-    let one_arm = report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == "one arm through the experiment");
+    let one_arm =
+        report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == "one arm through the experiment");
     assert_eq!(one_arm.unwrap()["agrees"], false);
 }

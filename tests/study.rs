@@ -322,3 +322,18 @@ print("study tables read by polars")
     assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
     assert!(stdout.contains("study tables read by polars"));
 }
+
+#[test]
+fn a_varied_setting_named_like_a_summary_key_keeps_both_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    let pipeline = dir.path().join("d.toml");
+    std::fs::write(&pipeline, "seed = 3\n[stages.repeatability]\npostures = 3\n").unwrap();
+    let out = dir.path().join("d");
+    let (p, o) = (pipeline.display().to_string(), out.display().to_string());
+    let r = babble(&["study", &p, "--out", &o, "--vary", "repeatability.repeats=2,3", "-q"]);
+    assert!(r.ok, "{}", r.stderr);
+    let (_, open, _) = babble_schemas::read_open_table(&out.join("study.parquet"), &RUNS, IDENTITY).unwrap();
+    assert_eq!(open.varied[0], ("repeatability.repeats".to_string(), vec!["2".to_string(), "3".to_string()]));
+    let (_, values) = open.scalars.iter().find(|(c, _)| c == "summary.repeatability.repeats").unwrap();
+    assert_eq!(values, &[Some(2.0), Some(3.0)]);
+}

@@ -210,6 +210,15 @@ impl StageArms {
             ("arm_info".to_string(), serde_json::to_string(info).expect("plain data")),
             ("arm_spec".to_string(), serde_json::to_string(&self.spec).expect("plain data")),
             ("start_command".to_string(), serde_json::to_string(&start).expect("plain data")),
+            // The state the stage's continuing arm started from (empty: a fresh arm).
+            (
+                "arm_start".to_string(),
+                if base == "arm" {
+                    self.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default()
+                } else {
+                    String::new()
+                },
+            ),
             ("version".to_string(), BABBLE_VERSION.to_string()),
         ])
     }

@@ -174,7 +174,17 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     needed.dedup();
     for name in &needed {
         let instance = pipeline.instance(name).expect("a pipeline instance");
-        if let Err(problem) = store.check(name, &instance.stage.outputs()) {
+        let continued = rerun.iter().any(|r| pipeline.arm_predecessor(r) == Some(name));
+        let checked = store.check(name, &instance.stage.outputs()).and_then(|record| {
+            if continued && record.arm_state.is_none() && options.replay.is_none() {
+                Err("it has no arm state to continue from (it was recorded before live stages continued one \
+                     arm); rerun it, or give --set arm.fresh_per_stage=true"
+                    .to_string())
+            } else {
+                Ok(record)
+            }
+        });
+        if let Err(problem) = checked {
             let flag = if options.from.is_some() { "--from" } else { "--only" };
             let target = options.from.as_deref().or(options.only.as_deref()).unwrap_or_default();
             return Err(RunError::NotStored { flag, target: target.to_string(), instance: name.to_string(), problem });
@@ -184,7 +194,8 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     // arm: checked for all of them before any stage moves it.
     if options.resume && options.replay.is_none() {
         for instance in pipeline.instances.iter().filter(|i| i.stage.live() && rerun.contains(&i.name.as_str())) {
-            resume_prefix(&store, &instance.name, &pipeline.arm)?;
+            let start = pipeline.arm_predecessor(&instance.name).and_then(|p| store.record(p)?.arm_state);
+            resume_prefix(&store, &instance.name, &pipeline.arm, start.as_deref())?;
         }
     }
     let mut outcomes = Vec::new();
@@ -281,7 +292,7 @@ fn run_stage(
                 start_state = Some(text);
             }
             // A recording made before arms continued has no state to replay from.
-            Err(_) if options.replay.is_some() => {}
+            Err(_) if options.replay.is_some() && store.record(pred).is_some_and(|r| r.arm_state.is_none()) => {}
             Err(_) => {
                 return Err(RunError::InputMissing {
                     instance: name.into(),
@@ -337,7 +348,14 @@ fn run_stage(
     if options.resume
         && stage.live()
         && arm_mode == ArmMode::Live
-        && let Some((recorded, resumed)) = resume_prefix(store, name, &spec)?
+        && let Some((recorded, resumed)) = resume_prefix(
+            store,
+            name,
+            &spec,
+            input_hashes
+                .get(&format!("arm:{}", pipeline.arm_predecessor(name).unwrap_or_default()))
+                .map(String::as_str),
+        )?
     {
         notes.extend(resumed);
         arm_mode = ArmMode::Resume;
@@ -355,7 +373,17 @@ fn run_stage(
     // What a replayed stage's arm ended in is what the recorded one ended in.
     let replayed_state = match &options.replay {
         Some(source) if arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
-            std::fs::read_to_string(source.join(name).join(crate::store::ARM_STATE)).ok()
+            let recorded = Store::new(source).record(name).and_then(|r| r.arm_state);
+            match std::fs::read_to_string(source.join(name).join(crate::store::ARM_STATE)) {
+                Ok(text) if recorded.as_deref() == Some(&babble_schemas::sha256_hex(text.as_bytes())) => Some(text),
+                Ok(_) | Err(_) if recorded.is_some() => {
+                    return Err(RunError::InputChanged {
+                        producer: name.into(),
+                        path: source.join(name).join(crate::store::ARM_STATE).display().to_string(),
+                    });
+                }
+                _ => None,
+            }
         }
         _ => None,
     };
@@ -402,7 +430,12 @@ fn run_stage(
         let ended = if arm_mode == ArmMode::Replay {
             replayed_state
         } else {
-            end_state.lock().ok().and_then(|mut s| s.take()).or(start_state)
+            end_state.lock().ok().and_then(|mut s| s.take()).or(start_state).or_else(|| {
+                // The first live stage left its arm unopened: hand on the fresh arm it
+                // would have opened, so the next stage starts where the experiment does.
+                let seed = babble_seeds::derive(seed, &["arm".into()]);
+                pipeline.arm.open_plant_at(seed, None).ok().and_then(|p| p.save_state())
+            })
         };
         match ended {
             Some(text) => {
@@ -445,7 +478,12 @@ fn run_stage(
 /// What `--resume` continues `name` from: its recorded logs, if the stage was
 /// interrupted (it has logs but no record; a finished stage reruns afresh when its key
 /// changed), after checking they were recorded on this arm with these safety settings.
-fn resume_prefix(store: &Store, name: &str, spec: &ArmSpec) -> Result<Option<(Logs, Vec<String>)>, RunError> {
+fn resume_prefix(
+    store: &Store,
+    name: &str,
+    spec: &ArmSpec,
+    start: Option<&str>,
+) -> Result<Option<(Logs, Vec<String>)>, RunError> {
     if store.record(name).is_some() {
         return Ok(None);
     }
@@ -462,6 +500,18 @@ fn resume_prefix(store: &Store, name: &str, spec: &ArmSpec) -> Result<Option<(Lo
             configured: format!("{} (safety {:?})", spec.label(), spec.safety),
         });
     }
+    // The prefix was recorded on an arm that started from a given state; a rerun
+    // predecessor (or a toggled fresh_per_stage) would make the catch-up diverge.
+    let recorded_start = recorded.get("arm").and_then(|s| s.first()).and_then(|s| s.metadata.get("arm_start"));
+    if let Some(was_start) = recorded_start
+        && was_start.as_str() != start.unwrap_or("")
+    {
+        return Err(RunError::ResumeArmChanged {
+            instance: name.into(),
+            recorded: format!("an arm continued from state {}", short(was_start)),
+            configured: format!("an arm continued from state {}", short(start.unwrap_or("(a fresh arm)"))),
+        });
+    }
     for (base, segments) in &recorded {
         let answered = |s: &babble_log::Recording| {
             s.interactions.iter().filter(|i| matches!(i.outcome, babble_log::Outcome::Observed(_))).count()
@@ -475,6 +525,10 @@ fn resume_prefix(store: &Store, name: &str, spec: &ArmSpec) -> Result<Option<(Lo
         ));
     }
     Ok(Some((recorded, notes)))
+}
+
+fn short(hash: &str) -> &str {
+    if hash.is_empty() { "(a fresh arm)" } else { &hash[..hash.len().min(12)] }
 }
 
 /// Whether two paths name the same directory (after resolving links and `..`).

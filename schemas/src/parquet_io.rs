@@ -286,6 +286,15 @@ fn read_columns(
             });
         }
     }
+    let mut names: Vec<&str> = arrow.fields().iter().map(|f| f.name().as_str()).collect();
+    names.sort_unstable();
+    if let Some(w) = names.windows(2).find(|w| w[0] == w[1]) {
+        return Err(SchemaError::BadColumn {
+            file,
+            column: w[0].to_string(),
+            message: "appears twice; a babble table names each column once".into(),
+        });
+    }
     let extras: Vec<Field> =
         arrow.fields().iter().filter(|f| schema.column(f.name()).is_none()).map(|f| f.as_ref().clone()).collect();
     if let Some(extra) = extras.first()

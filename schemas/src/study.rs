@@ -15,7 +15,8 @@ pub const RUNS: TableSchema = TableSchema {
     kind: "study",
     meaning: "One row per run of the study, `DIR/runs/<variant>/<seed>/`. After `seed`: one Utf8 column per varied \
               setting, named by its key; then one nullable Float64 column per scalar of every stage's summary, named \
-              `<instance>.<key>` (units as the summary's keys say: `_m` metres, `_s` seconds).",
+              `<instance>.<key>` (units as the summary's keys say: `_m` metres, `_s` seconds; \
+              `summary.<instance>.<key>` where a varied setting has that name).",
     columns: &[
         Column::new(
             "variant",

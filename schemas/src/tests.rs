@@ -295,6 +295,31 @@ fn open_study_tables_round_trip_with_their_extra_columns() {
     w.close().unwrap();
     let e = read_open_table(&foreign, &RUNS, IDENTITY).unwrap_err().to_string();
     assert!(e.contains("x.y") && e.contains("NaN or infinity"), "{e}");
+    // One name twice (another tool can write that): refused, not misread.
+    let twice = Arc::new(Schema::new(vec![
+        Field::new("variant", DataType::Utf8, false),
+        Field::new("seed", DataType::UInt64, false),
+        Field::new("x.y", DataType::Utf8, false),
+        Field::new("x.y", DataType::Float64, true),
+    ]));
+    let batch = RecordBatch::try_new(
+        twice.clone(),
+        vec![
+            Arc::new(arrow_array::StringArray::from(vec!["base"])),
+            Arc::new(arrow_array::UInt64Array::from(vec![1u64])),
+            Arc::new(arrow_array::StringArray::from(vec!["a"])),
+            Arc::new(Float64Array::from(vec![1.0])),
+        ],
+    )
+    .unwrap();
+    let props = WriterProperties::builder()
+        .set_key_value_metadata(Some(prov.to_pairs().into_iter().map(|(k, v)| KeyValue::new(k, v)).collect()))
+        .build();
+    let mut w = ArrowWriter::try_new(std::fs::File::create(&foreign).unwrap(), twice, Some(props)).unwrap();
+    w.write(&batch).unwrap();
+    w.close().unwrap();
+    let e = read_open_table(&foreign, &RUNS, IDENTITY).unwrap_err().to_string();
+    assert!(e.contains("x.y") && e.contains("twice"), "{e}");
     let mut clash = extra;
     clash.scalars[0].0 = "gmm-fit.reg_covar".into();
     let e = write_open_table(&p, &table, &clash, &prov).unwrap_err().to_string();

@@ -195,18 +195,30 @@ fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bo
 
 /// The records `record` read from, transitively, of kind `kind`.
 fn upstream<'a>(record: &StageRecord, records: &'a [StageRecord], kind: &str) -> Option<&'a StageRecord> {
-    let mut queue: Vec<&str> = record.inputs.keys().filter_map(|k| k.split_once('/').map(|(p, _)| p)).collect();
+    // Table inputs only (`instance/table`); files and arm states lead to no record.
+    let producers = |r: &'a StageRecord| {
+        r.inputs
+            .keys()
+            .filter(|k| !k.starts_with("file:") && !k.starts_with("arm:"))
+            .filter_map(|k| k.split_once('/').map(|(p, _)| p))
+    };
+    let mut queue: Vec<&str> = record
+        .inputs
+        .keys()
+        .filter(|k| !k.starts_with("file:") && !k.starts_with("arm:"))
+        .filter_map(|k| k.split_once('/').map(|(p, _)| p))
+        .collect();
     let mut seen: Vec<&str> = Vec::new();
     while let Some(name) = queue.pop() {
         if seen.contains(&name) {
             continue;
         }
         seen.push(name);
-        let r = records.iter().find(|r| r.stage == name)?;
+        let Some(r) = records.iter().find(|r| r.stage == name) else { continue };
         if r.kind == kind {
             return Some(r);
         }
-        queue.extend(r.inputs.keys().filter_map(|k| k.split_once('/').map(|(p, _)| p)));
+        queue.extend(producers(r));
     }
     None
 }

@@ -61,6 +61,14 @@ pub struct Outcome {
 pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> Result<Outcome, StudyError> {
     let plan = Plan::new(request)?;
     if let Some(arm) = &plan.hardware
+        && shard.is_some()
+    {
+        return Err(StudyError::Request(format!(
+            "the study's live stages move {arm}; shards run at the same time on a cluster and cannot share it, \
+             so run the study without --shard (and with --jobs 1)"
+        )));
+    }
+    if let Some(arm) = &plan.hardware
         && exec.jobs > 1
     {
         return Err(StudyError::Request(format!(

@@ -417,7 +417,12 @@ fn split_outside(text: &str, sep: char) -> Result<Vec<String>, String> {
             (Some(_), _) => {}
             (None, '"' | '\'') => quote = Some(c),
             (None, '[' | '{') => depth += 1,
-            (None, ']' | '}') => depth -= 1,
+            (None, ']' | '}') => {
+                depth -= 1;
+                if depth < 0 {
+                    return Err("a closing bracket without its opening one".into());
+                }
+            }
             (None, c) if c == sep && depth == 0 => {
                 items.push(String::new());
                 continue;
@@ -501,7 +506,7 @@ mod tests {
         let (k, v) = parse_vary("cma-babbling.goals=[1,2],[3]").unwrap();
         assert_eq!((k.as_str(), v), ("cma-babbling.goals", vec!["[1,2]".to_string(), "[3]".to_string()]));
         assert_eq!(parse_vary("gmm-fit.reg_covar=1e-6, 1e-5").unwrap().1, vec!["1e-6", "1e-5"]);
-        for bad in ["gmm-fit.n_init", "gmm-fit.n_init=", "=1,2", "k=1,,2", "k=[1,2", "k=1,1"] {
+        for bad in ["gmm-fit.n_init", "gmm-fit.n_init=", "=1,2", "k=1,,2", "k=[1,2", "k=1,1", "k=],["] {
             assert!(parse_vary(bad).is_err(), "{bad}");
         }
     }

@@ -47,8 +47,15 @@ pub fn write(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<(), StudyErro
     // One row per run; the scalar columns in order of first appearance (pipeline order).
     let mut names: Vec<String> = Vec::new();
     let mut per_run: Vec<BTreeMap<String, f64>> = Vec::new();
+    let keys = plan.varied_keys();
     for r in runs {
-        let scalars = r.scalars();
+        // A summary key named like a varied setting (`repeatability.repeats` is both)
+        // keeps the varied column its name; the scalar is `summary.<instance>.<key>`.
+        let scalars: Vec<(String, f64)> = r
+            .scalars()
+            .into_iter()
+            .map(|(k, v)| if keys.contains(&k.as_str()) { (format!("summary.{k}"), v) } else { (k, v) })
+            .collect();
         for (k, _) in &scalars {
             if !names.contains(k) {
                 names.push(k.clone());

@@ -281,7 +281,11 @@ impl Stage for CmaBabbling {
                             .into(),
                     })?;
                     let at = home.points(home::X, home::Y, home::Z)?;
-                    select_goals_paper(&xs, at[0], c.n_goals)
+                    let at = at.first().copied().ok_or_else(|| StageError::Insufficient {
+                        table: HOME.id(),
+                        message: "the home table has no row; rerun goal-space".into(),
+                    })?;
+                    select_goals_paper(&xs, at, c.n_goals)
                 }
             },
             None => vec![],

@@ -204,11 +204,23 @@ pub fn entries(r: &Records) -> Vec<Entry> {
     out.push(key("§V-B", "mixture components P", "1..10, the lowest BIC", r.gmm_fit, "components_max", json!(10), ""));
     out.push(key("§V-B", "postures drawn per mixture", "200", r.gmm_fit, "draws", json!(200), ""));
     // One robot: the arm continues from stage to stage, and trials run one after another.
-    let continues = |record: &Value| record["inputs"].as_object().map(|m| m.keys().any(|k| k.starts_with("arm:")));
-    let (run, agrees) = match continues(r.goal_space) {
-        None => ("—".to_string(), None),
-        Some(true) => ("continued from the previous live stage".into(), Some(true)),
-        Some(false) => ("a fresh simulated arm".into(), Some(false)),
+    // Every live stage after the first continues its predecessor's arm (an `arm:`
+    // input); a real arm carries its own state.
+    let live: Vec<&Value> = [r.repeatability, r.goal_space, r.goal_babbling, r.outlier_cut, r.cma, r.gmm_evaluate]
+        .into_iter()
+        .filter(|v| !v.is_null())
+        .collect();
+    let continued =
+        live.iter().any(|v| v["inputs"].as_object().is_some_and(|m| m.keys().any(|k| k.starts_with("arm:"))));
+    let real = live.iter().any(|v| v["arm"].as_str().is_some_and(|a| a.starts_with("ros")));
+    let (run, agrees) = if real {
+        ("the arm over ROS, which carries its own state".to_string(), Some(true))
+    } else if continued {
+        ("each live stage continued the previous one's arm".into(), Some(true))
+    } else if live.len() >= 2 {
+        ("a fresh simulated arm per stage".into(), Some(false))
+    } else {
+        ("—".into(), None)
     };
     out.push(Entry {
         section: "§IV–V",
