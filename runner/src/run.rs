@@ -194,7 +194,12 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     // arm: checked for all of them before any stage moves it.
     if options.resume && options.replay.is_none() {
         for instance in pipeline.instances.iter().filter(|i| i.stage.live() && rerun.contains(&i.name.as_str())) {
-            let start = pipeline.arm_predecessor(&instance.name).and_then(|p| store.record(p)?.arm_state);
+            // The state the stage will continue from, if known now: a predecessor that
+            // reruns first (it was interrupted too) is checked when the stage runs.
+            let start = match pipeline.arm_predecessor(&instance.name) {
+                None => Some(String::new()),
+                Some(p) => store.record(p).map(|r| r.arm_state.unwrap_or_default()),
+            };
             resume_prefix(&store, &instance.name, &pipeline.arm, start.as_deref())?;
         }
     }
@@ -345,17 +350,11 @@ fn run_stage(
         return Ok(outcome(&record, "cached"));
     }
 
+    let start_hash = start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default();
     if options.resume
         && stage.live()
         && arm_mode == ArmMode::Live
-        && let Some((recorded, resumed)) = resume_prefix(
-            store,
-            name,
-            &spec,
-            input_hashes
-                .get(&format!("arm:{}", pipeline.arm_predecessor(name).unwrap_or_default()))
-                .map(String::as_str),
-        )?
+        && let Some((recorded, resumed)) = resume_prefix(store, name, &spec, Some(start_hash.as_str()))?
     {
         notes.extend(resumed);
         arm_mode = ArmMode::Resume;
@@ -477,7 +476,9 @@ fn run_stage(
 
 /// What `--resume` continues `name` from: its recorded logs, if the stage was
 /// interrupted (it has logs but no record; a finished stage reruns afresh when its key
-/// changed), after checking they were recorded on this arm with these safety settings.
+/// changed), after checking they were recorded on this arm with these safety settings,
+/// continuing from the arm state whose hash is `start` (`""`: a fresh arm; None: not
+/// known yet, as when the predecessor reruns first).
 fn resume_prefix(
     store: &Store,
     name: &str,
@@ -503,13 +504,13 @@ fn resume_prefix(
     // The prefix was recorded on an arm that started from a given state; a rerun
     // predecessor (or a toggled fresh_per_stage) would make the catch-up diverge.
     let recorded_start = recorded.get("arm").and_then(|s| s.first()).and_then(|s| s.metadata.get("arm_start"));
-    if let Some(was_start) = recorded_start
-        && was_start.as_str() != start.unwrap_or("")
+    if let (Some(was_start), Some(start)) = (recorded_start, start)
+        && was_start.as_str() != start
     {
         return Err(RunError::ResumeArmChanged {
             instance: name.into(),
             recorded: format!("an arm continued from state {}", short(was_start)),
-            configured: format!("an arm continued from state {}", short(start.unwrap_or("(a fresh arm)"))),
+            configured: format!("an arm continued from state {}", short(start)),
         });
     }
     for (base, segments) in &recorded {
