@@ -21,7 +21,8 @@ fn main() {
     let start = Instant::now();
     let report = run(&pipeline, &options(Some("goal-babbling"))).expect("rerun");
     let secs = start.elapsed().as_secs_f64();
-    let gb = &report.stages[1];
+    let stage = |name: &str| report.stages.iter().find(|s| s.stage == name).expect("a stage of the paper pipeline");
+    let gb = stage("goal-babbling");
     let s = &gb.summary;
     println!(
         "goal-babbling: {:.2} s wall on one core (target < 10 s) for {} arm commands = {:.2} h of robot time; \
@@ -32,8 +33,8 @@ fn main() {
         s["prototypes"],
         s["curve"].as_array().unwrap().last().unwrap()["mean_m"].as_f64().unwrap() * 100.0,
         s["xc_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
-        report.stages[2].summary["xs_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
+        stage("outlier-cut").summary["xs_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
     );
-    println!("goal-babbling + outlier-cut rerun: {secs:.2} s wall");
+    println!("rerun from goal-babbling (it and every stage downstream of it): {secs:.2} s wall");
     let _ = std::fs::remove_dir_all(&dir);
 }
