@@ -11,26 +11,7 @@ use babble_schemas::{cma_babbling, goal_babbling, goal_space, read_table, repeat
 use common::{run_json, status, table_hashes};
 
 const PAPER: &str = "pipelines/paper.toml";
-const SMALL: [&str; 18] = [
-    "--set",
-    "goal-space.n_postures=300",
-    "--set",
-    "goal-babbling.samples=1500",
-    "--set",
-    "goal-babbling.eval_every=750",
-    "--set",
-    "cma-babbling.n_goals=3",
-    "--set",
-    "cma-babbling.trials=2",
-    "--set",
-    "cma-babbling.max_trial_robot_s=60",
-    "--set",
-    "gmm-fit.components_max=2",
-    "--set",
-    "gmm-fit.draws=20",
-    "--set",
-    "repeatability.postures=4",
-];
+use common::TINY_PAPER as SMALL;
 const LIVE: [&str; 6] = ["repeatability", "goal-space", "goal-babbling", "outlier-cut", "cma-babbling", "gmm-evaluate"];
 
 /// Robot time (s) of the arm state a stage ended with.

@@ -10,28 +10,9 @@ use common::{babble, run_json};
 fn the_ledger_reports_the_runs_own_settings_and_departures() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    let args = [
-        "--set",
-        "goal-space.n_postures=300",
-        "--set",
-        "goal-babbling.samples=1500",
-        "--set",
-        "goal-babbling.eval_every=750",
-        "--set",
-        "cma-babbling.n_goals=3",
-        "--set",
-        "cma-babbling.trials=2",
-        "--set",
-        "cma-babbling.max_trial_robot_s=60",
-        "--set",
-        "cma-babbling.goal_selection=\"farthest\"",
-        "--set",
-        "gmm-fit.components_max=2",
-        "--set",
-        "gmm-fit.draws=30",
-        "--set",
-        "repeatability.postures=4",
-    ];
+    // The tiny paper pipeline, with departures the ledger must report.
+    let mut args: Vec<&str> = common::TINY_PAPER.to_vec();
+    args.extend(["--set", "cma-babbling.goal_selection=\"farthest\"", "--set", "gmm-fit.draws=30"]);
     run_json("pipelines/paper.toml", &run, &args);
     let o = babble(&["report", &run.display().to_string()]);
     assert!(o.ok, "{}", o.stderr);
@@ -61,7 +42,7 @@ fn the_ledger_reports_the_runs_own_settings_and_departures() {
     assert!(!md.contains("200 postures"), "{md}");
 
     // With a fresh arm per stage the ledger says so.
-    let mut fresh: Vec<&str> = args.to_vec();
+    let mut fresh: Vec<&str> = args.clone();
     fresh.extend(["--set", "arm.fresh_per_stage=true"]);
     let other = dir.path().join("fresh");
     run_json("pipelines/paper.toml", &other, &fresh);

@@ -23,6 +23,29 @@ pub fn babble(args: &[&str]) -> Out {
     }
 }
 
+/// `pipelines/paper.toml` at its smallest that still runs every live stage on one
+/// continuing arm (about a second): a few postures, goals, trials and draws.
+pub const TINY_PAPER: [&str; 18] = [
+    "--set",
+    "goal-space.n_postures=300",
+    "--set",
+    "goal-babbling.samples=1500",
+    "--set",
+    "goal-babbling.eval_every=750",
+    "--set",
+    "cma-babbling.n_goals=3",
+    "--set",
+    "cma-babbling.trials=2",
+    "--set",
+    "cma-babbling.max_trial_robot_s=60",
+    "--set",
+    "gmm-fit.components_max=2",
+    "--set",
+    "gmm-fit.draws=20",
+    "--set",
+    "repeatability.postures=4",
+];
+
 /// `babble run PIPELINE --out OUT --json EXTRA…` and its report.
 pub fn run_json(pipeline: &str, out: &Path, extra: &[&str]) -> serde_json::Value {
     let out_s = out.display().to_string();
