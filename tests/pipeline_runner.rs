@@ -116,34 +116,13 @@ fn stage_seeds_do_not_depend_on_other_stages() {
     let a = run_json(PAPER, &dir.path().join("a"), &["--set", "goal-space.n_postures=200", "--set", "seed=1"]);
     let b = run_json(PAPER, &dir.path().join("b"), &["--set", "goal-space.n_postures=200", "--set", "seed=2"]);
     assert_ne!(stage(&a, "goal-space")["key"], stage(&b, "goal-space")["key"]);
-    let c = run_json(
-        PAPER,
-        &dir.path().join("c"),
-        &[
-            "--set",
-            "goal-space.n_postures=200",
-            "--set",
-            "goal-space.seed=5",
-            "--set",
-            "repeatability.seed=5",
-            "--set",
-            "seed=1",
-        ],
-    );
-    let d = run_json(
-        PAPER,
-        &dir.path().join("d"),
-        &[
-            "--set",
-            "goal-space.n_postures=200",
-            "--set",
-            "goal-space.seed=5",
-            "--set",
-            "repeatability.seed=5",
-            "--set",
-            "seed=2",
-        ],
-    );
+    let pinned = |run: &str, seed: &str| {
+        let seed = format!("seed={seed}");
+        let args =
+            ["--set", "goal-space.n_postures=200", "--set", "goal-space.seed=5", "--set", "repeatability.seed=5"];
+        run_json(PAPER, &dir.path().join(run), &[&args[..], &["--set", &seed]].concat())
+    };
+    let (c, d) = (pinned("c", "1"), pinned("d", "2"));
     let goal_space = |run: &str| {
         table_hashes(&dir.path().join(run)).into_iter().filter(|(k, _)| k.starts_with("goal-space")).collect::<Vec<_>>()
     };

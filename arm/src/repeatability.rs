@@ -37,6 +37,8 @@ pub struct Reach {
     pub x: [f64; 3],
     /// Robot time at the end of the reach (s).
     pub t: f64,
+    /// Distance to the mean position of this posture's R reaches (m).
+    pub spread: f64,
 }
 
 pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Result<Repeatability, ArmError> {
@@ -67,10 +69,19 @@ pub fn measure(arm: &mut Arm, postures: usize, repeats: usize, seed: u64) -> Res
                 q: last.q.clone(),
                 x: last.x,
                 t: last.t,
+                spread: 0.0,
             });
         }
     }
-    let per_posture: Vec<f64> = reached.iter().map(|xs| mean_distance_to_mean(xs)).collect();
+    let means: Vec<[f64; 3]> = reached.iter().map(|xs| mean(xs)).collect();
+    for r in &mut reaches {
+        r.spread = distance(r.x, means[r.posture]);
+    }
+    let per_posture: Vec<f64> = reached
+        .iter()
+        .zip(&means)
+        .map(|(xs, m)| xs.iter().map(|x| distance(*x, *m)).sum::<f64>() / xs.len().max(1) as f64)
+        .collect();
     let d = per_posture.iter().sum::<f64>() / postures.max(1) as f64;
     Ok(Repeatability {
         postures,
@@ -92,7 +103,7 @@ fn shuffle(items: &mut [usize], rng: &mut babble_seeds::StreamRng) {
     }
 }
 
-fn mean_distance_to_mean(xs: &[[f64; 3]]) -> f64 {
+fn mean(xs: &[[f64; 3]]) -> [f64; 3] {
     let n = xs.len().max(1) as f64;
     let mut mean = [0.0; 3];
     for x in xs {
@@ -100,10 +111,11 @@ fn mean_distance_to_mean(xs: &[[f64; 3]]) -> f64 {
             mean[k] += x[k] / n;
         }
     }
-    xs.iter()
-        .map(|x| ((x[0] - mean[0]).powi(2) + (x[1] - mean[1]).powi(2) + (x[2] - mean[2]).powi(2)).sqrt())
-        .sum::<f64>()
-        / n
+    mean
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 #[cfg(test)]
@@ -112,8 +124,9 @@ mod tests {
 
     #[test]
     fn identical_positions_have_zero_spread() {
-        assert_eq!(mean_distance_to_mean(&[[1.0, 2.0, 3.0]; 4]), 0.0);
-        let d = mean_distance_to_mean(&[[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]]);
-        assert!((d - 1.0).abs() < 1e-15);
+        let same = [[1.0, 2.0, 3.0]; 4];
+        assert_eq!(distance(same[0], mean(&same)), 0.0);
+        let pair = [[0.0, 0.0, 0.0], [2.0, 0.0, 0.0]];
+        assert!((distance(pair[0], mean(&pair)) - 1.0).abs() < 1e-15);
     }
 }

@@ -193,21 +193,19 @@ fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bo
         })
 }
 
-/// The records `record` read from, transitively, of kind `kind`.
-fn upstream<'a>(record: &StageRecord, records: &'a [StageRecord], kind: &str) -> Option<&'a StageRecord> {
-    // Table inputs only (`instance/table`); files and arm states lead to no record.
-    let producers = |r: &'a StageRecord| {
-        r.inputs
-            .keys()
-            .filter(|k| !k.starts_with("file:") && !k.starts_with("arm:"))
-            .filter_map(|k| k.split_once('/').map(|(p, _)| p))
-    };
-    let mut queue: Vec<&str> = record
+/// The instances whose tables `record` read (`instance/table` inputs; files and arm
+/// states lead to no record).
+fn producers(record: &StageRecord) -> impl Iterator<Item = &str> {
+    record
         .inputs
         .keys()
         .filter(|k| !k.starts_with("file:") && !k.starts_with("arm:"))
         .filter_map(|k| k.split_once('/').map(|(p, _)| p))
-        .collect();
+}
+
+/// The records `record` read from, transitively, of kind `kind`.
+fn upstream<'a>(record: &'a StageRecord, records: &'a [StageRecord], kind: &str) -> Option<&'a StageRecord> {
+    let mut queue: Vec<&str> = producers(record).collect();
     let mut seen: Vec<&str> = Vec::new();
     while let Some(name) = queue.pop() {
         if seen.contains(&name) {

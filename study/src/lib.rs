@@ -61,19 +61,11 @@ pub struct Outcome {
 pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> Result<Outcome, StudyError> {
     let plan = Plan::new(request)?;
     if let Some(arm) = &plan.hardware
-        && shard.is_some()
+        && (exec.jobs > 1 || shard.is_some())
     {
         return Err(StudyError::Request(format!(
-            "the study's live stages move {arm}; shards run at the same time on a cluster and cannot share it, \
-             so run the study without --shard (and with --jobs 1)"
-        )));
-    }
-    if let Some(arm) = &plan.hardware
-        && exec.jobs > 1
-    {
-        return Err(StudyError::Request(format!(
-            "the study's live stages move {arm}, which parallel runs cannot share; give --jobs 1 \
-             (or rerun only offline stages with --only/--from on stored --data)"
+            "the study's live stages move {arm}, which runs at the same time (parallel jobs or shards) cannot \
+             share; give --jobs 1 without --shard (or rerun only offline stages with --only/--from on stored --data)"
         )));
     }
     std::fs::create_dir_all(dir)

@@ -74,13 +74,7 @@ pub struct PlannedRun {
 impl PlannedRun {
     /// The `babble run` arguments of this run after the pipeline and `--out`.
     pub fn args(&self, plan: &Plan) -> Vec<String> {
-        let mut args = vec!["--set".to_string(), format!("seed={}", self.seed)];
-        for s in &plan.settings.sets {
-            args.extend(["--set".into(), s.clone()]);
-        }
-        for (k, v) in &self.settings {
-            args.extend(["--set".into(), format!("{k}={v}")]);
-        }
+        let mut args: Vec<String> = self.sets(plan).into_iter().flat_map(|s| ["--set".to_string(), s]).collect();
         if let Some(d) = &plan.settings.data {
             args.extend(["--data".into(), d.clone()]);
         }

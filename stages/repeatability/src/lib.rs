@@ -79,16 +79,6 @@ impl Stage for Repeatability {
         bar.inc(1);
         bar.finish();
 
-        let mut mean = vec![[0.0; 3]; p];
-        for reach in &measured.reaches {
-            for (m, x) in mean[reach.posture].iter_mut().zip(reach.x) {
-                *m += x / r as f64;
-            }
-        }
-        let spread = |reach: &babble_arm::repeatability::Reach| {
-            let m = mean[reach.posture];
-            ((reach.x[0] - m[0]).powi(2) + (reach.x[1] - m[1]).powi(2) + (reach.x[2] - m[2]).powi(2)).sqrt()
-        };
         let rows = &measured.reaches;
         let table = Table::new(
             &REACHES,
@@ -102,7 +92,7 @@ impl Stage for Repeatability {
                 reaches::X.with(rows.iter().map(|r| r.x[0]).collect()),
                 reaches::Y.with(rows.iter().map(|r| r.x[1]).collect()),
                 reaches::Z.with(rows.iter().map(|r| r.x[2]).collect()),
-                reaches::SPREAD.with(rows.iter().map(spread).collect()),
+                reaches::SPREAD.with(rows.iter().map(|r| r.spread).collect()),
             ],
         )?;
         let worst = measured.per_posture.iter().copied().fold(0.0, f64::max);
