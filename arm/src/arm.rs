@@ -224,6 +224,7 @@ mod safety_tests {
             pressure_range: [0.0, 0.4],
             command_rate_hz: 50.0,
             home: vec![0.2, 0.2],
+            reach: None,
         };
         let sent = Arc::new(Mutex::new(Vec::new()));
         let holds = Arc::new(Mutex::new(0));

@@ -17,6 +17,25 @@ pub struct MuscleInfo {
     pub label: String,
 }
 
+/// How far the hand can be from where the arm is mounted: it never leaves the ball of
+/// `radius` around `base` (the sum of the links, from the arm's geometry). Stages that
+/// must bound the task space before any movement (`active-goal-babbling`) start from it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Reach {
+    /// The arm's first joint, in the base-marker frame (m).
+    pub base: [f64; 3],
+    /// Upper bound of the marker's distance from `base` (m).
+    pub radius: f64,
+}
+
+impl Reach {
+    /// The axis-aligned box around the ball: `[lo, hi]`.
+    pub fn bounding_box(&self) -> [[f64; 3]; 2] {
+        [self.base.map(|b| b - self.radius), self.base.map(|b| b + self.radius)]
+    }
+}
+
 /// What a stage may know about the arm before it moves it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ArmInfo {
@@ -29,6 +48,9 @@ pub struct ArmInfo {
     pub command_rate_hz: f64,
     /// Home posture q_home in MPa, one entry per muscle.
     pub home: Vec<f64>,
+    /// The hand's reach, when the arm states one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach: Option<Reach>,
 }
 
 impl ArmInfo {

@@ -20,7 +20,7 @@ pub mod sim;
 
 pub use arm::{Arm, ArmStats, Step};
 pub use boundary::{
-    Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, nanos, seconds,
+    Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach, nanos, seconds,
 };
 pub use error::ArmError;
 pub use fault::DropsConnection;

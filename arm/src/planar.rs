@@ -6,7 +6,7 @@
 //! same 0–0.4 MPa boundary and safety layer apply; the marker is the tip (x, y, 0).
 //! 2N muscles for N joints: motor redundancy grows with N.
 
-use crate::boundary::{ArmInfo, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
+use crate::boundary::{ArmInfo, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach};
 use crate::error::ArmError;
 
 pub struct PlanarArm {
@@ -37,6 +37,8 @@ impl PlanarArm {
                 pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
                 command_rate_hz: 5.0,
                 home,
+                // Links of 1/links m from the origin: the arm is 1 m long.
+                reach: Some(Reach { base: [0.0; 3], radius: 1.0 }),
             },
             links,
             link_length: 1.0 / links as f64,

@@ -121,6 +121,7 @@ mod tests {
             pressure_range: [0.0, 0.4],
             command_rate_hz: 5.0,
             home: vec![0.2; n],
+            reach: None,
         }
     }
 

@@ -50,6 +50,9 @@ pub struct RosConfig {
     /// A service with an empty request (e.g. the arm stack's `/emergency_stop`) to call
     /// after a failure, besides holding the last safe command. Empty: not called.
     pub emergency_stop: String,
+    /// The hand's reach (`{ base = [x, y, z], radius = r }`, m), which the arm stack does
+    /// not report; the paper arm's by default, like `home`.
+    pub reach: babble_arm::Reach,
 }
 
 impl Default for RosConfig {
@@ -71,6 +74,7 @@ impl Default for RosConfig {
             max_jump: 0.5,
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
+            reach: babble_arm::sim::preset::paper_reach(),
         }
     }
 }
@@ -96,6 +100,13 @@ impl RosConfig {
         }
         if !(self.max_jump > 0.0 && self.command_rate_hz > 0.0) {
             return Err("[arm.ros] max_jump and command_rate_hz must be positive".into());
+        }
+        let r = &self.reach;
+        if !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite())) {
+            return Err(format!(
+                "[arm.ros] reach: base {:?}, radius {}: give a finite base and a positive radius in metres",
+                r.base, r.radius
+            ));
         }
         if !self.master_uri.starts_with("http://") {
             return Err(format!("[arm.ros] master_uri `{}`: expected http://host:port", self.master_uri));
@@ -193,6 +204,7 @@ impl RosArm {
             pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
             command_rate_hz: config.command_rate_hz,
             home: config.home.clone(),
+            reach: Some(config.reach),
         };
         Ok(RosArm {
             config: config.clone(),

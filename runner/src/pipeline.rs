@@ -160,9 +160,7 @@ pub enum GraphError {
     UnknownKind { instance: String, kind: String, known: Vec<&'static str> },
     #[error("[stages.{instance}]: `{name}` is not a valid instance name; use lower-case letters, digits, `-` and `_`")]
     BadName { instance: String, name: String },
-    #[error(
-        "[stages.{instance}] reads `{table}`, but no instance of kind `{kind}` is in the pipeline; add [stages.{kind}]"
-    )]
+    #[error("[stages.{instance}] reads `{table}`, but no instance in the pipeline writes it; add [stages.{kind}]")]
     MissingProducer { instance: String, table: String, kind: String },
     #[error(
         "[stages.{instance}] reads `{table}`, which instances {} produce; bind one with \
@@ -209,8 +207,16 @@ impl Pipeline {
                 Declare::Bad(msg) => bad(msg),
             })?);
         }
-        let kinds: Vec<(&str, &str)> = declared.iter().map(|d| (d.name.as_str(), d.kind.name)).collect();
-        let bound: Vec<Bindings> = declared.iter().map(|d| bind(d, &kinds)).collect::<Result<_, _>>().map_err(graph)?;
+        let producers: Vec<Producer> = declared
+            .iter()
+            .map(|d| Producer {
+                name: &d.name,
+                kind: d.kind.name,
+                writes: d.stage.outputs().iter().map(|s| s.id()).collect(),
+            })
+            .collect();
+        let bound: Vec<Bindings> =
+            declared.iter().map(|d| bind(d, &producers)).collect::<Result<_, _>>().map_err(graph)?;
         let index = |name: &str| declared.iter().position(|d| d.name == name).expect("bound to a declared instance");
         let deps: Vec<Vec<usize>> = bound.iter().map(|b| b.iter().map(|(_, p)| index(p)).collect()).collect();
         let names: Vec<String> = declared.iter().map(|d| d.name.clone()).collect();
@@ -354,20 +360,40 @@ fn declare(name: &str, value: &toml::Value) -> Result<Declared, Declare> {
     }
     let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
     let stage = (kind.build)(json).map_err(Declare::Config)?;
-    if let Some(out) = stage.outputs().iter().find(|s| s.kind != kind.name) {
-        return Err(bad(format!(
-            "[stages.{name}]: kind `{}` declares output `{}` of another kind (a bug in the stage kind)",
-            kind.name,
-            out.id()
-        )));
+    // Each output is a file `RUN/<instance>/<table>.parquet`: two contracts of one name
+    // (say `goal-babbling/evaluation` and `outlier-cut/evaluation`) cannot share it.
+    let outputs = stage.outputs();
+    for (i, out) in outputs.iter().enumerate() {
+        if let Some(other) = outputs[..i].iter().find(|o| o.file_name() == out.file_name()) {
+            return Err(bad(format!(
+                "[stages.{name}]: kind `{}` declares outputs `{}` and `{}`, which would share one file (a bug in the stage kind)",
+                kind.name,
+                other.id(),
+                out.id()
+            )));
+        }
     }
     Ok(Declared { name: name.into(), kind, stage, explicit })
 }
 
+/// Every declared instance as binding sees it: its name, its kind and the contracts it writes.
+struct Producer<'a> {
+    name: &'a str,
+    kind: &'a str,
+    writes: Vec<String>,
+}
+
+impl Producer<'_> {
+    fn writes(&self, contract: &str) -> bool {
+        self.writes.iter().any(|w| w == contract)
+    }
+}
+
 /// Bind every input contract of `d` to the instance producing it: the explicit
-/// binding, else the instance named after the contract's kind, else the only instance
-/// of that kind. `kinds`: every instance with its kind.
-fn bind(d: &Declared, kinds: &[(&str, &str)]) -> Result<Bindings, GraphError> {
+/// binding, else the instance named after the contract's kind (if it writes it), else
+/// the only instance that writes it. A contract belongs to the kind that defines it,
+/// but other kinds may write it too (`active-goal-babbling` writes `goal-babbling/model`).
+fn bind(d: &Declared, producers: &[Producer]) -> Result<Bindings, GraphError> {
     let required = d.stage.inputs();
     let optional = d.stage.optional_inputs();
     let inputs: Vec<&'static TableSchema> = required.iter().chain(&optional).copied().collect();
@@ -388,26 +414,26 @@ fn bind(d: &Declared, kinds: &[(&str, &str)]) -> Result<Bindings, GraphError> {
     for schema in inputs {
         let id = schema.id();
         let producer = if let Some(target) = d.explicit.get(&id) {
-            match kinds.iter().find(|(n, _)| n == target) {
+            match producers.iter().find(|p| p.name == target) {
                 None => {
-                    let all: Vec<&str> = kinds.iter().map(|(n, _)| *n).collect();
+                    let all: Vec<&str> = producers.iter().map(|p| p.name).collect();
                     let why = format!("no instance `{target}` in the pipeline; its instances: {}", all.join(", "));
                     return Err(bad_binding(&id, target, why));
                 }
-                Some((_, k)) if *k != schema.kind => {
+                Some(p) if !p.writes(&id) => {
                     return Err(bad_binding(
                         &id,
                         target,
-                        format!("`{target}` is of kind `{k}`, which does not write it"),
+                        format!("`{target}` is of kind `{}`, which does not write it", p.kind),
                     ));
                 }
-                Some((n, _)) => n.to_string(),
+                Some(p) => p.name.to_string(),
             }
-        } else if kinds.iter().any(|(n, k)| *n == schema.kind && *k == schema.kind) {
+        } else if producers.iter().any(|p| p.name == schema.kind && p.writes(&id)) {
             schema.kind.to_string()
         } else {
             let candidates: Vec<String> =
-                kinds.iter().filter(|(_, k)| *k == schema.kind).map(|(n, _)| n.to_string()).collect();
+                producers.iter().filter(|p| p.writes(&id)).map(|p| p.name.to_string()).collect();
             match candidates.len() {
                 // An optional input nothing produces is left unbound.
                 0 if optional.iter().any(|o| o.id() == id) => continue,
@@ -604,6 +630,38 @@ mod tests {
         assert_eq!(p.instance_names(), vec!["goal-space", "figures"]);
         let bound = &p.instance("figures").unwrap().bindings;
         assert!(!bound.is_empty() && bound.iter().all(|(s, b)| s.kind == "goal-space" && b == "goal-space"));
+    }
+
+    #[test]
+    fn a_kind_writing_another_kinds_contract_is_bound_like_its_producer() {
+        // active-goal-babbling writes goal-babbling's and goal-space's contracts.
+        let p = Pipeline::parse("seed = 1\n[stages.outlier-cut]\n[stages.active-goal-babbling]\n", "x", &[]).unwrap();
+        assert_eq!(p.instance_names(), vec!["active-goal-babbling", "outlier-cut"]);
+        let cut = p.instance("outlier-cut").unwrap();
+        assert!(cut.bindings.iter().all(|(_, b)| b == "active-goal-babbling"), "{:?}", cut.bindings);
+        // Beside the paper's producers, the instance named after the contract's kind wins…
+        let both = "seed = 1\n[stages.goal-space]\n[stages.goal-babbling]\n[stages.active-goal-babbling]\n[stages.outlier-cut]\n";
+        let p = Pipeline::parse(both, "x", &[]).unwrap();
+        let cut = p.instance("outlier-cut").unwrap();
+        assert_eq!(cut.producer(&babble_schemas::goal_babbling::MODEL), Some("goal-babbling"));
+        assert_eq!(cut.producer(&babble_schemas::goal_space::GOALS), Some("goal-space"));
+        // …an explicit binding picks the other writer…
+        let bound = format!("{both}[stages.outlier-cut.inputs]\n\"goal-babbling/model\" = \"active-goal-babbling\"\n");
+        let p = Pipeline::parse(&bound, "x", &[]).unwrap();
+        let model = babble_schemas::goal_babbling::MODEL;
+        assert_eq!(p.instance("outlier-cut").unwrap().producer(&model), Some("active-goal-babbling"));
+        // …and without a canonical instance two writers are ambiguous, both named.
+        let two = "seed = 1\n[stages.gb]\nkind = \"goal-babbling\"\n[stages.goal-space]\n\
+                   [stages.active-goal-babbling]\n[stages.outlier-cut]\n";
+        let e = graph_error(two);
+        assert!(
+            matches!(&e, GraphError::Ambiguous { table, candidates, .. }
+                if table == "goal-babbling/model" && candidates == &["gb", "active-goal-babbling"]),
+            "{e}"
+        );
+        // A binding to an instance that does not write the contract says so.
+        let e = graph_error(&format!("{both}[stages.outlier-cut.inputs]\n\"goal-babbling/model\" = \"goal-space\"\n"));
+        assert!(e.to_string().contains("`goal-space` is of kind `goal-space`, which does not write it"), "{e}");
     }
 
     #[test]

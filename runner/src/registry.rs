@@ -7,6 +7,7 @@ pub const KINDS: &[StageKind] = &[
     babble_repeatability::KIND,
     babble_goal_space::KIND,
     babble_goal_babbling::KIND,
+    babble_active_goal_babbling::KIND,
     babble_outlier_cut::KIND,
     babble_cma_babbling::KIND,
     babble_gmm_fit::FIT_KIND,

@@ -17,7 +17,13 @@ pub const SAMPLES: TableSchema = TableSchema {
             "robot time of the observation, since the stage opened the arm (evaluation moves included)",
         ),
         Column::new("phase", Utf8, "", "`goal` (directed movement) or `home` (return to q_home)"),
-        Column::new("goal", U32, "", "X_C id of the goal being pursued (the next goal while returning home)"),
+        Column::new(
+            "goal",
+            U32,
+            "",
+            "id of the goal being pursued (the last one while returning home): its X_C id, or its attempt id in \
+             `active-goal-babbling/attempts` when that kind wrote the table",
+        ),
         Column::new("tx", F64, "m", "target x*_t, depth axis"),
         Column::new("ty", F64, "m", "target x*_t, lateral axis"),
         Column::new("tz", F64, "m", "target x*_t, vertical axis"),
@@ -57,7 +63,8 @@ pub const MODEL: TableSchema = TableSchema {
 pub const EVALUATION: TableSchema = TableSchema {
     name: "evaluation",
     kind: "goal-babbling",
-    meaning: "Reaching errors of the model: open loop on X_C at every checkpoint, then with feedback on X_C.",
+    meaning: "Reaching errors of the model: open loop on X_C at every checkpoint, then with feedback on X_C \
+              (`active-goal-babbling`: open loop on the task space it found, its X_C, once at the end).",
     columns: &[
         Column::new("checkpoint", U32, "", "samples learned when evaluated"),
         Column::new("goal_set", Utf8, "", "`X_C` (here), `X_S` (in `outlier-cut/evaluation`)"),

@@ -13,6 +13,7 @@
 //! - no nulls, no NaN; ranged columns are checked on write and on read;
 //! - the file carries its provenance as key-value metadata (`babble.*`, see [`provenance`]).
 
+pub mod active_goal_babbling;
 pub mod cma_babbling;
 pub mod column;
 mod error;
@@ -46,6 +47,7 @@ pub fn all_tables() -> Vec<&'static TableSchema> {
         .iter()
         .chain(goal_space::TABLES.iter())
         .chain(goal_babbling::TABLES.iter())
+        .chain(active_goal_babbling::TABLES.iter())
         .chain(outlier_cut::TABLES.iter())
         .chain(cma_babbling::TABLES.iter())
         .chain(gmm::TABLES.iter())
@@ -76,10 +78,12 @@ pub fn catalogue_markdown() -> String {
          Conventions: units are metres, MPa and seconds; a posture is one `FixedSizeList<Float64, n_muscles>` column \
          in muscle order (`muscle_1` first); a position is three `Float64` columns `x`, `y`, `z` relative to the base \
          marker (x = camera depth); ids are `UInt32` and keep their meaning across stages; no nulls, no NaN.\n\n\
-         Every file carries its provenance as Parquet key-value metadata: `babble.table`, `babble.stage` (the instance that wrote it), `babble.kind` (its stage kind, whose contract the table follows), \
+         Every file carries its provenance as Parquet key-value metadata: `babble.table`, `babble.stage` (the instance that wrote it), `babble.kind` (the kind whose contract the table follows), \
          `babble.config` (canonical JSON), `babble.config_hash` (SHA-256), `babble.inputs` (JSON map of input table → \
-         SHA-256 of its file), `babble.seed`, `babble.version`, `babble.n_muscles`, `babble.arm`.\n\n\
-         A contract is named `kind/table`: what the table holds, whichever instance of that stage kind wrote it. \
+         SHA-256 of its file), `babble.seed`, `babble.version`, `babble.n_muscles`, `babble.arm`, and `babble.writer` (the writing \
+         instance's kind, only when it writes another kind's contract).\n\n\
+         A contract is named `kind/table`: what the table holds, whichever instance wrote it (its own kind's, or a kind \
+         that writes the same contract, such as `active-goal-babbling` writing `goal-babbling/model`). \
          Files live at `RUN_DIR/<instance>/<table>.parquet`; an instance named after its kind (the canonical one) \
          writes to `RUN_DIR/<kind>/`.\n",
     );

@@ -14,9 +14,12 @@ pub struct Provenance {
     pub table: String,
     /// The stage instance that wrote it (its name in the pipeline, also its directory).
     pub stage: String,
-    /// The instance's stage kind: whose contract the table follows (`gmm-fit` for an
-    /// instance `gmm-fit-b` of kind `gmm-fit`).
+    /// The kind whose contract the table follows (`gmm-fit` for an instance `gmm-fit-b`
+    /// of kind `gmm-fit`; `goal-babbling` for the model `active-goal-babbling` writes).
     pub kind: String,
+    /// The instance's stage kind when it is not `kind` (a kind writing another kind's
+    /// contract); None when the kind writes its own contract.
+    pub writer: Option<String>,
     /// The stage's configuration as canonical JSON (keys sorted, no whitespace).
     pub config: String,
     /// SHA-256 of `config`.
@@ -44,6 +47,10 @@ pub const KEYS: [&str; 10] = [
     "babble.arm",
     "babble.kind",
 ];
+
+/// Written only when a stage kind writes another kind's contract, so every table of a
+/// kind's own contracts keeps the bytes it had before kinds could share contracts.
+pub const WRITER_KEY: &str = "babble.writer";
 
 /// Canonical JSON of any serialisable config: serde_json's map is ordered by key,
 /// so the same config always gives the same bytes, whatever field order it was written in.
@@ -95,7 +102,8 @@ impl Origin {
         Provenance {
             table: table.schema.name.into(),
             stage: self.stage.clone(),
-            kind: self.kind.clone(),
+            kind: table.schema.kind.into(),
+            writer: (self.kind != table.schema.kind).then(|| self.kind.clone()),
             config: self.config.clone(),
             config_hash: self.config_hash(),
             inputs: self.inputs.clone(),
@@ -115,7 +123,7 @@ impl Origin {
 
 impl Provenance {
     pub fn to_pairs(&self) -> Vec<(String, String)> {
-        vec![
+        let mut pairs = vec![
             (KEYS[0].into(), self.table.clone()),
             (KEYS[1].into(), self.stage.clone()),
             (KEYS[2].into(), self.config.clone()),
@@ -126,7 +134,11 @@ impl Provenance {
             (KEYS[7].into(), self.n_muscles.to_string()),
             (KEYS[8].into(), self.arm.clone()),
             (KEYS[9].into(), self.kind.clone()),
-        ]
+        ];
+        if let Some(writer) = &self.writer {
+            pairs.push((WRITER_KEY.into(), writer.clone()));
+        }
+        pairs
     }
 
     /// Parse from metadata pairs; `Err((key, message))` names the bad key.
@@ -137,6 +149,7 @@ impl Provenance {
             table: get(KEYS[0])?,
             // Tables written before stage instances existed: the stage was its own kind.
             kind: pairs.get(KEYS[9]).cloned().unwrap_or_else(|| stage.clone()),
+            writer: pairs.get(WRITER_KEY).cloned(),
             stage,
             config: get(KEYS[2])?,
             config_hash: get(KEYS[3])?,
@@ -169,6 +182,7 @@ mod tests {
             table: "goals".into(),
             stage: "goal-space".into(),
             kind: "goal-space".into(),
+            writer: None,
             config: "{}".into(),
             config_hash: sha256_hex(b"{}"),
             inputs: BTreeMap::from([("a/b".to_string(), "00".to_string())]),

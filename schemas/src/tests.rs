@@ -16,6 +16,7 @@ fn provenance(table: &str, n: usize) -> Provenance {
         table: table.into(),
         stage: "goal-space".into(),
         kind: "goal-space".into(),
+        writer: None,
         config: "{}".into(),
         config_hash: sha256_hex(b"{}"),
         inputs: BTreeMap::new(),

@@ -140,6 +140,7 @@ impl SimArm {
             pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
             command_rate_hz: params.command_rate_hz,
             home: home.clone(),
+            reach: Some(preset::paper_reach()),
         };
         let mut creep_rng = babble_seeds::stream!(seed, "sim", "creep");
         let creep = std::array::from_fn(|_| {

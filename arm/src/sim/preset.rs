@@ -57,6 +57,14 @@ pub fn paper_skeleton() -> Skeleton {
     }
 }
 
+/// The reach of the `paper` arm: the ball around its first joint whose radius is the
+/// sum of the link offsets and the marker's distance from the last joint.
+pub fn paper_reach() -> crate::Reach {
+    let s = paper_skeleton();
+    let radius = s.joints.iter().map(|j| j.offset.norm()).sum::<f64>() + s.marker.norm();
+    crate::Reach { base: [s.base.x, s.base.y, s.base.z], radius }
+}
+
 /// Moment arms (m) on the ten joints, in the order of the module docs.
 const MOMENTS: [(&str, f64, [f64; N_JOINTS]); 24] = [
     ("upper trapezius", 0.005, [0.030, 0.0, 0.015, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]),

@@ -112,6 +112,9 @@ pub enum StageError {
          rerun its stage on this arm"
     )]
     ArmMismatch { table: String, table_muscles: usize, arm: String, arm_muscles: usize },
+    /// The arm does not report what the stage needs, and the configuration does not give it.
+    #[error("the arm {arm} does not report {what}; set the stage's `{key}`")]
+    ArmLacks { arm: String, what: String, key: String },
     /// Drawing a figure failed (the plotting backend's message).
     #[error("drawing {message}")]
     Render { message: String },

@@ -4,6 +4,7 @@
 //! SVG, with DejaVu Sans embedded so rendering needs no system fonts. The same code
 //! serves `babble figures RUN_DIR` and the `figures` stage at the end of a pipeline.
 
+mod active;
 mod babbling;
 mod cma;
 mod gmm;
@@ -50,15 +51,20 @@ pub(crate) type Built<T> = Result<T, Unbuilt>;
 
 /// Every table a figure is drawn from.
 pub fn inputs() -> Vec<&'static TableSchema> {
-    use babble_schemas::{cma_babbling as c, gmm as g, goal_babbling as b, goal_space as s, outlier_cut as o};
+    use babble_schemas::{active_goal_babbling as a, cma_babbling as c, gmm as g, goal_babbling as b};
+    use babble_schemas::{goal_space as s, outlier_cut as o};
     vec![
         &s::POSTURES,
         &s::HULL_VERTICES,
         &s::HULL_FACES,
         &s::GOALS,
         &s::HOME,
+        &b::SAMPLES,
         &b::MODEL,
         &b::EVALUATION,
+        &a::ATTEMPTS,
+        &a::REGIONS,
+        &a::HISTORY,
         &o::XS,
         &o::EVALUATION,
         &c::TRIALS,
@@ -171,6 +177,22 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
         (1300, 650),
         gmm::Synergy::from(t),
         "gmm-evaluate/reaches, changes (and two CMA-ES draws within 1 cm of each other)"
+    );
+    figure!(
+        "active_regions",
+        "beyond",
+        "active goal babbling: the k-d tree's leaves by competence, and the task space found",
+        (1400, 700),
+        active::Regions::from(t),
+        "active-goal-babbling/regions, goal-babbling/samples, goal-space/goals"
+    );
+    figure!(
+        "active_progress",
+        "beyond",
+        "active goal babbling: learning progress per leaf, attempt errors and leaves over samples",
+        (1100, 900),
+        active::Progress::from(t),
+        "active-goal-babbling/history, attempts"
     );
     Ok((done, skipped))
 }

@@ -1,11 +1,11 @@
 //! Directed goal babbling (paper §II, after Rolf & Steil 2014) as a step function over
 //! an explicit state: the stage owns the loop, the arm and the tables.
 //!
-//! Each trial aims at one goal drawn from X_C; targets move towards it by δx per
-//! sample (eq. 2) and a new goal is drawn once the target is within δx. Instead of a
-//! new goal, with probability p_home the arm returns to q_home through postures
-//! δq apart (eq. 7). Every command is q* = g(x*) + E(x*) (eq. 1), every observed
-//! (x, q) is learned with weight w = w_dir·w_eff (eqs. 3–5).
+//! Each trial aims at one goal from a [`GoalSource`] (the paper: uniformly from X_C);
+//! targets move towards it by δx per sample (eq. 2) and the next goal is drawn once the
+//! target is within δx. Instead of a new goal, with probability p_home the arm returns
+//! to q_home through postures δq apart (eq. 7). Every command is q* = g(x*) + E(x*)
+//! (eq. 1), every observed (x, q) is learned with weight w = w_dir·w_eff (eqs. 3–5).
 
 use babble_arm::{Arm, ArmError};
 use rand::RngExt;
@@ -13,6 +13,29 @@ use serde::{Deserialize, Serialize};
 
 use crate::noise::ExplorationNoise;
 use babble_model::{Llm, LlmParams, dist2};
+
+/// Where goals come from, and who hears how each attempt ended.
+pub trait GoalSource {
+    /// The next goal, drawn after `sample` samples: an id (the samples table's `goal`)
+    /// and its position. `rng` is babbling's own stream; a source with a stream of its
+    /// own leaves it untouched.
+    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, sample: usize) -> (u32, [f64; 3]);
+
+    /// The attempt at goal `id` ended at sample `sample` (samples learned so far) with
+    /// the hand at `x`: `reached` when the targets arrived at the goal, otherwise it
+    /// was abandoned (see [`BabblingParams::abandon_after`]).
+    fn attempt_ended(&mut self, _id: u32, _x: [f64; 3], _sample: usize, _reached: bool) {}
+}
+
+/// The paper's goals: a fixed set (X_C), drawn uniformly, ids their indices.
+pub struct UniformGoals(pub Vec<[f64; 3]>);
+
+impl GoalSource for UniformGoals {
+    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, _sample: usize) -> (u32, [f64; 3]) {
+        let i = rng.random_range(0..self.0.len());
+        (i as u32, self.0[i])
+    }
+}
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -30,6 +53,11 @@ pub struct BabblingParams {
     /// Upper bound of w_eff (m/MPa).
     pub w_eff_cap: f64,
     pub llm: LlmParams,
+    /// Abandon an attempt whose hand has not come δx/4 closer to the goal for this many
+    /// samples, and start the next path from the hand instead of the goal. None: the
+    /// paper's directed goal babbling, where every path runs to its goal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub abandon_after: Option<usize>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -77,35 +105,46 @@ struct Previous {
     q: Vec<f64>,
 }
 
-pub struct Babbler {
+/// How the current attempt is going, for abandoning it.
+struct Attempt {
+    /// Closest the hand came to the goal so far (m).
+    best: f64,
+    /// Samples since `best` last improved by δx/4.
+    stalled: usize,
+}
+
+pub struct Babbler<G: GoalSource> {
     pub params: BabblingParams,
     pub model: Llm,
+    pub goals: G,
     noise: ExplorationNoise,
     rng: babble_seeds::StreamRng,
-    goals: Vec<[f64; 3]>,
     q_home: Vec<f64>,
     x_home: [f64; 3],
     phase: Phase,
-    goal: usize,
+    goal: (u32, [f64; 3]),
     target: [f64; 3],
     last_cmd: Vec<f64>,
     previous: Option<Previous>,
+    /// The last observed hand position (kept across [`Babbler::interrupt`]).
+    last_x: [f64; 3],
+    attempt: Attempt,
+    learned: usize,
 }
 
-impl Babbler {
+impl<G: GoalSource> Babbler<G> {
     /// Start at the home pair (x_home, q_home) with the model g(x_home) = q_home.
-    pub fn new(params: BabblingParams, goals: Vec<[f64; 3]>, x_home: [f64; 3], q_home: Vec<f64>, seed: u64) -> Self {
-        assert!(!goals.is_empty(), "goal babbling needs goals");
+    pub fn new(params: BabblingParams, mut goals: G, x_home: [f64; 3], q_home: Vec<f64>, seed: u64) -> Self {
         let mut rng = babble_seeds::stream!(seed, "goal-babbling");
         let noise = ExplorationNoise::new(q_home.len(), params.sigma, params.sigma_delta, &mut rng);
         let model = Llm::new(params.llm, x_home, &q_home);
-        let goal = rng.random_range(0..goals.len());
+        let goal = goals.next_goal(&mut rng, 0);
         Babbler {
             params,
             model,
+            goals,
             noise,
             rng,
-            goals,
             last_cmd: q_home.clone(),
             q_home,
             x_home,
@@ -113,7 +152,29 @@ impl Babbler {
             goal,
             target: x_home,
             previous: None,
+            last_x: x_home,
+            attempt: Attempt { best: f64::INFINITY, stalled: 0 },
+            learned: 0,
         }
+    }
+
+    fn new_goal(&mut self) {
+        self.goal = self.goals.next_goal(&mut self.rng, self.learned);
+        self.attempt = Attempt { best: f64::INFINITY, stalled: 0 };
+    }
+
+    /// The goal being pursued (or, while returning home, the one last pursued).
+    pub fn goal(&self) -> (u32, [f64; 3]) {
+        self.goal
+    }
+
+    /// The hand where it was last observed.
+    pub fn hand(&self) -> [f64; 3] {
+        self.last_x
+    }
+
+    fn abandoned(&self) -> bool {
+        self.params.abandon_after.is_some_and(|n| self.attempt.stalled >= n)
     }
 
     /// Forget the last observation (after the arm was moved for evaluation), so the
@@ -123,12 +184,20 @@ impl Babbler {
     }
 
     fn next_command(&mut self) -> Vec<f64> {
-        let p = &self.params;
-        if self.phase == Phase::Goal && dist2(self.target, self.goals[self.goal]).sqrt() < p.step_x {
-            if self.rng.random_bool(p.p_home.clamp(0.0, 1.0)) {
-                self.phase = Phase::Home;
-            } else {
-                self.goal = self.rng.random_range(0..self.goals.len());
+        let p = self.params.clone();
+        if self.phase == Phase::Goal {
+            let reached = dist2(self.target, self.goal.1).sqrt() < p.step_x;
+            if reached || self.abandoned() {
+                self.goals.attempt_ended(self.goal.0, self.last_x, self.learned, reached);
+                if !reached {
+                    // The next path starts where the hand is, not beyond the reach.
+                    self.target = self.last_x;
+                }
+                if self.rng.random_bool(p.p_home.clamp(0.0, 1.0)) {
+                    self.phase = Phase::Home;
+                } else {
+                    self.new_goal();
+                }
             }
         }
         match self.phase {
@@ -139,14 +208,14 @@ impl Babbler {
                     // Home: the next trial's targets start from x_home.
                     self.phase = Phase::Goal;
                     self.target = self.x_home;
-                    self.goal = self.rng.random_range(0..self.goals.len());
+                    self.new_goal();
                     self.q_home.clone()
                 } else {
                     self.last_cmd.iter().zip(&gap).map(|(q, g)| q + p.step_q * g / norm).collect()
                 }
             }
             Phase::Goal => {
-                let goal = self.goals[self.goal];
+                let goal = self.goal.1;
                 let d = dist2(goal, self.target).sqrt();
                 if d > 0.0 {
                     let s = p.step_x.min(d) / d;
@@ -173,7 +242,7 @@ impl Babbler {
             let data = match self.phase {
                 Phase::Home => serde_json::json!({ "phase": "home" }),
                 Phase::Goal => {
-                    serde_json::json!({ "phase": "goal", "goal_index": self.goal, "target": self.goals[self.goal] })
+                    serde_json::json!({ "phase": "goal", "goal_index": self.goal.0, "target": self.goal.1 })
                 }
             };
             arm.event("babbling", data.to_string())?;
@@ -213,10 +282,20 @@ impl Babbler {
         self.noise.step(&mut self.rng);
         self.previous = Some(Previous { target: self.target, x, q: q.clone() });
         self.last_cmd = q_cmd.clone();
+        self.last_x = x;
+        self.learned += 1;
+        if phase == Phase::Goal && self.phase == Phase::Goal {
+            let d = dist2(x, self.goal.1).sqrt();
+            if d < self.attempt.best - self.params.step_x / 4.0 {
+                self.attempt = Attempt { best: d, stalled: 0 };
+            } else {
+                self.attempt.stalled += 1;
+            }
+        }
         Ok(Sample {
             t: last.observation.t,
             phase,
-            goal: self.goal as u32,
+            goal: self.goal.0,
             target: self.target,
             q_cmd,
             q_sent: last.sent.clone(),
@@ -267,8 +346,8 @@ mod tests {
         let home_q = plant.info().home.clone();
         let x_home = plant.tip(&home_q);
         let mut arm = Arm::new(Box::new(plant), SafetyConfig::default());
-        let mut b = Babbler::new(planar_params(), goals.clone(), x_home, home_q, 7);
-        let error = |b: &Babbler, arm: &mut Arm| {
+        let mut b = Babbler::new(planar_params(), UniformGoals(goals.clone()), x_home, home_q, 7);
+        let error = |b: &Babbler<UniformGoals>, arm: &mut Arm| {
             goals.iter().map(|g| reach(arm, &b.model, *g).unwrap().error).sum::<f64>() / goals.len() as f64
         };
         let before = error(&b, &mut arm);
@@ -294,7 +373,7 @@ mod tests {
             let home_q = plant.info().home.clone();
             let x_home = plant.tip(&home_q);
             let mut arm = Arm::new(Box::new(plant), SafetyConfig::default());
-            let mut b = Babbler::new(planar_params(), goals, x_home, home_q, seed);
+            let mut b = Babbler::new(planar_params(), UniformGoals(goals), x_home, home_q, seed);
             (0..300).map(|_| b.step(&mut arm).unwrap()).collect::<Vec<_>>()
         };
         assert_eq!(run(1), run(1));

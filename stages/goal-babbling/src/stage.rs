@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use babble_model::errors::{mean, median, summary as stats};
 use babble_model::{Evaluation, Feedback, LlmParams, model_table};
 
-use crate::babbling::{Babbler, BabblingParams, Sample};
+use crate::babbling::{Babbler, BabblingParams, Sample, UniformGoals};
 
 /// Parameters of stage `goal-babbling`. Defaults: the paper where it says (T, δx,
 /// 4000-sample evaluation, r = 0.02 m, 5 Hz); elsewhere values in the range of Rolf
@@ -83,10 +83,11 @@ impl GoalBabblingConfig {
             sigma_delta: self.sigma_delta,
             w_eff_cap: self.w_eff_cap,
             llm: LlmParams { radius: self.radius, width: self.width, rate: self.learning_rate },
+            abandon_after: None,
         }
     }
 
-    fn validate(&self) -> Result<(), ConfigError> {
+    pub fn validate(&self) -> Result<(), ConfigError> {
         let positive = [
             ("step_x", self.step_x),
             ("step_q", self.step_q),
@@ -130,7 +131,8 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     Ok(Box::new(GoalBabbling { config }))
 }
 
-fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError> {
+/// The `goal-babbling/samples` table of `samples`.
+pub fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError> {
     let f = |g: &dyn Fn(&Sample) -> f64| samples.iter().map(g).collect();
     let post = |g: &dyn Fn(&Sample) -> &Vec<f64>| samples.iter().flat_map(|s| g(s).iter().copied()).collect();
     Table::new(
@@ -212,7 +214,8 @@ impl Stage for GoalBabbling {
             });
         }
         let seed = ctx.seed();
-        let mut babbler = Babbler::new(c.params(), xc.iter().map(|g| g.1).collect(), x_home, q_home, seed);
+        let mut babbler =
+            Babbler::new(c.params(), UniformGoals(xc.iter().map(|g| g.1).collect()), x_home, q_home, seed);
         let mut eval = Evaluation::default();
         let mut curve = Vec::new();
         let xc_points: Vec<[f64; 3]> = xc.iter().map(|g| g.1).collect();

@@ -1,0 +1,233 @@
+//! Where the learner sets its goals: a leaf of the tree drawn in proportion to its
+//! learning progress (or, for a share of goals, uniformly), then a point uniformly in
+//! it. Each ended attempt is judged into the tree.
+
+use babble_goal_babbling::babbling::GoalSource;
+use babble_model::dist2;
+use rand::RngExt;
+
+use crate::tree::{Judged, Tree};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    Progress,
+    Random,
+}
+
+impl Mode {
+    pub fn label(&self) -> &'static str {
+        match self {
+            Mode::Progress => "progress",
+            Mode::Random => "random",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    Reached,
+    Abandoned,
+    Unfinished,
+}
+
+impl Outcome {
+    pub fn label(&self) -> &'static str {
+        match self {
+            Outcome::Reached => "reached",
+            Outcome::Abandoned => "abandoned",
+            Outcome::Unfinished => "unfinished",
+        }
+    }
+}
+
+/// One goal the learner set itself, as `active-goal-babbling/attempts` stores it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attempt {
+    pub start: usize,
+    pub mode: Mode,
+    pub region: usize,
+    pub goal: [f64; 3],
+    /// Filled when the attempt ends.
+    pub end: Option<Ended>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ended {
+    pub sample: usize,
+    pub outcome: Outcome,
+    pub hand: [f64; 3],
+    pub error: f64,
+    pub region_after: usize,
+    pub competence: f64,
+    pub progress: f64,
+}
+
+pub struct ActiveGoals {
+    pub tree: Tree,
+    pub attempts: Vec<Attempt>,
+    /// Share of goals drawn in a uniformly chosen leaf.
+    random_share: f64,
+    /// ε of the competence exp(−error/ε) (m).
+    scale: f64,
+    rng: babble_seeds::StreamRng,
+}
+
+/// The competence of an attempt that missed its goal by `error`: exp(−error/ε), 1 for a
+/// hit, e⁻¹ at ε, and indistinguishable from 0 far beyond, so the spread of errors
+/// among unreachable goals (tens of centimetres, from where in a large region they
+/// were drawn) shows up neither as competence nor as progress.
+pub fn competence(error: f64, scale: f64) -> f64 {
+    (-error / scale).exp()
+}
+
+impl ActiveGoals {
+    pub fn new(tree: Tree, random_share: f64, scale: f64, seed: u64) -> Self {
+        ActiveGoals {
+            tree,
+            attempts: Vec::new(),
+            random_share,
+            scale,
+            rng: babble_seeds::stream!(seed, "active", "goals"),
+        }
+    }
+
+    /// The chance of each leaf (in [`Tree::leaves`] order) to hold the next goal.
+    pub fn probabilities(&self) -> Vec<(usize, f64)> {
+        let leaves = self.tree.leaves();
+        let uniform = 1.0 / leaves.len() as f64;
+        let progress: Vec<f64> = leaves.iter().map(|&l| self.tree.progress(l)).collect();
+        let total: f64 = progress.iter().sum();
+        leaves
+            .iter()
+            .zip(&progress)
+            .map(|(&l, p)| {
+                // Before any leaf shows progress, progress mode is uniform too.
+                let by_progress = if total > 0.0 { p / total } else { uniform };
+                (l, self.random_share * uniform + (1.0 - self.random_share) * by_progress)
+            })
+            .collect()
+    }
+
+    fn draw_leaf(&mut self) -> (usize, Mode) {
+        let leaves = self.tree.leaves();
+        if self.rng.random_bool(self.random_share) {
+            return (leaves[self.rng.random_range(0..leaves.len())], Mode::Random);
+        }
+        let progress: Vec<f64> = leaves.iter().map(|&l| self.tree.progress(l)).collect();
+        let total: f64 = progress.iter().sum();
+        if total <= 0.0 {
+            return (leaves[self.rng.random_range(0..leaves.len())], Mode::Progress);
+        }
+        let mut u = self.rng.random_range(0.0..total);
+        for (&l, p) in leaves.iter().zip(&progress) {
+            if u < *p {
+                return (l, Mode::Progress);
+            }
+            u -= p;
+        }
+        // Rounding left u at the end of the last interval.
+        let last = leaves.iter().zip(&progress).rev().find(|(_, p)| **p > 0.0).map(|(l, _)| *l);
+        (last.expect("total > 0 means some leaf has progress"), Mode::Progress)
+    }
+
+    /// End the attempt still open when the stage stops, unjudged.
+    pub fn finish(&mut self, hand: [f64; 3], sample: usize) {
+        if let Some(a) = self.attempts.last_mut()
+            && a.end.is_none()
+        {
+            let region = self.tree.leaf_of(a.goal);
+            a.end = Some(Ended {
+                sample,
+                outcome: Outcome::Unfinished,
+                hand,
+                error: dist2(hand, a.goal).sqrt(),
+                region_after: region,
+                competence: self.tree.competence(region).unwrap_or(0.0),
+                progress: self.tree.progress(region),
+            });
+        }
+    }
+}
+
+impl GoalSource for ActiveGoals {
+    fn next_goal(&mut self, _rng: &mut babble_seeds::StreamRng, sample: usize) -> (u32, [f64; 3]) {
+        let (region, mode) = self.draw_leaf();
+        let r = &self.tree.regions[region];
+        let goal: [f64; 3] = std::array::from_fn(|k| self.rng.random_range(r.lo[k]..=r.hi[k]));
+        self.attempts.push(Attempt { start: sample, mode, region, goal, end: None });
+        ((self.attempts.len() - 1) as u32, goal)
+    }
+
+    fn attempt_ended(&mut self, id: u32, hand: [f64; 3], sample: usize, reached: bool) {
+        let goal = self.attempts[id as usize].goal;
+        let error = dist2(hand, goal).sqrt();
+        let region_after = self.tree.add(Judged { goal, competence: competence(error, self.scale) });
+        self.attempts[id as usize].end = Some(Ended {
+            sample,
+            outcome: if reached { Outcome::Reached } else { Outcome::Abandoned },
+            hand,
+            error,
+            region_after,
+            competence: self.tree.competence(region_after).unwrap_or(0.0),
+            progress: self.tree.progress(region_after),
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tree::TreeParams;
+
+    fn goals(random_share: f64) -> ActiveGoals {
+        let tree = Tree::new([[0.0; 3], [1.0; 3]], TreeParams { split_threshold: 10, window: 6, min_extent: 0.05 });
+        ActiveGoals::new(tree, random_share, 0.05, 3)
+    }
+
+    #[test]
+    fn goals_go_where_competence_changes() {
+        // The lower half in x improves attempt by attempt; the upper half stays bad.
+        let mut g = goals(0.0);
+        let mut rng = babble_seeds::stream!(1, "unused");
+        let mut error_low = 0.2;
+        for _ in 0..400 {
+            let (id, p) = g.next_goal(&mut rng, 0);
+            let e = if p[0] < 0.5 {
+                error_low = (error_low * 0.98f64).max(0.01);
+                error_low
+            } else {
+                0.3
+            };
+            g.attempt_ended(id, [p[0] + e, p[1], p[2]], 0, true);
+        }
+        let late = &g.attempts[200..];
+        let low = late.iter().filter(|a| a.goal[0] < 0.5).count();
+        assert!(low > late.len() * 2 / 3, "{low} of {} late goals where progress is", late.len());
+        let p: f64 = g.probabilities().iter().map(|(_, p)| p).sum();
+        assert!((p - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn random_share_draws_leaves_uniformly_and_is_labelled() {
+        let mut g = goals(1.0);
+        let mut rng = babble_seeds::stream!(1, "unused");
+        for _ in 0..50 {
+            let (id, p) = g.next_goal(&mut rng, 0);
+            g.attempt_ended(id, p, 0, true);
+        }
+        assert!(g.attempts.iter().all(|a| a.mode == Mode::Random));
+        assert!(g.probabilities().windows(2).all(|w| (w[0].1 - w[1].1).abs() < 1e-12));
+    }
+
+    #[test]
+    fn the_open_attempt_is_closed_unjudged() {
+        let mut g = goals(0.2);
+        let mut rng = babble_seeds::stream!(1, "unused");
+        let (_, p) = g.next_goal(&mut rng, 5);
+        g.finish([p[0] + 0.1, p[1], p[2]], 9);
+        let end = g.attempts[0].end.as_ref().unwrap();
+        assert_eq!((end.outcome, end.sample), (Outcome::Unfinished, 9));
+        assert!((end.error - 0.1).abs() < 1e-12);
+        assert_eq!(g.tree.judged(), 0);
+    }
+}
