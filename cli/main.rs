@@ -25,6 +25,8 @@ enum Command {
     /// Run a pipeline over many seeds and settings in parallel (or in shards), then the
     /// paper's claims with confidence intervals: study.parquet, study.md, figures.
     Study(commands::study::StudyArgs),
+    /// Judge methods (studies of different pipelines) on one ground truth of the simulated arm.
+    Compare(commands::compare::CompareArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
     Arm(commands::arm::ArmArgs),
     /// Run the CMA-ES engine on a pycma test function (benchmark entry), printing JSON.
@@ -56,6 +58,7 @@ fn main() {
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
         Command::Study(args) => commands::study::run(args),
+        Command::Compare(args) => commands::compare::run(args),
         Command::Inspect(args) => commands::inspect::run(args),
         Command::Figures(args) => commands::figures::run(args),
         Command::Report(args) => commands::figures::report(args),

@@ -80,9 +80,14 @@ impl Ros {
     }
 
     fn babble_run(&self, out: &Path, extra: &[&str]) -> Command {
+        self.babble_pipeline("pipelines/live-smoke.toml", out, extra)
+    }
+
+    /// `babble run PIPELINE` against this master.
+    fn babble_pipeline(&self, pipeline: &str, out: &Path, extra: &[&str]) -> Command {
         let mut c = self.command(env!("CARGO_BIN_EXE_babble"));
         let master = format!("arm.ros.master_uri={}", self.uri());
-        c.args(["run", "pipelines/live-smoke.toml", "--out", &out.display().to_string(), "--json", "--set", &master]);
+        c.args(["run", pipeline, "--out", &out.display().to_string(), "--json", "--set", &master]);
         c.args(extra);
         c
     }
@@ -267,6 +272,70 @@ fn live_smoke_over_ros_recorded_and_resumed() {
         assert!(rec.interactions.iter().flat_map(|i| &i.command).all(|p| (0.0..=0.4).contains(p)));
     }
     sim.kill();
+}
+
+/// The active pipeline over ROS: `pipelines/active.toml` with live-smoke's ROS arm
+/// (40 Hz), short enough for a test, every stage after the learner on its tables; then
+/// the same run replayed from its logs without ROS gives the same tables.
+#[test]
+fn the_active_pipeline_runs_over_ros_and_replays() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let mut sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+    let smoke = std::fs::read_to_string(root().join("pipelines/live-smoke.toml")).unwrap();
+    let arm = &smoke[smoke.find("[arm]").unwrap()..smoke.find("[stages.").unwrap()];
+    let active = std::fs::read_to_string(root().join("pipelines/active.toml")).unwrap();
+    let stages = &active[active.find("[stages.").unwrap()..];
+    // 1500 samples at 40 Hz, a coarse grid and a tolerant ε so that so short a run
+    // finds a task space; CMA-ES on one goal, briefly.
+    let pipeline = dir.path().join("active-ros.toml");
+    std::fs::write(&pipeline, format!("seed = 5\n{arm}{stages}")).unwrap();
+    let settings = [
+        "repeatability.postures=3",
+        "repeatability.repeats=3",
+        "active-goal-babbling.samples=1500",
+        "active-goal-babbling.history_every=500",
+        "active-goal-babbling.competent_error=0.3",
+        "active-goal-babbling.grid_spacing=0.06",
+        "outlier-cut.feedback_steps=3",
+        "cma-babbling.n_goals=1",
+        "cma-babbling.trials=1",
+        "cma-babbling.max_trial_robot_s=4",
+        "cma-babbling.feedback_steps=3",
+        "gmm-fit.components_max=2",
+        "gmm-fit.draws=10",
+    ];
+    let mut extra: Vec<String> = settings.iter().flat_map(|s| ["--set".to_string(), s.to_string()]).collect();
+    extra.extend(["--set".into(), "cma-babbling.goal_selection=farthest".into()]);
+    let extra: Vec<&str> = extra.iter().map(String::as_str).collect();
+    let out = dir.path().join("active");
+    let started = Instant::now();
+    let o = ros.babble_pipeline(pipeline.to_str().unwrap(), &out, &extra).output().unwrap();
+    assert!(o.status.success(), "the active pipeline over ROS failed:\n{}", String::from_utf8_lossy(&o.stderr));
+    println!("active pipeline over ROS: {:.1} s", started.elapsed().as_secs_f64());
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for s in ["active-goal-babbling", "outlier-cut", "cma-babbling", "gmm-fit", "gmm-evaluate", "figures"] {
+        let st = report["stages"].as_array().unwrap().iter().find(|r| r["stage"] == s).unwrap();
+        assert_eq!(st["status"], "ran", "{s}: {st}");
+    }
+    let rec = babble_log::read_recording(&out.join("active-goal-babbling/arm.mcap")).unwrap();
+    assert!(rec.interactions.len() >= 1500 && rec.arm_info().unwrap().name.starts_with("ros:"));
+    assert!(rec.interactions.iter().flat_map(|i| &i.command).all(|p| (0.0..=0.4).contains(p)));
+    sim.kill();
+    // Replayed from those logs with no ROS at all: the same tables.
+    let replayed = dir.path().join("replayed");
+    let source = format!("replay:{}", out.display());
+    let mut args = vec!["run", pipeline.to_str().unwrap(), "--out", replayed.to_str().unwrap(), "--arm", &source];
+    args.extend(extra.iter().copied());
+    let o = babble(&args);
+    assert!(o.ok, "replay failed:\n{}", o.stderr);
+    let (a, b) = (common::table_hashes(&out), common::table_hashes(&replayed));
+    for (k, v) in &a {
+        if k.starts_with("active-goal-babbling/") || k.starts_with("outlier-cut/") {
+            assert_eq!(b.get(k), Some(v), "{k} differs when replayed");
+        }
+    }
 }
 
 /// A stand-in arm stack in this process whose marker misbehaves on request.

@@ -1,5 +1,6 @@
 pub mod arm;
 pub mod cmaes;
+pub mod compare;
 pub mod figures;
 pub mod gmm;
 pub mod ingest;

@@ -13,6 +13,8 @@
 
 pub mod claims;
 mod collect;
+pub mod compare;
+mod compare_report;
 mod exec;
 mod figures;
 pub mod plan;
@@ -44,6 +46,26 @@ pub enum StudyError {
     NoRuns { dir: String, planned: usize },
     #[error("{0}")]
     Figures(String),
+}
+
+/// Compare the methods of `request` on one ground truth (see [`compare`]) and write
+/// its tables, `compare.md`, `compare.json` and the figure into `out`; returns the
+/// comparison and the Markdown report.
+pub fn run_comparison(
+    request: &compare::CompareRequest,
+    out: &Path,
+    progress: bool,
+) -> Result<(compare::Comparison, String), StudyError> {
+    let c = compare::compare(request, progress)?;
+    c.write(out)?;
+    let md = compare_report::write(&c, out)?;
+    Ok((c, md))
+}
+
+impl From<babble_schemas::SchemaError> for StudyError {
+    fn from(e: babble_schemas::SchemaError) -> Self {
+        StudyError::Run(e.to_string())
+    }
 }
 
 /// What running (part of) a study did.

@@ -64,7 +64,7 @@ impl Default for ActiveConfig {
             split_threshold: 20,
             window: 20,
             random_share: 0.2,
-            competent_error: 0.06,
+            competent_error: 0.10,
             abandon_after: 5,
             grid_spacing: 0.03,
             history_every: 500,

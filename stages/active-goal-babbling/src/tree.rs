@@ -7,7 +7,9 @@
 //! in two along the axis and at the place (its midpoint or the median of its goals)
 //! that best separates competence, SAGG-RIAC's criterion with competence in place of
 //! interest: the cut then follows the edge of what the arm reaches, which is what the
-//! task space estimate needs, and progress is measured on each side of it.
+//! task space estimate needs, and progress is measured on each side of it. Long axes
+//! are preferred (the separation is weighted by the axis's share of the longest
+//! extent), so leaves stay near cubes.
 
 /// One judged attempt: where its goal was and how close the hand came.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -157,6 +159,7 @@ impl Tree {
         let judged = &region.judged;
         let n = judged.len() as f64;
         let min_child = (self.params.split_threshold / 4).max(1);
+        let longest = (0..3).map(|k| region.hi[k] - region.lo[k]).fold(0.0, f64::max);
         let mut best: Option<(f64, usize, f64)> = None;
         for axis in 0..3 {
             let mut along: Vec<f64> = judged.iter().map(|j| j.goal[axis]).collect();
@@ -173,10 +176,13 @@ impl Tree {
                 }
                 let c = |side: &[&Judged]| mean(side.iter().map(|j| j.competence)).unwrap_or(0.0);
                 let gap = c(&below) - c(&above);
-                // Separation weighted by balance; a longer axis breaks ties (and all-equal
-                // competence), so regions stay close to cubes.
-                let extent = region.hi[axis] - region.lo[axis];
-                let score = below.len() as f64 * above.len() as f64 / (n * n) * gap * gap + 1e-12 * extent;
+                // Separation weighted by balance and by the axis's share of the longest
+                // extent, so regions stay near cubes instead of slabs that straddle the
+                // edge of the reach along their long sides; the extent also breaks ties
+                // (and all-equal competence).
+                let extent = (region.hi[axis] - region.lo[axis]) / longest;
+                let balance = below.len() as f64 * above.len() as f64 / (n * n);
+                let score = balance * gap * gap * extent + 1e-12 * extent;
                 if best.is_none_or(|(s, _, _)| score > s) {
                     best = Some((score, axis, at));
                 }

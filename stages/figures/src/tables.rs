@@ -19,22 +19,6 @@ pub(crate) fn instance_dir<'a>(instances: &'a BTreeMap<String, String>, kind: &'
     instances.get(kind).map_or(kind, String::as_str)
 }
 
-/// The one `RUN/<instance>/<table>.parquet` whose provenance names `schema`'s contract;
-/// None when no instance or several wrote it.
-fn writers(run: &Path, schema: &TableSchema) -> Option<std::path::PathBuf> {
-    let mut found = std::fs::read_dir(run)
-        .ok()?
-        .filter_map(|e| e.ok())
-        .map(|e| e.path().join(schema.file_name()))
-        .filter(|p| {
-            p.exists()
-                && babble_schemas::read_provenance(p)
-                    .is_ok_and(|prov| prov.kind == schema.kind && prov.table == schema.name)
-        })
-        .collect::<Vec<_>>();
-    (found.len() == 1).then(|| found.remove(0))
-}
-
 impl RunTables {
     /// Read every table of `schemas` present under `run` (`RUN/<instance>/<table>.parquet`,
     /// the instance being `instances[kind]`, or the kind itself when it has no entry);
@@ -46,15 +30,15 @@ impl RunTables {
     ) -> Result<Self, String> {
         let mut t = RunTables::default();
         for s in schemas {
-            let mut path = run.join(instance_dir(instances, s.kind)).join(s.file_name());
-            if !path.exists() && !instances.contains_key(s.kind) {
+            let path = match instances.get(s.kind) {
+                Some(instance) => run.join(instance).join(s.file_name()),
                 // Another kind may write the contract (active-goal-babbling writes
-                // goal-babbling's): take the one instance whose file follows it.
-                match writers(run, s) {
-                    Some(p) => path = p,
+                // goal-babbling's): find_in_run takes the one instance whose file follows it.
+                None => match babble_schemas::find_in_run(run, s) {
+                    Some(p) => p,
                     None => continue,
-                }
-            }
+                },
+            };
             let (table, provenance) = read_table(&path, s).map_err(|e| e.to_string())?;
             t.tables.insert((s.kind, s.name), (table, Some(provenance)));
         }

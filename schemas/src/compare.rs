@@ -1,0 +1,123 @@
+//! Tables of `babble compare`: methods (studies of different pipelines) judged on one
+//! ground truth of the simulated arm's task space (docs/active.md).
+
+use crate::column::{Column, ColumnType::*, TableSchema};
+
+pub const TRUTH: TableSchema = TableSchema {
+    name: "truth",
+    kind: "compare",
+    meaning: "The common evaluation set: the 3 cm grid points (anchored at the origin) that some observed hand \
+              position reaches within 2 cm, pooled over every run compared and the random postures.",
+    columns: &[
+        Column::new("goal", U32, "", "point id, in grid order (x fastest, then y, then z)"),
+        Column::new("x", F64, "m", "grid point, depth axis"),
+        Column::new("y", F64, "m", "grid point, lateral axis"),
+        Column::new("z", F64, "m", "grid point, vertical axis"),
+        Column::new("by_postures", Bool, "", "whether the random postures alone reach it"),
+    ],
+};
+
+pub const CURVES: TableSchema = TableSchema {
+    name: "curves",
+    kind: "compare",
+    meaning: "Each run's model, rebuilt from its samples every `every` samples, reaching the common set with the \
+              feedback controller of eq. 8 on a fresh simulated arm, against the robot commands spent to learn it.",
+    columns: &[
+        Column::new("method", Utf8, "", "the method's label (as given to `babble compare`)"),
+        Column::new("seed", U64, "", "the run's pipeline seed"),
+        Column::new("samples", U32, "", "learning samples the model had seen"),
+        Column::new(
+            "commands",
+            U64,
+            "",
+            "robot commands spent to get there: goal-space's random postures (via-points included) and the \
+             learning samples' commands",
+        ),
+        Column::new("robot_time_s", F64, "s", "those commands at the arm's command rate"),
+        Column::new("goals", U32, "", "goals of the common set evaluated"),
+        Column::new("mean_m", F64, "m", "mean reaching error with feedback on the common set"),
+        Column::new("median_m", F64, "m", "median reaching error with feedback"),
+    ],
+};
+
+pub const SETS: TableSchema = TableSchema {
+    name: "sets",
+    kind: "compare",
+    meaning: "Each run's goal sets against the common set: a goal is a true positive when the common set holds \
+              the grid point of its cell, a common point is recalled when some goal lies in its cell.",
+    columns: &[
+        Column::new("method", Utf8, "", "the method's label"),
+        Column::new("seed", U64, "", "the run's pipeline seed"),
+        Column::new(
+            "set",
+            Utf8,
+            "",
+            "`goals` (goal-space/goals: the paper's X_C, the active learner's task space) or `X_S` (outlier-cut)",
+        ),
+        Column::new("goals", U32, "", "goals in the set"),
+        Column::new("precision", F64, "", "share of the set's goals whose cell is in the common set").within(0.0, 1.0),
+        Column::new("recall", F64, "", "share of the common set with a goal of the set in its cell").within(0.0, 1.0),
+        Column::new("f1", F64, "", "harmonic mean of precision and recall").within(0.0, 1.0),
+    ],
+};
+
+pub const RUNS: TableSchema = TableSchema {
+    name: "runs",
+    kind: "compare",
+    meaning: "One row per run compared: its cost, its final error on the common set and the paper's Fig. 7 result.",
+    columns: &[
+        Column::new("method", Utf8, "", "the method's label"),
+        Column::new("seed", U64, "", "the run's pipeline seed"),
+        Column::new("samples", U32, "", "learning samples"),
+        Column::new("commands", U64, "", "robot commands spent on learning (see `curves`)"),
+        Column::new("final_mean_m", F64, "m", "mean error with feedback on the common set, final model"),
+        Column::new(
+            "fig7_goals",
+            U32,
+            "",
+            "goals where CMA-ES's draws have the smaller error and the larger variance (gmm-evaluate)",
+        ),
+        Column::new("fig7_compared", U32, "", "goals gmm-evaluate compared"),
+    ],
+};
+
+pub const TABLES: [&TableSchema; 4] = [&TRUTH, &CURVES, &SETS, &RUNS];
+
+crate::columns!(TRUTH => truth {
+    GOAL: U32 = "goal",
+    X: F64 = "x",
+    Y: F64 = "y",
+    Z: F64 = "z",
+    BY_POSTURES: Bool = "by_postures",
+});
+
+crate::columns!(CURVES => curves {
+    METHOD: Utf8 = "method",
+    SEED: U64 = "seed",
+    SAMPLES: U32 = "samples",
+    COMMANDS: U64 = "commands",
+    ROBOT_TIME_S: F64 = "robot_time_s",
+    GOALS: U32 = "goals",
+    MEAN_M: F64 = "mean_m",
+    MEDIAN_M: F64 = "median_m",
+});
+
+crate::columns!(SETS => sets {
+    METHOD: Utf8 = "method",
+    SEED: U64 = "seed",
+    SET: Utf8 = "set",
+    GOALS: U32 = "goals",
+    PRECISION: F64 = "precision",
+    RECALL: F64 = "recall",
+    F1: F64 = "f1",
+});
+
+crate::columns!(RUNS => runs {
+    METHOD: Utf8 = "method",
+    SEED: U64 = "seed",
+    SAMPLES: U32 = "samples",
+    COMMANDS: U64 = "commands",
+    FINAL_MEAN_M: F64 = "final_mean_m",
+    FIG7_GOALS: U32 = "fig7_goals",
+    FIG7_COMPARED: U32 = "fig7_compared",
+});

@@ -1,0 +1,206 @@
+//! The active pipeline (`pipelines/active.toml`, stage `active-goal-babbling`) end to
+//! end on the simulated arm: every later stage on its tables, determinism across
+//! threads, replay from its logs, clear refusals, and `babble compare` against the
+//! paper pipeline on one ground truth. Over ROS: tests/ros.rs.
+
+mod common;
+
+use std::path::Path;
+
+use babble_schemas::active_goal_babbling::{ATTEMPTS, REGIONS, attempts, regions};
+use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples};
+use babble_schemas::goal_space::GOALS;
+use babble_schemas::read_table;
+use common::{babble, run_json, stage, status, table_hashes};
+
+/// `pipelines/active.toml` with every stage after the learner at its smallest (the
+/// learner keeps its 10 000 samples, well under a second: fewer find no task space in
+/// the 3.7 m³ box of the arm's reach).
+const TINY_ACTIVE: [&str; 14] = [
+    "--set",
+    "cma-babbling.n_goals=3",
+    "--set",
+    "cma-babbling.trials=2",
+    "--set",
+    "cma-babbling.max_trial_robot_s=60",
+    "--set",
+    "gmm-fit.components_max=2",
+    "--set",
+    "gmm-fit.draws=20",
+    "--set",
+    "repeatability.postures=4",
+    "--set",
+    "active-goal-babbling.history_every=250",
+];
+
+fn tiny(out: &Path, extra: &[&str]) -> serde_json::Value {
+    let mut args = TINY_ACTIVE.to_vec();
+    args.extend_from_slice(extra);
+    run_json("pipelines/active.toml", out, &args)
+}
+
+#[test]
+fn the_later_stages_run_unchanged_on_what_the_active_learner_found() {
+    let dir = tempfile::tempdir().unwrap();
+    let report = tiny(dir.path(), &[]);
+    for s in
+        ["repeatability", "active-goal-babbling", "outlier-cut", "cma-babbling", "gmm-fit", "gmm-evaluate", "figures"]
+    {
+        assert_eq!(status(&report, s), "ran", "{s}");
+    }
+    let summary = &stage(&report, "active-goal-babbling")["summary"];
+    let stage_dir = dir.path().join("active-goal-babbling");
+    let (goals, _) = read_table(&stage_dir.join("goals.parquet"), &GOALS).unwrap();
+    assert!(goals.rows() > 0 && summary["goals_xc"] == goals.rows(), "{summary}");
+    assert_eq!(summary["task_space_found"], true);
+    // The paper's contracts, written by another kind: provenance says both.
+    let (_, prov) = read_table(&stage_dir.join("model.parquet"), &MODEL).unwrap();
+    assert_eq!((prov.kind.as_str(), prov.writer.as_deref()), ("goal-babbling", Some("active-goal-babbling")));
+    // outlier-cut read the active learner's model and goal space.
+    let cut: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("outlier-cut/stage.json")).unwrap()).unwrap();
+    let inputs = cut["inputs"].as_object().unwrap();
+    assert!(inputs.contains_key("active-goal-babbling/model") && inputs.contains_key("active-goal-babbling/goals"));
+
+    // Every sample pursues an attempt of the attempts table; every judged attempt sits
+    // in a leaf that contains its goal.
+    let (s, _) = read_table(&stage_dir.join("samples.parquet"), &SAMPLES).unwrap();
+    let (a, _) = read_table(&stage_dir.join("attempts.parquet"), &ATTEMPTS).unwrap();
+    let (r, _) = read_table(&stage_dir.join("regions.parquet"), &REGIONS).unwrap();
+    assert_eq!(s.rows(), 10_000);
+    assert!(s.get(samples::GOAL).unwrap().iter().all(|&g| (g as usize) < a.rows()));
+    assert_eq!(a.rows(), summary["attempts"].as_u64().unwrap() as usize);
+    let (lo, hi) = (
+        r.points(regions::LO_X, regions::LO_Y, regions::LO_Z).unwrap(),
+        r.points(regions::HI_X, regions::HI_Y, regions::HI_Z).unwrap(),
+    );
+    let leaf = r.get(regions::LEAF).unwrap();
+    let g = a.points(attempts::GX, attempts::GY, attempts::GZ).unwrap();
+    let (after, outcome) = (a.get(attempts::REGION_AFTER).unwrap(), a.get(attempts::OUTCOME).unwrap());
+    for i in 0..a.rows() {
+        let l = after[i] as usize;
+        assert!((0..3).all(|k| g[i][k] >= lo[l][k] && g[i][k] <= hi[l][k]), "attempt {i} outside its leaf");
+        if outcome[i] != "unfinished" {
+            assert!(["reached", "abandoned"].contains(&outcome[i].as_str()));
+        }
+    }
+    assert!(leaf.iter().filter(|l| **l).count() >= 1);
+    let task_points: u32 = r.get(regions::TASK_POINTS).unwrap().iter().sum();
+    assert_eq!(task_points as usize, goals.rows());
+    for f in ["active_regions", "active_progress", "fig07_error_variance"] {
+        assert!(dir.path().join(format!("figures/{f}.png")).exists(), "{f}");
+        assert!(dir.path().join(format!("figures/{f}.svg")).exists(), "{f}");
+    }
+    // `babble figures` on the run directory finds the goal-babbling tables where the
+    // active learner wrote them.
+    let figures = dir.path().join("again");
+    let o = babble(&["figures", &dir.path().display().to_string(), "--out", &figures.display().to_string()]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(figures.join("active_regions.png").exists() && figures.join("fig05_prototypes_xs.png").exists());
+}
+
+#[test]
+fn tables_do_not_depend_on_threads_and_replay_from_the_logs() {
+    let (one, two, replayed) =
+        (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    tiny(one.path(), &["--threads", "1"]);
+    tiny(two.path(), &["--threads", "2"]);
+    let (a, b) = (table_hashes(one.path()), table_hashes(two.path()));
+    assert!(a.keys().any(|k| k.starts_with("active-goal-babbling/")));
+    assert_eq!(a, b, "tables differ between 1 and 2 threads");
+    // Answered from the first run's logs, without an arm: the same tables.
+    let source = format!("replay:{}", one.path().display());
+    let report = tiny(replayed.path(), &["--arm", &source]);
+    assert_eq!(status(&report, "active-goal-babbling"), "ran");
+    let c = table_hashes(replayed.path());
+    for (k, v) in &a {
+        if !k.starts_with("figures/") {
+            assert_eq!(c.get(k), Some(v), "{k} differs when replayed");
+        }
+    }
+}
+
+#[test]
+fn bad_settings_are_refused_with_the_key_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().display().to_string();
+    let run = |set: &str| babble(&["run", "pipelines/active.toml", "--out", &out, "--set", set]);
+    for (set, key) in [
+        ("active-goal-babbling.random_share=1.5", "random_share"),
+        ("active-goal-babbling.split_threshold=2", "split_threshold"),
+        ("active-goal-babbling.window=1", "window"),
+        ("active-goal-babbling.competent_error=-0.1", "competent_error"),
+        ("active-goal-babbling.box=[[0.0, 0.0, 0.0], [0.01, 1.0, 1.0]]", "box"),
+    ] {
+        let o = run(set);
+        assert!(!o.ok, "{set} accepted");
+        assert!(o.stderr.contains(key) && o.stderr.contains("active-goal-babbling"), "{set}: {}", o.stderr);
+    }
+    // A box that leaves home out is refused when the stage starts, naming `box`.
+    let o = babble(&[
+        "run",
+        "pipelines/active.toml",
+        "--out",
+        &out,
+        "--only",
+        "active-goal-babbling",
+        "--set",
+        "arm.fresh_per_stage=true",
+        "--set",
+        "active-goal-babbling.box=[[1.0, 1.0, 1.0], [2.0, 2.0, 2.0]]",
+    ]);
+    assert!(!o.ok && o.stderr.contains("outside the goal box") && o.stderr.contains("`box`"), "{}", o.stderr);
+}
+
+#[test]
+fn compare_judges_both_pipelines_on_one_ground_truth() {
+    let dir = tempfile::tempdir().unwrap();
+    let (paper, active) = (dir.path().join("paper"), dir.path().join("active"));
+    run_json("pipelines/paper.toml", &paper, &common::TINY_PAPER);
+    tiny(&active, &[]);
+    let compare = |out: &Path, threads: &str| {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble"))
+            .current_dir(common::root())
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["compare", &format!("paper={}", paper.display()), &format!("active={}", active.display())])
+            .args(["--out", &out.display().to_string(), "--postures", "3000", "--every", "2500", "--quiet"])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let (a, b) = (dir.path().join("cmp1"), dir.path().join("cmp2"));
+    let md = compare(&a, "1");
+    compare(&b, "2");
+    assert!(md.contains("| paper | 1 |") && md.contains("| active | 1 |") && md.contains("Target: `paper`"), "{md}");
+    for t in ["truth", "curves", "sets", "runs"] {
+        let f = format!("{t}.parquet");
+        assert_eq!(
+            babble_schemas::file_hash(&a.join(&f)).unwrap(),
+            babble_schemas::file_hash(&b.join(&f)).unwrap(),
+            "{f} depends on the threads"
+        );
+    }
+    assert!(a.join("compare_curves.png").exists() && a.join("compare_curves.svg").exists());
+    let (curves, _) = read_table(&a.join("curves.parquet"), &babble_schemas::compare::CURVES).unwrap();
+    use babble_schemas::compare::curves as c;
+    let (method, samples, commands) =
+        (curves.get(c::METHOD).unwrap(), curves.get(c::SAMPLES).unwrap(), curves.get(c::COMMANDS).unwrap());
+    // Checkpoints every 2500 samples and the last; the paper's cost starts with its postures.
+    assert_eq!(samples.to_vec(), vec![0, 1500, 0, 2500, 5000, 7500, 10_000]);
+    let first = |m: &str| (0..curves.rows()).find(|&i| method[i] == m).map(|i| commands[i]).unwrap();
+    assert!(first("paper") >= 300 && first("active") == 0, "{} {}", first("paper"), first("active"));
+    let (sets, _) = read_table(&a.join("sets.parquet"), &babble_schemas::compare::SETS).unwrap();
+    use babble_schemas::compare::sets as s;
+    let set = sets.get(s::SET).unwrap();
+    assert_eq!(set.iter().filter(|v| *v == "X_S").count(), 2);
+    // The paper's X_S lies inside what the arm reached: it is (nearly) all true positives.
+    let precision = sets.get(s::PRECISION).unwrap();
+    let xs_paper = (0..sets.rows()).find(|&i| set[i] == "X_S" && sets.get(s::METHOD).unwrap()[i] == "paper").unwrap();
+    assert!(precision[xs_paper] > 0.9, "paper X_S precision {}", precision[xs_paper]);
+    // A method directory that holds no run is refused by name.
+    let empty = dir.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    let o = babble(&["compare", &format!("x={}", empty.display()), "--out", &a.display().to_string()]);
+    assert!(!o.ok && o.stderr.contains("neither a run"), "{}", o.stderr);
+}
