@@ -172,7 +172,12 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
     let (a, b) = (dir.path().join("cmp1"), dir.path().join("cmp2"));
     let md = compare(&a, "1");
     compare(&b, "2");
-    assert!(md.contains("| paper | 1 |") && md.contains("| active | 1 |") && md.contains("Target: `paper`"), "{md}");
+    assert!(
+        md.contains("| paper | 1 |")
+            && md.contains("| active | 1 |")
+            && md.contains("Target on the common set: `paper`"),
+        "{md}"
+    );
     for t in ["truth", "curves", "sets", "runs"] {
         let f = format!("{t}.parquet");
         assert_eq!(
@@ -198,6 +203,20 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
     let precision = sets.get(s::PRECISION).unwrap();
     let xs_paper = (0..sets.rows()).find(|&i| set[i] == "X_S" && sets.get(s::METHOD).unwrap()[i] == "paper").unwrap();
     assert!(precision[xs_paper] > 0.9, "paper X_S precision {}", precision[xs_paper]);
+    // polars reads the comparison's and the active learner's tables as they are.
+    let script = "import sys, polars as pl, pathlib\n\
+                  for d in sys.argv[1:]:\n\
+                  \x20   for p in sorted(pathlib.Path(d).glob('*.parquet')):\n\
+                  \x20       f = pl.read_parquet(p)\n\
+                  \x20       print(p.parent.name, p.stem, f.height, f.width)\n\
+                  print('read', pl.read_parquet(sys.argv[1] + '/runs.parquet').height)\n";
+    let o = std::process::Command::new(common::peer_python())
+        .args(["-c", script, &a.display().to_string(), &active.join("active-goal-babbling").display().to_string()])
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{stdout}{}", String::from_utf8_lossy(&o.stderr));
+    assert!(stdout.contains("read 2") && stdout.contains("active-goal-babbling regions"), "{stdout}");
     // A method directory that holds no run is refused by name.
     let empty = dir.path().join("empty");
     std::fs::create_dir(&empty).unwrap();

@@ -37,6 +37,12 @@ pub const CURVES: TableSchema = TableSchema {
         Column::new("goals", U32, "", "goals of the common set evaluated"),
         Column::new("mean_m", F64, "m", "mean reaching error with feedback on the common set"),
         Column::new("median_m", F64, "m", "median reaching error with feedback"),
+        Column::new(
+            "postures_mean_m",
+            F64,
+            "m",
+            "mean error on the part of the common set the random postures reach alone (no method's exploration in it)",
+        ),
     ],
 };
 
@@ -52,7 +58,8 @@ pub const SETS: TableSchema = TableSchema {
             "set",
             Utf8,
             "",
-            "`goals` (goal-space/goals: the paper's X_C, the active learner's task space) or `X_S` (outlier-cut)",
+            "`goals` (goal-space/goals: the paper's X_C, the active learner's task space), `X_S` (outlier-cut) or `S` \
+             (the grid points within the prototype radius of the model's prototypes: what the model reaches at all)",
         ),
         Column::new("goals", U32, "", "goals in the set"),
         Column::new("precision", F64, "", "share of the set's goals whose cell is in the common set").within(0.0, 1.0),
@@ -71,6 +78,12 @@ pub const RUNS: TableSchema = TableSchema {
         Column::new("samples", U32, "", "learning samples"),
         Column::new("commands", U64, "", "robot commands spent on learning (see `curves`)"),
         Column::new("final_mean_m", F64, "m", "mean error with feedback on the common set, final model"),
+        Column::new(
+            "final_postures_mean_m",
+            F64,
+            "m",
+            "the same on the part of the common set the random postures reach alone",
+        ),
         Column::new(
             "fig7_goals",
             U32,
@@ -100,6 +113,7 @@ crate::columns!(CURVES => curves {
     GOALS: U32 = "goals",
     MEAN_M: F64 = "mean_m",
     MEDIAN_M: F64 = "median_m",
+    POSTURES_MEAN_M: F64 = "postures_mean_m",
 });
 
 crate::columns!(SETS => sets {
@@ -118,6 +132,7 @@ crate::columns!(RUNS => runs {
     SAMPLES: U32 = "samples",
     COMMANDS: U64 = "commands",
     FINAL_MEAN_M: F64 = "final_mean_m",
+    FINAL_POSTURES_MEAN_M: F64 = "final_postures_mean_m",
     FIG7_GOALS: U32 = "fig7_goals",
     FIG7_COMPARED: U32 = "fig7_compared",
 });

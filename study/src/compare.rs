@@ -12,8 +12,9 @@
 //!   run seed, checkpoint): both methods meet the same arms.
 //! - **Cost.** Robot commands: goal-space's random postures with their via-points plus
 //!   the learning samples' commands. Evaluations are not counted for either method.
-//! - **Sets.** Each run's goal-space/goals and outlier-cut X_S against the common set,
-//!   cell by cell (a goal's cell is the grid point nearest to it).
+//! - **Sets.** Each run's goal-space/goals, outlier-cut X_S and S (the union of its
+//!   model's prototype spheres on the common grid: what the model reaches at all)
+//!   against the common set, cell by cell (a goal's cell is the grid point nearest to it).
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -193,6 +194,7 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
     if let Some(x) = table(dir, &XS)? {
         sets.push(("X_S", x.points(xs::X, xs::Y, xs::Z)?));
     }
+    sets.push(("S", Vec::new()));
     let rate = ArmSpec::default().safety.max_rate_hz;
     Ok(Run {
         method: method.to_string(),
@@ -289,6 +291,18 @@ pub struct CurvePoint {
     pub commands: u64,
     pub mean_m: f64,
     pub median_m: f64,
+    /// Mean over the points the random postures reach alone.
+    pub postures_mean_m: f64,
+}
+
+/// One goal set of a run against the common set.
+#[derive(Debug, Clone, Serialize)]
+pub struct SetScore {
+    pub set: String,
+    pub goals: usize,
+    pub precision: f64,
+    pub recall: f64,
+    pub f1: f64,
 }
 
 /// One run's results.
@@ -297,8 +311,7 @@ pub struct RunResult {
     pub method: String,
     pub seed: u64,
     pub curve: Vec<CurvePoint>,
-    /// (set, goals, precision, recall, f1).
-    pub sets: Vec<(String, usize, f64, f64, f64)>,
+    pub sets: Vec<SetScore>,
     pub fig7: (u32, u32),
     /// Seconds per command of the run's arm.
     pub period: f64,
@@ -375,12 +388,25 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
             cells_near(*p, s, tol, &mut truth);
         }
     }
+    // S: the union of each model's prototype spheres on the common grid, what the
+    // model reaches at all (the paper's S, before it is cut with X_C).
+    for r in &mut runs {
+        let mut cells = BTreeSet::new();
+        for c in &r.stored.centres {
+            cells_near(*c, s, r.stored.params.radius, &mut cells);
+        }
+        let points: Vec<[f64; 3]> = cells.iter().map(|c| [c[2] as f64 * s, c[1] as f64 * s, c[0] as f64 * s]).collect();
+        if let Some(set) = r.sets.iter_mut().find(|(name, _)| *name == "S") {
+            set.1 = points;
+        }
+    }
     let goals: Vec<(u32, [f64; 3])> = truth
         .iter()
         .enumerate()
         .map(|(i, c)| (i as u32, [c[2] as f64 * s, c[1] as f64 * s, c[0] as f64 * s]))
         .collect();
 
+    let truth_flags: Vec<bool> = truth.iter().map(|c| by_postures.contains(c)).collect();
     let snaps: Vec<Vec<(usize, u64, Llm)>> =
         runs.par_iter().map(|r| snapshots(r, request.every)).collect::<Result<_, _>>()?;
     let jobs: Vec<(usize, usize)> =
@@ -404,14 +430,16 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
                 babble_seeds::derive(request.seed, &["evaluate".into(), runs[r].seed.into(), (*t as u64).into()]);
             let mut arm = spec.open(seed).map_err(|e| StudyError::Run(e.to_string()))?;
             let errors = Evaluation::default()
-                .run(&mut arm, model, *t, "truth", &goals, Some(feedback.clone()))
+                .run(&mut arm, model, *t, "truth", &goals, Some(feedback))
                 .map_err(|e| StudyError::Run(e.to_string()))?;
             bar.inc(1);
+            let by_postures: Vec<f64> = errors.iter().zip(&truth_flags).filter(|(_, b)| **b).map(|(e, _)| *e).collect();
             Ok(CurvePoint {
                 samples: *t,
                 commands: *commands,
                 mean_m: babble_model::errors::mean(&errors),
                 median_m: babble_model::errors::median(&errors),
+                postures_mean_m: babble_model::errors::mean(&by_postures),
             })
         })
         .collect();
@@ -432,7 +460,7 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
                 .iter()
                 .map(|(name, set)| {
                     let (p, rc, f1) = judge(set, &truth, s);
-                    (name.to_string(), set.len(), p, rc, f1)
+                    SetScore { set: name.to_string(), goals: set.len(), precision: p, recall: rc, f1 }
                 })
                 .collect(),
             fig7: r.fig7,
@@ -442,7 +470,7 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
     Ok(Comparison {
         request: request.clone(),
         truth: goals.iter().map(|g| g.1).collect(),
-        truth_by_postures: truth.iter().map(|c| by_postures.contains(c)).collect(),
+        truth_by_postures: truth_flags,
         runs: results,
     })
 }
@@ -478,10 +506,11 @@ impl Comparison {
                 curves::GOALS.with(points.iter().map(|_| t.len() as u32).collect()),
                 curves::MEAN_M.with(points.iter().map(|(_, c)| c.mean_m).collect()),
                 curves::MEDIAN_M.with(points.iter().map(|(_, c)| c.median_m).collect()),
+                curves::POSTURES_MEAN_M.with(points.iter().map(|(_, c)| c.postures_mean_m).collect()),
             ],
         )
         .map_err(schema)?;
-        let rows: Vec<(&RunResult, &(String, usize, f64, f64, f64))> =
+        let rows: Vec<(&RunResult, &SetScore)> =
             self.runs.iter().flat_map(|r| r.sets.iter().map(move |s| (r, s))).collect();
         let sets = Table::new(
             &SETS,
@@ -489,11 +518,11 @@ impl Comparison {
             vec![
                 sets::METHOD.with(rows.iter().map(|(r, _)| r.method.clone()).collect()),
                 sets::SEED.with(rows.iter().map(|(r, _)| r.seed).collect()),
-                sets::SET.with(rows.iter().map(|(_, s)| s.0.clone()).collect()),
-                sets::GOALS.with(rows.iter().map(|(_, s)| s.1 as u32).collect()),
-                sets::PRECISION.with(rows.iter().map(|(_, s)| s.2).collect()),
-                sets::RECALL.with(rows.iter().map(|(_, s)| s.3).collect()),
-                sets::F1.with(rows.iter().map(|(_, s)| s.4).collect()),
+                sets::SET.with(rows.iter().map(|(_, s)| s.set.clone()).collect()),
+                sets::GOALS.with(rows.iter().map(|(_, s)| s.goals as u32).collect()),
+                sets::PRECISION.with(rows.iter().map(|(_, s)| s.precision).collect()),
+                sets::RECALL.with(rows.iter().map(|(_, s)| s.recall).collect()),
+                sets::F1.with(rows.iter().map(|(_, s)| s.f1).collect()),
             ],
         )
         .map_err(schema)?;
@@ -507,6 +536,7 @@ impl Comparison {
                 runs::SAMPLES.with(r.iter().map(|r| r.last().samples as u32).collect()),
                 runs::COMMANDS.with(r.iter().map(|r| r.last().commands).collect()),
                 runs::FINAL_MEAN_M.with(r.iter().map(|r| r.last().mean_m).collect()),
+                runs::FINAL_POSTURES_MEAN_M.with(r.iter().map(|r| r.last().postures_mean_m).collect()),
                 runs::FIG7_GOALS.with(r.iter().map(|r| r.fig7.0).collect()),
                 runs::FIG7_COMPARED.with(r.iter().map(|r| r.fig7.1).collect()),
             ],
@@ -548,9 +578,25 @@ pub fn summary(v: &[f64]) -> Option<(f64, f64, f64)> {
     Some((quantile(v, 0.5)?, quantile(v, 0.25)?, quantile(v, 0.75)?))
 }
 
+/// Which error of a curve point: on the whole common set, or on its random postures' part.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    All,
+    Postures,
+}
+
+impl Part {
+    pub fn of(self, c: &CurvePoint) -> f64 {
+        match self {
+            Part::All => c.mean_m,
+            Part::Postures => c.postures_mean_m,
+        }
+    }
+}
+
 /// The commands a run spent until its curve first reached `target` (m), if it did.
-pub fn commands_to(run: &RunResult, target: f64) -> Option<u64> {
-    run.curve.iter().find(|c| c.mean_m <= target).map(|c| c.commands)
+pub fn commands_to(run: &RunResult, target: f64, part: Part) -> Option<u64> {
+    run.curve.iter().find(|c| part.of(c) <= target).map(|c| c.commands)
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::StudyError;
-use crate::compare::{Comparison, commands_to, summary};
+use crate::compare::{Comparison, Part, commands_to, summary};
 use crate::stats::quantile;
 
 fn cm(v: Option<(f64, f64, f64)>) -> String {
@@ -21,18 +21,18 @@ fn plain(v: Option<(f64, f64, f64)>, digits: usize) -> String {
 }
 
 /// The reference (first) method's median final mean error: what the others must reach.
-pub fn target(c: &Comparison) -> Option<f64> {
+pub fn target(c: &Comparison, part: Part) -> Option<f64> {
     let reference = *c.methods().first()?;
-    let finals: Vec<f64> = c.runs_of(reference).map(|r| r.last().mean_m).collect();
+    let finals: Vec<f64> = c.runs_of(reference).map(|r| part.of(r.last())).collect();
     quantile(&finals, 0.5)
 }
 
 /// Median commands of a method's runs to reach `target`; a run that never does counts
 /// as infinitely many, so the median is None when half of them or more never do.
 /// Also: how many runs reached it, of how many.
-fn commands_to_target(c: &Comparison, method: &str, target: f64) -> (Option<f64>, usize, usize) {
+fn commands_to_target(c: &Comparison, method: &str, target: f64, part: Part) -> (Option<f64>, usize, usize) {
     let mut v: Vec<f64> =
-        c.runs_of(method).map(|r| commands_to(r, target).map_or(f64::INFINITY, |n| n as f64)).collect();
+        c.runs_of(method).map(|r| commands_to(r, target, part).map_or(f64::INFINITY, |n| n as f64)).collect();
     v.sort_by(f64::total_cmp);
     let reached = v.iter().filter(|x| x.is_finite()).count();
     let n = v.len();
@@ -66,9 +66,9 @@ pub fn markdown(c: &Comparison) -> String {
     );
     let _ = writeln!(
         out,
-        "| method | runs | samples | commands | final mean error (cm) | F1 goal-space/goals | F1 X_S | goals | X_S goals | Fig. 7 goals |"
+        "| method | runs | samples | commands | final mean error (cm) | on the postures' part (cm) | F1 goal-space/goals | F1 X_S | goals | X_S goals | Fig. 7 goals |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|");
     for m in &methods {
         let runs: Vec<_> = c.runs_of(m).collect();
         let f = |g: &dyn Fn(&crate::compare::RunResult) -> Option<f64>| -> Vec<f64> {
@@ -76,16 +76,17 @@ pub fn markdown(c: &Comparison) -> String {
         };
         let set = |name: &'static str, k: usize| {
             move |r: &crate::compare::RunResult| {
-                r.sets.iter().find(|s| s.0 == name).map(|s| [s.1 as f64, s.2, s.3, s.4][k])
+                r.sets.iter().find(|s| s.set == name).map(|s| [s.goals as f64, s.precision, s.recall, s.f1][k])
             }
         };
         let _ = writeln!(
             out,
-            "| {m} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {m} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             runs.len(),
             plain(summary(&f(&|r| Some(r.last().samples as f64))), 0),
             plain(summary(&f(&|r| Some(r.last().commands as f64))), 0),
             cm(summary(&f(&|r| Some(r.last().mean_m)))),
+            cm(summary(&f(&|r| Some(r.last().postures_mean_m)))),
             plain(summary(&f(&set("goals", 3))), 2),
             plain(summary(&f(&set("X_S", 3))), 2),
             plain(summary(&f(&set("goals", 0))), 0),
@@ -93,14 +94,20 @@ pub fn markdown(c: &Comparison) -> String {
             plain(summary(&f(&|r| Some(f64::from(r.fig7.0)))), 1),
         );
     }
-    let _ = writeln!(out, "\nPrecision and recall of the sets (medians):\n");
+    let _ = writeln!(
+        out,
+        "\nPrecision and recall of the sets (medians); `S` is the union of the model's prototype spheres on the \
+         common grid, what the model reaches at all, of which the goal sets are cuts:\n"
+    );
     let _ = writeln!(out, "| method | set | precision | recall |");
     let _ = writeln!(out, "|---|---|---|---|");
     for m in &methods {
-        for name in ["goals", "X_S"] {
+        for name in ["goals", "X_S", "S"] {
             let pick = |k: usize| -> Vec<f64> {
                 c.runs_of(m)
-                    .filter_map(|r| r.sets.iter().find(|s| s.0 == name).map(|s| if k == 0 { s.2 } else { s.3 }))
+                    .filter_map(|r| {
+                        r.sets.iter().find(|s| s.set == name).map(|s| if k == 0 { s.precision } else { s.recall })
+                    })
                     .collect()
             };
             if pick(0).is_empty() {
@@ -110,19 +117,20 @@ pub fn markdown(c: &Comparison) -> String {
                 writeln!(out, "| {m} | {name} | {} | {} |", plain(summary(&pick(0)), 2), plain(summary(&pick(1)), 2));
         }
     }
-    if let (Some(target), Some(reference)) = (target(c), methods.first()) {
+    for (part, name) in [(Part::All, "the common set"), (Part::Postures, "the random postures' part of it")] {
+        let (Some(target), Some(reference)) = (target(c, part), methods.first()) else { continue };
         let reference_commands: Vec<f64> = c.runs_of(reference).map(|r| r.last().commands as f64).collect();
         let reference_median = quantile(&reference_commands, 0.5).unwrap_or(f64::NAN);
         let _ = writeln!(
             out,
-            "\nTarget: `{reference}`'s median final mean error, {:.2} cm, after a median {:.0} commands.\n",
+            "\nTarget on {name}: `{reference}`'s median final mean error, {:.2} cm, after a median {:.0} commands.\n",
             100.0 * target,
             reference_median
         );
         let _ = writeln!(out, "| method | runs reaching it | median commands to reach it | share of `{reference}`'s |");
         let _ = writeln!(out, "|---|---|---|---|");
         for m in &methods {
-            let (median, reached, n) = commands_to_target(c, m, target);
+            let (median, reached, n) = commands_to_target(c, m, target, part);
             let _ = writeln!(
                 out,
                 "| {m} | {reached} of {n} | {} | {} |",
@@ -139,7 +147,7 @@ pub fn markdown(c: &Comparison) -> String {
 fn paired(c: &Comparison, out: &mut String) {
     let methods = c.methods();
     let Some(reference) = methods.first() else { return };
-    let f1 = |r: &crate::compare::RunResult, set: &str| r.sets.iter().find(|s| s.0 == set).map(|s| s.4);
+    let f1 = |r: &crate::compare::RunResult, set: &str| r.sets.iter().find(|s| s.set == set).map(|s| s.f1);
     let _ = writeln!(
         out,
         "\nPaired by seed, each run against `{reference}`'s run of the same seed: whether it reaches that run's final \
@@ -158,8 +166,8 @@ fn paired(c: &Comparison, out: &mut String) {
             let Some(base) = c.runs_of(reference).find(|b| b.seed == r.seed) else { continue };
             n += 1;
             // A run that never reaches it counts as needing infinitely many commands.
-            let share =
-                commands_to(r, base.last().mean_m).map_or(f64::INFINITY, |k| k as f64 / base.last().commands as f64);
+            let share = commands_to(r, base.last().mean_m, Part::All)
+                .map_or(f64::INFINITY, |k| k as f64 / base.last().commands as f64);
             reached += usize::from(share.is_finite());
             shares.push(share);
             f1_ok += usize::from(f1(r, "goals").unwrap_or(0.0) >= f1(base, "X_S").unwrap_or(f64::INFINITY));
@@ -236,7 +244,7 @@ impl Draw for Curves<'_> {
                 .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
             chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 3, colour.filled())))?;
         }
-        if let Some(t) = target(c) {
+        if let Some(t) = target(c, Part::All) {
             chart
                 .draw_series(DashedLineSeries::new(
                     vec![(0.0, 100.0 * t), (x_max, 100.0 * t)],

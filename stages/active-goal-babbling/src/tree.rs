@@ -47,7 +47,7 @@ impl Region {
         self.split.is_none()
     }
 
-    fn window<'a>(&'a self, window: usize) -> &'a [Judged] {
+    fn window(&self, window: usize) -> &[Judged] {
         &self.judged[self.judged.len().saturating_sub(window)..]
     }
 

@@ -100,9 +100,11 @@ pub fn build(
             "measured on the run's arm by stage `repeatability` (paper §III protocol)"
         },
     );
-    row("random postures for X_E", "2000", gs["config"]["n_postures"].to_string(), "");
-    row("|X_C| (3 cm grid inside X_E)", "179", gs["summary"]["goals_xc"].to_string(), "");
-    row("|X_S| = S ∩ X_C", "94", cut["summary"]["goals_xs"].to_string(), "");
+    // A run without the stage (the active pipeline has no goal-space) shows a dash.
+    let count = |v: &Value| if v.is_null() { "—".to_string() } else { v.to_string() };
+    row("random postures for X_E", "2000", count(&gs["config"]["n_postures"]), "");
+    row("|X_C| (3 cm grid inside X_E)", "179", count(&gs["summary"]["goals_xc"]), "");
+    row("|X_S| = S ∩ X_C", "94", count(&cut["summary"]["goals_xs"]), "");
     if let Some(curve) = gb["summary"]["curve"].as_array() {
         for c in curve {
             row(
