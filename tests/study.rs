@@ -196,6 +196,13 @@ fn the_gmm_bic_study_on_the_dataset_reruns_only_the_fits() {
     let o = babble(&args);
     let again: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     assert!(again["runs"].as_array().unwrap().iter().all(|r| r["status"] == "cached"), "{again}");
+    // `babble compare` takes one variant as one method, and refuses to pool four.
+    let cmp = dir.path().join("cmp").display().to_string();
+    let o = babble(&["compare", &format!("all={out_s}"), "--out", &cmp]);
+    assert!(!o.ok && o.stderr.contains("a study of 4 variants") && o.stderr.contains("LABEL=DIR"), "{}", o.stderr);
+    let variant = out.join("runs").join("gmm-fit.reg_covar=1e-6,gmm-fit.n_init=1").display().to_string();
+    let o = babble(&["compare", &format!("one={variant}"), "--out", &cmp, "--postures", "500", "--quiet"]);
+    assert!(o.ok && o.stdout.contains("| one | 1 |"), "{}{}", o.stdout, o.stderr);
 }
 
 #[test]

@@ -70,7 +70,8 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 pub struct Origin {
     /// The instance (or command) that writes.
     pub stage: String,
-    /// Its stage kind: whose contracts the tables follow (`babble gmm` writes `gmm-table`'s).
+    /// Its stage kind (`babble gmm` writes as `gmm-table`). A table's `babble.kind` is its
+    /// contract's kind; this becomes `babble.writer` where the two differ.
     pub kind: String,
     /// Any serialisable configuration; stored as canonical JSON.
     pub config: String,

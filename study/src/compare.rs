@@ -75,6 +75,8 @@ struct Run {
     dir: PathBuf,
     preset: String,
     period: f64,
+    /// SHA-256 of its samples table, for the comparison's provenance.
+    samples_hash: String,
     x_home: [f64; 3],
     q_home: Vec<f64>,
     stored: Llm,
@@ -118,6 +120,18 @@ fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
     let study = [dir.to_path_buf(), dir.join("../..")].into_iter().find(|d| crate::plan::Plan::path(d).exists());
     if let Some(study) = study {
         let plan = crate::plan::Plan::load(&study)?;
+        let variants = plan.variants();
+        if dir.join("runs").is_dir() && variants.len() > 1 {
+            // One label, one method: pooling variants would mix methods.
+            let dirs: Vec<String> =
+                variants.iter().map(|v| format!("{}/runs/{}", dir.display(), crate::plan::dir_name(v))).collect();
+            return Err(StudyError::Request(format!(
+                "{}: a study of {} variants; give each as its own LABEL=DIR: {}",
+                dir.display(),
+                variants.len(),
+                dirs.join(", ")
+            )));
+        }
         let inside = dir.canonicalize().ok();
         for run in &plan.runs {
             let p = study.join(&run.dir);
@@ -162,6 +176,8 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
             format!("learned on `{arm}`; compare judges runs of the simulated arm (its ground truth is the sim's)"),
         )
     })?;
+    // A run that stopped before gmm-evaluate (say on an empty task space) has no
+    // Fig. 7 result: (0, 0), left out of the Fig. 7 medians and pairs.
     let fig7 = manifest["stages"]
         .as_array()
         .into_iter()
@@ -172,6 +188,17 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
             (n("goals_with_paper_result"), n("goals_compared"))
         })
         .unwrap_or((0, 0));
+    // The learner's own record says its command period: robot time over commands.
+    let record: serde_json::Value = samples_path
+        .parent()
+        .and_then(|d| std::fs::read_to_string(d.join("stage.json")).ok())
+        .and_then(|t| serde_json::from_str(&t).ok())
+        .unwrap_or_default();
+    let period = match (record["summary"]["robot_time_s"].as_f64(), record["summary"]["commands"].as_f64()) {
+        (Some(t), Some(n)) if n > 0.0 && t > 0.0 => t / n,
+        _ => 1.0 / ArmSpec::default().safety.max_rate_hz,
+    };
+    let samples_hash = babble_schemas::file_hash(&samples_path)?;
 
     let xs_ = s.points(samples::X, samples::Y, samples::Z)?;
     let q = s.get(samples::Q)?;
@@ -195,13 +222,13 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
         sets.push(("X_S", x.points(xs::X, xs::Y, xs::Z)?));
     }
     sets.push(("S", Vec::new()));
-    let rate = ArmSpec::default().safety.max_rate_hz;
     Ok(Run {
         method: method.to_string(),
         seed,
         dir: dir.to_path_buf(),
         preset: preset.to_string(),
-        period: 1.0 / rate,
+        period,
+        samples_hash,
         x_home,
         q_home,
         stored,
@@ -312,9 +339,12 @@ pub struct RunResult {
     pub seed: u64,
     pub curve: Vec<CurvePoint>,
     pub sets: Vec<SetScore>,
+    /// (goals with the paper's Fig. 7 result, goals compared); (0, 0) without gmm-evaluate.
     pub fig7: (u32, u32),
     /// Seconds per command of the run's arm.
     pub period: f64,
+    /// SHA-256 of the run's samples table.
+    pub samples_hash: String,
 }
 
 impl RunResult {
@@ -359,6 +389,11 @@ fn snapshots(run: &Run, every: usize) -> Result<Vec<(usize, u64, Llm)>, StudyErr
 pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, StudyError> {
     if request.every == 0 {
         return Err(StudyError::Request("--every must be at least 1 sample".into()));
+    }
+    if request.postures == 0 {
+        return Err(StudyError::Request(
+            "--postures must be at least 1: the common set's unbiased part comes from random postures".into(),
+        ));
     }
     if !(request.tolerance > 0.0 && request.spacing > request.tolerance) {
         return Err(StudyError::Request("the reach tolerance must be positive and below the grid spacing".into()));
@@ -407,6 +442,12 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
         .collect();
 
     let truth_flags: Vec<bool> = truth.iter().map(|c| by_postures.contains(c)).collect();
+    if by_postures.is_empty() {
+        return Err(StudyError::Request(format!(
+            "the {} random postures reach no grid point; raise --postures",
+            request.postures
+        )));
+    }
     let snaps: Vec<Vec<(usize, u64, Llm)>> =
         runs.par_iter().map(|r| snapshots(r, request.every)).collect::<Result<_, _>>()?;
     let jobs: Vec<(usize, usize)> =
@@ -465,6 +506,7 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
                 .collect(),
             fig7: r.fig7,
             period: r.period,
+            samples_hash: r.samples_hash.clone(),
         })
         .collect();
     Ok(Comparison {
@@ -549,8 +591,15 @@ impl Comparison {
     pub fn write(&self, out: &Path) -> Result<(), StudyError> {
         std::fs::create_dir_all(out)
             .map_err(|e| StudyError::Io { path: out.display().to_string(), message: e.to_string() })?;
-        let mut origin = Origin::new("compare", "compare", &self.request);
+        // The settings without where the runs are stored (so the bytes do not depend on
+        // it), and each run's samples table by hash.
+        let mut config = serde_json::to_value(&self.request).expect("plain data");
+        config["methods"] = self.methods().into();
+        let mut origin = Origin::new("compare", "compare", &config);
         origin.seed = self.request.seed;
+        for r in &self.runs {
+            origin.inputs.insert(format!("{}/{}/samples", r.method, r.seed), r.samples_hash.clone());
+        }
         for t in self.tables()? {
             origin.write(out, &t).map_err(|e| StudyError::Run(e.to_string()))?;
         }

@@ -33,15 +33,29 @@ pub fn target(c: &Comparison, part: Part) -> Option<f64> {
 fn commands_to_target(c: &Comparison, method: &str, target: f64, part: Part) -> (Option<f64>, usize, usize) {
     let mut v: Vec<f64> =
         c.runs_of(method).map(|r| commands_to(r, target, part).map_or(f64::INFINITY, |n| n as f64)).collect();
-    v.sort_by(f64::total_cmp);
     let reached = v.iter().filter(|x| x.is_finite()).count();
+    let n = v.len();
+    (median_with_infinities(&mut v), reached, n)
+}
+
+/// The median of values some of which may be infinite (runs that never got there);
+/// None when it is infinite, i.e. when half of them or more are.
+fn median_with_infinities(v: &mut [f64]) -> Option<f64> {
+    v.sort_by(f64::total_cmp);
     let n = v.len();
     let median = match n {
         0 => None,
         _ if n % 2 == 1 => Some(v[n / 2]),
         _ => Some(0.5 * (v[n / 2 - 1] + v[n / 2])),
     };
-    (median.filter(|m| m.is_finite()), reached, n)
+    median.filter(|m| m.is_finite())
+}
+
+/// Median [IQR] of the Fig. 7 goals over the runs that have a result, and how many do.
+fn fig7(runs: &[&crate::compare::RunResult]) -> String {
+    let with: Vec<f64> = runs.iter().filter(|r| r.fig7.1 > 0).map(|r| f64::from(r.fig7.0)).collect();
+    let shown = plain(summary(&with), 1);
+    if with.len() == runs.len() { shown } else { format!("{shown} ({} runs without)", runs.len() - with.len()) }
 }
 
 pub fn markdown(c: &Comparison) -> String {
@@ -91,7 +105,7 @@ pub fn markdown(c: &Comparison) -> String {
             plain(summary(&f(&set("X_S", 3))), 2),
             plain(summary(&f(&set("goals", 0))), 0),
             plain(summary(&f(&set("X_S", 0))), 0),
-            plain(summary(&f(&|r| Some(f64::from(r.fig7.0)))), 1),
+            fig7(&runs),
         );
     }
     let _ = writeln!(
@@ -161,7 +175,7 @@ fn paired(c: &Comparison, out: &mut String) {
     );
     let _ = writeln!(out, "|---|---|---|---|---|---|");
     for m in methods.iter().skip(1) {
-        let (mut n, mut reached, mut f1_ok, mut fig7_ok, mut shares) = (0, 0, 0, 0, Vec::new());
+        let (mut n, mut reached, mut f1_ok, mut fig7_ok, mut fig7_pairs, mut shares) = (0, 0, 0, 0, 0, Vec::new());
         for r in c.runs_of(m) {
             let Some(base) = c.runs_of(reference).find(|b| b.seed == r.seed) else { continue };
             n += 1;
@@ -171,18 +185,17 @@ fn paired(c: &Comparison, out: &mut String) {
             reached += usize::from(share.is_finite());
             shares.push(share);
             f1_ok += usize::from(f1(r, "goals").unwrap_or(0.0) >= f1(base, "X_S").unwrap_or(f64::INFINITY));
-            fig7_ok += usize::from(r.fig7.0 >= base.fig7.0);
+            // Only seeds where both runs got to gmm-evaluate have a Fig. 7 result.
+            if r.fig7.1 > 0 && base.fig7.1 > 0 {
+                fig7_pairs += 1;
+                fig7_ok += usize::from(r.fig7.0 >= base.fig7.0);
+            }
         }
-        shares.sort_by(f64::total_cmp);
-        let median = match shares.len() {
-            0 => None,
-            k if k % 2 == 1 => Some(shares[k / 2]),
-            k => Some(0.5 * (shares[k / 2 - 1] + shares[k / 2])),
-        };
+        let median = median_with_infinities(&mut shares);
         let _ = writeln!(
             out,
-            "| {m} | {n} | {reached} of {n} | {} | {f1_ok} of {n} | {fig7_ok} of {n} |",
-            median.filter(|v| v.is_finite()).map_or("not reached by half".into(), |v| format!("{:.0} %", 100.0 * v))
+            "| {m} | {n} | {reached} of {n} | {} | {f1_ok} of {n} | {fig7_ok} of {fig7_pairs} |",
+            median.map_or("not reached by half".into(), |v| format!("{:.0} %", 100.0 * v))
         );
     }
 }

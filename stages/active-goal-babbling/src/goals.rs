@@ -91,12 +91,18 @@ impl ActiveGoals {
         }
     }
 
+    /// The leaves with their learning progress, and its total.
+    fn progress(&self) -> (Vec<usize>, Vec<f64>, f64) {
+        let leaves = self.tree.leaves();
+        let progress: Vec<f64> = leaves.iter().map(|&l| self.tree.progress(l)).collect();
+        let total = progress.iter().sum();
+        (leaves, progress, total)
+    }
+
     /// The chance of each leaf (in [`Tree::leaves`] order) to hold the next goal.
     pub fn probabilities(&self) -> Vec<(usize, f64)> {
-        let leaves = self.tree.leaves();
+        let (leaves, progress, total) = self.progress();
         let uniform = 1.0 / leaves.len() as f64;
-        let progress: Vec<f64> = leaves.iter().map(|&l| self.tree.progress(l)).collect();
-        let total: f64 = progress.iter().sum();
         leaves
             .iter()
             .zip(&progress)
@@ -109,12 +115,10 @@ impl ActiveGoals {
     }
 
     fn draw_leaf(&mut self) -> (usize, Mode) {
-        let leaves = self.tree.leaves();
+        let (leaves, progress, total) = self.progress();
         if self.rng.random_bool(self.random_share) {
             return (leaves[self.rng.random_range(0..leaves.len())], Mode::Random);
         }
-        let progress: Vec<f64> = leaves.iter().map(|&l| self.tree.progress(l)).collect();
-        let total: f64 = progress.iter().sum();
         if total <= 0.0 {
             return (leaves[self.rng.random_range(0..leaves.len())], Mode::Progress);
         }

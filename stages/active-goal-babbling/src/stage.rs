@@ -158,7 +158,7 @@ const AXES: [&str; 3] = ["x", "y", "z"];
 
 /// A leaf is competent when its attempts are, on average, as competent as one that
 /// misses by `competent_error` (competence e⁻¹).
-const COMPETENT: f64 = 0.367_879_441_171_442_33;
+const COMPETENT: f64 = 1.0 / std::f64::consts::E;
 
 /// A leaf's state as `history` and the summary report it.
 struct LeafState {
@@ -250,10 +250,9 @@ fn attempts_table(attempts: &[Attempt]) -> Result<Table, SchemaError> {
     )
 }
 
-fn regions_table(goals: &ActiveGoals, points: &[TaskPoint]) -> Result<Table, SchemaError> {
+fn regions_table(goals: &ActiveGoals, states: &[LeafState], points: &[TaskPoint]) -> Result<Table, SchemaError> {
     let tree = &goals.tree;
     let rs = &tree.regions;
-    let states = leaf_states(goals);
     let state = |r: usize| states.iter().find(|s| s.region == r);
     let mut task_points = vec![0u32; rs.len()];
     for p in points {
@@ -443,7 +442,8 @@ impl Stage for ActiveGoalBabbling {
             "reached": count("reached"),
             "abandoned": count("abandoned"),
             "random_goals": random,
-            "xc_open_loop": stats(&open_loop),
+            // No goals, no error: absent rather than a perfect 0 m.
+            "xc_open_loop": (!open_loop.is_empty()).then(|| stats(&open_loop)),
             "robot_time_s": stats_arm.commands as f64 * period,
             "learning_time_s": learning_commands as f64 * period,
             "learning_commands": learning_commands,
@@ -471,7 +471,7 @@ impl Stage for ActiveGoalBabbling {
                 goals_table(&points)?,
                 home_table,
                 attempts_table(&goals.attempts)?,
-                regions_table(goals, &points)?,
+                regions_table(goals, &states, &points)?,
                 history.table()?,
             ],
             summary,

@@ -136,13 +136,12 @@ impl Tree {
     /// Add a judged attempt; split its leaf when it holds too many. Returns the leaf
     /// holding the attempt afterwards.
     pub fn add(&mut self, judged: Judged) -> usize {
-        let leaf = self.leaf_of(judged.goal);
         self.judged += 1;
-        let mut r = 0;
+        let mut leaf = 0;
         loop {
-            self.regions[r].total += 1;
-            match &self.regions[r].split {
-                Some(s) => r = s.children[usize::from(judged.goal[s.axis] >= s.at)],
+            self.regions[leaf].total += 1;
+            match &self.regions[leaf].split {
+                Some(s) => leaf = s.children[usize::from(judged.goal[s.axis] >= s.at)],
                 None => break,
             }
         }

@@ -80,7 +80,8 @@ pub fn build(
     let cut = read("outlier-cut");
     let cma = read("cma-babbling");
     let ev = read("gmm-evaluate");
-    let arm = gb["arm"].as_str().or(gs["arm"].as_str()).unwrap_or("").to_string();
+    let active = read("active-goal-babbling");
+    let arm = [&gb, &gs, &active, &cut].iter().find_map(|r| r["arm"].as_str()).unwrap_or("").to_string();
     let mut rows = Vec::new();
     let mut row = |q: &str, paper: &str, run: String, note: &str| {
         rows.push(Row { quantity: q.into(), paper: paper.into(), run, note: note.into() })

@@ -39,6 +39,9 @@ impl RunTables {
                     None => continue,
                 },
             };
+            if !path.exists() {
+                continue;
+            }
             let (table, provenance) = read_table(&path, s).map_err(|e| e.to_string())?;
             t.tables.insert((s.kind, s.name), (table, Some(provenance)));
         }

@@ -32,6 +32,7 @@ pub struct UniformGoals(pub Vec<[f64; 3]>);
 
 impl GoalSource for UniformGoals {
     fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, _sample: usize) -> (u32, [f64; 3]) {
+        assert!(!self.0.is_empty(), "goal babbling needs goals (the stage refuses an empty X_C)");
         let i = rng.random_range(0..self.0.len());
         (i as u32, self.0[i])
     }
@@ -163,11 +164,6 @@ impl<G: GoalSource> Babbler<G> {
         self.attempt = Attempt { best: f64::INFINITY, stalled: 0 };
     }
 
-    /// The goal being pursued (or, while returning home, the one last pursued).
-    pub fn goal(&self) -> (u32, [f64; 3]) {
-        self.goal
-    }
-
     /// The hand where it was last observed.
     pub fn hand(&self) -> [f64; 3] {
         self.last_x
@@ -190,8 +186,12 @@ impl<G: GoalSource> Babbler<G> {
             if reached || self.abandoned() {
                 self.goals.attempt_ended(self.goal.0, self.last_x, self.learned, reached);
                 if !reached {
-                    // The next path starts where the hand is, not beyond the reach.
+                    // The next path starts where the hand is, not beyond the reach; the
+                    // next sample's Δx* is measured from there, not across the jump.
                     self.target = self.last_x;
+                    if let Some(prev) = &mut self.previous {
+                        prev.target = self.last_x;
+                    }
                 }
                 if self.rng.random_bool(p.p_home.clamp(0.0, 1.0)) {
                     self.phase = Phase::Home;
