@@ -16,25 +16,14 @@ use common::{babble, run_json, stage, status, table_hashes};
 /// `pipelines/active.toml` with every stage after the learner at its smallest (the
 /// learner keeps its 10 000 samples, well under a second: fewer find no task space in
 /// the 3.7 m³ box of the arm's reach).
-const TINY_ACTIVE: [&str; 14] = [
-    "--set",
-    "cma-babbling.n_goals=3",
-    "--set",
-    "cma-babbling.trials=2",
-    "--set",
-    "cma-babbling.max_trial_robot_s=60",
-    "--set",
-    "gmm-fit.components_max=2",
-    "--set",
-    "gmm-fit.draws=20",
-    "--set",
-    "repeatability.postures=4",
-    "--set",
-    "active-goal-babbling.history_every=250",
-];
+fn tiny_active() -> Vec<&'static str> {
+    let mut args = common::TINY_LATER_STAGES.to_vec();
+    args.extend(["--set", "active-goal-babbling.history_every=250"]);
+    args
+}
 
 fn tiny(out: &Path, extra: &[&str]) -> serde_json::Value {
-    let mut args = TINY_ACTIVE.to_vec();
+    let mut args = tiny_active();
     args.extend_from_slice(extra);
     run_json("pipelines/active.toml", out, &args)
 }
@@ -156,7 +145,7 @@ fn bad_settings_are_refused_with_the_key_named() {
 fn compare_judges_both_pipelines_on_one_ground_truth() {
     let dir = tempfile::tempdir().unwrap();
     let (paper, active) = (dir.path().join("paper"), dir.path().join("active"));
-    run_json("pipelines/paper.toml", &paper, &common::TINY_PAPER);
+    run_json("pipelines/paper.toml", &paper, &common::tiny_paper());
     tiny(&active, &[]);
     let compare = |out: &Path, threads: &str| {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble"))

@@ -11,7 +11,6 @@ use babble_schemas::{cma_babbling, goal_babbling, goal_space, read_table, repeat
 use common::{run_json, status, table_hashes};
 
 const PAPER: &str = "pipelines/paper.toml";
-use common::TINY_PAPER as SMALL;
 const LIVE: [&str; 6] = ["repeatability", "goal-space", "goal-babbling", "outlier-cut", "cma-babbling", "gmm-evaluate"];
 
 /// Robot time (s) of the arm state a stage ended with.
@@ -54,7 +53,7 @@ fn table_times(run: &Path, stage: &str) -> Vec<f64> {
 fn robot_time_continues_from_stage_to_stage_and_reruns_reproduce_it() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    run_json(PAPER, &run, &SMALL);
+    run_json(PAPER, &run, &common::tiny_paper());
     let period = 0.2;
     for pair in LIVE.windows(2) {
         let (a, b) = (pair[0], pair[1]);
@@ -76,11 +75,11 @@ fn robot_time_continues_from_stage_to_stage_and_reruns_reproduce_it() {
     let before = table_hashes(&run);
     let state = |s: &str| std::fs::read(run.join(s).join("arm_state.json")).unwrap();
     let states: Vec<Vec<u8>> = LIVE.iter().map(|s| state(s)).collect();
-    let mut args: Vec<&str> = SMALL.to_vec();
+    let mut args: Vec<&str> = common::tiny_paper();
     args.extend(["--only", "cma-babbling"]);
     run_json(PAPER, &run, &args);
     assert_eq!(table_hashes(&run), before);
-    args.truncate(SMALL.len());
+    args.truncate(common::tiny_paper().len());
     args.extend(["--from", "outlier-cut"]);
     let r = run_json(PAPER, &run, &args);
     assert_eq!(status(&r, "gmm-evaluate"), "ran");
@@ -88,7 +87,7 @@ fn robot_time_continues_from_stage_to_stage_and_reruns_reproduce_it() {
     assert_eq!(LIVE.iter().map(|s| state(s)).collect::<Vec<_>>(), states);
 
     // A changed upstream arm (more repeats) changes where every later stage starts.
-    let mut args: Vec<&str> = SMALL.to_vec();
+    let mut args: Vec<&str> = common::tiny_paper();
     args.extend(["--set", "repeatability.repeats=3"]);
     let r = run_json(PAPER, &run, &args);
     assert_eq!(status(&r, "goal-space"), "ran", "goal-space continues another arm now");
@@ -104,7 +103,7 @@ fn states_time(state: &[u8]) -> f64 {
 fn a_fresh_arm_per_stage_is_an_explicit_option() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    let mut args: Vec<&str> = SMALL.to_vec();
+    let mut args: Vec<&str> = common::tiny_paper();
     args.extend(["--set", "arm.fresh_per_stage=true", "--only", "goal-space"]);
     run_json(PAPER, &run, &args);
     assert!((log_times(&run, "goal-space")[0] - 0.2).abs() < 1e-9, "robot time restarts at 0");
@@ -115,11 +114,11 @@ fn a_fresh_arm_per_stage_is_an_explicit_option() {
 fn a_run_without_arm_states_or_with_a_changed_start_is_refused_clearly() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
-    run_json(PAPER, &run, &SMALL);
+    run_json(PAPER, &run, &common::tiny_paper());
     let out_s = run.display().to_string();
     let fails = |extra: &[&str]| {
         let mut args = vec!["run", PAPER, "--out", &out_s, "-q"];
-        args.extend_from_slice(&SMALL);
+        args.extend_from_slice(&common::tiny_paper());
         args.extend_from_slice(extra);
         let o = common::babble(&args);
         assert!(!o.ok, "{args:?} succeeded");
@@ -133,7 +132,7 @@ fn a_run_without_arm_states_or_with_a_changed_start_is_refused_clearly() {
     assert!(e.contains("continued from state") && e.contains("goal-babbling"), "{e}");
 
     // A record from before arms continued (no arm state): --only names the fix.
-    run_json(PAPER, &run, &SMALL);
+    run_json(PAPER, &run, &common::tiny_paper());
     let record = run.join("goal-space/stage.json");
     let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
     v.as_object_mut().unwrap().remove("arm_state");

@@ -11,7 +11,7 @@ fn the_ledger_reports_the_runs_own_settings_and_departures() {
     let dir = tempfile::tempdir().unwrap();
     let run = dir.path().join("run");
     // The tiny paper pipeline, with departures the ledger must report.
-    let mut args: Vec<&str> = common::TINY_PAPER.to_vec();
+    let mut args: Vec<&str> = common::tiny_paper();
     args.extend(["--set", "cma-babbling.goal_selection=\"farthest\"", "--set", "gmm-fit.draws=30"]);
     run_json("pipelines/paper.toml", &run, &args);
     let o = babble(&["report", &run.display().to_string()]);

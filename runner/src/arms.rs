@@ -8,6 +8,7 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 use babble_arm::{Arm, ArmError, ArmInfo, Plant};
@@ -143,21 +144,44 @@ pub struct StageArms {
     pub start_state: Option<String>,
     /// The stage's arm's state when the stage let go of it.
     pub end_state: EndState,
+    /// Commands the stage's arms have answered, for its progress bar's robot time.
+    pub clock: Arc<RobotClock>,
 }
 
 /// Where a stage's continuing arm leaves its state when the stage drops it.
 pub type EndState = Arc<Mutex<Option<String>>>;
 
-/// Passes everything on to the plant; when the stage drops its arm, keeps the plant's
-/// state for the next live stage.
+/// The commands a stage's arms answered and the arm's command period: the robot time
+/// the stage has spent, at the arm's command rate (shared with its progress bar).
+#[derive(Debug, Default)]
+pub struct RobotClock {
+    commands: AtomicU64,
+    period_ns: AtomicU64,
+}
+
+impl RobotClock {
+    pub fn commands(&self) -> u64 {
+        self.commands.load(Ordering::Relaxed)
+    }
+
+    /// Seconds per command (0 before an arm is opened).
+    pub fn period(&self) -> f64 {
+        self.period_ns.load(Ordering::Relaxed) as f64 * 1e-9
+    }
+}
+
+/// Passes everything on to the plant and counts its commands; when the stage drops its
+/// own arm, keeps the plant's state for the next live stage.
 struct Tracked {
     inner: Box<dyn Plant>,
-    slot: EndState,
+    /// Only for the stage's own (continuing) arm.
+    slot: Option<EndState>,
+    clock: Arc<RobotClock>,
 }
 
 impl Drop for Tracked {
     fn drop(&mut self) {
-        if let Ok(mut slot) = self.slot.lock() {
+        if let Some(Ok(mut slot)) = self.slot.as_ref().map(|s| s.lock()) {
             *slot = self.inner.save_state();
         }
     }
@@ -169,7 +193,9 @@ impl Plant for Tracked {
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<babble_arm::Observation, ArmError> {
-        self.inner.apply(command)
+        let observation = self.inner.apply(command)?;
+        self.clock.commands.fetch_add(1, Ordering::Relaxed);
+        Ok(observation)
     }
 
     fn hold(&mut self) -> Result<(), ArmError> {
@@ -262,8 +288,10 @@ impl StageArms {
             }
             (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant_at(seed, state)?, base, 0)?,
         };
-        let plant: Box<dyn Plant> =
-            if continuing { Box::new(Tracked { inner: plant, slot: self.end_state.clone() }) } else { plant };
+        let period_ns = (plant.info().command_period() * 1e9).round() as u64;
+        self.clock.period_ns.store(period_ns, Ordering::Relaxed);
+        let slot = continuing.then(|| self.end_state.clone());
+        let plant = Box::new(Tracked { inner: plant, slot, clock: self.clock.clone() });
         Ok(Arm::new(plant, self.spec.safety.clone()))
     }
 }

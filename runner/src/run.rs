@@ -125,7 +125,8 @@ impl Context for RunContext {
     }
 
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress> {
-        progress::bar(&self.stage, len, unit, self.quiet)
+        let clock = self.live.then(|| self.arms.clock.clone());
+        progress::bar(&self.stage, len, unit, self.quiet, clock)
     }
 }
 
@@ -398,6 +399,7 @@ fn run_stage(
         used: Default::default(),
         start_state: start_state.clone(),
         end_state: Default::default(),
+        clock: Default::default(),
     };
     let end_state = arms.end_state.clone();
     let mut ctx = RunContext {
@@ -558,6 +560,7 @@ mod tests {
             used: Default::default(),
             start_state: None,
             end_state: Default::default(),
+            clock: Default::default(),
         };
         let mut ctx = RunContext {
             stage: "x".into(),
@@ -571,7 +574,16 @@ mod tests {
         assert!(matches!(ctx.open_arm(), Err(StageError::NoArm)));
         assert!(matches!(ctx.open_arm_stream(3), Err(StageError::NoArm)));
         ctx.live = true;
-        assert!(ctx.open_arm().is_ok());
+        let mut arm = ctx.open_arm().unwrap();
         assert!(matches!(ctx.open_arm(), Err(StageError::Arm(_))), "one arm per stage");
+        // Every command of every arm of the stage counts towards its robot time.
+        let home = arm.info().home.clone();
+        for _ in 0..3 {
+            arm.forward(&home).unwrap();
+        }
+        let mut stream = ctx.open_arm_stream(1).unwrap();
+        stream.forward(&home).unwrap();
+        assert_eq!(ctx.arms.clock.commands(), 4);
+        assert!((ctx.arms.clock.period() - 0.2).abs() < 1e-12, "the paper arm's 5 Hz");
     }
 }

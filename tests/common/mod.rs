@@ -23,15 +23,9 @@ pub fn babble(args: &[&str]) -> Out {
     }
 }
 
-/// `pipelines/paper.toml` at its smallest that still runs every live stage on one
-/// continuing arm (about a second): a few postures, goals, trials and draws.
-pub const TINY_PAPER: [&str; 18] = [
-    "--set",
-    "goal-space.n_postures=300",
-    "--set",
-    "goal-babbling.samples=1500",
-    "--set",
-    "goal-babbling.eval_every=750",
+/// The stages after learning at their smallest that still run every one of them on one
+/// continuing arm: a few goals, trials and draws (and a short repeatability).
+pub const TINY_LATER_STAGES: [&str; 12] = [
     "--set",
     "cma-babbling.n_goals=3",
     "--set",
@@ -45,6 +39,20 @@ pub const TINY_PAPER: [&str; 18] = [
     "--set",
     "repeatability.postures=4",
 ];
+
+/// `pipelines/paper.toml` at its smallest that still runs every live stage on one
+/// continuing arm (about a second): a few postures, samples, goals, trials and draws.
+pub fn tiny_paper() -> Vec<&'static str> {
+    let learning = [
+        "--set",
+        "goal-space.n_postures=300",
+        "--set",
+        "goal-babbling.samples=1500",
+        "--set",
+        "goal-babbling.eval_every=750",
+    ];
+    [learning.as_slice(), TINY_LATER_STAGES.as_slice()].concat()
+}
 
 /// `babble run PIPELINE --out OUT --json EXTRA…` and its report.
 pub fn run_json(pipeline: &str, out: &Path, extra: &[&str]) -> serde_json::Value {

@@ -223,6 +223,12 @@ impl History {
     }
 }
 
+/// The mean error of the latest 25 judged attempts (m), for the progress bar.
+fn recent_error(attempts: &[Attempt]) -> f64 {
+    let recent: Vec<f64> = attempts.iter().rev().filter_map(|a| a.end.as_ref()).take(25).map(|e| e.error).collect();
+    babble_model::errors::mean(&recent)
+}
+
 fn attempts_table(attempts: &[Attempt]) -> Result<Table, SchemaError> {
     let ended: Vec<_> = attempts.iter().map(|a| a.end.as_ref().expect("every attempt is closed")).collect();
     let f = |g: &dyn Fn(usize) -> f64| (0..attempts.len()).map(g).collect();
@@ -367,10 +373,15 @@ impl Stage for ActiveGoalBabbling {
         let mut learning_commands = 0u64;
         let mut regions = 1;
         history.snapshot(0, &babbler.goals);
+        let mut judged = 0;
         for t in 1..=c.samples {
             let s = babbler.step(&mut arm)?;
             learning_commands += u64::from(s.commands);
             samples.push(s);
+            if babbler.goals.tree.judged() != judged {
+                judged = babbler.goals.tree.judged();
+                bar.set_error(recent_error(&babbler.goals.attempts));
+            }
             bar.inc(1);
             let tree = &babbler.goals.tree;
             for r in regions..tree.regions.len() {

@@ -151,9 +151,14 @@ impl std::fmt::Display for ConfigError {
 }
 
 /// A progress indicator handed to a stage; the runner decides how (or whether) it shows.
+/// For a live stage it also shows the robot time spent and left at the arm's command rate.
 pub trait Progress: Send + Sync {
     fn inc(&self, n: u64);
     fn finish(&self);
+    /// The stage's current mean reaching error (m), shown beside the progress.
+    fn set_error(&self, mean_m: f64) {
+        let _ = mean_m;
+    }
 }
 
 /// What the runner lends a stage while it runs.

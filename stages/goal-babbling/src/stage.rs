@@ -234,6 +234,7 @@ impl Stage for GoalBabbling {
         curve.push(serde_json::json!({ "samples": 0, "mean_m": mean(&e0), "median_m": median(&e0) }));
 
         let bar = ctx.progress(c.samples as u64, "samples");
+        bar.set_error(mean(&e0));
         let mut samples = Vec::with_capacity(c.samples);
         let mut learning_commands = 0u64;
         for t in 1..=c.samples {
@@ -246,6 +247,7 @@ impl Stage for GoalBabbling {
                 let e = eval.run(&mut arm, &babbler.model, t, "X_C", &xc, None)?;
                 phase(&mut arm, "babble", "X_C", t)?;
                 curve.push(serde_json::json!({ "samples": t, "mean_m": mean(&e), "median_m": median(&e) }));
+                bar.set_error(mean(&e));
                 babbler.interrupt();
             }
         }
