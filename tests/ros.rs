@@ -338,6 +338,55 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     }
 }
 
+/// What babble encodes for the live view, genpy decodes: the progress as a
+/// diagnostic_msgs/DiagnosticArray and the spheres as a visualization_msgs/MarkerArray,
+/// with genpy's md5sums.
+#[test]
+fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
+    use babble_log::ros1;
+    let dir = tempfile::tempdir().unwrap();
+    let progress = ros1::diagnostics(
+        3,
+        12.5,
+        "babble/goal-babbling",
+        "2000 of 20000 samples",
+        &[("samples_done", "2000".into()), ("mean_error_m", "0.0234".into())],
+    );
+    let markers = ros1::sphere_markers(
+        4,
+        12.5,
+        "goal_space/X_C",
+        &[[0.1, -0.2, -0.25], [0.13, -0.2, -0.25]],
+        &[0.005, 0.005],
+        [0.2, 0.4, 1.0, 0.8],
+    );
+    std::fs::write(dir.path().join("progress.bin"), &progress).unwrap();
+    std::fs::write(dir.path().join("markers.bin"), &markers).unwrap();
+    let script = format!(
+        "from diagnostic_msgs.msg import DiagnosticArray\n\
+         from visualization_msgs.msg import MarkerArray\n\
+         d = DiagnosticArray().deserialize(open('{0}/progress.bin', 'rb').read())\n\
+         s = d.status[0]\n\
+         print(DiagnosticArray._md5sum, d.header.seq, s.name, s.message, [(v.key, v.value) for v in s.values])\n\
+         m = MarkerArray().deserialize(open('{0}/markers.bin', 'rb').read())\n\
+         k = m.markers[0]\n\
+         print(MarkerArray._md5sum, k.header.frame_id, k.ns, k.type, len(k.points), round(k.points[1].x, 3))\n",
+        dir.path().display()
+    );
+    let out = Command::new("/usr/bin/python3").args(["-c", &script]).output().unwrap();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{stdout}{}", String::from_utf8_lossy(&out.stderr));
+    let lines: Vec<&str> = stdout.lines().collect();
+    assert_eq!(
+        lines[0],
+        format!(
+            "{} 3 babble/goal-babbling 2000 of 20000 samples [('samples_done', '2000'), ('mean_error_m', '0.0234')]",
+            ros1::md5sum(&ros1::DIAGNOSTIC_ARRAY)
+        )
+    );
+    assert_eq!(lines[1], format!("{} base_link goal_space/X_C 7 2 0.13", ros1::md5sum(&ros1::MARKER_ARRAY)));
+}
+
 /// A stand-in arm stack in this process whose marker misbehaves on request.
 #[test]
 fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {

@@ -77,6 +77,25 @@ pub static MARKER: MsgType = MsgType {
 pub static MARKER_ARRAY: MsgType =
     MsgType { name: "visualization_msgs/MarkerArray", text: "Marker[] markers", deps: &[&MARKER] };
 
+/// diagnostic_msgs/KeyValue.
+pub static KEY_VALUE: MsgType =
+    MsgType { name: "diagnostic_msgs/KeyValue", text: "string key\nstring value", deps: &[] };
+
+/// diagnostic_msgs/DiagnosticStatus, as Noetic defines it.
+pub static DIAGNOSTIC_STATUS: MsgType = MsgType {
+    name: "diagnostic_msgs/DiagnosticStatus",
+    text: "byte OK=0\nbyte WARN=1\nbyte ERROR=2\nbyte STALE=3\nbyte level\nstring name\nstring message\nstring hardware_id\nKeyValue[] values",
+    deps: &[&KEY_VALUE],
+};
+
+/// diagnostic_msgs/DiagnosticArray: a stage's progress, as key-value pairs a stock
+/// ROS installation decodes (rostopic, rqt_runtime_monitor, Foxglove).
+pub static DIAGNOSTIC_ARRAY: MsgType = MsgType {
+    name: "diagnostic_msgs/DiagnosticArray",
+    text: "Header header\nDiagnosticStatus[] status",
+    deps: &[&HEADER, &DIAGNOSTIC_STATUS],
+};
+
 /// A stage's own events (goal, target, phase, CMA-ES generation…), as JSON in `data`.
 pub static EVENT: MsgType = MsgType {
     name: "babble_msgs/Event",
@@ -235,6 +254,17 @@ pub fn event(seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Vec<u8> 
     e.buf
 }
 
+/// One status (level OK) named `name` with `message` and key-value pairs, as a
+/// diagnostic_msgs/DiagnosticArray.
+pub fn diagnostics(seq: u32, t: f64, name: &str, message: &str, values: &[(&str, String)]) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.header(seq, t, "").u32(1).u8(0).string(name).string(message).string("").u32(values.len() as u32);
+    for (k, v) in values {
+        e.string(k).string(v);
+    }
+    e.buf
+}
+
 /// One set of spheres as a visualization_msgs/MarkerArray in `base_link`: a single
 /// SPHERE_LIST when every radius is the same, else one SPHERE per centre (rviz and
 /// Foxglove draw both; a list is one draw call).
@@ -284,6 +314,10 @@ mod tests {
         assert_eq!(md5sum(&COLOR_RGBA), "a29a96539573343b1310c73607334b00");
         assert_eq!(md5sum(&MARKER), "4048c9de2a16f4ae8e0538085ebf1b97");
         assert_eq!(md5sum(&MARKER_ARRAY), "d155b9ce5188fbaf89745847fd5882d7");
+        // genpy's, from Debian's python3-diagnostic-msgs.
+        assert_eq!(md5sum(&KEY_VALUE), "cf57fdc6617a881a88c16e768132149c");
+        assert_eq!(md5sum(&DIAGNOSTIC_STATUS), "d0ce08bc6e5ba34c7754f563a9cabaf1");
+        assert_eq!(md5sum(&DIAGNOSTIC_ARRAY), "60810da900de1dd6ddd437c3503511da");
     }
 
     #[test]
