@@ -476,3 +476,163 @@ fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_la
     let _ = estop.wait();
     node.shutdown();
 }
+
+/// The topics `node` publishes, from the master's system state.
+fn published_by(master: &str, node: &str) -> std::collections::BTreeSet<String> {
+    use babble_ros::xmlrpc::{self, Value};
+    let state = xmlrpc::call(master, "getSystemState", &[Value::from("/babble_test")], Duration::from_secs(2));
+    let Ok(state) = state else { return Default::default() };
+    let publishers = state.as_array().and_then(|a| a.get(2)).and_then(Value::as_array).and_then(|s| s.first());
+    publishers
+        .and_then(Value::as_array)
+        .unwrap_or(&[])
+        .iter()
+        .filter_map(|entry| {
+            let e = entry.as_array()?;
+            let topic = e.first()?.as_str()?;
+            let nodes = e.get(1)?.as_array()?;
+            nodes.iter().any(|n| n.as_str() == Some(node)).then(|| topic.to_string())
+        })
+        .collect()
+}
+
+/// Run `cmd` to the end, noting every topic babble's node publishes meanwhile.
+fn run_watching_topics(ros: &Ros, cmd: &mut Command) -> (std::process::Output, std::collections::BTreeSet<String>) {
+    let child = cmd.stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let watcher = {
+        let (done, master) = (done.clone(), ros.uri());
+        std::thread::spawn(move || {
+            let mut seen = std::collections::BTreeSet::new();
+            while !done.load(std::sync::atomic::Ordering::SeqCst) {
+                seen.extend(published_by(&master, "/babble"));
+                std::thread::sleep(Duration::from_millis(100));
+            }
+            seen
+        })
+    };
+    let out = child.wait_with_output().unwrap();
+    done.store(true, std::sync::atomic::Ordering::SeqCst);
+    (out, watcher.join().unwrap())
+}
+
+/// Issue 18's live view: while live-smoke runs against `babble sim-arm --ros`,
+/// Debian's rostopic receives babble's markers and progress (genpy decodes them and
+/// checks their md5sums); every marker seen live is in the run's MCAP logs; with
+/// `live_topics = false` babble advertises the command topic alone.
+#[test]
+fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let _sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+
+    // rostopic waits for the topics to appear, then takes three messages of each.
+    let echo = |topic: &str| {
+        ros.command("rostopic")
+            .args(["echo", "-n", "3", topic])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap()
+    };
+    let markers_echo = echo("/babble/markers");
+    let progress_echo = echo("/babble/progress");
+    std::thread::sleep(Duration::from_secs(2));
+    let out = dir.path().join("live");
+    let (o, topics) = run_watching_topics(&ros, &mut ros.babble_run(&out, &[]));
+    assert!(o.status.success(), "live-smoke failed:\n{}", String::from_utf8_lossy(&o.stderr));
+    for t in ["/musculature/command", "/babble/markers", "/babble/events", "/babble/progress", "/babble/metrics/error"]
+    {
+        assert!(topics.contains(t), "babble never published {t}: {topics:?}");
+    }
+    let markers = markers_echo.wait_with_output().unwrap();
+    let progress = progress_echo.wait_with_output().unwrap();
+    assert!(markers.status.success(), "rostopic echo /babble/markers: {}", String::from_utf8_lossy(&markers.stderr));
+    assert!(progress.status.success(), "rostopic echo /babble/progress: {}", String::from_utf8_lossy(&progress.stderr));
+
+    // rostopic's YAML, through genpy's types, as JSON.
+    let to_json = |yaml: &[u8]| -> serde_json::Value {
+        let mut py = Command::new("/usr/bin/python3")
+            .args(["-c", "import sys, yaml, json; print(json.dumps([d for d in yaml.safe_load_all(sys.stdin) if d]))"])
+            .stdin(Stdio::piped())
+            .stdout(Stdio::piped())
+            .spawn()
+            .unwrap();
+        std::io::Write::write_all(py.stdin.as_mut().unwrap(), yaml).unwrap();
+        drop(py.stdin.take());
+        let o = py.wait_with_output().unwrap();
+        assert!(o.status.success());
+        serde_json::from_slice(&o.stdout).unwrap()
+    };
+    let live_markers = to_json(&markers.stdout);
+    let live_progress = to_json(&progress.stdout);
+    assert_eq!(live_markers.as_array().unwrap().len(), 3, "{live_markers}");
+    assert_eq!(live_progress.as_array().unwrap().len(), 3, "{live_progress}");
+    for p in live_progress.as_array().unwrap() {
+        let status = &p["status"][0];
+        assert!(status["name"].as_str().unwrap().starts_with("babble: "), "{p}");
+        let keys: Vec<&str> = status["values"].as_array().unwrap().iter().map(|v| v["key"].as_str().unwrap()).collect();
+        assert_eq!(keys, ["stage", "done", "total", "unit", "commands", "robot_time_s", "remaining_s", "error_m"]);
+    }
+
+    // genpy's md5sums are the ones babble's logs carry; every marker seen live is logged.
+    let md5s = ros.output(
+        "/usr/bin/python3",
+        &["-c", "from visualization_msgs.msg import MarkerArray as M\nfrom diagnostic_msgs.msg import DiagnosticArray as D\nprint(M._md5sum, D._md5sum)"],
+    );
+    let mut logged: Vec<(String, i64, i64, Vec<[f64; 3]>)> = Vec::new();
+    let mut md5_logged = std::collections::BTreeSet::new();
+    for stage in ["goal-space", "goal-babbling", "outlier-cut"] {
+        babble_log::read::scan_file(&out.join(stage).join("arm.mcap"), &mut |m| {
+            if ["/babble/markers", "/babble/progress"].contains(&m.channel.topic.as_str()) {
+                md5_logged.insert(m.channel.md5sum.clone().unwrap_or_default());
+            }
+            if m.channel.topic == "/babble/markers" {
+                for k in babble_log::decode::marker_array(m.data).map_err(|e| e.to_string())? {
+                    logged.push((k.ns, k.id as i64, k.kind as i64, k.points));
+                }
+            }
+            Ok(())
+        })
+        .unwrap();
+    }
+    let genpy: std::collections::BTreeSet<String> = md5s.split_whitespace().map(String::from).collect();
+    assert_eq!(md5_logged, genpy, "the logs' md5sums are genpy's");
+    let mut namespaces = std::collections::BTreeSet::new();
+    for array in live_markers.as_array().unwrap() {
+        for k in array["markers"].as_array().unwrap() {
+            let points: Vec<[f64; 3]> = k["points"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|p| [p["x"].as_f64().unwrap(), p["y"].as_f64().unwrap(), p["z"].as_f64().unwrap()])
+                .collect();
+            let key =
+                (k["ns"].as_str().unwrap().to_string(), k["id"].as_i64().unwrap(), k["type"].as_i64().unwrap(), points);
+            assert_eq!(k["header"]["frame_id"], "base_link");
+            assert!(
+                logged.contains(&key),
+                "marker {} {} (type {}, {} points) seen live is not in the logs",
+                key.0,
+                key.1,
+                key.2,
+                key.3.len()
+            );
+            namespaces.insert(key.0);
+        }
+    }
+    assert!(
+        namespaces.iter().any(|ns| ns == "reached"),
+        "the live markers hold the cloud of reached positions: {namespaces:?}"
+    );
+
+    // Off with one setting: the command topic and nothing else.
+    let quiet = dir.path().join("quiet");
+    let (o, topics) = run_watching_topics(
+        &ros,
+        &mut ros.babble_run(&quiet, &["--only", "goal-space", "--set", "arm.ros.live_topics=false"]),
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(topics, std::collections::BTreeSet::from(["/musculature/command".to_string()]));
+}

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::annotation::Annotation;
 use crate::error::ArmError;
 
 /// Lowest and highest pressure a PAM regulator accepts, in MPa.
@@ -138,14 +139,4 @@ pub trait Plant: Send {
         let _ = annotation;
         Ok(())
     }
-}
-
-/// What a stage adds to the log beside the arm traffic, so a recording explains itself
-/// in Foxglove: where the stage is, and the 3-D context of its goals.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Annotation<'a> {
-    /// A named event with JSON data: `goal` (id, target), `phase`, `generation`…
-    Event { name: &'a str, data: String },
-    /// Spheres in the base frame: the goal space, the prototype spheres, selected goals.
-    Spheres { ns: &'a str, centres: &'a [[f64; 3]], radii: &'a [f64], rgba: [f32; 4] },
 }

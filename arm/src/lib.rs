@@ -8,6 +8,7 @@
 //! A stage holds an [`Arm`]; the [`Plant`] behind it is chosen by configuration.
 //! See `arm/README.md` for the simulated arm's model and calibration.
 
+pub mod annotation;
 mod arm;
 pub mod boundary;
 pub mod error;
@@ -18,6 +19,7 @@ pub mod repeatability;
 pub mod safety;
 pub mod sim;
 
+pub use annotation::ProgressReport;
 pub use arm::{Arm, ArmStats, Step};
 pub use boundary::{
     Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach, nanos, seconds,

@@ -46,6 +46,14 @@ impl<'a> Cursor<'a> {
         Ok(u32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
     }
 
+    pub fn i32(&mut self) -> Result<i32, DecodeError> {
+        Ok(i32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+
+    pub fn f32(&mut self) -> Result<f32, DecodeError> {
+        Ok(f32::from_le_bytes(self.take(4)?.try_into().expect("4 bytes")))
+    }
+
     pub fn f64(&mut self) -> Result<f64, DecodeError> {
         Ok(f64::from_le_bytes(self.take(8)?.try_into().expect("8 bytes")))
     }
@@ -175,7 +183,37 @@ pub struct Event {
     pub data: String,
 }
 
+/// One visualization_msgs/Marker, the fields babble draws with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Marker {
+    pub header: Header,
+    pub ns: String,
+    pub id: i32,
+    pub kind: i32,
+    pub action: i32,
+    pub position: [f64; 3],
+    pub scale: [f64; 3],
+    pub rgba: [f32; 4],
+    pub points: Vec<[f64; 3]>,
+}
+
+/// A diagnostic_msgs/DiagnosticStatus.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiagnosticStatus {
+    pub level: u8,
+    pub name: String,
+    pub message: String,
+    pub hardware_id: String,
+    pub values: Vec<(String, String)>,
+}
+
 // Smallest encodings, for array-length checks.
+const HEADER_BYTES: usize = 4 + 8 + 4;
+const MARKER_BYTES: usize = HEADER_BYTES + 4 + 3 * 4 + 10 * 8 + 4 * 4 + 8 + 1 + 4 + 4 + 4 + 4 + 1;
+const POINT_BYTES: usize = 24;
+const COLOR_BYTES: usize = 16;
+const STATUS_BYTES: usize = 1 + 4 * 4;
+const KEY_VALUE_BYTES: usize = 8;
 const MUSCLE_COMMAND_BYTES: usize = 4 + 8 + 8 + 1;
 const MUSCLE_STATE_BYTES: usize = 4 + 5 * 8 + 1;
 
@@ -330,11 +368,111 @@ pub fn event(data: &[u8]) -> Result<Event, DecodeError> {
     Ok(e)
 }
 
+fn marker_fields(c: &mut Cursor) -> Result<Marker, DecodeError> {
+    let header = c.header()?;
+    let ns = c.string()?;
+    let (id, kind, action) = (c.i32()?, c.i32()?, c.i32()?);
+    let position = [c.f64()?, c.f64()?, c.f64()?];
+    c.skip(32)?; // orientation
+    let scale = [c.f64()?, c.f64()?, c.f64()?];
+    let rgba = [c.f32()?, c.f32()?, c.f32()?, c.f32()?];
+    c.skip(9)?; // lifetime, frame_locked
+    let n = c.len(POINT_BYTES)?;
+    let mut points = Vec::with_capacity(n);
+    for _ in 0..n {
+        points.push([c.f64()?, c.f64()?, c.f64()?]);
+    }
+    let colors = c.len(COLOR_BYTES)?;
+    c.skip(colors * COLOR_BYTES)?;
+    c.bytes_ref()?; // text
+    c.bytes_ref()?; // mesh_resource
+    c.u8()?;
+    Ok(Marker { header, ns, id, kind, action, position, scale, rgba, points })
+}
+
+pub fn marker_array(data: &[u8]) -> Result<Vec<Marker>, DecodeError> {
+    let mut c = Cursor::new(data, "visualization_msgs/MarkerArray");
+    let n = c.len(MARKER_BYTES)?;
+    let mut markers = Vec::with_capacity(n);
+    for _ in 0..n {
+        markers.push(marker_fields(&mut c)?);
+    }
+    c.finish()?;
+    Ok(markers)
+}
+
+pub fn diagnostic_array(data: &[u8]) -> Result<(Header, Vec<DiagnosticStatus>), DecodeError> {
+    let mut c = Cursor::new(data, "diagnostic_msgs/DiagnosticArray");
+    let header = c.header()?;
+    let n = c.len(STATUS_BYTES)?;
+    let mut status = Vec::with_capacity(n);
+    for _ in 0..n {
+        let level = c.u8()?;
+        let (name, message, hardware_id) = (c.string()?, c.string()?, c.string()?);
+        let k = c.len(KEY_VALUE_BYTES)?;
+        let mut values = Vec::with_capacity(k);
+        for _ in 0..k {
+            values.push((c.string()?, c.string()?));
+        }
+        status.push(DiagnosticStatus { level, name, message, hardware_id, values });
+    }
+    c.finish()?;
+    Ok((header, status))
+}
+
+pub fn float64(data: &[u8]) -> Result<f64, DecodeError> {
+    let mut c = Cursor::new(data, "std_msgs/Float64");
+    let v = c.f64()?;
+    c.finish()?;
+    Ok(v)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::ros1;
     use proptest::prelude::*;
+
+    #[test]
+    fn markers_and_progress_round_trip() {
+        let m = marker_array(&ros1::sphere_markers(
+            3,
+            1.5,
+            "X_C",
+            &[[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]],
+            &[0.005; 2],
+            [1.0, 0.5, 0.25, 1.0],
+        ))
+        .unwrap();
+        assert_eq!(m.len(), 1);
+        assert_eq!(
+            (m[0].ns.as_str(), m[0].id, m[0].kind, m[0].header.frame_id.as_str()),
+            ("X_C", 0, ros1::SPHERE_LIST, "base_link")
+        );
+        assert_eq!(m[0].points, [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]);
+        assert_eq!((m[0].scale, m[0].rgba), ([0.01; 3], [1.0, 0.5, 0.25, 1.0]));
+        let spheres =
+            marker_array(&ros1::sphere_markers(3, 1.5, "g", &[[0.0; 3], [1.0; 3]], &[0.01, 0.02], [1.0; 4])).unwrap();
+        assert_eq!(
+            spheres.iter().map(|s| (s.id, s.kind, s.position, s.scale[0])).collect::<Vec<_>>(),
+            [(0, ros1::SPHERE, [0.0; 3], 0.02), (1, ros1::SPHERE, [1.0; 3], 0.04)]
+        );
+        let r = babble_arm::ProgressReport::new("goal-babbling", 5, 10, "samples", 20, 0.2, Some(0.031));
+        let (h, status) = diagnostic_array(&ros1::progress(9, 4.0, &r)).unwrap();
+        assert_eq!((h.seq, h.stamp), (9, 4.0));
+        assert_eq!(status[0].name, "babble: goal-babbling");
+        assert_eq!(status[0].message, r.line());
+        let get = |k: &str| status[0].values.iter().find(|(key, _)| key == k).map(|(_, v)| v.as_str());
+        assert_eq!(
+            (get("done"), get("total"), get("error_m"), get("robot_time_s")),
+            (Some("5"), Some("10"), Some("0.031"), Some("4"))
+        );
+        assert_eq!(float64(&ros1::float64(0.125)).unwrap(), 0.125);
+        // A corrupt count is refused before anything is reserved for it.
+        let mut bad = ros1::sphere_markers(0, 0.0, "x", &[], &[], [1.0; 4]);
+        bad[..4].copy_from_slice(&u32::MAX.to_le_bytes());
+        assert!(marker_array(&bad).unwrap_err().to_string().contains("cannot fit"));
+    }
 
     #[test]
     fn round_trips_what_the_recorder_encodes() {

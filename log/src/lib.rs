@@ -1,7 +1,7 @@
 //! # babble-log: recorded arm interactions
 //!
 //! ```text
-//! live arm ─► recorder (MCAP: command, state, pose, events, markers)
+//! live arm ─► view (cloud, goal, progress) ─► recorder (MCAP: command, state, pose, events, markers, progress)
 //!                 │
 //!   read (MCAP or ROS 1 bag) ─► recording (our logs as interactions) ─► replay / resume
 //!                           └─► ingest (any arm-stack recording ─► sample table rows)
@@ -18,6 +18,7 @@ pub mod recording;
 pub mod replay;
 pub mod ros1;
 pub mod synth;
+pub mod view;
 
 /// Seconds of a nanosecond stamp, as robot time is kept everywhere.
 pub fn seconds_of(nanos: u64) -> f64 {
@@ -27,3 +28,4 @@ pub fn seconds_of(nanos: u64) -> f64 {
 pub use recorder::{Log, LogError, RecordingPlant};
 pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, segment_path};
 pub use replay::{ReplayPlant, ResumePlant};
+pub use view::{StageStatus, View};

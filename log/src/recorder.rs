@@ -2,7 +2,9 @@
 //! happens — the command (`/musculature/command`), the measured state
 //! (`/musculature/state`) and the marker pose (`/hand_pose`) with the arm stack's own
 //! ROS 1 types, plus the stage's events on `/babble/events` and its 3-D context on
-//! `/babble/markers` (visualization_msgs/MarkerArray) — all `ros1msg` schemas
+//! `/babble/markers` (visualization_msgs/MarkerArray), its progress on
+//! `/babble/progress` (diagnostic_msgs/DiagnosticArray) and its metrics on
+//! `/babble/metrics/<name>` (std_msgs/Float64) — all `ros1msg` schemas
 //! and `ros1` encoding, so Foxglove Studio and the `mcap` tools open them. Chunks are
 //! zstd-compressed; on a wall-clock arm they are closed at least every second, so a
 //! crash loses at most the last second.
@@ -24,6 +26,9 @@ pub const STATE_TOPIC: &str = "/musculature/state";
 pub const POSE_TOPIC: &str = "/hand_pose";
 pub const EVENT_TOPIC: &str = "/babble/events";
 pub const MARKER_TOPIC: &str = "/babble/markers";
+pub const PROGRESS_TOPIC: &str = "/babble/progress";
+/// Metrics go to `/babble/metrics/<name>` (std_msgs/Float64), one topic per metric.
+pub const METRICS_PREFIX: &str = "/babble/metrics";
 /// Name of the MCAP metadata record that says what wrote the log (stage, arm, segment).
 pub const METADATA_NAME: &str = "babble";
 
@@ -39,6 +44,9 @@ struct Channels {
     pose: u16,
     event: u16,
     markers: u16,
+    progress: u16,
+    /// Added when a metric is first logged.
+    metrics: BTreeMap<String, u16>,
 }
 
 /// An MCAP log of arm interactions.
@@ -82,6 +90,8 @@ impl Log {
             pose: add(&mut writer, &ros1::POSE_STAMPED, POSE_TOPIC).map_err(|e| err(&e))?,
             event: add(&mut writer, &ros1::EVENT, EVENT_TOPIC).map_err(|e| err(&e))?,
             markers: add(&mut writer, &ros1::MARKER_ARRAY, MARKER_TOPIC).map_err(|e| err(&e))?,
+            progress: add(&mut writer, &ros1::DIAGNOSTIC_ARRAY, PROGRESS_TOPIC).map_err(|e| err(&e))?,
+            metrics: BTreeMap::new(),
         };
         writer
             .write_metadata(&mcap::records::Metadata { name: METADATA_NAME.into(), metadata: metadata.clone() })
@@ -145,6 +155,53 @@ impl Log {
     ) -> Result<(), LogError> {
         let msg = ros1::sphere_markers(self.seq, t, ns, centres, radii, rgba);
         self.write(self.channels.markers, t, &msg)
+    }
+
+    /// One cloud chunk (a POINTS marker).
+    pub fn points(
+        &mut self,
+        t: f64,
+        ns: &str,
+        id: u32,
+        points: &[[f64; 3]],
+        size: f64,
+        rgba: [f32; 4],
+    ) -> Result<(), LogError> {
+        let spec = ros1::MarkerSpec {
+            ns,
+            id: id as i32,
+            kind: ros1::POINTS,
+            position: [0.0; 3],
+            scale: [size, size, size],
+            rgba,
+            points,
+        };
+        let msg = ros1::marker_array([ros1::marker(self.seq, t, &spec).as_slice()]);
+        self.write(self.channels.markers, t, &msg)
+    }
+
+    pub fn progress(&mut self, t: f64, report: &babble_arm::ProgressReport) -> Result<(), LogError> {
+        let msg = ros1::progress(self.seq, t, report);
+        self.write(self.channels.progress, t, &msg)
+    }
+
+    pub fn metric(&mut self, t: f64, name: &str, value: f64) -> Result<(), LogError> {
+        let channel = match self.channels.metrics.get(name) {
+            Some(c) => *c,
+            None => {
+                let topic = format!("{METRICS_PREFIX}/{name}");
+                let file = self.path.display().to_string();
+                let writer = self
+                    .writer
+                    .as_mut()
+                    .ok_or_else(|| LogError::Write { file: file.clone(), message: "already finished".into() })?;
+                let c = add(writer, &ros1::FLOAT64, &topic)
+                    .map_err(|e| LogError::Write { file, message: e.to_string() })?;
+                self.channels.metrics.insert(name.to_string(), c);
+                c
+            }
+        };
+        self.write(channel, t, &ros1::float64(value))
     }
 
     /// Write the summary and footer; the file is complete after this.
@@ -245,6 +302,11 @@ impl Plant for RecordingPlant {
         match annotation {
             Annotation::Event { name, data } => self.log.event(self.t, &self.stage, name, data),
             Annotation::Spheres { ns, centres, radii, rgba } => self.log.spheres(self.t, ns, centres, radii, *rgba),
+            Annotation::Points { ns, id, points, size, rgba } => self.log.points(self.t, ns, *id, points, *size, *rgba),
+            Annotation::Metric { name, value } => self.log.metric(self.t, name, *value),
+            Annotation::Progress(report) => self.log.progress(self.t, report),
+            // A hint for the view above: what it draws of it arrives as spheres.
+            Annotation::Focus { .. } => Ok(()),
         }
         .map_err(lost)?;
         self.inner.annotate(annotation)

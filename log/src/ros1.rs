@@ -74,6 +74,8 @@ pub static MARKER: MsgType = MsgType {
     deps: &[&HEADER, &POSE, &VECTOR3, &COLOR_RGBA, &POINT],
 };
 
+pub static FLOAT64: MsgType = MsgType { name: "std_msgs/Float64", text: "float64 data", deps: &[] };
+
 pub static MARKER_ARRAY: MsgType =
     MsgType { name: "visualization_msgs/MarkerArray", text: "Marker[] markers", deps: &[&MARKER] };
 
@@ -265,37 +267,113 @@ pub fn diagnostics(seq: u32, t: f64, name: &str, message: &str, values: &[(&str,
     e.buf
 }
 
-/// One set of spheres as a visualization_msgs/MarkerArray in `base_link`: a single
-/// SPHERE_LIST when every radius is the same, else one SPHERE per centre (rviz and
-/// Foxglove draw both; a list is one draw call).
-pub fn sphere_markers(seq: u32, t: f64, ns: &str, centres: &[[f64; 3]], radii: &[f64], rgba: [f32; 4]) -> Vec<u8> {
-    const SPHERE: i32 = 2;
-    const SPHERE_LIST: i32 = 7;
+/// visualization_msgs/Marker types babble draws.
+pub const SPHERE: i32 = 2;
+pub const SPHERE_LIST: i32 = 7;
+pub const POINTS: i32 = 8;
+
+/// One visualization_msgs/Marker in `base_link`, action ADD, identity orientation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MarkerSpec<'a> {
+    pub ns: &'a str,
+    pub id: i32,
+    pub kind: i32,
+    pub position: [f64; 3],
+    /// SPHERE: the diameters; SPHERE_LIST: each sphere's; POINTS: the point width and height (m).
+    pub scale: [f64; 3],
+    pub rgba: [f32; 4],
+    pub points: &'a [[f64; 3]],
+}
+
+/// The bytes of one Marker (a MarkerArray is a count and these, one after another).
+pub fn marker(seq: u32, t: f64, m: &MarkerSpec) -> Vec<u8> {
     let mut e = Encoder::default();
-    let uniform = radii.windows(2).all(|w| w[0] == w[1]);
-    let marker = |e: &mut Encoder, id: i32, kind: i32, at: [f64; 3], diameter: f64, points: &[[f64; 3]]| {
-        e.header(seq, t, "base_link").string(ns).i32(id).i32(kind).i32(0);
-        e.f64(at[0]).f64(at[1]).f64(at[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
-        e.f64(diameter).f64(diameter).f64(diameter);
-        for c in rgba {
-            e.f32(c);
-        }
-        e.i32(0).i32(0).u8(0).u32(points.len() as u32);
-        for p in points {
-            e.f64(p[0]).f64(p[1]).f64(p[2]);
-        }
-        e.u32(0).string("").string("").u8(0);
-    };
-    if uniform {
-        e.u32(1);
-        marker(&mut e, 0, SPHERE_LIST, [0.0; 3], 2.0 * radii.first().copied().unwrap_or(0.01), centres);
-    } else {
-        e.u32(centres.len() as u32);
-        for (i, (c, r)) in centres.iter().zip(radii).enumerate() {
-            marker(&mut e, i as i32, SPHERE, *c, 2.0 * r, &[]);
-        }
+    e.header(seq, t, "base_link").string(m.ns).i32(m.id).i32(m.kind).i32(0);
+    let p = m.position;
+    e.f64(p[0]).f64(p[1]).f64(p[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
+    e.f64(m.scale[0]).f64(m.scale[1]).f64(m.scale[2]);
+    for c in m.rgba {
+        e.f32(c);
     }
+    // lifetime 0 (forever), not frame-locked, the points, no per-point colours, no text or mesh.
+    e.i32(0).i32(0).u8(0).u32(m.points.len() as u32);
+    for p in m.points {
+        e.f64(p[0]).f64(p[1]).f64(p[2]);
+    }
+    e.u32(0).string("").string("").u8(0);
     e.buf
+}
+
+/// A visualization_msgs/MarkerArray of already encoded markers.
+pub fn marker_array<'a>(markers: impl IntoIterator<Item = &'a [u8]>) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.u32(0);
+    let mut n = 0u32;
+    for m in markers {
+        e.buf.extend_from_slice(m);
+        n += 1;
+    }
+    e.buf[..4].copy_from_slice(&n.to_le_bytes());
+    e.buf
+}
+
+/// One set of spheres as markers: a single SPHERE_LIST (id 0) when every radius is the
+/// same, else one SPHERE per centre (ids 0, 1, …). rviz and Foxglove draw both; a list
+/// is one draw call.
+pub fn sphere_specs<'a>(ns: &'a str, centres: &'a [[f64; 3]], radii: &[f64], rgba: [f32; 4]) -> Vec<MarkerSpec<'a>> {
+    let uniform = radii.windows(2).all(|w| w[0] == w[1]);
+    if uniform {
+        let d = 2.0 * radii.first().copied().unwrap_or(0.01);
+        vec![MarkerSpec { ns, id: 0, kind: SPHERE_LIST, position: [0.0; 3], scale: [d; 3], rgba, points: centres }]
+    } else {
+        centres
+            .iter()
+            .zip(radii)
+            .enumerate()
+            .map(|(i, (c, r))| MarkerSpec {
+                ns,
+                id: i as i32,
+                kind: SPHERE,
+                position: *c,
+                scale: [2.0 * r; 3],
+                rgba,
+                points: &[],
+            })
+            .collect()
+    }
+}
+
+/// [`sphere_specs`] as one visualization_msgs/MarkerArray.
+pub fn sphere_markers(seq: u32, t: f64, ns: &str, centres: &[[f64; 3]], radii: &[f64], rgba: [f32; 4]) -> Vec<u8> {
+    let parts: Vec<Vec<u8>> = sphere_specs(ns, centres, radii, rgba).iter().map(|m| marker(seq, t, m)).collect();
+    marker_array(parts.iter().map(Vec::as_slice))
+}
+
+/// A stage's progress as a diagnostic_msgs/DiagnosticArray: one status named
+/// `babble: <stage>`, the terminal's line as its message, every figure as a key.
+pub fn progress(seq: u32, t: f64, r: &babble_arm::ProgressReport) -> Vec<u8> {
+    let opt = |v: Option<f64>| v.map_or_else(String::new, |v| format!("{v}"));
+    diagnostics(
+        seq,
+        t,
+        &format!("babble: {}", r.stage),
+        &r.line(),
+        &[
+            ("stage", r.stage.clone()),
+            ("done", r.done.to_string()),
+            ("total", r.total.to_string()),
+            ("unit", r.unit.clone()),
+            ("commands", r.commands.to_string()),
+            ("robot_time_s", format!("{}", r.robot_s)),
+            ("remaining_s", opt(r.remaining_s)),
+            ("error_m", opt(r.error_m)),
+        ],
+    )
+}
+
+/// std_msgs/Float64.
+pub fn float64(v: f64) -> Vec<u8> {
+    v.to_le_bytes().to_vec()
 }
 
 #[cfg(test)]
@@ -318,6 +396,7 @@ mod tests {
         assert_eq!(md5sum(&KEY_VALUE), "cf57fdc6617a881a88c16e768132149c");
         assert_eq!(md5sum(&DIAGNOSTIC_STATUS), "d0ce08bc6e5ba34c7754f563a9cabaf1");
         assert_eq!(md5sum(&DIAGNOSTIC_ARRAY), "60810da900de1dd6ddd437c3503511da");
+        assert_eq!(md5sum(&FLOAT64), "fdb28210bfa9d7c91146260178d9a584");
     }
 
     #[test]

@@ -61,6 +61,7 @@ impl Evaluation {
     ) -> Result<Vec<f64>, ArmError> {
         let mut errors = Vec::with_capacity(goals.len());
         for &(id, goal) in goals {
+            arm.annotate(&babble_arm::Annotation::Focus { goal, target: goal })?;
             let (last, steps) = match fb {
                 None => (reach(arm, model, goal)?, 1),
                 Some(fb) => {

@@ -12,11 +12,12 @@
 use std::sync::mpsc::RecvTimeoutError;
 use std::time::{Duration, Instant};
 
-use babble_arm::{ArmError, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
+use babble_arm::{Annotation, ArmError, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
 use babble_log::decode::{self, MuscleField};
 use babble_log::ros1;
 use serde::{Deserialize, Serialize};
 
+use crate::live::LiveTopics;
 use crate::node::{Node, NodeConfig, Publisher, Subscription};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,6 +54,19 @@ pub struct RosConfig {
     /// The hand's reach (`{ base = [x, y, z], radius = r }`, m), which the arm stack does
     /// not report; the paper arm's by default, like `home`.
     pub reach: babble_arm::Reach,
+    /// Publish the live view (markers, events, progress, metrics) beside the commands.
+    /// Off: babble advertises the command topic and nothing else.
+    pub live_topics: bool,
+    /// visualization_msgs/MarkerArray, latched: the goal space, X_C, prototypes, the
+    /// current goal and target, the cloud of reached positions.
+    pub markers_topic: String,
+    /// babble_msgs/Event: the stage's events as recorded.
+    pub events_topic: String,
+    /// diagnostic_msgs/DiagnosticArray, latched: stage, samples done / total, robot time
+    /// spent and left, current mean error.
+    pub progress_topic: String,
+    /// Prefix of the std_msgs/Float64 metric topics (`<prefix>/error`, `<prefix>/sigma`).
+    pub metrics_topic: String,
 }
 
 impl Default for RosConfig {
@@ -75,6 +89,11 @@ impl Default for RosConfig {
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
             reach: babble_arm::sim::preset::paper_reach(),
+            live_topics: true,
+            markers_topic: "/babble/markers".into(),
+            events_topic: "/babble/events".into(),
+            progress_topic: "/babble/progress".into(),
+            metrics_topic: "/babble/metrics".into(),
         }
     }
 }
@@ -108,6 +127,24 @@ impl RosConfig {
                 r.base, r.radius
             ));
         }
+        let topics = [
+            ("command_topic", &self.command_topic),
+            ("state_topic", &self.state_topic),
+            ("pose_topic", &self.pose_topic),
+            ("training_topic", &self.training_topic),
+            ("markers_topic", &self.markers_topic),
+            ("events_topic", &self.events_topic),
+            ("progress_topic", &self.progress_topic),
+            ("metrics_topic", &self.metrics_topic),
+        ];
+        for (i, (k, t)) in topics.iter().enumerate() {
+            if !t.starts_with('/') || t.len() < 2 || t.contains(char::is_whitespace) {
+                return Err(format!("[arm.ros] {k} = `{t}`: give a global ROS name such as /babble/markers"));
+            }
+            if let Some((other, _)) = topics[..i].iter().find(|(_, o)| o == t) {
+                return Err(format!("[arm.ros] {k} and {other} are both `{t}`: give each topic its own name"));
+            }
+        }
         if !self.master_uri.starts_with("http://") {
             return Err(format!("[arm.ros] master_uri `{}`: expected http://host:port", self.master_uri));
         }
@@ -140,6 +177,10 @@ pub struct RosArm {
     last_ok: Option<Vec<f64>>,
     /// The command the arm was holding when this node joined (its desired pressures).
     held: Option<Vec<f64>>,
+    /// The view topics (None: `live_topics = false`).
+    live: Option<LiveTopics>,
+    /// The stage driving the arm, as its events name it.
+    stage: String,
 }
 
 fn lost(e: impl std::fmt::Display) -> ArmError {
@@ -188,6 +229,17 @@ impl RosArm {
         }
         let held =
             held_command(config, states.as_ref(), &poses, Instant::now() + Duration::from_secs_f64(config.timeout));
+        let live = if config.live_topics {
+            match LiveTopics::advertise(&node, config) {
+                Ok(l) => Some(l),
+                Err(e) => {
+                    node.shutdown();
+                    return Err(lost(e));
+                }
+            }
+        } else {
+            None
+        };
         let labels = babble_arm::sim::preset::paper_muscles();
         let muscles = config
             .muscles
@@ -218,7 +270,15 @@ impl RosArm {
             last_x: None,
             last_ok: held.clone(),
             held,
+            live,
+            stage: String::new(),
         })
+    }
+
+    /// Name `stage` in the events this arm publishes (a recording names it the same).
+    pub fn for_stage(mut self, stage: &str) -> Self {
+        self.stage = stage.to_string();
+        self
     }
 
     fn now(&self) -> f64 {
@@ -392,6 +452,14 @@ impl Plant for RosArm {
     fn current_command(&self) -> Option<Vec<f64>> {
         self.held.clone()
     }
+
+    /// Publish on the view topics; a viewer's trouble never stops the arm.
+    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+        if let Some(live) = &self.live {
+            live.send(self.seq, self.now(), &self.stage, annotation);
+        }
+        Ok(())
+    }
 }
 
 /// The desired pressures of the first state the arm publishes: the command it is
@@ -429,6 +497,8 @@ impl RosArm {
 
 impl Drop for RosArm {
     fn drop(&mut self) {
+        // The last markers and progress go out before the node leaves the graph.
+        self.live.take();
         self.node.shutdown();
     }
 }

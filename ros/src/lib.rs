@@ -9,9 +9,11 @@
 //! slave API, [`tcpros`] publishing and subscribing — written here because the Rust
 //! clients either bind every interface (roslibrust) or hold a global singleton on an
 //! old HTTP stack (rosrust), and the protocol is small. [`arm`] is the adapter behind
-//! the arm boundary, [`sim_node`] the simulated arm as a node.
+//! the arm boundary, [`live`] the view topics it publishes beside the commands (markers,
+//! events, progress, metrics), [`sim_node`] the simulated arm as a node.
 
 pub mod arm;
+pub mod live;
 pub mod node;
 pub mod sim_node;
 pub mod tcpros;

@@ -91,6 +91,15 @@ impl Publisher {
         conns.len()
     }
 
+    /// Send `data` to every connected subscriber, and give subscribers that connect later
+    /// `latch` instead of the last message (a latched topic whose messages are updates).
+    pub fn publish_with_latch(&self, data: &[u8], latch: Vec<u8>) -> usize {
+        *self.state.last.lock().expect("no panics under the lock") = Some(latch);
+        let mut conns = self.state.conns.lock().expect("no panics under the lock");
+        conns.retain_mut(|c| tcpros::write_message(c, data).is_ok());
+        conns.len()
+    }
+
     pub fn subscribers(&self) -> usize {
         self.state.conns.lock().expect("no panics under the lock").len()
     }

@@ -8,12 +8,11 @@
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 use babble_arm::{Arm, ArmError, ArmInfo, Plant};
 use babble_log::recording::{log_bases, segment_path};
-use babble_log::{Recording, RecordingPlant, ReplayPlant, ResumePlant};
+use babble_log::{Recording, RecordingPlant, ReplayPlant, ResumePlant, StageStatus, View};
 use babble_schemas::BABBLE_VERSION;
 
 use crate::RunError;
@@ -144,31 +143,13 @@ pub struct StageArms {
     pub start_state: Option<String>,
     /// The stage's arm's state when the stage let go of it.
     pub end_state: EndState,
-    /// Commands the stage's arms have answered, for its progress bar's robot time.
-    pub clock: Arc<RobotClock>,
+    /// The stage's progress: its arms count their commands, its bars its steps; the
+    /// stage's own arm reports it ([`View`]).
+    pub status: Arc<StageStatus>,
 }
 
 /// Where a stage's continuing arm leaves its state when the stage drops it.
 pub type EndState = Arc<Mutex<Option<String>>>;
-
-/// The commands a stage's arms answered and the arm's command period: the robot time
-/// the stage has spent, at the arm's command rate (shared with its progress bar).
-#[derive(Debug, Default)]
-pub struct RobotClock {
-    commands: AtomicU64,
-    period_ns: AtomicU64,
-}
-
-impl RobotClock {
-    pub fn commands(&self) -> u64 {
-        self.commands.load(Ordering::Relaxed)
-    }
-
-    /// Seconds per command (0 before an arm is opened).
-    pub fn period(&self) -> f64 {
-        self.period_ns.load(Ordering::Relaxed) as f64 * 1e-9
-    }
-}
 
 /// Passes everything on to the plant and counts its commands; when the stage drops its
 /// own arm, keeps the plant's state for the next live stage.
@@ -176,7 +157,7 @@ struct Tracked {
     inner: Box<dyn Plant>,
     /// Only for the stage's own (continuing) arm.
     slot: Option<EndState>,
-    clock: Arc<RobotClock>,
+    status: Arc<StageStatus>,
 }
 
 impl Drop for Tracked {
@@ -194,7 +175,7 @@ impl Plant for Tracked {
 
     fn apply(&mut self, command: &[f64]) -> Result<babble_arm::Observation, ArmError> {
         let observation = self.inner.apply(command)?;
-        self.clock.commands.fetch_add(1, Ordering::Relaxed);
+        self.status.count_command();
         Ok(observation)
     }
 
@@ -280,18 +261,22 @@ impl StageArms {
                 if self.record { self.recorded(Box::new(replay), base, 0)? } else { Box::new(replay) }
             }
             (ArmMode::Resume, Some(segments)) => {
-                let live = self.spec.open_plant_at(seed, state)?;
+                let live = self.spec.open_stage_plant(&self.stage, seed, state)?;
                 let next = next_segment(&self.dir, base);
                 let meta = self.metadata(base, next, live.info(), live.current_command());
                 let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, &self.stage, &meta)?)
             }
-            (ArmMode::Live | ArmMode::Resume, _) => self.recorded(self.spec.open_plant_at(seed, state)?, base, 0)?,
+            (ArmMode::Live | ArmMode::Resume, _) => {
+                self.recorded(self.spec.open_stage_plant(&self.stage, seed, state)?, base, 0)?
+            }
         };
-        let period_ns = (plant.info().command_period() * 1e9).round() as u64;
-        self.clock.period_ns.store(period_ns, Ordering::Relaxed);
+        self.status.set_period(plant.info().command_period());
         let slot = continuing.then(|| self.end_state.clone());
-        let plant = Box::new(Tracked { inner: plant, slot, clock: self.clock.clone() });
-        Ok(Arm::new(plant, self.spec.safety.clone()))
+        let tracked = Box::new(Tracked { inner: plant, slot, status: self.status.clone() });
+        // Parallel streams would report the stage's progress out of order: the stage's
+        // own arm reports it, every arm draws its own reached positions.
+        let view = View::new(tracked, &self.stage, continuing.then(|| self.status.clone()));
+        Ok(Arm::new(Box::new(view), self.spec.safety.clone()))
     }
 }

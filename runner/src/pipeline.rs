@@ -68,8 +68,13 @@ impl ArmSpec {
 
     /// The configured backend continuing from `state` (a simulator's saved state).
     pub fn open_plant_at(&self, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
+        self.open_stage_plant("", seed, state)
+    }
+
+    /// [`Self::open_plant_at`] for `stage` (a ROS arm names it in the events it publishes).
+    pub fn open_stage_plant(&self, stage: &str, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
         let plant: Box<dyn Plant> = if self.plant == "ros" {
-            Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?)
+            Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?.for_stage(stage))
         } else {
             babble_arm::open_plant_at(&self.plant, &self.preset, seed, state)?
         };

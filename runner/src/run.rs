@@ -125,8 +125,7 @@ impl Context for RunContext {
     }
 
     fn progress(&self, len: u64, unit: &'static str) -> Box<dyn Progress> {
-        let clock = self.live.then(|| self.arms.clock.clone());
-        progress::bar(&self.stage, len, unit, self.quiet, clock)
+        progress::bar(&self.stage, len, unit, self.quiet, self.arms.status.clone(), self.live)
     }
 }
 
@@ -399,7 +398,7 @@ fn run_stage(
         used: Default::default(),
         start_state: start_state.clone(),
         end_state: Default::default(),
-        clock: Default::default(),
+        status: Default::default(),
     };
     let end_state = arms.end_state.clone();
     let mut ctx = RunContext {
@@ -560,7 +559,7 @@ mod tests {
             used: Default::default(),
             start_state: None,
             end_state: Default::default(),
-            clock: Default::default(),
+            status: Default::default(),
         };
         let mut ctx = RunContext {
             stage: "x".into(),
@@ -583,7 +582,7 @@ mod tests {
         }
         let mut stream = ctx.open_arm_stream(1).unwrap();
         stream.forward(&home).unwrap();
-        assert_eq!(ctx.arms.clock.commands(), 4);
-        assert!((ctx.arms.clock.period() - 0.2).abs() < 1e-12, "the paper arm's 5 Hz");
+        assert_eq!(ctx.arms.status.commands(), 4);
+        assert!((ctx.arms.status.period() - 0.2).abs() < 1e-12, "the paper arm's 5 Hz");
     }
 }

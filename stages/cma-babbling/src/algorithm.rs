@@ -174,6 +174,7 @@ pub fn run_goal(
             serde_json::json!({ "x_star": x_star, "trial": trial, "neighbour": neighbour, "sigma0": sigma0, "init": init })
                 .to_string(),
         )?;
+        arm.annotate(&babble_arm::Annotation::Focus { goal: x_star, target: x_star })?;
         let mut generations = Vec::new();
         let mut evaluations = Vec::new();
         let mut capped = false;
@@ -208,6 +209,7 @@ pub fn run_goal(
                 serde_json::json!({ "trial": trial, "generation": generation, "sigma": es.sigma(), "best_f": best_f })
                     .to_string(),
             )?;
+            arm.annotate(&babble_arm::Annotation::Metric { name: "sigma", value: es.sigma() })?;
             generations.push(Generation {
                 generation,
                 sigma: es.sigma(),

@@ -75,6 +75,7 @@ struct Reached {
 }
 
 fn forward_all(arm: &mut Arm, g: &Group, d: usize) -> Result<Vec<Reached>, StageError> {
+    arm.annotate(&babble_arm::Annotation::Focus { goal: g.x_star, target: g.x_star })?;
     g.draws
         .chunks_exact(d)
         .map(|q| {

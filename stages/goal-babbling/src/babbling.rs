@@ -237,6 +237,11 @@ impl<G: GoalSource> Babbler<G> {
         let phase_before = self.phase;
         let goal_before = self.goal;
         let mut q_cmd = self.next_command();
+        let (goal, target) = match self.phase {
+            Phase::Home => (self.x_home, self.x_home),
+            Phase::Goal => (self.goal.1, self.target),
+        };
+        arm.annotate(&babble_arm::Annotation::Focus { goal, target })?;
         if self.phase != phase_before || (self.phase == Phase::Goal && self.goal != goal_before) {
             // Where babbling heads next, for anyone reading the log.
             let data = match self.phase {
