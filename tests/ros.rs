@@ -345,13 +345,8 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
 fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
     use babble_log::ros1;
     let dir = tempfile::tempdir().unwrap();
-    let progress = ros1::diagnostics(
-        3,
-        12.5,
-        "babble/goal-babbling",
-        "2000 of 20000 samples",
-        &[("samples_done", "2000".into()), ("mean_error_m", "0.0234".into())],
-    );
+    let report = babble_arm::ProgressReport::new("goal-babbling", 2000, 20_000, "samples", 6000, 0.2, Some(0.0234));
+    let progress = ros1::progress(3, 12.5, &report);
     let markers = ros1::sphere_markers(
         4,
         12.5,
@@ -360,17 +355,26 @@ fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
         &[0.005, 0.005],
         [0.2, 0.4, 1.0, 0.8],
     );
+    let log = ros1::event_log(5, 12.5, ros1::LOG_INFO, "goal-babbling", "phase", "{\"phase\":\"feedback\"}");
     std::fs::write(dir.path().join("progress.bin"), &progress).unwrap();
     std::fs::write(dir.path().join("markers.bin"), &markers).unwrap();
+    std::fs::write(dir.path().join("log.bin"), &log).unwrap();
+    std::fs::write(dir.path().join("metric.bin"), ros1::float64(0.0625)).unwrap();
     let script = format!(
         "from diagnostic_msgs.msg import DiagnosticArray\n\
          from visualization_msgs.msg import MarkerArray\n\
-         d = DiagnosticArray().deserialize(open('{0}/progress.bin', 'rb').read())\n\
+         from rosgraph_msgs.msg import Log\n\
+         from std_msgs.msg import Float64\n\
+         read = lambda n: open('{0}/' + n, 'rb').read()\n\
+         d = DiagnosticArray().deserialize(read('progress.bin'))\n\
          s = d.status[0]\n\
-         print(DiagnosticArray._md5sum, d.header.seq, s.name, s.message, [(v.key, v.value) for v in s.values])\n\
-         m = MarkerArray().deserialize(open('{0}/markers.bin', 'rb').read())\n\
+         print(DiagnosticArray._md5sum, d.header.seq, s.name, '|', s.message, '|', [(v.key, v.value) for v in s.values][:3])\n\
+         m = MarkerArray().deserialize(read('markers.bin'))\n\
          k = m.markers[0]\n\
-         print(MarkerArray._md5sum, k.header.frame_id, k.ns, k.type, len(k.points), round(k.points[1].x, 3))\n",
+         print(MarkerArray._md5sum, k.header.frame_id, k.ns, k.type, len(k.points), round(k.points[1].x, 3))\n\
+         l = Log().deserialize(read('log.bin'))\n\
+         print(Log._md5sum, l.level, l.name, l.function, '|', l.msg)\n\
+         print(Float64._md5sum, Float64().deserialize(read('metric.bin')).data)\n",
         dir.path().display()
     );
     let out = Command::new("/usr/bin/python3").args(["-c", &script]).output().unwrap();
@@ -380,11 +384,20 @@ fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
     assert_eq!(
         lines[0],
         format!(
-            "{} 3 babble/goal-babbling 2000 of 20000 samples [('samples_done', '2000'), ('mean_error_m', '0.0234')]",
+            "{} 3 babble: goal-babbling | 2000/20000 samples · robot 0:20:00 · 3:00:00 left · error 2.34 cm | \
+             [('stage', 'goal-babbling'), ('done', '2000'), ('total', '20000')]",
             ros1::md5sum(&ros1::DIAGNOSTIC_ARRAY)
         )
     );
     assert_eq!(lines[1], format!("{} base_link goal_space/X_C 7 2 0.13", ros1::md5sum(&ros1::MARKER_ARRAY)));
+    assert_eq!(
+        lines[2],
+        format!(
+            "{} 2 babble goal-babbling | goal-babbling: phase {{\"phase\":\"feedback\"}}",
+            ros1::md5sum(&ros1::LOG)
+        )
+    );
+    assert_eq!(lines[3], format!("{} 0.0625", ros1::md5sum(&ros1::FLOAT64)));
 }
 
 /// A stand-in arm stack in this process whose marker misbehaves on request.

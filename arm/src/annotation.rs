@@ -23,6 +23,15 @@ pub enum Annotation<'a> {
     Progress(&'a ProgressReport),
 }
 
+/// The metrics stages report ([`Annotation::Metric`]); views plot them by these names.
+pub mod metric {
+    /// The stage's current mean reaching error (m), as its progress bar shows it.
+    pub const ERROR: &str = "error";
+    /// CMA-ES's step size σ after each generation (MPa).
+    pub const SIGMA: &str = "sigma";
+    pub const ALL: [&str; 2] = [ERROR, SIGMA];
+}
+
 /// A stage's progress as the person by the valve needs it: samples, robot time spent
 /// and left at the arm's command rate, and the current mean error.
 #[derive(Debug, Clone, PartialEq)]

@@ -27,6 +27,8 @@ pub const POSE_TOPIC: &str = "/hand_pose";
 pub const EVENT_TOPIC: &str = "/babble/events";
 pub const MARKER_TOPIC: &str = "/babble/markers";
 pub const PROGRESS_TOPIC: &str = "/babble/progress";
+/// The stage's events again, as the ROS node log rqt_console and Foxglove's Log panel show.
+pub const ROSOUT_TOPIC: &str = "/rosout";
 /// Metrics go to `/babble/metrics/<name>` (std_msgs/Float64), one topic per metric.
 pub const METRICS_PREFIX: &str = "/babble/metrics";
 /// Name of the MCAP metadata record that says what wrote the log (stage, arm, segment).
@@ -45,6 +47,7 @@ struct Channels {
     event: u16,
     markers: u16,
     progress: u16,
+    rosout: u16,
     /// Added when a metric is first logged.
     metrics: BTreeMap<String, u16>,
 }
@@ -91,6 +94,7 @@ impl Log {
             event: add(&mut writer, &ros1::EVENT, EVENT_TOPIC).map_err(|e| err(&e))?,
             markers: add(&mut writer, &ros1::MARKER_ARRAY, MARKER_TOPIC).map_err(|e| err(&e))?,
             progress: add(&mut writer, &ros1::DIAGNOSTIC_ARRAY, PROGRESS_TOPIC).map_err(|e| err(&e))?,
+            rosout: add(&mut writer, &ros1::LOG, ROSOUT_TOPIC).map_err(|e| err(&e))?,
             metrics: BTreeMap::new(),
         };
         writer
@@ -142,7 +146,10 @@ impl Log {
 
     pub fn event(&mut self, t: f64, stage: &str, event: &str, data: &str) -> Result<(), LogError> {
         let msg = ros1::event(self.seq, t, stage, event, data);
-        self.write(self.channels.event, t, &msg)
+        self.write(self.channels.event, t, &msg)?;
+        let level = if event == FAILURE_EVENT { ros1::LOG_ERROR } else { ros1::LOG_INFO };
+        let line = ros1::event_log(self.seq, t, level, stage, event, data);
+        self.write(self.channels.rosout, t, &line)
     }
 
     pub fn spheres(

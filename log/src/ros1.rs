@@ -98,6 +98,14 @@ pub static DIAGNOSTIC_ARRAY: MsgType = MsgType {
     deps: &[&HEADER, &DIAGNOSTIC_STATUS],
 };
 
+/// rosgraph_msgs/Log: what every ROS node writes to `/rosout`; rqt_console and
+/// Foxglove's Log panel list it. babble's events go there too, as an event log.
+pub static LOG: MsgType = MsgType {
+    name: "rosgraph_msgs/Log",
+    text: "byte DEBUG=1\nbyte INFO=2\nbyte WARN=4\nbyte ERROR=8\nbyte FATAL=16\nHeader header\nbyte level\nstring name\nstring msg\nstring file\nstring function\nuint32 line\nstring[] topics",
+    deps: &[&HEADER],
+};
+
 /// A stage's own events (goal, target, phase, CMA-ES generation…), as JSON in `data`.
 pub static EVENT: MsgType = MsgType {
     name: "babble_msgs/Event",
@@ -256,6 +264,19 @@ pub fn event(seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Vec<u8> 
     e.buf
 }
 
+/// rosgraph_msgs/Log levels.
+pub const LOG_INFO: u8 = 2;
+pub const LOG_ERROR: u8 = 8;
+
+/// A stage's event as a rosgraph_msgs/Log line (node `babble`, the stage as the
+/// function): `goal-babbling: babbling {"phase":"goal",…}`.
+pub fn event_log(seq: u32, t: f64, level: u8, stage: &str, event: &str, data: &str) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.header(seq, t, "").u8(level).string("babble").string(&format!("{stage}: {event} {data}"));
+    e.string("").string(stage).u32(0).u32(0);
+    e.buf
+}
+
 /// One status (level OK) named `name` with `message` and key-value pairs, as a
 /// diagnostic_msgs/DiagnosticArray.
 pub fn diagnostics(seq: u32, t: f64, name: &str, message: &str, values: &[(&str, String)]) -> Vec<u8> {
@@ -397,6 +418,7 @@ mod tests {
         assert_eq!(md5sum(&DIAGNOSTIC_STATUS), "d0ce08bc6e5ba34c7754f563a9cabaf1");
         assert_eq!(md5sum(&DIAGNOSTIC_ARRAY), "60810da900de1dd6ddd437c3503511da");
         assert_eq!(md5sum(&FLOAT64), "fdb28210bfa9d7c91146260178d9a584");
+        assert_eq!(md5sum(&LOG), "acffd30cd6b6de30f120938c17c593fb");
     }
 
     #[test]

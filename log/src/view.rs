@@ -206,7 +206,7 @@ impl View {
         if let Some(e) = error
             && self.error_sent != Some(e)
         {
-            self.inner.annotate(&Annotation::Metric { name: "error", value: e })?;
+            self.inner.annotate(&Annotation::Metric { name: babble_arm::annotation::metric::ERROR, value: e })?;
             self.error_sent = Some(e);
         }
         Ok(())

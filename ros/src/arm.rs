@@ -62,6 +62,9 @@ pub struct RosConfig {
     pub markers_topic: String,
     /// babble_msgs/Event: the stage's events as recorded.
     pub events_topic: String,
+    /// rosgraph_msgs/Log: the events again as the node's log lines (rqt_console,
+    /// Foxglove's Log panel).
+    pub log_topic: String,
     /// diagnostic_msgs/DiagnosticArray, latched: stage, samples done / total, robot time
     /// spent and left, current mean error.
     pub progress_topic: String,
@@ -92,6 +95,7 @@ impl Default for RosConfig {
             live_topics: true,
             markers_topic: "/babble/markers".into(),
             events_topic: "/babble/events".into(),
+            log_topic: "/rosout".into(),
             progress_topic: "/babble/progress".into(),
             metrics_topic: "/babble/metrics".into(),
         }
@@ -134,6 +138,7 @@ impl RosConfig {
             ("training_topic", &self.training_topic),
             ("markers_topic", &self.markers_topic),
             ("events_topic", &self.events_topic),
+            ("log_topic", &self.log_topic),
             ("progress_topic", &self.progress_topic),
             ("metrics_topic", &self.metrics_topic),
         ];

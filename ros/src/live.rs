@@ -6,7 +6,8 @@
 //!   each by its namespace and id. A viewer that joins late receives one array with the
 //!   latest version of every marker (the goal space, X_C, the whole cloud so far), not
 //!   just the last update.
-//! - events (`babble_msgs/Event`), progress (`diagnostic_msgs/DiagnosticArray`,
+//! - events (`babble_msgs/Event`, and as `rosgraph_msgs/Log` lines on `/rosout`, the
+//!   node log rqt_console and Foxglove's Log panel list), progress (`diagnostic_msgs/DiagnosticArray`,
 //!   latched) and one `std_msgs/Float64` topic per metric (`<metrics>/error`, `…/sigma`).
 //!
 //! Publishing runs on its own thread behind a bounded queue: a viewer that stalls (a
@@ -31,7 +32,7 @@ type MarkerKey = (String, i32);
 
 enum Outgoing {
     Markers(Vec<(MarkerKey, Vec<u8>)>),
-    Event(Vec<u8>),
+    Event(Vec<u8>, Vec<u8>),
     Progress(Vec<u8>),
     Metric(String, Vec<u8>),
 }
@@ -46,6 +47,7 @@ struct Worker {
     node: Node,
     markers: Publisher,
     events: Publisher,
+    rosout: Publisher,
     progress: Publisher,
     metrics_prefix: String,
     metrics: BTreeMap<String, Publisher>,
@@ -65,8 +67,9 @@ impl Worker {
                     let all = ros1::marker_array(self.drawn.values().map(Vec::as_slice));
                     self.markers.publish_with_latch(&msg, all);
                 }
-                Outgoing::Event(data) => {
+                Outgoing::Event(data, line) => {
                     self.events.publish(&data);
+                    self.rosout.publish(&line);
                 }
                 Outgoing::Progress(data) => {
                     self.progress.publish(&data);
@@ -98,6 +101,7 @@ impl LiveTopics {
             node: node.clone(),
             markers: node.advertise(&config.markers_topic, &ros1::MARKER_ARRAY, true)?,
             events: node.advertise(&config.events_topic, &ros1::EVENT, false)?,
+            rosout: node.advertise(&config.log_topic, &ros1::LOG, false)?,
             progress: node.advertise(&config.progress_topic, &ros1::DIAGNOSTIC_ARRAY, true)?,
             metrics_prefix: config.metrics_topic.trim_end_matches('/').to_string(),
             metrics: BTreeMap::new(),
@@ -114,7 +118,10 @@ impl LiveTopics {
     /// Publish `annotation` (stamped `t`, sequence `seq`, from `stage`). Never blocks.
     pub fn send(&self, seq: u32, t: f64, stage: &str, annotation: &Annotation) {
         let out = match annotation {
-            Annotation::Event { name, data } => Outgoing::Event(ros1::event(seq, t, stage, name, data)),
+            Annotation::Event { name, data } => Outgoing::Event(
+                ros1::event(seq, t, stage, name, data),
+                ros1::event_log(seq, t, ros1::LOG_INFO, stage, name, data),
+            ),
             Annotation::Spheres { ns, centres, radii, rgba } => Outgoing::Markers(
                 ros1::sphere_specs(ns, centres, radii, *rgba)
                     .iter()

@@ -209,7 +209,10 @@ pub fn run_goal(
                 serde_json::json!({ "trial": trial, "generation": generation, "sigma": es.sigma(), "best_f": best_f })
                     .to_string(),
             )?;
-            arm.annotate(&babble_arm::Annotation::Metric { name: "sigma", value: es.sigma() })?;
+            arm.annotate(&babble_arm::Annotation::Metric {
+                name: babble_arm::annotation::metric::SIGMA,
+                value: es.sigma(),
+            })?;
             generations.push(Generation {
                 generation,
                 sigma: es.sigma(),
