@@ -555,8 +555,14 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
     let out = dir.path().join("live");
     let (o, topics) = run_watching_topics(&ros, &mut ros.babble_run(&out, &[]));
     assert!(o.status.success(), "live-smoke failed:\n{}", String::from_utf8_lossy(&o.stderr));
-    for t in ["/musculature/command", "/babble/markers", "/babble/events", "/babble/progress", "/babble/metrics/error"]
-    {
+    for t in [
+        "/musculature/command",
+        "/babble/markers",
+        "/babble/events",
+        "/rosout",
+        "/babble/progress",
+        "/babble/metrics/error",
+    ] {
         assert!(topics.contains(t), "babble never published {t}: {topics:?}");
     }
     let markers = markers_echo.wait_with_output().unwrap();
