@@ -20,8 +20,10 @@ pub const MARKERS_EVERY: u64 = 5;
 pub const PROGRESS_EVERY: u64 = 10;
 /// Edge of the voxels the reached-position cloud keeps one point of (m).
 pub const CLOUD_VOXEL: f64 = 0.01;
-/// Points per cloud chunk: each chunk is one marker, replaced while it grows, then kept.
-pub const CLOUD_CHUNK: usize = 1000;
+/// Points per cloud chunk: each chunk is one marker, re-sent while it grows, then kept.
+/// Small enough that re-sending the growing chunk costs little (6 kB), large enough
+/// that a whole paper run's cloud is a few dozen markers for rviz.
+pub const CLOUD_CHUNK: usize = 250;
 
 /// Namespaces of the markers the view draws.
 pub const GOAL_NS: &str = "focus/goal";
@@ -375,12 +377,14 @@ mod tests {
     fn a_full_chunk_is_kept_and_the_next_one_starts() {
         let (p, seen) = probe();
         let mut view = View::new(Box::new(p), "s", None);
-        // 0.004 m per command: 2.5 commands per voxel, so CLOUD_CHUNK voxels take 2500.
+        // 0.004 m per command from 5 mm: 2600 commands reach 1041 voxels.
         for _ in 0..2600 {
             view.apply(&[0.0]).unwrap();
         }
         let got = seen.lock().unwrap().clone();
-        assert!(got.contains(&format!("reached/0 {CLOUD_CHUNK}")), "{:?}", &got[got.len() - 5..]);
-        assert!(got.last().unwrap().starts_with("reached/1 "));
+        for id in 0..1041 / CLOUD_CHUNK {
+            assert!(got.contains(&format!("reached/{id} {CLOUD_CHUNK}")), "{:?}", &got[got.len() - 5..]);
+        }
+        assert!(got.last().unwrap().starts_with(&format!("reached/{} ", 1041 / CLOUD_CHUNK)));
     }
 }
