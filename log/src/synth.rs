@@ -54,3 +54,114 @@ pub fn write_arm_stack(w: impl Write + Seek, seconds: f64, muscles: usize, seed:
     writer.finish()?;
     Ok(count)
 }
+
+/// MCAP files that lie about their lengths, each about 60 KB (the size of the inputs the
+/// fuzzer found): a valid header and a real message, padding, then one record whose
+/// length field claims gigabytes. A reader must refuse each without reserving what it
+/// claims. Named by the record and field that lies.
+pub fn lying_mcaps() -> Vec<(&'static str, Vec<u8>)> {
+    use mcap::records::op;
+    const CLAIM: u32 = 3_271_557_130;
+    fn record(opcode: u8, body: &[u8]) -> Vec<u8> {
+        let mut r = vec![opcode];
+        r.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        r.extend_from_slice(body);
+        r
+    }
+    fn string(s: &str) -> Vec<u8> {
+        let mut b = (s.len() as u32).to_le_bytes().to_vec();
+        b.extend_from_slice(s.as_bytes());
+        b
+    }
+    /// A length prefix that claims `CLAIM` bytes, followed by a few.
+    fn lie() -> Vec<u8> {
+        let mut b = CLAIM.to_le_bytes().to_vec();
+        b.extend_from_slice(b"only a few bytes follow");
+        b
+    }
+    let file = |records: &[Vec<u8>]| {
+        let mut f = mcap::MAGIC.to_vec();
+        f.extend(record(op::HEADER, &[string("ros1"), string("babble")].concat()));
+        let schema =
+            [1u16.to_le_bytes().to_vec(), string("std_msgs/Float64"), string("ros1msg"), string("float64 data")];
+        f.extend(record(op::SCHEMA, &schema.concat()));
+        let channel = [
+            1u16.to_le_bytes().to_vec(),
+            1u16.to_le_bytes().to_vec(),
+            string("/x"),
+            string("ros1"),
+            0u32.to_le_bytes().to_vec(),
+        ];
+        f.extend(record(op::CHANNEL, &channel.concat()));
+        let message = [
+            1u16.to_le_bytes().to_vec(),
+            0u32.to_le_bytes().to_vec(),
+            [0u8; 16].to_vec(),
+            1.5f64.to_le_bytes().to_vec(),
+        ];
+        f.extend(record(op::MESSAGE, &message.concat()));
+        // Padding the fuzzer's inputs had: an attachment of 60 KB, which readers skip.
+        let attachment = [
+            [0u8; 16].to_vec(),
+            string("pad"),
+            string("application/octet-stream"),
+            60_000u64.to_le_bytes().to_vec(),
+            vec![0; 60_000],
+            0u32.to_le_bytes().to_vec(),
+        ];
+        f.extend(record(op::ATTACHMENT, &attachment.concat()));
+        for r in records {
+            f.extend_from_slice(r);
+        }
+        f.extend(record(op::DATA_END, &0u32.to_le_bytes()));
+        f.extend(record(op::FOOTER, &[0u8; 20]));
+        f.extend_from_slice(mcap::MAGIC);
+        f
+    };
+    let id = 2u16.to_le_bytes().to_vec();
+    let chunk = |uncompressed: u64, compression: Vec<u8>| {
+        let body = [
+            [0u8; 16].to_vec(),
+            uncompressed.to_le_bytes().to_vec(),
+            // A CRC, so the reader checks the whole chunk (and its size) before any record.
+            1u32.to_le_bytes().to_vec(),
+            compression,
+            8u64.to_le_bytes().to_vec(),
+            vec![0; 8],
+        ];
+        record(op::CHUNK, &body.concat())
+    };
+    vec![
+        ("header profile", {
+            let mut f = mcap::MAGIC.to_vec();
+            f.extend(record(op::HEADER, &[lie(), string("babble")].concat()));
+            f.extend(vec![0; 60_000]);
+            f
+        }),
+        ("metadata name", file(&[record(op::METADATA, &lie())])),
+        ("metadata map", file(&[record(op::METADATA, &[string("babble"), lie()].concat())])),
+        (
+            "metadata value",
+            file(&[record(
+                op::METADATA,
+                &[string("babble"), {
+                    let entry = [string("arm_info"), lie()].concat();
+                    [(entry.len() as u32).to_le_bytes().to_vec(), entry].concat()
+                }]
+                .concat(),
+            )]),
+        ),
+        ("schema name", file(&[record(op::SCHEMA, &[id.clone(), lie()].concat())])),
+        ("schema data", file(&[record(op::SCHEMA, &[id.clone(), string("a/B"), string("ros1msg"), lie()].concat())])),
+        ("channel topic", file(&[record(op::CHANNEL, &[id.clone(), 1u16.to_le_bytes().to_vec(), lie()].concat())])),
+        (
+            "channel metadata",
+            file(&[record(
+                op::CHANNEL,
+                &[id.clone(), 1u16.to_le_bytes().to_vec(), string("/y"), string("ros1"), lie()].concat(),
+            )]),
+        ),
+        ("chunk uncompressed size", file(&[chunk(1 << 40, string("zstd"))])),
+        ("chunk compression", file(&[chunk(8, lie())])),
+    ]
+}

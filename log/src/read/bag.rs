@@ -16,9 +16,6 @@ const OP_BAG_HEADER: u8 = 0x03;
 const OP_CHUNK: u8 = 0x05;
 const OP_CONNECTION: u8 = 0x07;
 
-/// Largest uncompressed chunk accepted (rosbag's default chunk is 768 KiB).
-const CHUNK_LIMIT: usize = 1 << 30;
-
 struct Record<'a> {
     fields: BTreeMap<&'a str, &'a [u8]>,
     data: &'a [u8],
@@ -103,10 +100,13 @@ fn time_nanos(r: &Record) -> Result<u64, String> {
     }
 }
 
-fn decompress(r: &Record) -> Result<Vec<u8>, String> {
+fn decompress(r: &Record, file_len: usize) -> Result<Vec<u8>, String> {
     let size = r.u32("size")? as usize;
-    if size > CHUNK_LIMIT {
-        return Err(format!("chunk claims {size} uncompressed bytes, more than the {CHUNK_LIMIT} accepted"));
+    let limit = super::decompressed_limit(file_len);
+    if size > limit {
+        return Err(format!(
+            "chunk claims {size} uncompressed bytes, more than the {limit} accepted from a {file_len}-byte bag"
+        ));
     }
     let compression = r.text("compression")?;
     // Grown as data arrives, not reserved from a header that may lie.
@@ -181,7 +181,7 @@ pub fn scan(
         let step: Result<(), Stop> = (|| {
             match op {
                 OP_CHUNK => {
-                    let chunk = decompress(&r).map_err(Stop::Torn)?;
+                    let chunk = decompress(&r, bytes.len()).map_err(Stop::Torn)?;
                     // Parse the whole chunk before visiting any of it, so a torn chunk
                     // contributes nothing rather than half its messages.
                     let mut inner = Vec::new();

@@ -1,19 +1,16 @@
 //! MCAP through the `mcap` crate's sans-io reader, driven here so the record-length
 //! limit (a corrupt chunk must not allocate without bound) and the recovery of torn
-//! files are ours to decide.
+//! files are ours to decide. The records babble uses are parsed here too, every length
+//! checked against the bytes of its record before anything is reserved: the crate's own
+//! record parser reserves a string's claimed length first, so a 60 KB file claiming a
+//! 3 GB Metadata string would take 3 GB.
 
 use std::collections::BTreeMap;
 
-use mcap::records::Record;
+use mcap::records::op;
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
-use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult};
-
-/// Largest record (or decompressed chunk) accepted: proportional to the file, since
-/// chunks compress at most a few hundredfold, with a floor for small files and a cap.
-fn record_limit(file_len: usize) -> usize {
-    file_len.saturating_mul(256).clamp(64 << 20, 1 << 30)
-}
+use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult, decompressed_limit};
 
 pub fn scan(
     bytes: &[u8],
@@ -22,7 +19,7 @@ pub fn scan(
 ) -> Result<ScanSummary, ReadError> {
     let mut reader = LinearReader::new_with_options(
         LinearReaderOptions::default()
-            .with_record_length_limit(record_limit(bytes.len()))
+            .with_record_length_limit(decompressed_limit(bytes.len()))
             .with_prevalidate_chunk_crcs(true),
     );
     let mut schemas: BTreeMap<u16, (String, String)> = BTreeMap::new();
@@ -43,51 +40,42 @@ pub fn scan(
                 fed += n;
                 continue;
             }
-            Ok(LinearReadEvent::Record { data, opcode }) => match mcap::parse_record(opcode, data) {
+            Ok(LinearReadEvent::Record { data, opcode }) => match parse(opcode, data) {
                 Ok(r) => r,
                 Err(e) => {
-                    summary.truncated = Some(torn(e.to_string(), intact, bytes.len()));
+                    summary.truncated = Some(torn(format!("near byte {fed}: {e}"), intact, bytes.len()));
                     break;
                 }
             },
             Err(e) => {
-                summary.truncated = Some(torn(e.to_string(), intact, bytes.len()));
+                summary.truncated = Some(torn(format!("near byte {fed}: {e}"), intact, bytes.len()));
                 break;
             }
         };
         intact = fed;
         match record {
-            Record::Schema { header, data } => {
-                let text = String::from_utf8_lossy(&data).into_owned();
-                schemas.insert(header.id, (header.name, text));
+            Parsed::Schema { id, name, data } => {
+                schemas.insert(id, (name, String::from_utf8_lossy(data).into_owned()));
             }
-            Record::Channel(c) => {
-                let (type_name, definition) = schemas.get(&c.schema_id).cloned().unwrap_or_default();
-                channels.insert(
-                    c.id,
-                    ChannelInfo {
-                        topic: c.topic,
-                        type_name,
-                        encoding: c.message_encoding,
-                        md5sum: c.metadata.get("md5sum").cloned(),
-                        definition,
-                    },
-                );
+            Parsed::Channel { id, schema_id, topic, encoding, metadata } => {
+                let (type_name, definition) = schemas.get(&schema_id).cloned().unwrap_or_default();
+                let md5sum = metadata.get("md5sum").cloned();
+                channels.insert(id, ChannelInfo { topic, type_name, encoding, md5sum, definition });
             }
-            Record::Message { header, data } if !past_data_end => {
-                let channel = channels.get(&header.channel_id).ok_or_else(|| ReadError::Invalid {
+            Parsed::Message { channel_id, log_time, data } if !past_data_end => {
+                let channel = channels.get(&channel_id).ok_or_else(|| ReadError::Invalid {
                     file: file.into(),
                     message: format!(
-                        "message {} is on channel {}, which the file never declares",
-                        summary.messages, header.channel_id
+                        "message {} is on channel {channel_id}, which the file never declares",
+                        summary.messages
                     ),
                 })?;
-                visit(MessageRef { channel, log_time: header.log_time, data: &data })
+                visit(MessageRef { channel, log_time, data })
                     .map_err(|message| ReadError::Visit { file: file.into(), message })?;
                 summary.messages += 1;
             }
-            Record::Metadata(m) if !past_data_end => summary.metadata.push((m.name, m.metadata)),
-            Record::DataEnd(_) => past_data_end = true,
+            Parsed::Metadata { name, metadata } if !past_data_end => summary.metadata.push((name, metadata)),
+            Parsed::DataEnd => past_data_end = true,
             _ => {}
         }
     }
@@ -95,6 +83,121 @@ pub fn scan(
         summary.truncated = Some(torn("no data-end record: the writer never finished".into(), intact, bytes.len()));
     }
     Ok(summary)
+}
+
+/// The records babble reads; the others (header, footer, indexes, statistics,
+/// attachments) are skipped unparsed.
+enum Parsed<'a> {
+    Schema { id: u16, name: String, data: &'a [u8] },
+    Channel { id: u16, schema_id: u16, topic: String, encoding: String, metadata: BTreeMap<String, String> },
+    Message { channel_id: u16, log_time: u64, data: &'a [u8] },
+    Metadata { name: String, metadata: BTreeMap<String, String> },
+    DataEnd,
+    Skipped,
+}
+
+/// Little-endian fields of one record, every length checked against what remains of it.
+struct Fields<'a> {
+    record: &'static str,
+    buf: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Fields<'a> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+        let left = self.buf.len() - self.pos;
+        if n > left {
+            return Err(format!(
+                "the {} record's {what} claims {n} bytes, but only {left} of its {} remain",
+                self.record,
+                self.buf.len()
+            ));
+        }
+        let s = &self.buf[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+
+    fn u16(&mut self, what: &str) -> Result<u16, String> {
+        Ok(u16::from_le_bytes(self.take(2, what)?.try_into().expect("2 bytes")))
+    }
+
+    fn u32(&mut self, what: &str) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.take(4, what)?.try_into().expect("4 bytes")))
+    }
+
+    fn u64(&mut self, what: &str) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.take(8, what)?.try_into().expect("8 bytes")))
+    }
+
+    fn bytes(&mut self, what: &str) -> Result<&'a [u8], String> {
+        let n = self.u32(what)? as usize;
+        self.take(n, what)
+    }
+
+    fn string(&mut self, what: &str) -> Result<String, String> {
+        let b = self.bytes(what)?;
+        String::from_utf8(b.to_vec()).map_err(|_| format!("the {} record's {what} is not UTF-8", self.record))
+    }
+
+    /// A `map<string, string>`: its byte length, then key-value pairs within it.
+    fn map(&mut self, what: &str) -> Result<BTreeMap<String, String>, String> {
+        let inner = self.bytes(what)?;
+        let mut f = Fields { record: self.record, buf: inner, pos: 0 };
+        let mut out = BTreeMap::new();
+        while f.pos < inner.len() {
+            let k = f.string(what)?;
+            out.insert(k, f.string(what)?);
+        }
+        Ok(out)
+    }
+
+    fn rest(&mut self) -> &'a [u8] {
+        let s = &self.buf[self.pos..];
+        self.pos = self.buf.len();
+        s
+    }
+}
+
+fn parse(opcode: u8, data: &[u8]) -> Result<Parsed<'_>, String> {
+    let name = match opcode {
+        op::HEADER => "Header",
+        op::SCHEMA => "Schema",
+        op::CHANNEL => "Channel",
+        op::MESSAGE => "Message",
+        op::METADATA => "Metadata",
+        op::DATA_END => return Ok(Parsed::DataEnd),
+        _ => return Ok(Parsed::Skipped),
+    };
+    let mut f = Fields { record: name, buf: data, pos: 0 };
+    Ok(match opcode {
+        // Unused, but a file whose header lies is corrupt from its first record.
+        op::HEADER => {
+            f.string("profile")?;
+            f.string("library")?;
+            Parsed::Skipped
+        }
+        op::SCHEMA => {
+            let (id, name) = (f.u16("id")?, f.string("name")?);
+            f.string("encoding")?;
+            Parsed::Schema { id, name, data: f.bytes("data")? }
+        }
+        op::CHANNEL => Parsed::Channel {
+            id: f.u16("id")?,
+            schema_id: f.u16("schema id")?,
+            topic: f.string("topic")?,
+            encoding: f.string("message encoding")?,
+            metadata: f.map("metadata")?,
+        },
+        op::MESSAGE => {
+            let channel_id = f.u16("channel id")?;
+            f.u32("sequence")?;
+            let log_time = f.u64("log time")?;
+            f.u64("publish time")?;
+            Parsed::Message { channel_id, log_time, data: f.rest() }
+        }
+        _ => Parsed::Metadata { name: f.string("name")?, metadata: f.map("metadata")? },
+    })
 }
 
 fn torn(error: String, used: usize, total: usize) -> Truncation {
@@ -126,6 +229,26 @@ mod tests {
         assert_eq!(torn.messages, full.messages, "only the summary was cut");
         let early = count(&b[..b.len() / 2]).unwrap();
         assert!(early.truncated.is_some() && early.messages < full.messages);
+    }
+
+    #[test]
+    fn lying_lengths_are_refused_before_anything_is_reserved() {
+        for (what, file) in crate::synth::lying_mcaps() {
+            let started = std::time::Instant::now();
+            let s = count(&file).unwrap();
+            let t = s.truncated.unwrap_or_else(|| panic!("{what}: read as whole"));
+            assert!(
+                t.error.contains("claims 3271557130 bytes")
+                    || t.error.contains("exceeds limit: `1099511627776`")
+                    || t.error.contains("(3271557170) exceeds space in record"),
+                "{what}: {}",
+                t.error
+            );
+            assert!(t.error.contains("near byte"), "{what}: the offset is named: {}", t.error);
+            assert!(started.elapsed().as_millis() < 500, "{what}");
+            // What came before the lie is kept.
+            assert_eq!(s.messages, if what == "header profile" { 0 } else { 1 }, "{what}: {}", t.error);
+        }
     }
 
     proptest! {

@@ -82,6 +82,14 @@ impl ScanSummary {
     }
 }
 
+/// Largest decompressed chunk (or MCAP record) a reader accepts from a file of
+/// `file_len` bytes: 256 times the file (chunks compress a few hundredfold at most),
+/// at least 16 MB, at most 256 MB (rosbag writes 768 KiB chunks, MCAP writers about 1 MB).
+/// A header claiming more is refused before anything is reserved for it.
+pub fn decompressed_limit(file_len: usize) -> usize {
+    file_len.saturating_mul(256).clamp(16 << 20, 256 << 20)
+}
+
 /// What a visitor returns to stop the scan with an error.
 pub type VisitResult = Result<(), String>;
 
