@@ -48,6 +48,25 @@ pub enum IngestError {
     Invalid { file: String, message: String },
 }
 
+impl IngestError {
+    /// The file and what is wrong with it, for a caller that names the file itself.
+    pub fn into_parts(self) -> (String, String) {
+        match self {
+            IngestError::Invalid { file, message } => (file, message),
+            IngestError::Read(ReadError::Io { file, message }) => (file, format!("cannot read: {message}")),
+            IngestError::Read(e @ ReadError::Format { .. }) => {
+                let text = e.to_string();
+                let ReadError::Format { file, .. } = e else { unreachable!("matched above") };
+                let message = text.strip_prefix(&format!("{file}: ")).unwrap_or(&text).to_string();
+                (file, message)
+            }
+            IngestError::Read(ReadError::Invalid { file, message } | ReadError::Visit { file, message }) => {
+                (file, message)
+            }
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
     pub t: f64,
@@ -251,6 +270,15 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
     report.unused_states = states.len() as u64 - used_states;
     report.unused_poses = poses.len() as u64 - used_poses;
     report.seconds = commands.last().map_or(0.0, |c| c.t.saturating_sub(t0) as f64 / 1e9);
+    if rows.is_empty()
+        && let Some(t) = &scan.truncated
+    {
+        return Err(invalid(format!(
+            "the file is corrupt or cut short at byte {} of {} ({}); no command before it could be matched \
+             with a state and a pose",
+            t.bytes_used, t.bytes_total, t.error
+        )));
+    }
     if rows.is_empty() {
         let topics: Vec<String> =
             report.topics.iter().map(|(t, c)| format!("{t} ({}, {})", c.type_name, c.messages)).collect();

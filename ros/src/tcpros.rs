@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 use std::io::{Read, Write};
 
 /// Largest header or message accepted (the arm's messages are a few kilobytes).
-const LIMIT: usize = 64 << 20;
+pub const LIMIT: usize = 64 << 20;
 
 pub fn encode_header(fields: &[(&str, &str)]) -> Vec<u8> {
     let mut body = Vec::new();
@@ -34,10 +34,23 @@ fn read_len(r: &mut impl Read) -> std::io::Result<usize> {
     Ok(n)
 }
 
+/// Exactly `n` bytes, the buffer grown as they arrive: a peer's length prefix reserves
+/// nothing until its bytes are really there.
+fn read_n(r: &mut impl Read, n: usize) -> std::io::Result<Vec<u8>> {
+    let mut buf = Vec::with_capacity(n.min(64 << 10));
+    r.take(n as u64).read_to_end(&mut buf)?;
+    if buf.len() < n {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::UnexpectedEof,
+            format!("the peer closed the connection after {} of the {n} bytes its frame claims", buf.len()),
+        ));
+    }
+    Ok(buf)
+}
+
 pub fn read_header(r: &mut impl Read) -> std::io::Result<BTreeMap<String, String>> {
     let n = read_len(r)?;
-    let mut body = vec![0u8; n];
-    r.read_exact(&mut body)?;
+    let body = read_n(r, n)?;
     let mut fields = BTreeMap::new();
     let mut rest = &body[..];
     while rest.len() >= 4 {
@@ -63,9 +76,7 @@ pub fn write_message(w: &mut impl Write, data: &[u8]) -> std::io::Result<()> {
 
 pub fn read_message(r: &mut impl Read) -> std::io::Result<Vec<u8>> {
     let n = read_len(r)?;
-    let mut data = vec![0u8; n];
-    r.read_exact(&mut data)?;
-    Ok(data)
+    read_n(r, n)
 }
 
 #[cfg(test)]
@@ -82,5 +93,19 @@ mod tests {
         write_message(&mut buf, b"hello").unwrap();
         assert_eq!(read_message(&mut &buf[..]).unwrap(), b"hello");
         assert!(read_message(&mut &buf[..6]).is_err());
+    }
+
+    /// A frame that claims the limit but brings five bytes reserves about what arrived.
+    #[test]
+    fn a_lying_frame_length_reserves_nothing_it_does_not_receive() {
+        let mut frame = ((LIMIT - 1) as u32).to_le_bytes().to_vec();
+        frame.extend_from_slice(b"hello");
+        let e = read_message(&mut &frame[..]).unwrap_err();
+        assert_eq!(e.kind(), std::io::ErrorKind::UnexpectedEof);
+        assert!(e.to_string().contains("after 5 of the 67108863 bytes"), "{e}");
+        let e = read_header(&mut &frame[..]).unwrap_err();
+        assert!(e.to_string().contains("after 5 of"), "{e}");
+        let too_big = (u32::MAX).to_le_bytes();
+        assert!(read_message(&mut &too_big[..]).unwrap_err().to_string().contains("TCPROS frame"));
     }
 }

@@ -373,8 +373,14 @@ fn read_http(stream: &mut TcpStream) -> Result<(String, String), String> {
     let mut body = Vec::new();
     match length {
         Some(n) if n <= 16 << 20 => {
-            body.resize(n, 0);
-            reader.read_exact(&mut body).map_err(|e| e.to_string())?;
+            // Grown as the body arrives: a Content-Length reserves nothing by itself.
+            reader.take(n as u64).read_to_end(&mut body).map_err(|e| e.to_string())?;
+            if body.len() < n {
+                return Err(format!(
+                    "the connection closed after {} of the {n} bytes of its Content-Length",
+                    body.len()
+                ));
+            }
         }
         Some(n) => return Err(format!("a {n}-byte body is too large")),
         None => {
@@ -428,6 +434,21 @@ mod tests {
         assert_eq!(p, params);
         let v = Value::Array(vec![Value::Int(1), Value::from(""), Value::Array(vec![])]);
         assert_eq!(parse_response(&encode_response(&v)).unwrap(), v);
+    }
+
+    /// A peer whose Content-Length lies gets an error, and only what it sent is held.
+    #[test]
+    fn a_lying_content_length_is_an_error_not_a_reservation() {
+        let listener = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+        let addr = listener.local_addr().unwrap();
+        let peer = std::thread::spawn(move || {
+            let mut s = TcpStream::connect(addr).unwrap();
+            s.write_all(b"POST /RPC2 HTTP/1.0\r\nContent-Length: 16000000\r\n\r\n<methodCall>").unwrap();
+        });
+        let (mut stream, _) = listener.accept().unwrap();
+        peer.join().unwrap();
+        let e = read_http(&mut stream).unwrap_err();
+        assert!(e.contains("closed after 12 of the 16000000 bytes"), "{e}");
     }
 
     #[test]

@@ -100,8 +100,10 @@ impl Stage for Ingest {
         let file = self.recording.display().to_string();
         let bytes = std::fs::read(&self.recording)
             .map_err(|e| StageError::File { file: file.clone(), message: format!("cannot read the recording: {e}") })?;
-        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config)
-            .map_err(|e| StageError::File { file: file.clone(), message: e.to_string() })?;
+        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config).map_err(|e| {
+            let (file, message) = e.into_parts();
+            StageError::File { file, message }
+        })?;
         let table = samples_table(&rows, report.muscles.len())?;
         let elapsed = started.elapsed().as_secs_f64();
         let mut summary = serde_json::to_value(&report).expect("plain data");

@@ -1,0 +1,71 @@
+//! Files that lie about their lengths, through the real binary under a memory limit:
+//! `babble log info` and `babble ingest` must refuse each with a message naming what
+//! lies and where, in well under a second, never reserving what the file claims.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+use std::time::Duration;
+
+/// Run the babble binary with `args` under `ulimit -v 1000000` (KiB), as a lab PC with
+/// little memory or a sanitizer would; returns (exit code or -signal, output, peak RSS
+/// in MB, wall time). Python's `resource` sets the limit and reads the child's peak RSS.
+fn limited(args: &[&str]) -> (i32, String, f64, Duration) {
+    let script = "import resource, subprocess, sys, time\n\
+                  lim = 1000000 * 1024\n\
+                  t = time.monotonic()\n\
+                  p = subprocess.run(sys.argv[1:], capture_output=True, text=True,\n\
+                      preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_AS, (lim, lim)))\n\
+                  dt = time.monotonic() - t\n\
+                  rss = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024\n\
+                  print(p.returncode, rss, dt)\n\
+                  print(p.stdout + p.stderr)\n";
+    let out = Command::new("python3")
+        .arg("-c")
+        .arg(script)
+        .arg(env!("CARGO_BIN_EXE_babble"))
+        .args(args)
+        .current_dir(common::root())
+        .output()
+        .expect("python3");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    let (first, rest) = text.split_once('\n').unwrap();
+    let f: Vec<&str> = first.split_whitespace().collect();
+    (f[0].parse().unwrap(), rest.to_string(), f[1].parse().unwrap(), Duration::from_secs_f64(f[2].parse().unwrap()))
+}
+
+#[test]
+fn files_that_claim_gigabytes_are_refused_quickly_in_little_memory() {
+    let dir = tempfile::tempdir().unwrap();
+    for (what, bytes) in babble_log::synth::lying_mcaps() {
+        let path = dir.path().join(format!("{}.mcap", what.replace(' ', "-")));
+        std::fs::write(&path, &bytes).unwrap();
+        let file = path.to_str().unwrap();
+        let out = dir.path().join(format!("ingest-{}", what.replace(' ', "-")));
+        for args in [vec!["log", "info", file], vec!["ingest", file, "--out", out.to_str().unwrap()]] {
+            let (code, text, rss_mb, wall) = limited(&args);
+            let says = |s: &str| text.contains(s);
+            println!(
+                "{what} · babble {} · {rss_mb:.0} MB · {:.0} ms\n    {}",
+                args[0],
+                wall.as_secs_f64() * 1e3,
+                text.trim()
+            );
+            assert!(code >= 0, "{what}: babble {args:?} was killed by signal {}:\n{text}", -code);
+            assert!(!says("memory allocation") && !says("panicked"), "{what}: {args:?}\n{text}");
+            assert!(
+                says("claims 3271557130 bytes") || says("exceeds limit") || says("exceeds space in record"),
+                "{what}: babble {args:?} does not say what lies:\n{text}"
+            );
+            assert!(
+                says(file) || says(Path::new(file).file_name().unwrap().to_str().unwrap()),
+                "{what}: names the file\n{text}"
+            );
+            assert!(says("near byte"), "{what}: names the offset\n{text}");
+            assert!(rss_mb < 100.0, "{what}: babble {args:?} peaked at {rss_mb:.0} MB");
+            assert!(wall < Duration::from_secs(1), "{what}: babble {args:?} took {wall:?}");
+        }
+    }
+}
