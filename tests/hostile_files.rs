@@ -39,7 +39,7 @@ fn limited(args: &[&str]) -> (i32, String, f64, Duration) {
 #[test]
 fn files_that_claim_gigabytes_are_refused_quickly_in_little_memory() {
     let dir = tempfile::tempdir().unwrap();
-    for (what, bytes) in babble_log::synth::lying_mcaps() {
+    for (what, bytes) in babble_log::synth::lying_mcaps(60_000) {
         let path = dir.path().join(format!("{}.mcap", what.replace(' ', "-")));
         std::fs::write(&path, &bytes).unwrap();
         let file = path.to_str().unwrap();

@@ -55,11 +55,11 @@ pub fn write_arm_stack(w: impl Write + Seek, seconds: f64, muscles: usize, seed:
     Ok(count)
 }
 
-/// MCAP files that lie about their lengths, each about 60 KB (the size of the inputs the
-/// fuzzer found): a valid header and a real message, padding, then one record whose
-/// length field claims gigabytes. A reader must refuse each without reserving what it
-/// claims. Named by the record and field that lies.
-pub fn lying_mcaps() -> Vec<(&'static str, Vec<u8>)> {
+/// MCAP files that lie about their lengths: a valid header and a real message, an
+/// attachment of `padding` bytes (60 000 makes them the ~60 KB of the inputs the fuzzer
+/// found), then one record whose length field claims gigabytes. A reader must refuse
+/// each without reserving what it claims. Named by the record and field that lies.
+pub fn lying_mcaps(padding: usize) -> Vec<(&'static str, Vec<u8>)> {
     use mcap::records::op;
     const CLAIM: u32 = 3_271_557_130;
     fn record(opcode: u8, body: &[u8]) -> Vec<u8> {
@@ -100,13 +100,13 @@ pub fn lying_mcaps() -> Vec<(&'static str, Vec<u8>)> {
             1.5f64.to_le_bytes().to_vec(),
         ];
         f.extend(record(op::MESSAGE, &message.concat()));
-        // Padding the fuzzer's inputs had: an attachment of 60 KB, which readers skip.
+        // Padding as the fuzzer's inputs had: an attachment, which readers skip.
         let attachment = [
             [0u8; 16].to_vec(),
             string("pad"),
             string("application/octet-stream"),
-            60_000u64.to_le_bytes().to_vec(),
-            vec![0; 60_000],
+            (padding as u64).to_le_bytes().to_vec(),
+            vec![0; padding],
             0u32.to_le_bytes().to_vec(),
         ];
         f.extend(record(op::ATTACHMENT, &attachment.concat()));
@@ -135,7 +135,7 @@ pub fn lying_mcaps() -> Vec<(&'static str, Vec<u8>)> {
         ("header profile", {
             let mut f = mcap::MAGIC.to_vec();
             f.extend(record(op::HEADER, &[lie(), string("babble")].concat()));
-            f.extend(vec![0; 60_000]);
+            f.extend(vec![0; padding]);
             f
         }),
         ("metadata name", file(&[record(op::METADATA, &lie())])),

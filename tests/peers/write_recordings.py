@@ -70,7 +70,8 @@ DEFS = {
 }
 
 N_MUSCLES = 6
-SECONDS = 4.0
+# BABBLE_RECORDING_SECONDS: shorter recordings, e.g. seeds for the fuzzer (fuzz/corpus.sh).
+SECONDS = float(__import__("os").environ.get("BABBLE_RECORDING_SECONDS", "4.0"))
 
 
 def classes(generate_dynamic):

@@ -233,7 +233,7 @@ mod tests {
 
     #[test]
     fn lying_lengths_are_refused_before_anything_is_reserved() {
-        for (what, file) in crate::synth::lying_mcaps() {
+        for (what, file) in crate::synth::lying_mcaps(60_000) {
             let started = std::time::Instant::now();
             let s = count(&file).unwrap();
             let t = s.truncated.unwrap_or_else(|| panic!("{what}: read as whole"));

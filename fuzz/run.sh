@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Runs every fuzz target for a bounded time from the committed seeds, and fails on any
+# crash, timeout (an input taking over 10 s) or allocation over the limit:
+#   fuzz/run.sh                           # BABBLE_FUZZ_SECONDS per target (default 45)
+#   BABBLE_FUZZ_SECONDS=600 fuzz/run.sh   # the 10-minute run reported in fuzz/README.md
+# New inputs go to a scratch corpus, never into fuzz/corpus/; a crashing input is kept
+# in fuzz/artifacts/<target>/ (add it to fuzz/corpus/<target>/ as regression-… once fixed).
+# Needs a nightly toolchain and cargo-fuzz (tests/run installs cargo-fuzz).
+set -euo pipefail
+cd "$(dirname "$0")"
+seconds="${BABBLE_FUZZ_SECONDS:-45}"
+limits=(-rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10)
+cargo +nightly fuzz build -O
+scratch="$(mktemp -d)"
+trap 'rm -rf "$scratch"' EXIT
+printf '%-28s %12s %10s %8s %8s  %s\n' target executions "exec/s" cov ft result
+failed=0
+for target in $(cargo +nightly fuzz list); do
+  mkdir -p "$scratch/$target" "artifacts/$target"
+  log="$scratch/$target.log"
+  if cargo +nightly fuzz run -O "$target" "$scratch/$target" "corpus/$target" -- \
+      -max_total_time="$seconds" -print_final_stats=1 "${limits[@]}" \
+      -artifact_prefix="artifacts/$target/" >"$log" 2>&1; then
+    result=ok
+  else
+    result="FAILED (see below)"
+    failed=1
+  fi
+  runs="$(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')"
+  rate="$(grep -oE 'stat::average_exec_per_sec: *[0-9]+' "$log" | grep -oE '[0-9]+$' || echo '?')"
+  cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo '?')"
+  ft="$(grep -oE 'ft: [0-9]+' "$log" | tail -1 | grep -oE '[0-9]+' || echo '?')"
+  printf '%-28s %12s %10s %8s %8s  %s\n' "$target" "$runs" "$rate" "$cov" "$ft" "$result"
+  if [ "$result" != ok ]; then
+    grep -E 'ERROR|panicked|SUMMARY|Test unit written|out-of-memory|malloc|timeout' "$log" | head -20 || tail -30 "$log"
+  fi
+done
+exit "$failed"
