@@ -3,6 +3,7 @@
 # crash, timeout (an input taking over 10 s) or allocation over the limit:
 #   fuzz/run.sh                           # BABBLE_FUZZ_SECONDS per target (default 45)
 #   BABBLE_FUZZ_SECONDS=600 fuzz/run.sh   # the 10-minute run reported in fuzz/README.md
+#   fuzz/run.sh read_log xmlrpc           # some targets only
 # New inputs go to a scratch corpus, never into fuzz/corpus/; a crashing input is kept
 # in fuzz/artifacts/<target>/ (add it to fuzz/corpus/<target>/ as regression-… once fixed).
 # Needs a nightly toolchain and cargo-fuzz (tests/run installs cargo-fuzz).
@@ -15,7 +16,9 @@ scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
 printf '%-28s %12s %10s %8s %8s  %s\n' target executions "exec/s" cov ft result
 failed=0
-for target in $(cargo +nightly fuzz list); do
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || mapfile -t targets < <(cargo +nightly fuzz list)
+for target in "${targets[@]}"; do
   mkdir -p "$scratch/$target" "artifacts/$target"
   log="$scratch/$target.log"
   if cargo +nightly fuzz run -O "$target" "$scratch/$target" "corpus/$target" -- \

@@ -146,6 +146,22 @@ impl Table {
         self.rows
     }
 
+    /// Bytes the table's values take in memory (what a stage holds while it builds the
+    /// table): a long run's memory may grow by this, and by nothing else.
+    pub fn value_bytes(&self) -> usize {
+        self.columns
+            .iter()
+            .map(|v| match v {
+                Values::F64(v) | Values::Posture(v) | Values::Jacobian(v) | Values::Matrix(v) => v.len() * 8,
+                Values::I64(v) => v.len() * 8,
+                Values::U32(v) => v.len() * 4,
+                Values::U64(v) => v.len() * 8,
+                Values::Bool(v) => v.len(),
+                Values::Utf8(v) => v.iter().map(|s| s.len() + std::mem::size_of::<String>()).sum(),
+            })
+            .sum()
+    }
+
     pub(crate) fn values(&self) -> &[Values] {
         &self.columns
     }

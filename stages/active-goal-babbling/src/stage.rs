@@ -1,6 +1,6 @@
 use babble_arm::Annotation;
 use babble_goal_babbling::babbling::Babbler;
-use babble_goal_babbling::{GoalBabblingConfig, samples_table};
+use babble_goal_babbling::{GoalBabblingConfig, SampleColumns};
 use babble_model::errors::summary as stats;
 use babble_model::{Evaluation, model_table};
 use babble_schemas::active_goal_babbling::{ATTEMPTS, HISTORY, REGIONS, attempts, history, regions};
@@ -368,7 +368,7 @@ impl Stage for ActiveGoalBabbling {
         arm.event("active", serde_json::json!({ "phase": "start", "box": bounds, "home": x_home }).to_string())?;
 
         let bar = ctx.progress(c.samples as u64, "samples");
-        let mut samples = Vec::with_capacity(c.samples);
+        let mut samples = SampleColumns::with_capacity(c.samples, arm.info().n_muscles());
         let mut history = History::default();
         let mut learning_commands = 0u64;
         let mut regions = 1;
@@ -377,7 +377,7 @@ impl Stage for ActiveGoalBabbling {
         for t in 1..=c.samples {
             let s = babbler.step(&mut arm)?;
             learning_commands += u64::from(s.commands);
-            samples.push(s);
+            samples.push(&s);
             if babbler.goals.tree.judged() != judged {
                 judged = babbler.goals.tree.judged();
                 bar.set_error(recent_error(&babbler.goals.attempts));
@@ -476,7 +476,7 @@ impl Stage for ActiveGoalBabbling {
         )?;
         Ok(Outputs {
             tables: vec![
-                samples_table(&samples, model.dim)?,
+                samples.into_table(model.dim)?,
                 model_table(model)?,
                 eval.table(&EVALUATION)?,
                 goals_table(&points)?,

@@ -9,4 +9,4 @@ pub mod babbling;
 pub mod noise;
 mod stage;
 
-pub use stage::{GoalBabbling, GoalBabblingConfig, KIND, samples_table};
+pub use stage::{GoalBabbling, GoalBabblingConfig, KIND, SampleColumns};

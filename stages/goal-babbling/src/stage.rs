@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use babble_model::errors::{mean, median, summary as stats};
 use babble_model::{Evaluation, Feedback, LlmParams, model_table};
 
-use crate::babbling::{Babbler, BabblingParams, Sample, UniformGoals};
+use crate::babbling::{Babbler, BabblingParams, Phase, Sample, UniformGoals};
 
 /// Parameters of stage `goal-babbling`. Defaults: the paper where it says (T, δx,
 /// 4000-sample evaluation, r = 0.02 m, 5 Hz); elsewhere values in the range of Rolf
@@ -131,34 +131,97 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     Ok(Box::new(GoalBabbling { config }))
 }
 
-/// The `goal-babbling/samples` table of `samples`.
-pub fn samples_table(samples: &[Sample], width: usize) -> Result<Table, SchemaError> {
-    let f = |g: &dyn Fn(&Sample) -> f64| samples.iter().map(g).collect();
-    let post = |g: &dyn Fn(&Sample) -> &Vec<f64>| samples.iter().flat_map(|s| g(s).iter().copied()).collect();
-    Table::new(
-        &SAMPLES,
-        width,
-        vec![
-            samples::SAMPLE.with((0..samples.len() as u32).collect()),
-            samples::T.with(f(&|s| s.t)),
-            samples::PHASE.with(samples.iter().map(|s| s.phase.label().to_string()).collect()),
-            samples::GOAL.with(samples.iter().map(|s| s.goal).collect()),
-            samples::TX.with(f(&|s| s.target[0])),
-            samples::TY.with(f(&|s| s.target[1])),
-            samples::TZ.with(f(&|s| s.target[2])),
-            samples::Q_CMD.with(post(&|s| &s.q_cmd)),
-            samples::Q_SENT.with(post(&|s| &s.q_sent)),
-            samples::Q.with(post(&|s| &s.q)),
-            samples::X.with(f(&|s| s.x[0])),
-            samples::Y.with(f(&|s| s.x[1])),
-            samples::Z.with(f(&|s| s.x[2])),
-            samples::W_DIR.with(f(&|s| s.w_dir)),
-            samples::W_EFF.with(f(&|s| s.w_eff)),
-            samples::W.with(f(&|s| s.w())),
-            samples::PROTOTYPES.with(samples.iter().map(|s| s.prototypes).collect()),
-            samples::COMMANDS.with(samples.iter().map(|s| s.commands).collect()),
-        ],
-    )
+/// The samples of a run as the columns of their table, appended as they come: a run of
+/// hours on the robot holds what its table will hold, without an allocation per sample.
+#[derive(Debug, Default)]
+pub struct SampleColumns {
+    t: Vec<f64>,
+    phase: Vec<Phase>,
+    goal: Vec<u32>,
+    target: Vec<[f64; 3]>,
+    q_cmd: Vec<f64>,
+    q_sent: Vec<f64>,
+    q: Vec<f64>,
+    x: Vec<[f64; 3]>,
+    w_dir: Vec<f64>,
+    w_eff: Vec<f64>,
+    prototypes: Vec<u32>,
+    commands: Vec<u32>,
+}
+
+impl SampleColumns {
+    pub fn with_capacity(samples: usize, width: usize) -> Self {
+        let posture = || Vec::with_capacity(samples * width);
+        SampleColumns {
+            t: Vec::with_capacity(samples),
+            phase: Vec::with_capacity(samples),
+            goal: Vec::with_capacity(samples),
+            target: Vec::with_capacity(samples),
+            q_cmd: posture(),
+            q_sent: posture(),
+            q: posture(),
+            x: Vec::with_capacity(samples),
+            w_dir: Vec::with_capacity(samples),
+            w_eff: Vec::with_capacity(samples),
+            prototypes: Vec::with_capacity(samples),
+            commands: Vec::with_capacity(samples),
+        }
+    }
+
+    pub fn push(&mut self, s: &Sample) {
+        self.t.push(s.t);
+        self.phase.push(s.phase);
+        self.goal.push(s.goal);
+        self.target.push(s.target);
+        self.q_cmd.extend_from_slice(&s.q_cmd);
+        self.q_sent.extend_from_slice(&s.q_sent);
+        self.q.extend_from_slice(&s.q);
+        self.x.push(s.x);
+        self.w_dir.push(s.w_dir);
+        self.w_eff.push(s.w_eff);
+        self.prototypes.push(s.prototypes);
+        self.commands.push(s.commands);
+    }
+
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// The `goal-babbling/samples` table of these samples (moved, not copied: the peak at
+    /// the end of a long run is the run's samples once).
+    pub fn into_table(self, width: usize) -> Result<Table, SchemaError> {
+        let axis = |v: &[[f64; 3]], k: usize| v.iter().map(|p| p[k]).collect();
+        let n = self.len() as u32;
+        let w = self.w_dir.iter().zip(&self.w_eff).map(|(d, e)| d * e).collect();
+        Table::new(
+            &SAMPLES,
+            width,
+            vec![
+                samples::SAMPLE.with((0..n).collect()),
+                samples::T.with(self.t),
+                samples::PHASE.with(self.phase.iter().map(|p| p.label().to_string()).collect()),
+                samples::GOAL.with(self.goal),
+                samples::TX.with(axis(&self.target, 0)),
+                samples::TY.with(axis(&self.target, 1)),
+                samples::TZ.with(axis(&self.target, 2)),
+                samples::Q_CMD.with(self.q_cmd),
+                samples::Q_SENT.with(self.q_sent),
+                samples::Q.with(self.q),
+                samples::X.with(axis(&self.x, 0)),
+                samples::Y.with(axis(&self.x, 1)),
+                samples::Z.with(axis(&self.x, 2)),
+                samples::W_DIR.with(self.w_dir),
+                samples::W_EFF.with(self.w_eff),
+                samples::W.with(w),
+                samples::PROTOTYPES.with(self.prototypes),
+                samples::COMMANDS.with(self.commands),
+            ],
+        )
+    }
 }
 
 impl Stage for GoalBabbling {
@@ -235,12 +298,12 @@ impl Stage for GoalBabbling {
 
         let bar = ctx.progress(c.samples as u64, "samples");
         bar.set_error(mean(&e0));
-        let mut samples = Vec::with_capacity(c.samples);
+        let mut samples = SampleColumns::with_capacity(c.samples, arm.info().n_muscles());
         let mut learning_commands = 0u64;
         for t in 1..=c.samples {
             let s = babbler.step(&mut arm)?;
             learning_commands += u64::from(s.commands);
-            samples.push(s);
+            samples.push(&s);
             bar.inc(1);
             if t % c.eval_every == 0 || t == c.samples {
                 phase(&mut arm, "evaluate", "X_C", t)?;
@@ -280,7 +343,7 @@ impl Stage for GoalBabbling {
             "clamps": stats_arm.clamps.range + stats_arm.clamps.step,
         });
         Ok(Outputs {
-            tables: vec![samples_table(&samples, model.dim)?, model_table(model)?, eval.table(&EVALUATION)?],
+            tables: vec![samples.into_table(model.dim)?, model_table(model)?, eval.table(&EVALUATION)?],
             summary,
         })
     }
