@@ -5,7 +5,7 @@ use babble_model::errors::summary as stats;
 use babble_model::{Evaluation, model_table};
 use babble_schemas::active_goal_babbling::{ATTEMPTS, HISTORY, REGIONS, attempts, history, regions};
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
-use babble_schemas::goal_space::{GOALS, HOME, goals, home};
+use babble_schemas::goal_space::{GOALS, HOME, goals, home_table};
 use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
@@ -462,18 +462,7 @@ impl Stage for ActiveGoalBabbling {
             "clamps": stats_arm.clamps.range + stats_arm.clamps.step,
         });
         let o = &home.observation;
-        let home_table = Table::new(
-            &HOME,
-            info.n_muscles(),
-            vec![
-                home::Q_HOME.with(q_home),
-                home::Q.with(o.q.clone()),
-                home::X.with(vec![o.x[0]]),
-                home::Y.with(vec![o.x[1]]),
-                home::Z.with(vec![o.x[2]]),
-                home::T.with(vec![o.t]),
-            ],
-        )?;
+        let home_table = home_table(q_home, o.q.clone(), o.x, o.t)?;
         Ok(Outputs {
             tables: vec![
                 samples.into_table(model.dim)?,

@@ -1,6 +1,6 @@
 use babble_arm::Annotation;
-use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
-use babble_schemas::goal_space::{goals, home, hull_faces, hull_vertices, postures};
+use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES, home_table};
+use babble_schemas::goal_space::{goals, hull_faces, hull_vertices, postures};
 use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use rand::RngExt;
@@ -177,18 +177,7 @@ impl Stage for GoalSpace {
             ],
         )?;
         let o = &home.observation;
-        let home_table = Table::new(
-            &HOME,
-            n,
-            vec![
-                home::Q_HOME.with(q_home),
-                home::Q.with(o.q.clone()),
-                home::X.with(vec![o.x[0]]),
-                home::Y.with(vec![o.x[1]]),
-                home::Z.with(vec![o.x[2]]),
-                home::T.with(vec![o.t]),
-            ],
-        )?;
+        let home_table = home_table(q_home, o.q.clone(), o.x, o.t)?;
         let stats = arm.stats();
         let summary = serde_json::json!({
             "postures": count,
