@@ -181,9 +181,17 @@ fn main() {
         "  {total} commands in {wall:.0} s ({:.0} Hz) = {robot_h:.2} h of robot time at the paper's 5 Hz",
         total as f64 / wall
     );
-    println!("  {:>10} {:>10} {:>10} {:>8}", "wall s", "commands", "RSS MB", "threads");
+    println!("  {:>10} {:>10} {:>12} {:>10} {:>8}", "wall s", "commands", "robot time", "RSS MB", "threads");
     for s in [first, last] {
-        println!("  {:>10.1} {:>10} {:>10.1} {:>8}", s.wall, s.commands, s.rss_kb as f64 / 1024.0, s.threads);
+        let robot = babble_arm::annotation::clock_time(s.commands as f64 / 5.0);
+        println!(
+            "  {:>10.1} {:>10} {:>12} {:>10.1} {:>8}",
+            s.wall,
+            s.commands,
+            robot,
+            s.rss_kb as f64 / 1024.0,
+            s.threads
+        );
     }
     println!(
         "  RSS growth {:.0} B per command; the output tables hold {:.0} B per command ({:.1} MB in all): ratio {:.2}",
