@@ -6,7 +6,7 @@
 //! count comes from its own live progress topic. Memory may grow only by what the
 //! stage's output tables hold; threads must stay flat; every command must be answered.
 //!
-//!   cargo test --release --bench ros_soak                          # CI: 4000 commands
+//!   cargo test --release --bench ros_soak                          # CI: 10 000 commands
 //!   BABBLE_SOAK_COMMANDS=50000 cargo test --release --bench ros_soak   # the documented soak
 
 use std::io::{BufRead, BufReader};
@@ -52,7 +52,7 @@ fn main() {
         eprintln!("ros_soak: Debian's ros-core is not installed (tests/run installs it); nothing measured");
         std::process::exit(1);
     }
-    let commands: u64 = std::env::var("BABBLE_SOAK_COMMANDS").ok().and_then(|v| v.parse().ok()).unwrap_or(4000);
+    let commands: u64 = std::env::var("BABBLE_SOAK_COMMANDS").ok().and_then(|v| v.parse().ok()).unwrap_or(10_000);
     let babble = env!("CARGO_BIN_EXE_babble");
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let work = tempfile::tempdir().unwrap();
