@@ -174,15 +174,7 @@ impl Log {
         size: f64,
         rgba: [f32; 4],
     ) -> Result<(), LogError> {
-        let spec = ros1::MarkerSpec {
-            ns,
-            id: id as i32,
-            kind: ros1::POINTS,
-            position: [0.0; 3],
-            scale: [size, size, size],
-            rgba,
-            points,
-        };
+        let spec = ros1::MarkerSpec::points(ns, id, points, size, rgba);
         let msg = ros1::marker_array([ros1::marker(self.seq, t, &spec).as_slice()]);
         self.write(self.channels.markers, t, &msg)
     }

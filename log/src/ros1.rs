@@ -306,6 +306,13 @@ pub struct MarkerSpec<'a> {
     pub points: &'a [[f64; 3]],
 }
 
+impl<'a> MarkerSpec<'a> {
+    /// Chunk `id` of point cloud `ns`: a POINTS marker, each point `size` metres wide.
+    pub fn points(ns: &'a str, id: u32, points: &'a [[f64; 3]], size: f64, rgba: [f32; 4]) -> Self {
+        MarkerSpec { ns, id: id as i32, kind: POINTS, position: [0.0; 3], scale: [size; 3], rgba, points }
+    }
+}
+
 /// The bytes of one Marker (a MarkerArray is a count and these, one after another).
 pub fn marker(seq: u32, t: f64, m: &MarkerSpec) -> Vec<u8> {
     let mut e = Encoder::default();

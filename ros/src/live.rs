@@ -129,16 +129,8 @@ impl LiveTopics {
                     .collect(),
             ),
             Annotation::Points { ns, id, points, size, rgba } => {
-                let spec = ros1::MarkerSpec {
-                    ns,
-                    id: *id as i32,
-                    kind: ros1::POINTS,
-                    position: [0.0; 3],
-                    scale: [*size; 3],
-                    rgba: *rgba,
-                    points,
-                };
-                Outgoing::Markers(vec![((ns.to_string(), *id as i32), ros1::marker(seq, t, &spec))])
+                let spec = ros1::MarkerSpec::points(ns, *id, points, *size, *rgba);
+                Outgoing::Markers(vec![((ns.to_string(), spec.id), ros1::marker(seq, t, &spec))])
             }
             Annotation::Progress(report) => Outgoing::Progress(ros1::progress(seq, t, report)),
             Annotation::Metric { name, value } => Outgoing::Metric(name.to_string(), ros1::float64(*value)),
