@@ -21,6 +21,11 @@ pub enum Annotation<'a> {
     Metric { name: &'a str, value: f64 },
     /// How far the stage has come.
     Progress(&'a ProgressReport),
+    /// The arm reports holding `reported` (MPa), not the last command sent: it was
+    /// restarted, reconnected or moved by someone else, or a resumed run has just handed
+    /// over to it. The safety layer bounds the next step from `reported`; a recording
+    /// logs it so that a replay bounds the same steps from the same pressures.
+    Rebase { reported: &'a [f64] },
 }
 
 /// The metrics stages report ([`Annotation::Metric`]); views plot them by these names.

@@ -26,6 +26,10 @@ pub struct ArmStats {
     pub clamps: Clamps,
     /// Commands that ended in a plant error (lost marker, lost connection).
     pub failures: u64,
+    /// Times the arm reported holding something other than the last command sent, and
+    /// the step bound was re-based on its report ([`Arm::forward`]).
+    #[serde(default)]
+    pub rebases: u64,
 }
 
 pub struct Arm {
@@ -38,13 +42,11 @@ pub struct Arm {
 impl Arm {
     /// Open `plant` behind `safety`. The arm is taken to be where the plant says it is
     /// (its current command) or else at its home posture, and the first command is
-    /// step-bounded from there.
-    pub fn new(plant: Box<dyn Plant>, safety: SafetyConfig) -> Self {
+    /// step-bounded from there. `safety` must have passed [`SafetyConfig::validate`]
+    /// (pipelines check it when they load).
+    pub fn new(mut plant: Box<dyn Plant>, safety: SafetyConfig) -> Self {
         let mut layer = SafetyLayer::new(safety, plant.info());
-        let start = plant
-            .current_command()
-            .filter(|c| c.len() == plant.info().n_muscles() && c.iter().all(|v| v.is_finite()))
-            .unwrap_or_else(|| plant.info().home.clone());
+        let start = reported(plant.as_mut()).unwrap_or_else(|| plant.info().home.clone());
         layer.assume_sent(&start);
         Arm { plant, safety: layer, stats: ArmStats::default(), last_wall: None }
     }
@@ -84,10 +86,14 @@ impl Arm {
     /// One command through the safety layer and the plant.
     pub fn forward(&mut self, command: &[f64]) -> Result<Step, ArmError> {
         if crate::interrupt::requested() {
-            // Nothing more goes out; the plant keeps the last command it was sent.
-            let _ = self.plant.hold();
-            return Err(ArmError::Interrupted);
+            return Err(self.interrupted());
         }
+        self.rebase_on_report()?;
+        self.send(command)
+    }
+
+    /// [`Self::forward`] once the step bound is where the arm reports it is.
+    fn send(&mut self, command: &[f64]) -> Result<Step, ArmError> {
         let (sent, clamps) = self.safety.check(self.plant.info(), command)?;
         self.pace();
         let result = self.plant.apply(&sent);
@@ -124,20 +130,53 @@ impl Arm {
         let range = self.info().pressure_range;
         let goal: Vec<f64> =
             target.iter().map(|v| if v.is_finite() { v.clamp(range[0], range[1]) } else { *v }).collect();
-        let from = self.last_sent().to_vec();
-        let largest = goal.iter().zip(&from).map(|(g, f)| (g - f).abs()).fold(0.0, f64::max);
-        let n = via_points(largest, self.safety().max_step);
-        let mut steps = Vec::with_capacity(n);
-        for k in 1..=n {
-            let s = k as f64 / n as f64;
-            let mut via: Vec<f64> = from.iter().zip(&goal).map(|(f, g)| f + s * (g - f)).collect();
-            if k == n {
-                // Ask for what the caller asked, so a range clamp is visible in the step.
-                via = target.to_vec();
+        // Planned from where the arm reports it is; planned again from its report if
+        // it turns out elsewhere on the way (a resumed run handing over to the arm).
+        self.rebase_on_report()?;
+        let mut steps = Vec::new();
+        'plan: loop {
+            let from = self.last_sent().to_vec();
+            let rebases = self.stats.rebases;
+            let largest = goal.iter().zip(&from).map(|(g, f)| (g - f).abs()).fold(0.0, f64::max);
+            let n = via_points(largest, self.safety().max_step);
+            for k in 1..=n {
+                let s = k as f64 / n as f64;
+                let mut via: Vec<f64> = from.iter().zip(&goal).map(|(f, g)| f + s * (g - f)).collect();
+                if k == n {
+                    // Ask for what the caller asked, so a range clamp is visible in the step.
+                    via = target.to_vec();
+                }
+                if crate::interrupt::requested() {
+                    return Err(self.interrupted());
+                }
+                self.rebase_on_report()?;
+                if self.stats.rebases != rebases {
+                    continue 'plan;
+                }
+                steps.push(self.send(&via)?);
             }
-            steps.push(self.forward(&via)?);
+            return Ok(steps);
         }
-        Ok(steps)
+    }
+
+    fn interrupted(&mut self) -> ArmError {
+        // Nothing more goes out; the plant keeps the last command it was sent.
+        let _ = self.plant.hold();
+        ArmError::Interrupted
+    }
+
+    /// Bound the next step from what the arm reports holding, when that differs from the
+    /// last command sent, and say so down the chain (a recording logs it, so a replay
+    /// re-bases at the same command).
+    fn rebase_on_report(&mut self) -> Result<(), ArmError> {
+        let Some(held) = reported(self.plant.as_mut()) else { return Ok(()) };
+        let same = held.iter().zip(self.last_sent()).all(|(a, b)| a.to_bits() == b.to_bits());
+        if !same {
+            self.safety.assume_sent(&held);
+            self.stats.rebases += 1;
+            self.plant.annotate(&Annotation::Rebase { reported: &held })?;
+        }
+        Ok(())
     }
 
     fn pace(&mut self) {
@@ -154,6 +193,16 @@ impl Arm {
         }
         self.last_wall = Some(Instant::now());
     }
+}
+
+/// What `plant` reports holding, when it is a full, finite command (anything else says
+/// nothing about where the arm is).
+fn reported(plant: &mut dyn Plant) -> Option<Vec<f64>> {
+    let n = plant.info().n_muscles();
+    let [lo, hi] = plant.info().pressure_range;
+    // A regulator may report a few kPa past its range: it holds the range's end.
+    let held = plant.current_command().filter(|c| c.len() == n && c.iter().all(|v| v.is_finite()))?;
+    Some(held.into_iter().map(|v| v.clamp(lo, hi)).collect())
 }
 
 /// How many equal via-points cover `distance` with steps of at most `max_step`.
@@ -190,6 +239,11 @@ mod safety_tests {
         sent: Arc<Mutex<Vec<Vec<f64>>>>,
         holds: Arc<Mutex<u32>>,
         fail_next: bool,
+        /// What the arm reports holding (None: it reports nothing).
+        held: Arc<Mutex<Option<Vec<f64>>>>,
+        rebases: Arc<Mutex<Vec<Vec<f64>>>>,
+        /// After this many commands, the arm holds this instead (moved by someone else).
+        jump: Arc<Mutex<Option<(usize, Vec<f64>)>>>,
     }
 
     impl Plant for Fake {
@@ -197,8 +251,24 @@ mod safety_tests {
             &self.info
         }
 
+        fn current_command(&mut self) -> Option<Vec<f64>> {
+            self.held.lock().unwrap().clone()
+        }
+
+        fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
+            if let Annotation::Rebase { reported } = annotation {
+                self.rebases.lock().unwrap().push(reported.to_vec());
+            }
+            Ok(())
+        }
+
         fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
             self.sent.lock().unwrap().push(command.to_vec());
+            if self.held.lock().unwrap().is_some() {
+                let n = self.sent.lock().unwrap().len();
+                let moved = self.jump.lock().unwrap().take_if(|j| j.0 == n).map(|j| j.1);
+                *self.held.lock().unwrap() = Some(moved.unwrap_or_else(|| command.to_vec()));
+            }
             if std::mem::take(&mut self.fail_next) {
                 return Err(ArmError::ConnectionLost("test".into()));
             }
@@ -228,8 +298,70 @@ mod safety_tests {
         };
         let sent = Arc::new(Mutex::new(Vec::new()));
         let holds = Arc::new(Mutex::new(0));
-        let plant = Fake { info, sent: sent.clone(), holds: holds.clone(), fail_next };
+        let plant = Fake {
+            info,
+            sent: sent.clone(),
+            holds: holds.clone(),
+            fail_next,
+            held: Default::default(),
+            rebases: Default::default(),
+            jump: Default::default(),
+        };
         (Arm::new(Box::new(plant), SafetyConfig { max_step: 0.1, max_rate_hz: 50.0 }), sent, holds)
+    }
+
+    /// An arm that reports what it holds, moved behind the layer's back between commands.
+    #[test]
+    fn the_step_is_bounded_from_what_the_arm_reports_after_it_was_moved() {
+        let info = ArmInfo {
+            name: "fake".into(),
+            muscles: (1..=2).map(|i| MuscleInfo { name: format!("muscle_{i}"), label: String::new() }).collect(),
+            pressure_range: [0.0, 0.4],
+            command_rate_hz: 1000.0,
+            home: vec![0.2, 0.2],
+            reach: None,
+        };
+        let held = Arc::new(Mutex::new(Some(vec![0.3, 0.3])));
+        let rebases = Arc::new(Mutex::new(Vec::new()));
+        let sent = Arc::new(Mutex::new(Vec::new()));
+        let jump = Arc::new(Mutex::new(None));
+        let plant = Fake {
+            info,
+            sent: sent.clone(),
+            holds: Default::default(),
+            fail_next: false,
+            held: held.clone(),
+            rebases: rebases.clone(),
+            jump: jump.clone(),
+        };
+        let mut arm = Arm::new(Box::new(plant), SafetyConfig { max_step: 0.05, max_rate_hz: 1000.0 });
+        // Opened where it reports it is, not at home: no re-base for that.
+        assert_eq!(arm.last_sent(), &[0.3, 0.3]);
+        let step = arm.forward(&[0.2, 0.2]).unwrap();
+        assert_eq!(step.sent, vec![0.25, 0.25]);
+        assert_eq!(arm.stats().rebases, 0);
+        // Restarted at zero (deflated) behind the layer's back: the next command may
+        // move 0.05 MPa from zero, not from 0.25.
+        *held.lock().unwrap() = Some(vec![0.0, 0.0]);
+        let step = arm.forward(&[0.25, 0.25]).unwrap();
+        assert_eq!(step.sent, vec![0.05, 0.05]);
+        assert_eq!(arm.stats().rebases, 1);
+        assert_eq!(rebases.lock().unwrap().as_slice(), &[vec![0.0, 0.0]]);
+        // A reach planned from 0.05 replans when the arm turns out elsewhere on the way:
+        // moved to 0.4 after the reach's second via-point.
+        *jump.lock().unwrap() = Some((sent.lock().unwrap().len() + 2, vec![0.4, 0.05]));
+        let target = [0.3, 0.05];
+        let steps = arm.reach(&target).unwrap();
+        assert_eq!(arm.stats().rebases, 2);
+        let sent = sent.lock().unwrap();
+        let n = sent.len();
+        // From 0.05: 0.10, 0.15; then from 0.4 (reported) down to 0.3: 0.35, 0.3.
+        let firsts: Vec<f64> = sent[n - 4..].iter().map(|c| c[0]).collect();
+        for (got, want) in firsts.iter().zip([0.1, 0.15, 0.35, 0.3]) {
+            assert!((got - want).abs() < 1e-12, "{firsts:?}");
+        }
+        assert_eq!(steps.len(), 4);
+        assert!(steps.last().unwrap().sent.iter().zip(target).all(|(s, t)| (s - t).abs() < 1e-12));
     }
 
     #[test]

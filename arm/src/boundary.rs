@@ -120,10 +120,12 @@ pub trait Plant: Send {
         Clock::Simulated
     }
 
-    /// The command the arm is holding right now, when the backend can tell (a real
-    /// arm reports its desired pressures). The safety layer bounds the first step from
-    /// it; without it, from the home posture.
-    fn current_command(&self) -> Option<Vec<f64>> {
+    /// The command the arm reports holding right now, when the backend can tell (a real
+    /// arm reports its desired pressures; a simulator its last command). The safety
+    /// layer asks before every command and bounds the step from it whenever it differs
+    /// from the last command sent; before the first command, without it, from the home
+    /// posture. `&mut`: a backend may read what has arrived since the last command.
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         None
     }
 

@@ -19,6 +19,9 @@ pub enum ArmError {
     Interrupted,
     #[error("replay: {0}")]
     Replay(String),
+    /// Somebody else drives the arm; nothing was sent.
+    #[error("the arm has another driver: {0}")]
+    Busy(String),
     /// A stored arm state that cannot be continued from.
     #[error("cannot continue the simulated arm from its stored state: {0}")]
     State(String),

@@ -41,7 +41,7 @@ impl Plant for DropsConnection {
         self.inner.clock()
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
 

@@ -27,6 +27,30 @@ impl Default for SafetyConfig {
     }
 }
 
+impl SafetyConfig {
+    /// `max_step` in MPa: at least 1 kPa (a regulator's resolution; a full-range move
+    /// then takes 400 via-points), at most the whole actuation range.
+    pub const MAX_STEP: [f64; 2] = [0.001, 0.4];
+    /// `max_rate_hz`: from one command per 100 s (a wall-clock arm never sleeps longer
+    /// between two commands) to 1 kHz (the fastest loopback rehearsal, `benches/ros_soak.rs`).
+    /// Above the arm's own command rate the layer simply never waits.
+    pub const MAX_RATE_HZ: [f64; 2] = [0.01, 1000.0];
+
+    /// Both limits finite and within their physical ranges. A NaN or an absurd value
+    /// would panic in the layer or, worse, switch a limit off; refused before anything moves.
+    pub fn validate(&self) -> Result<(), String> {
+        for (key, v, [lo, hi], unit) in [
+            ("max_step", self.max_step, Self::MAX_STEP, "MPa"),
+            ("max_rate_hz", self.max_rate_hz, Self::MAX_RATE_HZ, "Hz"),
+        ] {
+            if !(v.is_finite() && (lo..=hi).contains(&v)) {
+                return Err(format!("[arm.safety] {key} = {v}: give a value in [{lo}, {hi}] {unit}"));
+            }
+        }
+        Ok(())
+    }
+}
+
 /// What the safety layer changed in one command.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Clamps {
@@ -69,8 +93,8 @@ impl SafetyLayer {
         self.last_sent.as_deref()
     }
 
-    /// Declare what the arm is known to be at (its home posture when opened,
-    /// or the recorded last command when resuming).
+    /// Declare what the arm is known to hold: what it reports, or its home posture when
+    /// it reports nothing. The next step is bounded from it.
     pub fn assume_sent(&mut self, command: &[f64]) {
         self.last_sent = Some(command.to_vec());
     }
@@ -148,6 +172,34 @@ mod tests {
         let layer = SafetyLayer::new(SafetyConfig::default(), &info(2));
         assert!(matches!(layer.check(&info(2), &[f64::NAN, 0.1]), Err(ArmError::NotFinite { .. })));
         assert!(matches!(layer.check(&info(2), &[0.1]), Err(ArmError::WrongLength { .. })));
+    }
+
+    #[test]
+    fn limits_outside_their_ranges_are_refused_by_name() {
+        for (step, rate) in [
+            (-0.1, 5.0),
+            (f64::NAN, 5.0),
+            (0.0, 5.0),
+            (1e-300, 5.0),
+            (1e9, 5.0),
+            (0.2, 0.0),
+            (0.2, -5.0),
+            (0.2, f64::NAN),
+            (0.2, 1e-9),
+            (0.2, 1e9),
+            (0.2, f64::INFINITY),
+        ] {
+            let e = SafetyConfig { max_step: step, max_rate_hz: rate }.validate().unwrap_err();
+            let key = if SafetyConfig::MAX_STEP[0] <= step && step <= SafetyConfig::MAX_STEP[1] {
+                "max_rate_hz"
+            } else {
+                "max_step"
+            };
+            assert!(e.contains(key) && e.contains("give a value in"), "{step} {rate}: {e}");
+        }
+        SafetyConfig::default().validate().unwrap();
+        SafetyConfig { max_step: 0.4, max_rate_hz: 1000.0 }.validate().unwrap();
+        SafetyConfig { max_step: 0.001, max_rate_hz: 0.01 }.validate().unwrap();
     }
 
     proptest::proptest! {

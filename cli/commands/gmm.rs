@@ -65,9 +65,12 @@ pub fn run(args: GmmArgs) -> Result<()> {
         "random" => Init::Random,
         other => bail!("--init {other}: valid: kmeans, random"),
     };
-    if !(args.reg_covar.is_finite() && args.reg_covar >= 0.0 && args.tol.is_finite() && args.tol > 0.0) {
-        bail!("--reg-covar must be ≥ 0 and --tol > 0");
-    }
+    // The bounds gmm-fit and gmm-table apply, with the flag for the key.
+    babble_gmm_fit::check_em(hi, args.n_init, args.max_iter, args.reg_covar, args.tol).map_err(|e| {
+        let flag = e.key.as_deref().map_or_else(String::new, |k| format!("--{} ", k.replace('_', "-")));
+        let flag = if flag == "--components-max " { "--components ".to_string() } else { flag };
+        anyhow::anyhow!("{flag}{}", e.message)
+    })?;
     let columns: Vec<&str> = args.column.iter().map(String::as_str).collect();
     let input_hash = file_hash(&args.input)?;
     let (x, n, d) = read_matrix(&args.input, &columns)?;

@@ -145,11 +145,25 @@ impl Log {
     }
 
     pub fn event(&mut self, t: f64, stage: &str, event: &str, data: &str) -> Result<(), LogError> {
-        let msg = ros1::event(self.seq, t, stage, event, data);
+        self.event_at(self.seq, t, stage, event, data)
+    }
+
+    /// An event stamped with command `seq` (the last one sent, or the next one).
+    fn event_at(&mut self, seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Result<(), LogError> {
+        let msg = ros1::event(seq, t, stage, event, data);
         self.write(self.channels.event, t, &msg)?;
-        let level = if event == FAILURE_EVENT { ros1::LOG_ERROR } else { ros1::LOG_INFO };
-        let line = ros1::event_log(self.seq, t, level, stage, event, data);
+        let level = match event {
+            FAILURE_EVENT => ros1::LOG_ERROR,
+            REBASE_EVENT => ros1::LOG_WARN,
+            _ => ros1::LOG_INFO,
+        };
+        let line = ros1::event_log(seq, t, level, stage, event, data);
         self.write(self.channels.rosout, t, &line)
+    }
+
+    /// The safety layer re-based on what the arm reports holding, before the next command.
+    pub fn rebase(&mut self, t: f64, reported: &[f64]) -> Result<(), LogError> {
+        self.event_at(self.seq + 1, t, "arm", REBASE_EVENT, &rebase_data(reported))
     }
 
     pub fn spheres(
@@ -289,7 +303,7 @@ impl Plant for RecordingPlant {
         self.inner.clock()
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
 
@@ -306,6 +320,7 @@ impl Plant for RecordingPlant {
             Annotation::Progress(report) => self.log.progress(self.t, report),
             // A hint for the view above: what it draws of it arrives as spheres.
             Annotation::Focus { .. } => Ok(()),
+            Annotation::Rebase { reported } => self.log.rebase(self.t, reported),
         }
         .map_err(lost)?;
         self.inner.annotate(annotation)
@@ -314,6 +329,16 @@ impl Plant for RecordingPlant {
 
 /// The event a recording plant logs when a command fails (its data: `{"error": "…"}`).
 pub const FAILURE_EVENT: &str = "failure";
+
+/// The event a recording plant logs, stamped with the next command's seq, when the arm
+/// reported holding something other than the last command and the safety layer bounded
+/// that command from the report (its data: `{"reported": [MPa…]}`).
+pub const REBASE_EVENT: &str = "rebase";
+
+/// [`REBASE_EVENT`]'s data, as the log and the live view carry it.
+pub fn rebase_data(reported: &[f64]) -> String {
+    serde_json::json!({ "reported": reported }).to_string()
+}
 
 #[cfg(test)]
 mod tests {

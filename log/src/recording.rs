@@ -9,7 +9,9 @@ use babble_arm::{ArmInfo, Observation};
 
 use crate::decode;
 use crate::read::{self, ScanSummary};
-use crate::recorder::{COMMAND_TOPIC, EVENT_TOPIC, FAILURE_EVENT, METADATA_NAME, POSE_TOPIC, STATE_TOPIC};
+use crate::recorder::{
+    COMMAND_TOPIC, EVENT_TOPIC, FAILURE_EVENT, METADATA_NAME, POSE_TOPIC, REBASE_EVENT, STATE_TOPIC,
+};
 use crate::ros1;
 
 #[derive(Debug, thiserror::Error)]
@@ -31,6 +33,9 @@ pub enum Outcome {
 pub struct Interaction {
     pub command: Vec<f64>,
     pub outcome: Outcome,
+    /// What the arm reported holding just before this command, when that differed from
+    /// the last command sent and the safety layer bounded this one from it.
+    pub rebased_from: Option<Vec<f64>>,
 }
 
 /// One log segment, read back.
@@ -64,6 +69,7 @@ struct Pending {
     state: Option<(f64, Vec<f64>)>,
     pose: Option<[f64; 3]>,
     failure: Option<String>,
+    rebased_from: Option<Vec<f64>>,
 }
 
 /// Read one segment. A torn file yields its complete prefix (see [`Recording::scan`]).
@@ -110,6 +116,12 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
                         .and_then(|v| v["error"].as_str().map(String::from))
                         .unwrap_or(e.data.clone());
                     by_seq.entry(e.header.seq).or_default().failure = Some(msg);
+                } else if e.stage == "arm" && e.event == REBASE_EVENT {
+                    let reported = serde_json::from_str::<serde_json::Value>(&e.data)
+                        .ok()
+                        .and_then(|v| serde_json::from_value::<Vec<f64>>(v["reported"].clone()).ok())
+                        .ok_or_else(|| format!("event {REBASE_EVENT} at {} ns: no `reported` pressures", m.log_time))?;
+                    by_seq.entry(e.header.seq).or_default().rebased_from = Some(reported);
                 } else {
                     events.push(e);
                 }
@@ -122,6 +134,10 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
     let mut unanswered = 0;
     let mut ended = false;
     for (seq, p) in by_seq {
+        if p.command.is_none() && p.state.is_none() && p.pose.is_none() && p.failure.is_none() {
+            // A re-base logged just before the process died, ahead of its command.
+            continue;
+        }
         let Some(command) = p.command else {
             return Err(RecordingError::Invalid {
                 file,
@@ -143,7 +159,7 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
                 message: format!("command {seq} is answered but an earlier one is not: the log is out of order"),
             });
         }
-        interactions.push(Interaction { command, outcome });
+        interactions.push(Interaction { command, outcome, rebased_from: p.rebased_from });
     }
     Ok(Recording { file, metadata, interactions, events, unanswered, scan })
 }

@@ -81,8 +81,14 @@ impl Plant for ReplayPlant {
         &self.info
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
-        self.start.clone()
+    /// Where the recorded arm's safety layer started, then each recorded re-base at the
+    /// command it came before: the replayed steps are bounded exactly as they were.
+    fn current_command(&mut self) -> Option<Vec<f64>> {
+        match self.steps.get(self.next).and_then(|s| s.rebased_from.clone()) {
+            Some(reported) => Some(reported),
+            None if self.next == 0 => self.start.clone(),
+            None => None,
+        }
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -162,7 +168,7 @@ impl Plant for Shifted {
         self.inner.save_state()
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
 
@@ -257,10 +263,12 @@ impl Plant for ResumePlant {
         if self.replay.remaining() > 0 { Ok(()) } else { self.live.hold() }
     }
 
-    /// Where the recorded run's safety layer started, so the replayed prefix is
-    /// step-bounded exactly as it was.
-    fn current_command(&self) -> Option<Vec<f64>> {
-        self.replay.current_command()
+    /// While the prefix replays, what the recording says (its start and re-bases), so
+    /// the prefix is step-bounded exactly as it was; then what the live arm reports
+    /// holding, so the first live command is bounded from where the arm really is
+    /// (restarted at home, deflated or moved while the run was down), not from the log.
+    fn current_command(&mut self) -> Option<Vec<f64>> {
+        if self.replay.remaining() > 0 { self.replay.current_command() } else { self.live.current_command() }
     }
 
     fn clock(&self) -> Clock {
@@ -275,5 +283,74 @@ impl Plant for ResumePlant {
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         // The prefix's annotations are in the earlier segments already.
         if self.replay.remaining() > 0 { Ok(()) } else { self.live.annotate(annotation) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use babble_arm::{Arm, SafetyConfig, SimArm, SimParams};
+
+    /// The simulator, deflated behind the safety layer's back before command `at`
+    /// (as a restarted arm stack comes back): it then reports holding zero.
+    struct DeflatedAt {
+        inner: SimArm,
+        at: usize,
+        applied: usize,
+    }
+
+    impl Plant for DeflatedAt {
+        fn info(&self) -> &ArmInfo {
+            self.inner.info()
+        }
+
+        fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
+            self.applied += 1;
+            self.inner.apply(command)
+        }
+
+        fn current_command(&mut self) -> Option<Vec<f64>> {
+            if self.applied + 1 == self.at {
+                self.applied += 1;
+                let n = self.inner.info().n_muscles();
+                self.inner.apply(&vec![0.0; n]).ok()?;
+                self.applied -= 1;
+            }
+            self.inner.current_command()
+        }
+    }
+
+    #[test]
+    fn a_rebase_is_logged_and_a_replay_bounds_the_same_steps_from_it() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("arm.mcap");
+        let safety = SafetyConfig { max_step: 0.05, max_rate_hz: 5.0 };
+        let commands: Vec<Vec<f64>> = (0..6).map(|k| vec![0.2 + 0.02 * k as f64; 24]).collect();
+        let sent: Vec<Vec<f64>> = {
+            let sim = SimArm::new("paper", SimParams::paper(), 3);
+            let meta = BTreeMap::from([("arm_info".to_string(), serde_json::to_string(sim.info()).unwrap())]);
+            let plant = DeflatedAt { inner: sim, at: 4, applied: 0 };
+            let recorder = RecordingPlant::new(Box::new(plant), &path, "test", &meta).unwrap();
+            let mut arm = Arm::new(Box::new(recorder), safety.clone());
+            let sent = commands.iter().map(|c| arm.forward(c).unwrap().sent).collect();
+            assert_eq!(arm.stats().rebases, 1);
+            sent
+        };
+        // Command 4 went out within 0.05 MPa of the deflated arm, not of command 3.
+        assert!(sent[3].iter().all(|&p| (p - 0.05).abs() < 1e-12), "{:?}", sent[3]);
+        let rec = crate::read_recording(&path).unwrap();
+        assert_eq!(rec.interactions.len(), 6);
+        let rebased: Vec<usize> =
+            rec.interactions.iter().enumerate().filter(|(_, i)| i.rebased_from.is_some()).map(|(k, _)| k).collect();
+        assert_eq!(rebased, vec![3]);
+        assert_eq!(rec.interactions[3].rebased_from.as_deref(), Some(&[0.0; 24][..]));
+        assert!(rec.events.is_empty(), "a rebase is the arm's record, not a stage event");
+
+        // The replay, commanded the same way, sends the very same steps.
+        let mut replayed = Arm::new(Box::new(ReplayPlant::new(&[rec]).unwrap()), safety);
+        for (c, s) in commands.iter().zip(&sent) {
+            assert_eq!(&replayed.forward(c).unwrap().sent, s);
+        }
+        assert_eq!(replayed.stats().rebases, 1);
     }
 }

@@ -266,6 +266,7 @@ pub fn event(seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Vec<u8> 
 
 /// rosgraph_msgs/Log levels.
 pub const LOG_INFO: u8 = 2;
+pub const LOG_WARN: u8 = 4;
 pub const LOG_ERROR: u8 = 8;
 
 /// A stage's event as a rosgraph_msgs/Log line (node `babble`, the stage as the

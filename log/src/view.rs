@@ -245,7 +245,7 @@ impl Plant for View {
         self.inner.clock()
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
 

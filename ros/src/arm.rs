@@ -180,8 +180,8 @@ pub struct RosArm {
     last_x: Option<[f64; 3]>,
     /// The last command the arm answered; what hold re-sends (None: nothing known yet).
     last_ok: Option<Vec<f64>>,
-    /// The command the arm was holding when this node joined (its desired pressures).
-    held: Option<Vec<f64>>,
+    /// The command the arm reports holding (the desired pressures of its latest state).
+    held: Vec<f64>,
     /// The view topics (None: `live_topics = false`).
     live: Option<LiveTopics>,
     /// The stage driving the arm, as its events name it.
@@ -198,7 +198,19 @@ impl RosArm {
     pub fn connect(config: &RosConfig) -> Result<Self, ArmError> {
         config.validate().map_err(lost)?;
         let node = Node::start(&config.node_config()).map_err(lost)?;
+        // One driver per arm: asked before this node registers anything, so a second run
+        // neither takes over the topic nor, by reusing the name, makes the master shut
+        // the first one down.
+        if let Err(e) = sole_driver(&node, config, false) {
+            node.shutdown();
+            return Err(e);
+        }
         let command = node.advertise(&config.command_topic, &ros1::MUSCULATURE_COMMAND, false).map_err(lost)?;
+        // Two runs that asked at the same moment both see each other now: both stop.
+        if let Err(e) = sole_driver(&node, config, true) {
+            node.shutdown();
+            return Err(e);
+        }
         let (states, poses) = if config.pose_source == "training" {
             (None, node.subscribe(&config.training_topic, &ros1::TRAINING_DATA).map_err(lost)?)
         } else {
@@ -232,8 +244,16 @@ impl RosArm {
                 break;
             }
         }
-        let held =
-            held_command(config, states.as_ref(), &poses, Instant::now() + Duration::from_secs_f64(config.timeout));
+        let wait = Instant::now() + Duration::from_secs_f64(config.timeout.max(0.05));
+        let Some(held) = held_command(config, states.as_ref(), &poses, wait) else {
+            node.shutdown();
+            return Err(lost(format!(
+                "the arm published no {} with every muscle's desired pressure in {:.1} s: where it stands is \
+                 unknown, so no first step can be bounded from it; check that the arm stack publishes its state",
+                if config.pose_source == "training" { &config.training_topic } else { &config.state_topic },
+                config.timeout.max(0.05)
+            )));
+        };
         let live = if config.live_topics {
             match LiveTopics::advertise(&node, config) {
                 Ok(l) => Some(l),
@@ -273,7 +293,7 @@ impl RosArm {
             opened: Instant::now(),
             seq: 0,
             last_x: None,
-            last_ok: held.clone(),
+            last_ok: Some(held.clone()),
             held,
             live,
             stage: String::new(),
@@ -291,6 +311,9 @@ impl RosArm {
     }
 
     fn send(&mut self, command: &[f64]) -> Result<(), ArmError> {
+        if let Some(e) = self.shut_down() {
+            return Err(e);
+        }
         self.seq = self.seq.wrapping_add(1);
         let data = ros1::musculature_command(self.seq, self.now(), &self.config.muscles, command);
         if self.command.publish(&data) == 0 {
@@ -349,6 +372,8 @@ impl Plant for RosArm {
         let give_up = start + Duration::from_secs_f64(self.config.timeout);
         let training = self.states.is_none();
         let (mut xs, mut qs): (Vec<[f64; 3]>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());
+        // The last state of the window: the desired pressures the arm now holds.
+        let mut last_state: Option<Vec<u8>> = None;
         // Poses (and, from TrainingData, states) in [start, end]; past `end`, wait for the first one.
         loop {
             let now = Instant::now();
@@ -362,6 +387,7 @@ impl Plant for RosArm {
                         if let Some((q, Some(x))) = self.pressures(&m.data, true)? {
                             qs.push(q);
                             xs.push(x);
+                            last_state = Some(m.data);
                         }
                     } else {
                         xs.push(decode::pose_position(&m.data).map_err(lost)?);
@@ -394,6 +420,7 @@ impl Plant for RosArm {
                     && let Some((q, _)) = self.pressures(&m.data, false)?
                 {
                     qs.push(q);
+                    last_state = Some(m.data);
                 }
             }
         }
@@ -433,12 +460,20 @@ impl Plant for RosArm {
             .collect();
         self.last_x = Some(x);
         self.last_ok = Some(command.to_vec());
+        if let Some(held) = last_state.and_then(|d| desired_pressures(&self.config, &d, training)) {
+            self.held = held;
+        }
         Ok(Observation { t, q, x })
     }
 
     /// Re-send the last command that was answered: the arm stays where it was known
     /// safe; then call the emergency stop, when one is configured.
     fn hold(&mut self) -> Result<(), ArmError> {
+        // Told to shut down (another node took this name): the regulators hold the last
+        // command by themselves, and this node sends nothing more.
+        if let Some(e) = self.shut_down() {
+            return Err(e);
+        }
         // Without an answered command (or a reported one) there is nothing known safe to send.
         let held = match self.last_ok.clone() {
             Some(last) => self.send(&last),
@@ -454,8 +489,16 @@ impl Plant for RosArm {
         Clock::Wall
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
-        self.held.clone()
+    /// The desired pressures of the latest state the arm published: after a restart, a
+    /// reconnect or another node's command they differ from the last command sent, and
+    /// the safety layer bounds the next step from them.
+    fn current_command(&mut self) -> Option<Vec<f64>> {
+        let rx = self.states.as_ref().map_or(&self.poses.rx, |s| &s.rx);
+        let latest = std::iter::from_fn(|| rx.try_recv().ok()).last();
+        if let Some(held) = latest.and_then(|m| desired_pressures(&self.config, &m.data, self.states.is_none())) {
+            self.held = held;
+        }
+        Some(self.held.clone())
     }
 
     /// Publish on the view topics; a viewer's trouble never stops the arm.
@@ -476,25 +519,74 @@ fn held_command(
     deadline: Instant,
 ) -> Option<Vec<f64>> {
     let rx = states.map_or(&poses.rx, |s| &s.rx);
-    let m = rx.recv_timeout(deadline.saturating_duration_since(Instant::now())).ok()?;
+    loop {
+        let m = rx.recv_timeout(deadline.saturating_duration_since(Instant::now())).ok()?;
+        if let Some(q) = desired_pressures(config, &m.data, states.is_none()) {
+            return Some(q);
+        }
+    }
+}
+
+/// Every muscle's desired pressure in a state (or TrainingData) message, in command
+/// order; None when one is missing or not a finite pressure. A regulator's few kPa past
+/// the range are its range's end.
+fn desired_pressures(config: &RosConfig, data: &[u8], training: bool) -> Option<Vec<f64>> {
     let mut q = vec![f64::NAN; config.muscles.len()];
     let mut put = |name: &[u8], v: f64| {
         if let Some(i) = config.muscles.iter().position(|n| n.as_bytes() == name) {
             q[i] = v;
         }
     };
-    if states.is_some() {
-        decode::visit_muscles(&m.data, MuscleField::DesiredPressure, &mut |n, v, _| put(n, v)).ok()?;
-    } else {
-        let t = decode::training_data(&m.data).ok()?;
+    if training {
+        let t = decode::training_data(data).ok()?;
         for s in &t.state.muscles {
             put(s.name.as_bytes(), s.desired_pressure);
         }
+    } else {
+        decode::visit_muscles(data, MuscleField::DesiredPressure, &mut |n, v, _| put(n, v)).ok()?;
     }
-    q.iter().all(|v| v.is_finite() && (PRESSURE_MIN..=PRESSURE_MAX).contains(v)).then_some(q)
+    q.iter().all(|v| v.is_finite()).then(|| q.iter().map(|v| v.clamp(PRESSURE_MIN, PRESSURE_MAX)).collect())
+}
+
+/// Refuse to drive an arm someone else drives: the command topic must have no other
+/// publisher, and no other node may hold this node's name (`registered`: this node
+/// has advertised the topic itself by now).
+fn sole_driver(node: &Node, config: &RosConfig, registered: bool) -> Result<(), ArmError> {
+    let me = node.name();
+    let others: Vec<String> =
+        node.publishers_of(&config.command_topic).map_err(lost)?.into_iter().filter(|n| n != me).collect();
+    if !others.is_empty() {
+        return Err(ArmError::Busy(format!(
+            "{} is already published by {} on {}: another run (or a teleoperation node) drives this arm, and one \
+             arm takes one driver; stop it first (`rosnode kill {}`), then start this run",
+            config.command_topic,
+            others.join(", "),
+            config.master_uri,
+            others[0]
+        )));
+    }
+    if !registered && let Some(api) = node.lookup_node(me).map_err(lost)? {
+        return Err(ArmError::Busy(format!(
+            "a node named {me} is already registered on {} (at {api}): starting another would make the master \
+             shut it down mid-command; stop it, or give this run another arm.ros.node_name",
+            config.master_uri
+        )));
+    }
+    Ok(())
 }
 
 impl RosArm {
+    /// The master's `shutdown` request, once it came: nothing more is sent.
+    fn shut_down(&self) -> Option<ArmError> {
+        self.node.shutdown_reason().map(|why| {
+            ArmError::ConnectionLost(format!(
+                "the ROS master told {} to shut down ({why}); it sends nothing more and the arm keeps its last \
+                 command; continue with `babble run … --resume` once the arm has one driver",
+                self.node.name()
+            ))
+        })
+    }
+
     fn pose_topic(&self) -> &str {
         if self.states.is_none() { &self.config.training_topic } else { &self.config.pose_topic }
     }

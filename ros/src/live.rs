@@ -135,6 +135,14 @@ impl LiveTopics {
             Annotation::Progress(report) => Outgoing::Progress(ros1::progress(seq, t, report)),
             Annotation::Metric { name, value } => Outgoing::Metric(name.to_string(), ros1::float64(*value)),
             Annotation::Focus { .. } => return,
+            Annotation::Rebase { reported } => {
+                let data = babble_log::recorder::rebase_data(reported);
+                let event = babble_log::recorder::REBASE_EVENT;
+                Outgoing::Event(
+                    ros1::event(seq, t, "arm", event, &data),
+                    ros1::event_log(seq, t, ros1::LOG_WARN, "arm", event, &data),
+                )
+            }
         };
         if let Some(tx) = &self.tx
             && let Err(TrySendError::Full(_) | TrySendError::Disconnected(_)) = tx.try_send(out)

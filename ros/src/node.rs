@@ -69,6 +69,8 @@ struct Inner {
     pubs: Mutex<BTreeMap<String, Arc<PubState>>>,
     subs: Mutex<BTreeMap<String, Arc<SubState>>>,
     shutdown: AtomicBool,
+    /// Why the master told this node to shut down (its `shutdown` call), once it did.
+    told_to_shut_down: Mutex<Option<String>>,
 }
 
 #[derive(Clone)]
@@ -143,6 +145,7 @@ impl Node {
             pubs: Mutex::new(BTreeMap::new()),
             subs: Mutex::new(BTreeMap::new()),
             shutdown: AtomicBool::new(false),
+            told_to_shut_down: Mutex::new(None),
         });
         let weak = Arc::downgrade(&inner);
         std::thread::spawn(move || {
@@ -180,6 +183,38 @@ impl Node {
             (Some(1), Some(v)) => Ok(v.clone()),
             _ => Err(RosError::Master { master, message: format!("{method} was refused: {v:?}") }),
         }
+    }
+
+    /// The nodes the master lists as publishers of `topic` (getSystemState).
+    pub fn publishers_of(&self, topic: &str) -> Result<Vec<String>, RosError> {
+        let state = self.master_call("getSystemState", vec![Value::from(self.inner.name.as_str())])?;
+        let publishers = state.as_array().and_then(|a| a.first()).and_then(Value::as_array).unwrap_or(&[]);
+        Ok(publishers
+            .iter()
+            .filter_map(Value::as_array)
+            .filter(|entry| entry.first().and_then(Value::as_str) == Some(topic))
+            .flat_map(|entry| entry.get(1).and_then(Value::as_array).unwrap_or(&[]).iter())
+            .filter_map(|n| n.as_str().map(String::from))
+            .collect())
+    }
+
+    /// The API of the node registered as `name`, if one is (lookupNode).
+    pub fn lookup_node(&self, name: &str) -> Result<Option<String>, RosError> {
+        let master = self.inner.master.clone();
+        let params = [Value::from(self.inner.name.as_str()), Value::from(name)];
+        let v = xmlrpc::call(&master, "lookupNode", &params, self.inner.timeout)
+            .map_err(|e| RosError::Master { master, message: e.to_string() })?;
+        let a = v.as_array().unwrap_or(&[]);
+        Ok(match (a.first().and_then(Value::as_i32), a.get(2).and_then(Value::as_str)) {
+            (Some(1), Some(api)) => Some(api.to_string()),
+            _ => None,
+        })
+    }
+
+    /// Why the master told this node to shut down, if it has (e.g. another node
+    /// registered under the same name).
+    pub fn shutdown_reason(&self) -> Option<String> {
+        self.inner.told_to_shut_down.lock().expect("no panics under the lock").clone()
     }
 
     /// Whether the master answers.
@@ -414,6 +449,9 @@ fn slave(inner: &Arc<Inner>, method: &str, params: &[Value]) -> Value {
         "getSubscriptions" => topics(false),
         "paramUpdate" => ok(Value::Int(0)),
         "shutdown" => {
+            let why = params.get(1).and_then(Value::as_str).filter(|m| !m.is_empty()).unwrap_or("no reason given");
+            let caller = params.first().and_then(Value::as_str).unwrap_or("?");
+            *inner.told_to_shut_down.lock().expect("no panics under the lock") = Some(format!("{caller}: {why}"));
             inner.shutdown.store(true, Ordering::SeqCst);
             ok(Value::Int(0))
         }

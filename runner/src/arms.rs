@@ -87,6 +87,7 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
         })?;
         let this: ArmSpec = serde_json::from_str(text)
             .map_err(|e| RunError::Log(format!("{}: its arm_spec metadata does not parse: {e}", segment.file)))?;
+        this.safety.validate().map_err(|e| RunError::Log(format!("{}: its recorded arm_spec: {e}", segment.file)))?;
         if let Some((first, s)) = &spec
             && (s.label() != this.label() || s.safety != this.safety)
         {
@@ -187,7 +188,7 @@ impl Plant for Tracked {
         self.inner.clock()
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.inner.current_command()
     }
 
@@ -230,8 +231,9 @@ impl StageArms {
         ])
     }
 
-    fn recorded(&self, plant: Box<dyn Plant>, base: &str, segment: usize) -> Result<Box<dyn Plant>, ArmError> {
-        let meta = self.metadata(base, segment, plant.info(), plant.current_command());
+    fn recorded(&self, mut plant: Box<dyn Plant>, base: &str, segment: usize) -> Result<Box<dyn Plant>, ArmError> {
+        let start = plant.current_command();
+        let meta = self.metadata(base, segment, plant.info(), start);
         let path = segment_path(&self.dir, base, segment);
         let recorded =
             RecordingPlant::new(plant, &path, &self.stage, &meta).map_err(|e| ArmError::Recording(e.to_string()))?;
@@ -261,9 +263,10 @@ impl StageArms {
                 if self.record { self.recorded(Box::new(replay), base, 0)? } else { Box::new(replay) }
             }
             (ArmMode::Resume, Some(segments)) => {
-                let live = self.spec.open_stage_plant(&self.stage, seed, state)?;
+                let mut live = self.spec.open_stage_plant(&self.stage, seed, state)?;
                 let next = next_segment(&self.dir, base);
-                let meta = self.metadata(base, next, live.info(), live.current_command());
+                let start = live.current_command();
+                let meta = self.metadata(base, next, live.info(), start);
                 let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, &self.stage, &meta)?)
             }

@@ -8,6 +8,7 @@
 //! kind's code). An instance whose key matches what is stored is skipped.
 
 mod arms;
+mod memory;
 mod pipeline;
 mod progress;
 pub mod registry;

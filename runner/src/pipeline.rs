@@ -89,10 +89,13 @@ impl ArmSpec {
         Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
     }
 
-    /// Check the configuration without moving (or connecting to) anything.
-    pub fn check(&self) -> Result<(), String> {
+    /// Check the configuration without moving (or connecting to) anything; returns the
+    /// arm's number of muscles (what a stage's memory footprint scales with).
+    pub fn check(&self) -> Result<usize, String> {
+        self.safety.validate()?;
         if self.plant == "ros" {
-            return self.ros.clone().unwrap_or_default().validate();
+            let ros = self.ros.clone().unwrap_or_default();
+            return ros.validate().map(|()| ros.muscles.len());
         }
         if self.ros.is_some() {
             return Err(format!("[arm.ros] is set but the plant is `{}`; set plant = \"ros\"", self.plant));
@@ -100,7 +103,7 @@ impl ArmSpec {
         if self.disconnect_after.is_some() && !self.is_simulated() {
             return Err("disconnect_after rehearses failures on simulated arms only".into());
         }
-        self.open(0).map(|_| ()).map_err(|e| match e {
+        self.open(0).map(|arm| arm.info().n_muscles()).map_err(|e| match e {
             ArmError::Unknown { kind: "plant", name, .. } => {
                 format!("unknown plant `{name}`; valid: {}, ros", babble_arm::PLANTS.join(", "))
             }
@@ -197,7 +200,7 @@ impl Pipeline {
             apply_set(&mut file, set).map_err(bad)?;
         }
         // Check the arm now, before any stage moves it.
-        file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+        let muscles = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
         if file.stages.is_empty() {
             return Err(bad(format!(
                 "no stages; add a table such as [stages.goal-space] (valid kinds: {})",
@@ -211,6 +214,24 @@ impl Pipeline {
                 Declare::Config(error) => RunError::Config { origin: origin.into(), instance: name.clone(), error },
                 Declare::Bad(msg) => bad(msg),
             })?);
+        }
+        // Settings that would need more memory than the machine has fail now, not hours
+        // into a run by aborting.
+        if let Some(available) = crate::memory::available_bytes() {
+            for d in &declared {
+                if let Some(f) = d.stage.footprint(muscles).into_iter().find(|f| !(f.bytes <= available)) {
+                    let error = babble_stage::ConfigError::key(
+                        f.keys,
+                        format!(
+                            "these settings need about {} at once on an arm of {muscles} muscles, more than the {} \
+                             this machine has available; lower them, or run on a larger machine",
+                            crate::memory::describe(f.bytes),
+                            crate::memory::describe(available)
+                        ),
+                    );
+                    return Err(RunError::Config { origin: origin.into(), instance: d.name.clone(), error });
+                }
+            }
         }
         let producers: Vec<Producer> = declared
             .iter()
@@ -497,7 +518,18 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    // The deepest real key is four parts (`arm.ros.reach.radius`); past a few more a
+    // key is a mistake, and a nesting of thousands would overflow the stack.
+    if path.split('.').nth(MAX_SET_DEPTH).is_some() {
+        return Err(format!(
+            "--set {}…: a key of more than {MAX_SET_DEPTH} dotted parts; keys are stage.key, arm.group.key or seed",
+            set.chars().take(60).collect::<String>()
+        ));
+    }
     let parts: Vec<&str> = path.split('.').collect();
+    if let Some(i) = parts.iter().position(|p| p.trim().is_empty()) {
+        return Err(format!("--set {set}: part {} of the key is empty", i + 1));
+    }
     match parts.as_slice() {
         ["seed"] => {
             file.seed = value
@@ -526,6 +558,9 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
     }
     Ok(())
 }
+
+/// The most dotted parts a `--set` key may have.
+pub const MAX_SET_DEPTH: usize = 8;
 
 fn insert(target: &mut toml::Value, path: &[&str], value: toml::Value) -> Result<(), String> {
     let table = target.as_table_mut().ok_or("--set: cannot set a key inside a non-table value")?;

@@ -307,7 +307,7 @@ impl Plant for SimArm {
         Some(serde_json::to_string(&self.state()).expect("plain data"))
     }
 
-    fn current_command(&self) -> Option<Vec<f64>> {
+    fn current_command(&mut self) -> Option<Vec<f64>> {
         self.commanded.clone()
     }
 

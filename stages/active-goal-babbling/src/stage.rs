@@ -109,6 +109,12 @@ impl ActiveConfig {
         at_least("split_threshold", self.split_threshold, 4, "a split leaves a quarter of them on each side")?;
         at_least("window", self.window, 2, "progress compares its older and newer half")?;
         at_least("history_every", self.history_every, 1, "samples between snapshots")?;
+        use babble_stage::{check_at_most, check_count, limits};
+        let most = limits::SAMPLES[1];
+        check_count("split_threshold", self.split_threshold, [4, most], "attempts in a leaf before it splits")?;
+        check_count("window", self.window, [2, most], "attempts progress is measured over")?;
+        check_count("abandon_after", self.abandon_after, [0, most], "samples without approach")?;
+        check_count("history_every", self.history_every, [1, most], "samples between snapshots")?;
         if !(0.0..=1.0).contains(&self.random_share) {
             return Err(ConfigError::key("random_share", format!("{}: a share in [0, 1]", self.random_share)));
         }
@@ -118,15 +124,28 @@ impl ActiveConfig {
                 format!("{}: give a positive error in metres", self.competent_error),
             ));
         }
-        if !(self.grid_spacing.is_finite() && self.grid_spacing > 0.001) {
+        babble_stage::check_number("grid_spacing", self.grid_spacing, limits::GRID_SPACING, "m", "paper: 0.03")?;
+        check_at_most("competent_error", self.competent_error, limits::DISTANCE_MAX, "m")?;
+        // The task space visits every grid point within r of each prototype.
+        if self.radius > MAX_CELLS_PER_RADIUS * self.grid_spacing {
             return Err(ConfigError::key(
-                "grid_spacing",
-                format!("{}: give a spacing in metres above 0.001", self.grid_spacing),
+                "radius",
+                format!(
+                    "{} m: at most {MAX_CELLS_PER_RADIUS} grid spacings ({} m) for the task space's grid",
+                    self.radius,
+                    MAX_CELLS_PER_RADIUS * self.grid_spacing
+                ),
             ));
         }
         if let Some([lo, hi]) = self.bounds {
             for k in 0..3 {
-                if !(lo[k].is_finite() && hi[k].is_finite() && hi[k] - lo[k] >= 2.0 * self.grid_spacing) {
+                if !(lo[k].is_finite() && hi[k].is_finite() && hi[k] - lo[k] <= BOX_SIDE_MAX) {
+                    return Err(ConfigError::key(
+                        "box",
+                        format!("{lo:?} to {hi:?}: give finite corners at most {BOX_SIDE_MAX} m apart (m)"),
+                    ));
+                }
+                if hi[k] - lo[k] < 2.0 * self.grid_spacing {
                     return Err(ConfigError::key(
                         "box",
                         format!(
@@ -141,6 +160,12 @@ impl ActiveConfig {
         Ok(())
     }
 }
+
+/// Largest prototype radius in grid spacings: the task space checks every grid point
+/// within r of every prototype.
+const MAX_CELLS_PER_RADIUS: f64 = 20.0;
+/// Largest side of the goal box (m): ten metres hold any arm's reach.
+const BOX_SIDE_MAX: f64 = 10.0;
 
 pub struct ActiveGoalBabbling {
     pub config: ActiveConfig,
@@ -317,6 +342,10 @@ impl Stage for ActiveGoalBabbling {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&SAMPLES, &MODEL, &EVALUATION, &GOALS, &HOME, &ATTEMPTS, &REGIONS, &HISTORY]
+    }
+
+    fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
+        vec![self.config.babbling().footprint(muscles)]
     }
 
     fn live(&self) -> bool {

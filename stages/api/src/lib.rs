@@ -150,6 +150,60 @@ impl std::fmt::Display for ConfigError {
     }
 }
 
+/// Refuse a count outside `[min, max]`, naming the key, the value and the range; `why`
+/// says what the ceiling protects (a stage's counts decide its allocations, loops and
+/// robot time, and every one is bounded before anything moves).
+pub fn check_count(key: &str, value: usize, [min, max]: [usize; 2], why: &str) -> Result<(), ConfigError> {
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(ConfigError::key(key, format!("{value}: give a whole number in [{min}, {max}] ({why})")))
+    }
+}
+
+/// Refuse a number that is not finite or lies outside `[lo, hi]` (in `unit`).
+pub fn check_number(key: &str, value: f64, [lo, hi]: [f64; 2], unit: &str, why: &str) -> Result<(), ConfigError> {
+    if value.is_finite() && (lo..=hi).contains(&value) {
+        Ok(())
+    } else {
+        Err(ConfigError::key(key, format!("{value}: give a value in [{lo}, {hi}] {unit} ({why})")))
+    }
+}
+
+/// Ceilings several stage kinds share (each kind's own are beside its configuration).
+pub mod limits {
+    /// Learning samples of a goal babbler: at most 10 million (23 days at 5 Hz).
+    pub const SAMPLES: [usize; 2] = [1, 10_000_000];
+    /// Steps of the eq. 8 feedback controller per goal (paper: 30).
+    pub const FEEDBACK_STEPS: [usize; 2] = [1, 10_000];
+    /// Largest radius of a prototype sphere or a goal's neighbourhood (m; paper: 0.02):
+    /// beyond half a metre it holds the whole reach of an arm.
+    pub const RADIUS_MAX: f64 = 0.5;
+    /// Largest step or distance along the hand's path (m): a metre spans the reach.
+    pub const DISTANCE_MAX: f64 = 1.0;
+    /// A goal grid's spacing (m): finer than 5 mm is below the arm's repeatability (the
+    /// paper's D is 1.2 cm) and the camera's 1 cm depth error, and every goal is
+    /// evaluated on the arm; coarser than 1 m leaves no grid.
+    pub const GRID_SPACING: [f64; 2] = [0.005, 1.0];
+}
+
+/// Refuse a positive size above its ceiling `max` (in `unit`); the caller has
+/// refused non-positive and non-finite values already.
+pub fn check_at_most(key: &str, value: f64, max: f64, unit: &str) -> Result<(), ConfigError> {
+    if value <= max { Ok(()) } else { Err(ConfigError::key(key, format!("{value}: give at most {max} {unit}"))) }
+}
+
+/// Memory a configuration decides before the stage reads any input: what the settings
+/// `keys` make the stage hold at once, in bytes (an estimate; f64 so that absurd
+/// settings cannot overflow it). The runner refuses a pipeline whose stage would not
+/// fit in the machine's available memory, before any stage runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Footprint {
+    /// The settings that decide it, e.g. `postures × repeats`.
+    pub keys: &'static str,
+    pub bytes: f64,
+}
+
 /// A progress indicator handed to a stage; the runner decides how (or whether) it shows.
 /// For a live stage it also shows the robot time spent and left at the arm's command rate.
 pub trait Progress: Send + Sync {
@@ -212,6 +266,12 @@ pub trait Stage: Send + Sync {
     /// Files outside the run directory the stage reads (a recording): their content
     /// hashes join the cache key and the tables' provenance.
     fn files(&self) -> Vec<PathBuf> {
+        Vec::new()
+    }
+    /// What the configuration makes the stage hold at once on an arm of `muscles`
+    /// muscles ([`Footprint`]); empty when no setting decides a large allocation.
+    fn footprint(&self, muscles: usize) -> Vec<Footprint> {
+        let _ = muscles;
         Vec::new()
     }
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError>;

@@ -117,14 +117,40 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
             return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
         }
     }
-    if c.trials == 0 || c.feedback_steps == 0 || c.popsize < 2 || c.max_generations == Some(0) {
-        return Err(ConfigError::whole("trials, feedback_steps, max_generations must be ≥ 1 and popsize ≥ 2"));
+    use babble_stage::{check_at_most, check_count, limits};
+    check_count("n_goals", c.n_goals, N_GOALS, "paper: 10")?;
+    check_count("trials", c.trials, TRIALS_PER_GOAL, "paper: N = 5")?;
+    check_count("popsize", c.popsize, POPSIZE, "paper: λ = 13")?;
+    check_count("feedback_steps", c.feedback_steps, limits::FEEDBACK_STEPS, "paper: T = 30")?;
+    if let Some(g) = c.max_generations {
+        let g = usize::try_from(g).unwrap_or(usize::MAX);
+        check_count("max_generations", g, MAX_GENERATIONS, "none by default, as in Algorithm 1")?;
+    }
+    check_at_most("radius", c.radius, limits::RADIUS_MAX, "m")?;
+    check_at_most("default_sigma", c.default_sigma, babble_arm::PRESSURE_MAX, "MPa")?;
+    check_at_most("max_trial_robot_s", c.max_trial_robot_s, MAX_TRIAL_ROBOT_S, "s")?;
+    if c.goals.as_ref().is_some_and(|g| g.len() > N_GOALS[1])
+        || c.positions.as_ref().is_some_and(|p| p.len() > N_GOALS[1])
+    {
+        return Err(ConfigError::key("goals", format!("give at most {} goals", N_GOALS[1])));
     }
     if let Some(p) = c.positions.iter().flatten().find(|p| p.iter().any(|v| !v.is_finite())) {
         return Err(ConfigError::key("positions", format!("{p:?} is not a finite position")));
     }
     Ok(Box::new(CmaBabbling { config: c }))
 }
+
+/// Goals queried: at most 10 000 (paper: 10; each takes N trials of minutes on the robot).
+pub const N_GOALS: [usize; 2] = [1, 10_000];
+/// CMA-ES trials per goal (paper: N = 5).
+pub const TRIALS_PER_GOAL: [usize; 2] = [1, 1000];
+/// Population λ: CMA-ES needs two; 10 000 is far past pycma's large-population regime
+/// for 24 muscles (paper: 13).
+pub const POPSIZE: [usize; 2] = [2, 10_000];
+/// A cap on generations, when one is set.
+pub const MAX_GENERATIONS: [usize; 2] = [1, 10_000_000];
+/// One trial's robot time at most a day (the paper's took 5 minutes).
+pub const MAX_TRIAL_ROBOT_S: f64 = 86_400.0;
 
 /// How the queried goals are chosen over X_S.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]

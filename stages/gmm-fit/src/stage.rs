@@ -59,13 +59,16 @@ pub fn check_em(
     reg_covar: f64,
     tol: f64,
 ) -> Result<(), ConfigError> {
-    for (key, v) in [("components_max", components_max), ("n_init", n_init), ("max_iter", max_iter)] {
-        if v == 0 {
-            return Err(ConfigError::key(key, "must be at least 1"));
-        }
-    }
-    if !(reg_covar.is_finite() && reg_covar >= 0.0) {
-        return Err(ConfigError::key("reg_covar", format!("{reg_covar}: must be ≥ 0")));
+    use babble_stage::check_count;
+    use limits::{COMPONENTS, MAX_ITER, N_INIT, REG_COVAR_MAX};
+    check_count("components_max", components_max, COMPONENTS, "paper: P in [1, 10]")?;
+    check_count("n_init", n_init, N_INIT, "EM restarts per P")?;
+    check_count("max_iter", max_iter, MAX_ITER, "EM iterations per restart")?;
+    if !(reg_covar.is_finite() && (0.0..=REG_COVAR_MAX).contains(&reg_covar)) {
+        return Err(ConfigError::key(
+            "reg_covar",
+            format!("{reg_covar}: give a value in [0, {REG_COVAR_MAX}] MPa² (the whole range squared is 0.16)"),
+        ));
     }
     if !(tol.is_finite() && tol > 0.0) {
         return Err(ConfigError::key("tol", format!("{tol}: must be > 0")));
@@ -76,10 +79,26 @@ pub fn check_em(
 fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     let c: GmmFitConfig = parse_config(value)?;
     check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
-    if c.draws == 0 {
-        return Err(ConfigError::key("draws", "must be at least 1"));
-    }
+    check_count_draws(c.draws)?;
     Ok(Box::new(GmmFit { config: c }))
+}
+
+fn check_count_draws(draws: usize) -> Result<(), ConfigError> {
+    babble_stage::check_count("draws", draws, limits::DRAWS, "paper: 200; each is reached on the arm")
+}
+
+/// Ceilings of the mixture settings (gmm-fit, gmm-table, `babble gmm`).
+pub mod limits {
+    /// Mixture components tried: the BIC sweep fits every P up to this (paper: 10).
+    pub const COMPONENTS: [usize; 2] = [1, 100];
+    /// EM restarts per P.
+    pub const N_INIT: [usize; 2] = [1, 1000];
+    /// EM iterations per restart.
+    pub const MAX_ITER: [usize; 2] = [1, 100_000];
+    /// Covariance regularisation (MPa²).
+    pub const REG_COVAR_MAX: f64 = 1.0;
+    /// Postures drawn per chosen mixture: each is reached on the arm (paper: 200).
+    pub const DRAWS: [usize; 2] = [1, 1_000_000];
 }
 
 pub const DATASETS: [&str; 2] = ["baseline", "cma"];

@@ -112,10 +112,20 @@ impl GoalBabblingConfig {
         if !(0.0..=1.0).contains(&self.p_home) {
             return Err(ConfigError::key("p_home", format!("{}: a probability in [0, 1]", self.p_home)));
         }
-        if self.eval_every == 0 || self.feedback_steps == 0 {
-            return Err(ConfigError::whole("eval_every and feedback_steps must be at least 1"));
-        }
+        use babble_stage::{check_at_most, check_count, limits};
+        check_count("samples", self.samples, limits::SAMPLES, "paper: 20 000")?;
+        check_count("eval_every", self.eval_every, limits::SAMPLES, "paper: 4000")?;
+        check_count("feedback_steps", self.feedback_steps, limits::FEEDBACK_STEPS, "paper: 30")?;
+        check_at_most("radius", self.radius, limits::RADIUS_MAX, "m")?;
+        check_at_most("width", self.width, limits::DISTANCE_MAX, "m")?;
+        check_at_most("step_x", self.step_x, limits::DISTANCE_MAX, "m")?;
+        check_at_most("feedback_max_shift", self.feedback_max_shift.unwrap_or(0.0), limits::DISTANCE_MAX, "m")?;
         Ok(())
+    }
+
+    /// The samples' columns and the model's prototypes (at most one per sample).
+    pub fn footprint(&self, muscles: usize) -> babble_stage::Footprint {
+        babble_stage::Footprint { keys: "samples", bytes: self.samples as f64 * (185.0 + 56.0 * muscles as f64) }
     }
 }
 
@@ -231,6 +241,10 @@ impl Stage for GoalBabbling {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&SAMPLES, &MODEL, &EVALUATION]
+    }
+
+    fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
+        vec![self.config.footprint(muscles)]
     }
 
     fn live(&self) -> bool {

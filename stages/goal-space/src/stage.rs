@@ -34,20 +34,14 @@ pub const KIND: StageKind = babble_stage::kind!("goal-space", build);
 
 fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     let config: GoalSpaceConfig = parse_config(value)?;
-    if config.n_postures < 4 {
-        return Err(ConfigError::key(
-            "n_postures",
-            format!("{}: a 3-D hull needs at least 4 postures", config.n_postures),
-        ));
-    }
-    if !(config.grid_spacing.is_finite() && config.grid_spacing > 0.001) {
-        return Err(ConfigError::key(
-            "grid_spacing",
-            format!("{}: give a spacing in metres above 0.001", config.grid_spacing),
-        ));
-    }
+    babble_stage::check_count("n_postures", config.n_postures, N_POSTURES, "a 3-D hull needs 4; paper: 2000")?;
+    let spacing = babble_stage::limits::GRID_SPACING;
+    babble_stage::check_number("grid_spacing", config.grid_spacing, spacing, "m", "paper: 0.03")?;
     Ok(Box::new(GoalSpace { config }))
 }
+
+/// Random postures: a hull needs 4 (paper: 2000); at most 1 000 000 (55 h at 5 Hz).
+pub const N_POSTURES: [usize; 2] = [4, 1_000_000];
 
 /// The random postures reached too little for a goal space.
 fn too_little(message: impl std::fmt::Display) -> StageError {
@@ -61,6 +55,12 @@ impl Stage for GoalSpace {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&POSTURES, &HULL_VERTICES, &HULL_FACES, &GOALS, &HOME]
+    }
+
+    /// Every posture's command, measured pressures and position, kept for the table.
+    fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
+        let bytes = self.config.n_postures as f64 * (160.0 + 24.0 * muscles as f64);
+        vec![babble_stage::Footprint { keys: "n_postures", bytes }]
     }
 
     fn live(&self) -> bool {

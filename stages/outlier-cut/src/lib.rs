@@ -62,9 +62,10 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     {
         return Err(ConfigError::key("feedback_max_shift", format!("{m}: must be a positive number")));
     }
-    if config.feedback_steps == 0 {
-        return Err(ConfigError::key("feedback_steps", "must be at least 1"));
-    }
+    use babble_stage::{check_at_most, limits};
+    babble_stage::check_count("feedback_steps", config.feedback_steps, limits::FEEDBACK_STEPS, "paper: 30")?;
+    check_at_most("radius", config.radius.unwrap_or(0.0), limits::RADIUS_MAX, "m")?;
+    check_at_most("feedback_max_shift", config.feedback_max_shift.unwrap_or(0.0), limits::DISTANCE_MAX, "m")?;
     Ok(Box::new(OutlierCut { config }))
 }
 

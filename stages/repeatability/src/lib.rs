@@ -35,17 +35,15 @@ pub struct Repeatability {
 
 pub const KIND: StageKind = babble_stage::kind!("repeatability", build);
 
+/// Postures P: at least one (paper: 20), at most 100 000 (20 h of reaches at 5 Hz per repeat).
+pub const POSTURES: [usize; 2] = [1, 100_000];
+/// Repeats R: a spread needs two (paper: 20), at most 10 000.
+pub const REPEATS: [usize; 2] = [2, 10_000];
+
 fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     let config: RepeatabilityConfig = parse_config(value)?;
-    if config.postures == 0 {
-        return Err(ConfigError::key("postures", "0: give at least one posture (paper: 20)"));
-    }
-    if config.repeats < 2 {
-        return Err(ConfigError::key(
-            "repeats",
-            format!("{}: a spread needs at least 2 repeats (paper: 20)", config.repeats),
-        ));
-    }
+    babble_stage::check_count("postures", config.postures, POSTURES, "paper: 20")?;
+    babble_stage::check_count("repeats", config.repeats, REPEATS, "a spread needs 2; paper: 20")?;
     Ok(Box::new(Repeatability { config }))
 }
 
@@ -56,6 +54,12 @@ impl Stage for Repeatability {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&REACHES]
+    }
+
+    /// Every reach is kept until D is computed: its target, sent command and observation.
+    fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
+        let reaches = self.config.postures as f64 * self.config.repeats as f64;
+        vec![babble_stage::Footprint { keys: "postures × repeats", bytes: reaches * (150.0 + 24.0 * muscles as f64) }]
     }
 
     fn live(&self) -> bool {
