@@ -655,3 +655,225 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(topics, std::collections::BTreeSet::from(["/musculature/command".to_string()]));
 }
+
+impl Ros {
+    /// `babble sim-arm --ros` with extra flags (e.g. `--start-pressure 0`).
+    fn sim_arm_with(&self, extra: &[&str]) -> Node {
+        let mut child = self
+            .command(env!("CARGO_BIN_EXE_babble"))
+            .args(["sim-arm", "--ros", "--rate", "200", "--master", &self.uri()])
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+        assert!(line.contains("ready"), "sim-arm: {line}");
+        Node(child)
+    }
+}
+
+/// Wait until `path` exists (a stage has started recording), then `extra` longer.
+fn wait_for(path: &Path, extra: Duration) {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while !path.exists() {
+        assert!(Instant::now() < deadline, "{} never appeared", path.display());
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    std::thread::sleep(extra);
+}
+
+/// Issue 25: the arm node is killed during goal babbling three times and comes back
+/// at home, deflated (0 MPa) and moved by another client (0.35 MPa); after each,
+/// `--resume`'s first live command is within `max_step` of the pressures the arm
+/// reports, not of the log's last command, and the log says it re-based there.
+#[test]
+fn after_an_arm_restart_resume_steps_from_the_pressures_the_arm_reports() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("restarts");
+    let max_step = 0.05;
+    let sets = [
+        "--set",
+        "arm.safety.max_step=0.05",
+        "--set",
+        "goal-space.n_postures=40",
+        "--set",
+        "goal-babbling.samples=900",
+        "--set",
+        "goal-babbling.eval_every=900",
+    ];
+    let gb = out.join("goal-babbling");
+    let mut sim = ros.sim_arm();
+    let run = ros.babble_run(&out, &[&sets[..], &["--only", "goal-space"]].concat()).output().unwrap();
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+
+    let home = babble_arm::sim::preset::paper_home().to_vec();
+    let restarts: [(&str, Vec<f64>); 3] =
+        [("at home", home), ("deflated", vec![0.0; 24]), ("moved by another client", vec![0.35; 24])];
+    for (k, (how, _)) in restarts.iter().enumerate() {
+        let resume: &[&str] = if k == 0 { &[] } else { &["--resume"] };
+        let mut child = ros
+            .babble_run(&out, &[&sets[..], resume].concat())
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let segment = babble_log::segment_path(&gb, "arm", k);
+        wait_for(&segment, Duration::from_secs(2));
+        sim.kill();
+        let o = child.wait_with_output().unwrap();
+        assert!(!o.status.success(), "goal babbling must stop when the arm goes away");
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        sim = match *how {
+            "deflated" => ros.sim_arm_with(&["--start-pressure", "0"]),
+            _ => ros.sim_arm(),
+        };
+        if *how == "moved by another client" {
+            let client = root().join("tests/ros/arm_client.py");
+            ros.output("/usr/bin/python3", &[client.to_str().unwrap(), "0.35"]);
+        }
+    }
+    let o = ros.babble_run(&out, &[&sets[..], &["--resume"]].concat()).output().unwrap();
+    assert!(o.status.success(), "the last --resume failed:\n{}", String::from_utf8_lossy(&o.stderr));
+
+    for (k, (how, reported)) in restarts.iter().enumerate() {
+        let rec = babble_log::read_recording(&babble_log::segment_path(&gb, "arm", k + 1)).unwrap();
+        let first = &rec.interactions[0];
+        let rebased =
+            first.rebased_from.as_ref().unwrap_or_else(|| panic!("{how}: no rebase before segment {}", k + 1));
+        assert!(rebased.iter().zip(reported).all(|(a, b)| (a - b).abs() < 1e-9), "{how}: re-based on {rebased:?}");
+        let step = first.command.iter().zip(reported).map(|(c, r)| (c - r).abs()).fold(0.0, f64::max);
+        assert!(step <= max_step + 1e-9, "{how}: the first live command is {step} MPa from the arm's pressures");
+        // And every later command of the segment stays within the bound of the one before.
+        for pair in rec.interactions.windows(2) {
+            let d = pair[0].command.iter().zip(&pair[1].command).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            assert!(d <= max_step + 1e-9 || pair[1].rebased_from.is_some(), "{how}: a step of {d} MPa");
+        }
+    }
+    // The whole stage, all four segments, replays to the same tables without ROS.
+    let replayed = dir.path().join("replayed");
+    let source = format!("replay:{}", out.display());
+    let o = babble(&[
+        "run",
+        "pipelines/live-smoke.toml",
+        "--out",
+        replayed.to_str().unwrap(),
+        "--arm",
+        &source,
+        "--set",
+        "arm.safety.max_step=0.05",
+        "--set",
+        "goal-space.n_postures=40",
+        "--set",
+        "goal-babbling.samples=900",
+        "--set",
+        "goal-babbling.eval_every=900",
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let original = common::table_hashes(&gb);
+    assert_eq!(common::table_hashes(&replayed.join("goal-babbling")), original);
+    sim.kill();
+}
+
+/// Issue 25: one arm, one driver. While a run drives the arm, a second run (another
+/// `--out`) is refused before it sends anything, naming the driver; a node that takes
+/// babble's name makes the master shut babble down, and babble stops with that reason
+/// instead of driving on.
+#[test]
+fn a_second_driver_is_refused_and_a_shutdown_from_the_master_stops_the_run() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let _sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("first");
+    let child = ros.babble_run(&first, &[]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    wait_for(&first.join("goal-space/arm.mcap"), Duration::from_secs(1));
+    let second = dir.path().join("second");
+    let o = ros.babble_run(&second, &[]).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "a second driver was let in");
+    assert!(stderr.contains("already published by /babble") && stderr.contains("one driver"), "{stderr}");
+    // It sent nothing: no command in any log it may have opened.
+    let sent: usize = ["goal-space", "goal-babbling"]
+        .iter()
+        .filter_map(|s| babble_log::read_recording(&second.join(s).join("arm.mcap")).ok())
+        .map(|r| r.interactions.len())
+        .sum();
+    assert_eq!(sent, 0);
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success(), "the first run was disturbed:\n{}", String::from_utf8_lossy(&o.stderr));
+
+    // A node registering as /babble while babble runs: the master tells babble to shut down.
+    let third = dir.path().join("third");
+    let child = ros.babble_run(&third, &[]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    wait_for(&third.join("goal-space/arm.mcap"), Duration::from_secs(1));
+    let mut impostor = ros
+        .command("/usr/bin/python3")
+        .args(["-c", "import rospy, time; rospy.init_node('babble', disable_signals=True); time.sleep(30)"])
+        .spawn()
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    let _ = impostor.kill();
+    let _ = impostor.wait();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "babble drove on after the master told it to shut down");
+    assert!(stderr.contains("told /babble to shut down") && !stderr.contains("panicked"), "{stderr}");
+}
+
+/// Issue 25: subscribers that never read (a frozen viewer, a stuck rosbag) on every
+/// topic of the arm node and of babble delay neither: live-smoke runs as fast as
+/// without them and its commands are all answered.
+#[test]
+fn subscribers_that_never_read_stall_neither_the_arm_node_nor_babble() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let _sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+    let started = Instant::now();
+    let o = ros.babble_run(&dir.path().join("free"), &[]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let free = started.elapsed();
+
+    let topics = [
+        "/musculature/state",
+        "/hand_pose",
+        "/training/state_data",
+        "/musculature/command",
+        "/babble/markers",
+        "/babble/events",
+        "/babble/progress",
+        "/babble/metrics/*",
+        "/rosout",
+    ];
+    let mut stalled = ros
+        .command("/usr/bin/python3")
+        .arg(root().join("tests/ros/stalled_subscriber.py"))
+        .args(topics)
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(stalled.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+    assert!(line.starts_with("connected"), "{line}");
+    std::thread::sleep(Duration::from_secs(3)); // the arm node's sockets fill meanwhile
+    let started = Instant::now();
+    let out = dir.path().join("stalled");
+    let o = ros.babble_run(&out, &[]).output().unwrap();
+    let slowed = started.elapsed();
+    let _ = stalled.kill();
+    let _ = stalled.wait();
+    assert!(
+        o.status.success(),
+        "a subscriber that never reads stopped the run:\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    println!("live-smoke: {:.1} s free, {:.1} s with stalled subscribers", free.as_secs_f64(), slowed.as_secs_f64());
+    assert!(slowed.as_secs_f64() < 1.3 * free.as_secs_f64() + 3.0, "{slowed:?} against {free:?}");
+    let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert!(common::statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
+}

@@ -27,10 +27,26 @@ fn parse_instance(s: &str) -> Result<(String, String), String> {
     Ok((k.to_string(), n.to_string()))
 }
 
+/// Refuse a run whose records cannot all be trusted: an edited record, a table changed
+/// by hand, or a stage downstream of one that was rerun or killed would put numbers the
+/// run never measured beside the paper's ([`babble_schemas::records`]).
+fn trusted(run: &std::path::Path) -> Result<()> {
+    let check = babble_schemas::records::check_run(run);
+    if !check.problems.is_empty() {
+        bail!(
+            "{}: not every stage's result can be trusted, so nothing is drawn from it:\n{}",
+            run.display(),
+            check.describe()
+        );
+    }
+    Ok(())
+}
+
 pub fn run(args: FiguresArgs) -> Result<()> {
     if !args.run.is_dir() {
         bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
     }
+    trusted(&args.run)?;
     let instances: BTreeMap<String, String> = args.instances.iter().cloned().collect();
     let tables = RunTables::load(&args.run, &inputs(), &instances).map_err(anyhow::Error::msg)?;
     if tables.is_empty() {
@@ -67,6 +83,7 @@ pub fn report(args: ReportArgs) -> Result<()> {
     if !args.run.is_dir() {
         bail!("{}: not a run directory; give the --out of a `babble run`, or a dataset", args.run.display());
     }
+    trusted(&args.run)?;
     let instances: BTreeMap<String, String> = args.instances.iter().cloned().collect();
     let tables = RunTables::load(&args.run, &inputs(), &instances).map_err(anyhow::Error::msg)?;
     if tables.is_empty() {

@@ -29,6 +29,10 @@ pub struct SimArmArgs {
     /// Noise seed of the simulated camera and regulators.
     #[arg(long, default_value_t = 0)]
     seed: u64,
+    /// Every muscle's pressure when the arm comes up (MPa), instead of the home
+    /// posture: 0 rehearses an arm that was deflated while a run was down.
+    #[arg(long)]
+    start_pressure: Option<f64>,
 }
 
 pub fn run(args: SimArmArgs) -> Result<()> {
@@ -44,7 +48,14 @@ pub fn run(args: SimArmArgs) -> Result<()> {
         args.master.or_else(|| std::env::var("ROS_MASTER_URI").ok()).unwrap_or_else(|| "http://127.0.0.1:11311".into());
     let ros = RosConfig { master_uri: master.clone(), host: args.host, ..RosConfig::default() };
     let plant = babble_arm::open_plant("sim", &args.preset, args.seed)?;
-    let options = SimNodeOptions { ros, node_name: args.name.clone(), rate_hz: args.rate };
+    let start = match args.start_pressure {
+        Some(p) if (babble_arm::PRESSURE_MIN..=babble_arm::PRESSURE_MAX).contains(&p) => {
+            Some(vec![p; plant.info().n_muscles()])
+        }
+        Some(p) => bail!("--start-pressure {p}: give a pressure in [0, 0.4] MPa"),
+        None => None,
+    };
+    let options = SimNodeOptions { ros, node_name: args.name.clone(), rate_hz: args.rate, start };
     // Ctrl-C (see main) also ends the node's loop: it unregisters from the master.
     let stop = AtomicBool::new(false);
     let applied = run_node(plant, &options, &stop, &mut |node| {

@@ -40,6 +40,22 @@ pub enum LogError {
     Write { file: String, message: String },
 }
 
+/// An error with every cause behind it: mcap's I/O error reads "I/O error from writing,
+/// or reading a compression stream", and the disk's "No space left on device" is its source.
+fn with_causes(e: &dyn std::error::Error) -> String {
+    let mut out = e.to_string();
+    let mut source = e.source();
+    while let Some(cause) = source {
+        let text = cause.to_string();
+        if !out.contains(&text) {
+            out.push_str(": ");
+            out.push_str(&text);
+        }
+        source = cause.source();
+    }
+    out
+}
+
 struct Channels {
     command: u16,
     state: u16,
@@ -75,8 +91,7 @@ impl Log {
     /// A new log at `path`, starting with a `babble` metadata record holding `metadata`
     /// (what wrote it: stage, stream, segment, the arm's description).
     pub fn create(path: &Path, timed_flush: bool, metadata: &BTreeMap<String, String>) -> Result<Self, LogError> {
-        let err =
-            |e: &dyn std::fmt::Display| LogError::Write { file: path.display().to_string(), message: e.to_string() };
+        let err = |e: &dyn std::error::Error| LogError::Write { file: path.display().to_string(), message: with_causes(e) };
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
         }
@@ -123,9 +138,9 @@ impl Log {
             .ok_or_else(|| LogError::Write { file: file.clone(), message: "already finished".into() })?;
         writer
             .write_to_known_channel(&header, data)
-            .map_err(|e| LogError::Write { file: file.clone(), message: e.to_string() })?;
+            .map_err(|e| LogError::Write { file: file.clone(), message: with_causes(&e) })?;
         if self.timed_flush && self.last_flush.elapsed().as_secs_f64() >= 1.0 {
-            writer.flush().map_err(|e| LogError::Write { file, message: e.to_string() })?;
+            writer.flush().map_err(|e| LogError::Write { file, message: with_causes(&e) })?;
             self.last_flush = Instant::now();
         }
         Ok(())
@@ -209,7 +224,7 @@ impl Log {
                     .as_mut()
                     .ok_or_else(|| LogError::Write { file: file.clone(), message: "already finished".into() })?;
                 let c = add(writer, &ros1::FLOAT64, &topic)
-                    .map_err(|e| LogError::Write { file, message: e.to_string() })?;
+                    .map_err(|e| LogError::Write { file, message: with_causes(&e) })?;
                 self.channels.metrics.insert(name.to_string(), c);
                 c
             }
@@ -221,7 +236,7 @@ impl Log {
     pub fn finish(&mut self) -> Result<(), LogError> {
         if let Some(mut w) = self.writer.take() {
             w.finish()
-                .map_err(|e| LogError::Write { file: self.path.display().to_string(), message: e.to_string() })?;
+                .map_err(|e| LogError::Write { file: self.path.display().to_string(), message: with_causes(&e) })?;
         }
         Ok(())
     }
@@ -344,6 +359,29 @@ pub fn rebase_data(reported: &[f64]) -> String {
 mod tests {
     use super::*;
     use babble_arm::{SimArm, SimParams};
+
+    /// /dev/full answers every write with ENOSPC: the log's error says so.
+    #[test]
+    fn a_full_disk_is_named_in_the_logs_error() {
+        let full = Path::new("/dev/full");
+        if !full.exists() {
+            return;
+        }
+        let e = match Log::create(full, false, &BTreeMap::new()) {
+            Err(e) => e.to_string(),
+            Ok(mut log) => {
+                let mut e = None;
+                for k in 0..100_000 {
+                    if let Err(err) = log.command(k as f64, &["m".into()], &[0.1]) {
+                        e = Some(err);
+                        break;
+                    }
+                }
+                e.map(|e| e.to_string()).unwrap_or_else(|| log.finish().unwrap_err().to_string())
+            }
+        };
+        assert!(e.contains("No space left on device"), "{e}");
+    }
 
     #[test]
     fn every_interaction_is_in_the_log_with_ros1_schemas() {

@@ -553,8 +553,13 @@ fn desired_pressures(config: &RosConfig, data: &[u8], training: bool) -> Option<
 /// has advertised the topic itself by now).
 fn sole_driver(node: &Node, config: &RosConfig, registered: bool) -> Result<(), ArmError> {
     let me = node.name();
-    let others: Vec<String> =
-        node.publishers_of(&config.command_topic).map_err(lost)?.into_iter().filter(|n| n != me).collect();
+    // Before this node registers, a publisher under its own name is another process.
+    let others: Vec<String> = node
+        .publishers_of(&config.command_topic)
+        .map_err(lost)?
+        .into_iter()
+        .filter(|n| !registered || n != me)
+        .collect();
     if !others.is_empty() {
         return Err(ArmError::Busy(format!(
             "{} is already published by {} on {}: another run (or a teleoperation node) drives this arm, and one \

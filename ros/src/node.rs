@@ -47,8 +47,90 @@ struct PubState {
     ty: &'static MsgType,
     port: u16,
     latched: bool,
-    conns: Mutex<Vec<TcpStream>>,
+    conns: Mutex<Vec<Arc<Outbox>>>,
     last: Mutex<Option<Vec<u8>>>,
+    /// The Publisher was dropped: later subscribers are turned away.
+    gone: AtomicBool,
+}
+
+/// Messages a publisher owes one subscriber, written by that subscriber's own thread:
+/// a subscriber that stops reading fills its socket and then its queue, whose oldest
+/// messages give way, and never delays the publisher or the other subscribers.
+struct Outbox {
+    queue: Mutex<Queue>,
+    ready: std::sync::Condvar,
+    /// For closing a connection whose writer is blocked on a full socket.
+    stream: TcpStream,
+}
+
+#[derive(Default)]
+struct Queue {
+    messages: std::collections::VecDeque<Arc<[u8]>>,
+    /// The connection failed (the subscriber went away): nothing more is written.
+    closed: bool,
+    /// The publisher is gone: write what is queued, then close.
+    finishing: bool,
+    /// Messages given up for this subscriber because it did not keep up.
+    dropped: u64,
+}
+
+/// Messages held for one subscriber before its oldest are dropped: 100, a second of a
+/// 100 Hz state topic, twenty seconds of 5 Hz commands.
+pub const SUBSCRIBER_QUEUE: usize = 100;
+
+impl Outbox {
+    /// Queue `data`; false once the connection is gone.
+    fn push(&self, data: &Arc<[u8]>) -> bool {
+        let mut q = self.queue.lock().expect("no panics under the lock");
+        if q.closed {
+            return false;
+        }
+        if q.messages.len() >= SUBSCRIBER_QUEUE {
+            q.messages.pop_front();
+            q.dropped += 1;
+        }
+        q.messages.push_back(data.clone());
+        self.ready.notify_one();
+        true
+    }
+
+    /// Write what is queued (a second at most for a subscriber that does not read), then close.
+    fn finish(&self) {
+        let _ = self.stream.set_write_timeout(Some(Duration::from_secs(1)));
+        self.queue.lock().expect("no panics under the lock").finishing = true;
+        self.ready.notify_one();
+    }
+
+    fn is_open(&self) -> bool {
+        !self.queue.lock().expect("no panics under the lock").closed
+    }
+
+    /// The writer: one subscriber's messages in order, until either side closes.
+    fn write_all(&self, mut stream: TcpStream) {
+        loop {
+            let next = {
+                let mut q = self.queue.lock().expect("no panics under the lock");
+                loop {
+                    if q.closed {
+                        return;
+                    }
+                    if let Some(m) = q.messages.pop_front() {
+                        break Some(m);
+                    }
+                    if q.finishing {
+                        break None;
+                    }
+                    q = self.ready.wait(q).expect("no panics under the lock");
+                }
+            };
+            let written = next.is_some_and(|m| tcpros::write_message(&mut stream, &m).is_ok());
+            if !written {
+                self.queue.lock().expect("no panics under the lock").closed = true;
+                let _ = stream.shutdown(std::net::Shutdown::Both);
+                return;
+            }
+        }
+    }
 }
 
 struct SubState {
@@ -83,31 +165,54 @@ pub struct Publisher {
 }
 
 impl Publisher {
-    /// Send `data` to every connected subscriber; returns how many received it.
+    /// Queue `data` for every connected subscriber (never blocking on any of them);
+    /// returns how many are connected.
     pub fn publish(&self, data: &[u8]) -> usize {
         if self.state.latched {
             *self.state.last.lock().expect("no panics under the lock") = Some(data.to_vec());
         }
-        let mut conns = self.state.conns.lock().expect("no panics under the lock");
-        conns.retain_mut(|c| tcpros::write_message(c, data).is_ok());
-        conns.len()
+        self.queue(data)
     }
 
     /// Send `data` to every connected subscriber, and give subscribers that connect later
     /// `latch` instead of the last message (a latched topic whose messages are updates).
     pub fn publish_with_latch(&self, data: &[u8], latch: Vec<u8>) -> usize {
         *self.state.last.lock().expect("no panics under the lock") = Some(latch);
+        self.queue(data)
+    }
+
+    fn queue(&self, data: &[u8]) -> usize {
+        let data: Arc<[u8]> = Arc::from(data);
         let mut conns = self.state.conns.lock().expect("no panics under the lock");
-        conns.retain_mut(|c| tcpros::write_message(c, data).is_ok());
+        conns.retain(|c| c.push(&data));
         conns.len()
     }
 
     pub fn subscribers(&self) -> usize {
-        self.state.conns.lock().expect("no panics under the lock").len()
+        let mut conns = self.state.conns.lock().expect("no panics under the lock");
+        conns.retain(|c| c.is_open());
+        conns.len()
+    }
+
+    /// Messages dropped so far for subscribers that did not keep up (connected ones).
+    pub fn dropped(&self) -> u64 {
+        let conns = self.state.conns.lock().expect("no panics under the lock");
+        conns.iter().map(|c| c.queue.lock().expect("no panics under the lock").dropped).sum()
     }
 
     pub fn topic(&self) -> &str {
         &self.state.topic
+    }
+}
+
+impl Drop for Publisher {
+    /// Its subscribers get what was published, then the connections close.
+    fn drop(&mut self) {
+        let mut conns = self.state.conns.lock().expect("no panics under the lock");
+        self.state.gone.store(true, Ordering::SeqCst);
+        for c in conns.drain(..) {
+            c.finish();
+        }
     }
 }
 
@@ -233,6 +338,7 @@ impl Node {
             latched,
             conns: Mutex::new(Vec::new()),
             last: Mutex::new(None),
+            gone: AtomicBool::new(false),
         });
         let accept_state = state.clone();
         let name = self.inner.name.clone();
@@ -342,13 +448,23 @@ fn accept_subscriber(mut stream: TcpStream, s: &PubState, name: &str, timeout: D
         return;
     }
     let _ = stream.set_nodelay(true);
-    let _ = stream.set_write_timeout(Some(Duration::from_secs(1)));
-    if let Some(last) = s.last.lock().expect("no panics under the lock").as_ref()
-        && tcpros::write_message(&mut stream, last).is_err()
+    let _ = stream.set_read_timeout(None);
+    let Ok(handle) = stream.try_clone() else { return };
+    let outbox = Arc::new(Outbox { queue: Mutex::default(), ready: std::sync::Condvar::new(), stream: handle });
     {
-        return;
+        // Under the connections' lock, so that no message published meanwhile comes
+        // before the latched one or is missed.
+        let mut conns = s.conns.lock().expect("no panics under the lock");
+        if s.gone.load(Ordering::SeqCst) {
+            return;
+        }
+        if let Some(last) = s.last.lock().expect("no panics under the lock").as_ref() {
+            outbox.push(&Arc::from(last.as_slice()));
+        }
+        conns.push(outbox.clone());
     }
-    s.conns.lock().expect("no panics under the lock").push(stream);
+    // This thread (the connection's own) becomes its writer.
+    outbox.write_all(stream);
 }
 
 fn connect_publishers(inner: &Arc<Inner>, s: &Arc<SubState>, publishers: &Value) {

@@ -20,6 +20,9 @@ pub struct SimNodeOptions {
     pub node_name: String,
     /// Publications per second of state, pose and training data.
     pub rate_hz: f64,
+    /// Pressures the arm holds when it comes up (MPa); None: its home posture. A
+    /// deflated arm (all zero) rehearses a regulator that lost its air.
+    pub start: Option<Vec<f64>>,
 }
 
 /// Seconds since the Unix epoch, as ROS stamps its headers.
@@ -44,9 +47,9 @@ pub fn run(
     let training_pub = node.advertise(&r.training_topic, &ros1::TRAINING_DATA, false)?;
     let commands = node.subscribe(&r.command_topic, &ros1::MUSCULATURE_COMMAND)?;
     let names: Vec<String> = plant.info().muscles.iter().map(|m| m.name.clone()).collect();
-    let home = plant.info().home.clone();
-    let mut desired = home.clone();
-    let mut obs: Observation = plant.apply(&home).map_err(|e| RosError::Io(e.to_string()))?;
+    let start = options.start.clone().unwrap_or_else(|| plant.info().home.clone());
+    let mut desired = start.clone();
+    let mut obs: Observation = plant.apply(&start).map_err(|e| RosError::Io(e.to_string()))?;
     on_ready(&node);
     let period = Duration::from_secs_f64(1.0 / options.rate_hz);
     let mut next = Instant::now();

@@ -8,6 +8,7 @@
 //! kind's code). An instance whose key matches what is stored is skipped.
 
 mod arms;
+mod lock;
 mod memory;
 mod pipeline;
 mod progress;
@@ -15,6 +16,7 @@ pub mod registry;
 mod run;
 mod store;
 
+pub use lock::{LOCK_FILE, RunLock};
 pub use pipeline::{ArmSpec, GraphError, Instance, Pipeline};
 pub use run::{RunOptions, RunReport, StageOutcome, run};
 pub use store::{StageRecord, Store};
@@ -62,6 +64,12 @@ pub enum RunError {
     UnknownInstance { flag: &'static str, name: String, instances: Vec<String> },
     #[error("--from and --only exclude each other")]
     FromAndOnly,
+    /// Another process writes the run directory.
+    #[error(
+        "{out} is in use by another babble process ({holder}): two runs must not write one run directory; \
+         wait for it to finish, or give another --out"
+    )]
+    Busy { out: String, holder: String },
     #[error(
         "{flag} {target} uses the stored tables of stage `{instance}`, but {problem}; \
          rerun `{instance}` first (or the pipeline without {flag})"

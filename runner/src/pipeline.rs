@@ -715,3 +715,128 @@ mod tests {
         assert_eq!(e, GraphError::Cycle { instances: vec!["g1".into(), "g2".into(), "g1".into()] }, "{e}");
     }
 }
+
+/// Every setting is bounded when the pipeline loads: random values for every key of
+/// every kind (and of the arm) are accepted or refused with a message naming the key,
+/// never a panic, an abort or a run that starts.
+#[cfg(test)]
+mod bounds {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A kind's keys, from serde's own list ("expected one of …") for an unknown one.
+    fn keys_of(kind: &str, base: &str) -> Vec<String> {
+        let text = format!("[stages.{kind}]\n{base}__probe__ = 1\n");
+        let e = Pipeline::parse(&text, "probe", &[]).err().expect("an unknown key is refused").to_string();
+        let list = e.split("expected one of").nth(1).unwrap_or_else(|| panic!("{kind}: {e}"));
+        list.split('`').skip(1).step_by(2).map(String::from).collect()
+    }
+
+    /// What a kind needs in its table to build at all (then each key is varied alone).
+    fn base(kind: &str) -> &'static str {
+        match kind {
+            "ingest" => "recording = \"a.bag\"\n",
+            "gmm-table" => "table = \"ingest/samples\"\n",
+            _ => "",
+        }
+    }
+
+    fn value() -> impl Strategy<Value = String> {
+        prop_oneof![
+            any::<i64>().prop_map(|v| v.to_string()),
+            (0u32..64).prop_map(|e| (1u64 << e).to_string()),
+            Just("1000000000000".to_string()),
+            Just("0".to_string()),
+            Just("-1".to_string()),
+            any::<f64>().prop_map(|v| format!("{v:e}")),
+            prop_oneof![Just("nan"), Just("inf"), Just("-inf"), Just("1e-300"), Just("1e300"), Just("0.0011")]
+                .prop_map(String::from),
+            any::<bool>().prop_map(|b| b.to_string()),
+            "[a-z]{0,8}".prop_map(|s| format!("\"{s}\"")),
+            Just("[1, 2, 3]".to_string()),
+        ]
+    }
+
+    fn check(text: &str, set: &str, key: &str) -> Result<(), TestCaseError> {
+        match Pipeline::parse(text, "p", &[set.to_string()]) {
+            Ok(_) => Ok(()),
+            // A well-configured instance whose producers are absent: the keys were fine.
+            Err(RunError::Graph { .. }) => Ok(()),
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.contains(key) || msg.contains("--set"), "{set}: {msg}");
+                Ok(())
+            }
+        }
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+        #[test]
+        fn every_key_of_every_kind_is_accepted_or_refused_by_name(
+            kind in prop::sample::select(registry::names()),
+            pick in any::<prop::sample::Index>(),
+            value in value(),
+        ) {
+            let keys = keys_of(kind, base(kind));
+            prop_assume!(!keys.is_empty());
+            let key = pick.get(&keys);
+            let text = format!("[stages.{kind}]\n{}", base(kind));
+            check(&text, &format!("{kind}.{key}={value}"), key)?;
+        }
+
+        #[test]
+        fn every_arm_key_is_accepted_or_refused_by_name(
+            key in prop::sample::select(vec![
+                "plant", "preset", "disconnect_after", "fresh_per_stage", "safety.max_step",
+                "safety.max_rate_hz", "ros.settle", "ros.window", "ros.timeout", "ros.max_jump",
+                "ros.command_rate_hz", "ros.reach.radius", "ros.home", "ros.muscles", "ros.master_uri",
+                "ros.command_topic",
+            ]),
+            value in value(),
+        ) {
+            let ros = if key.starts_with("ros.") { "[arm]\nplant = \"ros\"\n" } else { "" };
+            let text = format!("{ros}[stages.repeatability]\n");
+            let leaf = key.rsplit('.').next().unwrap();
+            check(&text, &format!("arm.{key}={value}"), leaf)?;
+        }
+    }
+
+    /// The cases, each refused at load with the key and its range named.
+    #[test]
+    fn absurd_settings_are_refused_at_load_by_name() {
+        let cases: [(&str, &str, &str); 13] = [
+            ("[stages.repeatability]\n", "repeatability.repeats=1000000000000", "repeats"),
+            ("[stages.goal-space]\n", "goal-space.n_postures=1000000000000", "n_postures"),
+            ("[stages.goal-space]\n", "goal-space.grid_spacing=0.0011", "grid_spacing"),
+            ("[stages.goal-babbling]\n", "goal-babbling.samples=1000000000000", "samples"),
+            ("[stages.goal-babbling]\n", "goal-babbling.feedback_steps=1000000000000", "feedback_steps"),
+            ("[stages.cma-babbling]\n", "cma-babbling.popsize=1000000000000", "popsize"),
+            ("[stages.cma-babbling]\n", "cma-babbling.n_goals=1000000000000", "n_goals"),
+            ("[stages.gmm-fit]\n", "gmm-fit.components_max=1000000000000", "components_max"),
+            ("[stages.gmm-fit]\n", "gmm-fit.draws=1000000000000", "draws"),
+            ("[stages.gmm-fit]\n", "gmm-fit.n_init=1000000000000", "n_init"),
+            ("[stages.repeatability]\n", "arm.safety.max_step=nan", "max_step"),
+            ("[stages.repeatability]\n", "arm.safety.max_rate_hz=1e-9", "max_rate_hz"),
+            ("[arm]\nplant = \"ros\"\n[stages.repeatability]\n", "arm.safety.max_step=1e9", "max_step"),
+        ];
+        for (text, set, key) in cases {
+            let e = match Pipeline::parse(text, "p", &[set.to_string()]) {
+                Err(RunError::Graph { .. }) | Ok(_) => panic!("{set} accepted"),
+                Err(e) => e.to_string(),
+            };
+            assert!(e.contains(key), "{set}: {e}");
+        }
+        let e = Pipeline::parse("[stages.repeatability]\n", "p", &["repeatability.postures=100000".into(), "repeatability.repeats=10000".into()])
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("postures × repeats") && e.contains("available"), "{e}");
+        let deep = format!("goal-space.{}=1", vec!["a"; 20_000].join("."));
+        let e = Pipeline::parse(MINI_BOUNDS, "p", &[deep]).err().unwrap().to_string();
+        assert!(e.contains("more than 8 dotted parts"), "{e}");
+    }
+
+    const MINI_BOUNDS: &str = "[stages.goal-space]\n";
+}

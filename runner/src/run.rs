@@ -10,6 +10,7 @@ use babble_stage::{Context, Progress, StageError};
 use serde::{Deserialize, Serialize};
 
 use crate::RunError;
+use crate::RunLock;
 use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
 use crate::pipeline::{ArmSpec, Instance, Pipeline};
 use crate::progress;
@@ -153,6 +154,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     if options.from.is_some() && options.only.is_some() {
         return Err(RunError::FromAndOnly);
     }
+    let _lock = RunLock::acquire(&options.out)?;
     let store = Store::new(&options.out);
     // What --from/--only rerun, and what they take as stored (checked before anything runs,
     // so a missing table is found before a live stage moves the arm).

@@ -68,8 +68,15 @@ impl Store {
     }
 
     pub fn record(&self, stage: &str) -> Option<StageRecord> {
-        let text = std::fs::read_to_string(self.record_path(stage)).ok()?;
-        serde_json::from_str(&text).ok()
+        self.sealed_record(stage).ok()
+    }
+
+    /// The stage's record, or why it cannot be trusted: missing, unsealed, or edited
+    /// since the stage sealed it ([`babble_schemas::records`]).
+    pub fn sealed_record(&self, stage: &str) -> Result<StageRecord, String> {
+        let path = self.record_path(stage);
+        let value = babble_schemas::records::read_sealed(&path)?;
+        serde_json::from_value(value).map_err(|e| format!("{}: {e}", path.display()))
     }
 
     /// The stored record if it lists exactly the tables `outputs` names and every one is
@@ -81,7 +88,7 @@ impl Store {
     /// [`Store::intact`], or what is wrong: the file that is missing or changed.
     pub fn check(&self, stage: &str, outputs: &[&TableSchema]) -> Result<StageRecord, String> {
         let record_path = self.record_path(stage);
-        let record = self.record(stage).ok_or_else(|| format!("{} is missing or unreadable", record_path.display()))?;
+        let record = self.sealed_record(stage)?;
         let names: Vec<&str> = record.outputs.keys().map(String::as_str).collect();
         let mut expected: Vec<&str> = outputs.iter().map(|s| s.name).collect();
         expected.sort_unstable();
@@ -106,9 +113,11 @@ impl Store {
         Ok(record)
     }
 
+    /// Write `record`, sealed with the hash of its content, so an edit is detected.
     pub fn write_record(&self, record: &StageRecord) -> Result<(), RunError> {
         let path = self.record_path(&record.stage);
-        write_json_atomic(&path, record)
+        let value = serde_json::to_value(record).expect("a record is plain data");
+        write_json_atomic(&path, &babble_schemas::records::seal(value))
     }
 
     /// Drop a stage's record, its declared tables and its arm logs before rerunning it,

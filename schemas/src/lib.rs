@@ -27,6 +27,7 @@ pub mod inspect;
 pub mod outlier_cut;
 mod parquet_io;
 pub mod provenance;
+pub mod records;
 pub mod repeatability;
 pub mod study;
 mod table;

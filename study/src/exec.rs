@@ -98,6 +98,7 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
         cmd.args(["--threads", &exec.threads.max(1).to_string()]);
         cmd.args(run.args(plan));
         cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
+        stop_with_this_process(&mut cmd);
         let child = cmd.output().map_err(|e| format!("cannot start {}: {e}", exec.babble.display()))?;
         if !child.status.success() {
             let stderr = String::from_utf8_lossy(&child.stderr);
@@ -120,6 +121,32 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             RunOutcome { variant: run.variant.clone(), seed: run.seed, status: "failed".into(), wall_seconds, error }
         }
     }
+}
+
+/// A study killed (even by SIGKILL) takes its runs with it: each child gets SIGTERM when
+/// the thread that started it ends, which is when the study ends, so no orphaned run
+/// keeps writing while the study is restarted. Linux only; elsewhere the children finish.
+fn stop_with_this_process(cmd: &mut Command) {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::process::CommandExt;
+        let parent = std::process::id() as libc::pid_t;
+        // SAFETY: between fork and exec only async-signal-safe calls (prctl, getppid).
+        unsafe {
+            cmd.pre_exec(move || {
+                if libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM) != 0 {
+                    return Err(std::io::Error::last_os_error());
+                }
+                // The study died before the prctl took: do not start at all.
+                if libc::getppid() != parent {
+                    return Err(std::io::Error::other("the study ended before this run started"));
+                }
+                Ok(())
+            });
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = cmd;
 }
 
 /// Write the plan into the study directory; a different plan already there is replaced

@@ -92,6 +92,9 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
     }
     std::fs::create_dir_all(dir)
         .map_err(|e| StudyError::Io { path: dir.display().to_string(), message: e.to_string() })?;
+    // Shards of one study write its directory side by side by design (each run its own
+    // locked run directory); a whole study takes the directory for itself.
+    let _lock = if shard.is_none() { Some(lock(dir)?) } else { None };
     let notes: Vec<String> = exec::write_plan(&plan, dir)?.into_iter().collect();
     let selected: Vec<usize> = (0..plan.runs.len()).filter(|&i| shard.is_none_or(|s| s.takes(i))).collect();
     let runs = exec::execute(&plan, dir, &selected, exec);
@@ -104,7 +107,12 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
 
 /// Build the study's tables, report and figures from the runs present in `dir`.
 pub fn collect(dir: &Path) -> Result<StudyReport, StudyError> {
+    let _lock = lock(dir)?;
     collect_plan(&Plan::load(dir)?, dir)
+}
+
+fn lock(dir: &Path) -> Result<babble_runner::RunLock, StudyError> {
+    babble_runner::RunLock::acquire(dir).map_err(|e| StudyError::Request(e.to_string()))
 }
 
 fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
