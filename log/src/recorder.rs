@@ -91,7 +91,8 @@ impl Log {
     /// A new log at `path`, starting with a `babble` metadata record holding `metadata`
     /// (what wrote it: stage, stream, segment, the arm's description).
     pub fn create(path: &Path, timed_flush: bool, metadata: &BTreeMap<String, String>) -> Result<Self, LogError> {
-        let err = |e: &dyn std::error::Error| LogError::Write { file: path.display().to_string(), message: with_causes(e) };
+        let err =
+            |e: &dyn std::error::Error| LogError::Write { file: path.display().to_string(), message: with_causes(e) };
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
         }

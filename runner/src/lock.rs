@@ -48,7 +48,10 @@ impl RunLock {
             Err(std::fs::TryLockError::Error(e)) => return Err(io("lock")(e)),
         }
         let me = format!("pid {} ({})", std::process::id(), std::env::args().collect::<Vec<_>>().join(" "));
-        file.set_len(0).and_then(|()| file.rewind()).and_then(|()| file.write_all(me.as_bytes())).map_err(io("write its lock file"))?;
+        file.set_len(0)
+            .and_then(|()| file.rewind())
+            .and_then(|()| file.write_all(me.as_bytes()))
+            .map_err(io("write its lock file"))?;
         let cleaned = clean_temporaries(out);
         Ok(RunLock { _file: file, path, cleaned })
     }
@@ -58,10 +61,11 @@ impl RunLock {
 /// directories: what a write killed before its rename left.
 fn clean_temporaries(out: &Path) -> Vec<PathBuf> {
     let is_temp = |p: &Path| {
-        p.is_file() && p.file_name().is_some_and(|n| {
-            let n = n.to_string_lossy();
-            n.starts_with('.') && n.contains(".tmp-")
-        })
+        p.is_file()
+            && p.file_name().is_some_and(|n| {
+                let n = n.to_string_lossy();
+                n.starts_with('.') && n.contains(".tmp-")
+            })
     };
     let mut dirs = vec![out.to_path_buf()];
     dirs.extend(std::fs::read_dir(out).into_iter().flatten().flatten().map(|e| e.path()).filter(|p| p.is_dir()));

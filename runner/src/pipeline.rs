@@ -726,9 +726,10 @@ mod bounds {
 
     /// A kind's keys, from serde's own list ("expected one of …") for an unknown one.
     fn keys_of(kind: &str, base: &str) -> Vec<String> {
-        let text = format!("[stages.{kind}]\n{base}__probe__ = 1\n");
+        let text = format!("seed = 1\n[stages.{kind}]\n{base}__probe__ = 1\n");
         let e = Pipeline::parse(&text, "probe", &[]).err().expect("an unknown key is refused").to_string();
-        let list = e.split("expected one of").nth(1).unwrap_or_else(|| panic!("{kind}: {e}"));
+        // "expected one of `a`, `b`", "expected `a` or `b`", "expected `a`", "there are no fields".
+        let list = e.split("unknown field `__probe__`").nth(1).unwrap_or_else(|| panic!("{kind}: {e}"));
         list.split('`').skip(1).step_by(2).map(String::from).collect()
     }
 
@@ -782,7 +783,7 @@ mod bounds {
             let keys = keys_of(kind, base(kind));
             prop_assume!(!keys.is_empty());
             let key = pick.get(&keys);
-            let text = format!("[stages.{kind}]\n{}", base(kind));
+            let text = format!("seed = 1\n[stages.{kind}]\n{}", base(kind));
             check(&text, &format!("{kind}.{key}={value}"), key)?;
         }
 
@@ -797,7 +798,7 @@ mod bounds {
             value in value(),
         ) {
             let ros = if key.starts_with("ros.") { "[arm]\nplant = \"ros\"\n" } else { "" };
-            let text = format!("{ros}[stages.repeatability]\n");
+            let text = format!("seed = 1\n{ros}[stages.repeatability]\n");
             let leaf = key.rsplit('.').next().unwrap();
             check(&text, &format!("arm.{key}={value}"), leaf)?;
         }
@@ -807,19 +808,19 @@ mod bounds {
     #[test]
     fn absurd_settings_are_refused_at_load_by_name() {
         let cases: [(&str, &str, &str); 13] = [
-            ("[stages.repeatability]\n", "repeatability.repeats=1000000000000", "repeats"),
-            ("[stages.goal-space]\n", "goal-space.n_postures=1000000000000", "n_postures"),
-            ("[stages.goal-space]\n", "goal-space.grid_spacing=0.0011", "grid_spacing"),
-            ("[stages.goal-babbling]\n", "goal-babbling.samples=1000000000000", "samples"),
-            ("[stages.goal-babbling]\n", "goal-babbling.feedback_steps=1000000000000", "feedback_steps"),
-            ("[stages.cma-babbling]\n", "cma-babbling.popsize=1000000000000", "popsize"),
-            ("[stages.cma-babbling]\n", "cma-babbling.n_goals=1000000000000", "n_goals"),
-            ("[stages.gmm-fit]\n", "gmm-fit.components_max=1000000000000", "components_max"),
-            ("[stages.gmm-fit]\n", "gmm-fit.draws=1000000000000", "draws"),
-            ("[stages.gmm-fit]\n", "gmm-fit.n_init=1000000000000", "n_init"),
-            ("[stages.repeatability]\n", "arm.safety.max_step=nan", "max_step"),
-            ("[stages.repeatability]\n", "arm.safety.max_rate_hz=1e-9", "max_rate_hz"),
-            ("[arm]\nplant = \"ros\"\n[stages.repeatability]\n", "arm.safety.max_step=1e9", "max_step"),
+            ("seed = 1\n[stages.repeatability]\n", "repeatability.repeats=1000000000000", "repeats"),
+            ("seed = 1\n[stages.goal-space]\n", "goal-space.n_postures=1000000000000", "n_postures"),
+            ("seed = 1\n[stages.goal-space]\n", "goal-space.grid_spacing=0.0011", "grid_spacing"),
+            ("seed = 1\n[stages.goal-babbling]\n", "goal-babbling.samples=1000000000000", "samples"),
+            ("seed = 1\n[stages.goal-babbling]\n", "goal-babbling.feedback_steps=1000000000000", "feedback_steps"),
+            ("seed = 1\n[stages.cma-babbling]\n", "cma-babbling.popsize=1000000000000", "popsize"),
+            ("seed = 1\n[stages.cma-babbling]\n", "cma-babbling.n_goals=1000000000000", "n_goals"),
+            ("seed = 1\n[stages.gmm-fit]\n", "gmm-fit.components_max=1000000000000", "components_max"),
+            ("seed = 1\n[stages.gmm-fit]\n", "gmm-fit.draws=1000000000000", "draws"),
+            ("seed = 1\n[stages.gmm-fit]\n", "gmm-fit.n_init=1000000000000", "n_init"),
+            ("seed = 1\n[stages.repeatability]\n", "arm.safety.max_step=nan", "max_step"),
+            ("seed = 1\n[stages.repeatability]\n", "arm.safety.max_rate_hz=1e-9", "max_rate_hz"),
+            ("seed = 1\n[arm]\nplant = \"ros\"\n[stages.repeatability]\n", "arm.safety.max_step=1e9", "max_step"),
         ];
         for (text, set, key) in cases {
             let e = match Pipeline::parse(text, "p", &[set.to_string()]) {
@@ -828,15 +829,19 @@ mod bounds {
             };
             assert!(e.contains(key), "{set}: {e}");
         }
-        let e = Pipeline::parse("[stages.repeatability]\n", "p", &["repeatability.postures=100000".into(), "repeatability.repeats=10000".into()])
-            .err()
-            .unwrap()
-            .to_string();
+        let e = Pipeline::parse(
+            "seed = 1\n[stages.repeatability]\n",
+            "p",
+            &["repeatability.postures=100000".into(), "repeatability.repeats=10000".into()],
+        )
+        .err()
+        .unwrap()
+        .to_string();
         assert!(e.contains("postures × repeats") && e.contains("available"), "{e}");
         let deep = format!("goal-space.{}=1", vec!["a"; 20_000].join("."));
         let e = Pipeline::parse(MINI_BOUNDS, "p", &[deep]).err().unwrap().to_string();
         assert!(e.contains("more than 8 dotted parts"), "{e}");
     }
 
-    const MINI_BOUNDS: &str = "[stages.goal-space]\n";
+    const MINI_BOUNDS: &str = "seed = 1\n[stages.goal-space]\n";
 }

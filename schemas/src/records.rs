@@ -81,7 +81,9 @@ pub fn check_run(run: &Path) -> RunCheck {
                 .flatten()
                 .any(|f| f.path().extension().is_some_and(|x| x == "parquet"));
             if has_tables {
-                check.problems.insert(name, "tables without a record: the stage never finished (it was killed or failed)".into());
+                check
+                    .problems
+                    .insert(name, "tables without a record: the stage never finished (it was killed or failed)".into());
             }
             continue;
         }
