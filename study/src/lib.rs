@@ -120,7 +120,15 @@ fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
     let mut missing = Vec::new();
     for run in &plan.runs {
         match collect::collect(dir, run, &plan.instances)? {
-            Ok(facts) => present.push(facts),
+            Ok(facts) => {
+                // A stage whose record was edited, or whose inputs were rerun since, is
+                // left out of the run's facts: say so, rather than let its claims go quiet.
+                let check = babble_schemas::records::check_run(&dir.join(&run.dir));
+                for (stage, why) in check.problems.iter().filter(|(s, _)| plan.instances.contains(*s)) {
+                    missing.push(format!("{}/{} ({}): stage {stage} left out: {why}", run.variant, run.seed, run.dir));
+                }
+                present.push(facts)
+            }
             Err(why) => missing.push(format!(
                 "{}/{} ({}): {}",
                 run.variant,
