@@ -60,17 +60,7 @@ impl Ros {
     /// `babble sim-arm --ros`, returned once it says it is ready (killed on drop, so a
     /// failing test leaves no node behind).
     fn sim_arm(&self) -> Node {
-        let mut child = self
-            .command(env!("CARGO_BIN_EXE_babble"))
-            .args(["sim-arm", "--ros", "--rate", "200", "--master", &self.uri()])
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
-        assert!(line.contains("ready"), "sim-arm: {line}");
-        Node(child)
+        self.sim_arm_with(&[])
     }
 
     fn output(&self, program: &str, args: &[&str]) -> String {
@@ -715,7 +705,7 @@ fn after_an_arm_restart_resume_steps_from_the_pressures_the_arm_reports() {
         [("at home", home), ("deflated", vec![0.0; 24]), ("moved by another client", vec![0.35; 24])];
     for (k, (how, _)) in restarts.iter().enumerate() {
         let resume: &[&str] = if k == 0 { &[] } else { &["--resume"] };
-        let mut child = ros
+        let child = ros
             .babble_run(&out, &[&sets[..], resume].concat())
             .stdout(Stdio::null())
             .stderr(Stdio::piped())

@@ -130,10 +130,14 @@ impl Arm {
         let range = self.info().pressure_range;
         let goal: Vec<f64> =
             target.iter().map(|v| if v.is_finite() { v.clamp(range[0], range[1]) } else { *v }).collect();
-        // Planned from where the arm reports it is; planned again from its report if
-        // it turns out elsewhere on the way (a resumed run handing over to the arm).
+        // Planned from where the arm reports it is; planned again, once, from its report
+        // if it turns out elsewhere on the way (a resumed run handing over to the arm).
+        // Later surprises in the same move are left to the step bound, which holds from
+        // every report: an arm that never reports what it was sent cannot keep a move
+        // replanning forever.
         self.rebase_on_report()?;
         let mut steps = Vec::new();
+        let mut replanned = false;
         'plan: loop {
             let from = self.last_sent().to_vec();
             let rebases = self.stats.rebases;
@@ -150,7 +154,8 @@ impl Arm {
                     return Err(self.interrupted());
                 }
                 self.rebase_on_report()?;
-                if self.stats.rebases != rebases {
+                if self.stats.rebases != rebases && !replanned {
+                    replanned = true;
                     continue 'plan;
                 }
                 steps.push(self.send(&via)?);
@@ -233,6 +238,9 @@ mod safety_tests {
     use super::*;
     use crate::boundary::MuscleInfo;
 
+    /// After this many commands, what the arm holds instead.
+    type Jump = (usize, Vec<f64>);
+
     /// A wall-clock plant that records what reached it and can be made to fail.
     struct Fake {
         info: ArmInfo,
@@ -243,7 +251,9 @@ mod safety_tests {
         held: Arc<Mutex<Option<Vec<f64>>>>,
         rebases: Arc<Mutex<Vec<Vec<f64>>>>,
         /// After this many commands, the arm holds this instead (moved by someone else).
-        jump: Arc<Mutex<Option<(usize, Vec<f64>)>>>,
+        jump: Arc<Mutex<Option<Jump>>>,
+        /// Whether it comes to hold what it is sent.
+        follows: bool,
     }
 
     impl Plant for Fake {
@@ -264,7 +274,7 @@ mod safety_tests {
 
         fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
             self.sent.lock().unwrap().push(command.to_vec());
-            if self.held.lock().unwrap().is_some() {
+            if self.follows && self.held.lock().unwrap().is_some() {
                 let n = self.sent.lock().unwrap().len();
                 let moved = self.jump.lock().unwrap().take_if(|j| j.0 == n).map(|j| j.1);
                 *self.held.lock().unwrap() = Some(moved.unwrap_or_else(|| command.to_vec()));
@@ -287,15 +297,19 @@ mod safety_tests {
 
     type Sent = Arc<Mutex<Vec<Vec<f64>>>>;
 
-    fn fake(fail_next: bool) -> (Arm, Sent, Arc<Mutex<u32>>) {
-        let info = ArmInfo {
+    fn two_muscles() -> ArmInfo {
+        ArmInfo {
             name: "fake".into(),
             muscles: (1..=2).map(|i| MuscleInfo { name: format!("muscle_{i}"), label: String::new() }).collect(),
             pressure_range: [0.0, 0.4],
             command_rate_hz: 50.0,
             home: vec![0.2, 0.2],
             reach: None,
-        };
+        }
+    }
+
+    fn fake(fail_next: bool) -> (Arm, Sent, Arc<Mutex<u32>>) {
+        let info = two_muscles();
         let sent = Arc::new(Mutex::new(Vec::new()));
         let holds = Arc::new(Mutex::new(0));
         let plant = Fake {
@@ -306,6 +320,7 @@ mod safety_tests {
             held: Default::default(),
             rebases: Default::default(),
             jump: Default::default(),
+            follows: true,
         };
         (Arm::new(Box::new(plant), SafetyConfig { max_step: 0.1, max_rate_hz: 50.0 }), sent, holds)
     }
@@ -313,14 +328,7 @@ mod safety_tests {
     /// An arm that reports what it holds, moved behind the layer's back between commands.
     #[test]
     fn the_step_is_bounded_from_what_the_arm_reports_after_it_was_moved() {
-        let info = ArmInfo {
-            name: "fake".into(),
-            muscles: (1..=2).map(|i| MuscleInfo { name: format!("muscle_{i}"), label: String::new() }).collect(),
-            pressure_range: [0.0, 0.4],
-            command_rate_hz: 1000.0,
-            home: vec![0.2, 0.2],
-            reach: None,
-        };
+        let info = two_muscles();
         let held = Arc::new(Mutex::new(Some(vec![0.3, 0.3])));
         let rebases = Arc::new(Mutex::new(Vec::new()));
         let sent = Arc::new(Mutex::new(Vec::new()));
@@ -333,6 +341,7 @@ mod safety_tests {
             held: held.clone(),
             rebases: rebases.clone(),
             jump: jump.clone(),
+            follows: true,
         };
         let mut arm = Arm::new(Box::new(plant), SafetyConfig { max_step: 0.05, max_rate_hz: 1000.0 });
         // Opened where it reports it is, not at home: no re-base for that.
@@ -362,6 +371,27 @@ mod safety_tests {
         }
         assert_eq!(steps.len(), 4);
         assert!(steps.last().unwrap().sent.iter().zip(target).all(|(s, t)| (s - t).abs() < 1e-12));
+    }
+
+    /// An arm that always reports the same pressures, whatever it is sent: a reach still
+    /// ends, every command within the step bound of that report.
+    #[test]
+    fn a_reach_ends_on_an_arm_that_ignores_its_commands() {
+        let (_, sent, _) = fake(false);
+        let plant = Fake {
+            info: two_muscles(),
+            sent: sent.clone(),
+            holds: Default::default(),
+            fail_next: false,
+            held: Arc::new(Mutex::new(Some(vec![0.2, 0.2]))),
+            rebases: Default::default(),
+            jump: Default::default(),
+            follows: false,
+        };
+        let mut arm = Arm::new(Box::new(plant), SafetyConfig { max_step: 0.1, max_rate_hz: 1000.0 });
+        let steps = arm.reach(&[0.4, 0.4]).unwrap();
+        assert!(steps.len() <= 4, "{} steps", steps.len());
+        assert!(sent.lock().unwrap().iter().flatten().all(|&p| (p - 0.2).abs() <= 0.1 + 1e-12));
     }
 
     #[test]

@@ -190,7 +190,8 @@ mod tests {
             (0.2, f64::INFINITY),
         ] {
             let e = SafetyConfig { max_step: step, max_rate_hz: rate }.validate().unwrap_err();
-            let key = if SafetyConfig::MAX_STEP[0] <= step && step <= SafetyConfig::MAX_STEP[1] {
+            let [lo, hi] = SafetyConfig::MAX_STEP;
+            let key = if (lo..=hi).contains(&step) {
                 "max_rate_hz"
             } else {
                 "max_step"

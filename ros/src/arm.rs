@@ -121,8 +121,29 @@ impl RosConfig {
                 return Err(format!("[arm.ros] {k} = {v}: give seconds in [0, {max}]"));
             }
         }
-        if !(self.max_jump > 0.0 && self.command_rate_hz > 0.0) {
-            return Err("[arm.ros] max_jump and command_rate_hz must be positive".into());
+        for (k, v, max, unit) in
+            [("max_jump", self.max_jump, 10.0, "m"), ("command_rate_hz", self.command_rate_hz, 1000.0, "Hz")]
+        {
+            if !(v.is_finite() && v > 0.0 && v <= max) {
+                return Err(format!("[arm.ros] {k} = {v}: give a positive value of at most {max} {unit}"));
+            }
+        }
+        if self.muscles.is_empty() || self.muscles.len() > MAX_MUSCLES {
+            return Err(format!(
+                "[arm.ros] muscles: {} names; give the arm's muscles in command order (1 to {MAX_MUSCLES})",
+                self.muscles.len()
+            ));
+        }
+        if let Some((i, name)) = self.muscles.iter().enumerate().find(|(i, m)| self.muscles[..*i].contains(m)) {
+            return Err(format!("[arm.ros] muscles: `{name}` is named twice (at {} and before)", i + 1));
+        }
+        if let Some((i, p)) =
+            self.home.iter().enumerate().find(|(_, p)| !(p.is_finite() && (PRESSURE_MIN..=PRESSURE_MAX).contains(*p)))
+        {
+            return Err(format!(
+                "[arm.ros] home: {p} MPa for {}: give pressures in [{PRESSURE_MIN}, {PRESSURE_MAX}] MPa",
+                self.muscles[i]
+            ));
         }
         let r = &self.reach;
         if !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite())) {
@@ -167,6 +188,9 @@ impl RosConfig {
 }
 
 type Measured = (Vec<f64>, Option<[f64; 3]>);
+
+/// The most muscles an `[arm.ros]` arm may name (the paper's has 24).
+pub const MAX_MUSCLES: usize = 256;
 
 pub struct RosArm {
     config: RosConfig,

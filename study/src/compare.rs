@@ -160,6 +160,11 @@ fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
 }
 
 fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, StudyError> {
+    // Judged on what the run measured: an edited record or a stale stage is refused.
+    let check = babble_schemas::records::check_run(dir);
+    if !check.problems.is_empty() {
+        return Err(run_error(dir, format!("not every stage's result can be trusted:\n{}", check.describe())));
+    }
     // A run that stopped after learning has no manifest: its seed is the plan's, and it
     // has no Fig. 7 result.
     let manifest: serde_json::Value = match std::fs::read_to_string(dir.join("manifest.json")) {
