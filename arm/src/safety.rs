@@ -191,11 +191,7 @@ mod tests {
         ] {
             let e = SafetyConfig { max_step: step, max_rate_hz: rate }.validate().unwrap_err();
             let [lo, hi] = SafetyConfig::MAX_STEP;
-            let key = if (lo..=hi).contains(&step) {
-                "max_rate_hz"
-            } else {
-                "max_step"
-            };
+            let key = if (lo..=hi).contains(&step) { "max_rate_hz" } else { "max_step" };
             assert!(e.contains(key) && e.contains("give a value in"), "{step} {rate}: {e}");
         }
         SafetyConfig::default().validate().unwrap();

@@ -219,7 +219,9 @@ impl Pipeline {
         // into a run by aborting.
         if let Some(available) = crate::memory::available_bytes() {
             for d in &declared {
-                if let Some(f) = d.stage.footprint(muscles).into_iter().find(|f| f.bytes.is_nan() || f.bytes > available) {
+                if let Some(f) =
+                    d.stage.footprint(muscles).into_iter().find(|f| f.bytes.is_nan() || f.bytes > available)
+                {
                     let error = babble_stage::ConfigError::key(
                         f.keys,
                         format!(
