@@ -160,11 +160,9 @@ fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
 }
 
 fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, StudyError> {
-    // Judged on what the run measured: an edited record or a stale stage is refused.
+    // Judged on what the run measured: the learner's tables and a Fig. 7 result are
+    // used only from stages whose records can be trusted (sealed, not stale).
     let check = babble_schemas::records::check_run(dir);
-    if !check.problems.is_empty() {
-        return Err(run_error(dir, format!("not every stage's result can be trusted:\n{}", check.describe())));
-    }
     // A run that stopped after learning has no manifest: its seed is the plan's, and it
     // has no Fig. 7 result.
     let manifest: serde_json::Value = match std::fs::read_to_string(dir.join("manifest.json")) {
@@ -173,6 +171,10 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
     };
     let seed = manifest["seed"].as_u64().or(planned_seed).ok_or_else(|| run_error(dir, "manifest.json has no seed"))?;
     let samples_path = find_in_run(dir, &SAMPLES).ok_or_else(|| run_error(dir, "no goal-babbling/samples table"))?;
+    let learner = samples_path.parent().and_then(|d| d.file_name()).map(|n| n.to_string_lossy().into_owned());
+    if let Some(why) = learner.as_ref().and_then(|l| check.problems.get(l)) {
+        return Err(run_error(dir, format!("its learner's result cannot be trusted: {why}")));
+    }
     let (s, provenance) = read_table(&samples_path, &SAMPLES)?;
     let arm = provenance.arm;
     let preset = arm.strip_prefix("sim:").ok_or_else(|| {
@@ -187,7 +189,7 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
         .as_array()
         .into_iter()
         .flatten()
-        .find(|s| s["kind"] == "gmm-evaluate")
+        .find(|s| s["kind"] == "gmm-evaluate" && s["stage"].as_str().is_some_and(|n| check.trusted.contains_key(n)))
         .map(|s| {
             let n = |k: &str| s["summary"][k].as_u64().unwrap_or(0) as u32;
             (n("goals_with_paper_result"), n("goals_compared"))
