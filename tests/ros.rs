@@ -747,23 +747,8 @@ fn after_an_arm_restart_resume_steps_from_the_pressures_the_arm_reports() {
     // The whole stage, all four segments, replays to the same tables without ROS.
     let replayed = dir.path().join("replayed");
     let source = format!("replay:{}", out.display());
-    let o = babble(&[
-        "run",
-        "pipelines/live-smoke.toml",
-        "--out",
-        replayed.to_str().unwrap(),
-        "--arm",
-        &source,
-        "--set",
-        "arm.safety.max_step=0.05",
-        "--set",
-        "goal-space.n_postures=40",
-        "--set",
-        "goal-babbling.samples=900",
-        "--set",
-        "goal-babbling.eval_every=900",
-        "-q",
-    ]);
+    let replay_args = ["run", "pipelines/live-smoke.toml", "--out", replayed.to_str().unwrap(), "--arm", &source, "-q"];
+    let o = babble(&[&replay_args[..], &sets[..]].concat());
     assert!(o.ok, "{}", o.stderr);
     let original = common::table_hashes(&gb);
     assert_eq!(common::table_hashes(&replayed.join("goal-babbling")), original);
