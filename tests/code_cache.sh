@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 babble="${CARGO_TARGET_DIR:-target}/release/babble"
 run="$(mktemp -d)"
 cut_src=stages/outlier-cut/src/lib.rs
-cma_src=stages/cma-babbling/src/cmaes/engine.rs
+cma_src=cmaes/src/engine.rs
 cp "$cut_src" "$run/cut.rs"
 cp "$cma_src" "$run/cma.rs"
 restore() {
@@ -47,7 +47,7 @@ printf '\n// edited by tests/code_cache.sh\n' >> "$cut_src"
 build
 expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "outlier-cut edited"
 
-# A constant of the CMA-ES engine: cma-babbling reruns with other results, and so does
+# A constant of the CMA-ES library: cma-babbling reruns with other results, and so does
 # everything downstream of it; the stages upstream stay cached.
 grep -q '^const EIGEN_LAZINESS: f64 = 5.0;' "$cma_src"
 sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "$cma_src"

@@ -1,7 +1,7 @@
 use std::time::Instant;
 
 use anyhow::{Result, bail};
-use babble_cma_babbling::cmaes::{Cmaes, Options, StopOptions, functions};
+use babble_cmaes::{Cmaes, Options, StopOptions, functions};
 use clap::Args;
 
 /// Run this project's CMA-ES on one of pycma's test functions (`cma.ff`) and print JSON.

@@ -2,10 +2,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use babble_gmm_fit::em::{GmmParams, Init};
-use babble_gmm_fit::sweep::fit_range;
-use babble_gmm_fit::tables::{FitRow, components_table, fits_table};
-use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
+use babble_gmm::{EmSettings, Init, TableFit};
 use babble_schemas::{Origin, file_hash, read_matrix};
 use clap::Args;
 
@@ -65,11 +62,20 @@ pub fn run(args: GmmArgs) -> Result<()> {
         "random" => Init::Random,
         other => bail!("--init {other}: valid: kmeans, random"),
     };
-    // The bounds gmm-fit and gmm-table apply, with the flag for the key.
-    babble_gmm_fit::check_em(hi, args.n_init, args.max_iter, args.reg_covar, args.tol).map_err(|e| {
-        let flag = e.key.as_deref().map_or_else(String::new, |k| format!("--{} ", k.replace('_', "-")));
-        let flag = if flag == "--components-max " { "--components ".to_string() } else { flag };
-        anyhow::anyhow!("{flag}{}", e.message)
+    // The one guard gmm-fit and gmm-table apply, with the flag for the key.
+    let params = EmSettings {
+        components_min: lo,
+        components_max: hi,
+        n_init: args.n_init,
+        max_iter: args.max_iter,
+        reg_covar: args.reg_covar,
+        tol: args.tol,
+        init,
+    }
+    .check()
+    .map_err(|e| {
+        let flag = if e.key.starts_with("components") { "components".into() } else { e.key.replace('_', "-") };
+        anyhow::anyhow!("--{flag} {}", e.message)
     })?;
     let columns: Vec<&str> = args.column.iter().map(String::as_str).collect();
     let input_hash = file_hash(&args.input)?;
@@ -77,23 +83,11 @@ pub fn run(args: GmmArgs) -> Result<()> {
     if n == 0 {
         bail!("{}: no rows to fit", args.input.display());
     }
-    let base = GmmParams {
-        components: 1,
-        reg_covar: args.reg_covar,
-        tol: args.tol,
-        max_iter: args.max_iter,
-        n_init: args.n_init,
-        init,
-    };
     let start = Instant::now();
-    let (selections, best) = fit_range(&x, n, d, lo, hi, &base, args.seed);
-    let seconds = start.elapsed().as_secs_f64();
     let label = args.input.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-    let rows: Vec<FitRow> = selections
-        .iter()
-        .enumerate()
-        .map(|(i, s)| FitRow { goal: 0, dataset: label.clone(), selection: s, chosen: Some(i) == best, samples: n })
-        .collect();
+    let fit = TableFit::fit(label, &x, n, d, &params, args.seed);
+    let seconds = start.elapsed().as_secs_f64();
+    let rows = fit.rows();
     if let Some(dir) = &args.out {
         // A command, not a stage instance: labelled as what it is; its tables follow the
         // contracts of `gmm-table`, the stage kind that does the same within a pipeline.
@@ -108,8 +102,9 @@ pub fn run(args: GmmArgs) -> Result<()> {
         // Keyed as the runner keys files a stage reads.
         origin.inputs = [(format!("file:{}", args.input.display()), input_hash)].into();
         origin.seed = args.seed;
-        origin.write(dir, &fits_table(&TABLE_FITS, &rows)?)?;
-        origin.write(dir, &components_table(&TABLE_COMPONENTS, &rows, d)?)?;
+        for table in fit.tables()? {
+            origin.write(dir, &table)?;
+        }
     }
     let table: Vec<serde_json::Value> = rows
         .iter()
@@ -121,7 +116,7 @@ pub fn run(args: GmmArgs) -> Result<()> {
             Err(e) => serde_json::json!({ "components": r.selection.components, "skipped": e.to_string() }),
         })
         .collect();
-    let chosen_p = best.map(|i| selections[i].components);
+    let chosen_p = fit.chosen_components();
     if args.json {
         let out = serde_json::json!({ "input": args.input, "samples": n, "dim": d, "chosen": chosen_p, "seconds": seconds, "fits": table });
         println!("{}", serde_json::to_string(&out)?);

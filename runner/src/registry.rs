@@ -10,9 +10,9 @@ pub const KINDS: &[StageKind] = &[
     babble_active_goal_babbling::KIND,
     babble_outlier_cut::KIND,
     babble_cma_babbling::KIND,
-    babble_gmm_fit::FIT_KIND,
-    babble_gmm_fit::EVALUATE_KIND,
-    babble_gmm_fit::TABLE_KIND,
+    babble_gmm_fit::KIND,
+    babble_gmm_evaluate::KIND,
+    babble_gmm_table::KIND,
     babble_figures::KIND,
     babble_ingest::KIND,
 ];

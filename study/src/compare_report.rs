@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use babble_figures::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, legend, render};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, legend, render};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use babble_figures::render::{CMA, Draw, DrawResult, GREY, caption, render, span};
+use babble_plot::{CMA, Draw, DrawResult, GREY, caption, render, span};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 

@@ -2,7 +2,7 @@
 //! learning progress (or, for a share of goals, uniformly), then a point uniformly in
 //! it. Each ended attempt is judged into the tree.
 
-use babble_goal_babbling::babbling::GoalSource;
+use babble_babbler::GoalSource;
 use babble_model::dist2;
 use rand::RngExt;
 

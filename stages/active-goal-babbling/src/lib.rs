@@ -1,6 +1,6 @@
 //! # Stage `active-goal-babbling` (beyond the paper: its conclusion's next step)
 //!
-//! Directed goal babbling (`babble-goal-babbling`'s loop: interpolated targets,
+//! Directed goal babbling (`babble-babbler`'s loop: interpolated targets,
 //! weights, exploratory noise, home returns) whose goals the learner sets itself: the
 //! goal box, large enough for the whole task space, is split by a k-d tree as attempts
 //! accumulate ([`tree`]), goals are drawn per leaf in proportion to learning progress

@@ -1,6 +1,5 @@
 use babble_arm::Annotation;
-use babble_goal_babbling::babbling::Babbler;
-use babble_goal_babbling::{GoalBabblingConfig, SampleColumns};
+use babble_babbler::{Babbler, BabblingParams, SampleColumns};
 use babble_model::errors::summary as stats;
 use babble_model::{Evaluation, model_table};
 use babble_schemas::active_goal_babbling::{ATTEMPTS, HISTORY, REGIONS, attempts, history, regions};
@@ -57,7 +56,7 @@ pub struct ActiveConfig {
 
 impl Default for ActiveConfig {
     fn default() -> Self {
-        let b = GoalBabblingConfig::default();
+        let b = BabblingParams::default();
         ActiveConfig {
             samples: 10_000,
             bounds: None,
@@ -74,38 +73,36 @@ impl Default for ActiveConfig {
             sigma: b.sigma,
             sigma_delta: b.sigma_delta,
             w_eff_cap: b.w_eff_cap,
-            radius: b.radius,
-            width: b.width,
-            learning_rate: b.learning_rate,
+            radius: b.llm.radius,
+            width: b.llm.width,
+            learning_rate: b.llm.rate,
             seed: None,
         }
     }
 }
 
 impl ActiveConfig {
-    /// The babbling keys as goal-babbling's configuration, which checks them.
-    fn babbling(&self) -> GoalBabblingConfig {
-        GoalBabblingConfig {
-            samples: self.samples,
+    /// The babbling keys as the babbler's settings, which it checks.
+    fn babbling(&self) -> BabblingParams {
+        BabblingParams {
             step_x: self.step_x,
             step_q: self.step_q,
             p_home: self.p_home,
             sigma: self.sigma,
             sigma_delta: self.sigma_delta,
             w_eff_cap: self.w_eff_cap,
-            radius: self.radius,
-            width: self.width,
-            learning_rate: self.learning_rate,
-            ..GoalBabblingConfig::default()
+            llm: babble_model::LlmParams { radius: self.radius, width: self.width, rate: self.learning_rate },
+            abandon_after: (self.abandon_after > 0).then_some(self.abandon_after),
         }
     }
 
     fn validate(&self) -> Result<(), ConfigError> {
-        self.babbling().validate()?;
+        self.babbling().check().map_err(|e| ConfigError::key(e.key, e.message))?;
         let at_least = |key: &str, v: usize, min: usize, why: &str| {
             if v < min { Err(ConfigError::key(key, format!("{v}: must be at least {min} ({why})"))) } else { Ok(()) }
         };
         at_least("samples", self.samples, 1, "samples to learn")?;
+        babble_stage::check_count("samples", self.samples, babble_stage::limits::SAMPLES, "samples to learn")?;
         at_least("split_threshold", self.split_threshold, 4, "a split leaves a quarter of them on each side")?;
         at_least("window", self.window, 2, "progress compares its older and newer half")?;
         at_least("history_every", self.history_every, 1, "samples between snapshots")?;
@@ -345,7 +342,8 @@ impl Stage for ActiveGoalBabbling {
     }
 
     fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
-        vec![self.config.babbling().footprint(muscles)]
+        let bytes = babble_babbler::footprint_bytes(self.config.samples, muscles);
+        vec![babble_stage::Footprint { keys: "samples", bytes }]
     }
 
     fn live(&self) -> bool {
@@ -385,8 +383,7 @@ impl Stage for ActiveGoalBabbling {
                 message: format!("the home position {x_home:?} lies outside the goal box {bounds:?}"),
             });
         }
-        let mut params = c.babbling().params();
-        params.abandon_after = (c.abandon_after > 0).then_some(c.abandon_after);
+        let params = c.babbling();
         let tree = Tree::new(
             bounds,
             TreeParams { split_threshold: c.split_threshold, window: c.window, min_extent: c.grid_spacing },

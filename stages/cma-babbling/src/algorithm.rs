@@ -5,7 +5,7 @@ use babble_arm::{Arm, ArmError, PRESSURE_MAX, PRESSURE_MIN};
 use babble_model::{Feedback, Llm, dist2, feedback_from};
 use serde::{Deserialize, Serialize};
 
-use crate::cmaes::{Cmaes, Options, StopOptions};
+use babble_cmaes::{Cmaes, Options, StopOptions};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -226,7 +226,7 @@ pub fn run_goal(
         let best_f = es.best().1;
         let stop = match es.stop() {
             None => "max_trial_robot_s",
-            Some(crate::cmaes::StopReason::Maxiter) => "max_generations",
+            Some(babble_cmaes::StopReason::Maxiter) => "max_generations",
             Some(reason) => reason.label(),
         };
         trials.push(Trial {

@@ -3,10 +3,10 @@
 //! Local online motor babbling: CMA-ES around any goal of X_S, started from a
 //! feedback-controlled posture aimed at a neighbouring goal, with its step size from
 //! the local samples of goal babbling; every evaluated posture within r of the goal
-//! is motor abundance, Q_cma. The CMA-ES engine ([`cmaes`]) knows nothing of arms.
+//! is motor abundance, Q_cma. The CMA-ES engine is the `babble-cmaes` library, which
+//! knows nothing of arms.
 
 pub mod algorithm;
-pub mod cmaes;
 mod stage;
 
 pub use stage::{CmaBabbling, CmaBabblingConfig, GoalSelection, KIND, select_goals, select_goals_paper};

@@ -9,9 +9,9 @@ use babble_schemas::goal_space::{GOALS, goals};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, equal_aspect, finite_max, legend, span};
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, equal_aspect, finite_max, legend, span};
 
 type P3 = [f64; 3];
 

@@ -7,9 +7,9 @@ use babble_schemas::outlier_cut::{self, evaluation as cut_evaluation, xs as cut_
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 
 struct Errors {
     /// (checkpoint, mean error in cm) of the open-loop model on X_C.
@@ -200,7 +200,7 @@ impl Draw for Prototypes {
         for (panel, (a, b, name)) in panels.iter().zip([(0usize, 2usize, "x (m)"), (1, 2, "y (m)")]) {
             // The plot area: the panel less its margins, label areas and caption.
             let (w, h) = panel.dim_in_pixel();
-            let (ra, rb) = crate::render::equal_aspect(
+            let (ra, rb) = babble_plot::equal_aspect(
                 span(all.iter().map(|p| p[a]), 0.1),
                 span(all.iter().map(|p| p[b]), 0.1),
                 (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 30)),

@@ -9,9 +9,9 @@ use babble_schemas::outlier_cut::{XS, xs};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
 
 pub struct SelectedGoals {
     goals: Vec<(u32, [f64; 3])>,
@@ -62,7 +62,7 @@ impl Draw for SelectedGoals {
             };
             // Equal scales, so the 2 cm spheres are drawn round.
             let (w, h) = panel.dim_in_pixel();
-            let (ra, rb) = crate::render::equal_aspect(
+            let (ra, rb) = babble_plot::equal_aspect(
                 span(all.iter().map(|p| p[a]), 0.15),
                 span(all.iter().map(|p| p[b]), 0.15),
                 (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 25)),

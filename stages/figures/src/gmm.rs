@@ -5,10 +5,10 @@ use babble_schemas::gmm::{CHANGES, COVARIANCES, REACHES, changes, covariances, r
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, Draw, DrawResult, caption, diverging, pressure_colour, span};
 use crate::skeleton::{self, Skeleton};
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
+use babble_plot::{BASELINE, Draw, DrawResult, caption, diverging, pressure_colour, span};
 
 /// The goal with the largest covariance change, and its rank-1 pair.
 fn headline(t: &RunTables) -> Built<(u32, u32, u32, String, String, f64)> {
@@ -67,7 +67,7 @@ impl Draw for Covariances {
         )?;
         let (body, scale) = body.split_horizontally(body.dim_in_pixel().0.saturating_sub(110));
         let panels = body.split_evenly((1, 3));
-        let limit = crate::render::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
+        let limit = babble_plot::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
         // The colour scale every panel shares: blue negative, white 0, red positive.
         let mut bar = ChartBuilder::on(&scale)
             .caption("MPa²", caption(14))

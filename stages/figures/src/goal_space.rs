@@ -8,10 +8,10 @@ use plotters::coord::ranged3d::Cartesian3d;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use crate::render::{BASELINE, Draw, DrawResult, GREY, caption, span};
 use crate::skeleton;
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
+use babble_plot::{BASELINE, Draw, DrawResult, GREY, caption, span};
 
 type P3 = [f64; 3];
 

@@ -10,7 +10,7 @@ mod cma;
 mod gmm;
 mod goal_space;
 pub mod ledger;
-pub mod render;
+
 pub mod report;
 mod skeleton;
 mod stage;
@@ -90,7 +90,7 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
         ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
             match $build {
                 Ok(f) => {
-                    let (png, svg) = render::render(out, $name, $size, &f)?;
+                    let (png, svg) = babble_plot::render(out, $name, $size, &f)?;
                     done.push(Figure { name: $name, paper: $paper, title: $title, png, svg });
                 }
                 Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
@@ -195,31 +195,4 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
         "active-goal-babbling/history, attempts"
     );
     Ok((done, skipped))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_font_renders_without_system_fonts() {
-        // A text-only figure exercises the embedded font on both backends.
-        struct Text;
-        impl render::Draw for Text {
-            fn draw<DB: plotters::prelude::DrawingBackend>(
-                &self,
-                root: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
-            ) -> render::DrawResult
-            where
-                DB::ErrorType: 'static,
-            {
-                root.titled("σ² ≤ 0.4 MPa — ∩ X_S", render::caption(30))?;
-                Ok(())
-            }
-        }
-        let dir = tempfile::tempdir().unwrap();
-        let (png, svg) = render::render(dir.path(), "text", (300, 100), &Text).unwrap();
-        assert!(std::fs::metadata(png).unwrap().len() > 500);
-        assert!(std::fs::read_to_string(svg).unwrap().contains("MPa"));
-    }
 }

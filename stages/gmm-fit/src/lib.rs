@@ -1,21 +1,190 @@
-//! # Stages `gmm-fit` and `gmm-evaluate` (paper §V-B, V-C)
+//! # Stage `gmm-fit` (offline; paper §V-B)
 //!
-//! Gaussian mixtures fitted by EM ([`em`]) to each goal's local postures — the
-//! baseline Q_x̂ of goal babbling and Q_cma of CMA-ES babbling — with the number of
-//! components chosen by the lowest BIC ([`sweep`]), sampled (`gmm-fit`, offline, so it
-//! reruns in parallel with other settings), then forwarded on the arm and compared
-//! (`gmm-evaluate`, live). `gmm-table` fits the same mixtures to one posture column of
-//! any table (an ingested recording, say); `babble gmm` does it for any Parquet file.
+//! Gaussian mixtures for every queried goal's baseline Q_x̂ (goal babbling's local
+//! postures) and Q_cma (CMA-ES babbling's), P by the lowest BIC (`babble-gmm`), and
+//! draws from the chosen mixtures for `gmm-evaluate` to forward on the arm. Offline, so
+//! it reruns in parallel with other settings from the stored tables.
 
-pub mod em;
-mod evaluate;
-pub mod kernels;
-pub mod kmeans;
-mod stage;
-pub mod sweep;
-mod table_stage;
-pub mod tables;
+use babble_arm::{PRESSURE_MAX, PRESSURE_MIN};
+use babble_schemas::cma_babbling::{QCMA, QX, qcma, qx};
+use babble_schemas::gmm::draws;
+use babble_schemas::gmm::{COMPONENTS, DRAWS, FITS};
+use babble_schemas::typed::{Posture, U32};
+use babble_schemas::{Col, SchemaError, Table, TableSchema};
+use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use serde::{Deserialize, Serialize};
 
-pub use evaluate::{GmmEvaluate, GmmEvaluateConfig, KIND as EVALUATE_KIND};
-pub use stage::{GmmFit, GmmFitConfig, KIND as FIT_KIND, check_em};
-pub use table_stage::{GmmTable, GmmTableConfig, KIND as TABLE_KIND};
+use babble_gmm::{DATASETS, Dataset, EmSettings, FitRow, GmmParams, Init, chosen, components_table, fits_table, sweep};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GmmFitConfig {
+    /// Largest number of components tried (paper: 10).
+    pub components_max: usize,
+    pub n_init: usize,
+    pub reg_covar: f64,
+    pub tol: f64,
+    pub max_iter: usize,
+    pub init: Init,
+    /// Postures drawn from each chosen mixture (paper: 200).
+    pub draws: usize,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+}
+
+impl Default for GmmFitConfig {
+    fn default() -> Self {
+        GmmFitConfig {
+            components_max: 10,
+            n_init: 1,
+            reg_covar: 1e-6,
+            tol: 1e-3,
+            max_iter: 100,
+            init: Init::Kmeans,
+            draws: 200,
+            seed: None,
+        }
+    }
+}
+
+pub struct GmmFit {
+    pub config: GmmFitConfig,
+    params: GmmParams,
+}
+
+pub const KIND: StageKind = babble_stage::kind!("gmm-fit", build);
+
+/// The EM settings as `babble-gmm` checks them, refused under the configuration's key.
+pub fn em_params(s: EmSettings) -> Result<GmmParams, ConfigError> {
+    s.check().map_err(|e| ConfigError::key(e.key, e.message))
+}
+
+fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    let c: GmmFitConfig = parse_config(value)?;
+    let params = em_params(EmSettings {
+        components_min: 1,
+        components_max: c.components_max,
+        n_init: c.n_init,
+        max_iter: c.max_iter,
+        reg_covar: c.reg_covar,
+        tol: c.tol,
+        init: c.init,
+    })?;
+    babble_stage::check_count("draws", c.draws, DRAWS_RANGE, "paper: 200; each is reached on the arm")?;
+    Ok(Box::new(GmmFit { config: c, params }))
+}
+
+/// Postures drawn per chosen mixture: each is reached on the arm (paper: 200).
+pub const DRAWS_RANGE: [usize; 2] = [1, 1_000_000];
+
+/// Every goal's postures (posture column `column`) of one table, in goal order.
+fn by_goal(table: &Table, goal: Col<U32>, column: Col<Posture>) -> Result<Vec<(u32, Vec<f64>)>, SchemaError> {
+    let (goals, q) = (table.get(goal)?, table.get(column)?);
+    let mut out: Vec<(u32, Vec<f64>)> = Vec::new();
+    for (i, g) in goals.iter().enumerate() {
+        match out.iter_mut().find(|(id, _)| id == g) {
+            Some((_, rows)) => rows.extend_from_slice(q.row(i)),
+            None => out.push((*g, q.row(i).to_vec())),
+        }
+    }
+    out.sort_by_key(|(g, _)| *g);
+    Ok(out)
+}
+
+impl Stage for GmmFit {
+    fn inputs(&self) -> Vec<&'static TableSchema> {
+        vec![&QX, &QCMA]
+    }
+
+    fn outputs(&self) -> Vec<&'static TableSchema> {
+        vec![&FITS, &COMPONENTS, &DRAWS]
+    }
+
+    fn live(&self) -> bool {
+        false
+    }
+
+    fn config_json(&self) -> String {
+        config_json(&self.config)
+    }
+
+    fn seed_override(&self) -> Option<u64> {
+        self.config.seed
+    }
+
+    fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
+        let c = &self.config;
+        let (qx, qcma) = (ctx.input(&QX)?, ctx.input(&QCMA)?);
+        let d = qx.width.max(qcma.width);
+        // Measured pressures on both sides: Q_x̂ holds goal babbling's measured q_t, so
+        // Q_cma is compared by what the regulators reached too.
+        let (base, cma) = (by_goal(qx, qx::GOAL, qx::Q)?, by_goal(qcma, qcma::GOAL, qcma::Q_MEASURED)?);
+        let mut goals: Vec<u32> = base.iter().chain(&cma).map(|(g, _)| *g).collect();
+        goals.sort_unstable();
+        goals.dedup();
+        let empty = Vec::new();
+        fn rows_of<'a>(set: &'a [(u32, Vec<f64>)], g: u32, empty: &'a Vec<f64>) -> &'a Vec<f64> {
+            set.iter().find(|(id, _)| *id == g).map_or(empty, |(_, r)| r)
+        }
+        let mut keys = Vec::new();
+        let mut data = Vec::new();
+        for &g in &goals {
+            for (s, set) in [&base, &cma].into_iter().enumerate() {
+                let x = rows_of(set, g, &empty);
+                keys.push((g, s));
+                data.push(Dataset { key: u64::from(g) * 2 + s as u64, x, n: x.len() / d.max(1), d });
+            }
+        }
+        let bar = ctx.progress(data.len() as u64, "data sets");
+        let results = sweep(&data, &self.params, ctx.seed());
+        bar.inc(data.len() as u64);
+        bar.finish();
+
+        let mut rows = Vec::new();
+        let (mut dg, mut dds, mut di, mut dq, mut dc) = (vec![], vec![], vec![], vec![], vec![]);
+        let mut summary = Vec::new();
+        for ((&(g, s), ds), selections) in keys.iter().zip(&data).zip(&results) {
+            let best = chosen(selections, ds.n);
+            for (i, sel) in selections.iter().enumerate() {
+                rows.push(FitRow {
+                    goal: g,
+                    dataset: DATASETS[s].into(),
+                    selection: sel,
+                    chosen: Some(i) == best,
+                    samples: ds.n,
+                });
+            }
+            let chosen_p = best.map(|i| selections[i].components);
+            if let Some(i) = best {
+                let fit = selections[i].fit.as_ref().expect("chosen fits exist");
+                let mut rng = babble_seeds::stream!(ctx.seed(), "draws", u64::from(g), s as u64);
+                let (draws, clamps) = fit.gmm.sample(c.draws, PRESSURE_MIN, PRESSURE_MAX, &mut rng);
+                for (k, (q, clamped)) in draws.chunks_exact(d).zip(clamps).enumerate() {
+                    dg.push(g);
+                    dds.push(DATASETS[s].to_string());
+                    di.push(k as u32);
+                    dq.extend_from_slice(q);
+                    dc.push(clamped);
+                }
+            }
+            summary.push(serde_json::json!({ "goal": g, "dataset": DATASETS[s], "samples": ds.n, "chosen_components": chosen_p }));
+        }
+        let draws = Table::new(
+            &DRAWS,
+            d,
+            vec![
+                draws::GOAL.with(dg),
+                draws::DATASET.with(dds),
+                draws::SAMPLE.with(di),
+                draws::Q.with(dq),
+                draws::CLAMPED.with(dc),
+            ],
+        )?;
+        let fits = fits_table(&FITS, &rows)?;
+        let components = components_table(&COMPONENTS, &rows, d)?;
+        Ok(Outputs {
+            tables: vec![fits, components, draws],
+            summary: serde_json::json!({ "goals": goals.len(), "fits": summary }),
+        })
+    }
+}

@@ -1,15 +1,14 @@
 use babble_arm::Annotation;
-use babble_schemas::goal_babbling::samples;
+use babble_schemas::TableSchema;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 use babble_schemas::goal_space::{GOALS, HOME, goals, home};
-use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
 use babble_model::errors::{mean, median, summary as stats};
 use babble_model::{Evaluation, Feedback, LlmParams, model_table};
 
-use crate::babbling::{Babbler, BabblingParams, Phase, Sample, UniformGoals};
+use babble_babbler::{Babbler, BabblingParams, SampleColumns, UniformGoals};
 
 /// Parameters of stage `goal-babbling`. Defaults: the paper where it says (T, δx,
 /// 4000-sample evaluation, r = 0.02 m, 5 Hz); elsewhere values in the range of Rolf
@@ -53,18 +52,19 @@ pub struct GoalBabblingConfig {
 
 impl Default for GoalBabblingConfig {
     fn default() -> Self {
+        let b = BabblingParams::default();
         GoalBabblingConfig {
             samples: 20_000,
             eval_every: 4000,
-            step_x: 0.02,
-            step_q: 0.05,
-            p_home: 0.1,
-            sigma: 0.08,
-            sigma_delta: 0.008,
-            w_eff_cap: 1.0,
-            radius: 0.02,
-            width: 0.04,
-            learning_rate: 1.0,
+            step_x: b.step_x,
+            step_q: b.step_q,
+            p_home: b.p_home,
+            sigma: b.sigma,
+            sigma_delta: b.sigma_delta,
+            w_eff_cap: b.w_eff_cap,
+            radius: b.llm.radius,
+            width: b.llm.width,
+            learning_rate: b.llm.rate,
             feedback_gain: 0.05,
             feedback_steps: 30,
             feedback_max_shift: None,
@@ -88,44 +88,26 @@ impl GoalBabblingConfig {
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let positive = [
-            ("step_x", self.step_x),
-            ("step_q", self.step_q),
-            ("radius", self.radius),
-            ("width", self.width),
-            ("learning_rate", self.learning_rate),
-            ("w_eff_cap", self.w_eff_cap),
-            ("feedback_max_shift", self.feedback_max_shift.unwrap_or(1.0)),
-        ];
-        for (key, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
-            }
+        self.params().check().map_err(|e| ConfigError::key(e.key, e.message))?;
+        let shift = self.feedback_max_shift.unwrap_or(1.0);
+        if !(shift.is_finite() && shift > 0.0) {
+            return Err(ConfigError::key("feedback_max_shift", format!("{shift}: must be a positive number")));
         }
-        for (key, v) in
-            [("sigma", self.sigma), ("sigma_delta", self.sigma_delta), ("feedback_gain", self.feedback_gain)]
-        {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ConfigError::key(key, format!("{v}: must be a number ≥ 0")));
-            }
-        }
-        if !(0.0..=1.0).contains(&self.p_home) {
-            return Err(ConfigError::key("p_home", format!("{}: a probability in [0, 1]", self.p_home)));
+        let gain = self.feedback_gain;
+        if !(gain.is_finite() && gain >= 0.0) {
+            return Err(ConfigError::key("feedback_gain", format!("{gain}: must be a number ≥ 0")));
         }
         use babble_stage::{check_at_most, check_count, limits};
         check_count("samples", self.samples, limits::SAMPLES, "paper: 20 000")?;
         check_count("eval_every", self.eval_every, limits::SAMPLES, "paper: 4000")?;
         check_count("feedback_steps", self.feedback_steps, limits::FEEDBACK_STEPS, "paper: 30")?;
-        check_at_most("radius", self.radius, limits::RADIUS_MAX, "m")?;
-        check_at_most("width", self.width, limits::DISTANCE_MAX, "m")?;
-        check_at_most("step_x", self.step_x, limits::DISTANCE_MAX, "m")?;
         check_at_most("feedback_max_shift", self.feedback_max_shift.unwrap_or(0.0), limits::DISTANCE_MAX, "m")?;
         Ok(())
     }
 
     /// The samples' columns and the model's prototypes (at most one per sample).
     pub fn footprint(&self, muscles: usize) -> babble_stage::Footprint {
-        babble_stage::Footprint { keys: "samples", bytes: self.samples as f64 * (185.0 + 56.0 * muscles as f64) }
+        babble_stage::Footprint { keys: "samples", bytes: babble_babbler::footprint_bytes(self.samples, muscles) }
     }
 }
 
@@ -139,99 +121,6 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     let config: GoalBabblingConfig = parse_config(value)?;
     config.validate()?;
     Ok(Box::new(GoalBabbling { config }))
-}
-
-/// The samples of a run as the columns of their table, appended as they come: a run of
-/// hours on the robot holds what its table will hold, without an allocation per sample.
-#[derive(Debug, Default)]
-pub struct SampleColumns {
-    t: Vec<f64>,
-    phase: Vec<Phase>,
-    goal: Vec<u32>,
-    target: Vec<[f64; 3]>,
-    q_cmd: Vec<f64>,
-    q_sent: Vec<f64>,
-    q: Vec<f64>,
-    x: Vec<[f64; 3]>,
-    w_dir: Vec<f64>,
-    w_eff: Vec<f64>,
-    prototypes: Vec<u32>,
-    commands: Vec<u32>,
-}
-
-impl SampleColumns {
-    pub fn with_capacity(samples: usize, width: usize) -> Self {
-        let posture = || Vec::with_capacity(samples * width);
-        SampleColumns {
-            t: Vec::with_capacity(samples),
-            phase: Vec::with_capacity(samples),
-            goal: Vec::with_capacity(samples),
-            target: Vec::with_capacity(samples),
-            q_cmd: posture(),
-            q_sent: posture(),
-            q: posture(),
-            x: Vec::with_capacity(samples),
-            w_dir: Vec::with_capacity(samples),
-            w_eff: Vec::with_capacity(samples),
-            prototypes: Vec::with_capacity(samples),
-            commands: Vec::with_capacity(samples),
-        }
-    }
-
-    pub fn push(&mut self, s: &Sample) {
-        self.t.push(s.t);
-        self.phase.push(s.phase);
-        self.goal.push(s.goal);
-        self.target.push(s.target);
-        self.q_cmd.extend_from_slice(&s.q_cmd);
-        self.q_sent.extend_from_slice(&s.q_sent);
-        self.q.extend_from_slice(&s.q);
-        self.x.push(s.x);
-        self.w_dir.push(s.w_dir);
-        self.w_eff.push(s.w_eff);
-        self.prototypes.push(s.prototypes);
-        self.commands.push(s.commands);
-    }
-
-    pub fn len(&self) -> usize {
-        self.t.len()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.t.is_empty()
-    }
-
-    /// The `goal-babbling/samples` table of these samples (moved, not copied: the peak at
-    /// the end of a long run is the run's samples once).
-    pub fn into_table(self, width: usize) -> Result<Table, SchemaError> {
-        let axis = |v: &[[f64; 3]], k: usize| v.iter().map(|p| p[k]).collect();
-        let n = self.len() as u32;
-        let w = self.w_dir.iter().zip(&self.w_eff).map(|(d, e)| d * e).collect();
-        Table::new(
-            &SAMPLES,
-            width,
-            vec![
-                samples::SAMPLE.with((0..n).collect()),
-                samples::T.with(self.t),
-                samples::PHASE.with(self.phase.iter().map(|p| p.label().to_string()).collect()),
-                samples::GOAL.with(self.goal),
-                samples::TX.with(axis(&self.target, 0)),
-                samples::TY.with(axis(&self.target, 1)),
-                samples::TZ.with(axis(&self.target, 2)),
-                samples::Q_CMD.with(self.q_cmd),
-                samples::Q_SENT.with(self.q_sent),
-                samples::Q.with(self.q),
-                samples::X.with(axis(&self.x, 0)),
-                samples::Y.with(axis(&self.x, 1)),
-                samples::Z.with(axis(&self.x, 2)),
-                samples::W_DIR.with(self.w_dir),
-                samples::W_EFF.with(self.w_eff),
-                samples::W.with(w),
-                samples::PROTOTYPES.with(self.prototypes),
-                samples::COMMANDS.with(self.commands),
-            ],
-        )
-    }
 }
 
 impl Stage for GoalBabbling {

@@ -1,4 +1,4 @@
-use super::*;
+use crate::*;
 use proptest::prelude::*;
 
 fn opts(seed: u64, ftarget: f64) -> Options {

@@ -5,7 +5,8 @@
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use crate::em::{Fit, GmmError, GmmParams, fit};
+use crate::em::{Fit, GmmError, fit};
+use crate::params::GmmParams;
 
 /// One data set to fit: `n` rows of `d` values, row-major.
 pub struct Dataset<'a> {
@@ -21,17 +22,17 @@ pub struct Selection {
     pub fit: Result<Fit, GmmError>,
 }
 
-/// Fit P = 1..=p_max to every data set, all (data set, P, init) tasks in parallel.
-/// Returns, per data set, one [`Selection`] per P.
-pub fn sweep(datasets: &[Dataset<'_>], p_max: usize, base: &GmmParams, seed: u64) -> Vec<Vec<Selection>> {
-    let inits = base.n_init.max(1);
+/// Fit P = 1..=`components_max` to every data set, all (data set, P, init) tasks in
+/// parallel. Returns, per data set, one [`Selection`] per P.
+pub fn sweep(datasets: &[Dataset<'_>], params: &GmmParams, seed: u64) -> Vec<Vec<Selection>> {
+    let (p_max, inits) = (params.components_max(), params.n_init());
+    let one = params.one_restart();
     let tasks: Vec<(usize, usize, usize)> =
         (0..datasets.len()).flat_map(|s| (1..=p_max).flat_map(move |p| (0..inits).map(move |i| (s, p, i)))).collect();
     let run = |(s, p, i): (usize, usize, usize)| {
         let ds = &datasets[s];
-        let params = GmmParams { components: p, n_init: 1, ..*base };
         let mut rng = babble_seeds::stream!(seed, "gmm", ds.key, p as u64, i as u64);
-        fit(ds.x, ds.n, ds.d, &params, &mut rng)
+        fit(ds.x, ds.n, ds.d, p, &one, &mut rng)
     };
     // Largest first (cost ∝ P·N), each worker taking the next task when it is free:
     // splitting the task list in halves, as a parallel iterator does, can leave one
@@ -74,18 +75,11 @@ pub fn sweep(datasets: &[Dataset<'_>], p_max: usize, base: &GmmParams, seed: u64
     out
 }
 
-/// One data set (`n` rows of `d` values) fitted with P = `lo..=hi`: the selections and
-/// the index of the lowest BIC among them. What `babble gmm` and `gmm-table` do.
-pub fn fit_range(
-    x: &[f64],
-    n: usize,
-    d: usize,
-    lo: usize,
-    hi: usize,
-    base: &GmmParams,
-    seed: u64,
-) -> (Vec<Selection>, Option<usize>) {
-    let all = sweep(&[Dataset { key: 0, x, n, d }], hi, base, seed);
+/// One data set (`n` rows of `d` values) fitted with P = `components_min..=components_max`:
+/// the selections and the index of the lowest BIC among them.
+pub fn fit_range(x: &[f64], n: usize, d: usize, params: &GmmParams, seed: u64) -> (Vec<Selection>, Option<usize>) {
+    let lo = params.components_min();
+    let all = sweep(&[Dataset { key: 0, x, n, d }], params, seed);
     let selections: Vec<Selection> =
         all.into_iter().next().expect("one data set").into_iter().filter(|s| s.components >= lo).collect();
     let best = chosen(&selections, n);
@@ -105,6 +99,7 @@ pub fn chosen(selections: &[Selection], n: usize) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::EmSettings;
 
     #[test]
     fn the_same_under_any_thread_count() {
@@ -115,7 +110,8 @@ mod tests {
         let data = [Dataset { key: 1, x: &x, n: 300, d: 6 }];
         let run = |threads| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            pool.install(|| sweep(&data, 4, &GmmParams { n_init: 2, ..GmmParams::new(1) }, 5))
+            let params = EmSettings { components_max: 4, n_init: 2, ..EmSettings::default() }.check().unwrap();
+            pool.install(|| sweep(&data, &params, 5))
         };
         let (a, b) = (run(1), run(3));
         for (sa, sb) in a[0].iter().zip(&b[0]) {

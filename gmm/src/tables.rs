@@ -1,10 +1,17 @@
-//! Fit results as the `gmm-fit` tables, shared by the stage and `babble gmm`.
+//! Fit results as the mixture contracts' tables (`gmm-fit/…` and `gmm-table/…` share
+//! their columns), and [`TableFit`]: one posture set through the BIC sweep, the one
+//! path the `gmm-table` stage and `babble gmm` both take.
 
-use babble_schemas::gmm::{components, fits};
+use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS, components, fits};
 use babble_schemas::{SchemaError, Table, TableSchema};
 
 use crate::em::Fit;
-use crate::sweep::Selection;
+use crate::params::GmmParams;
+use crate::sweep::{Selection, fit_range};
+
+/// The two posture sets of each goal that Fig. 7 compares, as the `dataset` column
+/// names them: goal babbling's local postures Q_x̂ and CMA-ES's Q_cma.
+pub const DATASETS: [&str; 2] = ["baseline", "cma"];
 
 pub struct FitRow<'a> {
     pub goal: u32,
@@ -72,4 +79,48 @@ pub fn components_table(schema: &'static TableSchema, rows: &[FitRow<'_>], d: us
             components::COVARIANCE.with(cov),
         ],
     )
+}
+
+/// One posture set (`samples` rows of `dim` values) fitted with P =
+/// `components_min..=components_max`, P chosen by the lowest BIC.
+pub struct TableFit {
+    /// What the `dataset` column calls the set (the contract or the file it came from).
+    pub dataset: String,
+    pub samples: usize,
+    pub dim: usize,
+    pub selections: Vec<Selection>,
+    /// Index into `selections` of the lowest BIC; None when no P could be fitted.
+    pub best: Option<usize>,
+}
+
+impl TableFit {
+    /// `x`: row-major, `samples × dim`.
+    pub fn fit(dataset: String, x: &[f64], samples: usize, dim: usize, params: &GmmParams, seed: u64) -> Self {
+        let (selections, best) = fit_range(x, samples, dim, params, seed);
+        TableFit { dataset, samples, dim, selections, best }
+    }
+
+    pub fn chosen_components(&self) -> Option<usize> {
+        self.best.map(|i| self.selections[i].components)
+    }
+
+    pub fn rows(&self) -> Vec<FitRow<'_>> {
+        self.selections
+            .iter()
+            .enumerate()
+            .map(|(i, s)| FitRow {
+                goal: 0,
+                dataset: self.dataset.clone(),
+                selection: s,
+                chosen: Some(i) == self.best,
+                samples: self.samples,
+            })
+            .collect()
+    }
+
+    /// `gmm-table/fits` and `gmm-table/components`.
+    pub fn tables(&self) -> Result<[Table; 2], SchemaError> {
+        let rows = self.rows();
+        Ok([fits_table(&TABLE_FITS, &rows)?, components_table(&TABLE_COMPONENTS, &rows, self.dim)?])
+    }
 }

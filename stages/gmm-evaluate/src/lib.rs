@@ -1,5 +1,7 @@
-//! Stage `gmm-evaluate` (live): every drawn posture forwarded on the arm; reaching
-//! error and muscle variance per goal and data set; the covariance comparison.
+//! # Stage `gmm-evaluate` (live; paper §V-C)
+//!
+//! Every posture `gmm-fit` drew forwarded on the arm; the reaching error and muscle
+//! variance per goal and data set; the covariance comparison of Fig. 7.
 
 use babble_arm::Arm;
 use babble_schemas::cma_babbling::{TRIALS, trials as trial};
@@ -10,7 +12,7 @@ use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, 
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::stage::DATASETS;
+use babble_gmm::DATASETS;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

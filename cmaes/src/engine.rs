@@ -8,9 +8,9 @@ use rand_distr::{Distribution, StandardNormal};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use super::bounds::BoxTransform;
-use super::params::StrategyParams;
-use super::stop::{History, StopOptions, StopReason};
+use crate::bounds::BoxTransform;
+use crate::params::StrategyParams;
+use crate::stop::{History, StopOptions, StopReason};
 
 #[derive(Debug, Error, PartialEq)]
 pub enum CmaesError {
@@ -351,7 +351,7 @@ impl Cmaes {
         // pycma counts the evaluations up to the best candidate itself.
         let at_best = improved.then(|| self.evaluations - lambda as u64 + order[0] as u64 + 1);
         self.history.record(fitness, &order, self.generation, at_best, &self.mean);
-        self.stopped = super::stop::check(self, &self.stop_options, &self.history);
+        self.stopped = crate::stop::check(self, &self.stop_options, &self.history);
         Ok(())
     }
 

@@ -14,11 +14,11 @@
 
 use rand::RngExt;
 use rand_distr::{Distribution, StandardNormal};
-use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::kernels::{self, Columns};
 use crate::kmeans::kmeans_labels;
+use crate::params::{GmmParams, Init};
 use babble_seeds::StreamRng;
 
 #[derive(Debug, Error, PartialEq)]
@@ -32,29 +32,6 @@ pub enum GmmError {
     IllDefined { component: usize },
     #[error("the data hold NaN or infinity at row {row}")]
     NotFinite { row: usize },
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Init {
-    Kmeans,
-    Random,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct GmmParams {
-    pub components: usize,
-    pub reg_covar: f64,
-    pub tol: f64,
-    pub max_iter: usize,
-    pub n_init: usize,
-    pub init: Init,
-}
-
-impl GmmParams {
-    pub fn new(components: usize) -> Self {
-        GmmParams { components, reg_covar: 1e-6, tol: 1e-3, max_iter: 100, n_init: 1, init: Init::Kmeans }
-    }
 }
 
 /// A fitted mixture.
@@ -265,9 +242,8 @@ fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) 
     Gmm::from_parts(d, weights, means, cov)
 }
 
-/// Fit a mixture to the `n` rows of `x` (row-major, `d` columns).
-pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRng) -> Result<Fit, GmmError> {
-    let p = params.components;
+/// Fit a mixture of `p` components to the `n` rows of `x` (row-major, `d` columns).
+pub fn fit(x: &[f64], n: usize, d: usize, p: usize, params: &GmmParams, rng: &mut StreamRng) -> Result<Fit, GmmError> {
     if n < p || p == 0 {
         return Err(GmmError::TooFewSamples { components: p, samples: n });
     }
@@ -279,9 +255,9 @@ pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRn
     let mut best: Option<Fit> = None;
     let mut lse = vec![0.0; np];
     let mut scratch = Scratch::default();
-    for _ in 0..params.n_init.max(1) {
+    for _ in 0..params.n_init() {
         let mut resp = vec![0.0; p * np];
-        match params.init {
+        match params.init() {
             Init::Kmeans => {
                 for (i, l) in kmeans_labels(&cols, p, rng).into_iter().enumerate() {
                     resp[l * np + i] = 1.0;
@@ -300,18 +276,18 @@ pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRn
                 }
             }
         }
-        let mut gmm = m_step(&cols, &resp, p, params.reg_covar, &mut scratch)?;
+        let mut gmm = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
         let mut lower = f64::NEG_INFINITY;
         let mut converged = false;
         let mut iterations = 0;
         let mut history = Vec::new();
-        for it in 1..=params.max_iter {
+        for it in 1..=params.max_iter() {
             let prev = lower;
             lower = gmm.e_step(&cols, &mut resp, &mut lse);
-            gmm = m_step(&cols, &resp, p, params.reg_covar, &mut scratch)?;
+            gmm = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
             history.push(lower);
             iterations = it;
-            if (lower - prev).abs() < params.tol {
+            if (lower - prev).abs() < params.tol() {
                 converged = true;
                 break;
             }
@@ -328,6 +304,7 @@ pub fn fit(x: &[f64], n: usize, d: usize, params: &GmmParams, rng: &mut StreamRn
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::EmSettings;
 
     fn gaussian_data(rng: &mut StreamRng, n: usize, mean: &[f64], sd: f64) -> Vec<f64> {
         let mut out = Vec::new();
@@ -345,7 +322,7 @@ mod tests {
         let mut rng = babble_seeds::stream!(1, "gmm-test");
         let (n, d) = (500, 3);
         let x = gaussian_data(&mut rng, n, &[0.1, 0.2, 0.3], 0.05);
-        let f = fit(&x, n, d, &GmmParams::new(1), &mut rng).unwrap();
+        let f = fit(&x, n, d, 1, &GmmParams::default(), &mut rng).unwrap();
         for j in 0..d {
             let m = (0..n).map(|i| x[i * d + j]).sum::<f64>() / n as f64;
             assert!((f.gmm.means[j] - m).abs() < 1e-12);
@@ -365,7 +342,7 @@ mod tests {
         let (n, d) = (300, 4);
         let mut x = gaussian_data(&mut rng, n / 2, &[0.1; 4], 0.01);
         x.extend(gaussian_data(&mut rng, n / 2, &[0.3; 4], 0.01));
-        let fits: Vec<Fit> = (1..=4).map(|p| fit(&x, n, d, &GmmParams::new(p), &mut rng).unwrap()).collect();
+        let fits: Vec<Fit> = (1..=4).map(|p| fit(&x, n, d, p, &GmmParams::default(), &mut rng).unwrap()).collect();
         let bics: Vec<f64> = fits.iter().map(|f| f.bic(n)).collect();
         let best = (0..4).min_by(|&a, &b| bics[a].total_cmp(&bics[b])).unwrap();
         assert_eq!(best + 1, 2, "BIC {bics:?}");
@@ -385,7 +362,7 @@ mod tests {
         x.extend(gaussian_data(&mut rng, 200, &[0.3; 24], 0.005));
         let cols = Columns::from_rows(&x, n, d);
         // Responsibilities from a three-component fit: most are far below 1e-30·N_k.
-        let f = fit(&x, n, d, &GmmParams::new(3), &mut rng).unwrap();
+        let f = fit(&x, n, d, 3, &GmmParams::default(), &mut rng).unwrap();
         let (mut resp, mut lse) = (vec![0.0; 3 * cols.np], vec![0.0; cols.np]);
         f.gmm.e_step(&cols, &mut resp, &mut lse);
         let tiny = resp.iter().filter(|&&r| r > 0.0 && r < 1e-30).count();
@@ -410,8 +387,9 @@ mod tests {
         let (n, d) = (400, 5);
         let mut x = gaussian_data(&mut rng, 200, &[0.1, 0.2, 0.1, 0.3, 0.2], 0.03);
         x.extend(gaussian_data(&mut rng, 200, &[0.15, 0.25, 0.2, 0.2, 0.25], 0.04));
-        let params = GmmParams { tol: 1e-12, max_iter: 200, init: Init::Random, ..GmmParams::new(3) };
-        let f = fit(&x, n, d, &params, &mut rng).unwrap();
+        let params =
+            EmSettings { tol: 1e-12, max_iter: 200, init: Init::Random, ..EmSettings::default() }.check().unwrap();
+        let f = fit(&x, n, d, 3, &params, &mut rng).unwrap();
         for w in f.history.windows(2) {
             assert!(w[1] >= w[0] - 1e-10, "{} then {}", w[0], w[1]);
         }
@@ -423,15 +401,15 @@ mod tests {
         let mut rng = babble_seeds::stream!(4, "gmm-test");
         let (n, d) = (10, 24);
         let x = gaussian_data(&mut rng, n, &[0.2; 24], 0.02);
-        let f = fit(&x, n, d, &GmmParams::new(1), &mut rng).unwrap();
+        let f = fit(&x, n, d, 1, &GmmParams::default(), &mut rng).unwrap();
         assert!(f.log_likelihood.is_finite());
         assert_eq!(
-            fit(&x, n, d, &GmmParams::new(11), &mut rng).unwrap_err(),
+            fit(&x, n, d, 11, &GmmParams::default(), &mut rng).unwrap_err(),
             GmmError::TooFewSamples { components: 11, samples: 10 }
         );
         let mut bad = x.clone();
         bad[30] = f64::NAN;
-        assert_eq!(fit(&bad, n, d, &GmmParams::new(1), &mut rng).unwrap_err(), GmmError::NotFinite { row: 1 });
+        assert_eq!(fit(&bad, n, d, 1, &GmmParams::default(), &mut rng).unwrap_err(), GmmError::NotFinite { row: 1 });
     }
 
     #[test]
@@ -439,7 +417,7 @@ mod tests {
         let mut rng = babble_seeds::stream!(5, "gmm-test");
         let (n, d) = (200, 2);
         let x = gaussian_data(&mut rng, n, &[0.0, 0.2], 0.05);
-        let f = fit(&x, n, d, &GmmParams::new(1), &mut rng).unwrap();
+        let f = fit(&x, n, d, 1, &GmmParams::default(), &mut rng).unwrap();
         let (s, per_draw) = f.gmm.sample(1000, 0.0, 0.4, &mut rng);
         assert!(s.iter().all(|v| (0.0..=0.4).contains(v)));
         let clamps: u32 = per_draw.iter().sum();

@@ -1,5 +1,11 @@
+//! # babble-plot: figures as PNG and SVG
+//!
 //! Drawing each figure twice — PNG for people, SVG for papers — with an embedded
-//! font, so rendering needs no system fonts and works headless.
+//! font, so rendering needs no system fonts and works headless; and the palette, axes
+//! and helpers every babble figure shares (the run's figures, a study's, a comparison's).
+//! A figure is a [`Draw`]: what it draws, whatever the backend.
+
+pub use plotters;
 
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -146,4 +152,31 @@ pub fn ring(c: (f64, f64), r: f64) -> Vec<(f64, f64)> {
             (c.0 + r * a.cos(), c.1 + r * a.sin())
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_font_renders_without_system_fonts() {
+        // A text-only figure exercises the embedded font on both backends.
+        struct Text;
+        impl crate::Draw for Text {
+            fn draw<DB: plotters::prelude::DrawingBackend>(
+                &self,
+                root: &plotters::prelude::DrawingArea<DB, plotters::coord::Shift>,
+            ) -> crate::DrawResult
+            where
+                DB::ErrorType: 'static,
+            {
+                root.titled("σ² ≤ 0.4 MPa — ∩ X_S", crate::caption(30))?;
+                Ok(())
+            }
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let (png, svg) = crate::render(dir.path(), "text", (300, 100), &Text).unwrap();
+        assert!(std::fs::metadata(png).unwrap().len() > 500);
+        assert!(std::fs::read_to_string(svg).unwrap().contains("MPa"));
+    }
 }

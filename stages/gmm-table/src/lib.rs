@@ -1,6 +1,9 @@
-//! Stage `gmm-table` (offline): Gaussian mixtures, P by the lowest BIC, fitted to one
-//! posture column of any table a pipeline produces — the postures of an ingested
-//! real-arm recording, goal babbling's samples, CMA-ES's Q_cma as a whole.
+//! # Stage `gmm-table` (offline)
+//!
+//! Gaussian mixtures, P by the lowest BIC, fitted to one posture column of any table a
+//! pipeline produces — the postures of an ingested real-arm recording, goal babbling's
+//! samples, CMA-ES's Q_cma as a whole. `babble gmm FILE` does the same to any Parquet
+//! file through the same [`babble_gmm::TableFit`].
 
 use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
 use babble_schemas::typed::{Posture, find};
@@ -8,9 +11,7 @@ use babble_schemas::{Col, ColumnType, TableSchema, all_tables, find_id};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
 use serde::{Deserialize, Serialize};
 
-use crate::em::{GmmParams, Init};
-use crate::sweep::fit_range;
-use crate::tables::{FitRow, components_table, fits_table};
+use babble_gmm::{EmSettings, GmmParams, Init, TableFit};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -32,12 +33,12 @@ pub struct GmmTableConfig {
 
 impl Default for GmmTableConfig {
     fn default() -> Self {
-        let p = GmmParams::new(1);
+        let p = EmSettings::default();
         GmmTableConfig {
             table: String::new(),
             column: "q".into(),
-            components_min: 1,
-            components_max: 10,
+            components_min: p.components_min,
+            components_max: p.components_max,
             n_init: p.n_init,
             reg_covar: p.reg_covar,
             tol: p.tol,
@@ -52,6 +53,7 @@ pub struct GmmTable {
     pub config: GmmTableConfig,
     input: &'static TableSchema,
     column: Col<Posture>,
+    params: GmmParams,
 }
 
 pub const KIND: StageKind = babble_stage::kind!("gmm-table", build);
@@ -81,14 +83,18 @@ fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
             ),
         ));
     };
-    crate::check_em(c.components_max, c.n_init, c.max_iter, c.reg_covar, c.tol)?;
-    if c.components_min == 0 || c.components_min > c.components_max {
-        return Err(ConfigError::key(
-            "components_min",
-            format!("{}: give 1 ≤ components_min ≤ components_max", c.components_min),
-        ));
+    let params = EmSettings {
+        components_min: c.components_min,
+        components_max: c.components_max,
+        n_init: c.n_init,
+        max_iter: c.max_iter,
+        reg_covar: c.reg_covar,
+        tol: c.tol,
+        init: c.init,
     }
-    Ok(Box::new(GmmTable { config: c, input, column }))
+    .check()
+    .map_err(|e| ConfigError::key(e.key, e.message))?;
+    Ok(Box::new(GmmTable { config: c, input, column, params }))
 }
 
 impl Stage for GmmTable {
@@ -120,46 +126,24 @@ impl Stage for GmmTable {
         if n == 0 {
             return Err(StageError::Insufficient { table: self.input.id(), message: "no rows to fit".into() });
         }
-        let base = GmmParams {
-            components: 1,
-            reg_covar: c.reg_covar,
-            tol: c.tol,
-            max_iter: c.max_iter,
-            n_init: c.n_init,
-            init: c.init,
-        };
         let bar = ctx.progress(1, "data sets");
-        let (selections, best) = fit_range(q.flat(), n, d, c.components_min, c.components_max, &base, ctx.seed());
+        let fit = TableFit::fit(c.table.clone(), q.flat(), n, d, &self.params, ctx.seed());
         bar.inc(1);
         bar.finish();
-        let rows: Vec<FitRow> = selections
-            .iter()
-            .enumerate()
-            .map(|(i, s)| FitRow {
-                goal: 0,
-                dataset: c.table.clone(),
-                selection: s,
-                chosen: Some(i) == best,
-                samples: n,
-            })
-            .collect();
-        let bics: Vec<serde_json::Value> = selections
+        let bics: Vec<serde_json::Value> = fit
+            .selections
             .iter()
             .map(|s| serde_json::json!({ "components": s.components, "bic": s.fit.as_ref().ok().map(|f| f.bic(n)) }))
             .collect();
         let summary = serde_json::json!({
             "samples": n,
             "dim": d,
-            "chosen_components": best.map(|i| selections[i].components),
+            "chosen_components": fit.chosen_components(),
             "fits": bics,
         });
-        Ok(Outputs {
-            tables: vec![fits_table(&TABLE_FITS, &rows)?, components_table(&TABLE_COMPONENTS, &rows, d)?],
-            summary,
-        })
+        Ok(Outputs { tables: fit.tables()?.into(), summary })
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -6,6 +6,12 @@
 //! eigendecomposition, pycma's termination criteria and its default box-bound
 //! handling (a smooth transformation, [`bounds`]). Seeded, deterministic, and its
 //! whole state is serde data. Nothing here knows about arms or tables.
+//!
+//! ```
+//! use babble_cmaes::{Options, functions, minimize};
+//! let es = minimize(functions::sphere, &[0.1; 10], 0.1, Options::default()).unwrap();
+//! assert!(es.best().1 < 1e-6, "{:?}", es.stop());
+//! ```
 
 pub mod bounds;
 mod engine;

@@ -61,6 +61,79 @@ pub struct BabblingParams {
     pub abandon_after: Option<usize>,
 }
 
+impl Default for BabblingParams {
+    /// The paper where it says (δx, r); elsewhere values in the range of Rolf et al.'s
+    /// goal-babbling papers, tuned on the simulated `paper` arm (see the goal-babbling
+    /// stage's README).
+    fn default() -> Self {
+        BabblingParams {
+            step_x: 0.02,
+            step_q: 0.05,
+            p_home: 0.1,
+            sigma: 0.08,
+            sigma_delta: 0.008,
+            w_eff_cap: 1.0,
+            llm: LlmParams { radius: 0.02, width: 0.04, rate: 1.0 },
+            abandon_after: None,
+        }
+    }
+}
+
+/// A babbling setting [`BabblingParams::check`] refuses, under the key a stage's
+/// configuration gives it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("key `{key}`: {message}")]
+pub struct ParamError {
+    pub key: &'static str,
+    pub message: String,
+}
+
+/// Largest radius of a prototype sphere (m; paper: 0.02): beyond half a metre it holds
+/// the whole reach of an arm.
+pub const RADIUS_MAX: f64 = 0.5;
+/// Largest kernel width or target step (m): a metre spans the reach.
+pub const DISTANCE_MAX: f64 = 1.0;
+
+impl BabblingParams {
+    /// The one guard of the babbling settings (the keys as `goal-babbling` and
+    /// `active-goal-babbling` name them).
+    pub fn check(&self) -> Result<(), ParamError> {
+        let err = |key, message| Err(ParamError { key, message });
+        let positive = [
+            ("step_x", self.step_x),
+            ("step_q", self.step_q),
+            ("radius", self.llm.radius),
+            ("width", self.llm.width),
+            ("learning_rate", self.llm.rate),
+            ("w_eff_cap", self.w_eff_cap),
+        ];
+        for (key, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return err(key, format!("{v}: must be a positive number"));
+            }
+        }
+        for (key, v) in [("sigma", self.sigma), ("sigma_delta", self.sigma_delta)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return err(key, format!("{v}: must be a number ≥ 0"));
+            }
+        }
+        if !(0.0..=1.0).contains(&self.p_home) {
+            return err("p_home", format!("{}: a probability in [0, 1]", self.p_home));
+        }
+        let most = [
+            ("radius", self.llm.radius, RADIUS_MAX),
+            ("width", self.llm.width, DISTANCE_MAX),
+            ("step_x", self.step_x, DISTANCE_MAX),
+        ];
+        for (key, v, max) in most {
+            if v > max {
+                return err(key, format!("{v}: give at most {max} m"));
+            }
+        }
+        Ok(())
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Phase {
     Goal,
@@ -336,12 +409,9 @@ mod tests {
     }
 
     fn planar_params() -> BabblingParams {
-        let mut p = crate::GoalBabblingConfig::default().params();
-        // The planar arm is 1 m long and noise-free: larger steps suit its scale.
-        p.step_x = 0.02;
-        p.llm.radius = 0.05;
-        p.llm.width = 0.05;
-        p
+        // The planar arm is 1 m long and noise-free: larger spheres suit its scale.
+        let d = BabblingParams::default();
+        BabblingParams { step_x: 0.02, llm: LlmParams { radius: 0.05, width: 0.05, ..d.llm }, ..d }
     }
 
     #[test]
@@ -368,6 +438,28 @@ mod tests {
         );
         assert!(after < 0.02, "mean error {after} m after 5000 samples");
         assert!(after < before / 5.0);
+    }
+
+    #[test]
+    fn every_setting_out_of_range_is_named() {
+        let d = BabblingParams::default();
+        assert_eq!(d.check(), Ok(()));
+        let llm = |radius, width, rate| LlmParams { radius, width, rate };
+        let bad = [
+            ("step_x", BabblingParams { step_x: 0.0, ..d.clone() }),
+            ("step_x", BabblingParams { step_x: 1.5, ..d.clone() }),
+            ("step_q", BabblingParams { step_q: f64::NAN, ..d.clone() }),
+            ("p_home", BabblingParams { p_home: 1.1, ..d.clone() }),
+            ("sigma", BabblingParams { sigma: -0.1, ..d.clone() }),
+            ("sigma_delta", BabblingParams { sigma_delta: f64::INFINITY, ..d.clone() }),
+            ("w_eff_cap", BabblingParams { w_eff_cap: 0.0, ..d.clone() }),
+            ("radius", BabblingParams { llm: llm(0.6, 0.04, 1.0), ..d.clone() }),
+            ("width", BabblingParams { llm: llm(0.02, -1.0, 1.0), ..d.clone() }),
+            ("learning_rate", BabblingParams { llm: llm(0.02, 0.04, 0.0), ..d.clone() }),
+        ];
+        for (key, p) in bad {
+            assert_eq!(p.check().unwrap_err().key, key, "{p:?}");
+        }
     }
 
     #[test]
