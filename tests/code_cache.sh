@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The cache knows the code: editing one stage's source and rebuilding reruns that
-# stage and what its changed tables feed, and nothing else. Run by tests/run after the
-# release build; it edits two sources in this checkout, rebuilds, and restores them
-# (also on failure or Ctrl-C), then rebuilds once more.
+# stage and what its changed tables feed, and nothing else; adding a table contract
+# reruns nothing. Run by tests/run after the release build; it edits sources in this
+# checkout, rebuilds, and restores them (also on failure or Ctrl-C), then rebuilds once
+# more.
 #   tests/code_cache.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,11 +11,15 @@ babble="${CARGO_TARGET_DIR:-target}/release/babble"
 run="$(mktemp -d)"
 cut_src=stages/outlier-cut/src/lib.rs
 cma_src=cmaes/src/engine.rs
+contracts=schemas/src/contracts
 cp "$cut_src" "$run/cut.rs"
 cp "$cma_src" "$run/cma.rs"
+cp "$contracts/mod.rs" "$run/contracts.rs"
 restore() {
   cp "$run/cut.rs" "$cut_src"
   cp "$run/cma.rs" "$cma_src"
+  cp "$run/contracts.rs" "$contracts/mod.rs"
+  rm -f "$contracts/probe.rs"
   rm -rf "$run"
 }
 trap restore EXIT
@@ -54,7 +59,32 @@ sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "
 build
 expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
 
+# A new kind's contract file, as adding a stage kind brings one: every stage stays
+# cached, live ones included (their keys hold the fingerprints of the contracts they
+# use, not the contract files).
+cp "$run/cut.rs" "$cut_src"
+cp "$run/cma.rs" "$cma_src"
+build
+statuses >/dev/null
+cat > "$contracts/probe.rs" <<'RS'
+//! A contract only tests/code_cache.sh declares.
+use crate::column::{Column, ColumnType::*, TableSchema};
+
+pub const PROBE: TableSchema = TableSchema {
+    name: "probe",
+    kind: "probe",
+    meaning: "Added by tests/code_cache.sh.",
+    columns: &[Column::new("x", F64, "m", "a position")],
+};
+
+pub const TABLES: [&TableSchema; 1] = [&PROBE];
+RS
+sed -i 's/^pub mod study;$/pub mod probe;\npub mod study;/; s/^    &compare::TABLES,$/    \&compare::TABLES,\n    \&probe::TABLES,/' "$contracts/mod.rs"
+grep -q '&probe::TABLES,' "$contracts/mod.rs"
+build
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "a contract added"
+
 restore
 trap - EXIT
 build
-echo "code cache: 3 passed, 0 failed"
+echo "code cache: 4 passed, 0 failed"

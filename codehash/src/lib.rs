@@ -9,7 +9,10 @@
 //!
 //! What is hashed: `Cargo.toml`, `build.rs` and every file under `src/` of each crate,
 //! by path relative to the workspace root (so two clones agree). Docs (`README.md`) and
-//! tests are not: they cannot change a table.
+//! tests are not: they cannot change a table. Nor are the folders a crate lists as
+//! `unhashed` under `[package.metadata.babble]`: the schemas crate's contract files,
+//! which are data the runner fingerprints per contract instead, so adding a contract
+//! reruns no stage that does not use it.
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -66,6 +69,7 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
     }
     let mut files = BTreeMap::new();
     for c in &crates {
+        let skipped: Vec<PathBuf> = unhashed(&read(&c.join("Cargo.toml"))?).iter().map(|u| c.join(u)).collect();
         for name in ["Cargo.toml", "build.rs"] {
             let p = c.join(name);
             if p.is_file() {
@@ -77,6 +81,9 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
             let Ok(entries) = std::fs::read_dir(&d) else { continue };
             for e in entries.flatten() {
                 let p = e.path();
+                if skipped.contains(&p) {
+                    continue;
+                }
                 if p.is_dir() {
                     stack.push(p);
                 } else {
@@ -137,6 +144,14 @@ fn babble_dependencies(manifest: &str) -> Vec<(String, Option<String>)> {
     entries(manifest, "dependencies")
         .filter(|(name, _)| name.starts_with("babble-"))
         .map(|(name, value)| (name, inline_path(value)))
+        .collect()
+}
+
+/// The folders `[package.metadata.babble] unhashed = ["…", …]` lists, relative to the crate.
+fn unhashed(manifest: &str) -> Vec<String> {
+    entries(manifest, "package.metadata.babble")
+        .filter(|(key, _)| key == "unhashed")
+        .flat_map(|(_, value)| value.split('"').skip(1).step_by(2).map(str::to_string).collect::<Vec<_>>())
         .collect()
 }
 
@@ -218,6 +233,23 @@ mod tests {
         write(&r.join("a/src/lib.rs"), "pub const A: u32 = 2;\n");
         assert_ne!(hash("a"), a);
         assert_eq!(hash("b"), b);
+    }
+
+    #[test]
+    fn an_unhashed_folder_changes_no_hash() {
+        let t = workspace();
+        let r = t.path();
+        write(
+            &r.join("b/Cargo.toml"),
+            "[package]\nname = \"babble-b\"\n\n[package.metadata.babble]\nunhashed = [\"src/data\"]\n",
+        );
+        write(&r.join("b/src/data/one.rs"), "pub const ONE: u32 = 1;\n");
+        let a = source_hash(&r.join("a")).unwrap().hash;
+        write(&r.join("b/src/data/two.rs"), "pub const TWO: u32 = 2;\n");
+        write(&r.join("b/src/data/one.rs"), "pub const ONE: u32 = 11;\n");
+        assert_eq!(source_hash(&r.join("a")).unwrap().hash, a, "files under src/data are not hashed");
+        write(&r.join("b/src/deep/mod.rs"), "pub const B: u32 = 5;\n");
+        assert_ne!(source_hash(&r.join("a")).unwrap().hash, a, "the rest of b is");
     }
 
     #[test]

@@ -332,6 +332,16 @@ fn run_stage(
         if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
     let kind = instance.kind.name;
     let code = instance.kind.code;
+    // The contracts' declarations are not in the kind's code hash: what the stage reads
+    // and writes is keyed by their fingerprints, so a change to another contract, or a
+    // new one, leaves this stage cached.
+    let contracts: BTreeMap<String, String> = stage
+        .inputs()
+        .into_iter()
+        .chain(stage.optional_inputs())
+        .chain(stage.outputs())
+        .map(|t| (t.id(), t.fingerprint()))
+        .collect();
     let key = sha256_hex(
         canonical_json(&serde_json::json!({
             "kind": kind,
@@ -340,6 +350,7 @@ fn run_stage(
             "seed": seed,
             "version": BABBLE_VERSION,
             "code": code,
+            "contracts": contracts,
             "arm": arm_config,
         }))
         .as_bytes(),

@@ -109,4 +109,23 @@ impl TableSchema {
     pub fn file_name(&self) -> String {
         format!("{}.parquet", self.name)
     }
+
+    /// SHA-256 of everything the contract declares: kind, name, meaning, and every
+    /// column's name, type, unit, meaning and range, in order. The runner's cache key
+    /// holds the fingerprint of each contract a stage reads and writes, in place of
+    /// hashing the contract files as code.
+    pub fn fingerprint(&self) -> String {
+        let columns: Vec<serde_json::Value> = self
+            .columns
+            .iter()
+            .map(|c| {
+                serde_json::json!({
+                    "name": c.name, "type": c.ty.describe(), "unit": c.unit, "meaning": c.meaning,
+                    "range": c.range.map(|(lo, hi)| [lo, hi]),
+                })
+            })
+            .collect();
+        let all = serde_json::json!({ "kind": self.kind, "name": self.name, "meaning": self.meaning, "columns": columns });
+        crate::sha256_hex(crate::canonical_json(&all).as_bytes())
+    }
 }

@@ -13,27 +13,20 @@
 //! - no nulls, no NaN; ranged columns are checked on write and on read;
 //! - the file carries its provenance as key-value metadata (`babble.*`, see [`provenance`]).
 
-pub mod active_goal_babbling;
-pub mod cma_babbling;
 pub mod column;
-pub mod compare;
+mod contracts;
 mod error;
-pub mod figures;
-pub mod gmm;
-pub mod goal_babbling;
-pub mod goal_space;
-pub mod ingest;
+mod home;
 pub mod inspect;
-pub mod outlier_cut;
 mod parquet_io;
 pub mod provenance;
 pub mod records;
-pub mod repeatability;
-pub mod study;
 mod table;
 pub mod typed;
 
 pub use column::{Column, ColumnType, TableSchema};
+pub use contracts::*;
+pub use home::home_table;
 pub use error::SchemaError;
 pub use parquet_io::{
     OpenColumns, file_hash, read_matrix, read_open_table, read_provenance, read_table, temp_suffix, write_atomic,
@@ -45,21 +38,7 @@ pub use typed::{Cell, Col, Rows};
 
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {
-    repeatability::TABLES
-        .iter()
-        .chain(goal_space::TABLES.iter())
-        .chain(goal_babbling::TABLES.iter())
-        .chain(active_goal_babbling::TABLES.iter())
-        .chain(outlier_cut::TABLES.iter())
-        .chain(cma_babbling::TABLES.iter())
-        .chain(gmm::TABLES.iter())
-        .chain(gmm::TABLE_TABLES.iter())
-        .chain(figures::TABLES.iter())
-        .chain(ingest::TABLES.iter())
-        .chain(study::TABLES.iter())
-        .chain(compare::TABLES.iter())
-        .copied()
-        .collect()
+    contracts::ALL.iter().flat_map(|tables| tables.iter().copied()).collect()
 }
 
 /// The file of contract `schema` in run directory `run`: `RUN/<kind>/<table>.parquet`

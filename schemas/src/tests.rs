@@ -326,3 +326,59 @@ fn open_study_tables_round_trip_with_their_extra_columns() {
     let e = write_open_table(&p, &table, &clash, &prov).unwrap_err().to_string();
     assert!(e.contains("named twice"), "{e}");
 }
+
+/// The contract files are left out of stages' code hashes (`src/contracts/mod.rs`), so
+/// they must hold data only: a function there could change a table without rerunning
+/// the stage that writes it. And a contract missing from `ALL` would be missing from
+/// the catalogue and from every lookup by id.
+#[test]
+fn the_unhashed_contract_files_hold_data_only_and_all_are_listed() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/contracts");
+    let index = std::fs::read_to_string(dir.join("mod.rs")).unwrap();
+    let mut files = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let code: String = text.lines().map(|l| l.split("//").next().unwrap_or("")).collect::<Vec<_>>().join("\n");
+        for word in ["fn ", "impl ", "impl<", "macro_rules!"] {
+            assert!(!code.contains(word), "{}: `{word}` in a contract file (they are not code-hashed)", path.display());
+        }
+        let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
+        if stem == "mod" {
+            continue;
+        }
+        files += 1;
+        assert!(index.contains(&format!("pub mod {stem};")), "src/contracts/mod.rs lacks `pub mod {stem};`");
+        for line in code.lines() {
+            if let Some(rest) = line.strip_prefix("pub const ")
+                && let Some(name) = rest.split(':').next()
+                && name.ends_with("TABLES")
+            {
+                assert!(index.contains(&format!("&{stem}::{name},")), "`{stem}::{name}` is not in contracts::ALL");
+            }
+        }
+    }
+    assert_eq!(files, index.matches("pub mod ").count());
+    let all = crate::all_tables();
+    let mut ids: Vec<String> = all.iter().map(|t| t.id()).collect();
+    ids.sort();
+    ids.dedup();
+    assert_eq!(ids.len(), all.len(), "a contract is listed twice");
+}
+
+#[test]
+fn a_fingerprint_follows_every_declared_property_of_a_contract() {
+    use crate::{Column, ColumnType, TableSchema};
+    static COLS: [Column; 1] = [Column::new("x", ColumnType::F64, "m", "hand x")];
+    static A: TableSchema = TableSchema { name: "t", kind: "k", meaning: "m", columns: &COLS };
+    let same = TableSchema { name: "t", kind: "k", meaning: "m", columns: &COLS };
+    assert_eq!(A.fingerprint(), same.fingerprint());
+    static UNIT: [Column; 1] = [Column::new("x", ColumnType::F64, "mm", "hand x")];
+    static RANGE: [Column; 1] = [Column::new("x", ColumnType::F64, "m", "hand x").within(0.0, 1.0)];
+    static TYPE: [Column; 1] = [Column::new("x", ColumnType::U32, "m", "hand x")];
+    for columns in [&UNIT[..], &RANGE[..], &TYPE[..], &[]] {
+        assert_ne!(TableSchema { columns, ..same }.fingerprint(), A.fingerprint(), "{columns:?}");
+    }
+    assert_ne!(TableSchema { meaning: "other", ..same }.fingerprint(), A.fingerprint());
+    assert_ne!(TableSchema { kind: "j", ..same }.fingerprint(), A.fingerprint());
+}

@@ -1,5 +1,6 @@
 use babble_arm::Annotation;
-use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES, home_table};
+use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
+use babble_schemas::home_table;
 use babble_schemas::goal_space::{goals, hull_faces, hull_vertices, postures};
 use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};

@@ -1,0 +1,41 @@
+//! The table contracts, one file per kind (see the crate docs).
+//!
+//! These files are data: every table's columns (name, Arrow type, unit, meaning,
+//! range), its kind and what it means, and the typed column handles. The code hash of a
+//! stage leaves this folder out (`[package.metadata.babble] unhashed` in
+//! `schemas/Cargo.toml`); the runner's cache key holds instead the fingerprint of each
+//! contract the stage reads and writes ([`crate::TableSchema::fingerprint`]). So adding
+//! a contract, or changing one, reruns only the stages that read or write it. For that
+//! to hold, nothing here may compute (no `fn`, no `impl`): `schemas/src/tests.rs` checks.
+//!
+//! Adding a contract file: the file, its `pub mod` line and its `TABLES` in [`ALL`].
+
+use crate::TableSchema;
+
+pub mod active_goal_babbling;
+pub mod cma_babbling;
+pub mod compare;
+pub mod figures;
+pub mod gmm;
+pub mod goal_babbling;
+pub mod goal_space;
+pub mod ingest;
+pub mod outlier_cut;
+pub mod repeatability;
+pub mod study;
+
+/// Every kind's contracts, in pipeline order (the catalogue and [`crate::all_tables`]).
+pub(crate) const ALL: &[&[&TableSchema]] = &[
+    &repeatability::TABLES,
+    &goal_space::TABLES,
+    &goal_babbling::TABLES,
+    &active_goal_babbling::TABLES,
+    &outlier_cut::TABLES,
+    &cma_babbling::TABLES,
+    &gmm::TABLES,
+    &gmm::TABLE_TABLES,
+    &figures::TABLES,
+    &ingest::TABLES,
+    &study::TABLES,
+    &compare::TABLES,
+];
