@@ -1,8 +1,9 @@
 //! Rehearsing failures on the simulator: a connection that drops after a given number
 //! of commands, so the stop-and-hold path and `--resume` are exercised without a robot.
 
-use crate::boundary::{Annotation, ArmInfo, Clock, Observation, Plant};
+use crate::boundary::{Observation, Plant};
 use crate::error::ArmError;
+use crate::layer::PlantLayer;
 
 pub struct DropsConnection {
     inner: Box<dyn Plant>,
@@ -17,9 +18,13 @@ impl DropsConnection {
     }
 }
 
-impl Plant for DropsConnection {
-    fn info(&self) -> &ArmInfo {
-        self.inner.info()
+impl PlantLayer for DropsConnection {
+    fn inner(&self) -> &dyn Plant {
+        &*self.inner
+    }
+
+    fn inner_mut(&mut self) -> &mut dyn Plant {
+        &mut *self.inner
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -32,26 +37,6 @@ impl Plant for DropsConnection {
         }
         self.inner.apply(command)
     }
-
-    fn hold(&mut self) -> Result<(), ArmError> {
-        self.inner.hold()
-    }
-
-    fn clock(&self) -> Clock {
-        self.inner.clock()
-    }
-
-    fn current_command(&mut self) -> Option<Vec<f64>> {
-        self.inner.current_command()
-    }
-
-    fn save_state(&self) -> Option<String> {
-        self.inner.save_state()
-    }
-
-    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
-        self.inner.annotate(annotation)
-    }
 }
 
 #[cfg(test)]
@@ -63,8 +48,8 @@ mod tests {
     fn fails_from_the_command_after_the_limit() {
         let mut p = DropsConnection::new(Box::new(PlanarArm::new(2, 0.5)), 2);
         let q = vec![0.2; p.info().n_muscles()];
-        assert!(p.apply(&q).is_ok());
-        assert!(p.apply(&q).is_ok());
-        assert!(matches!(p.apply(&q), Err(ArmError::ConnectionLost(_))));
+        assert!(Plant::apply(&mut p, &q).is_ok());
+        assert!(Plant::apply(&mut p, &q).is_ok());
+        assert!(matches!(Plant::apply(&mut p, &q), Err(ArmError::ConnectionLost(_))));
     }
 }

@@ -14,6 +14,7 @@ pub mod boundary;
 pub mod error;
 pub mod fault;
 pub mod interrupt;
+pub mod layer;
 pub mod planar;
 pub mod repeatability;
 pub mod safety;
@@ -26,6 +27,7 @@ pub use boundary::{
 };
 pub use error::ArmError;
 pub use fault::DropsConnection;
+pub use layer::PlantLayer;
 pub use planar::PlanarArm;
 pub use safety::{Clamps, SafetyConfig};
 pub use sim::{SimArm, SimParams};

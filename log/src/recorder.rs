@@ -15,7 +15,7 @@ use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use babble_arm::{Annotation, ArmError, ArmInfo, Clock, Observation, Plant};
+use babble_arm::{Annotation, ArmError, Clock, Observation, Plant};
 use mcap::records::MessageHeader;
 use mcap::{Compression, WriteOptions, Writer};
 
@@ -290,9 +290,13 @@ fn lost(e: LogError) -> ArmError {
     ArmError::Recording(e.to_string())
 }
 
-impl Plant for RecordingPlant {
-    fn info(&self) -> &ArmInfo {
-        self.inner.info()
+impl babble_arm::PlantLayer for RecordingPlant {
+    fn inner(&self) -> &dyn Plant {
+        &*self.inner
+    }
+
+    fn inner_mut(&mut self) -> &mut dyn Plant {
+        &mut *self.inner
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -309,22 +313,6 @@ impl Plant for RecordingPlant {
             }
         }
         o
-    }
-
-    fn hold(&mut self) -> Result<(), ArmError> {
-        self.inner.hold()
-    }
-
-    fn clock(&self) -> Clock {
-        self.inner.clock()
-    }
-
-    fn current_command(&mut self) -> Option<Vec<f64>> {
-        self.inner.current_command()
-    }
-
-    fn save_state(&self) -> Option<String> {
-        self.inner.save_state()
     }
 
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {

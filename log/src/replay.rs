@@ -144,9 +144,13 @@ struct Shifted {
     offset: f64,
 }
 
-impl Plant for Shifted {
-    fn info(&self) -> &ArmInfo {
-        self.inner.info()
+impl babble_arm::PlantLayer for Shifted {
+    fn inner(&self) -> &dyn Plant {
+        &*self.inner
+    }
+
+    fn inner_mut(&mut self) -> &mut dyn Plant {
+        &mut *self.inner
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -154,26 +158,6 @@ impl Plant for Shifted {
         // In whole nanoseconds, as every robot time (a later replay reads it back exactly).
         o.t = babble_arm::seconds(babble_arm::nanos(o.t) + babble_arm::nanos(self.offset));
         Ok(o)
-    }
-
-    fn hold(&mut self) -> Result<(), ArmError> {
-        self.inner.hold()
-    }
-
-    fn clock(&self) -> Clock {
-        self.inner.clock()
-    }
-
-    fn save_state(&self) -> Option<String> {
-        self.inner.save_state()
-    }
-
-    fn current_command(&mut self) -> Option<Vec<f64>> {
-        self.inner.current_command()
-    }
-
-    fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
-        self.inner.annotate(annotation)
     }
 }
 

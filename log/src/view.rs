@@ -11,7 +11,7 @@ use std::collections::HashSet;
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
-use babble_arm::{Annotation, ArmError, ArmInfo, Clock, Observation, Plant, ProgressReport};
+use babble_arm::{Annotation, ArmError, Observation, Plant, ProgressReport};
 
 /// Markers (goal, target, cloud) go out at most every this many commands (1 s at the
 /// paper's 5 Hz: rviz stays smooth), and at once when the goal changes.
@@ -219,9 +219,13 @@ impl View {
     }
 }
 
-impl Plant for View {
-    fn info(&self) -> &ArmInfo {
-        self.inner.info()
+impl babble_arm::PlantLayer for View {
+    fn inner(&self) -> &dyn Plant {
+        &*self.inner
+    }
+
+    fn inner_mut(&mut self) -> &mut dyn Plant {
+        &mut *self.inner
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
@@ -235,22 +239,6 @@ impl Plant for View {
             self.send_progress()?;
         }
         Ok(o)
-    }
-
-    fn hold(&mut self) -> Result<(), ArmError> {
-        self.inner.hold()
-    }
-
-    fn clock(&self) -> Clock {
-        self.inner.clock()
-    }
-
-    fn current_command(&mut self) -> Option<Vec<f64>> {
-        self.inner.current_command()
-    }
-
-    fn save_state(&self) -> Option<String> {
-        self.inner.save_state()
     }
 
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
@@ -275,6 +263,7 @@ impl Drop for View {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use babble_arm::ArmInfo;
     use std::sync::Mutex as StdMutex;
 
     /// A plant that reports every annotation it is given, walking the hand along x.

@@ -169,35 +169,19 @@ impl Drop for Tracked {
     }
 }
 
-impl Plant for Tracked {
-    fn info(&self) -> &ArmInfo {
-        self.inner.info()
+impl babble_arm::PlantLayer for Tracked {
+    fn inner(&self) -> &dyn Plant {
+        &*self.inner
+    }
+
+    fn inner_mut(&mut self) -> &mut dyn Plant {
+        &mut *self.inner
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<babble_arm::Observation, ArmError> {
         let observation = self.inner.apply(command)?;
         self.status.count_command();
         Ok(observation)
-    }
-
-    fn hold(&mut self) -> Result<(), ArmError> {
-        self.inner.hold()
-    }
-
-    fn clock(&self) -> babble_arm::Clock {
-        self.inner.clock()
-    }
-
-    fn current_command(&mut self) -> Option<Vec<f64>> {
-        self.inner.current_command()
-    }
-
-    fn save_state(&self) -> Option<String> {
-        self.inner.save_state()
-    }
-
-    fn annotate(&mut self, annotation: &babble_arm::Annotation) -> Result<(), ArmError> {
-        self.inner.annotate(annotation)
     }
 }
 
