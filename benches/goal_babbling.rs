@@ -2,6 +2,7 @@
 //! feedback on X_C and X_S) on the simulated `paper` arm, on one core; target < 10 s.
 //! Run: `cargo bench --bench goal_babbling`.
 
+use babble_schemas::summaries::{GoalBabbling, OutlierCut, Summary};
 use std::time::Instant;
 
 use babble_runner::{Pipeline, RunOptions, run};
@@ -23,17 +24,18 @@ fn main() {
     let secs = start.elapsed().as_secs_f64();
     let stage = |name: &str| report.stages.iter().find(|s| s.stage == name).expect("a stage of the paper pipeline");
     let gb = stage("goal-babbling");
-    let s = &gb.summary;
+    let s = GoalBabbling::from_json(&gb.summary).expect("goal-babbling's summary");
+    let cut = OutlierCut::from_json(&stage("outlier-cut").summary).expect("outlier-cut's summary");
     println!(
         "goal-babbling: {:.2} s wall on one core (target < 10 s) for {} arm commands = {:.2} h of robot time; \
          {} prototypes; X_C open loop {:.2} cm -> feedback {:.2} cm; X_S feedback {:.2} cm",
         gb.wall_seconds,
-        s["commands"],
-        s["robot_time_s"].as_f64().unwrap() / 3600.0,
-        s["prototypes"],
-        s["curve"].as_array().unwrap().last().unwrap()["mean_m"].as_f64().unwrap() * 100.0,
-        s["xc_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
-        stage("outlier-cut").summary["xs_feedback"]["mean_m"].as_f64().unwrap() * 100.0,
+        s.commands,
+        s.robot_time_s / 3600.0,
+        s.prototypes,
+        s.curve.last().expect("a learning curve").mean_m * 100.0,
+        s.xc_feedback.mean_m * 100.0,
+        cut.xs_feedback.mean_m * 100.0,
     );
     println!("rerun from goal-babbling (it and every stage downstream of it): {secs:.2} s wall");
     let _ = std::fs::remove_dir_all(&dir);

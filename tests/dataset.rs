@@ -108,3 +108,20 @@ fn the_gmm_analysis_reruns_on_the_dataset_without_a_live_stage() {
     assert_eq!(rerun["cma-babbling/q_cma.parquet"], shipped["cma-babbling/q_cma.parquet"]);
     assert_ne!(rerun["gmm-fit/fits.parquet"], shipped["gmm-fit/fits.parquet"]);
 }
+
+/// Claims, the report and the ledger read summaries by their kind's type: every shipped
+/// record's summary must have its kind's shape, or they would read as "not evaluated".
+#[test]
+fn every_shipped_summary_has_its_kinds_shape() {
+    let mut checked = 0;
+    for entry in std::fs::read_dir(root().join(DATASET)).unwrap() {
+        let path = entry.unwrap().path().join("stage.json");
+        let Ok(text) = std::fs::read_to_string(&path) else { continue };
+        let record: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let kind = record["kind"].as_str().unwrap();
+        babble_schemas::summaries::fits_kind(kind, &record["summary"])
+            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        checked += 1;
+    }
+    assert!(checked >= 8, "only {checked} records");
+}

@@ -1,9 +1,10 @@
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
+use babble_ingest::IngestSummary;
 use babble_runner::{Pipeline, RunOptions};
+use babble_schemas::Summary;
 use clap::Args;
-use serde_json::Value;
 /// Turn a recording of the arm stack (.mcap or ROS 1 .bag) into the sample table
 /// OUT/ingest/samples.parquet, with a report of what was matched, dropped and skipped.
 #[derive(Args)]
@@ -53,49 +54,29 @@ pub fn run(args: IngestArgs) -> Result<()> {
     let pipeline = Pipeline::parse(&toml::to_string(&file)?, "babble ingest", &[])?;
     let options = RunOptions { out: args.out.clone(), quiet: true, ..Default::default() };
     let report = babble_runner::run(&pipeline, &options)?;
-    let r = &report.stages[0].summary;
+    let stored = &report.stages[0].summary;
     let path = args.out.join("ingest").join(babble_schemas::ingest::SAMPLES.file_name());
     if args.json {
-        println!("{}", serde_json::to_string_pretty(r)?);
+        println!("{}", serde_json::to_string_pretty(stored)?);
         return Ok(());
     }
-    let n = |k: &str| r[k].as_u64().unwrap_or(0);
-    if let Some(note) = r["recovery"].as_str() {
+    let s = IngestSummary::from_json(stored).context("the ingest stage's summary has another shape (a bug)")?;
+    let r = &s.report;
+    if let Some(note) = &r.recovery {
         eprintln!("warning: {note}");
     }
-    println!(
-        "{}: {} ({} messages, {:.1} s of recording)",
-        args.log.display(),
-        r["format"].as_str().unwrap_or("?"),
-        n("messages"),
-        r["seconds"].as_f64().unwrap_or(0.0)
-    );
-    let skipped: Vec<&str> = r["skipped_topics"].as_array().into_iter().flatten().filter_map(Value::as_str).collect();
-    for (topic, c) in r["topics"].as_object().into_iter().flatten() {
-        let mark = if skipped.contains(&topic.as_str()) { "  (skipped)" } else { "" };
-        println!("  {topic:<28} {:<40} {:>9}{mark}", c["type_name"].as_str().unwrap_or("?"), c["messages"]);
+    println!("{}: {} ({} messages, {:.1} s of recording)", args.log.display(), r.format, r.messages, r.seconds);
+    for (topic, c) in &r.topics {
+        let mark = if r.skipped_topics.contains(topic) { "  (skipped)" } else { "" };
+        println!("  {topic:<28} {:<40} {:>9}{mark}", c.type_name, c.messages);
     }
     println!(
         "{} commands: {} rows, {} unmatched, {} rejected (activation mode or a missing muscle); \
          {} states and {} poses answered no command",
-        n("commands"),
-        n("rows"),
-        n("unmatched_commands"),
-        n("rejected_commands"),
-        n("unused_states"),
-        n("unused_poses")
+        r.commands, r.rows, r.unmatched_commands, r.rejected_commands, r.unused_states, r.unused_poses
     );
-    println!(
-        "states and poses from {}; {} muscles",
-        r["pose_source"].as_str().unwrap_or("?"),
-        r["muscles"].as_array().map_or(0, Vec::len)
-    );
+    println!("states and poses from {}; {} muscles", r.pose_source, r.muscles.len());
     let status = &report.stages[0].status;
-    println!(
-        "{}  ({status}; {:.0} MB/s, {:.0} messages/s)",
-        path.display(),
-        r["mb_per_s"].as_f64().unwrap_or(0.0),
-        r["messages_per_s"].as_f64().unwrap_or(0.0)
-    );
+    println!("{}  ({status}; {:.0} MB/s, {:.0} messages/s)", path.display(), s.mb_per_s, s.messages_per_s);
     Ok(())
 }

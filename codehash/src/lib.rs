@@ -1,11 +1,12 @@
 //! # babble-codehash: the code a stage's output depends on, as one hash
 //!
-//! A stage crate's build script calls [`emit`]. It hashes the crate's sources and those
-//! of every babble crate it depends on, transitively (the simulated arm, the model, the
-//! schemas…), and hands the hash to the crate as `BABBLE_SOURCE_HASH`, which
-//! `babble_stage::kind!` puts into the stage kind. The runner's cache key holds it, so
-//! editing a stage, or anything it uses, reruns that stage and, when its tables change,
-//! everything downstream — and nothing else.
+//! The runner's build script registers every stage crate it depends on
+//! ([`dependencies_under`]) and hashes each with [`source_hash`]: the crate's sources and
+//! those of every babble crate it depends on, transitively (the simulated arm, the
+//! model, the schemas…). The runner's cache key holds the hash, so editing a stage, or
+//! anything it uses, reruns that stage and, when its tables change, everything
+//! downstream — and nothing else. ([`emit`] hands one crate its own hash, for a crate
+//! that wants it at compile time.)
 //!
 //! What is hashed: `Cargo.toml`, `build.rs` and every file under `src/` of each crate,
 //! by path relative to the workspace root (so two clones agree). Docs (`README.md`) and
@@ -102,6 +103,29 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
     }
     let hash = h.finalize().iter().map(|b| format!("{b:02x}")).collect();
     Ok(Hashed { hash, crates })
+}
+
+/// The babble crates the crate in `dir` depends on whose directory lies under
+/// `<workspace>/<folder>`, in the order its `[dependencies]` lists them: for the
+/// runner, its stage kinds (`folder = "stages"`), registered by being depended on.
+pub fn dependencies_under(dir: &Path, folder: &str) -> Result<Vec<(String, PathBuf)>, String> {
+    let root = workspace_root(dir)?;
+    let paths = workspace_paths(&root)?;
+    let under = canonical(&root.join(folder));
+    let manifest = dir.join("Cargo.toml");
+    let mut out = Vec::new();
+    for (name, path) in babble_dependencies(&read(&manifest)?) {
+        let dep = match path {
+            Some(p) => dir.join(p),
+            None => paths.get(&name).cloned().ok_or_else(|| {
+                format!("{}: `{name}` is not in [workspace.dependencies] of {}", manifest.display(), root.display())
+            })?,
+        };
+        if canonical(&dep).starts_with(&under) {
+            out.push((name, dep));
+        }
+    }
+    Ok(out)
 }
 
 fn read(path: &Path) -> Result<String, String> {
@@ -256,6 +280,22 @@ mod tests {
     fn the_hash_does_not_depend_on_where_the_workspace_is() {
         let (x, y) = (workspace(), workspace());
         assert_eq!(source_hash(&x.path().join("a")).unwrap().hash, source_hash(&y.path().join("a")).unwrap().hash);
+    }
+
+    #[test]
+    fn the_dependencies_under_a_folder_are_listed_in_order() {
+        let t = workspace();
+        let r = t.path();
+        write(
+            &r.join("a/Cargo.toml"),
+            "[package]\nname = \"babble-a\"\n\n[dependencies]\nbabble-c.workspace = true\nbabble-b.workspace = true\n",
+        );
+        let names = |folder| -> Vec<String> {
+            dependencies_under(&r.join("a"), folder).unwrap().into_iter().map(|(n, _)| n).collect()
+        };
+        assert_eq!(names("b"), vec!["babble-b"]);
+        assert_eq!(names("c"), vec!["babble-c"]);
+        assert!(names("z").is_empty());
     }
 
     #[test]

@@ -77,14 +77,14 @@ pub struct Row {
     pub pose_delay: f64,
 }
 
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct TopicCount {
     pub type_name: String,
     pub messages: u64,
 }
 
 /// What the ingest did with every message, for the user to check.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct IngestReport {
     pub file: String,
     pub format: String,

@@ -1,6 +1,6 @@
 //! Summaries of reaching errors, as every stage that evaluates the model reports them.
 
-use serde::Serialize;
+pub use babble_schemas::summaries::ErrorSummary;
 
 pub fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len().max(1) as f64
@@ -15,14 +15,6 @@ pub fn median(v: &[f64]) -> f64 {
     s.sort_by(f64::total_cmp);
     let n = s.len();
     if n % 2 == 1 { s[n / 2] } else { 0.5 * (s[n / 2 - 1] + s[n / 2]) }
-}
-
-/// Mean and median error (m) over `goals` goals.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct ErrorSummary {
-    pub mean_m: f64,
-    pub median_m: f64,
-    pub goals: usize,
 }
 
 pub fn summary(errors: &[f64]) -> ErrorSummary {

@@ -437,6 +437,10 @@ fn run_stage(
     if declared != written {
         return Err(fail(StageError::WrongOutputs { written, declared }));
     }
+    // Readers take a summary by its kind's type: one of another shape would read as
+    // "not evaluated" later, so it is refused now, before anything is written.
+    babble_schemas::summaries::fits_kind(kind, &out.summary)
+        .map_err(|message| fail(StageError::WrongSummary { message }))?;
     // The arm state the next live stage continues from: where this stage's arm stopped
     // (or, if it never opened it, where it was handed over).
     let arm_state = if stage.live() && pipeline.arm_continues() {

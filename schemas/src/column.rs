@@ -125,7 +125,8 @@ impl TableSchema {
                 })
             })
             .collect();
-        let all = serde_json::json!({ "kind": self.kind, "name": self.name, "meaning": self.meaning, "columns": columns });
+        let all =
+            serde_json::json!({ "kind": self.kind, "name": self.name, "meaning": self.meaning, "columns": columns });
         crate::sha256_hex(crate::canonical_json(&all).as_bytes())
     }
 }

@@ -21,18 +21,20 @@ pub mod inspect;
 mod parquet_io;
 pub mod provenance;
 pub mod records;
+pub mod summaries;
 mod table;
 pub mod typed;
 
 pub use column::{Column, ColumnType, TableSchema};
 pub use contracts::*;
-pub use home::home_table;
 pub use error::SchemaError;
+pub use home::home_table;
 pub use parquet_io::{
     OpenColumns, file_hash, read_matrix, read_open_table, read_provenance, read_table, temp_suffix, write_atomic,
     write_json_atomic, write_open_table, write_table,
 };
 pub use provenance::{BABBLE_VERSION, Origin, Provenance, canonical_json, sha256_hex};
+pub use summaries::Summary;
 pub use table::{Table, Values};
 pub use typed::{Cell, Col, Rows};
 

@@ -5,6 +5,8 @@
 //! A predicate returns None when the run cannot say (its pipeline lacks the stage, or
 //! a `--only` rerun left that stage behind its inputs): such runs are not counted.
 
+use babble_schemas::summaries::{CmaBabbling, GmmEvaluate, GoalBabbling, GoalSpace, OutlierCut, Repeatability};
+
 use crate::collect::RunFacts;
 
 pub struct Claim {
@@ -25,8 +27,8 @@ pub const CLAIMS: &[Claim] = &[
         wording: "the number of goals has been reduced from 179 in X_C to 94 in X_S",
         test: "|X_S| / |X_C| lies in [0.4, 0.7] (the paper's 94/179 = 0.53)",
         holds: |r| {
-            let share = r.number("outlier-cut", "goals_xs")? / r.number("outlier-cut", "goals_xc")?;
-            Some((0.4..=0.7).contains(&share))
+            let cut = r.summary::<OutlierCut>()?;
+            Some((0.4..=0.7).contains(&(cut.goals_xs as f64 / cut.goals_xc as f64)))
         },
     },
     Claim {
@@ -36,7 +38,7 @@ pub const CLAIMS: &[Claim] = &[
                   further to an average of 1.8 cm",
         test: "mean error with feedback on X_S < mean error with feedback on X_C",
         holds: |r| {
-            Some(r.number("outlier-cut", "xs_feedback.mean_m")? < r.number("goal-babbling", "xc_feedback.mean_m")?)
+            Some(r.summary::<OutlierCut>()?.xs_feedback.mean_m < r.summary::<GoalBabbling>()?.xc_feedback.mean_m)
         },
     },
     Claim {
@@ -45,8 +47,8 @@ pub const CLAIMS: &[Claim] = &[
         wording: "the learning bootstraps quite fast in the first 4000 samples, followed by a slow convergence",
         test: "the open-loop mean error on X_C at the last evaluation < at the first (before learning)",
         holds: |r| {
-            let curve = r.canonical("goal-babbling")?.summary["curve"].as_array()?;
-            let (first, last) = (curve.first()?["mean_m"].as_f64()?, curve.last()?["mean_m"].as_f64()?);
+            let curve = r.summary::<GoalBabbling>()?.curve;
+            let (first, last) = (curve.first()?.mean_m, curve.last()?.mean_m);
             (curve.len() >= 2).then_some(last < first)
         },
     },
@@ -56,7 +58,7 @@ pub const CLAIMS: &[Claim] = &[
         wording: "By repeating P=20 random postures for R=20 times each, the average Euclidean norm error is computed \
                   to be D=1.2 cm",
         test: "D lies in [0.8, 1.6] cm",
-        holds: |r| Some((0.008..=0.016).contains(&r.number("repeatability", "d_m")?)),
+        holds: |r| Some((0.008..=0.016).contains(&r.summary::<Repeatability>()?.d_m)),
     },
     Claim {
         id: "fig7_most",
@@ -65,8 +67,8 @@ pub const CLAIMS: &[Claim] = &[
                   reaching error",
         test: "CMA-ES gives a smaller mean error and a larger mean variance on at least 9 of 10 goals (90 %)",
         holds: |r| {
-            let (k, n) =
-                (r.number("gmm-evaluate", "goals_with_paper_result")?, r.number("gmm-evaluate", "goals_compared")?);
+            let e = r.summary::<GmmEvaluate>()?;
+            let (k, n) = (e.goals_with_paper_result as f64, e.goals_compared as f64);
             (n > 0.0).then_some(k >= 0.9 * n)
         },
     },
@@ -77,9 +79,8 @@ pub const CLAIMS: &[Claim] = &[
                   reaching error",
         test: "…on every goal compared",
         holds: |r| {
-            let (k, n) =
-                (r.number("gmm-evaluate", "goals_with_paper_result")?, r.number("gmm-evaluate", "goals_compared")?);
-            (n > 0.0).then_some(k == n)
+            let e = r.summary::<GmmEvaluate>()?;
+            (e.goals_compared > 0).then_some(e.goals_with_paper_result == e.goals_compared)
         },
     },
     Claim {
@@ -99,7 +100,7 @@ pub const CLAIMS: &[Claim] = &[
         section: "§V-C, Fig. 9",
         wording: "the largest change of variance occurs at muscle pair (8,20), changing from 0.003 to -0.01",
         test: "the covariance entry that changes most from baseline to CMA-ES changes downwards (cma − baseline < 0)",
-        holds: |r| Some(r.number("gmm-evaluate", "largest_change.change")? < 0.0),
+        holds: |r| Some(r.summary::<GmmEvaluate>()?.largest_change?.change < 0.0),
     },
 ];
 
@@ -122,7 +123,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "cm",
         scale: 100.0,
         paper: Some(1.2),
-        value: |r| r.number("repeatability", "d_m"),
+        value: |r| Some(r.summary::<Repeatability>()?.d_m),
     },
     Headline {
         id: "goals_xc",
@@ -130,7 +131,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "goals",
         scale: 1.0,
         paper: Some(179.0),
-        value: |r| r.number("goal-space", "goals_xc"),
+        value: |r| Some(r.summary::<GoalSpace>()?.goals_xc as f64),
     },
     Headline {
         id: "goals_xs",
@@ -138,7 +139,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "goals",
         scale: 1.0,
         paper: Some(94.0),
-        value: |r| r.number("outlier-cut", "goals_xs"),
+        value: |r| Some(r.summary::<OutlierCut>()?.goals_xs as f64),
     },
     Headline {
         id: "xs_share",
@@ -146,7 +147,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "",
         scale: 1.0,
         paper: Some(94.0 / 179.0),
-        value: |r| Some(r.number("outlier-cut", "goals_xs")? / r.number("outlier-cut", "goals_xc")?),
+        value: |r| r.summary::<OutlierCut>().map(|c| c.goals_xs as f64 / c.goals_xc as f64),
     },
     Headline {
         id: "xc_feedback",
@@ -154,7 +155,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "cm",
         scale: 100.0,
         paper: Some(3.4),
-        value: |r| r.number("goal-babbling", "xc_feedback.mean_m"),
+        value: |r| Some(r.summary::<GoalBabbling>()?.xc_feedback.mean_m),
     },
     Headline {
         id: "xs_feedback",
@@ -162,7 +163,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "cm",
         scale: 100.0,
         paper: Some(1.8),
-        value: |r| r.number("outlier-cut", "xs_feedback.mean_m"),
+        value: |r| Some(r.summary::<OutlierCut>()?.xs_feedback.mean_m),
     },
     Headline {
         id: "fig7_goals",
@@ -170,7 +171,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "goals",
         scale: 1.0,
         paper: Some(10.0),
-        value: |r| r.number("gmm-evaluate", "goals_with_paper_result"),
+        value: |r| Some(r.summary::<GmmEvaluate>()?.goals_with_paper_result as f64),
     },
     Headline {
         id: "cma_error",
@@ -210,7 +211,7 @@ pub const HEADLINES: &[Headline] = &[
         unit: "",
         scale: 1.0,
         paper: Some(1.0),
-        value: |r| Some(r.number("cma-babbling", "trials_reached_f_target")? / r.number("cma-babbling", "trials")?),
+        value: |r| r.summary::<CmaBabbling>().map(|c| c.trials_reached_f_target as f64 / c.trials as f64),
     },
 ];
 

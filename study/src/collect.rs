@@ -7,6 +7,7 @@ use std::path::Path;
 
 use babble_runner::{StageRecord, Store};
 use babble_schemas::gmm::{COVARIANCES, FITS, SUMMARY, covariances, fits, summary};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{canonical_json, file_hash, read_table, sha256_hex};
 use serde_json::Value;
 
@@ -79,16 +80,10 @@ impl RunFacts {
         })
     }
 
-    /// A number of the canonical `kind` instance's summary, by dotted path.
-    pub fn number(&self, kind: &str, path: &str) -> Option<f64> {
-        let mut v = &self.canonical(kind)?.summary;
-        for key in path.split('.') {
-            v = match v {
-                Value::Array(items) => items.get(key.parse::<usize>().ok()?)?,
-                other => other.get(key)?,
-            };
-        }
-        v.as_f64()
+    /// The canonical instance's summary of the kind `S` belongs to; None when the run
+    /// lacks the stage or its record holds another shape (an older version's).
+    pub fn summary<S: Summary>(&self) -> Option<S> {
+        S::from_json(&self.canonical(S::KIND)?.summary)
     }
 
     /// Every scalar of every summary: `<instance>.<key>` → value.
@@ -258,12 +253,11 @@ fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Resul
         let m = cm.row(i);
         Some((0..n).map(|k| m[k * n + k]).collect())
     };
-    let per_goal = |summary: &Value, goal: u32| -> Option<Value> {
-        summary["per_goal"].as_array()?.iter().find(|g| g["goal"].as_u64() == Some(goal as u64)).cloned()
-    };
-    let fit = upstream(ev, records, "gmm-fit");
-    let cma = upstream(ev, records, "cma-babbling");
-    let trials = cma.and_then(|c| c.config["trials"].as_u64()).unwrap_or(0) as u32;
+    let fit = upstream(ev, records, "gmm-fit").and_then(|r| summaries::GmmFit::from_json(&r.summary));
+    let cma_record = upstream(ev, records, "cma-babbling");
+    let cma = cma_record.and_then(|r| summaries::CmaBabbling::from_json(&r.summary));
+    let evaluated = summaries::GmmEvaluate::from_json(&ev.summary);
+    let trials = cma_record.and_then(|c| c.config["trials"].as_u64()).unwrap_or(0) as u32;
     let goals = su.get(summary::GOAL).map_err(schema)?;
     let datasets = su.get(summary::DATASET).map_err(schema)?;
     let (components, samples) =
@@ -278,15 +272,12 @@ fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Resul
             _ => 0,
         };
         let fitted = fit
-            .and_then(|f| {
-                f.summary["fits"].as_array()?.iter().find(|x| {
-                    x["goal"].as_u64() == Some(goal as u64) && x["dataset"].as_str() == Some(datasets[i].as_str())
-                })?["samples"]
-                    .as_u64()
-            })
-            .unwrap_or(0) as u32;
+            .as_ref()
+            .and_then(|f| f.fits.iter().find(|x| x.goal == goal && x.dataset == datasets[i]))
+            .map_or(0, |x| x.samples) as u32;
         let reached =
-            cma.and_then(|c| per_goal(&c.summary, goal)).and_then(|g| g["trials_reached"].as_u64()).unwrap_or(0) as u32;
+            cma.as_ref().and_then(|c| c.per_goal.iter().find(|g| g.goal == goal)).map_or(0, |g| g.trials_reached)
+                as u32;
         out.push(GoalFacts {
             evaluate: ev.stage.clone(),
             goal,
@@ -299,7 +290,10 @@ fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Resul
             variance_std: vs[i],
             muscles_wider: wider,
             muscles: n as u32,
-            paper_result: per_goal(&ev.summary, goal).is_some_and(|g| g["paper_result"] == true),
+            paper_result: evaluated
+                .as_ref()
+                .and_then(|e| e.per_goal.iter().find(|g| g.goal == goal))
+                .is_some_and(|g| g.paper_result),
             fitted,
             trials,
             trials_reached: reached,

@@ -16,6 +16,7 @@
 //!   model's prototype spheres on the common grid: what the model reaches at all)
 //!   against the common set, cell by cell (a goal's cell is the grid point nearest to it).
 
+use babble_schemas::summaries::{ActiveGoalBabbling, GmmEvaluate, GoalBabbling, Summary};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
@@ -190,10 +191,8 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
         .into_iter()
         .flatten()
         .find(|s| s["kind"] == "gmm-evaluate" && s["stage"].as_str().is_some_and(|n| check.trusted.contains_key(n)))
-        .map(|s| {
-            let n = |k: &str| s["summary"][k].as_u64().unwrap_or(0) as u32;
-            (n("goals_with_paper_result"), n("goals_compared"))
-        })
+        .and_then(|s| GmmEvaluate::from_json(&s["summary"]))
+        .map(|e| (e.goals_with_paper_result as u32, e.goals_compared as u32))
         .unwrap_or((0, 0));
     // The learner's own record says its command period: robot time over commands.
     let record: serde_json::Value = samples_path
@@ -201,8 +200,12 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
         .and_then(|d| std::fs::read_to_string(d.join("stage.json")).ok())
         .and_then(|t| serde_json::from_str(&t).ok())
         .unwrap_or_default();
-    let period = match (record["summary"]["robot_time_s"].as_f64(), record["summary"]["commands"].as_f64()) {
-        (Some(t), Some(n)) if n > 0.0 && t > 0.0 => t / n,
+    let learned = &record["summary"];
+    let time_and_commands = GoalBabbling::from_json(learned)
+        .map(|s| (s.robot_time_s, s.commands))
+        .or_else(|| ActiveGoalBabbling::from_json(learned).map(|s| (s.robot_time_s, s.commands)));
+    let period = match time_and_commands {
+        Some((t, n)) if n > 0 && t > 0.0 => t / n as f64,
         _ => 1.0 / ArmSpec::default().safety.max_rate_hz,
     };
     let samples_hash = babble_schemas::file_hash(&samples_path)?;

@@ -6,8 +6,9 @@ use babble_schemas::active_goal_babbling::{ATTEMPTS, HISTORY, REGIONS, attempts,
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 use babble_schemas::goal_space::{GOALS, HOME, goals};
 use babble_schemas::home_table;
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{SchemaError, Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 use crate::goals::{ActiveGoals, Attempt};
@@ -169,12 +170,25 @@ pub struct ActiveGoalBabbling {
     pub config: ActiveConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("active-goal-babbling", build);
+pub const KIND: StageKind = StageKind::of::<ActiveGoalBabbling>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: ActiveConfig = parse_config(value)?;
-    config.validate()?;
-    Ok(Box::new(ActiveGoalBabbling { config }))
+impl Kind for ActiveGoalBabbling {
+    const NAME: &'static str = "active-goal-babbling";
+    const LIVE: bool = true;
+    type Config = ActiveConfig;
+
+    fn new(config: ActiveConfig) -> Result<Self, ConfigError> {
+        config.validate()?;
+        Ok(ActiveGoalBabbling { config })
+    }
+
+    fn config(&self) -> &ActiveConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -347,18 +361,6 @@ impl Stage for ActiveGoalBabbling {
         vec![babble_stage::Footprint { keys: "samples", bytes }]
     }
 
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
-    }
-
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let mut arm = ctx.open_arm()?;
@@ -463,31 +465,32 @@ impl Stage for ActiveGoalBabbling {
         let stats_arm = arm.stats();
         let box_volume: f64 = (0..3).map(|k| bounds[1][k] - bounds[0][k]).product();
         let best_leaf = states.iter().map(|s| s.competence).fold(0.0, f64::max);
-        let summary = serde_json::json!({
-            "goals_xc": points.len(),
+        let summary = summaries::ActiveGoalBabbling {
+            goals_xc: points.len(),
             // An empty task space is written, not refused, so the attempts and regions
             // that show why can be looked at; the stages after it refuse empty goals.
-            "task_space_found": !points.is_empty(),
-            "best_leaf_competence": best_leaf,
-            "task_space_l": points.len() as f64 * c.grid_spacing.powi(3) * 1e3,
-            "box": bounds,
-            "box_l": box_volume * 1e3,
-            "prototypes": model.len(),
-            "regions": goals.tree.regions.len(),
-            "leaves": states.len(),
-            "competent_leaves": competent.len(),
-            "attempts": goals.attempts.len(),
-            "reached": count("reached"),
-            "abandoned": count("abandoned"),
-            "random_goals": random,
+            task_space_found: !points.is_empty(),
+            best_leaf_competence: best_leaf,
+            task_space_l: points.len() as f64 * c.grid_spacing.powi(3) * 1e3,
+            goal_box: bounds,
+            box_l: box_volume * 1e3,
+            prototypes: model.len(),
+            regions: goals.tree.regions.len(),
+            leaves: states.len(),
+            competent_leaves: competent.len(),
+            attempts: goals.attempts.len(),
+            reached: count("reached"),
+            abandoned: count("abandoned"),
+            random_goals: random,
             // No goals, no error: absent rather than a perfect 0 m.
-            "xc_open_loop": (!open_loop.is_empty()).then(|| stats(&open_loop)),
-            "robot_time_s": stats_arm.commands as f64 * period,
-            "learning_time_s": learning_commands as f64 * period,
-            "learning_commands": learning_commands,
-            "commands": stats_arm.commands,
-            "clamps": stats_arm.clamps.range + stats_arm.clamps.step,
-        });
+            xc_open_loop: (!open_loop.is_empty()).then(|| stats(&open_loop)),
+            robot_time_s: stats_arm.commands as f64 * period,
+            learning_time_s: learning_commands as f64 * period,
+            learning_commands,
+            commands: stats_arm.commands,
+            clamps: stats_arm.clamps.range + stats_arm.clamps.step,
+        }
+        .to_json();
         let o = &home.observation;
         let home_table = home_table(q_home, o.q.clone(), o.x, o.t)?;
         Ok(Outputs {
@@ -523,12 +526,12 @@ mod tests {
             ("sigma", serde_json::json!(-1.0)),
             ("p_home", serde_json::json!(2.0)),
         ] {
-            let e = build(serde_json::json!({ key: value })).err().unwrap_or_else(|| panic!("{key} accepted"));
+            let e = (KIND.build)(serde_json::json!({ key: value })).err().unwrap_or_else(|| panic!("{key} accepted"));
             assert_eq!(e.key.as_deref(), Some(key), "{e}");
         }
-        let e = build(serde_json::json!({ "box": [[0.0, 0.0], [1.0, 1.0]] })).err().unwrap().to_string();
+        let e = (KIND.build)(serde_json::json!({ "box": [[0.0, 0.0], [1.0, 1.0]] })).err().unwrap().to_string();
         assert!(e.contains("box") || e.contains("length"), "{e}");
-        let e = build(serde_json::json!({ "split": 3 })).err().unwrap().to_string();
+        let e = (KIND.build)(serde_json::json!({ "split": 3 })).err().unwrap().to_string();
         assert!(e.contains("unknown field `split`") && e.contains("split_threshold"), "{e}");
     }
 }

@@ -9,48 +9,53 @@
 //!
 //! ## Adding a stage kind
 //!
-//! A crate under `stages/` with a `build.rs` that calls `babble_codehash::emit()` (so
-//! the runner's cache knows the kind's code), a [`StageKind`] made with [`kind!`], one
-//! dependency line in `runner/Cargo.toml`, one line in `runner/src/registry.rs`, and a
-//! pipeline file that uses it. A whole offline stage, reading a contract through its
-//! typed columns and writing another:
+//! A crate under `stages/` whose stage type implements [`Stage`] (what it reads, writes
+//! and does) and [`Kind`] (its name, whether it moves the arm, its configuration and the
+//! one guard that checks it), exporting `pub const KIND: StageKind =
+//! StageKind::of::<…>()`; and one dependency line in `runner/Cargo.toml`, which
+//! registers it (`runner/build.rs` lists every stage crate the runner depends on, with
+//! its code hash). Its contracts go in `schemas/src/contracts/`, which reruns no other
+//! stage. A whole offline stage, reading a contract through its typed columns and
+//! writing another:
 //!
 //! ```
 //! use babble_schemas::goal_space::{GOALS, goals};
 //! use babble_schemas::typed::U32;
 //! use babble_schemas::{Cell, Col, Table, TableSchema};
-//! use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+//! use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 //! use serde::{Deserialize, Serialize};
 //!
 //! #[derive(Debug, Default, Serialize, Deserialize)]
 //! #[serde(deny_unknown_fields, default)]
-//! struct Config {
+//! pub struct Config {
 //!     /// Keep the goals at least this high (m).
 //!     z_min: f64,
 //! }
 //!
-//! struct HighGoals(Config);
+//! pub struct HighGoals(Config);
 //!
 //! // Its output contract: here the goal table's columns under the new kind; a real
-//! // stage declares its contracts in `schemas/`.
+//! // stage declares its contracts in `schemas/src/contracts/`.
 //! static HIGH: TableSchema = TableSchema { kind: "high-goals", ..GOALS };
 //!
-//! fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-//!     let c: Config = parse_config(value)?;
-//!     if !c.z_min.is_finite() {
-//!         return Err(ConfigError::key("z_min", "give a height in metres"));
+//! impl Kind for HighGoals {
+//!     const NAME: &'static str = "high-goals";
+//!     const LIVE: bool = false;
+//!     type Config = Config;
+//!     fn new(c: Config) -> Result<Self, ConfigError> {
+//!         if !c.z_min.is_finite() {
+//!             return Err(ConfigError::key("z_min", "give a height in metres"));
+//!         }
+//!         Ok(HighGoals(c))
 //!     }
-//!     Ok(Box::new(HighGoals(c)))
+//!     fn config(&self) -> &Config { &self.0 }
 //! }
 //!
-//! // In a stage crate with the build script: `babble_stage::kind!("high-goals", build)`.
-//! const KIND: StageKind = StageKind { name: "high-goals", build, code: "example" };
+//! pub const KIND: StageKind = StageKind::of::<HighGoals>();
 //!
 //! impl Stage for HighGoals {
 //!     fn inputs(&self) -> Vec<&'static TableSchema> { vec![&GOALS] }
 //!     fn outputs(&self) -> Vec<&'static TableSchema> { vec![&HIGH] }
-//!     fn live(&self) -> bool { false }
-//!     fn config_json(&self) -> String { config_json(&self.0) }
 //!     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
 //!         let t = ctx.input(&GOALS)?;
 //!         let p = t.points(goals::X, goals::Y, goals::Z)?;
@@ -71,8 +76,11 @@
 //!
 //! let stage = (KIND.build)(serde_json::json!({ "z_min": -0.3 })).unwrap();
 //! assert_eq!(stage.inputs()[0].id(), "goal-space/goals");
+//! assert!(!stage.live() && stage.config_json() == r#"{"z_min":-0.3}"#);
 //! let e = (KIND.build)(serde_json::json!({ "z_mni": 0.1 })).err().unwrap();
 //! assert!(e.to_string().contains("unknown field `z_mni`"), "{e}");
+//! let e = (KIND.build)(serde_json::json!({ "z_min": f64::NAN })).err().unwrap();
+//! assert_eq!(e.key.as_deref(), Some("z_min"));
 //! ```
 
 use std::path::PathBuf;
@@ -121,6 +129,9 @@ pub enum StageError {
     /// The stage returned other tables than it declares: a bug in the stage.
     #[error("the stage wrote tables {written:?} but declares {declared:?} (a bug in the stage)")]
     WrongOutputs { written: Vec<String>, declared: Vec<String> },
+    /// The stage's summary is not its kind's typed summary: a bug in the stage.
+    #[error("{message} (a bug in the stage: build the summary from `babble_schemas::summaries`)")]
+    WrongSummary { message: String },
 }
 
 /// A configuration the stage kind refuses: the key (when one is to blame) and why.
@@ -241,10 +252,68 @@ pub trait Context {
 /// What a stage returns: its tables and the headline numbers it reports.
 pub struct Outputs {
     pub tables: Vec<Table>,
+    /// Its kind's typed summary ([`babble_schemas::summaries`]) as JSON; the runner
+    /// refuses one of another shape. A kind without a typed summary may return any.
     pub summary: serde_json::Value,
 }
 
-pub trait Stage: Send + Sync {
+/// What the runner asks of every built stage besides running it; a [`Kind`] has it for
+/// free.
+pub trait Declared {
+    /// Whether the stage moves the arm (its cache key then includes the arm).
+    fn live(&self) -> bool;
+    /// The validated configuration as canonical JSON.
+    fn config_json(&self) -> String;
+    /// A seed given in the stage's own configuration, overriding the derived one.
+    fn seed_override(&self) -> Option<u64>;
+}
+
+/// A stage kind, declared once: its name, whether it moves the arm, its configuration
+/// and the one guard that turns a configuration into a stage. Everything the runner
+/// needs besides [`Stage`] follows ([`Declared`], [`StageKind::of`]).
+pub trait Kind: Stage + Sized + 'static {
+    /// As pipeline files name it (`kind = "…"`).
+    const NAME: &'static str;
+    /// Whether it moves the arm: only live kinds may open it, and their cache key holds the arm.
+    const LIVE: bool;
+    /// The configuration as a pipeline file gives it (`#[serde(deny_unknown_fields, default)]`).
+    type Config: Serialize + DeserializeOwned;
+
+    /// The one guard: every setting checked (the key named) before anything runs.
+    fn new(config: Self::Config) -> Result<Self, ConfigError>;
+
+    /// The configuration it was built from (stored canonically with its tables).
+    fn config(&self) -> &Self::Config;
+
+    /// A seed in the configuration, overriding the one derived from the pipeline's.
+    fn seed(&self) -> Option<u64> {
+        None
+    }
+
+    /// A pipeline table's JSON as the configuration, the bad key named; a kind whose
+    /// configuration is more than one struct reads it itself.
+    fn parse(value: serde_json::Value) -> Result<Self::Config, ConfigError> {
+        parse_config(value)
+    }
+}
+
+impl<K: Kind> Declared for K {
+    fn live(&self) -> bool {
+        K::LIVE
+    }
+    fn config_json(&self) -> String {
+        config_json(self.config())
+    }
+    fn seed_override(&self) -> Option<u64> {
+        self.seed()
+    }
+}
+
+fn build<K: Kind>(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
+    Ok(Box::new(K::new(K::parse(value)?)?))
+}
+
+pub trait Stage: Declared + Send + Sync {
     /// Contracts this stage reads (`kind/table`); the runner binds each to an instance.
     fn inputs(&self) -> Vec<&'static TableSchema>;
     /// Contracts the stage reads when the pipeline produces them (bound by the same
@@ -255,14 +324,6 @@ pub trait Stage: Send + Sync {
     }
     /// Contracts this stage writes (of its own kind).
     fn outputs(&self) -> Vec<&'static TableSchema>;
-    /// Whether the stage moves the arm (its cache key then includes the arm).
-    fn live(&self) -> bool;
-    /// The validated configuration as canonical JSON.
-    fn config_json(&self) -> String;
-    /// A seed given in the stage's own configuration, overriding the derived one.
-    fn seed_override(&self) -> Option<u64> {
-        None
-    }
     /// Files outside the run directory the stage reads (a recording): their content
     /// hashes join the cache key and the tables' provenance.
     fn files(&self) -> Vec<PathBuf> {
@@ -278,21 +339,29 @@ pub trait Stage: Send + Sync {
 }
 
 /// How the runner builds a stage from its table in a pipeline file.
+#[derive(Clone, Copy)]
 pub struct StageKind {
     pub name: &'static str,
+    pub live: bool,
     /// Parse and validate a configuration (JSON object); errors name the bad key and list the valid ones.
     pub build: fn(serde_json::Value) -> Result<Box<dyn Stage>, ConfigError>,
     /// SHA-256 of the sources that can change this kind's output: its crate and every
-    /// babble crate it uses, hashed at build time (`babble_codehash`). Part of the cache key.
+    /// babble crate it uses, hashed at build time by the runner's build script
+    /// (`babble_codehash`), which registers every stage crate it depends on. Part of the
+    /// cache key.
     pub code: &'static str,
 }
 
-/// A [`StageKind`] whose code hash is the calling crate's (set by its build script).
-#[macro_export]
-macro_rules! kind {
-    ($name:literal, $build:expr) => {
-        $crate::StageKind { name: $name, build: $build, code: env!("BABBLE_SOURCE_HASH") }
-    };
+impl StageKind {
+    /// The kind `K` declares, its code hash not yet known (the registry sets it).
+    pub const fn of<K: Kind>() -> StageKind {
+        StageKind { name: K::NAME, live: K::LIVE, build: build::<K>, code: "" }
+    }
+
+    /// This kind with its code hash.
+    pub const fn with_code(self, code: &'static str) -> StageKind {
+        StageKind { code, ..self }
+    }
 }
 
 /// Deserialize a stage configuration with a message that names the key.

@@ -4,8 +4,9 @@ use babble_schemas::cma_babbling::{evaluations, generations, qcma, qx, trials};
 use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples as babbled};
 use babble_schemas::goal_space::{HOME, home};
 use babble_schemas::outlier_cut::{XS, xs as cut};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{SchemaError, Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -101,43 +102,57 @@ pub struct CmaBabbling {
     pub config: CmaBabblingConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("cma-babbling", build);
+pub const KIND: StageKind = StageKind::of::<CmaBabbling>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let c: CmaBabblingConfig = parse_config(value)?;
-    for (key, v) in [
-        ("alpha", c.alpha),
-        ("radius", c.radius),
-        ("c", c.c),
-        ("f_target", c.f_target),
-        ("default_sigma", c.default_sigma),
-        ("max_trial_robot_s", c.max_trial_robot_s),
-    ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
+impl Kind for CmaBabbling {
+    const NAME: &'static str = "cma-babbling";
+    const LIVE: bool = true;
+    type Config = CmaBabblingConfig;
+
+    fn new(config: CmaBabblingConfig) -> Result<Self, ConfigError> {
+        let c = config;
+        for (key, v) in [
+            ("alpha", c.alpha),
+            ("radius", c.radius),
+            ("c", c.c),
+            ("f_target", c.f_target),
+            ("default_sigma", c.default_sigma),
+            ("max_trial_robot_s", c.max_trial_robot_s),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ConfigError::key(key, format!("{v}: must be a positive number")));
+            }
         }
+        use babble_stage::{check_at_most, check_count, limits};
+        check_count("n_goals", c.n_goals, N_GOALS, "paper: 10")?;
+        check_count("trials", c.trials, TRIALS_PER_GOAL, "paper: N = 5")?;
+        check_count("popsize", c.popsize, POPSIZE, "paper: λ = 13")?;
+        check_count("feedback_steps", c.feedback_steps, limits::FEEDBACK_STEPS, "paper: T = 30")?;
+        if let Some(g) = c.max_generations {
+            let g = usize::try_from(g).unwrap_or(usize::MAX);
+            check_count("max_generations", g, MAX_GENERATIONS, "none by default, as in Algorithm 1")?;
+        }
+        check_at_most("radius", c.radius, limits::RADIUS_MAX, "m")?;
+        check_at_most("default_sigma", c.default_sigma, babble_arm::PRESSURE_MAX, "MPa")?;
+        check_at_most("max_trial_robot_s", c.max_trial_robot_s, MAX_TRIAL_ROBOT_S, "s")?;
+        if c.goals.as_ref().is_some_and(|g| g.len() > N_GOALS[1])
+            || c.positions.as_ref().is_some_and(|p| p.len() > N_GOALS[1])
+        {
+            return Err(ConfigError::key("goals", format!("give at most {} goals", N_GOALS[1])));
+        }
+        if let Some(p) = c.positions.iter().flatten().find(|p| p.iter().any(|v| !v.is_finite())) {
+            return Err(ConfigError::key("positions", format!("{p:?} is not a finite position")));
+        }
+        Ok(CmaBabbling { config: c })
     }
-    use babble_stage::{check_at_most, check_count, limits};
-    check_count("n_goals", c.n_goals, N_GOALS, "paper: 10")?;
-    check_count("trials", c.trials, TRIALS_PER_GOAL, "paper: N = 5")?;
-    check_count("popsize", c.popsize, POPSIZE, "paper: λ = 13")?;
-    check_count("feedback_steps", c.feedback_steps, limits::FEEDBACK_STEPS, "paper: T = 30")?;
-    if let Some(g) = c.max_generations {
-        let g = usize::try_from(g).unwrap_or(usize::MAX);
-        check_count("max_generations", g, MAX_GENERATIONS, "none by default, as in Algorithm 1")?;
+
+    fn config(&self) -> &CmaBabblingConfig {
+        &self.config
     }
-    check_at_most("radius", c.radius, limits::RADIUS_MAX, "m")?;
-    check_at_most("default_sigma", c.default_sigma, babble_arm::PRESSURE_MAX, "MPa")?;
-    check_at_most("max_trial_robot_s", c.max_trial_robot_s, MAX_TRIAL_ROBOT_S, "s")?;
-    if c.goals.as_ref().is_some_and(|g| g.len() > N_GOALS[1])
-        || c.positions.as_ref().is_some_and(|p| p.len() > N_GOALS[1])
-    {
-        return Err(ConfigError::key("goals", format!("give at most {} goals", N_GOALS[1])));
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
     }
-    if let Some(p) = c.positions.iter().flatten().find(|p| p.iter().any(|v| !v.is_finite())) {
-        return Err(ConfigError::key("positions", format!("{p:?} is not a finite position")));
-    }
-    Ok(Box::new(CmaBabbling { config: c }))
 }
 
 /// Goals queried: at most 10 000 (paper: 10; each takes N trials of minutes on the robot).
@@ -252,18 +267,6 @@ impl Stage for CmaBabbling {
         vec![&TRIALS, &GENERATIONS, &EVALUATIONS, &QCMA, &QX]
     }
 
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
-    }
-
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let xs_table = ctx.input(&XS)?;
@@ -369,11 +372,11 @@ impl Stage for CmaBabbling {
         };
         bar.finish();
         let summary = summarise(&runs, &params);
-        Ok(Outputs { tables: tables(&runs, model.dim)?, summary })
+        Ok(Outputs { tables: tables(&runs, model.dim)?, summary: summary.to_json() })
     }
 }
 
-fn summarise(runs: &[GoalRun], p: &Params) -> serde_json::Value {
+fn summarise(runs: &[GoalRun], p: &Params) -> summaries::CmaBabbling {
     let mut per_goal = Vec::new();
     let (mut reached, mut trials, mut wider) = (0, 0, 0);
     for r in runs {
@@ -392,26 +395,26 @@ fn summarise(runs: &[GoalRun], p: &Params) -> serde_json::Value {
         let goal_reached = r.trials.iter().filter(|t| t.reached).count();
         reached += goal_reached;
         trials += r.trials.len();
-        per_goal.push(serde_json::json!({
-            "goal": r.id,
-            "local_samples": r.local.len(),
-            "q_cma": qcma.len(),
-            "trials_reached": goal_reached,
-            "variance_local": v_x,
-            "variance_cma": v_cma,
-            "evaluations": r.trials.iter().map(|t| t.evaluations.len()).sum::<usize>(),
-        }));
+        per_goal.push(summaries::CmaGoal {
+            goal: r.id,
+            local_samples: r.local.len(),
+            q_cma: qcma.len(),
+            trials_reached: goal_reached,
+            variance_local: v_x,
+            variance_cma: v_cma,
+            evaluations: r.trials.iter().map(|t| t.evaluations.len()).sum::<usize>(),
+        });
     }
     let capped = runs.iter().flat_map(|r| &r.trials).filter(|t| t.stop == "max_trial_robot_s").count();
-    serde_json::json!({
-        "goals": runs.len(),
-        "trials": trials,
-        "trials_reached_f_target": reached,
-        "trials_ended_by_robot_time_cap": capped,
-        "f_target": p.f_target,
-        "goals_with_wider_variance": wider,
-        "per_goal": per_goal,
-    })
+    summaries::CmaBabbling {
+        goals: runs.len(),
+        trials,
+        trials_reached_f_target: reached,
+        trials_ended_by_robot_time_cap: capped,
+        f_target: p.f_target,
+        goals_with_wider_variance: wider,
+        per_goal,
+    }
 }
 
 fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
@@ -697,7 +700,13 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_named() {
-        assert!(build(serde_json::json!({ "f_target": -1.0 })).err().unwrap().to_string().contains("f_target"));
-        assert!(build(serde_json::json!({ "trial": 3 })).err().unwrap().to_string().contains("unknown field `trial`"));
+        assert!((KIND.build)(serde_json::json!({ "f_target": -1.0 })).err().unwrap().to_string().contains("f_target"));
+        assert!(
+            (KIND.build)(serde_json::json!({ "trial": 3 }))
+                .err()
+                .unwrap()
+                .to_string()
+                .contains("unknown field `trial`")
+        );
     }
 }

@@ -3,6 +3,7 @@
 //! whether they agree, and for each departure why and what it measurably changes
 //! (`docs/fidelity.md`, a 20-seed ablation).
 
+use babble_schemas::summaries::{CmaBabbling, Summary};
 use serde::Serialize;
 use serde_json::Value;
 
@@ -178,11 +179,13 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         run: if r.cma.is_null() {
             "—".into()
         } else {
+            let cma = CmaBabbling::from_json(&r.cma["summary"]);
+            let count = |f: fn(&CmaBabbling) -> usize| cma.as_ref().map_or("none".to_string(), |c| f(c).to_string());
             format!(
                 "{} s; it ended {} of the {} trials",
                 shown(&r.cma["config"]["max_trial_robot_s"]),
-                shown(&r.cma["summary"]["trials_ended_by_robot_time_cap"]),
-                shown(&r.cma["summary"]["trials"])
+                count(|c| c.trials_ended_by_robot_time_cap),
+                count(|c| c.trials)
             )
         },
         agrees: if r.cma.is_null() { None } else { Some(false) },

@@ -3,6 +3,9 @@
 //! and as JSON. Everything comes from the run's stage records and tables; the
 //! repeatability D is the `repeatability` stage's, measured on the run's own arm.
 
+use babble_schemas::summaries::{
+    CmaBabbling, GmmEvaluate, GoalBabbling, GoalSpace, OutlierCut, Repeatability, Summary,
+};
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -54,12 +57,9 @@ fn record(run: &Path, instances: &BTreeMap<String, String>, kind: &str) -> Optio
     serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
 }
 
-fn num(v: &Value, path: &[&str]) -> Option<f64> {
-    let mut v = v;
-    for p in path {
-        v = v.get(p)?;
-    }
-    v.as_f64()
+/// The summary of a stage record read by [`record`] (None when absent or of another shape).
+fn summary<S: Summary>(record: &Value) -> Option<S> {
+    S::from_json(&record["summary"])
 }
 
 fn cm(v: Option<f64>) -> String {
@@ -94,7 +94,7 @@ pub fn build(
             rep["config"]["repeats"].as_u64().unwrap_or(20)
         ),
         "1.2 cm",
-        cm(rep["summary"]["d_m"].as_f64()),
+        cm(summary::<Repeatability>(&rep).map(|s| s.d_m)),
         if rep.is_null() {
             "not measured in this run: add a `[stages.repeatability]` to its pipeline"
         } else {
@@ -104,36 +104,33 @@ pub fn build(
     // A run without the stage (the active pipeline has no goal-space) shows a dash.
     let count = |v: &Value| if v.is_null() { "—".to_string() } else { v.to_string() };
     row("random postures for X_E", "2000", count(&gs["config"]["n_postures"]), "");
-    row("|X_C| (3 cm grid inside X_E)", "179", count(&gs["summary"]["goals_xc"]), "");
-    row("|X_S| = S ∩ X_C", "94", count(&cut["summary"]["goals_xs"]), "");
-    if let Some(curve) = gb["summary"]["curve"].as_array() {
-        for c in curve {
-            row(
-                &format!("mean error on X_C after {} samples (open loop)", c["samples"]),
-                "Fig. 3 only",
-                cm(c["mean_m"].as_f64()),
-                "",
-            );
-        }
+    let (space, babbled, cut_) = (summary::<GoalSpace>(&gs), summary::<GoalBabbling>(&gb), summary::<OutlierCut>(&cut));
+    let dash = || "—".to_string();
+    row("|X_C| (3 cm grid inside X_E)", "179", space.as_ref().map_or_else(dash, |s| s.goals_xc.to_string()), "");
+    row("|X_S| = S ∩ X_C", "94", cut_.as_ref().map_or_else(dash, |s| s.goals_xs.to_string()), "");
+    for c in babbled.iter().flat_map(|b| &b.curve) {
+        row(
+            &format!("mean error on X_C after {} samples (open loop)", c.samples),
+            "Fig. 3 only",
+            cm(Some(c.mean_m)),
+            "",
+        );
     }
-    row("mean error on X_C with feedback", "3.5 cm", cm(num(&gb, &["summary", "xc_feedback", "mean_m"])), "");
-    row("mean error on X_S with feedback", "1.8 cm", cm(num(&cut, &["summary", "xs_feedback", "mean_m"])), "");
+    row("mean error on X_C with feedback", "3.5 cm", cm(babbled.as_ref().map(|b| b.xc_feedback.mean_m)), "");
+    row("mean error on X_S with feedback", "1.8 cm", cm(cut_.as_ref().map(|c| c.xs_feedback.mean_m)), "");
     row(
         "robot time of goal babbling incl. evaluations",
         "< 2 h",
-        num(&gb, &["summary", "robot_time_s"]).map_or("—".into(), |s| format!("{:.2} h", s / 3600.0)),
+        babbled.as_ref().map_or_else(dash, |b| format!("{:.2} h", b.robot_time_s / 3600.0)),
         "commands × command period",
     );
-    row(
-        "CMA-ES trials reaching f*",
-        "—",
-        format!("{} of {}", cma["summary"]["trials_reached_f_target"], cma["summary"]["trials"]),
-        "",
-    );
+    let of = |pair: Option<(usize, usize)>| pair.map_or_else(dash, |(k, n)| format!("{k} of {n}"));
+    let cma_ = summary::<CmaBabbling>(&cma);
+    row("CMA-ES trials reaching f*", "—", of(cma_.map(|c| (c.trials_reached_f_target, c.trials))), "");
     row(
         "goals where CMA-ES gives smaller error and larger variance",
         "all 10 (Fig. 7)",
-        format!("{} of {}", ev["summary"]["goals_with_paper_result"], ev["summary"]["goals_compared"]),
+        of(summary::<GmmEvaluate>(&ev).map(|e| (e.goals_with_paper_result, e.goals_compared))),
         "",
     );
     if let Some(c) = tables.get(&CHANGES) {

@@ -1,8 +1,9 @@
 //! Stage `figures`: every paper figure from the run's tables, into the stage directory.
 
 use babble_schemas::figures::{FIGURES, figures};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{Table, TableSchema, sha256_hex};
-use babble_stage::{Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 use crate::{RunTables, inputs, render_all};
@@ -15,7 +16,21 @@ pub struct FiguresStage {
     pub config: FiguresConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("figures", |v| Ok(Box::new(FiguresStage { config: parse_config(v)? })));
+pub const KIND: StageKind = StageKind::of::<FiguresStage>();
+
+impl Kind for FiguresStage {
+    const NAME: &'static str = "figures";
+    const LIVE: bool = false;
+    type Config = FiguresConfig;
+
+    fn new(config: FiguresConfig) -> Result<Self, ConfigError> {
+        Ok(FiguresStage { config })
+    }
+
+    fn config(&self) -> &FiguresConfig {
+        &self.config
+    }
+}
 
 impl Stage for FiguresStage {
     fn inputs(&self) -> Vec<&'static TableSchema> {
@@ -31,14 +46,6 @@ impl Stage for FiguresStage {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&FIGURES]
-    }
-
-    fn live(&self) -> bool {
-        false
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -80,10 +87,14 @@ impl Stage for FiguresStage {
                 figures::SVG_SHA256.with(g),
             ],
         )?;
-        let summary = serde_json::json!({
-            "figures": figures.len(),
-            "skipped": skipped.iter().map(|(n, why)| serde_json::json!({ "figure": n, "why": why })).collect::<Vec<_>>(),
-        });
+        let summary = summaries::Figures {
+            figures: figures.len(),
+            skipped: skipped
+                .iter()
+                .map(|(n, why)| summaries::SkippedFigure { figure: n.to_string(), why: why.clone() })
+                .collect(),
+        }
+        .to_json();
         Ok(Outputs { tables: vec![table], summary })
     }
 }

@@ -7,8 +7,9 @@ use babble_arm::Arm;
 use babble_schemas::cma_babbling::{TRIALS, trials as trial};
 use babble_schemas::gmm::{CHANGES, COVARIANCES, DRAWS, FITS, REACHES, SUMMARY, draws as drawn, fits as fit};
 use babble_schemas::gmm::{changes, covariances, reaches, summary};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -35,10 +36,20 @@ pub struct GmmEvaluate {
     pub config: GmmEvaluateConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("gmm-evaluate", build);
+pub const KIND: StageKind = StageKind::of::<GmmEvaluate>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    Ok(Box::new(GmmEvaluate { config: parse_config(value)? }))
+impl Kind for GmmEvaluate {
+    const NAME: &'static str = "gmm-evaluate";
+    const LIVE: bool = true;
+    type Config = GmmEvaluateConfig;
+
+    fn new(config: GmmEvaluateConfig) -> Result<Self, ConfigError> {
+        Ok(GmmEvaluate { config })
+    }
+
+    fn config(&self) -> &GmmEvaluateConfig {
+        &self.config
+    }
 }
 
 fn mean_std(v: &[f64]) -> (f64, f64) {
@@ -97,14 +108,6 @@ impl Stage for GmmEvaluate {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&REACHES, &SUMMARY, &COVARIANCES, &CHANGES]
-    }
-
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -229,25 +232,33 @@ impl Stage for GmmEvaluate {
             }
             let row = |s: usize| su.find(g, DATASETS[s]);
             if let (Some(rb), Some(rc)) = (row(0), row(1)) {
-                goal_results.push(serde_json::json!({
-                    "goal": g,
-                    "baseline": { "error_m": su.error_mean[rb], "variance": su.variance_mean[rb], "components": su.components[rb] },
-                    "cma": { "error_m": su.error_mean[rc], "variance": su.variance_mean[rc], "components": su.components[rc] },
-                    "paper_result": su.variance_mean[rc] > su.variance_mean[rb] && su.error_mean[rc] < su.error_mean[rb],
-                }));
+                let set = |r: usize| summaries::DrawnSet {
+                    error_m: su.error_mean[r],
+                    variance: su.variance_mean[r],
+                    components: su.components[r],
+                };
+                goal_results.push(summaries::EvaluatedGoal {
+                    goal: g,
+                    baseline: set(rb),
+                    cma: set(rc),
+                    paper_result: su.variance_mean[rc] > su.variance_mean[rb] && su.error_mean[rc] < su.error_mean[rb],
+                });
             }
         }
-        let paper = goal_results.iter().filter(|r| r["paper_result"] == true).count();
-        let summary = serde_json::json!({
-            "goals_compared": goal_results.len(),
-            "goals_with_paper_result": paper,
-            "largest_change": largest.map(|(c, g, a, b, base, cma)| serde_json::json!({
-                "goal": g, "muscles": [a + 1, b + 1],
-                "labels": ([a, b].map(|i| arm_info.muscles.get(i).map(|m| m.label.clone()).unwrap_or_default())),
-                "baseline": base, "cma": cma, "change": c,
-            })),
-            "per_goal": goal_results,
-        });
+        let summary = summaries::GmmEvaluate {
+            goals_compared: goal_results.len(),
+            goals_with_paper_result: goal_results.iter().filter(|r| r.paper_result).count(),
+            largest_change: largest.map(|(change, goal, a, b, baseline, cma)| summaries::LargestChange {
+                goal,
+                muscles: [a + 1, b + 1],
+                labels: [a, b].map(|i| arm_info.muscles.get(i).map(|m| m.label.clone()).unwrap_or_default()),
+                baseline,
+                cma,
+                change,
+            }),
+            per_goal: goal_results,
+        }
+        .to_json();
         let tables = vec![
             rr.table(d)?,
             su.table()?,

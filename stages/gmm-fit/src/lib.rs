@@ -9,9 +9,10 @@ use babble_arm::{PRESSURE_MAX, PRESSURE_MIN};
 use babble_schemas::cma_babbling::{QCMA, QX, qcma, qx};
 use babble_schemas::gmm::draws;
 use babble_schemas::gmm::{COMPONENTS, DRAWS, FITS};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::typed::{Posture, U32};
 use babble_schemas::{Col, SchemaError, Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 use babble_gmm::{DATASETS, Dataset, EmSettings, FitRow, GmmParams, Init, chosen, components_table, fits_table, sweep};
@@ -52,26 +53,40 @@ pub struct GmmFit {
     params: GmmParams,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("gmm-fit", build);
+pub const KIND: StageKind = StageKind::of::<GmmFit>();
 
 /// The EM settings as `babble-gmm` checks them, refused under the configuration's key.
 pub fn em_params(s: EmSettings) -> Result<GmmParams, ConfigError> {
     s.check().map_err(|e| ConfigError::key(e.key, e.message))
 }
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let c: GmmFitConfig = parse_config(value)?;
-    let params = em_params(EmSettings {
-        components_min: 1,
-        components_max: c.components_max,
-        n_init: c.n_init,
-        max_iter: c.max_iter,
-        reg_covar: c.reg_covar,
-        tol: c.tol,
-        init: c.init,
-    })?;
-    babble_stage::check_count("draws", c.draws, DRAWS_RANGE, "paper: 200; each is reached on the arm")?;
-    Ok(Box::new(GmmFit { config: c, params }))
+impl Kind for GmmFit {
+    const NAME: &'static str = "gmm-fit";
+    const LIVE: bool = false;
+    type Config = GmmFitConfig;
+
+    fn new(config: GmmFitConfig) -> Result<Self, ConfigError> {
+        let c = config;
+        let params = em_params(EmSettings {
+            components_min: 1,
+            components_max: c.components_max,
+            n_init: c.n_init,
+            max_iter: c.max_iter,
+            reg_covar: c.reg_covar,
+            tol: c.tol,
+            init: c.init,
+        })?;
+        babble_stage::check_count("draws", c.draws, DRAWS_RANGE, "paper: 200; each is reached on the arm")?;
+        Ok(GmmFit { config: c, params })
+    }
+
+    fn config(&self) -> &GmmFitConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 /// Postures drawn per chosen mixture: each is reached on the arm (paper: 200).
@@ -98,18 +113,6 @@ impl Stage for GmmFit {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&FITS, &COMPONENTS, &DRAWS]
-    }
-
-    fn live(&self) -> bool {
-        false
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -167,7 +170,12 @@ impl Stage for GmmFit {
                     dc.push(clamped);
                 }
             }
-            summary.push(serde_json::json!({ "goal": g, "dataset": DATASETS[s], "samples": ds.n, "chosen_components": chosen_p }));
+            summary.push(summaries::GmmFitSet {
+                goal: g,
+                dataset: DATASETS[s].into(),
+                samples: ds.n,
+                chosen_components: chosen_p,
+            });
         }
         let draws = Table::new(
             &DRAWS,
@@ -184,7 +192,7 @@ impl Stage for GmmFit {
         let components = components_table(&COMPONENTS, &rows, d)?;
         Ok(Outputs {
             tables: vec![fits, components, draws],
-            summary: serde_json::json!({ "goals": goals.len(), "fits": summary }),
+            summary: summaries::GmmFit { goals: goals.len(), fits: summary }.to_json(),
         })
     }
 }

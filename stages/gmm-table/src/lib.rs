@@ -6,9 +6,10 @@
 //! file through the same [`babble_gmm::TableFit`].
 
 use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::typed::{Posture, find};
 use babble_schemas::{Col, ColumnType, TableSchema, all_tables, find_id};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 use babble_gmm::{EmSettings, GmmParams, Init, TableFit};
@@ -56,45 +57,63 @@ pub struct GmmTable {
     params: GmmParams,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("gmm-table", build);
+pub const KIND: StageKind = StageKind::of::<GmmTable>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let c: GmmTableConfig = parse_config(value)?;
-    let with_postures = || {
-        all_tables()
-            .into_iter()
-            .filter(|t| t.columns.iter().any(|c| c.ty == ColumnType::Posture))
-            .map(|t| t.id())
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let input = find_id(&c.table).ok_or_else(|| {
-        ConfigError::key("table", format!("`{}` is not a contract; tables with postures: {}", c.table, with_postures()))
-    })?;
-    let Some(column) = find::<Posture>(input, &c.column) else {
-        let columns: Vec<&str> = input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
-        return Err(ConfigError::key(
-            "column",
-            format!(
-                "`{}` is not a posture column of `{}`; its posture columns: {}",
-                c.column,
-                c.table,
-                columns.join(", ")
-            ),
-        ));
-    };
-    let params = EmSettings {
-        components_min: c.components_min,
-        components_max: c.components_max,
-        n_init: c.n_init,
-        max_iter: c.max_iter,
-        reg_covar: c.reg_covar,
-        tol: c.tol,
-        init: c.init,
+impl Kind for GmmTable {
+    const NAME: &'static str = "gmm-table";
+    const LIVE: bool = false;
+    type Config = GmmTableConfig;
+
+    fn new(config: GmmTableConfig) -> Result<Self, ConfigError> {
+        let c = config;
+        let with_postures = || {
+            all_tables()
+                .into_iter()
+                .filter(|t| t.columns.iter().any(|c| c.ty == ColumnType::Posture))
+                .map(|t| t.id())
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let input = find_id(&c.table).ok_or_else(|| {
+            ConfigError::key(
+                "table",
+                format!("`{}` is not a contract; tables with postures: {}", c.table, with_postures()),
+            )
+        })?;
+        let Some(column) = find::<Posture>(input, &c.column) else {
+            let columns: Vec<&str> =
+                input.columns.iter().filter(|k| k.ty == ColumnType::Posture).map(|k| k.name).collect();
+            return Err(ConfigError::key(
+                "column",
+                format!(
+                    "`{}` is not a posture column of `{}`; its posture columns: {}",
+                    c.column,
+                    c.table,
+                    columns.join(", ")
+                ),
+            ));
+        };
+        let params = EmSettings {
+            components_min: c.components_min,
+            components_max: c.components_max,
+            n_init: c.n_init,
+            max_iter: c.max_iter,
+            reg_covar: c.reg_covar,
+            tol: c.tol,
+            init: c.init,
+        }
+        .check()
+        .map_err(|e| ConfigError::key(e.key, e.message))?;
+        Ok(GmmTable { config: c, input, column, params })
     }
-    .check()
-    .map_err(|e| ConfigError::key(e.key, e.message))?;
-    Ok(Box::new(GmmTable { config: c, input, column, params }))
+
+    fn config(&self) -> &GmmTableConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 impl Stage for GmmTable {
@@ -104,18 +123,6 @@ impl Stage for GmmTable {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&TABLE_FITS, &TABLE_COMPONENTS]
-    }
-
-    fn live(&self) -> bool {
-        false
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -130,17 +137,14 @@ impl Stage for GmmTable {
         let fit = TableFit::fit(c.table.clone(), q.flat(), n, d, &self.params, ctx.seed());
         bar.inc(1);
         bar.finish();
-        let bics: Vec<serde_json::Value> = fit
+        let bics = fit
             .selections
             .iter()
-            .map(|s| serde_json::json!({ "components": s.components, "bic": s.fit.as_ref().ok().map(|f| f.bic(n)) }))
+            .map(|s| summaries::TableBic { components: s.components, bic: s.fit.as_ref().ok().map(|f| f.bic(n)) })
             .collect();
-        let summary = serde_json::json!({
-            "samples": n,
-            "dim": d,
-            "chosen_components": fit.chosen_components(),
-            "fits": bics,
-        });
+        let summary =
+            summaries::GmmTable { samples: n, dim: d, chosen_components: fit.chosen_components(), fits: bics }
+                .to_json();
         Ok(Outputs { tables: fit.tables()?.into(), summary })
     }
 }
@@ -150,14 +154,14 @@ mod tests {
 
     #[test]
     fn the_table_and_column_are_checked_when_built() {
-        let ok = build(serde_json::json!({ "table": "ingest/samples", "column": "q_command" })).unwrap();
+        let ok = (KIND.build)(serde_json::json!({ "table": "ingest/samples", "column": "q_command" })).unwrap();
         assert_eq!(ok.inputs()[0].id(), "ingest/samples");
-        let e = build(serde_json::json!({ "table": "ingest/sample" })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "table": "ingest/sample" })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("table"));
         assert!(e.message.contains("ingest/samples"), "{e}");
-        let e = build(serde_json::json!({ "table": "ingest/samples", "column": "x" })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "table": "ingest/samples", "column": "x" })).err().unwrap();
         assert!(e.message.contains("q_command, q"), "{e}");
-        let e = build(serde_json::json!({ "table": "ingest/samples", "components_min": 11 })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "table": "ingest/samples", "components_min": 11 })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("components_min"));
     }
 }

@@ -2,7 +2,8 @@ use babble_arm::Annotation;
 use babble_schemas::TableSchema;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 use babble_schemas::goal_space::{GOALS, HOME, goals, home};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_schemas::summaries::{self, CurvePoint, Summary};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 use babble_model::errors::{mean, median, summary as stats};
@@ -115,12 +116,25 @@ pub struct GoalBabbling {
     pub config: GoalBabblingConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("goal-babbling", build);
+pub const KIND: StageKind = StageKind::of::<GoalBabbling>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: GoalBabblingConfig = parse_config(value)?;
-    config.validate()?;
-    Ok(Box::new(GoalBabbling { config }))
+impl Kind for GoalBabbling {
+    const NAME: &'static str = "goal-babbling";
+    const LIVE: bool = true;
+    type Config = GoalBabblingConfig;
+
+    fn new(config: GoalBabblingConfig) -> Result<Self, ConfigError> {
+        config.validate()?;
+        Ok(GoalBabbling { config })
+    }
+
+    fn config(&self) -> &GoalBabblingConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 impl Stage for GoalBabbling {
@@ -134,18 +148,6 @@ impl Stage for GoalBabbling {
 
     fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
         vec![self.config.footprint(muscles)]
-    }
-
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -197,7 +199,7 @@ impl Stage for GoalBabbling {
         phase(&mut arm, "evaluate", "X_C", 0)?;
         let e0 = eval.run(&mut arm, &babbler.model, 0, "X_C", &xc, None)?;
         phase(&mut arm, "babble", "X_C", 0)?;
-        curve.push(serde_json::json!({ "samples": 0, "mean_m": mean(&e0), "median_m": median(&e0) }));
+        curve.push(CurvePoint { samples: 0, mean_m: mean(&e0), median_m: median(&e0) });
 
         let bar = ctx.progress(c.samples as u64, "samples");
         bar.set_error(mean(&e0));
@@ -212,7 +214,7 @@ impl Stage for GoalBabbling {
                 phase(&mut arm, "evaluate", "X_C", t)?;
                 let e = eval.run(&mut arm, &babbler.model, t, "X_C", &xc, None)?;
                 phase(&mut arm, "babble", "X_C", t)?;
-                curve.push(serde_json::json!({ "samples": t, "mean_m": mean(&e), "median_m": median(&e) }));
+                curve.push(CurvePoint { samples: t, mean_m: mean(&e), median_m: median(&e) });
                 bar.set_error(mean(&e));
                 babbler.interrupt();
             }
@@ -235,16 +237,17 @@ impl Stage for GoalBabbling {
         let xc_fb = eval.run(&mut arm, model, c.samples, "X_C", &xc, fb)?;
         let period = arm.info().command_period();
         let stats_arm = arm.stats();
-        let summary = serde_json::json!({
-            "goals_xc": xc.len(),
-            "prototypes": model.len(),
-            "curve": curve,
-            "xc_feedback": stats(&xc_fb),
-            "robot_time_s": stats_arm.commands as f64 * period,
-            "learning_time_s": learning_commands as f64 * period,
-            "commands": stats_arm.commands,
-            "clamps": stats_arm.clamps.range + stats_arm.clamps.step,
-        });
+        let summary = summaries::GoalBabbling {
+            goals_xc: xc.len(),
+            prototypes: model.len(),
+            curve,
+            xc_feedback: stats(&xc_fb),
+            robot_time_s: stats_arm.commands as f64 * period,
+            learning_time_s: learning_commands as f64 * period,
+            commands: stats_arm.commands,
+            clamps: stats_arm.clamps.range + stats_arm.clamps.step,
+        }
+        .to_json();
         Ok(Outputs {
             tables: vec![samples.into_table(model.dim)?, model_table(model)?, eval.table(&EVALUATION)?],
             summary,
@@ -258,11 +261,11 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_named() {
-        let e = build(serde_json::json!({ "p_home": 1.5 })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "p_home": 1.5 })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("p_home"), "{e}");
-        let e = build(serde_json::json!({ "radius": 0.0 })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "radius": 0.0 })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("radius"), "{e}");
-        let e = build(serde_json::json!({ "sigmaa": 0.1 })).err().unwrap().to_string();
+        let e = (KIND.build)(serde_json::json!({ "sigmaa": 0.1 })).err().unwrap().to_string();
         assert!(e.contains("unknown field `sigmaa`") && e.contains("sigma_delta"), "{e}");
     }
 }

@@ -1,9 +1,10 @@
 use babble_arm::Annotation;
 use babble_schemas::goal_space::{GOALS, HOME, HULL_FACES, HULL_VERTICES, POSTURES};
-use babble_schemas::home_table;
 use babble_schemas::goal_space::{goals, hull_faces, hull_vertices, postures};
+use babble_schemas::home_table;
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
@@ -31,14 +32,27 @@ pub struct GoalSpace {
     pub config: GoalSpaceConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("goal-space", build);
+pub const KIND: StageKind = StageKind::of::<GoalSpace>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: GoalSpaceConfig = parse_config(value)?;
-    babble_stage::check_count("n_postures", config.n_postures, N_POSTURES, "a 3-D hull needs 4; paper: 2000")?;
-    let spacing = babble_stage::limits::GRID_SPACING;
-    babble_stage::check_number("grid_spacing", config.grid_spacing, spacing, "m", "paper: 0.03")?;
-    Ok(Box::new(GoalSpace { config }))
+impl Kind for GoalSpace {
+    const NAME: &'static str = "goal-space";
+    const LIVE: bool = true;
+    type Config = GoalSpaceConfig;
+
+    fn new(config: GoalSpaceConfig) -> Result<Self, ConfigError> {
+        babble_stage::check_count("n_postures", config.n_postures, N_POSTURES, "a 3-D hull needs 4; paper: 2000")?;
+        let spacing = babble_stage::limits::GRID_SPACING;
+        babble_stage::check_number("grid_spacing", config.grid_spacing, spacing, "m", "paper: 0.03")?;
+        Ok(GoalSpace { config })
+    }
+
+    fn config(&self) -> &GoalSpaceConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 /// Random postures: a hull needs 4 (paper: 2000); at most 1 000 000 (55 h at 5 Hz).
@@ -62,18 +76,6 @@ impl Stage for GoalSpace {
     fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
         let bytes = self.config.n_postures as f64 * (160.0 + 24.0 * muscles as f64);
         vec![babble_stage::Footprint { keys: "n_postures", bytes }]
-    }
-
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -180,16 +182,17 @@ impl Stage for GoalSpace {
         let o = &home.observation;
         let home_table = home_table(q_home, o.q.clone(), o.x, o.t)?;
         let stats = arm.stats();
-        let summary = serde_json::json!({
-            "postures": count,
-            "goals_xc": goals.len(),
-            "hull_volume_l": hull.volume() * 1e3,
-            "hull_vertices": hull.vertices.len(),
-            "home": o.x,
-            "commands": stats.commands,
-            "clamps": stats.clamps.range + stats.clamps.step,
-            "robot_time_s": robot_time,
-        });
+        let summary = summaries::GoalSpace {
+            postures: count,
+            goals_xc: goals.len(),
+            hull_volume_l: hull.volume() * 1e3,
+            hull_vertices: hull.vertices.len(),
+            home: o.x,
+            commands: stats.commands,
+            clamps: stats.clamps.range + stats.clamps.step,
+            robot_time_s: robot_time,
+        }
+        .to_json();
         Ok(Outputs { tables: vec![postures, vertices, faces, goal_table, home_table], summary })
     }
 }

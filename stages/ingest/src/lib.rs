@@ -12,40 +12,76 @@ use std::path::PathBuf;
 
 use babble_log::ingest::{IngestConfig, IngestReport, Row, ingest};
 use babble_schemas::ingest::SAMPLES;
+use babble_schemas::summaries::{Summary, nan_if_null};
 use babble_schemas::{Table, TableSchema, write_json_atomic};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
-use serde::Serialize;
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind, parse_config};
+use serde::{Deserialize, Serialize};
 
 pub struct Ingest {
+    pub config: IngestSettings,
+}
+
+/// The configuration: the recording beside the reading settings (stored so).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct IngestSettings {
     /// The recording: an MCAP file (ours or any ros1-encoded one) or a ROS 1 bag (format 2.0).
     pub recording: PathBuf,
     /// Topics, settle time and muscle order (see `IngestConfig`).
+    #[serde(flatten)]
     pub config: IngestConfig,
 }
 
-/// The configuration as stored: the recording beside the reading settings.
-#[derive(Serialize)]
-struct Stored<'a> {
-    recording: &'a std::path::Path,
-    #[serde(flatten)]
-    config: &'a IngestConfig,
+pub const KIND: StageKind = StageKind::of::<Ingest>();
+
+impl Kind for Ingest {
+    const NAME: &'static str = "ingest";
+    const LIVE: bool = false;
+    type Config = IngestSettings;
+
+    /// `recording` is read apart, so that the reading settings keep refusing unknown keys.
+    fn parse(mut value: serde_json::Value) -> Result<IngestSettings, ConfigError> {
+        let recording = match value.as_object_mut().and_then(|m| m.remove("recording")) {
+            Some(serde_json::Value::String(p)) if !p.is_empty() => PathBuf::from(p),
+            Some(serde_json::Value::String(_)) | None => {
+                return Err(ConfigError::key("recording", "missing: give the .mcap or .bag file to ingest"));
+            }
+            Some(other) => {
+                return Err(ConfigError::key("recording", format!("{other}: give a file path as a string")));
+            }
+        };
+        Ok(IngestSettings { recording, config: parse_config(value)? })
+    }
+
+    fn new(config: IngestSettings) -> Result<Self, ConfigError> {
+        let settle = config.config.settle;
+        if !(settle.is_finite() && settle > 0.0) {
+            return Err(ConfigError::key("settle", format!("{settle}: give a positive time in seconds")));
+        }
+        Ok(Ingest { config })
+    }
+
+    fn config(&self) -> &IngestSettings {
+        &self.config
+    }
 }
 
-pub const KIND: StageKind = babble_stage::kind!("ingest", build);
+/// The summary of `ingest`: the reader's report of every message, and how fast it went.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct IngestSummary {
+    #[serde(flatten)]
+    pub report: IngestReport,
+    pub wall_seconds: f64,
+    /// Recording read per wall second (MB/s; null when too fast to time).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub mb_per_s: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub messages_per_s: f64,
+    /// The `ingest/samples` file written.
+    pub table: PathBuf,
+}
 
-fn build(mut value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let recording = match value.as_object_mut().and_then(|m| m.remove("recording")) {
-        Some(serde_json::Value::String(p)) if !p.is_empty() => PathBuf::from(p),
-        Some(serde_json::Value::String(_)) | None => {
-            return Err(ConfigError::key("recording", "missing: give the .mcap or .bag file to ingest"));
-        }
-        Some(other) => return Err(ConfigError::key("recording", format!("{other}: give a file path as a string"))),
-    };
-    let config: IngestConfig = parse_config(value)?;
-    if !(config.settle.is_finite() && config.settle > 0.0) {
-        return Err(ConfigError::key("settle", format!("{}: give a positive time in seconds", config.settle)));
-    }
-    Ok(Box::new(Ingest { recording, config }))
+impl Summary for IngestSummary {
+    const KIND: &'static str = "ingest";
 }
 
 /// The aligned rows as the `ingest/samples` table.
@@ -83,34 +119,30 @@ impl Stage for Ingest {
         vec![&SAMPLES]
     }
 
-    fn live(&self) -> bool {
-        false
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&Stored { recording: &self.recording, config: &self.config })
-    }
-
     fn files(&self) -> Vec<PathBuf> {
-        vec![self.recording.clone()]
+        vec![self.config.recording.clone()]
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let started = std::time::Instant::now();
-        let file = self.recording.display().to_string();
-        let bytes = std::fs::read(&self.recording)
+        let file = self.config.recording.display().to_string();
+        let bytes = std::fs::read(&self.config.recording)
             .map_err(|e| StageError::File { file: file.clone(), message: format!("cannot read the recording: {e}") })?;
-        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config).map_err(|e| {
+        let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config.config).map_err(|e| {
             let (file, message) = e.into_parts();
             StageError::File { file, message }
         })?;
         let table = samples_table(&rows, report.muscles.len())?;
         let elapsed = started.elapsed().as_secs_f64();
-        let mut summary = serde_json::to_value(&report).expect("plain data");
-        summary["wall_seconds"] = serde_json::json!(elapsed);
-        summary["mb_per_s"] = serde_json::json!(bytes.len() as f64 / 1e6 / elapsed);
-        summary["messages_per_s"] = serde_json::json!(report.messages as f64 / elapsed);
-        summary["table"] = serde_json::json!(ctx.stage_dir().join(SAMPLES.file_name()));
+        let messages_per_s = report.messages as f64 / elapsed;
+        let summary = IngestSummary {
+            report,
+            wall_seconds: elapsed,
+            mb_per_s: bytes.len() as f64 / 1e6 / elapsed,
+            messages_per_s,
+            table: ctx.stage_dir().join(SAMPLES.file_name()),
+        }
+        .to_json();
         write_json_atomic(&ctx.stage_dir().join("report.json"), &summary)?;
         Ok(Outputs { tables: vec![table], summary })
     }
@@ -122,11 +154,11 @@ mod tests {
 
     #[test]
     fn a_missing_recording_and_a_bad_settle_are_named() {
-        let e = build(serde_json::json!({})).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({})).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("recording"));
-        let e = build(serde_json::json!({ "recording": "a.bag", "settle": -1.0 })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "recording": "a.bag", "settle": -1.0 })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("settle"));
-        let e = build(serde_json::json!({ "recording": "a.bag", "setle": 1.0 })).err().unwrap().to_string();
+        let e = (KIND.build)(serde_json::json!({ "recording": "a.bag", "setle": 1.0 })).err().unwrap().to_string();
         assert!(e.contains("unknown field `setle`"), "{e}");
     }
 }

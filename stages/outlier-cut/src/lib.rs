@@ -14,8 +14,9 @@ use babble_schemas::goal_babbling::{EVALUATION as XC_EVALUATION, MODEL, evaluati
 use babble_schemas::goal_space::{GOALS, goals};
 use babble_schemas::outlier_cut::xs;
 use babble_schemas::outlier_cut::{EVALUATION, XS};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -45,28 +46,37 @@ pub struct OutlierCut {
     pub config: OutlierCutConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("outlier-cut", build);
+pub const KIND: StageKind = StageKind::of::<OutlierCut>();
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: OutlierCutConfig = parse_config(value)?;
-    if let Some(r) = config.radius
-        && !(r.is_finite() && r > 0.0)
-    {
-        return Err(ConfigError::key("radius", format!("{r}: give a positive radius in metres")));
+impl Kind for OutlierCut {
+    const NAME: &'static str = "outlier-cut";
+    const LIVE: bool = true;
+    type Config = OutlierCutConfig;
+
+    fn new(config: OutlierCutConfig) -> Result<Self, ConfigError> {
+        if let Some(r) = config.radius
+            && !(r.is_finite() && r > 0.0)
+        {
+            return Err(ConfigError::key("radius", format!("{r}: give a positive radius in metres")));
+        }
+        if !(config.feedback_gain.is_finite() && config.feedback_gain >= 0.0) {
+            return Err(ConfigError::key("feedback_gain", format!("{}: must be a number ≥ 0", config.feedback_gain)));
+        }
+        if let Some(m) = config.feedback_max_shift
+            && !(m.is_finite() && m > 0.0)
+        {
+            return Err(ConfigError::key("feedback_max_shift", format!("{m}: must be a positive number")));
+        }
+        use babble_stage::{check_at_most, limits};
+        babble_stage::check_count("feedback_steps", config.feedback_steps, limits::FEEDBACK_STEPS, "paper: 30")?;
+        check_at_most("radius", config.radius.unwrap_or(0.0), limits::RADIUS_MAX, "m")?;
+        check_at_most("feedback_max_shift", config.feedback_max_shift.unwrap_or(0.0), limits::DISTANCE_MAX, "m")?;
+        Ok(OutlierCut { config })
     }
-    if !(config.feedback_gain.is_finite() && config.feedback_gain >= 0.0) {
-        return Err(ConfigError::key("feedback_gain", format!("{}: must be a number ≥ 0", config.feedback_gain)));
+
+    fn config(&self) -> &OutlierCutConfig {
+        &self.config
     }
-    if let Some(m) = config.feedback_max_shift
-        && !(m.is_finite() && m > 0.0)
-    {
-        return Err(ConfigError::key("feedback_max_shift", format!("{m}: must be a positive number")));
-    }
-    use babble_stage::{check_at_most, limits};
-    babble_stage::check_count("feedback_steps", config.feedback_steps, limits::FEEDBACK_STEPS, "paper: 30")?;
-    check_at_most("radius", config.radius.unwrap_or(0.0), limits::RADIUS_MAX, "m")?;
-    check_at_most("feedback_max_shift", config.feedback_max_shift.unwrap_or(0.0), limits::DISTANCE_MAX, "m")?;
-    Ok(Box::new(OutlierCut { config }))
 }
 
 /// X_S: the goals within `radius` of a prototype centre, with that distance.
@@ -87,14 +97,6 @@ impl Stage for OutlierCut {
 
     fn outputs(&self) -> Vec<&'static TableSchema> {
         vec![&XS, &EVALUATION]
-    }
-
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -144,15 +146,16 @@ impl Stage for OutlierCut {
         let err = evaluation.run(&mut arm, &model, last as usize, "X_S", &goals_xs, Some(settings))?;
         let n = xs.len();
         let ids: Vec<u32> = xs.iter().map(|g| g.0).collect();
-        let summary = serde_json::json!({
-            "goals_xc": xc.len(),
-            "goals_xs": n,
-            "removed_share": if xc.is_empty() { 0.0 } else { 1.0 - n as f64 / xc.len() as f64 },
-            "radius_m": radius,
-            "xs_feedback": stats(&err),
-            "xs_open_loop": stats(&xs_open),
-            "robot_time_s": arm.stats().commands as f64 * arm.info().command_period(),
-        });
+        let summary = summaries::OutlierCut {
+            goals_xc: xc.len(),
+            goals_xs: n,
+            removed_share: if xc.is_empty() { 0.0 } else { 1.0 - n as f64 / xc.len() as f64 },
+            radius_m: radius,
+            xs_feedback: stats(&err),
+            xs_open_loop: stats(&xs_open),
+            robot_time_s: arm.stats().commands as f64 * arm.info().command_period(),
+        }
+        .to_json();
         let xs_table = Table::new(
             &XS,
             0,
@@ -184,10 +187,10 @@ mod tests {
     #[test]
     fn bad_settings_are_named() {
         for (key, value) in [("radius", -1.0), ("feedback_gain", -0.1), ("feedback_max_shift", 0.0)] {
-            let e = build(serde_json::json!({ key: value })).err().unwrap();
+            let e = (KIND.build)(serde_json::json!({ key: value })).err().unwrap();
             assert_eq!(e.key.as_deref(), Some(key), "{e}");
         }
-        let e = build(serde_json::json!({ "feedback_steps": 0 })).err().unwrap();
+        let e = (KIND.build)(serde_json::json!({ "feedback_steps": 0 })).err().unwrap();
         assert_eq!(e.key.as_deref(), Some("feedback_steps"));
     }
 }

@@ -7,8 +7,9 @@
 //! through the same boundary and log as every live stage.
 
 use babble_schemas::repeatability::{REACHES, reaches};
+use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{Table, TableSchema};
-use babble_stage::{ConfigError, Context, Outputs, Stage, StageError, StageKind, config_json, parse_config};
+use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -33,18 +34,31 @@ pub struct Repeatability {
     pub config: RepeatabilityConfig,
 }
 
-pub const KIND: StageKind = babble_stage::kind!("repeatability", build);
+pub const KIND: StageKind = StageKind::of::<Repeatability>();
 
 /// Postures P: at least one (paper: 20), at most 100 000 (20 h of reaches at 5 Hz per repeat).
 pub const POSTURES: [usize; 2] = [1, 100_000];
 /// Repeats R: a spread needs two (paper: 20), at most 10 000.
 pub const REPEATS: [usize; 2] = [2, 10_000];
 
-fn build(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
-    let config: RepeatabilityConfig = parse_config(value)?;
-    babble_stage::check_count("postures", config.postures, POSTURES, "paper: 20")?;
-    babble_stage::check_count("repeats", config.repeats, REPEATS, "a spread needs 2; paper: 20")?;
-    Ok(Box::new(Repeatability { config }))
+impl Kind for Repeatability {
+    const NAME: &'static str = "repeatability";
+    const LIVE: bool = true;
+    type Config = RepeatabilityConfig;
+
+    fn new(config: RepeatabilityConfig) -> Result<Self, ConfigError> {
+        babble_stage::check_count("postures", config.postures, POSTURES, "paper: 20")?;
+        babble_stage::check_count("repeats", config.repeats, REPEATS, "a spread needs 2; paper: 20")?;
+        Ok(Repeatability { config })
+    }
+
+    fn config(&self) -> &RepeatabilityConfig {
+        &self.config
+    }
+
+    fn seed(&self) -> Option<u64> {
+        self.config.seed
+    }
 }
 
 impl Stage for Repeatability {
@@ -60,18 +74,6 @@ impl Stage for Repeatability {
     fn footprint(&self, muscles: usize) -> Vec<babble_stage::Footprint> {
         let reaches = self.config.postures as f64 * self.config.repeats as f64;
         vec![babble_stage::Footprint { keys: "postures × repeats", bytes: reaches * (150.0 + 24.0 * muscles as f64) }]
-    }
-
-    fn live(&self) -> bool {
-        true
-    }
-
-    fn config_json(&self) -> String {
-        config_json(&self.config)
-    }
-
-    fn seed_override(&self) -> Option<u64> {
-        self.config.seed
     }
 
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
@@ -100,14 +102,15 @@ impl Stage for Repeatability {
             ],
         )?;
         let worst = measured.per_posture.iter().copied().fold(0.0, f64::max);
-        let summary = serde_json::json!({
-            "d_m": measured.d,
-            "worst_posture_m": worst,
-            "postures": p,
-            "repeats": r,
-            "commands": measured.commands,
-            "robot_time_s": measured.robot_time,
-        });
+        let summary = summaries::Repeatability {
+            d_m: measured.d,
+            worst_posture_m: worst,
+            postures: p,
+            repeats: r,
+            commands: measured.commands,
+            robot_time_s: measured.robot_time,
+        }
+        .to_json();
         Ok(Outputs { tables: vec![table], summary })
     }
 }

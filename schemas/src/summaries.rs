@@ -1,0 +1,355 @@
+//! What each stage kind reports besides its tables: its summary, one typed struct per
+//! kind, stored in the stage's record (`RUN/<instance>/stage.json`, key `summary`).
+//!
+//! Stages build these and readers (the study's claims and tables, the report, the
+//! ledger, `babble compare`) read their fields, so a misspelt key does not compile.
+//! JSON keys are the field names; units are in the names (`_m`, `_s`, `_l` litres).
+//! A number that can be undefined (the median of no errors) is written as `null` and
+//! read back as NaN.
+
+use serde::de::DeserializeOwned;
+use serde::{Deserialize, Deserializer, Serialize};
+
+/// A kind's summary type, and the kind it belongs to.
+pub trait Summary: Serialize + DeserializeOwned {
+    const KIND: &'static str;
+
+    /// This summary as stored in a record.
+    fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(self).expect("a summary is plain data")
+    }
+
+    /// A stored summary, None when it is not this kind's (an older record's shape).
+    fn from_json(value: &serde_json::Value) -> Option<Self> {
+        Self::deserialize(value).ok()
+    }
+}
+
+/// `null` (how JSON stores NaN and ±∞) read as NaN: for `#[serde(deserialize_with)]`
+/// on a summary's number that can be undefined.
+pub fn nan_if_null<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// Mean and median reaching error (m) over `goals` goals.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ErrorSummary {
+    /// 0 for no goals.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub mean_m: f64,
+    /// NaN (stored as null) for no goals.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub median_m: f64,
+    pub goals: usize,
+}
+
+/// `repeatability`: D of §III.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Repeatability {
+    /// D: the mean distance of the repeats from their posture's mean position (m).
+    pub d_m: f64,
+    /// The largest per-posture mean distance (m).
+    pub worst_posture_m: f64,
+    pub postures: usize,
+    pub repeats: usize,
+    pub commands: u64,
+    pub robot_time_s: f64,
+}
+
+impl Summary for Repeatability {
+    const KIND: &'static str = "repeatability";
+}
+
+/// `goal-space`: X_E, its hull and X_C.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GoalSpace {
+    pub postures: usize,
+    pub goals_xc: usize,
+    /// Volume of the hull (litres).
+    pub hull_volume_l: f64,
+    pub hull_vertices: usize,
+    /// The hand at home (m).
+    pub home: [f64; 3],
+    pub commands: u64,
+    /// Commands the safety layer clamped (range or step).
+    pub clamps: u32,
+    pub robot_time_s: f64,
+}
+
+impl Summary for GoalSpace {
+    const KIND: &'static str = "goal-space";
+}
+
+/// One open-loop evaluation on X_C (Fig. 3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    /// Samples learned before it.
+    pub samples: usize,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub mean_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub median_m: f64,
+}
+
+/// `goal-babbling`: the learning curve and the feedback evaluation on X_C.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GoalBabbling {
+    pub goals_xc: usize,
+    pub prototypes: usize,
+    /// Open-loop error on X_C at samples 0, eval_every, …, T.
+    pub curve: Vec<CurvePoint>,
+    pub xc_feedback: ErrorSummary,
+    /// Robot time of the whole stage, evaluations included.
+    pub robot_time_s: f64,
+    /// Robot time of the learning samples alone.
+    pub learning_time_s: f64,
+    pub commands: u64,
+    pub clamps: u32,
+}
+
+impl Summary for GoalBabbling {
+    const KIND: &'static str = "goal-babbling";
+}
+
+/// `active-goal-babbling`: what the learner found and what it cost.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActiveGoalBabbling {
+    pub goals_xc: usize,
+    pub task_space_found: bool,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub best_leaf_competence: f64,
+    /// Volume of the task space found (litres).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub task_space_l: f64,
+    /// The goal box `[low, high]` corners (m).
+    #[serde(rename = "box")]
+    pub goal_box: [[f64; 3]; 2],
+    pub box_l: f64,
+    pub prototypes: usize,
+    pub regions: usize,
+    pub leaves: usize,
+    pub competent_leaves: usize,
+    pub attempts: usize,
+    pub reached: usize,
+    pub abandoned: usize,
+    pub random_goals: usize,
+    /// Open loop on the task space's goals; None when it holds none.
+    pub xc_open_loop: Option<ErrorSummary>,
+    pub robot_time_s: f64,
+    pub learning_time_s: f64,
+    pub learning_commands: u64,
+    pub commands: u64,
+    pub clamps: u32,
+}
+
+impl Summary for ActiveGoalBabbling {
+    const KIND: &'static str = "active-goal-babbling";
+}
+
+/// `outlier-cut`: X_S and the feedback controller on it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct OutlierCut {
+    pub goals_xc: usize,
+    pub goals_xs: usize,
+    /// 1 − |X_S| / |X_C| (0 when X_C is empty).
+    pub removed_share: f64,
+    pub radius_m: f64,
+    pub xs_feedback: ErrorSummary,
+    pub xs_open_loop: ErrorSummary,
+    pub robot_time_s: f64,
+}
+
+impl Summary for OutlierCut {
+    const KIND: &'static str = "outlier-cut";
+}
+
+/// One queried goal of `cma-babbling`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CmaGoal {
+    pub goal: u32,
+    /// |Q_x̂|: goal babbling's samples within r of the goal.
+    pub local_samples: usize,
+    /// |Q_cma|.
+    pub q_cma: usize,
+    pub trials_reached: usize,
+    /// Mean per-muscle pressure variance of Q_x̂ and of Q_cma (MPa²); None below two postures.
+    pub variance_local: Option<f64>,
+    pub variance_cma: Option<f64>,
+    pub evaluations: usize,
+}
+
+/// `cma-babbling`: Algorithm 1 over the queried goals.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CmaBabbling {
+    pub goals: usize,
+    pub trials: usize,
+    pub trials_reached_f_target: usize,
+    pub trials_ended_by_robot_time_cap: usize,
+    pub f_target: f64,
+    pub goals_with_wider_variance: usize,
+    pub per_goal: Vec<CmaGoal>,
+}
+
+impl Summary for CmaBabbling {
+    const KIND: &'static str = "cma-babbling";
+}
+
+/// One (goal, data set) of `gmm-fit`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GmmFitSet {
+    pub goal: u32,
+    /// `baseline` (Q_x̂) or `cma` (Q_cma).
+    pub dataset: String,
+    pub samples: usize,
+    /// P of the lowest BIC; None when no P could be fitted.
+    pub chosen_components: Option<usize>,
+}
+
+/// `gmm-fit`: the chosen P of every goal's two data sets.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GmmFit {
+    pub goals: usize,
+    pub fits: Vec<GmmFitSet>,
+}
+
+impl Summary for GmmFit {
+    const KIND: &'static str = "gmm-fit";
+}
+
+/// One data set's draws as `gmm-evaluate` reached them.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DrawnSet {
+    pub error_m: f64,
+    pub variance: f64,
+    pub components: u32,
+}
+
+/// One goal of `gmm-evaluate`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EvaluatedGoal {
+    pub goal: u32,
+    pub baseline: DrawnSet,
+    pub cma: DrawnSet,
+    /// Smaller error and larger variance with CMA-ES's draws (Fig. 7).
+    pub paper_result: bool,
+}
+
+/// The covariance entry that changes most from the baseline to CMA-ES (Fig. 9).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct LargestChange {
+    pub goal: u32,
+    /// 1-based muscle numbers.
+    pub muscles: [usize; 2],
+    pub labels: [String; 2],
+    pub baseline: f64,
+    pub cma: f64,
+    pub change: f64,
+}
+
+/// `gmm-evaluate`: Fig. 7 and Fig. 9 over the goals compared.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GmmEvaluate {
+    pub goals_compared: usize,
+    pub goals_with_paper_result: usize,
+    pub largest_change: Option<LargestChange>,
+    pub per_goal: Vec<EvaluatedGoal>,
+}
+
+impl Summary for GmmEvaluate {
+    const KIND: &'static str = "gmm-evaluate";
+}
+
+/// One P of `gmm-table`'s sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TableBic {
+    pub components: usize,
+    /// None when the fit failed (the reason is in `gmm-table/fits`).
+    pub bic: Option<f64>,
+}
+
+/// `gmm-table`: one posture column's mixtures.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct GmmTable {
+    pub samples: usize,
+    pub dim: usize,
+    pub chosen_components: Option<usize>,
+    pub fits: Vec<TableBic>,
+}
+
+impl Summary for GmmTable {
+    const KIND: &'static str = "gmm-table";
+}
+
+/// A figure `figures` did not draw, and why.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SkippedFigure {
+    pub figure: String,
+    pub why: String,
+}
+
+/// `figures`: what was drawn.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Figures {
+    pub figures: usize,
+    pub skipped: Vec<SkippedFigure>,
+}
+
+impl Summary for Figures {
+    const KIND: &'static str = "figures";
+}
+
+/// Whether `summary` has the shape of kind `kind`'s typed summary: the error says which
+/// field does not fit. A kind whose summary is declared beside it (`ingest`'s holds the
+/// log reader's report: `babble_ingest::IngestSummary`) or that has none always fits
+/// here.
+pub fn fits_kind(kind: &str, summary: &serde_json::Value) -> Result<(), String> {
+    fn parse<S: Summary>(v: &serde_json::Value) -> Result<(), String> {
+        S::deserialize(v).map(|_| ()).map_err(|e| format!("`{}` summary: {e}", S::KIND))
+    }
+    match kind {
+        Repeatability::KIND => parse::<Repeatability>(summary),
+        GoalSpace::KIND => parse::<GoalSpace>(summary),
+        GoalBabbling::KIND => parse::<GoalBabbling>(summary),
+        ActiveGoalBabbling::KIND => parse::<ActiveGoalBabbling>(summary),
+        OutlierCut::KIND => parse::<OutlierCut>(summary),
+        CmaBabbling::KIND => parse::<CmaBabbling>(summary),
+        GmmFit::KIND => parse::<GmmFit>(summary),
+        GmmEvaluate::KIND => parse::<GmmEvaluate>(summary),
+        GmmTable::KIND => parse::<GmmTable>(summary),
+        Figures::KIND => parse::<Figures>(summary),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_undefined_median_is_stored_as_null_and_read_back_as_nan() {
+        let s = OutlierCut {
+            goals_xc: 3,
+            goals_xs: 0,
+            removed_share: 1.0,
+            radius_m: 0.02,
+            xs_feedback: ErrorSummary { mean_m: 0.0, median_m: f64::NAN, goals: 0 },
+            xs_open_loop: ErrorSummary { mean_m: 0.01, median_m: 0.01, goals: 2 },
+            robot_time_s: 4.0,
+        };
+        let json = s.to_json();
+        assert!(json["xs_feedback"]["median_m"].is_null(), "{json}");
+        let back = OutlierCut::from_json(&json).unwrap();
+        assert!(back.xs_feedback.median_m.is_nan());
+        assert_eq!(back.xs_open_loop, s.xs_open_loop);
+        assert_eq!(fits_kind("outlier-cut", &json), Ok(()));
+    }
+
+    #[test]
+    fn a_summary_of_another_shape_is_named_not_read() {
+        let json = serde_json::json!({ "goals_xc": 3, "goals_xss": 1 });
+        assert!(OutlierCut::from_json(&json).is_none());
+        let e = fits_kind("outlier-cut", &json).unwrap_err();
+        assert!(e.contains("outlier-cut") && e.contains("goals_xs"), "{e}");
+        assert_eq!(fits_kind("ingest", &json), Ok(()));
+    }
+}
