@@ -137,7 +137,7 @@ fn a_run_without_arm_states_or_with_a_changed_start_is_refused_clearly() {
     let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
     v.as_object_mut().unwrap().remove("arm_state");
     // Sealed as that older babble would have sealed it (an unsealed edit is refused as such).
-    std::fs::write(&record, serde_json::to_string(&babble_schemas::records::seal(v)).unwrap()).unwrap();
+    std::fs::write(&record, serde_json::to_string(&babble_rundir::records::seal(v)).unwrap()).unwrap();
     let e = fails(&["--only", "goal-babbling"]);
     assert!(e.contains("no arm state") && e.contains("fresh_per_stage"), "{e}");
 }

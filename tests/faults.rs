@@ -183,5 +183,5 @@ fn a_copied_run_keeps_its_trust() {
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("copy");
     copy_dir(&root().join("datasets/sim-paper-small"), &copy);
-    assert!(babble_schemas::records::check_run(&copy).problems.is_empty());
+    assert!(babble_rundir::records::check_run(&copy).problems.is_empty());
 }

@@ -31,7 +31,7 @@ fn parse_instance(s: &str) -> Result<(String, String), String> {
 /// by hand, or a stage downstream of one that was rerun or killed would put numbers the
 /// run never measured beside the paper's ([`babble_schemas::records`]).
 fn trusted(run: &std::path::Path) -> Result<()> {
-    let check = babble_schemas::records::check_run(run);
+    let check = babble_rundir::records::check_run(run);
     if !check.problems.is_empty() {
         bail!(
             "{}: not every stage's result can be trusted, so nothing is drawn from it:\n{}",

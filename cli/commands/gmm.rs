@@ -100,7 +100,7 @@ pub fn run(args: GmmArgs) -> Result<()> {
             }),
         );
         // Keyed as the runner keys files a stage reads.
-        origin.inputs = [(format!("file:{}", args.input.display()), input_hash)].into();
+        origin.inputs = [(babble_rundir::InputRef::File(args.input.clone()).key(), input_hash)].into();
         origin.seed = args.seed;
         for table in fit.tables()? {
             origin.write(dir, &table)?;

@@ -16,10 +16,11 @@ pub mod registry;
 mod run;
 mod store;
 
+pub use babble_rundir::{RunReport, StageOutcome, StageRecord};
 pub use lock::{LOCK_FILE, RunLock};
 pub use pipeline::{ArmSpec, GraphError, Instance, Pipeline};
-pub use run::{RunOptions, RunReport, StageOutcome, run};
-pub use store::{StageRecord, Store};
+pub use run::{RunOptions, run};
+pub use store::Store;
 
 use thiserror::Error;
 

@@ -7,14 +7,14 @@ use std::time::Instant;
 use babble_arm::Arm;
 use babble_schemas::{BABBLE_VERSION, Origin, Table, TableSchema, canonical_json, file_hash, read_table, sha256_hex};
 use babble_stage::{Context, Progress, StageError};
-use serde::{Deserialize, Serialize};
 
 use crate::RunError;
 use crate::RunLock;
 use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
 use crate::pipeline::{ArmSpec, Instance, Pipeline};
 use crate::progress;
-use crate::store::{StageRecord, Store, write_json_atomic};
+use crate::store::{Store, write_json_atomic};
+use babble_rundir::{InputRef, MANIFEST, RunReport, StageOutcome, StageRecord};
 
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
@@ -35,32 +35,6 @@ pub struct RunOptions {
     /// key (configuration, inputs, seed, arm, code) instead of forcing it, so a study
     /// that reruns the analysis of stored data does not redo finished runs.
     pub reuse_matching: bool,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StageOutcome {
-    /// The instance.
-    pub stage: String,
-    pub kind: String,
-    /// `ran`, `cached` (stored result matched), or `kept` (stored result used because of --from/--only).
-    pub status: String,
-    pub key: String,
-    pub outputs: BTreeMap<String, String>,
-    pub summary: serde_json::Value,
-    pub wall_seconds: f64,
-    /// What the runner noticed: logs recovered from torn files, resumed prefixes.
-    #[serde(default, skip_serializing_if = "Vec::is_empty")]
-    pub notes: Vec<String>,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct RunReport {
-    pub version: String,
-    pub seed: u64,
-    pub pipeline_hash: String,
-    pub out: String,
-    pub arm: String,
-    pub stages: Vec<StageOutcome>,
 }
 
 struct RunContext {
@@ -227,7 +201,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         arm: pipeline.arm.label(),
         stages: outcomes,
     };
-    write_json_atomic(&options.out.join("manifest.json"), &report)?;
+    write_json_atomic(&options.out.join(MANIFEST), &report)?;
     Ok(report)
 }
 
@@ -273,13 +247,13 @@ fn run_stage(
             return Err(RunError::InputChanged { producer: producer.clone(), path: path.display().to_string() });
         }
         let (table, _) = read_table(&path, schema)?;
-        input_hashes.insert(format!("{producer}/{}", schema.name), hash);
+        input_hashes.insert(InputRef::Table { instance: producer.clone(), table: schema.name.into() }.key(), hash);
         inputs.insert(schema.id(), table);
     }
     for file in stage.files() {
         let hash = file_hash(&file)
             .map_err(|e| fail(StageError::File { file: file.display().to_string(), message: e.to_string() }))?;
-        input_hashes.insert(format!("file:{}", file.display()), hash);
+        input_hashes.insert(InputRef::File(file.clone()).key(), hash);
     }
 
     // The simulated arm continues where the previous live stage left it, so that
@@ -295,7 +269,7 @@ fn run_stage(
                 if store.record(pred).and_then(|r| r.arm_state).as_ref() != Some(&hash) {
                     return Err(RunError::InputChanged { producer: pred.into(), path: path.display().to_string() });
                 }
-                input_hashes.insert(format!("arm:{pred}"), hash);
+                input_hashes.insert(InputRef::ArmState { producer: pred.to_string() }.key(), hash);
                 start_state = Some(text);
             }
             // A recording made before arms continued has no state to replay from.
@@ -386,12 +360,12 @@ fn run_stage(
     let replayed_state = match &options.replay {
         Some(source) if arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
             let recorded = Store::new(source).record(name).and_then(|r| r.arm_state);
-            match std::fs::read_to_string(source.join(name).join(crate::store::ARM_STATE)) {
+            match std::fs::read_to_string(source.join(name).join(babble_rundir::ARM_STATE)) {
                 Ok(text) if recorded.as_deref() == Some(&babble_schemas::sha256_hex(text.as_bytes())) => Some(text),
                 Ok(_) | Err(_) if recorded.is_some() => {
                     return Err(RunError::InputChanged {
                         producer: name.into(),
-                        path: source.join(name).join(crate::store::ARM_STATE).display().to_string(),
+                        path: source.join(name).join(babble_rundir::ARM_STATE).display().to_string(),
                     });
                 }
                 _ => None,

@@ -1,44 +1,14 @@
 //! The run directory: `RUN_DIR/<instance>/<table>.parquet`, one `stage.json` per
 //! instance (written last, so an instance without one never finished), and `manifest.json`.
 
-use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use babble_schemas::{TableSchema, file_hash};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
+
+use babble_rundir::{ARM_STATE, StageRecord};
 
 use crate::RunError;
-
-/// What a finished stage left behind.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct StageRecord {
-    /// The instance.
-    pub stage: String,
-    /// Its stage kind.
-    #[serde(default)]
-    pub kind: String,
-    /// The hash of the kind's code when it ran (see babble-codehash).
-    #[serde(default)]
-    pub code: String,
-    /// Cache key: hash of (kind, config, input hashes, seed, version, code, arm if live).
-    pub key: String,
-    pub config: serde_json::Value,
-    pub seed: u64,
-    pub version: String,
-    pub arm: String,
-    pub inputs: BTreeMap<String, String>,
-    /// Table name → SHA-256 of its file.
-    pub outputs: BTreeMap<String, String>,
-    /// SHA-256 of `arm_state.json`, the simulated arm's state when the stage ended
-    /// (what the next live stage continues from); None when the arm keeps its own.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub arm_state: Option<String>,
-    pub summary: serde_json::Value,
-    pub wall_seconds: f64,
-}
-
-/// The file a live stage leaves its simulated arm's end state in.
-pub const ARM_STATE: &str = "arm_state.json";
 
 pub struct Store {
     pub root: PathBuf,
@@ -64,7 +34,7 @@ impl Store {
     }
 
     fn record_path(&self, stage: &str) -> PathBuf {
-        self.stage_dir(stage).join("stage.json")
+        self.stage_dir(stage).join(babble_rundir::RECORD_FILE)
     }
 
     pub fn record(&self, stage: &str) -> Option<StageRecord> {
@@ -75,7 +45,7 @@ impl Store {
     /// since the stage sealed it ([`babble_schemas::records`]).
     pub fn sealed_record(&self, stage: &str) -> Result<StageRecord, String> {
         let path = self.record_path(stage);
-        let value = babble_schemas::records::read_sealed(&path)?;
+        let value = babble_rundir::records::read_sealed(&path)?;
         serde_json::from_value(value).map_err(|e| format!("{}: {e}", path.display()))
     }
 
@@ -117,7 +87,7 @@ impl Store {
     pub fn write_record(&self, record: &StageRecord) -> Result<(), RunError> {
         let path = self.record_path(&record.stage);
         let value = serde_json::to_value(record).expect("a record is plain data");
-        write_json_atomic(&path, &babble_schemas::records::seal(value))
+        write_json_atomic(&path, &babble_rundir::records::seal(value))
     }
 
     /// Drop a stage's record, its declared tables and its arm logs before rerunning it,

@@ -20,7 +20,6 @@ mod home;
 pub mod inspect;
 mod parquet_io;
 pub mod provenance;
-pub mod records;
 pub mod summaries;
 mod table;
 pub mod typed;
@@ -41,27 +40,6 @@ pub use typed::{Cell, Col, Rows};
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {
     contracts::ALL.iter().flat_map(|tables| tables.iter().copied()).collect()
-}
-
-/// The file of contract `schema` in run directory `run`: `RUN/<kind>/<table>.parquet`
-/// when the canonical instance wrote it, else the one `RUN/<instance>/<table>.parquet`
-/// whose provenance names the contract (another kind may write it:
-/// `active-goal-babbling` writes goal-babbling's). None when absent or ambiguous.
-pub fn find_in_run(run: &std::path::Path, schema: &TableSchema) -> Option<std::path::PathBuf> {
-    let canonical = run.join(schema.kind).join(schema.file_name());
-    if canonical.exists() {
-        return Some(canonical);
-    }
-    let mut found: Vec<std::path::PathBuf> = std::fs::read_dir(run)
-        .ok()?
-        .filter_map(|e| e.ok())
-        .map(|e| e.path().join(schema.file_name()))
-        .filter(|p| {
-            p.exists() && read_provenance(p).is_ok_and(|prov| prov.kind == schema.kind && prov.table == schema.name)
-        })
-        .collect();
-    found.sort();
-    (found.len() == 1).then(|| found.remove(0))
 }
 
 /// Look a contract up by its kind and table name.

@@ -5,6 +5,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use babble_rundir::InputRef;
 use babble_runner::{StageRecord, Store};
 use babble_schemas::gmm::{COVARIANCES, FITS, SUMMARY, covariances, fits, summary};
 use babble_schemas::summaries::{self, Summary};
@@ -176,38 +177,37 @@ fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bo
         file_hash(&store.stage_dir(&record.stage).join(format!("{table}.parquet"))).ok().as_ref() == Some(hash)
     });
     intact
-        && record.inputs.iter().all(|(input, hash)| {
-            if input.starts_with("file:") {
-                return true;
+        && record.inputs.iter().all(|(input, hash)| match InputRef::parse(input) {
+            Some(InputRef::File(_)) => true,
+            Some(InputRef::ArmState { producer }) => {
+                before.iter().any(|p| p.stage == producer && p.arm_state.as_ref() == Some(hash))
             }
-            if let Some(producer) = input.strip_prefix("arm:") {
-                return before.iter().any(|p| p.stage == producer && p.arm_state.as_ref() == Some(hash));
+            Some(InputRef::Table { instance, table }) => {
+                before.iter().any(|p| p.stage == instance && p.outputs.get(&table) == Some(hash))
             }
-            let Some((producer, table)) = input.split_once('/') else { return false };
-            before.iter().any(|p| p.stage == producer && p.outputs.get(table) == Some(hash))
+            None => false,
         })
 }
 
 /// The instances whose tables `record` read (`instance/table` inputs; files and arm
 /// states lead to no record).
-fn producers(record: &StageRecord) -> impl Iterator<Item = &str> {
-    record
-        .inputs
-        .keys()
-        .filter(|k| !k.starts_with("file:") && !k.starts_with("arm:"))
-        .filter_map(|k| k.split_once('/').map(|(p, _)| p))
+fn producers(record: &StageRecord) -> impl Iterator<Item = String> {
+    record.input_refs().filter_map(|(r, _)| match r {
+        InputRef::Table { instance, .. } => Some(instance),
+        _ => None,
+    })
 }
 
 /// The records `record` read from, transitively, of kind `kind`.
 fn upstream<'a>(record: &'a StageRecord, records: &'a [StageRecord], kind: &str) -> Option<&'a StageRecord> {
-    let mut queue: Vec<&str> = producers(record).collect();
-    let mut seen: Vec<&str> = Vec::new();
+    let mut queue: Vec<String> = producers(record).collect();
+    let mut seen: Vec<String> = Vec::new();
     while let Some(name) = queue.pop() {
         if seen.contains(&name) {
             continue;
         }
-        seen.push(name);
         let Some(r) = records.iter().find(|r| r.stage == name) else { continue };
+        seen.push(name);
         if r.kind == kind {
             return Some(r);
         }

@@ -22,12 +22,13 @@ use std::path::{Path, PathBuf};
 
 use babble_arm::SafetyConfig;
 use babble_model::{Evaluation, Feedback, Llm, load_model};
+use babble_rundir::{RunDir, check_run};
 use babble_runner::ArmSpec;
 use babble_schemas::compare::{CURVES, RUNS, SETS, TRUTH, curves, runs, sets, truth};
 use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples};
 use babble_schemas::goal_space::{GOALS, HOME, POSTURES, goals, home, postures};
 use babble_schemas::outlier_cut::{XS, xs};
-use babble_schemas::{Origin, Table, TableSchema, find_in_run, read_table};
+use babble_schemas::{Origin, Table, TableSchema, read_table};
 use rand::RngExt;
 use rayon::prelude::*;
 use serde::Serialize;
@@ -96,7 +97,7 @@ fn run_error(dir: &Path, message: impl std::fmt::Display) -> StudyError {
 }
 
 fn table(dir: &Path, schema: &'static TableSchema) -> Result<Option<Table>, StudyError> {
-    match find_in_run(dir, schema) {
+    match RunDir::new(dir).find_table(schema) {
         None => Ok(None),
         Some(p) => read_table(&p, schema).map(|(t, _)| Some(t)).map_err(|e| StudyError::Run(e.to_string())),
     }
@@ -113,10 +114,10 @@ fn need(dir: &Path, schema: &'static TableSchema) -> Result<Table, StudyError> {
 /// task space, still counts); a study's variant directory (its planned runs); else the
 /// runs directly in it.
 fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
-    if dir.join("manifest.json").exists() {
+    if RunDir::new(dir).has_manifest() {
         return Ok(vec![(dir.to_path_buf(), None)]);
     }
-    let learned = |p: &Path| find_in_run(p, &SAMPLES).is_some();
+    let learned = |p: &Path| RunDir::new(p).find_table(&SAMPLES).is_some();
     let mut found = Vec::new();
     let study = [dir.to_path_buf(), dir.join("../..")].into_iter().find(|d| crate::plan::Plan::path(d).exists());
     if let Some(study) = study {
@@ -145,7 +146,7 @@ fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
         let io = |e: std::io::Error| StudyError::Io { path: dir.display().to_string(), message: e.to_string() };
         for run in std::fs::read_dir(dir).map_err(io)? {
             let p = run.map_err(io)?.path();
-            if p.join("manifest.json").exists() {
+            if RunDir::new(&p).has_manifest() {
                 found.push((p, None));
             }
         }
@@ -163,16 +164,18 @@ fn run_dirs(dir: &Path) -> Result<Vec<(PathBuf, Option<u64>)>, StudyError> {
 fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, StudyError> {
     // Judged on what the run measured: the learner's tables and a Fig. 7 result are
     // used only from stages whose records can be trusted (sealed, not stale).
-    let check = babble_schemas::records::check_run(dir);
+    let run = RunDir::new(dir);
+    let check = check_run(dir);
     // A run that stopped after learning has no manifest: its seed is the plan's, and it
     // has no Fig. 7 result.
-    let manifest: serde_json::Value = match std::fs::read_to_string(dir.join("manifest.json")) {
-        Ok(text) => serde_json::from_str(&text).map_err(|e| run_error(dir, e))?,
-        Err(_) => serde_json::Value::Null,
-    };
-    let seed = manifest["seed"].as_u64().or(planned_seed).ok_or_else(|| run_error(dir, "manifest.json has no seed"))?;
-    let samples_path = find_in_run(dir, &SAMPLES).ok_or_else(|| run_error(dir, "no goal-babbling/samples table"))?;
-    let learner = samples_path.parent().and_then(|d| d.file_name()).map(|n| n.to_string_lossy().into_owned());
+    let manifest = run.manifest().map_err(|e| run_error(dir, e))?;
+    let seed = manifest
+        .as_ref()
+        .map(|m| m.seed)
+        .or(planned_seed)
+        .ok_or_else(|| run_error(dir, "no manifest.json, and no study plan gives its seed"))?;
+    let samples_path = run.find_table(&SAMPLES).ok_or_else(|| run_error(dir, "no goal-babbling/samples table"))?;
+    let learner = run.instance_of(&SAMPLES);
     if let Some(why) = learner.as_ref().and_then(|l| check.problems.get(l)) {
         return Err(run_error(dir, format!("its learner's result cannot be trusted: {why}")));
     }
@@ -186,24 +189,18 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
     })?;
     // A run that stopped before gmm-evaluate (say on an empty task space) has no
     // Fig. 7 result: (0, 0), left out of the Fig. 7 medians and pairs.
-    let fig7 = manifest["stages"]
-        .as_array()
-        .into_iter()
-        .flatten()
-        .find(|s| s["kind"] == "gmm-evaluate" && s["stage"].as_str().is_some_and(|n| check.trusted.contains_key(n)))
-        .and_then(|s| GmmEvaluate::from_json(&s["summary"]))
+    let fig7 = manifest
+        .iter()
+        .flat_map(|m| &m.stages)
+        .find(|s| s.kind == GmmEvaluate::KIND && check.trusted.contains_key(&s.stage))
+        .and_then(|s| GmmEvaluate::from_json(&s.summary))
         .map(|e| (e.goals_with_paper_result as u32, e.goals_compared as u32))
         .unwrap_or((0, 0));
     // The learner's own record says its command period: robot time over commands.
-    let record: serde_json::Value = samples_path
-        .parent()
-        .and_then(|d| std::fs::read_to_string(d.join("stage.json")).ok())
-        .and_then(|t| serde_json::from_str(&t).ok())
-        .unwrap_or_default();
-    let learned = &record["summary"];
-    let time_and_commands = GoalBabbling::from_json(learned)
+    let learned = learner.as_deref().and_then(|l| run.record(l).ok()).map(|r| r.summary).unwrap_or_default();
+    let time_and_commands = GoalBabbling::from_json(&learned)
         .map(|s| (s.robot_time_s, s.commands))
-        .or_else(|| ActiveGoalBabbling::from_json(learned).map(|s| (s.robot_time_s, s.commands)));
+        .or_else(|| ActiveGoalBabbling::from_json(&learned).map(|s| (s.robot_time_s, s.commands)));
     let period = match time_and_commands {
         Some((t, n)) if n > 0 && t > 0.0 => t / n as f64,
         _ => 1.0 / ArmSpec::default().safety.max_rate_hz,

@@ -105,9 +105,9 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             let last: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
             return Err(last.last().copied().unwrap_or("exited without a message").to_string());
         }
-        let report: serde_json::Value =
+        let report: babble_rundir::RunReport =
             serde_json::from_slice(&child.stdout).map_err(|e| format!("`babble run` printed no report ({e})"))?;
-        let ran = report["stages"].as_array().is_some_and(|s| s.iter().any(|s| s["status"] == "ran"));
+        let ran = report.stages.iter().any(|s| s.status == "ran");
         let marker_value = Marker { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
         babble_schemas::write_json_atomic(&marker, &marker_value).map_err(|e| e.to_string())?;
         Ok(if ran { "ran" } else { "cached" }.to_string())

@@ -123,7 +123,7 @@ fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
             Ok(facts) => {
                 // A stage whose record was edited, or whose inputs were rerun since, is
                 // left out of the run's facts: say so, rather than let its claims go quiet.
-                let check = babble_schemas::records::check_run(&dir.join(&run.dir));
+                let check = babble_rundir::check_run(&dir.join(&run.dir));
                 for (stage, why) in check.problems.iter().filter(|(s, _)| plan.instances.contains(*s)) {
                     missing.push(format!("{}/{} ({}): stage {stage} left out: {why}", run.variant, run.seed, run.dir));
                 }

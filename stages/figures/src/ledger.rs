@@ -3,6 +3,7 @@
 //! whether they agree, and for each departure why and what it measurably changes
 //! (`docs/fidelity.md`, a 20-seed ablation).
 
+use babble_rundir::InputRef;
 use babble_schemas::summaries::{CmaBabbling, Summary};
 use serde::Serialize;
 use serde_json::Value;
@@ -213,8 +214,10 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         .into_iter()
         .filter(|v| !v.is_null())
         .collect();
-    let continued =
-        live.iter().any(|v| v["inputs"].as_object().is_some_and(|m| m.keys().any(|k| k.starts_with("arm:"))));
+    let continued = live.iter().any(|v| {
+        let arm_input = |k: &String| matches!(InputRef::parse(k), Some(InputRef::ArmState { .. }));
+        v["inputs"].as_object().is_some_and(|m| m.keys().any(arm_input))
+    });
     let real = live.iter().any(|v| v["arm"].as_str().is_some_and(|a| a.starts_with("ros")));
     let (run, agrees) = if real {
         ("the arm over ROS, which carries its own state".to_string(), Some(true))

@@ -53,7 +53,7 @@ pub struct Report {
 
 /// The stage record of kind `kind`, from the instance `instances` names for it.
 fn record(run: &Path, instances: &BTreeMap<String, String>, kind: &str) -> Option<Value> {
-    let path = run.join(instance_dir(instances, kind)).join("stage.json");
+    let path = babble_rundir::RunDir::new(run).record_path(instance_dir(instances, kind));
     serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
 }
 

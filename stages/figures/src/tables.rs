@@ -34,7 +34,7 @@ impl RunTables {
                 Some(instance) => run.join(instance).join(s.file_name()),
                 // Another kind may write the contract (active-goal-babbling writes
                 // goal-babbling's): find_in_run takes the one instance whose file follows it.
-                None => match babble_schemas::find_in_run(run, s) {
+                None => match babble_rundir::RunDir::new(run).find_table(s) {
                     Some(p) => p,
                     None => continue,
                 },

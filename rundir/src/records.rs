@@ -10,7 +10,9 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use crate::provenance::{canonical_json, sha256_hex};
+use babble_schemas::{canonical_json, file_hash, sha256_hex};
+
+use crate::input::InputRef;
 
 /// A stage's record in its directory.
 pub const RECORD_FILE: &str = "stage.json";
@@ -123,7 +125,7 @@ fn own_files_hold(dir: &Path, record: &Value) -> Result<(), String> {
     }
     for (file, hash) in files {
         let path = dir.join(&file);
-        if crate::file_hash(&path).ok().as_deref() != hash.as_str() {
+        if file_hash(&path).ok().as_deref() != hash.as_str() {
             return Err(format!("{} is missing or changed since its stage finished", path.display()));
         }
     }
@@ -135,18 +137,20 @@ fn own_files_hold(dir: &Path, record: &Value) -> Result<(), String> {
 fn stale_input(record: &Value, trusted: &BTreeMap<String, Value>) -> Option<String> {
     let inputs = record.get("inputs").and_then(Value::as_object)?;
     for (key, hash) in inputs {
-        if key.starts_with("file:") {
-            continue; // a file outside the run (a recording): hashed in the key, not here
-        }
-        let (producer, current) = match key.strip_prefix("arm:") {
-            Some(p) => (p, trusted.get(p).and_then(|r| r.get("arm_state"))),
-            None => {
-                let Some((p, table)) = key.rsplit_once('/') else { continue };
-                (p, trusted.get(p).and_then(|r| r.get("outputs")).and_then(|o| o.get(table)))
+        let (producer, current) = match InputRef::parse(key) {
+            // A file outside the run (a recording): hashed in the key, not here.
+            Some(InputRef::File(_)) | None => continue,
+            Some(InputRef::ArmState { producer }) => {
+                let current = trusted.get(&producer).and_then(|r| r.get("arm_state"));
+                (producer, current)
+            }
+            Some(InputRef::Table { instance, table }) => {
+                let current = trusted.get(&instance).and_then(|r| r.get("outputs")).and_then(|o| o.get(&table));
+                (instance, current)
             }
         };
         if current != Some(hash) {
-            let why = if trusted.contains_key(producer) { "was rerun since" } else { "is not finished and trusted" };
+            let why = if trusted.contains_key(&producer) { "was rerun since" } else { "is not finished and trusted" };
             return Some(format!(
                 "it read {key}, but {producer} {why}: its result is out of date; rerun from {producer} \
                  (`babble run PIPELINE --out RUN --from {producer}`, or `--resume`)"
@@ -181,7 +185,7 @@ mod tests {
             let d = dir.path().join(stage);
             std::fs::create_dir_all(&d).unwrap();
             std::fs::write(d.join(format!("{table}.parquet")), bytes).unwrap();
-            let hash = crate::file_hash(&d.join(format!("{table}.parquet"))).unwrap();
+            let hash = file_hash(&d.join(format!("{table}.parquet"))).unwrap();
             let record = seal(serde_json::json!({ "stage": stage, "outputs": { table: hash }, "inputs": inputs }));
             std::fs::write(d.join(RECORD_FILE), serde_json::to_string(&record).unwrap()).unwrap();
             hash
