@@ -12,6 +12,7 @@
 
 pub mod decode;
 pub mod ingest;
+pub mod metadata;
 pub mod read;
 pub mod recorder;
 pub mod recording;
@@ -25,6 +26,7 @@ pub fn seconds_of(nanos: u64) -> f64 {
     babble_arm::seconds(nanos)
 }
 
+pub use metadata::LogMetadata;
 pub use recorder::{Log, LogError, RecordingPlant};
 pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, segment_path};
 pub use replay::{ReplayPlant, ResumePlant};

@@ -42,7 +42,7 @@ pub struct Interaction {
 #[derive(Debug, Clone)]
 pub struct Recording {
     pub file: String,
-    /// The log's `babble` metadata: stage, stream, segment, arm_info, arm_spec, version.
+    /// The log's `babble` metadata as stored (read it typed with [`Recording::babble`]).
     pub metadata: BTreeMap<String, String>,
     pub interactions: Vec<Interaction>,
     pub events: Vec<decode::Event>,
@@ -52,14 +52,18 @@ pub struct Recording {
 }
 
 impl Recording {
+    /// The log's `babble` metadata, typed.
+    pub fn babble(&self) -> Result<crate::LogMetadata, RecordingError> {
+        crate::LogMetadata::from_map(&self.metadata)
+            .map_err(|message| RecordingError::Invalid { file: self.file.clone(), message })
+    }
+
     /// The arm the log was recorded on.
     pub fn arm_info(&self) -> Result<ArmInfo, RecordingError> {
-        let text = self.metadata.get("arm_info").ok_or_else(|| RecordingError::Invalid {
+        self.babble()?.arm_info.ok_or_else(|| RecordingError::Invalid {
             file: self.file.clone(),
             message: "no `arm_info` in the log's babble metadata: not a log babble wrote".into(),
-        })?;
-        serde_json::from_str(text)
-            .map_err(|e| RecordingError::Invalid { file: self.file.clone(), message: format!("arm_info: {e}") })
+        })
     }
 }
 

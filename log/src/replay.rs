@@ -52,7 +52,7 @@ impl ReplayPlant {
             }
             steps.extend(s.interactions.iter().cloned());
         }
-        let start = first.metadata.get("start_command").and_then(|s| serde_json::from_str(s).ok());
+        let start = first.babble().ok().and_then(|m| m.start_command);
         let used = Default::default();
         Ok(ReplayPlant { info, start, file: first.file.clone(), steps, next: 0, used })
     }

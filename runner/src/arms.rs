@@ -12,7 +12,7 @@ use std::sync::{Arc, Mutex};
 
 use babble_arm::{Arm, ArmError, ArmInfo, Plant};
 use babble_log::recording::{log_bases, segment_path};
-use babble_log::{Recording, RecordingPlant, ReplayPlant, ResumePlant, StageStatus, View};
+use babble_log::{LogMetadata, Recording, RecordingPlant, ReplayPlant, ResumePlant, StageStatus, View};
 use babble_schemas::BABBLE_VERSION;
 
 use crate::RunError;
@@ -61,7 +61,7 @@ pub fn load_logs(dir: &Path) -> Result<(Logs, Vec<String>), RunError> {
             }
             let s = babble_log::read_recording(&path).map_err(|e| RunError::Log(e.to_string()))?;
             notes.extend(s.scan.recovery_note(&s.file));
-            if s.interactions.is_empty() && !s.metadata.contains_key("arm_info") {
+            if s.interactions.is_empty() && s.babble().is_ok_and(|m| m.arm_info.is_none()) {
                 notes.push(format!("{}: holds no babble metadata and no interactions; skipped", s.file));
                 continue;
             }
@@ -82,10 +82,11 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
     let mut segments: Vec<(usize, &Recording)> = logs.values().flat_map(|s| s.iter().enumerate()).collect();
     segments.sort_by_key(|(k, _)| *k);
     for (_, segment) in segments {
-        let text = segment.metadata.get("arm_spec").ok_or_else(|| {
+        let meta = segment.babble().map_err(|e| RunError::Log(e.to_string()))?;
+        let text = meta.arm_spec.ok_or_else(|| {
             RunError::Log(format!("{}: no `arm_spec` in its babble metadata; it cannot be replayed", segment.file))
         })?;
-        let this: ArmSpec = serde_json::from_str(text)
+        let this: ArmSpec = serde_json::from_str(&text)
             .map_err(|e| RunError::Log(format!("{}: its arm_spec metadata does not parse: {e}", segment.file)))?;
         this.safety.validate().map_err(|e| RunError::Log(format!("{}: its recorded arm_spec: {e}", segment.file)))?;
         if let Some((first, s)) = &spec
@@ -188,36 +189,28 @@ impl babble_arm::PlantLayer for Tracked {
 impl StageArms {
     /// The log's `babble` metadata. `start` is what the arm reported holding when opened
     /// (the safety layer's first reference; None: the home posture).
-    fn metadata(
-        &self,
-        base: &str,
-        segment: usize,
-        info: &ArmInfo,
-        start: Option<Vec<f64>>,
-    ) -> BTreeMap<String, String> {
-        BTreeMap::from([
-            ("stage".to_string(), self.stage.to_string()),
-            ("log".to_string(), base.to_string()),
-            ("segment".to_string(), segment.to_string()),
-            ("arm_info".to_string(), serde_json::to_string(info).expect("plain data")),
-            ("arm_spec".to_string(), serde_json::to_string(&self.spec).expect("plain data")),
-            ("start_command".to_string(), serde_json::to_string(&start).expect("plain data")),
-            // The state the stage's continuing arm started from (empty: a fresh arm).
-            (
-                "arm_start".to_string(),
-                if base == "arm" {
-                    self.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default()
-                } else {
-                    String::new()
-                },
-            ),
-            ("version".to_string(), BABBLE_VERSION.to_string()),
-        ])
+    fn metadata(&self, base: &str, segment: usize, info: &ArmInfo, start: Option<Vec<f64>>) -> LogMetadata {
+        // The state the stage's continuing arm started from (empty: a fresh arm).
+        let arm_start = if base == "arm" {
+            self.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default()
+        } else {
+            String::new()
+        };
+        LogMetadata {
+            stage: self.stage.to_string(),
+            log: base.to_string(),
+            segment,
+            arm_info: Some(info.clone()),
+            arm_spec: Some(serde_json::to_string(&self.spec).expect("plain data")),
+            start_command: start,
+            arm_start: Some(arm_start),
+            version: BABBLE_VERSION.to_string(),
+        }
     }
 
     fn recorded(&self, mut plant: Box<dyn Plant>, base: &str, segment: usize) -> Result<Box<dyn Plant>, ArmError> {
         let start = plant.current_command();
-        let meta = self.metadata(base, segment, plant.info(), start);
+        let meta = self.metadata(base, segment, plant.info(), start).to_map();
         let path = segment_path(&self.dir, base, segment);
         let recorded =
             RecordingPlant::new(plant, &path, &self.stage, &meta).map_err(|e| ArmError::Recording(e.to_string()))?;
@@ -250,7 +243,7 @@ impl StageArms {
                 let mut live = self.spec.open_stage_plant(&self.stage, seed, state)?;
                 let next = next_segment(&self.dir, base);
                 let start = live.current_command();
-                let meta = self.metadata(base, next, live.info(), start);
+                let meta = self.metadata(base, next, live.info(), start).to_map();
                 let path = segment_path(&self.dir, base, next);
                 Box::new(ResumePlant::new(segments, live, self.spec.is_simulated(), &path, &self.stage, &meta)?)
             }

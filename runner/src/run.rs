@@ -495,13 +495,14 @@ fn resume_prefix(
     }
     // The prefix was recorded on an arm that started from a given state; a rerun
     // predecessor (or a toggled fresh_per_stage) would make the catch-up diverge.
-    let recorded_start = recorded.get("arm").and_then(|s| s.first()).and_then(|s| s.metadata.get("arm_start"));
+    let recorded_start =
+        recorded.get("arm").and_then(|s| s.first()).and_then(|s| s.babble().ok()).and_then(|m| m.arm_start);
     if let (Some(was_start), Some(start)) = (recorded_start, start)
         && was_start.as_str() != start
     {
         return Err(RunError::ResumeArmChanged {
             instance: name.into(),
-            recorded: format!("an arm continued from state {}", short(was_start)),
+            recorded: format!("an arm continued from state {}", short(&was_start)),
             configured: format!("an arm continued from state {}", short(start)),
         });
     }
