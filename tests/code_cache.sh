@@ -12,6 +12,7 @@ run="$(mktemp -d)"
 cut_src=stages/outlier-cut/src/lib.rs
 cma_src=cmaes/src/engine.rs
 contracts=schemas/src/contracts
+cp "$contracts/goal_space.rs" "$run/goal_space.rs"
 cp "$cut_src" "$run/cut.rs"
 cp "$cma_src" "$run/cma.rs"
 cp "$contracts/mod.rs" "$run/contracts.rs"
@@ -19,6 +20,7 @@ restore() {
   cp "$run/cut.rs" "$cut_src"
   cp "$run/cma.rs" "$cma_src"
   cp "$run/contracts.rs" "$contracts/mod.rs"
+  cp "$run/goal_space.rs" "$contracts/goal_space.rs"
   rm -f "$contracts/probe.rs"
   rm -rf "$run"
 }
@@ -84,7 +86,16 @@ grep -q '&probe::TABLES,' "$contracts/mod.rs"
 build
 expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "a contract added"
 
+# A contract file edited (its column handles decide what stages read): the stages that
+# read or write goal-space's contracts rerun; their tables keep their bytes, so the
+# stages after them that do not use those contracts stay cached.
+cp "$run/contracts.rs" "$contracts/mod.rs"
+rm -f "$contracts/probe.rs"
+printf '\n// edited by tests/code_cache.sh\n' >> "$contracts/goal_space.rs"
+build
+expect "$(statuses)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached figures=ran" "a contract file edited"
+
 restore
 trap - EXIT
 build
-echo "code cache: 4 passed, 0 failed"
+echo "code cache: 5 passed, 0 failed"

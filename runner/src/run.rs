@@ -218,6 +218,10 @@ fn outcome(record: &StageRecord, status: &str) -> StageOutcome {
     }
 }
 
+/// One instance through its four phases: [`plan`] (what it reads, its key, whether the
+/// stored result stands), [`prepare`] (the arm it drives: live, resumed or replayed),
+/// [`execute`] (the stage itself, its outputs checked) and [`commit`] (tables, arm
+/// state and the sealed record, written last).
 fn run_stage(
     pipeline: &Pipeline,
     instance: &Instance,
@@ -225,12 +229,124 @@ fn run_stage(
     mode: Mode,
     options: &RunOptions,
 ) -> Result<StageOutcome, RunError> {
+    let plan = plan(pipeline, instance, store, options)?;
+    if mode == Mode::Auto
+        && let Some(record) = store.intact(&instance.name, &instance.stage.outputs())
+        && record.key == plan.key
+    {
+        return Ok(outcome(&record, "cached"));
+    }
+    let (mut plan, arms) = prepare(pipeline, instance, store, options, plan)?;
+    let executed = execute(instance, options, &mut plan, arms)?;
+    let notes = std::mem::take(&mut plan.notes);
+    let record = commit(pipeline, instance, store, plan, executed)?;
+    let mut done = outcome(&record, "ran");
+    done.notes = notes;
+    Ok(done)
+}
+
+/// What an instance reads and what its result is keyed by, decided before anything runs.
+struct Plan {
+    /// Input key ([`InputRef`]) → SHA-256: tables, files, the arm state continued from.
+    input_hashes: BTreeMap<String, String>,
+    /// Input contract id → the table read.
+    inputs: BTreeMap<String, Table>,
+    /// The simulated arm state this live stage continues from.
+    start_state: Option<String>,
+    arm_mode: ArmMode,
+    logs: Logs,
+    spec: ArmSpec,
+    notes: Vec<String>,
+    seed: u64,
+    config: String,
+    /// The arm's label (live stages only).
+    arm: String,
+    key: String,
+    /// A replayed stage's recorded end state (set by [`prepare`]).
+    replayed_state: Option<String>,
+}
+
+fn stage_error(name: &str) -> impl Fn(StageError) -> RunError + '_ {
+    move |source| RunError::Stage { stage: name.to_string(), source }
+}
+
+fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOptions) -> Result<Plan, RunError> {
     let name = instance.name.as_str();
     let stage = instance.stage.as_ref();
-    let fail = |source: StageError| RunError::Stage { stage: name.to_string(), source };
+    let (mut input_hashes, inputs) = read_inputs(instance, store)?;
+    for file in stage.files() {
+        let hash = file_hash(&file).map_err(|e| {
+            stage_error(name)(StageError::File { file: file.display().to_string(), message: e.to_string() })
+        })?;
+        input_hashes.insert(InputRef::File(file.clone()).key(), hash);
+    }
+    let start_state =
+        if stage.live() { read_start_state(pipeline, name, store, options, &mut input_hashes)? } else { None };
 
-    // Inputs come from the run directory even when their stage just ran, so a
-    // rerun from stored tables takes exactly the path a full run takes.
+    // A replay stands in for the recorded arm, so its key and provenance are the
+    // recording's and the replayed tables are byte-identical to the recorded run's.
+    let mut notes = Vec::new();
+    let (arm_mode, logs, spec) = match &options.replay {
+        Some(source) if stage.live() => {
+            let dir = source.join(name);
+            let (logs, recovered) = load_logs(&dir)?;
+            notes.extend(recovered);
+            let spec = recorded_spec(&logs, &dir)?;
+            (ArmMode::Replay, logs, spec)
+        }
+        _ => (ArmMode::Live, Logs::new(), pipeline.arm.clone()),
+    };
+    let seed =
+        stage.seed_override().unwrap_or_else(|| babble_seeds::derive(pipeline.seed, &["stage".into(), name.into()]));
+    let config = stage.config_json();
+    let arm = if stage.live() { spec.label() } else { String::new() };
+    let arm_config =
+        if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
+    // The contracts' declarations are not in the kind's code hash: what the stage reads
+    // and writes is keyed by their fingerprints, so a change to another contract, or a
+    // new one, leaves this stage cached.
+    let contracts: BTreeMap<String, String> = stage
+        .inputs()
+        .into_iter()
+        .chain(stage.optional_inputs())
+        .chain(stage.outputs())
+        .map(|t| (t.id(), t.fingerprint()))
+        .collect();
+    let key = sha256_hex(
+        canonical_json(&serde_json::json!({
+            "kind": instance.kind.name,
+            "config": serde_json::from_str::<serde_json::Value>(&config).expect("canonical JSON"),
+            "inputs": input_hashes,
+            "seed": seed,
+            "version": BABBLE_VERSION,
+            "code": instance.kind.code,
+            "contracts": contracts,
+            "arm": arm_config,
+        }))
+        .as_bytes(),
+    );
+    Ok(Plan {
+        input_hashes,
+        inputs,
+        start_state,
+        arm_mode,
+        logs,
+        spec,
+        notes,
+        seed,
+        config,
+        arm,
+        key,
+        replayed_state: None,
+    })
+}
+
+/// The bound tables, read from the run directory even when their stage just ran, so a
+/// rerun from stored tables takes exactly the path a full run takes.
+type ReadInputs = (BTreeMap<String, String>, BTreeMap<String, Table>);
+
+fn read_inputs(instance: &Instance, store: &Store) -> Result<ReadInputs, RunError> {
+    let name = instance.name.as_str();
     let mut input_hashes = BTreeMap::new();
     let mut inputs = BTreeMap::new();
     for (schema, producer) in &instance.bindings {
@@ -250,154 +366,125 @@ fn run_stage(
         input_hashes.insert(InputRef::Table { instance: producer.clone(), table: schema.name.into() }.key(), hash);
         inputs.insert(schema.id(), table);
     }
-    for file in stage.files() {
-        let hash = file_hash(&file)
-            .map_err(|e| fail(StageError::File { file: file.display().to_string(), message: e.to_string() }))?;
-        input_hashes.insert(InputRef::File(file.clone()).key(), hash);
-    }
+    Ok((input_hashes, inputs))
+}
 
-    // The simulated arm continues where the previous live stage left it, so that
-    // stage's end state is an input like a table (in the key and the provenance).
-    let mut start_state = None;
-    if stage.live()
-        && let Some(pred) = pipeline.arm_predecessor(name)
-    {
-        let path = store.arm_state_path(pred);
-        match std::fs::read_to_string(&path) {
-            Ok(text) => {
-                let hash = babble_schemas::sha256_hex(text.as_bytes());
-                if store.record(pred).and_then(|r| r.arm_state).as_ref() != Some(&hash) {
-                    return Err(RunError::InputChanged { producer: pred.into(), path: path.display().to_string() });
-                }
-                input_hashes.insert(InputRef::ArmState { producer: pred.to_string() }.key(), hash);
-                start_state = Some(text);
+/// The simulated arm a live stage drives continues where the previous live stage left
+/// it, so that stage's end state is an input like a table (in the key and the provenance).
+fn read_start_state(
+    pipeline: &Pipeline,
+    name: &str,
+    store: &Store,
+    options: &RunOptions,
+    input_hashes: &mut BTreeMap<String, String>,
+) -> Result<Option<String>, RunError> {
+    let Some(pred) = pipeline.arm_predecessor(name) else { return Ok(None) };
+    let path = store.arm_state_path(pred);
+    match std::fs::read_to_string(&path) {
+        Ok(text) => {
+            let hash = babble_schemas::sha256_hex(text.as_bytes());
+            if store.record(pred).and_then(|r| r.arm_state).as_ref() != Some(&hash) {
+                return Err(RunError::InputChanged { producer: pred.into(), path: path.display().to_string() });
             }
-            // A recording made before arms continued has no state to replay from.
-            Err(_) if options.replay.is_some() && store.record(pred).is_some_and(|r| r.arm_state.is_none()) => {}
-            Err(_) => {
-                return Err(RunError::InputMissing {
-                    instance: name.into(),
-                    table: "the arm state it continues from (arm_state.json)".into(),
-                    producer: pred.into(),
-                    path: path.display().to_string(),
-                });
-            }
+            input_hashes.insert(InputRef::ArmState { producer: pred.to_string() }.key(), hash);
+            Ok(Some(text))
         }
+        // A recording made before arms continued has no state to replay from.
+        Err(_) if options.replay.is_some() && store.record(pred).is_some_and(|r| r.arm_state.is_none()) => Ok(None),
+        Err(_) => Err(RunError::InputMissing {
+            instance: name.into(),
+            table: "the arm state it continues from (arm_state.json)".into(),
+            producer: pred.into(),
+            path: path.display().to_string(),
+        }),
     }
+}
 
-    // A replay stands in for the recorded arm, so its key and provenance are the
-    // recording's and the replayed tables are byte-identical to the recorded run's.
-    let mut notes = Vec::new();
-    let (mut arm_mode, mut logs, spec) = match &options.replay {
-        Some(source) if stage.live() => {
-            let dir = source.join(name);
-            let (logs, recovered) = load_logs(&dir)?;
-            notes.extend(recovered);
-            let spec = recorded_spec(&logs, &dir)?;
-            (ArmMode::Replay, logs, spec)
-        }
-        _ => (ArmMode::Live, Logs::new(), pipeline.arm.clone()),
-    };
-    let seed =
-        stage.seed_override().unwrap_or_else(|| babble_seeds::derive(pipeline.seed, &["stage".into(), name.into()]));
-    let config = stage.config_json();
-    let arm = if stage.live() { spec.label() } else { String::new() };
-    let arm_config =
-        if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
-    let kind = instance.kind.name;
-    let code = instance.kind.code;
-    // The contracts' declarations are not in the kind's code hash: what the stage reads
-    // and writes is keyed by their fingerprints, so a change to another contract, or a
-    // new one, leaves this stage cached.
-    let contracts: BTreeMap<String, String> = stage
-        .inputs()
-        .into_iter()
-        .chain(stage.optional_inputs())
-        .chain(stage.outputs())
-        .map(|t| (t.id(), t.fingerprint()))
-        .collect();
-    let key = sha256_hex(
-        canonical_json(&serde_json::json!({
-            "kind": kind,
-            "config": serde_json::from_str::<serde_json::Value>(&config).expect("canonical JSON"),
-            "inputs": input_hashes,
-            "seed": seed,
-            "version": BABBLE_VERSION,
-            "code": code,
-            "contracts": contracts,
-            "arm": arm_config,
-        }))
-        .as_bytes(),
-    );
-
-    if mode == Mode::Auto
-        && let Some(record) = store.intact(name, &stage.outputs())
-        && record.key == key
-    {
-        return Ok(outcome(&record, "cached"));
-    }
-
-    let start_hash = start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default();
+/// The arm the stage will drive: a resumed stage continues its recorded prefix; the
+/// stage's directory is cleared of what the new result replaces.
+fn prepare(
+    pipeline: &Pipeline,
+    instance: &Instance,
+    store: &Store,
+    options: &RunOptions,
+    mut plan: Plan,
+) -> Result<(Plan, StageArms), RunError> {
+    let name = instance.name.as_str();
+    let stage = instance.stage.as_ref();
+    let start_hash = plan.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default();
     if options.resume
         && stage.live()
-        && arm_mode == ArmMode::Live
-        && let Some((recorded, resumed)) = resume_prefix(store, name, &spec, Some(start_hash.as_str()))?
+        && plan.arm_mode == ArmMode::Live
+        && let Some((recorded, resumed)) = resume_prefix(store, name, &plan.spec, Some(start_hash.as_str()))?
     {
-        notes.extend(resumed);
-        arm_mode = ArmMode::Resume;
-        logs = recorded;
+        plan.notes.extend(resumed);
+        plan.arm_mode = ArmMode::Resume;
+        plan.logs = recorded;
     }
     if !options.quiet {
-        for n in &notes {
+        for n in &plan.notes {
             eprintln!("{name}: {n}");
         }
     }
     // A resumed stage keeps its logs: they are the prefix it continues from; so does a
     // replay in place: the logs it answers from are the recording.
-    let in_place = arm_mode == ArmMode::Replay
+    let in_place = plan.arm_mode == ArmMode::Replay
         && options.replay.as_ref().is_some_and(|src| same_dir(&src.join(name), &store.stage_dir(name)));
-    // What a replayed stage's arm ended in is what the recorded one ended in.
-    let replayed_state = match &options.replay {
-        Some(source) if arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
+    // What a replayed stage's arm ended in is what the recorded one ended in (read
+    // before the directory is cleared: a replay in place reads its own).
+    plan.replayed_state = match &options.replay {
+        Some(source) if plan.arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
             let recorded = Store::new(source).record(name).and_then(|r| r.arm_state);
-            match std::fs::read_to_string(source.join(name).join(babble_rundir::ARM_STATE)) {
+            let path = source.join(name).join(babble_rundir::ARM_STATE);
+            match std::fs::read_to_string(&path) {
                 Ok(text) if recorded.as_deref() == Some(&babble_schemas::sha256_hex(text.as_bytes())) => Some(text),
                 Ok(_) | Err(_) if recorded.is_some() => {
-                    return Err(RunError::InputChanged {
-                        producer: name.into(),
-                        path: source.join(name).join(babble_rundir::ARM_STATE).display().to_string(),
-                    });
+                    return Err(RunError::InputChanged { producer: name.into(), path: path.display().to_string() });
                 }
                 _ => None,
             }
         }
         _ => None,
     };
-    store.invalidate(name, &stage.outputs(), arm_mode == ArmMode::Resume || in_place)?;
-    let started = Instant::now();
+    store.invalidate(name, &stage.outputs(), plan.arm_mode == ArmMode::Resume || in_place)?;
     let arms = StageArms {
-        mode: arm_mode,
-        spec,
+        mode: plan.arm_mode,
+        spec: plan.spec.clone(),
         stage: name.to_string(),
         dir: store.stage_dir(name),
-        logs,
+        logs: std::mem::take(&mut plan.logs),
         record: !in_place,
         used: Default::default(),
-        start_state: start_state.clone(),
+        start_state: plan.start_state.clone(),
         end_state: Default::default(),
         status: Default::default(),
     };
+    Ok((plan, arms))
+}
+
+/// What a stage returned, and where its arm ended.
+struct Executed {
+    out: babble_stage::Outputs,
+    end_state: Option<String>,
+    wall_seconds: f64,
+}
+
+fn execute(instance: &Instance, options: &RunOptions, plan: &mut Plan, arms: StageArms) -> Result<Executed, RunError> {
+    let name = instance.name.as_str();
+    let stage = instance.stage.as_ref();
+    let fail = stage_error(name);
+    let started = Instant::now();
     let end_state = arms.end_state.clone();
     let mut ctx = RunContext {
         stage: name.to_string(),
-        seed,
-        inputs,
+        seed: plan.seed,
+        inputs: std::mem::take(&mut plan.inputs),
         arms,
         live: stage.live(),
         opened: false,
         quiet: options.quiet,
     };
-    let out = stage.run(&mut ctx).map_err(fail)?;
+    let out = stage.run(&mut ctx).map_err(&fail)?;
     if ctx.arms.mode == ArmMode::Replay {
         ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
     }
@@ -413,18 +500,32 @@ fn run_stage(
     }
     // Readers take a summary by its kind's type: one of another shape would read as
     // "not evaluated" later, so it is refused now, before anything is written.
-    babble_schemas::summaries::fits_kind(kind, &out.summary)
+    babble_schemas::summaries::fits_kind(instance.kind.name, &out.summary)
         .map_err(|message| fail(StageError::WrongSummary { message }))?;
-    // The arm state the next live stage continues from: where this stage's arm stopped
-    // (or, if it never opened it, where it was handed over).
+    let end_state = end_state.lock().ok().and_then(|mut s| s.take());
+    Ok(Executed { out, end_state, wall_seconds })
+}
+
+/// Write what the stage produced: the arm state the next live stage continues from,
+/// the tables with their provenance, and last the sealed record.
+fn commit(
+    pipeline: &Pipeline,
+    instance: &Instance,
+    store: &Store,
+    plan: Plan,
+    executed: Executed,
+) -> Result<StageRecord, RunError> {
+    let name = instance.name.as_str();
+    let stage = instance.stage.as_ref();
+    // Where this stage's arm stopped (or, if it never opened it, where it was handed over).
     let arm_state = if stage.live() && pipeline.arm_continues() {
-        let ended = if arm_mode == ArmMode::Replay {
-            replayed_state
+        let ended = if plan.arm_mode == ArmMode::Replay {
+            plan.replayed_state
         } else {
-            end_state.lock().ok().and_then(|mut s| s.take()).or(start_state).or_else(|| {
+            executed.end_state.or(plan.start_state).or_else(|| {
                 // The first live stage left its arm unopened: hand on the fresh arm it
                 // would have opened, so the next stage starts where the experiment does.
-                let seed = babble_seeds::derive(seed, &["arm".into()]);
+                let seed = babble_seeds::derive(plan.seed, &["arm".into()]);
                 pipeline.arm.open_plant_at(seed, None).ok().and_then(|p| p.save_state())
             })
         };
@@ -439,31 +540,35 @@ fn run_stage(
     } else {
         None
     };
-    let origin =
-        Origin { stage: name.into(), kind: kind.into(), config: config.clone(), inputs: input_hashes, seed, arm };
+    let origin = Origin {
+        stage: name.into(),
+        kind: instance.kind.name.into(),
+        config: plan.config.clone(),
+        inputs: plan.input_hashes,
+        seed: plan.seed,
+        arm: plan.arm,
+    };
     let mut outputs = BTreeMap::new();
-    for table in &out.tables {
+    for table in &executed.out.tables {
         outputs.insert(table.schema.name.to_string(), origin.write(&store.stage_dir(name), table)?);
     }
     let record = StageRecord {
         stage: name.into(),
-        kind: kind.into(),
-        code: code.into(),
-        key,
-        config: serde_json::from_str(&config).expect("canonical JSON"),
-        seed,
+        kind: instance.kind.name.into(),
+        code: instance.kind.code.into(),
+        key: plan.key,
+        config: serde_json::from_str(&plan.config).expect("canonical JSON"),
+        seed: plan.seed,
         version: BABBLE_VERSION.into(),
         arm: origin.arm,
         inputs: origin.inputs,
         outputs,
         arm_state,
-        summary: out.summary,
-        wall_seconds,
+        summary: executed.out.summary,
+        wall_seconds: executed.wall_seconds,
     };
     store.write_record(&record)?;
-    let mut done = outcome(&record, "ran");
-    done.notes = notes;
-    Ok(done)
+    Ok(record)
 }
 
 /// What `--resume` continues `name` from: its recorded logs, if the stage was

@@ -111,9 +111,10 @@ impl TableSchema {
     }
 
     /// SHA-256 of everything the contract declares: kind, name, meaning, and every
-    /// column's name, type, unit, meaning and range, in order. The runner's cache key
-    /// holds the fingerprint of each contract a stage reads and writes, in place of
-    /// hashing the contract files as code.
+    /// column's name, type, unit, meaning and range, in order; and of its kind's contract
+    /// file, whose typed column handles decide which column a stage reads
+    /// (`schemas/build.rs`). The runner's cache key holds the fingerprint of each
+    /// contract a stage reads and writes, in place of hashing the contract files as code.
     pub fn fingerprint(&self) -> String {
         let columns: Vec<serde_json::Value> = self
             .columns
@@ -125,8 +126,10 @@ impl TableSchema {
                 })
             })
             .collect();
-        let all =
-            serde_json::json!({ "kind": self.kind, "name": self.name, "meaning": self.meaning, "columns": columns });
+        let file = crate::CONTRACT_FILES.iter().find(|(k, _)| *k == self.kind).map(|(_, h)| *h);
+        let all = serde_json::json!({
+            "kind": self.kind, "name": self.name, "meaning": self.meaning, "columns": columns, "file": file,
+        });
         crate::sha256_hex(crate::canonical_json(&all).as_bytes())
     }
 }

@@ -37,6 +37,8 @@ pub use summaries::Summary;
 pub use table::{Table, Values};
 pub use typed::{Cell, Col, Rows};
 
+include!(concat!(env!("OUT_DIR"), "/contract_files.rs"));
+
 /// Every contract, in pipeline order.
 pub fn all_tables() -> Vec<&'static TableSchema> {
     contracts::ALL.iter().flat_map(|tables| tables.iter().copied()).collect()

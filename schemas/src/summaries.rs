@@ -4,8 +4,9 @@
 //! Stages build these and readers (the study's claims and tables, the report, the
 //! ledger, `babble compare`) read their fields, so a misspelt key does not compile.
 //! JSON keys are the field names; units are in the names (`_m`, `_s`, `_l` litres).
-//! A number that can be undefined (the median of no errors) is written as `null` and
-//! read back as NaN.
+//! A number that is undefined (the median of no errors, a NaN that reached a summary)
+//! is written as `null` and read back as NaN, so such a summary is still read, and
+//! still accepted by the runner.
 
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Deserializer, Serialize};
@@ -47,12 +48,15 @@ pub struct ErrorSummary {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Repeatability {
     /// D: the mean distance of the repeats from their posture's mean position (m).
+    #[serde(deserialize_with = "nan_if_null")]
     pub d_m: f64,
     /// The largest per-posture mean distance (m).
+    #[serde(deserialize_with = "nan_if_null")]
     pub worst_posture_m: f64,
     pub postures: usize,
     pub repeats: usize,
     pub commands: u64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
 }
 
@@ -66,6 +70,7 @@ pub struct GoalSpace {
     pub postures: usize,
     pub goals_xc: usize,
     /// Volume of the hull (litres).
+    #[serde(deserialize_with = "nan_if_null")]
     pub hull_volume_l: f64,
     pub hull_vertices: usize,
     /// The hand at home (m).
@@ -73,6 +78,7 @@ pub struct GoalSpace {
     pub commands: u64,
     /// Commands the safety layer clamped (range or step).
     pub clamps: u32,
+    #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
 }
 
@@ -100,8 +106,10 @@ pub struct GoalBabbling {
     pub curve: Vec<CurvePoint>,
     pub xc_feedback: ErrorSummary,
     /// Robot time of the whole stage, evaluations included.
+    #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
     /// Robot time of the learning samples alone.
+    #[serde(deserialize_with = "nan_if_null")]
     pub learning_time_s: f64,
     pub commands: u64,
     pub clamps: u32,
@@ -124,6 +132,7 @@ pub struct ActiveGoalBabbling {
     /// The goal box `[low, high]` corners (m).
     #[serde(rename = "box")]
     pub goal_box: [[f64; 3]; 2],
+    #[serde(deserialize_with = "nan_if_null")]
     pub box_l: f64,
     pub prototypes: usize,
     pub regions: usize,
@@ -135,7 +144,9 @@ pub struct ActiveGoalBabbling {
     pub random_goals: usize,
     /// Open loop on the task space's goals; None when it holds none.
     pub xc_open_loop: Option<ErrorSummary>,
+    #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub learning_time_s: f64,
     pub learning_commands: u64,
     pub commands: u64,
@@ -152,10 +163,13 @@ pub struct OutlierCut {
     pub goals_xc: usize,
     pub goals_xs: usize,
     /// 1 − |X_S| / |X_C| (0 when X_C is empty).
+    #[serde(deserialize_with = "nan_if_null")]
     pub removed_share: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub radius_m: f64,
     pub xs_feedback: ErrorSummary,
     pub xs_open_loop: ErrorSummary,
+    #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
 }
 
@@ -185,6 +199,7 @@ pub struct CmaBabbling {
     pub trials: usize,
     pub trials_reached_f_target: usize,
     pub trials_ended_by_robot_time_cap: usize,
+    #[serde(deserialize_with = "nan_if_null")]
     pub f_target: f64,
     pub goals_with_wider_variance: usize,
     pub per_goal: Vec<CmaGoal>,
@@ -219,7 +234,9 @@ impl Summary for GmmFit {
 /// One data set's draws as `gmm-evaluate` reached them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DrawnSet {
+    #[serde(deserialize_with = "nan_if_null")]
     pub error_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub variance: f64,
     pub components: u32,
 }
@@ -241,8 +258,11 @@ pub struct LargestChange {
     /// 1-based muscle numbers.
     pub muscles: [usize; 2],
     pub labels: [String; 2],
+    #[serde(deserialize_with = "nan_if_null")]
     pub baseline: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub cma: f64,
+    #[serde(deserialize_with = "nan_if_null")]
     pub change: f64,
 }
 
@@ -342,6 +362,23 @@ mod tests {
         assert!(back.xs_feedback.median_m.is_nan());
         assert_eq!(back.xs_open_loop, s.xs_open_loop);
         assert_eq!(fits_kind("outlier-cut", &json), Ok(()));
+    }
+
+    #[test]
+    fn a_nan_anywhere_is_stored_as_null_and_still_read() {
+        let s = Repeatability {
+            d_m: f64::NAN,
+            worst_posture_m: f64::INFINITY,
+            postures: 1,
+            repeats: 2,
+            commands: 2,
+            robot_time_s: 0.4,
+        };
+        let json = s.to_json();
+        assert!(json["d_m"].is_null() && json["worst_posture_m"].is_null(), "{json}");
+        let back = Repeatability::from_json(&json).unwrap();
+        assert!(back.d_m.is_nan() && back.worst_posture_m.is_nan());
+        assert_eq!(fits_kind("repeatability", &json), Ok(()));
     }
 
     #[test]

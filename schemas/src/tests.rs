@@ -360,6 +360,11 @@ fn the_unhashed_contract_files_hold_data_only_and_all_are_listed() {
     }
     assert_eq!(files, index.matches("pub mod ").count());
     let all = crate::all_tables();
+    // A contract's fingerprint holds the file declaring its kind: exactly one file.
+    for t in &all {
+        let files = crate::CONTRACT_FILES.iter().filter(|(k, _)| *k == t.kind).count();
+        assert_eq!(files, 1, "{}: its kind is declared in {files} contract files", t.id());
+    }
     let mut ids: Vec<String> = all.iter().map(|t| t.id()).collect();
     ids.sort();
     ids.dedup();

@@ -4,9 +4,12 @@
 //! range), its kind and what it means, and the typed column handles. The code hash of a
 //! stage leaves this folder out (`[package.metadata.babble] unhashed` in
 //! `schemas/Cargo.toml`); the runner's cache key holds instead the fingerprint of each
-//! contract the stage reads and writes ([`crate::TableSchema::fingerprint`]). So adding
-//! a contract, or changing one, reruns only the stages that read or write it. For that
-//! to hold, nothing here may compute (no `fn`, no `impl`): `schemas/src/tests.rs` checks.
+//! contract the stage reads and writes ([`crate::TableSchema::fingerprint`], which
+//! covers the columns and the text of the kind's file, typed handles included:
+//! `schemas/build.rs`). So adding a contract file reruns no stage, and changing one
+//! reruns only the stages that read or write the contracts it declares. For that to
+//! hold, nothing here may compute (no `fn`, no `impl`), and each kind's contracts are
+//! declared in one file: `schemas/src/tests.rs` checks.
 //!
 //! Adding a contract file: the file, its `pub mod` line and its `TABLES` in [`ALL`].
 

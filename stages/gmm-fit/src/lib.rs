@@ -35,13 +35,14 @@ pub struct GmmFitConfig {
 
 impl Default for GmmFitConfig {
     fn default() -> Self {
+        let p = EmSettings::default();
         GmmFitConfig {
-            components_max: 10,
-            n_init: 1,
-            reg_covar: 1e-6,
-            tol: 1e-3,
-            max_iter: 100,
-            init: Init::Kmeans,
+            components_max: p.components_max,
+            n_init: p.n_init,
+            reg_covar: p.reg_covar,
+            tol: p.tol,
+            max_iter: p.max_iter,
+            init: p.init,
             draws: 200,
             seed: None,
         }
