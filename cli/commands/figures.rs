@@ -29,7 +29,7 @@ fn parse_instance(s: &str) -> Result<(String, String), String> {
 
 /// Refuse a run whose records cannot all be trusted: an edited record, a table changed
 /// by hand, or a stage downstream of one that was rerun or killed would put numbers the
-/// run never measured beside the paper's ([`babble_schemas::records`]).
+/// run never measured beside the paper's ([`babble_rundir::records`]).
 fn trusted(run: &std::path::Path) -> Result<()> {
     let check = babble_rundir::records::check_run(run);
     if !check.problems.is_empty() {

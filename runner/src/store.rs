@@ -42,7 +42,7 @@ impl Store {
     }
 
     /// The stage's record, or why it cannot be trusted: missing, unsealed, or edited
-    /// since the stage sealed it ([`babble_schemas::records`]).
+    /// since the stage sealed it ([`babble_rundir::records`]).
     pub fn sealed_record(&self, stage: &str) -> Result<StageRecord, String> {
         let path = self.record_path(stage);
         let value = babble_rundir::records::read_sealed(&path)?;

@@ -33,7 +33,7 @@ impl RunTables {
             let path = match instances.get(s.kind) {
                 Some(instance) => run.join(instance).join(s.file_name()),
                 // Another kind may write the contract (active-goal-babbling writes
-                // goal-babbling's): find_in_run takes the one instance whose file follows it.
+                // goal-babbling's): find_table takes the one instance whose file follows it.
                 None => match babble_rundir::RunDir::new(run).find_table(s) {
                     Some(p) => p,
                     None => continue,
