@@ -5,8 +5,7 @@
 //! those of every babble crate it depends on, transitively (the simulated arm, the
 //! model, the schemas…). The runner's cache key holds the hash, so editing a stage, or
 //! anything it uses, reruns that stage and, when its tables change, everything
-//! downstream — and nothing else. ([`emit`] hands one crate its own hash, for a crate
-//! that wants it at compile time.)
+//! downstream — and nothing else.
 //!
 //! What is hashed: `Cargo.toml`, `build.rs` and every file under `src/` of each crate,
 //! by path relative to the workspace root (so two clones agree). Docs (`README.md`) and
@@ -19,22 +18,6 @@ use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
 use sha2::{Digest, Sha256};
-
-/// For build scripts: print the hash as `cargo:rustc-env=BABBLE_SOURCE_HASH=…` and ask
-/// cargo to rerun the script when any hashed file changes.
-pub fn emit() {
-    let dir = PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
-    let hashed = source_hash(&dir).unwrap_or_else(|e| panic!("babble-codehash: {e}"));
-    println!("cargo:rustc-env=BABBLE_SOURCE_HASH={}", hashed.hash);
-    for crate_dir in &hashed.crates {
-        for name in ["Cargo.toml", "build.rs", "src"] {
-            let path = crate_dir.join(name);
-            if path.exists() {
-                println!("cargo:rerun-if-changed={}", path.display());
-            }
-        }
-    }
-}
 
 /// The hash of a crate and the babble crates it uses.
 #[derive(Debug, Clone, PartialEq)]
