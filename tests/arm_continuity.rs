@@ -141,3 +141,45 @@ fn a_run_without_arm_states_or_with_a_changed_start_is_refused_clearly() {
     let e = fails(&["--only", "goal-babbling"]);
     assert!(e.contains("no arm state") && e.contains("fresh_per_stage"), "{e}");
 }
+
+/// The arm state is bound like a table: a variant of CMA-ES babbling bound to continue
+/// the arm outlier-cut left starts where cma-babbling starts, not where it ended, and
+/// the binding is in its key, its provenance and the graph `--from` follows.
+#[test]
+fn a_variant_bound_to_an_earlier_arm_continues_that_arm() {
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let pipeline = dir.path().join("branch.toml");
+    let text = std::fs::read_to_string(root.join(PAPER)).unwrap()
+        + "\n[stages.cma-b]\nkind = \"cma-babbling\"\nn_goals = 2\ntrials = 1\nmax_trial_robot_s = 60\n\
+           [stages.cma-b.inputs]\narm = \"outlier-cut\"\n";
+    std::fs::write(&pipeline, text).unwrap();
+    let pipeline = pipeline.display().to_string();
+    let run = dir.path().join("run");
+    let r = run_json(&pipeline, &run, &common::tiny_paper());
+    assert_eq!(status(&r, "cma-b"), "ran");
+
+    let start = end_time(&run, "outlier-cut") + 0.2;
+    assert!((log_times(&run, "cma-b")[0] - start).abs() < 1e-9, "cma-b starts where outlier-cut stopped");
+    assert!((log_times(&run, "cma-babbling")[0] - start).abs() < 1e-9, "and so does cma-babbling");
+    assert!(end_time(&run, "gmm-evaluate") > end_time(&run, "cma-babbling"), "gmm-evaluate continues cma-babbling");
+    let record = babble_rundir::RunDir::new(&run).record("cma-b").unwrap();
+    let arm_inputs: Vec<String> = record
+        .input_refs()
+        .filter(|(i, _)| matches!(i, babble_rundir::InputRef::ArmState { .. }))
+        .map(|(i, _)| i.to_string())
+        .collect();
+    assert_eq!(arm_inputs, vec!["arm:outlier-cut"]);
+
+    // From stored data it reproduces; a rerun of outlier-cut reruns it as a consumer.
+    let before = table_hashes(&run);
+    let mut args: Vec<&str> = common::tiny_paper();
+    args.extend(["--only", "cma-b"]);
+    run_json(&pipeline, &run, &args);
+    assert_eq!(table_hashes(&run), before);
+    args.truncate(common::tiny_paper().len());
+    args.extend(["--from", "outlier-cut"]);
+    let r = run_json(&pipeline, &run, &args);
+    assert_eq!(status(&r, "cma-b"), "ran");
+    assert_eq!(table_hashes(&run), before);
+}

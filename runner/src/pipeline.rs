@@ -119,6 +119,13 @@ impl ArmSpec {
     pub fn label(&self) -> String {
         format!("{}:{}", self.plant, self.preset)
     }
+
+    /// Whether live stages continue one simulated arm from stage to stage (the `sim`
+    /// plant): each starts from the state its predecessor's arm stopped in, as one robot
+    /// runs the whole experiment. A real arm carries its state by itself.
+    pub fn continues(&self) -> bool {
+        self.plant == "sim" && !self.fresh_per_stage
+    }
 }
 
 #[derive(Debug, Deserialize)]
@@ -141,6 +148,9 @@ pub struct Instance {
     pub stage: Box<dyn Stage>,
     /// Each input contract and the instance it is read from, in the stage's input order.
     pub bindings: Vec<(&'static TableSchema, String)>,
+    /// The live instance whose arm this live instance continues: its end state
+    /// (`arm_state.json`) is an input like a table, bound as `arm` (see [`ARM_INPUT`]).
+    pub arm_from: Option<String>,
 }
 
 impl Instance {
@@ -246,15 +256,27 @@ impl Pipeline {
         let bound: Vec<Bindings> =
             declared.iter().map(|d| bind(d, &producers)).collect::<Result<_, _>>().map_err(graph)?;
         let index = |name: &str| declared.iter().position(|d| d.name == name).expect("bound to a declared instance");
-        let deps: Vec<Vec<usize>> = bound.iter().map(|b| b.iter().map(|(_, p)| index(p)).collect()).collect();
+        let mut deps: Vec<Vec<usize>> = bound.iter().map(|b| b.iter().map(|(_, p)| index(p)).collect()).collect();
         let names: Vec<String> = declared.iter().map(|d| d.name.clone()).collect();
+        // The arm's continuity is bound after the tables: by default along their order.
+        let by_tables = order(&deps, &names).map_err(graph)?;
+        let continues = file.arm.continues();
+        let arms: Vec<Option<String>> = (0..declared.len())
+            .map(|i| bind_arm(i, &declared, &by_tables, continues))
+            .collect::<Result<_, _>>()
+            .map_err(graph)?;
+        for (d, arm) in deps.iter_mut().zip(&arms) {
+            d.extend(arm.as_deref().map(index));
+        }
         let order = order(&deps, &names).map_err(graph)?;
-        let mut slots: Vec<Option<(Declared, Bindings)>> = declared.into_iter().zip(bound).map(Some).collect();
+        let bound: Vec<(Bindings, Option<String>)> = bound.into_iter().zip(arms).collect();
+        let mut slots: Vec<Option<(Declared, (Bindings, Option<String>))>> =
+            declared.into_iter().zip(bound).map(Some).collect();
         let instances = order
             .into_iter()
             .map(|i| {
-                let (d, bindings) = slots[i].take().expect("each placed once");
-                Instance { name: d.name, kind: d.kind, stage: d.stage, bindings }
+                let (d, (bindings, arm_from)) = slots[i].take().expect("each placed once");
+                Instance { name: d.name, kind: d.kind, stage: d.stage, bindings, arm_from }
             })
             .collect();
 
@@ -279,29 +301,19 @@ impl Pipeline {
         self.instances.iter().find(|i| i.name == name)
     }
 
-    /// Whether live stages continue one simulated arm from stage to stage (the `sim`
-    /// plant): each starts from the state its predecessor's arm stopped in, as one robot
-    /// runs the whole experiment. A real arm carries its state by itself.
+    /// Whether live stages continue one simulated arm ([`ArmSpec::continues`]).
     pub fn arm_continues(&self) -> bool {
-        self.arm.plant == "sim" && !self.arm.fresh_per_stage
+        self.arm.continues()
     }
 
-    /// The live instance whose arm `name` continues: the previous live instance in
-    /// pipeline order (None for the first, or when the arm does not continue).
+    /// The live instance whose arm `name` continues (its bound `arm` input), if any.
     pub fn arm_predecessor(&self, name: &str) -> Option<&str> {
-        if !self.arm_continues() {
-            return None;
-        }
-        let at = self.instances.iter().position(|i| i.name == name)?;
-        if !self.instances[at].stage.live() {
-            return None;
-        }
-        self.instances[..at].iter().rev().find(|i| i.stage.live()).map(|i| i.name.as_str())
+        self.instance(name)?.arm_from.as_deref()
     }
 
     /// What `instance` depends on: the producers of its inputs and the arm it continues.
     fn reads<'a>(&'a self, instance: &'a Instance) -> impl Iterator<Item = &'a str> {
-        instance.bindings.iter().map(|(_, p)| p.as_str()).chain(self.arm_predecessor(&instance.name))
+        instance.bindings.iter().map(|(_, p)| p.as_str()).chain(instance.arm_from.as_deref())
     }
 
     /// `name` and every instance that reads, directly or not, what it writes (its
@@ -432,7 +444,7 @@ fn bind(d: &Declared, producers: &[Producer]) -> Result<Bindings, GraphError> {
         why,
     };
     for (contract, target) in &d.explicit {
-        if !inputs.iter().any(|s| &s.id() == contract) {
+        if contract != ARM_INPUT && !inputs.iter().any(|s| &s.id() == contract) {
             let reads: Vec<String> = inputs.iter().map(|s| format!("`{}`", s.id())).collect();
             let why = format!("kind `{}` does not read `{contract}`; it reads {}", d.kind.name, reads.join(", "));
             return Err(bad_binding(contract, target, why));
@@ -476,6 +488,61 @@ fn bind(d: &Declared, producers: &[Producer]) -> Result<Bindings, GraphError> {
         bindings.push((schema, producer));
     }
     Ok(bindings)
+}
+
+/// The binding key of the arm state a live instance continues from, beside the
+/// contracts in `[stages.NAME.inputs]`: `"arm" = "goal-babbling"`.
+pub const ARM_INPUT: &str = "arm";
+
+/// The live instance whose arm `declared[at]` continues, when live stages continue one
+/// simulated arm (`continues`): the explicit `arm` binding, else the previous live
+/// instance in the order the table bindings give (`by_tables`, ties in file order), as
+/// one robot runs the experiment from stage to stage. The binding is an edge of the
+/// graph like a table's, so the order, `--from` and `--only` follow it.
+fn bind_arm(
+    at: usize,
+    declared: &[Declared],
+    by_tables: &[usize],
+    continues: bool,
+) -> Result<Option<String>, GraphError> {
+    let d = &declared[at];
+    let explicit = d.explicit.get(ARM_INPUT);
+    let bad = |target: &str, why: String| GraphError::BadBinding {
+        instance: d.name.clone(),
+        table: ARM_INPUT.into(),
+        target: target.into(),
+        why,
+    };
+    match explicit {
+        Some(target) if !d.stage.live() => {
+            Err(bad(target, format!("kind `{}` does not drive the arm, so it continues no arm state", d.kind.name)))
+        }
+        Some(target) if !continues => Err(bad(
+            target,
+            "live stages do not continue one simulated arm here (a real arm carries its own state; \
+             arm.fresh_per_stage opens a fresh one per stage); remove the binding"
+                .into(),
+        )),
+        Some(target) => match declared.iter().find(|o| &o.name == target) {
+            None => {
+                let live: Vec<&str> = declared.iter().filter(|o| o.stage.live()).map(|o| o.name.as_str()).collect();
+                Err(bad(
+                    target,
+                    format!("no instance `{target}` in the pipeline; its live instances: {}", live.join(", ")),
+                ))
+            }
+            Some(o) if o.name == d.name => Err(bad(target, "an instance cannot continue its own arm".into())),
+            Some(o) if !o.stage.live() => {
+                Err(bad(target, format!("`{target}` is of kind `{}`, which does not drive the arm", o.kind.name)))
+            }
+            Some(o) => Ok(Some(o.name.clone())),
+        },
+        None if !d.stage.live() || !continues => Ok(None),
+        None => {
+            let pos = by_tables.iter().position(|&i| i == at).expect("every instance is ordered");
+            Ok(by_tables[..pos].iter().rev().map(|&i| &declared[i]).find(|o| o.stage.live()).map(|o| o.name.clone()))
+        }
+    }
 }
 
 /// Execution order: each instance after its producers (`deps`), ties in file order.
@@ -638,6 +705,76 @@ mod tests {
         assert!(e.to_string().contains("does not read `goal-space/goals`; it reads `ingest/samples`"), "{e}");
         let e = graph_error("seed = 1\n[stages.Fit]\n");
         assert!(matches!(e, GraphError::BadName { .. }));
+    }
+
+    fn arms(p: &Pipeline) -> Vec<(&str, Option<&str>)> {
+        p.instances.iter().filter(|i| i.stage.live()).map(|i| (i.name.as_str(), i.arm_from.as_deref())).collect()
+    }
+
+    #[test]
+    fn each_live_instance_continues_the_previous_one_unless_its_arm_is_bound() {
+        let paper = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../pipelines/paper.toml")).unwrap();
+        let p = Pipeline::parse(&paper, "paper", &[]).unwrap();
+        let chain = vec![
+            ("repeatability", None),
+            ("goal-space", Some("repeatability")),
+            ("goal-babbling", Some("goal-space")),
+            ("outlier-cut", Some("goal-babbling")),
+            ("cma-babbling", Some("outlier-cut")),
+            ("gmm-evaluate", Some("cma-babbling")),
+        ];
+        assert_eq!(arms(&p), chain);
+        // Along the tables' order, not the file's: a reversed file keeps the chain the
+        // tables impose; repeatability, which reads none of them, goes by file order.
+        let mut sections: Vec<&str> = paper.split("\n[stages.").collect();
+        let head = sections.remove(0);
+        sections.reverse();
+        let reversed = format!("{head}\n[stages.{}", sections.join("\n[stages."));
+        let mut expected = chain[1..].to_vec();
+        expected[0].1 = None;
+        expected.push(("repeatability", Some("gmm-evaluate")));
+        assert_eq!(arms(&Pipeline::parse(&reversed, "reversed", &[]).unwrap()), expected);
+
+        // A second CMA-ES babbling that continues the arm outlier-cut left, as the first does.
+        let branch =
+            format!("{paper}\n[stages.cma-b]\nkind = \"cma-babbling\"\n[stages.cma-b.inputs]\narm = \"outlier-cut\"\n");
+        let p = Pipeline::parse(&branch, "branch", &[]).unwrap();
+        assert_eq!(p.arm_predecessor("cma-b"), Some("outlier-cut"));
+        assert_eq!(p.arm_predecessor("cma-babbling"), Some("outlier-cut"));
+        assert!(p.downstream("outlier-cut").contains(&"cma-b"));
+        assert!(!p.downstream("cma-babbling").contains(&"cma-b"));
+        assert!(p.upstream("cma-b").contains(&"goal-babbling"));
+
+        // A fresh arm per stage, or a real one, continues nothing.
+        let p = Pipeline::parse(&paper, "paper", &["arm.fresh_per_stage=true".into()]).unwrap();
+        assert!(arms(&p).iter().all(|(_, a)| a.is_none()));
+
+        let bad = |binding: &str, sets: &[&str]| {
+            let text = format!("{paper}\n[stages.cma-b]\nkind = \"cma-babbling\"\n[stages.cma-b.inputs]\n{binding}\n");
+            let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+            match Pipeline::parse(&text, "x", &sets) {
+                Err(RunError::Graph { error, .. }) => error.to_string(),
+                Err(e) => panic!("not a graph error: {e}"),
+                Ok(_) => panic!("accepted {binding}"),
+            }
+        };
+        let e = bad("arm = \"gmm-fit\"", &[]);
+        assert!(e.contains("`gmm-fit` is of kind `gmm-fit`, which does not drive the arm"), "{e}");
+        let e = bad("arm = \"nobody\"", &[]);
+        assert!(e.contains("no instance `nobody`") && e.contains("outlier-cut"), "{e}");
+        let e = bad("arm = \"cma-b\"", &[]);
+        assert!(e.contains("cannot continue its own arm"), "{e}");
+        let e = bad("arm = \"goal-space\"", &["arm.fresh_per_stage=true"]);
+        assert!(e.contains("remove the binding"), "{e}");
+        let extra = |section: &str| match Pipeline::parse(&format!("{paper}\n{section}"), "x", &[]) {
+            Err(RunError::Graph { error, .. }) => error.to_string(),
+            _ => panic!("accepted {section}"),
+        };
+        // A continuation against the tables' direction is a cycle, named.
+        let e = extra("[stages.cma-babbling.inputs]\narm = \"gmm-evaluate\"\n");
+        assert!(e.contains("cycle") && e.contains("gmm-fit"), "{e}");
+        let e = extra("[stages.gmm-fit.inputs]\narm = \"goal-space\"\n");
+        assert!(e.contains("kind `gmm-fit` does not drive the arm"), "{e}");
     }
 
     #[test]

@@ -273,15 +273,13 @@ fn stage_error(name: &str) -> impl Fn(StageError) -> RunError + '_ {
 fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOptions) -> Result<Plan, RunError> {
     let name = instance.name.as_str();
     let stage = instance.stage.as_ref();
-    let (mut input_hashes, inputs) = read_inputs(instance, store)?;
+    let Inputs { mut input_hashes, tables: inputs, start_state } = read_inputs(instance, store, options)?;
     for file in stage.files() {
         let hash = file_hash(&file).map_err(|e| {
             stage_error(name)(StageError::File { file: file.display().to_string(), message: e.to_string() })
         })?;
         input_hashes.insert(InputRef::File(file.clone()).key(), hash);
     }
-    let start_state =
-        if stage.live() { read_start_state(pipeline, name, store, options, &mut input_hashes)? } else { None };
 
     // A replay stands in for the recorded arm, so its key and provenance are the
     // recording's and the replayed tables are byte-identical to the recorded run's.
@@ -341,11 +339,19 @@ fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOp
     })
 }
 
-/// The bound tables, read from the run directory even when their stage just ran, so a
-/// rerun from stored tables takes exactly the path a full run takes.
-type ReadInputs = (BTreeMap<String, String>, BTreeMap<String, Table>);
+/// What an instance's bindings give it, each hashed into its key and provenance.
+struct Inputs {
+    /// Input key ([`InputRef`]) → SHA-256.
+    input_hashes: BTreeMap<String, String>,
+    /// Input contract id → the table read.
+    tables: BTreeMap<String, Table>,
+    /// The arm state bound as `arm`: where the simulated arm this live stage drives starts.
+    start_state: Option<String>,
+}
 
-fn read_inputs(instance: &Instance, store: &Store) -> Result<ReadInputs, RunError> {
+/// The bound tables and arm state, read from the run directory even when their stage
+/// just ran, so a rerun from stored tables takes exactly the path a full run takes.
+fn read_inputs(instance: &Instance, store: &Store, options: &RunOptions) -> Result<Inputs, RunError> {
     let name = instance.name.as_str();
     let mut input_hashes = BTreeMap::new();
     let mut inputs = BTreeMap::new();
@@ -366,19 +372,21 @@ fn read_inputs(instance: &Instance, store: &Store) -> Result<ReadInputs, RunErro
         input_hashes.insert(InputRef::Table { instance: producer.clone(), table: schema.name.into() }.key(), hash);
         inputs.insert(schema.id(), table);
     }
-    Ok((input_hashes, inputs))
+    let start_state = read_arm_state(instance, store, options, &mut input_hashes)?;
+    Ok(Inputs { input_hashes, tables: inputs, start_state })
 }
 
-/// The simulated arm a live stage drives continues where the previous live stage left
-/// it, so that stage's end state is an input like a table (in the key and the provenance).
-fn read_start_state(
-    pipeline: &Pipeline,
-    name: &str,
+/// The arm state bound as the instance's `arm` input: the end state of the live
+/// instance whose simulated arm it continues, checked against that instance's record
+/// like a table.
+fn read_arm_state(
+    instance: &Instance,
     store: &Store,
     options: &RunOptions,
     input_hashes: &mut BTreeMap<String, String>,
 ) -> Result<Option<String>, RunError> {
-    let Some(pred) = pipeline.arm_predecessor(name) else { return Ok(None) };
+    let name = instance.name.as_str();
+    let Some(pred) = instance.arm_from.as_deref() else { return Ok(None) };
     let path = store.arm_state_path(pred);
     match std::fs::read_to_string(&path) {
         Ok(text) => {
