@@ -1,4 +1,7 @@
-//! The hash of each contract file (`src/contracts/*.rs`), folded into the fingerprint
+//! The contract list, and the hash of each contract file (`src/contracts/*.rs`).
+//!
+//! `ALL` is every `pub const NAME: TableSchema` the files declare, so it is never kept
+//! by hand. The hash is folded into the fingerprint
 //! of every contract the file declares (by its `kind: "…"`): the files are left out of stages' code
 //! hashes, but their typed column handles (`columns!`) decide which column a stage reads,
 //! so a change to a file reruns the stages that use its kind's contracts, and a new file
@@ -42,6 +45,21 @@ fn main() {
         kinds.dedup();
         for kind in kinds {
             out.push_str(&format!("    ({kind:?}, {hash:?}), // {stem}.rs\n"));
+        }
+    }
+    out.push_str("];\n\n");
+    // Every `pub const NAME: TableSchema` of every file: the contract list is the
+    // files, so a new contract, or a new kind's file, is listed without an edit here.
+    out.push_str("/// Every contract: each contract file's in declaration order, files by name.\n");
+    out.push_str("pub(crate) const ALL: &[&TableSchema] = &[\n");
+    for (stem, text) in &texts {
+        for line in text.lines() {
+            if let Some(rest) = line.strip_prefix("pub const ")
+                && let Some((name, ty)) = rest.split_once(':')
+                && ty.trim_start().starts_with("TableSchema =")
+            {
+                out.push_str(&format!("    &crate::contracts::{stem}::{name},\n"));
+            }
         }
     }
     out.push_str("];\n");

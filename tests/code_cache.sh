@@ -78,11 +78,10 @@ pub const PROBE: TableSchema = TableSchema {
     meaning: "Added by tests/code_cache.sh.",
     columns: &[Column::new("x", F64, "m", "a position")],
 };
-
-pub const TABLES: [&TableSchema; 1] = [&PROBE];
 RS
-sed -i 's/^pub mod study;$/pub mod probe;\npub mod study;/; s/^    &compare::TABLES,$/    \&compare::TABLES,\n    \&probe::TABLES,/' "$contracts/mod.rs"
-grep -q '&probe::TABLES,' "$contracts/mod.rs"
+# The file and its module line are the whole edit: the contract list is generated.
+sed -i 's/^pub mod study;$/pub mod probe;\npub mod study;/' "$contracts/mod.rs"
+grep -q '^pub mod probe;$' "$contracts/mod.rs"
 build
 expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "a contract added"
 

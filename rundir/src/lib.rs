@@ -20,6 +20,7 @@ mod input;
 mod manifest;
 mod record;
 pub mod records;
+pub mod settings;
 
 use std::path::{Path, PathBuf};
 
@@ -29,6 +30,7 @@ pub use input::InputRef;
 pub use manifest::{RunReport, StageOutcome};
 pub use record::StageRecord;
 pub use records::{RECORD_FILE, RunCheck, check_run};
+pub use settings::Setting;
 
 /// The manifest's file name in a run directory.
 pub const MANIFEST: &str = "manifest.json";
@@ -75,9 +77,7 @@ impl RunDir {
 
     /// An instance's record, its seal checked.
     pub fn record(&self, instance: &str) -> Result<StageRecord, String> {
-        let path = self.record_path(instance);
-        let value = records::read_sealed(&path)?;
-        serde_json::from_value(value).map_err(|e| format!("{}: {e}", path.display()))
+        records::read_record(&self.record_path(instance))
     }
 
     /// The file of contract `schema`: `RUN/<kind>/<table>.parquet` when the canonical

@@ -12,6 +12,7 @@ use serde_json::Value;
 
 use babble_schemas::{canonical_json, file_hash, sha256_hex};
 
+use crate::StageRecord;
 use crate::input::InputRef;
 
 /// A stage's record in its directory.
@@ -53,10 +54,16 @@ pub fn read_sealed(path: &Path) -> Result<Value, String> {
     }
 }
 
+/// A stage record, its seal checked, typed.
+pub fn read_record(path: &Path) -> Result<StageRecord, String> {
+    let value = read_sealed(path)?;
+    serde_json::from_value(value).map_err(|e| format!("{} is not a stage record: {e}", path.display()))
+}
+
 /// Every stage directory of a run: the trusted records, and why the others are not.
 #[derive(Debug, Default)]
 pub struct RunCheck {
-    pub trusted: BTreeMap<String, Value>,
+    pub trusted: BTreeMap<String, StageRecord>,
     pub problems: BTreeMap<String, String>,
 }
 
@@ -89,7 +96,7 @@ pub fn check_run(run: &Path) -> RunCheck {
             }
             continue;
         }
-        match read_sealed(&path.join(RECORD_FILE)).and_then(|r| own_files_hold(&path, &r).map(|()| r)) {
+        match read_record(&path.join(RECORD_FILE)).and_then(|r| own_files_hold(&path, &r).map(|()| r)) {
             Ok(record) => {
                 check.trusted.insert(name, record);
             }
@@ -117,15 +124,14 @@ pub fn check_run(run: &Path) -> RunCheck {
 }
 
 /// The record's tables and arm state are on disk with the hashes it recorded.
-fn own_files_hold(dir: &Path, record: &Value) -> Result<(), String> {
-    let outputs = record.get("outputs").and_then(Value::as_object).ok_or("its record lists no outputs")?;
-    let mut files: Vec<(String, &Value)> = outputs.iter().map(|(t, h)| (format!("{t}.parquet"), h)).collect();
-    if let Some(h) = record.get("arm_state").filter(|h| !h.is_null()) {
-        files.push(("arm_state.json".into(), h));
+fn own_files_hold(dir: &Path, record: &StageRecord) -> Result<(), String> {
+    let mut files: Vec<(String, &String)> = record.outputs.iter().map(|(t, h)| (format!("{t}.parquet"), h)).collect();
+    if let Some(h) = &record.arm_state {
+        files.push((crate::ARM_STATE.into(), h));
     }
     for (file, hash) in files {
         let path = dir.join(&file);
-        if file_hash(&path).ok().as_deref() != hash.as_str() {
+        if file_hash(&path).ok().as_ref() != Some(hash) {
             return Err(format!("{} is missing or changed since its stage finished", path.display()));
         }
     }
@@ -134,25 +140,18 @@ fn own_files_hold(dir: &Path, record: &Value) -> Result<(), String> {
 
 /// The first input of `record` that is not the current table (or arm state) of a
 /// trusted producer, described.
-fn stale_input(record: &Value, trusted: &BTreeMap<String, Value>) -> Option<String> {
-    let inputs = record.get("inputs").and_then(Value::as_object)?;
-    for (key, hash) in inputs {
-        let (producer, current) = match InputRef::parse(key) {
+fn stale_input(record: &StageRecord, trusted: &BTreeMap<String, StageRecord>) -> Option<String> {
+    for (input, hash) in record.input_refs() {
+        let (producer, current) = match &input {
             // A file outside the run (a recording): hashed in the key, not here.
-            Some(InputRef::File(_)) | None => continue,
-            Some(InputRef::ArmState { producer }) => {
-                let current = trusted.get(&producer).and_then(|r| r.get("arm_state"));
-                (producer, current)
-            }
-            Some(InputRef::Table { instance, table }) => {
-                let current = trusted.get(&instance).and_then(|r| r.get("outputs")).and_then(|o| o.get(&table));
-                (instance, current)
-            }
+            InputRef::File(_) => continue,
+            InputRef::ArmState { producer } => (producer, trusted.get(producer).and_then(|r| r.arm_state.as_ref())),
+            InputRef::Table { instance, table } => (instance, trusted.get(instance).and_then(|r| r.outputs.get(table))),
         };
         if current != Some(hash) {
-            let why = if trusted.contains_key(&producer) { "was rerun since" } else { "is not finished and trusted" };
+            let why = if trusted.contains_key(producer) { "was rerun since" } else { "is not finished and trusted" };
             return Some(format!(
-                "it read {key}, but {producer} {why}: its result is out of date; rerun from {producer} \
+                "it read {input}, but {producer} {why}: its result is out of date; rerun from {producer} \
                  (`babble run PIPELINE --out RUN --from {producer}`, or `--resume`)"
             ));
         }
@@ -186,7 +185,10 @@ mod tests {
             std::fs::create_dir_all(&d).unwrap();
             std::fs::write(d.join(format!("{table}.parquet")), bytes).unwrap();
             let hash = file_hash(&d.join(format!("{table}.parquet"))).unwrap();
-            let record = seal(serde_json::json!({ "stage": stage, "outputs": { table: hash }, "inputs": inputs }));
+            let record = seal(serde_json::json!({
+                "stage": stage, "key": "k", "config": {}, "seed": 1, "version": "0", "arm": "",
+                "outputs": { table: hash }, "inputs": inputs, "summary": {}, "wall_seconds": 0.0,
+            }));
             std::fs::write(d.join(RECORD_FILE), serde_json::to_string(&record).unwrap()).unwrap();
             hash
         };

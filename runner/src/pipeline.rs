@@ -269,9 +269,8 @@ impl Pipeline {
             d.extend(arm.as_deref().map(index));
         }
         let order = order(&deps, &names).map_err(graph)?;
-        let bound: Vec<(Bindings, Option<String>)> = bound.into_iter().zip(arms).collect();
-        let mut slots: Vec<Option<(Declared, (Bindings, Option<String>))>> =
-            declared.into_iter().zip(bound).map(Some).collect();
+        let bound: Vec<Bound> = bound.into_iter().zip(arms).collect();
+        let mut slots: Vec<Option<(Declared, Bound)>> = declared.into_iter().zip(bound).map(Some).collect();
         let instances = order
             .into_iter()
             .map(|i| {
@@ -347,6 +346,8 @@ impl Pipeline {
 }
 
 type Bindings = Vec<(&'static TableSchema, String)>;
+/// An instance's table bindings and the instance whose arm it continues.
+type Bound = (Bindings, Option<String>);
 
 /// A `[stages.NAME]` table built into its stage, before its inputs are bound.
 struct Declared {
@@ -870,6 +871,21 @@ mod bounds {
         // "expected one of `a`, `b`", "expected `a` or `b`", "expected `a`", "there are no fields".
         let list = e.split("unknown field `__probe__`").nth(1).unwrap_or_else(|| panic!("{kind}: {e}"));
         list.split('`').skip(1).step_by(2).map(String::from).collect()
+    }
+
+    /// Every setting the report, its ledger and the study quote from other kinds'
+    /// records is a key of that kind: a misspelt or renamed one fails here instead of
+    /// reading "none" in every report.
+    #[test]
+    fn every_setting_read_from_records_is_a_key_of_its_kind() {
+        let named: Vec<babble_rundir::Setting> =
+            babble_rundir::settings::ALL.iter().copied().chain(babble_figures::ledger::settings()).collect();
+        assert!(named.len() > 30, "the ledger's settings are found: {}", named.len());
+        for s in named {
+            assert!(registry::find(s.kind).is_some(), "{s:?}: no such kind");
+            let keys = keys_of(s.kind, base(s.kind));
+            assert!(keys.iter().any(|k| k == s.key), "{s:?}: `{}` has no key `{}`; its keys: {keys:?}", s.kind, s.key);
+        }
     }
 
     /// What a kind needs in its table to build at all (then each key is varied alone).

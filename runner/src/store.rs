@@ -44,9 +44,7 @@ impl Store {
     /// The stage's record, or why it cannot be trusted: missing, unsealed, or edited
     /// since the stage sealed it ([`babble_rundir::records`]).
     pub fn sealed_record(&self, stage: &str) -> Result<StageRecord, String> {
-        let path = self.record_path(stage);
-        let value = babble_rundir::records::read_sealed(&path)?;
-        serde_json::from_value(value).map_err(|e| format!("{}: {e}", path.display()))
+        babble_rundir::records::read_record(&self.record_path(stage))
     }
 
     /// The stored record if it lists exactly the tables `outputs` names and every one is

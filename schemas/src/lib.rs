@@ -39,9 +39,10 @@ pub use typed::{Cell, Col, Rows};
 
 include!(concat!(env!("OUT_DIR"), "/contract_files.rs"));
 
-/// Every contract, in pipeline order.
+/// Every contract: by kind (the contract files by name), each kind's in declaration
+/// order. Generated from the files (`schemas/build.rs`), never listed by hand.
 pub fn all_tables() -> Vec<&'static TableSchema> {
-    contracts::ALL.iter().flat_map(|tables| tables.iter().copied()).collect()
+    ALL.to_vec()
 }
 
 /// Look a contract up by its kind and table name.
@@ -70,7 +71,8 @@ pub fn catalogue_markdown() -> String {
          A contract is named `kind/table`: what the table holds, whichever instance wrote it (its own kind's, or a kind \
          that writes the same contract, such as `active-goal-babbling` writing `goal-babbling/model`). \
          Files live at `RUN_DIR/<instance>/<table>.parquet`; an instance named after its kind (the canonical one) \
-         writes to `RUN_DIR/<kind>/`.\n",
+         writes to `RUN_DIR/<kind>/`.\n\n\
+         The contracts follow by the file declaring them (`schemas/src/contracts/<kind>.rs`, by name).\n",
     );
     for t in all_tables() {
         out.push_str(&format!(

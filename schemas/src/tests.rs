@@ -329,13 +329,14 @@ fn open_study_tables_round_trip_with_their_extra_columns() {
 
 /// The contract files are left out of stages' code hashes (`src/contracts/mod.rs`), so
 /// they must hold data only: a function there could change a table without rerunning
-/// the stage that writes it. And a contract missing from `ALL` would be missing from
-/// the catalogue and from every lookup by id.
+/// the stage that writes it. And a contract the generated list missed would be missing
+/// from the catalogue and from every lookup by id.
 #[test]
 fn the_unhashed_contract_files_hold_data_only_and_all_are_listed() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/contracts");
     let index = std::fs::read_to_string(dir.join("mod.rs")).unwrap();
     let mut files = 0;
+    let mut listed_total = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();
@@ -349,17 +350,16 @@ fn the_unhashed_contract_files_hold_data_only_and_all_are_listed() {
         }
         files += 1;
         assert!(index.contains(&format!("pub mod {stem};")), "src/contracts/mod.rs lacks `pub mod {stem};`");
-        for line in code.lines() {
-            if let Some(rest) = line.strip_prefix("pub const ")
-                && let Some(name) = rest.split(':').next()
-                && name.ends_with("TABLES")
-            {
-                assert!(index.contains(&format!("&{stem}::{name},")), "`{stem}::{name}` is not in contracts::ALL");
-            }
-        }
+        // The generated list (schemas/build.rs) holds every contract the file builds,
+        // however its declaration is spelt.
+        let built = code.matches("TableSchema {").count();
+        let listed = crate::ALL.iter().filter(|t| code.contains(&format!("kind: \"{}\"", t.kind))).count();
+        assert_eq!(listed, built, "{}: {built} contracts built, {listed} listed by schemas/build.rs", path.display());
+        listed_total += listed;
     }
     assert_eq!(files, index.matches("pub mod ").count());
     let all = crate::all_tables();
+    assert_eq!(listed_total, all.len());
     // A contract's fingerprint holds the file declaring its kind: exactly one file.
     for t in &all {
         let files = crate::CONTRACT_FILES.iter().filter(|(k, _)| *k == t.kind).count();

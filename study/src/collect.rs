@@ -257,7 +257,7 @@ fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Resul
     let cma_record = upstream(ev, records, "cma-babbling");
     let cma = cma_record.and_then(|r| summaries::CmaBabbling::from_json(&r.summary));
     let evaluated = summaries::GmmEvaluate::from_json(&ev.summary);
-    let trials = cma_record.and_then(|c| c.config["trials"].as_u64()).unwrap_or(0) as u32;
+    let trials = cma_record.and_then(|c| c.setting(babble_rundir::settings::CMA_TRIALS)?.as_u64()).unwrap_or(0) as u32;
     let goals = su.get(summary::GOAL).map_err(schema)?;
     let datasets = su.get(summary::DATASET).map_err(schema)?;
     let (components, samples) =

@@ -99,8 +99,6 @@ pub const HISTORY: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 3] = [&ATTEMPTS, &REGIONS, &HISTORY];
-
 crate::columns!(ATTEMPTS => attempts {
     ATTEMPT: U32 = "attempt",
     START: U32 = "start",

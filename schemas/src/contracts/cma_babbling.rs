@@ -112,8 +112,6 @@ pub const QX: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 5] = [&TRIALS, &GENERATIONS, &EVALUATIONS, &QCMA, &QX];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(TRIALS => trials {
     GOAL: U32 = "goal",

@@ -94,8 +94,6 @@ pub const RUNS: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 4] = [&TRUTH, &CURVES, &SETS, &RUNS];
-
 crate::columns!(TRUTH => truth {
     GOAL: U32 = "goal",
     X: F64 = "x",

@@ -17,8 +17,6 @@ pub const FIGURES: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 1] = [&FIGURES];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(FIGURES => figures {
     FIGURE: Utf8 = "figure",

@@ -128,10 +128,6 @@ pub const TABLE_COMPONENTS: TableSchema = TableSchema {
     columns: COMPONENTS.columns,
 };
 
-pub const TABLES: [&TableSchema; 7] = [&FITS, &COMPONENTS, &DRAWS, &REACHES, &SUMMARY, &COVARIANCES, &CHANGES];
-
-pub const TABLE_TABLES: [&TableSchema; 2] = [&TABLE_FITS, &TABLE_COMPONENTS];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(FITS => fits {
     GOAL: U32 = "goal",

@@ -82,8 +82,6 @@ pub const EVALUATION: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 3] = [&SAMPLES, &MODEL, &EVALUATION];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(SAMPLES => samples {
     SAMPLE: U32 = "sample",

@@ -81,8 +81,6 @@ pub const HOME: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 5] = [&POSTURES, &HULL_VERTICES, &HULL_FACES, &GOALS, &HOME];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(POSTURES => postures {
     SAMPLE: U32 = "sample",

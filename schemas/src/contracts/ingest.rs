@@ -22,8 +22,6 @@ pub const SAMPLES: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 1] = [&SAMPLES];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(SAMPLES => samples {
     SAMPLE: U32 = "sample",

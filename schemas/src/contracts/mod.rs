@@ -11,9 +11,10 @@
 //! hold, nothing here may compute (no `fn`, no `impl`), and each kind's contracts are
 //! declared in one file: `schemas/src/tests.rs` checks.
 //!
-//! Adding a contract file: the file, its `pub mod` line and its `TABLES` in [`ALL`].
-
-use crate::TableSchema;
+//! Adding a contract file: the file and its `pub mod` line. The list of every contract
+//! (`crate::all_tables`) is generated from the files' `pub const NAME: TableSchema`
+//! declarations by `schemas/build.rs`; a file without its `pub mod` line fails to build
+//! there, naming the module.
 
 pub mod active_goal_babbling;
 pub mod cma_babbling;
@@ -26,19 +27,3 @@ pub mod ingest;
 pub mod outlier_cut;
 pub mod repeatability;
 pub mod study;
-
-/// Every kind's contracts, in pipeline order (the catalogue and [`crate::all_tables`]).
-pub(crate) const ALL: &[&[&TableSchema]] = &[
-    &repeatability::TABLES,
-    &goal_space::TABLES,
-    &goal_babbling::TABLES,
-    &active_goal_babbling::TABLES,
-    &outlier_cut::TABLES,
-    &cma_babbling::TABLES,
-    &gmm::TABLES,
-    &gmm::TABLE_TABLES,
-    &figures::TABLES,
-    &ingest::TABLES,
-    &study::TABLES,
-    &compare::TABLES,
-];

@@ -25,8 +25,6 @@ pub const EVALUATION: TableSchema = TableSchema {
     columns: goal_babbling::EVALUATION.columns,
 };
 
-pub const TABLES: [&TableSchema; 2] = [&XS, &EVALUATION];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(XS => xs {
     GOAL: U32 = "goal",

@@ -21,8 +21,6 @@ pub const REACHES: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 1] = [&REACHES];
-
 // Typed column handles: what stages read tables through.
 crate::columns!(REACHES => reaches {
     POSTURE: U32 = "posture",

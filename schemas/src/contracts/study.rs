@@ -85,8 +85,6 @@ pub const FITS: TableSchema = TableSchema {
     ],
 };
 
-pub const TABLES: [&TableSchema; 3] = [&RUNS, &GOALS, &FITS];
-
 // Typed column handles.
 crate::columns!(RUNS => runs {
     VARIANT: Utf8 = "variant",

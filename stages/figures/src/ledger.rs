@@ -3,7 +3,7 @@
 //! whether they agree, and for each departure why and what it measurably changes
 //! (`docs/fidelity.md`, a 20-seed ablation).
 
-use babble_rundir::InputRef;
+use babble_rundir::{InputRef, Setting, StageRecord, settings};
 use babble_schemas::summaries::{CmaBabbling, Summary};
 use serde::Serialize;
 use serde_json::Value;
@@ -19,17 +19,27 @@ pub struct Entry {
     pub agrees: Option<bool>,
     /// Why the run departs, and the measured effect; or what "agrees" rests on.
     pub note: &'static str,
+    /// The setting the run's value is read from, when it is one.
+    #[serde(skip)]
+    pub setting: Option<Setting>,
 }
 
-/// The records the ledger reads, by kind (`Value::Null` when absent).
+/// The records the ledger reads, by kind (None when the run has no such stage).
+#[derive(Default, Clone, Copy)]
 pub struct Records<'a> {
-    pub repeatability: &'a Value,
-    pub goal_space: &'a Value,
-    pub goal_babbling: &'a Value,
-    pub outlier_cut: &'a Value,
-    pub cma: &'a Value,
-    pub gmm_fit: &'a Value,
-    pub gmm_evaluate: &'a Value,
+    pub repeatability: Option<&'a StageRecord>,
+    pub goal_space: Option<&'a StageRecord>,
+    pub goal_babbling: Option<&'a StageRecord>,
+    pub outlier_cut: Option<&'a StageRecord>,
+    pub cma: Option<&'a StageRecord>,
+    pub gmm_fit: Option<&'a StageRecord>,
+    pub gmm_evaluate: Option<&'a StageRecord>,
+}
+
+/// Every setting the ledger shows (what the runner's tests check against each kind's
+/// configuration, so a misspelt key fails there instead of reading "none").
+pub fn settings() -> Vec<Setting> {
+    entries(&Records::default()).into_iter().filter_map(|e| e.setting).collect()
 }
 
 fn shown(v: &Value) -> String {
@@ -43,12 +53,17 @@ fn shown(v: &Value) -> String {
 pub fn entries(r: &Records) -> Vec<Entry> {
     let mut out = Vec::new();
     // (record, config key, paper value as JSON, …): an element the run sets by a key.
-    let key =
-        |section, element, paper: &'static str, record: &Value, key: &str, expected: Value, note: &'static str| {
-            let (run, agrees) = if record.is_null() {
-                ("—".to_string(), None)
-            } else {
-                let v = record["config"].get(key).cloned().unwrap_or(Value::Null);
+    let key = |section,
+               element,
+               paper: &'static str,
+               record: Option<&StageRecord>,
+               setting: Setting,
+               expected: Value,
+               note: &'static str| {
+        let (run, agrees) = match record {
+            None => ("—".to_string(), None),
+            Some(record) => {
+                let v = record.setting(setting).cloned().unwrap_or(Value::Null);
                 let same = match (&v, &expected) {
                     (Value::Number(a), Value::Number(b)) => {
                         (a.as_f64().unwrap_or(f64::NAN) - b.as_f64().unwrap_or(0.0)).abs() < 1e-12
@@ -56,26 +71,83 @@ pub fn entries(r: &Records) -> Vec<Entry> {
                     (a, b) => a == b,
                 };
                 (shown(&v), Some(same))
-            };
-            Entry { section, element, paper, run, agrees, note }
+            }
         };
+        Entry { section, element, paper, run, agrees, note, setting: Some(setting) }
+    };
     use serde_json::json;
-    out.push(key("§III", "repeatability protocol: postures P", "20", r.repeatability, "postures", json!(20), ""));
-    out.push(key("§III", "repeatability protocol: repeats R", "20", r.repeatability, "repeats", json!(20), ""));
+    out.push(key(
+        "§III",
+        "repeatability protocol: postures P",
+        "20",
+        r.repeatability,
+        Setting { kind: "repeatability", key: "postures" },
+        json!(20),
+        "",
+    ));
+    out.push(key(
+        "§III",
+        "repeatability protocol: repeats R",
+        "20",
+        r.repeatability,
+        Setting { kind: "repeatability", key: "repeats" },
+        json!(20),
+        "",
+    ));
     out.push(key(
         "§IV-A",
         "random postures for X_E",
         "2000, uniform in [0, 0.4] MPa",
         r.goal_space,
-        "n_postures",
+        Setting { kind: "goal-space", key: "n_postures" },
         json!(2000),
         "",
     ));
-    out.push(key("§IV-A", "goal grid spacing", "3 cm", r.goal_space, "grid_spacing", json!(0.03), ""));
-    out.push(key("§IV-B", "goal-babbling samples T", "20 000", r.goal_babbling, "samples", json!(20000), ""));
-    out.push(key("§IV-B", "target step δ_x", "0.02 m (2 cm/s at 5 Hz)", r.goal_babbling, "step_x", json!(0.02), ""));
-    out.push(key("§IV-B", "evaluation every", "4000 samples", r.goal_babbling, "eval_every", json!(4000), ""));
-    out.push(key("§II, §IV-B", "prototype sphere radius r", "0.02 m", r.goal_babbling, "radius", json!(0.02), ""));
+    out.push(key(
+        "§IV-A",
+        "goal grid spacing",
+        "3 cm",
+        r.goal_space,
+        Setting { kind: "goal-space", key: "grid_spacing" },
+        json!(0.03),
+        "",
+    ));
+    out.push(key(
+        "§IV-B",
+        "goal-babbling samples T",
+        "20 000",
+        r.goal_babbling,
+        Setting { kind: "goal-babbling", key: "samples" },
+        json!(20000),
+        "",
+    ));
+    out.push(key(
+        "§IV-B",
+        "target step δ_x",
+        "0.02 m (2 cm/s at 5 Hz)",
+        r.goal_babbling,
+        Setting { kind: "goal-babbling", key: "step_x" },
+        json!(0.02),
+        "",
+    ));
+    out.push(key(
+        "§IV-B",
+        "evaluation every",
+        "4000 samples",
+        r.goal_babbling,
+        Setting { kind: "goal-babbling", key: "eval_every" },
+        json!(4000),
+        "",
+    ));
+    out.push(key(
+        "§II, §IV-B",
+        "prototype sphere radius r",
+        "0.02 m",
+        r.goal_babbling,
+        Setting { kind: "goal-babbling", key: "radius" },
+        json!(0.02),
+        "",
+    ));
     let fb_note = "for both evaluations (X_C and X_S): eq. (8) as written, α and T of §V (the paper gives no others for the evaluation), no bound on \
                    the target shift. The former defaults (α 0.3, 3 steps, 2 cm bound), tuned before a bug in \
                    the error was fixed, give 1.37 cm on X_S and 2.49 cm on X_C (medians over 20 seeds) where eq. \
@@ -85,7 +157,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation feedback gain α on X_C",
         "0.05",
         r.goal_babbling,
-        "feedback_gain",
+        Setting { kind: "goal-babbling", key: "feedback_gain" },
         json!(0.05),
         fb_note,
     ));
@@ -94,7 +166,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation feedback steps on X_C",
         "30",
         r.goal_babbling,
-        "feedback_steps",
+        Setting { kind: "goal-babbling", key: "feedback_steps" },
         json!(30),
         "",
     ));
@@ -103,7 +175,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation target-shift bound on X_C",
         "none",
         r.goal_babbling,
-        "feedback_max_shift",
+        Setting { kind: "goal-babbling", key: "feedback_max_shift" },
         Value::Null,
         "",
     ));
@@ -112,7 +184,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation feedback gain α on X_S",
         "0.05",
         r.outlier_cut,
-        "feedback_gain",
+        Setting { kind: "outlier-cut", key: "feedback_gain" },
         json!(0.05),
         "",
     ));
@@ -121,7 +193,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation feedback steps on X_S",
         "30",
         r.outlier_cut,
-        "feedback_steps",
+        Setting { kind: "outlier-cut", key: "feedback_steps" },
         json!(30),
         "",
     ));
@@ -130,7 +202,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "evaluation target-shift bound on X_S",
         "none",
         r.outlier_cut,
-        "feedback_max_shift",
+        Setting { kind: "outlier-cut", key: "feedback_max_shift" },
         Value::Null,
         "",
     ));
@@ -139,23 +211,79 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "outlier cut radius (X_S = S ∩ X_C)",
         "the prototype radius r",
         r.outlier_cut,
-        "radius",
+        Setting { kind: "outlier-cut", key: "radius" },
         Value::Null,
         "none = the model's r",
     ));
-    out.push(key("§V, Alg. 1", "feedback gain α", "0.05", r.cma, "alpha", json!(0.05), ""));
-    out.push(key("§V, Alg. 1", "feedback iterations T", "30", r.cma, "feedback_steps", json!(30), ""));
-    out.push(key("§V, Alg. 1", "trials N per goal", "5", r.cma, "trials", json!(5), ""));
-    out.push(key("§V, Alg. 1", "local radius r", "0.02 m", r.cma, "radius", json!(0.02), ""));
-    out.push(key("§V, Alg. 1", "objective scale c", "10", r.cma, "c", json!(10.0), ""));
-    out.push(key("§V, Alg. 1", "target f*", "0.03 (3 mm)", r.cma, "f_target", json!(0.03), ""));
-    out.push(key("§V, Alg. 1", "population λ", "pycma's default: 4 + ⌊3 ln 24⌋ = 13", r.cma, "popsize", json!(13), ""));
+    out.push(key(
+        "§V, Alg. 1",
+        "feedback gain α",
+        "0.05",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "alpha" },
+        json!(0.05),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "feedback iterations T",
+        "30",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "feedback_steps" },
+        json!(30),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "trials N per goal",
+        "5",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "trials" },
+        json!(5),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "local radius r",
+        "0.02 m",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "radius" },
+        json!(0.02),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "objective scale c",
+        "10",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "c" },
+        json!(10.0),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "target f*",
+        "0.03 (3 mm)",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "f_target" },
+        json!(0.03),
+        "",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "population λ",
+        "pycma's default: 4 + ⌊3 ln 24⌋ = 13",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "popsize" },
+        json!(13),
+        "",
+    ));
     out.push(key(
         "§V, Alg. 1",
         "σ0",
         "σ = mean(var(Q_x̂ ∪ Q_fb)) (a variance)",
         r.cma,
-        "sigma0_rule",
+        Setting { kind: "cma-babbling", key: "sigma0_rule" },
         json!("variance"),
         "the default `std` takes the square root, a step in MPa: with the literal rule σ0 ≈ 0.003 MPa, and over 20 \
          seeds no goal's variance widens and no goal shows Fig. 7 (median 0 of 10, against 7 with `std`; \
@@ -166,59 +294,92 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "stopping",
         "a trial ends at f* only",
         r.cma,
-        "stopping",
+        Setting { kind: "cma-babbling", key: "stopping" },
         json!("paper"),
         "`paper`: f*, plus the robot-time cap below and the engine's guards against numerical breakdown. \
          `pycma` with a 100-generation cap (the former default) ends more trials early: 75 % reach f* against \
          85 %, and the median number of Fig. 7 goals is 6 against 7 (docs/fidelity.md)",
     ));
-    out.push(key("§V, Alg. 1", "generation cap", "none", r.cma, "max_generations", Value::Null, ""));
+    out.push(key(
+        "§V, Alg. 1",
+        "generation cap",
+        "none",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "max_generations" },
+        Value::Null,
+        "",
+    ));
     out.push(Entry {
         section: "—",
         element: "safety cap on a trial's robot time",
         paper: "none (trials took 5 min on average)",
-        run: if r.cma.is_null() {
-            "—".into()
-        } else {
-            let cma = CmaBabbling::from_json(&r.cma["summary"]);
-            let count = |f: fn(&CmaBabbling) -> usize| cma.as_ref().map_or("none".to_string(), |c| f(c).to_string());
-            format!(
-                "{} s; it ended {} of the {} trials",
-                shown(&r.cma["config"]["max_trial_robot_s"]),
-                count(|c| c.trials_ended_by_robot_time_cap),
-                count(|c| c.trials)
-            )
+        run: match r.cma {
+            None => "—".into(),
+            Some(record) => {
+                let cma = CmaBabbling::from_json(&record.summary);
+                let count =
+                    |f: fn(&CmaBabbling) -> usize| cma.as_ref().map_or("none".to_string(), |c| f(c).to_string());
+                format!(
+                    "{} s; it ended {} of the {} trials",
+                    shown(record.setting(settings::CMA_MAX_TRIAL_ROBOT_S).unwrap_or(&Value::Null)),
+                    count(|c| c.trials_ended_by_robot_time_cap),
+                    count(|c| c.trials)
+                )
+            }
         },
-        agrees: if r.cma.is_null() { None } else { Some(false) },
+        agrees: r.cma.map(|_| false),
         note: "a goal at the edge of the task space may never give f*; on the robot a person would stop the trial. \
                Named so the report says when it ended a trial (stop = max_trial_robot_s in cma-babbling/trials)",
+        setting: Some(settings::CMA_MAX_TRIAL_ROBOT_S),
     });
-    out.push(key("§V-C", "queried goals", "10", r.cma, "n_goals", json!(10), ""));
+    out.push(key(
+        "§V-C",
+        "queried goals",
+        "10",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "n_goals" },
+        json!(10),
+        "",
+    ));
     out.push(key(
         "§V-C",
         "goal choice",
         "spread evenly over X_S: 2 near home, 4 at the edges, 4 in between",
         r.cma,
-        "goal_selection",
+        Setting { kind: "cma-babbling", key: "goal_selection" },
         json!("paper"),
         "`farthest` (farthest-point from the centroid, the former default) takes mostly extremes, where goal \
          babbling left fewer samples: Fig. 7 then holds on more goals (median 8 against 7), so the paper's choice \
          is the harder test (docs/fidelity.md)",
     ));
-    out.push(key("§V-B", "mixture components P", "1..10, the lowest BIC", r.gmm_fit, "components_max", json!(10), ""));
-    out.push(key("§V-B", "postures drawn per mixture", "200", r.gmm_fit, "draws", json!(200), ""));
+    out.push(key(
+        "§V-B",
+        "mixture components P",
+        "1..10, the lowest BIC",
+        r.gmm_fit,
+        Setting { kind: "gmm-fit", key: "components_max" },
+        json!(10),
+        "",
+    ));
+    out.push(key(
+        "§V-B",
+        "postures drawn per mixture",
+        "200",
+        r.gmm_fit,
+        Setting { kind: "gmm-fit", key: "draws" },
+        json!(200),
+        "",
+    ));
     // One robot: the arm continues from stage to stage, and trials run one after another.
     // Every live stage after the first continues its predecessor's arm (an `arm:`
     // input); a real arm carries its own state.
-    let live: Vec<&Value> = [r.repeatability, r.goal_space, r.goal_babbling, r.outlier_cut, r.cma, r.gmm_evaluate]
-        .into_iter()
-        .filter(|v| !v.is_null())
-        .collect();
-    let continued = live.iter().any(|v| {
-        let arm_input = |k: &String| matches!(InputRef::parse(k), Some(InputRef::ArmState { .. }));
-        v["inputs"].as_object().is_some_and(|m| m.keys().any(arm_input))
-    });
-    let real = live.iter().any(|v| v["arm"].as_str().is_some_and(|a| a.starts_with("ros")));
+    let live: Vec<&StageRecord> =
+        [r.repeatability, r.goal_space, r.goal_babbling, r.outlier_cut, r.cma, r.gmm_evaluate]
+            .into_iter()
+            .flatten()
+            .collect();
+    let continued = live.iter().any(|v| v.input_refs().any(|(input, _)| matches!(input, InputRef::ArmState { .. })));
+    let real = live.iter().any(|v| v.arm.starts_with("ros"));
     let (run, agrees) = if real {
         ("the arm over ROS, which carries its own state".to_string(), Some(true))
     } else if continued {
@@ -236,10 +397,13 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         agrees,
         note: "`[arm] fresh_per_stage = true` with `parallel_arms` restores the former fresh arm per stage and per \
                goal: median 6.5 Fig. 7 goals against 7 (docs/fidelity.md)",
+        setting: None,
     });
-    for (record, element) in [(r.cma, "CMA-ES goals on that arm"), (r.gmm_evaluate, "GMM draws forwarded on that arm")]
-    {
-        let (run, agrees) = match record["config"]["parallel_arms"].as_bool() {
+    for (record, setting, element) in [
+        (r.cma, settings::CMA_PARALLEL_ARMS, "CMA-ES goals on that arm"),
+        (r.gmm_evaluate, settings::EVALUATE_PARALLEL_ARMS, "GMM draws forwarded on that arm"),
+    ] {
+        let (run, agrees) = match record.and_then(|r| r.setting(setting)).and_then(Value::as_bool) {
             None => ("—".to_string(), None),
             Some(false) => ("one after another on the continuing arm".into(), Some(true)),
             Some(true) => ("in parallel, each on a fresh simulated arm".into(), Some(false)),
@@ -251,6 +415,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
             run,
             agrees,
             note: "`parallel_arms = true` runs them in parallel on independent simulated arms (faster, not the robot)",
+            setting: Some(setting),
         });
     }
     out.push(Entry {
@@ -261,6 +426,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         agrees: None,
         note: "every command of every stage passes it; a larger posture change is split into via-points, each \
                logged and counted as robot time",
+        setting: None,
     });
     out
 }

@@ -9,6 +9,7 @@ use babble_schemas::summaries::{
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use babble_rundir::{Setting, StageRecord, settings};
 use babble_schemas::SchemaError;
 use babble_schemas::gmm::{CHANGES, SUMMARY, changes, summary};
 use serde::Serialize;
@@ -51,15 +52,20 @@ pub struct Report {
     pub figures: Vec<(String, String, String)>,
 }
 
-/// The stage record of kind `kind`, from the instance `instances` names for it.
-fn record(run: &Path, instances: &BTreeMap<String, String>, kind: &str) -> Option<Value> {
-    let path = babble_rundir::RunDir::new(run).record_path(instance_dir(instances, kind));
-    serde_json::from_str(&std::fs::read_to_string(path).ok()?).ok()
+/// The stage record of kind `kind`, from the instance `instances` names for it (its
+/// seal checked; the run as a whole was checked before the report is built).
+fn record(run: &Path, instances: &BTreeMap<String, String>, kind: &str) -> Option<StageRecord> {
+    babble_rundir::RunDir::new(run).record(instance_dir(instances, kind)).ok()
 }
 
 /// The summary of a stage record read by [`record`] (None when absent or of another shape).
-fn summary<S: Summary>(record: &Value) -> Option<S> {
-    S::from_json(&record["summary"])
+fn summary<S: Summary>(record: &Option<StageRecord>) -> Option<S> {
+    S::from_json(&record.as_ref()?.summary)
+}
+
+/// A setting of a record read by [`record`] (None when absent or unset).
+fn setting(record: &Option<StageRecord>, setting: Setting) -> Option<&Value> {
+    record.as_ref()?.setting(setting)
 }
 
 fn cm(v: Option<f64>) -> String {
@@ -74,14 +80,14 @@ pub fn build(
     figures: &[Figure],
     instances: &BTreeMap<String, String>,
 ) -> Result<Report, SchemaError> {
-    let read = |kind: &str| record(run, instances, kind).unwrap_or(Value::Null);
+    let read = |kind: &str| record(run, instances, kind);
     let gs = read("goal-space");
     let gb = read("goal-babbling");
     let cut = read("outlier-cut");
     let cma = read("cma-babbling");
     let ev = read("gmm-evaluate");
     let active = read("active-goal-babbling");
-    let arm = [&gb, &gs, &active, &cut].iter().find_map(|r| r["arm"].as_str()).unwrap_or("").to_string();
+    let arm = [&gb, &gs, &active, &cut].iter().find_map(|r| r.as_ref().map(|r| r.arm.clone())).unwrap_or_default();
     let mut rows = Vec::new();
     let mut row = |q: &str, paper: &str, run: String, note: &str| {
         rows.push(Row { quantity: q.into(), paper: paper.into(), run, note: note.into() })
@@ -90,20 +96,20 @@ pub fn build(
     row(
         &format!(
             "repeatability D ({} postures × {} repeats)",
-            rep["config"]["postures"].as_u64().unwrap_or(20),
-            rep["config"]["repeats"].as_u64().unwrap_or(20)
+            setting(&rep, settings::REPEATABILITY_POSTURES).and_then(Value::as_u64).unwrap_or(20),
+            setting(&rep, settings::REPEATABILITY_REPEATS).and_then(Value::as_u64).unwrap_or(20)
         ),
         "1.2 cm",
         cm(summary::<Repeatability>(&rep).map(|s| s.d_m)),
-        if rep.is_null() {
+        if rep.is_none() {
             "not measured in this run: add a `[stages.repeatability]` to its pipeline"
         } else {
             "measured on the run's arm by stage `repeatability` (paper §III protocol)"
         },
     );
     // A run without the stage (the active pipeline has no goal-space) shows a dash.
-    let count = |v: &Value| if v.is_null() { "—".to_string() } else { v.to_string() };
-    row("random postures for X_E", "2000", count(&gs["config"]["n_postures"]), "");
+    let count = |v: Option<&Value>| v.map_or_else(|| "—".to_string(), Value::to_string);
+    row("random postures for X_E", "2000", count(setting(&gs, settings::GOAL_SPACE_POSTURES)), "");
     let (space, babbled, cut_) = (summary::<GoalSpace>(&gs), summary::<GoalBabbling>(&gb), summary::<OutlierCut>(&cut));
     let dash = || "—".to_string();
     row("|X_C| (3 cm grid inside X_E)", "179", space.as_ref().map_or_else(dash, |s| s.goals_xc.to_string()), "");
@@ -187,13 +193,13 @@ pub fn build(
     }
     let fit = read("gmm-fit");
     let ledger = crate::ledger::entries(&crate::ledger::Records {
-        repeatability: &rep,
-        goal_space: &gs,
-        goal_babbling: &gb,
-        outlier_cut: &cut,
-        cma: &cma,
-        gmm_fit: &fit,
-        gmm_evaluate: &ev,
+        repeatability: rep.as_ref(),
+        goal_space: gs.as_ref(),
+        goal_babbling: gb.as_ref(),
+        outlier_cut: cut.as_ref(),
+        cma: cma.as_ref(),
+        gmm_fit: fit.as_ref(),
+        gmm_evaluate: ev.as_ref(),
     });
     Ok(Report {
         run: run.display().to_string(),
@@ -201,7 +207,7 @@ pub fn build(
         version: babble_schemas::BABBLE_VERSION.into(),
         rows,
         goals: goals.into_values().collect(),
-        draws: fit["config"]["draws"].as_u64(),
+        draws: setting(&fit, settings::GMM_DRAWS).and_then(Value::as_u64),
         ledger,
         figures: figures
             .iter()

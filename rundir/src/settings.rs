@@ -1,0 +1,95 @@
+//! The settings of a kind that readers of other kinds' records show: the report, its
+//! fidelity ledger and the study's per-goal facts quote a run's `n_goals` or
+//! `components_max` beside the paper's value.
+//!
+//! A record's configuration is the kind's own type, which lives in its stage crate,
+//! above this one; readers name a setting by one of these constants instead of a
+//! string, and the runner's tests check every constant against the key list of the
+//! kind's configuration, so a misspelt or renamed setting fails a test instead of
+//! showing "none".
+
+use serde_json::Value;
+
+use crate::StageRecord;
+
+/// One setting of one kind: `key` in the configuration of `kind`'s records.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Setting {
+    pub kind: &'static str,
+    pub key: &'static str,
+}
+
+impl StageRecord {
+    /// The value the record's configuration gives `setting` (None when the record is of
+    /// another kind, or the configuration leaves the setting out, as for an unset option).
+    pub fn setting(&self, setting: Setting) -> Option<&Value> {
+        if self.kind != setting.kind {
+            return None;
+        }
+        self.config.get(setting.key).filter(|v| !v.is_null())
+    }
+}
+
+macro_rules! settings {
+    ($($name:ident = $kind:literal . $key:literal;)*) => {
+        $(pub const $name: Setting = Setting { kind: $kind, key: $key };)*
+        /// Every setting named here (what the runner's tests check).
+        pub const ALL: &[Setting] = &[$($name),*];
+    };
+}
+
+settings! {
+    REPEATABILITY_POSTURES = "repeatability"."postures";
+    REPEATABILITY_REPEATS = "repeatability"."repeats";
+    GOAL_SPACE_POSTURES = "goal-space"."n_postures";
+    GOAL_SPACE_GRID = "goal-space"."grid_spacing";
+    BABBLING_SAMPLES = "goal-babbling"."samples";
+    BABBLING_STEP = "goal-babbling"."step_x";
+    BABBLING_EVAL_EVERY = "goal-babbling"."eval_every";
+    BABBLING_RADIUS = "goal-babbling"."radius";
+    CMA_GOALS = "cma-babbling"."n_goals";
+    CMA_TRIALS = "cma-babbling"."trials";
+    CMA_MAX_GENERATIONS = "cma-babbling"."max_generations";
+    CMA_MAX_TRIAL_ROBOT_S = "cma-babbling"."max_trial_robot_s";
+    CMA_GOAL_SELECTION = "cma-babbling"."goal_selection";
+    CMA_PARALLEL_ARMS = "cma-babbling"."parallel_arms";
+    GMM_COMPONENTS_MAX = "gmm-fit"."components_max";
+    GMM_DRAWS = "gmm-fit"."draws";
+    EVALUATE_PARALLEL_ARMS = "gmm-evaluate"."parallel_arms";
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn record(kind: &str, config: Value) -> StageRecord {
+        StageRecord {
+            stage: kind.into(),
+            kind: kind.into(),
+            code: String::new(),
+            key: String::new(),
+            config,
+            seed: 0,
+            version: String::new(),
+            arm: String::new(),
+            inputs: Default::default(),
+            outputs: Default::default(),
+            arm_state: None,
+            summary: Value::Null,
+            wall_seconds: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_setting_is_read_from_its_own_kind_only_and_null_is_unset() {
+        let cma = record("cma-babbling", serde_json::json!({"n_goals": 10, "max_generations": null}));
+        assert_eq!(cma.setting(CMA_GOALS), Some(&Value::from(10)));
+        assert_eq!(cma.setting(CMA_MAX_GENERATIONS), None);
+        assert_eq!(cma.setting(CMA_TRIALS), None);
+        assert_eq!(record("gmm-fit", serde_json::json!({"n_goals": 3})).setting(CMA_GOALS), None);
+        let mut seen: Vec<(&str, &str)> = ALL.iter().map(|s| (s.kind, s.key)).collect();
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen.len(), ALL.len(), "a setting named twice");
+    }
+}
