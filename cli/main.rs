@@ -27,6 +27,8 @@ enum Command {
     Study(commands::study::StudyArgs),
     /// Judge methods (studies of different pipelines) on one ground truth of the simulated arm.
     Compare(commands::compare::CompareArgs),
+    /// Build a ground truth of a simulated arm's task space by a method-free exploration.
+    Truth(commands::compare::TruthArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
     Arm(commands::arm::ArmArgs),
     /// Run the CMA-ES engine on a pycma test function (benchmark entry), printing JSON.
@@ -59,6 +61,7 @@ fn main() {
         Command::Run(args) => commands::run::run(args),
         Command::Study(args) => commands::study::run(args),
         Command::Compare(args) => commands::compare::run(args),
+        Command::Truth(args) => commands::compare::truth(args),
         Command::Inspect(args) => commands::inspect::run(args),
         Command::Figures(args) => commands::figures::run(args),
         Command::Report(args) => commands::figures::report(args),

@@ -147,27 +147,46 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
     let (paper, active) = (dir.path().join("paper"), dir.path().join("active"));
     run_json("pipelines/paper.toml", &paper, &common::tiny_paper());
     tiny(&active, &[]);
-    let compare = |out: &Path, threads: &str| {
+    // Random motor babbling, the standing control: every command one sample.
+    let motor = dir.path().join("motor");
+    let r = run_json("pipelines/motor-babbling.toml", &motor, &["--set", "motor-babbling.samples=2000"]);
+    assert_eq!(common::status(&r, "motor-babbling"), "ran");
+    let (ms, _) =
+        read_table(&motor.join("motor-babbling/samples.parquet"), &babble_schemas::goal_babbling::SAMPLES).unwrap();
+    use babble_schemas::goal_babbling::samples as gs;
+    assert_eq!(ms.rows(), 2000);
+    assert!(ms.get(gs::PHASE).unwrap().iter().all(|p| p == "motor"));
+    assert!(ms.get(gs::COMMANDS).unwrap().iter().all(|c| *c == 1));
+    let paper_m = format!("paper={}", paper.display());
+    let active_m = format!("active={}", active.display());
+    let motor_m = format!("motor={}", motor.display());
+    let compare = |out: &Path, threads: &str, methods: &[&str], truth: &[&str]| {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble"))
             .current_dir(common::root())
             .env("RAYON_NUM_THREADS", threads)
-            .args(["compare", &format!("paper={}", paper.display()), &format!("active={}", active.display())])
-            .args(["--out", &out.display().to_string(), "--postures", "3000", "--every", "2500", "--quiet"])
+            .arg("compare")
+            .args(methods)
+            .args(["--out", &out.display().to_string(), "--every", "2500", "--quiet"])
+            .args(truth)
             .output()
             .unwrap();
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         String::from_utf8_lossy(&o.stdout).into_owned()
     };
-    let (a, b) = (dir.path().join("cmp1"), dir.path().join("cmp2"));
-    let md = compare(&a, "1");
-    compare(&b, "2");
+    let small = ["--reaches", "3000"];
+    let (a, b, alone) = (dir.path().join("cmp1"), dir.path().join("cmp2"), dir.path().join("alone"));
+    let md = compare(&a, "1", &[&paper_m, &active_m, &motor_m], &small);
+    compare(&b, "2", &[&paper_m, &active_m, &motor_m], &small);
     assert!(
         md.contains("| paper | 1 |")
             && md.contains("| active | 1 |")
-            && md.contains("Target on the common set: `paper`"),
+            && md.contains("| motor | 1 |")
+            && md.contains("| motor − active | 1 |")
+            && md.contains("Target on the whole truth: `paper`")
+            && md.contains("| active − paper | 1 |"),
         "{md}"
     );
-    for t in ["truth", "curves", "sets", "runs"] {
+    for t in ["points", "curves", "sets", "runs"] {
         let f = format!("{t}.parquet");
         assert_eq!(
             babble_schemas::file_hash(&a.join(&f)).unwrap(),
@@ -175,13 +194,40 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
             "{f} depends on the threads"
         );
     }
+    // No method decides the truth: compared alone, or beside another, on the shipped
+    // truth or on one built in place, a method's numbers are the same.
+    let rows = |dir: &Path, method: &str| {
+        let (runs, _) = read_table(&dir.join("runs.parquet"), &babble_schemas::compare::RUNS).unwrap();
+        let (curves, _) = read_table(&dir.join("curves.parquet"), &babble_schemas::compare::CURVES).unwrap();
+        use babble_schemas::compare::{curves as c, runs as r};
+        let pick = |m: &[String], v: &[f64]| -> Vec<u64> {
+            m.iter().zip(v).filter(|(x, _)| *x == method).map(|(_, v)| v.to_bits()).collect()
+        };
+        let (rm, cm) = (runs.get(r::METHOD).unwrap(), curves.get(c::METHOD).unwrap());
+        (
+            pick(rm, runs.get(r::FINAL_MEAN_M).unwrap()),
+            pick(rm, runs.get(r::FINAL_INTERIOR_MEAN_M).unwrap()),
+            pick(cm, curves.get(c::MEAN_M).unwrap()),
+        )
+    };
+    compare(&alone, "2", &[&paper_m], &small);
+    assert_eq!(rows(&alone, "paper"), rows(&a, "paper"), "paper's numbers depend on who else is compared");
+    let shipped = ["--truth", "datasets/truth-sim-paper"];
+    let (with_truth, alone_truth) = (dir.path().join("t1"), dir.path().join("t2"));
+    let md = compare(&with_truth, "2", &[&paper_m, &active_m], &shipped);
+    compare(&alone_truth, "2", &[&active_m], &shipped);
+    assert_eq!(rows(&with_truth, "active"), rows(&alone_truth, "active"));
+    assert!(md.contains("datasets/truth-sim-paper"), "{md}");
+    let (truth, provenance) = read_table(&with_truth.join("points.parquet"), &babble_schemas::truth::POINTS).unwrap();
+    assert!(truth.rows() > 500);
+    assert!(provenance.inputs.contains_key("truth/points"), "{:?}", provenance.inputs);
     assert!(a.join("compare_curves.png").exists() && a.join("compare_curves.svg").exists());
     let (curves, _) = read_table(&a.join("curves.parquet"), &babble_schemas::compare::CURVES).unwrap();
     use babble_schemas::compare::curves as c;
     let (method, samples, commands) =
         (curves.get(c::METHOD).unwrap(), curves.get(c::SAMPLES).unwrap(), curves.get(c::COMMANDS).unwrap());
     // Checkpoints every 2500 samples and the last; the paper's cost starts with its postures.
-    assert_eq!(samples.to_vec(), vec![0, 1500, 0, 2500, 5000, 7500, 10_000]);
+    assert_eq!(samples.to_vec(), vec![0, 1500, 0, 2500, 5000, 7500, 10_000, 0, 2000]);
     let first = |m: &str| (0..curves.rows()).find(|&i| method[i] == m).map(|i| commands[i]).unwrap();
     assert!(first("paper") >= 300 && first("active") == 0, "{} {}", first("paper"), first("active"));
     let (sets, _) = read_table(&a.join("sets.parquet"), &babble_schemas::compare::SETS).unwrap();
@@ -205,10 +251,48 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
         .unwrap();
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(o.status.success(), "{stdout}{}", String::from_utf8_lossy(&o.stderr));
-    assert!(stdout.contains("read 2") && stdout.contains("active-goal-babbling regions"), "{stdout}");
+    assert!(stdout.contains("read 3") && stdout.contains("active-goal-babbling regions"), "{stdout}");
     // A method directory that holds no run is refused by name.
     let empty = dir.path().join("empty");
     std::fs::create_dir(&empty).unwrap();
     let o = babble(&["compare", &format!("x={}", empty.display()), "--out", &a.display().to_string()]);
     assert!(!o.ok && o.stderr.contains("neither a run"), "{}", o.stderr);
+}
+
+/// The shipped ground truth is what `babble truth` builds: a shorter exploration is a
+/// prefix of the shipped one, so a build of 16 000 reaches must give the shipped
+/// truth's points at 16 000 reaches, and lie inside it.
+#[test]
+fn the_shipped_truth_is_what_babble_truth_builds() {
+    use babble_schemas::truth::{CONVERGENCE, POINTS, convergence as c, points as p};
+    let dir = tempfile::tempdir().unwrap();
+    let shipped = common::root().join("datasets/truth-sim-paper");
+    let (conv, provenance) = read_table(&shipped.join("convergence.parquet"), &CONVERGENCE).unwrap();
+    let config: serde_json::Value = serde_json::from_str(&provenance.config).unwrap();
+    let out = dir.path().join("t");
+    let o = babble(&[
+        "truth",
+        "--preset",
+        config["preset"].as_str().unwrap(),
+        "--seed",
+        &config["seed"].to_string(),
+        "--reaches",
+        "16000",
+        "--out",
+        &out.display().to_string(),
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let (short, _) = read_table(&out.join("points.parquet"), &POINTS).unwrap();
+    let at = conv.get(c::REACHES).unwrap().iter().position(|r| *r == 16000).expect("a row at 16 000 reaches");
+    assert_eq!(short.rows() as u64, conv.get(c::POINTS).unwrap()[at], "the shipped truth is not this code's");
+    let (full, _) = read_table(&shipped.join("points.parquet"), &POINTS).unwrap();
+    let key = |t: &babble_schemas::Table| -> std::collections::BTreeSet<[i64; 3]> {
+        t.points(p::X, p::Y, p::Z).unwrap().iter().map(|q| q.map(|v| (v / 0.03).round() as i64)).collect()
+    };
+    assert!(key(&short).is_subset(&key(&full)));
+    // It converged: the last doubling added under 5 % of its points.
+    let points = conv.get(c::POINTS).unwrap();
+    let n = points.len();
+    assert!(n >= 3 && (points[n - 2] - points[n - 3]) * 20 < points[n - 1], "{points:?}");
 }

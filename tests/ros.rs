@@ -280,6 +280,8 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     // 1500 samples at 40 Hz, a coarse grid and a tolerant ε so that so short a run
     // finds a task space; CMA-ES on one goal, briefly.
     let pipeline = dir.path().join("active-ros.toml");
+    // A ROS arm's reach is never defaulted: without it (or the stage's box) the
+    // active learner refuses before the arm moves, naming both.
     std::fs::write(&pipeline, format!("seed = 5\n{arm}{stages}")).unwrap();
     let settings = [
         "repeatability.postures=3",
@@ -299,6 +301,14 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     let mut extra: Vec<String> = settings.iter().flat_map(|s| ["--set".to_string(), s.to_string()]).collect();
     extra.extend(["--set".into(), "cma-babbling.goal_selection=farthest".into()]);
     let extra: Vec<&str> = extra.iter().map(String::as_str).collect();
+    let refused =
+        ros.babble_pipeline(pipeline.to_str().unwrap(), &dir.path().join("no-reach"), &extra).output().unwrap();
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(!refused.status.success() && stderr.contains("[arm.ros] reach") && stderr.contains("`box`"), "{stderr}");
+    // The sim node is the paper arm: its reach, as an operator would measure it.
+    let reach = babble_arm::sim::preset::paper_reach();
+    let measured = format!("[arm.ros.reach]\nbase = {:?}\nradius = {}\n", reach.base, reach.radius);
+    std::fs::write(&pipeline, format!("seed = 5\n{arm}{measured}{stages}")).unwrap();
     let out = dir.path().join("active");
     let started = Instant::now();
     let o = ros.babble_pipeline(pipeline.to_str().unwrap(), &out, &extra).output().unwrap();

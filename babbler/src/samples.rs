@@ -3,14 +3,15 @@
 use babble_schemas::goal_babbling::{SAMPLES, samples};
 use babble_schemas::{SchemaError, Table};
 
-use crate::babbling::{Phase, Sample};
+use crate::babbling::Sample;
 
 /// The samples of a run as the columns of their table, appended as they come: a run of
 /// hours on the robot holds what its table will hold, without an allocation per sample.
 #[derive(Debug, Default)]
 pub struct SampleColumns {
     t: Vec<f64>,
-    phase: Vec<Phase>,
+    /// The phase's label (`goal`, `home`, or `motor` for motor babbling's samples).
+    phase: Vec<&'static str>,
     goal: Vec<u32>,
     target: Vec<[f64; 3]>,
     q_cmd: Vec<f64>,
@@ -44,7 +45,7 @@ impl SampleColumns {
 
     pub fn push(&mut self, s: &Sample) {
         self.t.push(s.t);
-        self.phase.push(s.phase);
+        self.phase.push(s.phase.label());
         self.goal.push(s.goal);
         self.target.push(s.target);
         self.q_cmd.extend_from_slice(&s.q_cmd);
@@ -55,6 +56,24 @@ impl SampleColumns {
         self.w_eff.push(s.w_eff);
         self.prototypes.push(s.prototypes);
         self.commands.push(s.commands);
+    }
+
+    /// One command of random motor babbling (stage `motor-babbling`) as a sample: no
+    /// goal and no target (the observed position stands for it), learned with weight 1.
+    pub fn push_motor(&mut self, step: &babble_arm::Step, posture: u32, prototypes: u32) {
+        let o = &step.observation;
+        self.t.push(o.t);
+        self.phase.push("motor");
+        self.goal.push(posture);
+        self.target.push(o.x);
+        self.q_cmd.extend_from_slice(&step.requested);
+        self.q_sent.extend_from_slice(&step.sent);
+        self.q.extend_from_slice(&o.q);
+        self.x.push(o.x);
+        self.w_dir.push(1.0);
+        self.w_eff.push(1.0);
+        self.prototypes.push(prototypes);
+        self.commands.push(1);
     }
 
     pub fn len(&self) -> usize {
@@ -77,7 +96,7 @@ impl SampleColumns {
             vec![
                 samples::SAMPLE.with((0..n).collect()),
                 samples::T.with(self.t),
-                samples::PHASE.with(self.phase.iter().map(|p| p.label().to_string()).collect()),
+                samples::PHASE.with(self.phase.iter().map(|p| p.to_string()).collect()),
                 samples::GOAL.with(self.goal),
                 samples::TX.with(axis(&self.target, 0)),
                 samples::TY.with(axis(&self.target, 1)),

@@ -17,13 +17,17 @@ pub struct CompareArgs {
     /// Where the tables, compare.md, compare.json and the figure go.
     #[arg(long, default_value = "runs/compare")]
     out: PathBuf,
-    /// Random postures added to the ground truth, on fresh simulated arms.
-    #[arg(long, default_value_t = 200_000)]
-    postures: usize,
+    /// The ground truth (a directory `babble truth` wrote); without it one is built in
+    /// place from --reaches. Either way no compared run enters it.
+    #[arg(long, value_name = "DIR")]
+    truth: Option<PathBuf>,
+    /// Reaches of the truth built in place (without --truth).
+    #[arg(long, default_value_t = 200_000, conflicts_with = "truth")]
+    reaches: u64,
     /// Evaluate each run's model every this many samples.
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 500)]
     every: usize,
-    /// Seed of the ground truth's postures and of the evaluation arms.
+    /// Seed of the evaluation arms (and of a truth built in place).
     #[arg(long, default_value_t = 2026)]
     seed: u64,
     /// No progress bar.
@@ -41,11 +45,48 @@ fn parse_method(s: &str) -> Result<(String, PathBuf), String> {
 
 pub fn run(args: CompareArgs) -> Result<()> {
     let mut request = CompareRequest::new(args.methods);
-    request.postures = args.postures;
+    request.truth = args.truth;
+    request.reaches = args.reaches;
     request.every = args.every;
     request.seed = args.seed;
     let (_, md) = babble_study::run_comparison(&request, &args.out, !args.quiet)?;
     println!("{md}");
     println!("tables, compare.md and compare_curves.png in {}", args.out.display());
+    Ok(())
+}
+
+/// Build a ground truth of a simulated arm's task space that no learner decides.
+#[derive(Args)]
+pub struct TruthArgs {
+    /// The simulated arm's preset.
+    #[arg(long, default_value = "paper")]
+    preset: String,
+    /// Reaches of the exploration (each a posture, via-points included).
+    #[arg(long, default_value_t = 2_000_000)]
+    reaches: u64,
+    /// Seed of the exploration.
+    #[arg(long, default_value_t = 2026)]
+    seed: u64,
+    /// Where `points.parquet` and `convergence.parquet` go.
+    #[arg(long)]
+    out: PathBuf,
+    /// No progress bar.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+pub fn truth(args: TruthArgs) -> Result<()> {
+    let mut request = babble_study::truth::TruthRequest::new(&args.preset, args.reaches);
+    request.seed = args.seed;
+    let truth = babble_study::truth::build(&request, !args.quiet)?;
+    truth.write(&args.out)?;
+    let interior = truth.interior.iter().filter(|b| **b).count();
+    println!("{} points ({interior} interior) in {}", truth.points.len(), args.out.display());
+    println!("| reaches | points | added | interior |\n|---|---|---|---|");
+    let mut before = 0;
+    for (reaches, points, interior) in &truth.convergence {
+        println!("| {reaches} | {points} | {} | {interior} |", points - before);
+        before = *points;
+    }
     Ok(())
 }

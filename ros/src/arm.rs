@@ -51,9 +51,12 @@ pub struct RosConfig {
     /// A service with an empty request (e.g. the arm stack's `/emergency_stop`) to call
     /// after a failure, besides holding the last safe command. Empty: not called.
     pub emergency_stop: String,
-    /// The hand's reach (`{ base = [x, y, z], radius = r }`, m), which the arm stack does
-    /// not report; the paper arm's by default, like `home`.
-    pub reach: babble_arm::Reach,
+    /// The hand's reach (`{ base = [x, y, z], radius = r }`, m, in the tracker's frame),
+    /// which the arm stack does not report. No default: the simulator's would put the
+    /// active learner's goal box wherever the simulated base is, not where the tracker
+    /// sees this arm's base. Measure it (docs/live-runs.md) or give the stage's `box`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reach: Option<babble_arm::Reach>,
     /// Publish the live view (markers, events, progress, metrics) beside the commands.
     /// Off: babble advertises the command topic and nothing else.
     pub live_topics: bool,
@@ -91,7 +94,7 @@ impl Default for RosConfig {
             max_jump: 0.5,
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
-            reach: babble_arm::sim::preset::paper_reach(),
+            reach: None,
             live_topics: true,
             markers_topic: "/babble/markers".into(),
             events_topic: "/babble/events".into(),
@@ -145,8 +148,9 @@ impl RosConfig {
                 self.muscles[i]
             ));
         }
-        let r = &self.reach;
-        if !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite())) {
+        if let Some(r) = &self.reach
+            && !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite()))
+        {
             return Err(format!(
                 "[arm.ros] reach: base {:?}, radius {}: give a finite base and a positive radius in metres",
                 r.base, r.radius
@@ -305,7 +309,7 @@ impl RosArm {
             pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
             command_rate_hz: config.command_rate_hz,
             home: config.home.clone(),
-            reach: Some(config.reach),
+            reach: config.reach,
         };
         Ok(RosArm {
             config: config.clone(),

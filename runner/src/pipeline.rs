@@ -708,6 +708,24 @@ mod tests {
         assert!(matches!(e, GraphError::BadName { .. }));
     }
 
+    /// Every shipped pipeline file loads: each setting bounded, every input bound.
+    #[test]
+    fn every_shipped_pipeline_loads() {
+        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../pipelines");
+        let mut n = 0;
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "toml") {
+                // A recording's path is given on the command line.
+                let sets =
+                    if path.ends_with("from-recording.toml") { vec!["ingest.recording=a.bag".into()] } else { vec![] };
+                Pipeline::load(&path, &sets).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                n += 1;
+            }
+        }
+        assert!(n >= 4, "{n} pipelines");
+    }
+
     fn arms(p: &Pipeline) -> Vec<(&str, Option<&str>)> {
         p.instances.iter().filter(|i| i.stage.live()).map(|i| (i.name.as_str(), i.arm_from.as_deref())).collect()
     }

@@ -157,6 +157,23 @@ impl Summary for ActiveGoalBabbling {
     const KIND: &'static str = "active-goal-babbling";
 }
 
+/// `motor-babbling`: the model learned from random postures alone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MotorBabbling {
+    /// Learning samples: every command answered, via-points included.
+    pub samples: usize,
+    /// Random postures commanded (the last one perhaps cut short by the budget).
+    pub postures: usize,
+    pub prototypes: usize,
+    pub commands: u64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub robot_time_s: f64,
+}
+
+impl Summary for MotorBabbling {
+    const KIND: &'static str = "motor-babbling";
+}
+
 /// `outlier-cut`: X_S and the feedback controller on it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OutlierCut {
@@ -331,6 +348,7 @@ pub fn fits_kind(kind: &str, summary: &serde_json::Value) -> Result<(), String> 
         GoalSpace::KIND => parse::<GoalSpace>(summary),
         GoalBabbling::KIND => parse::<GoalBabbling>(summary),
         ActiveGoalBabbling::KIND => parse::<ActiveGoalBabbling>(summary),
+        MotorBabbling::KIND => parse::<MotorBabbling>(summary),
         OutlierCut::KIND => parse::<OutlierCut>(summary),
         CmaBabbling::KIND => parse::<CmaBabbling>(summary),
         GmmFit::KIND => parse::<GmmFit>(summary),

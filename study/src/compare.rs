@@ -2,21 +2,23 @@
 //! paper's and the active learner's) judged on one ground truth of the simulated arm's
 //! task space, at the robot commands each spent (docs/active.md).
 //!
-//! - **Common set.** The 3 cm grid points (anchored at the origin) within 2 cm of some
-//!   observed hand position: every learning sample and random posture of every run
-//!   compared, plus `postures` random postures on fresh simulated arms.
+//! - **Ground truth.** A method-free exploration of the arm ([`crate::truth`]): the one
+//!   `--truth DIR` names (built by `babble truth`), else one built in place from
+//!   `reaches`. No compared run's hand positions enter it, so adding or removing a
+//!   method changes no other method's numbers. Every error is also reported on the
+//!   truth's interior (points whose six grid neighbours are all in it).
 //! - **Curves.** Each run's model is rebuilt from its stored samples (the local linear
 //!   map learns only from (x, q, w), so replaying them gives the stored model bit for
-//!   bit, which is checked), every `every` samples, and reaches the common set with
-//!   the feedback controller of eq. 8 on a fresh simulated arm seeded by (compare seed,
-//!   run seed, checkpoint): both methods meet the same arms.
+//!   bit, which is checked), every `every` samples, and reaches the truth with the
+//!   feedback controller of eq. 8 on a fresh simulated arm seeded by (compare seed,
+//!   run seed, checkpoint): every method meets the same arms.
 //! - **Cost.** Robot commands: goal-space's random postures with their via-points plus
 //!   the learning samples' commands. Evaluations are not counted for either method.
 //! - **Sets.** Each run's goal-space/goals, outlier-cut X_S and S (the union of its
-//!   model's prototype spheres on the common grid: what the model reaches at all)
-//!   against the common set, cell by cell (a goal's cell is the grid point nearest to it).
+//!   model's prototype spheres on the truth's grid: what the model reaches at all)
+//!   against the truth, cell by cell (a goal's cell is the grid point nearest to it).
 
-use babble_schemas::summaries::{ActiveGoalBabbling, GmmEvaluate, GoalBabbling, Summary};
+use babble_schemas::summaries::{ActiveGoalBabbling, GmmEvaluate, GoalBabbling, MotorBabbling, Summary};
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
@@ -24,32 +26,32 @@ use babble_arm::SafetyConfig;
 use babble_model::{Evaluation, Feedback, Llm, load_model};
 use babble_rundir::{RunDir, check_run};
 use babble_runner::ArmSpec;
-use babble_schemas::compare::{CURVES, RUNS, SETS, TRUTH, curves, runs, sets, truth};
+use babble_schemas::compare::{CURVES, RUNS, SETS, curves, runs, sets};
 use babble_schemas::goal_babbling::{MODEL, SAMPLES, samples};
 use babble_schemas::goal_space::{GOALS, HOME, POSTURES, goals, home, postures};
 use babble_schemas::outlier_cut::{XS, xs};
 use babble_schemas::{Origin, Table, TableSchema, read_table};
-use rand::RngExt;
 use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::StudyError;
 use crate::stats::quantile;
+use crate::truth::{Cell, Truth, TruthRequest, cell, cells_near, position};
 
 /// What to compare and how.
 #[derive(Debug, Clone, Serialize)]
 pub struct CompareRequest {
     /// (label, directory): a run, a study (its `runs/*/*/`) or a directory of runs.
     pub methods: Vec<(String, PathBuf)>,
-    /// Random postures added to the ground truth (the issue: 200 000).
-    pub postures: usize,
+    /// The ground truth's directory (`babble truth --out DIR`); None: one built in
+    /// place from `reaches` on the runs' arm.
+    pub truth: Option<PathBuf>,
+    /// Reaches of the truth built in place.
+    pub reaches: u64,
     /// Evaluate every this many samples.
     pub every: usize,
-    /// Seed of the ground truth's postures and of the evaluation arms.
+    /// Seed of the evaluation arms (and of a truth built in place).
     pub seed: u64,
-    /// Grid spacing (m) and the reach tolerance (m) of the common set.
-    pub spacing: f64,
-    pub tolerance: f64,
     /// Feedback controller of the evaluation (the paper's α = 0.05, T = 30).
     pub gain: f64,
     pub steps: usize,
@@ -57,16 +59,7 @@ pub struct CompareRequest {
 
 impl CompareRequest {
     pub fn new(methods: Vec<(String, PathBuf)>) -> Self {
-        CompareRequest {
-            methods,
-            postures: 200_000,
-            every: 2000,
-            seed: 2026,
-            spacing: 0.03,
-            tolerance: 0.02,
-            gain: 0.05,
-            steps: 30,
-        }
+        CompareRequest { methods, truth: None, reaches: 200_000, every: 500, seed: 2026, gain: 0.05, steps: 30 }
     }
 }
 
@@ -86,8 +79,6 @@ struct Run {
     samples: Vec<([f64; 3], Vec<f64>, f64, u32)>,
     /// Commands spent before learning (goal-space's postures).
     before: u64,
-    /// Every observed hand position of the run's learning: postures and samples.
-    positions: Vec<[f64; 3]>,
     sets: Vec<(&'static str, Vec<[f64; 3]>)>,
     fig7: (u32, u32),
 }
@@ -200,7 +191,8 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
     let learned = learner.as_deref().and_then(|l| run.record(l).ok()).map(|r| r.summary).unwrap_or_default();
     let time_and_commands = GoalBabbling::from_json(&learned)
         .map(|s| (s.robot_time_s, s.commands))
-        .or_else(|| ActiveGoalBabbling::from_json(&learned).map(|s| (s.robot_time_s, s.commands)));
+        .or_else(|| ActiveGoalBabbling::from_json(&learned).map(|s| (s.robot_time_s, s.commands)))
+        .or_else(|| MotorBabbling::from_json(&learned).map(|s| (s.robot_time_s, s.commands)));
     let period = match time_and_commands {
         Some((t, n)) if n > 0 && t > 0.0 => t / n as f64,
         _ => 1.0 / ArmSpec::default().safety.max_rate_hz,
@@ -215,11 +207,9 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
     let x_home = *h.points(home::X, home::Y, home::Z)?.first().ok_or_else(|| run_error(dir, "empty home table"))?;
     let q_home = h.get(home::Q_HOME)?.row(0).to_vec();
     let stored = load_model(&need(dir, &MODEL)?).map_err(|e| run_error(dir, e))?;
-    let mut positions = xs_.clone();
     let mut before = 0u64;
     if let Some(p) = table(dir, &POSTURES)? {
         before = p.get(postures::COMMANDS)?.iter().map(|&c| u64::from(c)).sum();
-        positions.extend(p.points(postures::X, postures::Y, postures::Z)?);
     }
     let mut sets = Vec::new();
     if let Some(g) = table(dir, &GOALS)? {
@@ -241,75 +231,14 @@ fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> Result<Run, 
         stored,
         samples,
         before,
-        positions,
         sets,
         fig7,
     })
 }
 
-type Cell = [i64; 3];
-
-fn cell(p: [f64; 3], spacing: f64) -> Cell {
-    p.map(|v| (v / spacing).round() as i64)
-}
-
-/// The grid points within `tolerance` of `p` (tolerance below the spacing: a handful).
-fn cells_near(p: [f64; 3], spacing: f64, tolerance: f64, into: &mut BTreeSet<Cell>) {
-    let lo = p.map(|v| ((v - tolerance) / spacing).ceil() as i64);
-    let hi = p.map(|v| ((v + tolerance) / spacing).floor() as i64);
-    for i in lo[0]..=hi[0] {
-        for j in lo[1]..=hi[1] {
-            for k in lo[2]..=hi[2] {
-                let g = [i as f64 * spacing, j as f64 * spacing, k as f64 * spacing];
-                if (0..3).map(|a| (g[a] - p[a]).powi(2)).sum::<f64>() <= tolerance * tolerance {
-                    into.insert([k, j, i]);
-                }
-            }
-        }
-    }
-}
-
-/// Hand positions of `n` random postures on fresh simulated arms, in chunks of their
-/// own streams so the result does not depend on the threads.
-fn random_postures(preset: &str, n: usize, seed: u64) -> Result<Vec<[f64; 3]>, StudyError> {
-    const CHUNKS: usize = 16;
-    let chunks: Vec<Result<Vec<[f64; 3]>, StudyError>> = (0..CHUNKS)
-        .into_par_iter()
-        .map(|c| {
-            let count = n / CHUNKS + usize::from(c < n % CHUNKS);
-            let spec = ArmSpec { preset: preset.to_string(), ..ArmSpec::default() };
-            let arm_seed = babble_seeds::derive(seed, &["ground-truth".into(), (c as u64).into()]);
-            let mut arm = spec.open(arm_seed).map_err(|e| StudyError::Run(e.to_string()))?;
-            let mut rng = babble_seeds::stream!(seed, "ground-truth", "postures", c as u64);
-            let [lo, hi] = arm.info().pressure_range;
-            let m = arm.info().n_muscles();
-            let mut out = Vec::with_capacity(count * 2);
-            for _ in 0..count {
-                let q: Vec<f64> = (0..m).map(|_| rng.random_range(lo..=hi)).collect();
-                // Every via-point is a position the arm reached too.
-                for step in arm.reach(&q).map_err(|e| StudyError::Run(e.to_string()))? {
-                    out.push(step.observation.x);
-                }
-            }
-            Ok(out)
-        })
-        .collect();
-    let mut all = Vec::new();
-    for c in chunks {
-        all.extend(c?);
-    }
-    Ok(all)
-}
-
-/// Precision, recall and F1 of `set` against the common set's cells.
+/// Precision, recall and F1 of `set` against the truth's cells.
 fn judge(set: &[[f64; 3]], truth: &BTreeSet<Cell>, spacing: f64) -> (f64, f64, f64) {
-    let cells: Vec<Cell> = set
-        .iter()
-        .map(|p| {
-            let c = cell(*p, spacing);
-            [c[2], c[1], c[0]]
-        })
-        .collect();
+    let cells: Vec<Cell> = set.iter().map(|p| cell(*p, spacing)).collect();
     let hits = cells.iter().filter(|c| truth.contains(*c)).count();
     let recalled = cells.iter().filter(|c| truth.contains(*c)).collect::<BTreeSet<_>>().len();
     let precision = if set.is_empty() { 0.0 } else { hits as f64 / set.len() as f64 };
@@ -325,8 +254,8 @@ pub struct CurvePoint {
     pub commands: u64,
     pub mean_m: f64,
     pub median_m: f64,
-    /// Mean over the points the random postures reach alone.
-    pub postures_mean_m: f64,
+    /// Mean over the truth's interior points.
+    pub interior_mean_m: f64,
 }
 
 /// One goal set of a run against the common set.
@@ -360,14 +289,11 @@ impl RunResult {
     }
 }
 
-/// What a comparison found: the common set and every run's results.
+/// What a comparison found: the truth and every run's results.
 #[derive(Debug, Clone, Serialize)]
 pub struct Comparison {
     pub request: CompareRequest,
-    /// The common set, in grid order.
-    pub truth: Vec<[f64; 3]>,
-    /// Whether the random postures alone reach each point of it.
-    pub truth_by_postures: Vec<bool>,
+    pub truth: Truth,
     pub runs: Vec<RunResult>,
 }
 
@@ -397,14 +323,6 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
     if request.every == 0 {
         return Err(StudyError::Request("--every must be at least 1 sample".into()));
     }
-    if request.postures == 0 {
-        return Err(StudyError::Request(
-            "--postures must be at least 1: the common set's unbiased part comes from random postures".into(),
-        ));
-    }
-    if !(request.tolerance > 0.0 && request.spacing > request.tolerance) {
-        return Err(StudyError::Request("the reach tolerance must be positive and below the grid spacing".into()));
-    }
     let mut runs = Vec::new();
     for (label, dir) in &request.methods {
         for (d, seed) in run_dirs(dir)? {
@@ -419,42 +337,41 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
         )));
     }
     let preset = runs[0].preset.clone();
-    let (s, tol) = (request.spacing, request.tolerance);
-    let mut by_postures = BTreeSet::new();
-    for p in random_postures(&preset, request.postures, request.seed)? {
-        cells_near(p, s, tol, &mut by_postures);
-    }
-    let mut truth = by_postures.clone();
-    for r in &runs {
-        for p in &r.positions {
-            cells_near(*p, s, tol, &mut truth);
+    let truth = match &request.truth {
+        Some(dir) => Truth::load(dir)?,
+        None => {
+            let mut t = TruthRequest::new(&preset, request.reaches);
+            t.seed = request.seed;
+            crate::truth::build(&t, progress)?
         }
+    };
+    if truth.request.preset != preset {
+        return Err(StudyError::Request(format!(
+            "the truth is of the `{}` arm, the runs of `{preset}`; build one with `babble truth --preset {preset}`",
+            truth.request.preset
+        )));
     }
-    // S: the union of each model's prototype spheres on the common grid, what the
+    if truth.points.is_empty() {
+        return Err(StudyError::Request("the ground truth holds no point; explore with more reaches".into()));
+    }
+    let s = truth.request.spacing;
+    let truth_cells = truth.cells();
+    // S: the union of each model's prototype spheres on the truth's grid, what the
     // model reaches at all (the paper's S, before it is cut with X_C).
     for r in &mut runs {
         let mut cells = BTreeSet::new();
         for c in &r.stored.centres {
-            cells_near(*c, s, r.stored.params.radius, &mut cells);
+            cells_near(*c, s, r.stored.params.radius, |g| {
+                cells.insert(g);
+            });
         }
-        let points: Vec<[f64; 3]> = cells.iter().map(|c| [c[2] as f64 * s, c[1] as f64 * s, c[0] as f64 * s]).collect();
+        let points: Vec<[f64; 3]> = cells.iter().map(|c| position(*c, s)).collect();
         if let Some(set) = r.sets.iter_mut().find(|(name, _)| *name == "S") {
             set.1 = points;
         }
     }
-    let goals: Vec<(u32, [f64; 3])> = truth
-        .iter()
-        .enumerate()
-        .map(|(i, c)| (i as u32, [c[2] as f64 * s, c[1] as f64 * s, c[0] as f64 * s]))
-        .collect();
-
-    let truth_flags: Vec<bool> = truth.iter().map(|c| by_postures.contains(c)).collect();
-    if by_postures.is_empty() {
-        return Err(StudyError::Request(format!(
-            "the {} random postures reach no grid point; raise --postures",
-            request.postures
-        )));
-    }
+    let goals: Vec<(u32, [f64; 3])> = truth.points.iter().enumerate().map(|(i, p)| (i as u32, *p)).collect();
+    let interior = &truth.interior;
     let snaps: Vec<Vec<(usize, u64, Llm)>> =
         runs.par_iter().map(|r| snapshots(r, request.every)).collect::<Result<_, _>>()?;
     let jobs: Vec<(usize, usize)> =
@@ -481,13 +398,13 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
                 .run(&mut arm, model, *t, "truth", &goals, Some(feedback))
                 .map_err(|e| StudyError::Run(e.to_string()))?;
             bar.inc(1);
-            let by_postures: Vec<f64> = errors.iter().zip(&truth_flags).filter(|(_, b)| **b).map(|(e, _)| *e).collect();
+            let inside: Vec<f64> = errors.iter().zip(interior).filter(|(_, b)| **b).map(|(e, _)| *e).collect();
             Ok(CurvePoint {
                 samples: *t,
                 commands: *commands,
                 mean_m: babble_model::errors::mean(&errors),
                 median_m: babble_model::errors::median(&errors),
-                postures_mean_m: babble_model::errors::mean(&by_postures),
+                interior_mean_m: babble_model::errors::mean(&inside),
             })
         })
         .collect();
@@ -507,7 +424,7 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
                 .sets
                 .iter()
                 .map(|(name, set)| {
-                    let (p, rc, f1) = judge(set, &truth, s);
+                    let (p, rc, f1) = judge(set, &truth_cells, s);
                     SetScore { set: name.to_string(), goals: set.len(), precision: p, recall: rc, f1 }
                 })
                 .collect(),
@@ -516,31 +433,15 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
             samples_hash: r.samples_hash.clone(),
         })
         .collect();
-    Ok(Comparison {
-        request: request.clone(),
-        truth: goals.iter().map(|g| g.1).collect(),
-        truth_by_postures: truth_flags,
-        runs: results,
-    })
+    Ok(Comparison { request: request.clone(), truth, runs: results })
 }
 
 impl Comparison {
-    /// The tables `truth`, `curves`, `sets` and `runs`.
+    /// The tables: the truth's `points` (a copy, so the comparison stands alone),
+    /// `curves`, `sets` and `runs`.
     pub fn tables(&self) -> Result<Vec<Table>, StudyError> {
         let schema = |e: babble_schemas::SchemaError| StudyError::Run(e.to_string());
-        let t = &self.truth;
-        let truth = Table::new(
-            &TRUTH,
-            0,
-            vec![
-                truth::GOAL.with((0..t.len() as u32).collect()),
-                truth::X.with(t.iter().map(|p| p[0]).collect()),
-                truth::Y.with(t.iter().map(|p| p[1]).collect()),
-                truth::Z.with(t.iter().map(|p| p[2]).collect()),
-                truth::BY_POSTURES.with(self.truth_by_postures.clone()),
-            ],
-        )
-        .map_err(schema)?;
+        let goals = self.truth.points.len() as u32;
         let points: Vec<(&RunResult, &CurvePoint)> =
             self.runs.iter().flat_map(|r| r.curve.iter().map(move |c| (r, c))).collect();
         let curves = Table::new(
@@ -552,10 +453,10 @@ impl Comparison {
                 curves::SAMPLES.with(points.iter().map(|(_, c)| c.samples as u32).collect()),
                 curves::COMMANDS.with(points.iter().map(|(_, c)| c.commands).collect()),
                 curves::ROBOT_TIME_S.with(points.iter().map(|(r, c)| c.commands as f64 * r.period).collect()),
-                curves::GOALS.with(points.iter().map(|_| t.len() as u32).collect()),
+                curves::GOALS.with(points.iter().map(|_| goals).collect()),
                 curves::MEAN_M.with(points.iter().map(|(_, c)| c.mean_m).collect()),
                 curves::MEDIAN_M.with(points.iter().map(|(_, c)| c.median_m).collect()),
-                curves::POSTURES_MEAN_M.with(points.iter().map(|(_, c)| c.postures_mean_m).collect()),
+                curves::INTERIOR_MEAN_M.with(points.iter().map(|(_, c)| c.interior_mean_m).collect()),
             ],
         )
         .map_err(schema)?;
@@ -585,13 +486,15 @@ impl Comparison {
                 runs::SAMPLES.with(r.iter().map(|r| r.last().samples as u32).collect()),
                 runs::COMMANDS.with(r.iter().map(|r| r.last().commands).collect()),
                 runs::FINAL_MEAN_M.with(r.iter().map(|r| r.last().mean_m).collect()),
-                runs::FINAL_POSTURES_MEAN_M.with(r.iter().map(|r| r.last().postures_mean_m).collect()),
+                runs::FINAL_INTERIOR_MEAN_M.with(r.iter().map(|r| r.last().interior_mean_m).collect()),
                 runs::FIG7_GOALS.with(r.iter().map(|r| r.fig7.0).collect()),
                 runs::FIG7_COMPARED.with(r.iter().map(|r| r.fig7.1).collect()),
             ],
         )
         .map_err(schema)?;
-        Ok(vec![truth, curves, sets, runs])
+        let mut truth = self.truth.tables()?;
+        truth.truncate(1);
+        Ok(vec![truth.remove(0), curves, sets, runs])
     }
 
     /// Write the tables (atomically, with provenance) into `out`.
@@ -606,6 +509,9 @@ impl Comparison {
         origin.seed = self.request.seed;
         for r in &self.runs {
             origin.inputs.insert(format!("{}/{}/samples", r.method, r.seed), r.samples_hash.clone());
+        }
+        if !self.truth.hash.is_empty() {
+            origin.inputs.insert("truth/points".into(), self.truth.hash.clone());
         }
         for t in self.tables()? {
             origin.write(out, &t).map_err(|e| StudyError::Run(e.to_string()))?;
@@ -634,25 +540,33 @@ pub fn summary(v: &[f64]) -> Option<(f64, f64, f64)> {
     Some((quantile(v, 0.5)?, quantile(v, 0.25)?, quantile(v, 0.75)?))
 }
 
-/// Which error of a curve point: on the whole common set, or on its random postures' part.
+/// Which error of a curve point: on the whole truth, or on its interior.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Part {
     All,
-    Postures,
+    Interior,
 }
 
 impl Part {
     pub fn of(self, c: &CurvePoint) -> f64 {
         match self {
             Part::All => c.mean_m,
-            Part::Postures => c.postures_mean_m,
+            Part::Interior => c.interior_mean_m,
         }
     }
 }
 
-/// The commands a run spent until its curve first reached `target` (m), if it did.
-pub fn commands_to(run: &RunResult, target: f64, part: Part) -> Option<u64> {
-    run.curve.iter().find(|c| part.of(c) <= target).map(|c| c.commands)
+/// The commands a run spent until its curve first reached `target` (m), if it did:
+/// interpolated linearly between the checkpoints before and at the crossing, so the
+/// answer does not jump by a checkpoint's worth of commands.
+pub fn commands_to(run: &RunResult, target: f64, part: Part) -> Option<f64> {
+    let k = run.curve.iter().position(|c| part.of(c) <= target)?;
+    let at = &run.curve[k];
+    let Some(before) = k.checked_sub(1).map(|b| &run.curve[b]) else { return Some(at.commands as f64) };
+    let (e0, e1) = (part.of(before), part.of(at));
+    let (c0, c1) = (before.commands as f64, at.commands as f64);
+    let f = if e0 > e1 { ((e0 - target) / (e0 - e1)).clamp(0.0, 1.0) } else { 1.0 };
+    Some(c0 + f * (c1 - c0))
 }
 
 #[cfg(test)]
@@ -660,19 +574,35 @@ mod tests {
     use super::*;
 
     #[test]
-    fn cells_near_a_position_are_the_grid_points_within_the_tolerance() {
-        let mut cells = BTreeSet::new();
-        cells_near([0.0, 0.0, 0.0], 0.03, 0.02, &mut cells);
-        assert_eq!(cells.into_iter().collect::<Vec<_>>(), vec![[0, 0, 0]]);
-        let mut cells = BTreeSet::new();
-        // Halfway between two points along x: both are 1.5 cm away.
-        cells_near([0.015, 0.0, 0.0], 0.03, 0.02, &mut cells);
-        assert_eq!(cells.into_iter().collect::<Vec<_>>(), vec![[0, 0, 0], [0, 0, 1]]);
+    fn the_crossing_is_interpolated_between_checkpoints() {
+        let point = |commands: u64, mean_m: f64| CurvePoint {
+            samples: 0,
+            commands,
+            mean_m,
+            median_m: mean_m,
+            interior_mean_m: mean_m,
+        };
+        let run = RunResult {
+            method: "m".into(),
+            seed: 1,
+            curve: vec![point(0, 0.10), point(1000, 0.06), point(2000, 0.04), point(3000, 0.05)],
+            sets: Vec::new(),
+            fig7: (0, 0),
+            period: 0.2,
+            samples_hash: String::new(),
+        };
+        let at = |target: f64| commands_to(&run, target, Part::All);
+        let near = |v: Option<f64>, want: f64| v.is_some_and(|v| (v - want).abs() < 1e-9);
+        assert_eq!(at(0.10), Some(0.0));
+        assert!(near(at(0.08), 500.0), "{:?}", at(0.08));
+        assert!(near(at(0.05), 1500.0), "{:?}", at(0.05));
+        assert!(near(at(0.04), 2000.0), "{:?}", at(0.04));
+        assert_eq!(at(0.03), None);
     }
 
     #[test]
     fn sets_are_judged_cell_by_cell() {
-        let truth: BTreeSet<Cell> = [[0, 0, 0], [0, 0, 1], [0, 0, 2], [0, 0, 3]].into_iter().collect();
+        let truth: BTreeSet<Cell> = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]].into_iter().collect();
         // Two goals in true cells (one off-grid by a centimetre), one outside.
         let set = [[0.0, 0.0, 0.0], [0.04, 0.0, 0.0], [0.3, 0.0, 0.0]];
         let (p, r, f1) = judge(&set, &truth, 0.03);

@@ -21,6 +21,7 @@ pub mod plan;
 pub mod report;
 pub mod stats;
 mod tables;
+pub mod truth;
 
 use std::path::{Path, PathBuf};
 

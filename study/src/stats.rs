@@ -1,5 +1,5 @@
 //! The few statistics a study reports: hold-rates with Wilson intervals, medians and
-//! quartiles.
+//! quartiles, and bootstrap intervals of paired differences.
 
 /// The 95 % Wilson score interval of `k` successes in `n` trials (Wilson 1927): unlike
 /// the normal approximation it stays inside [0, 1] and is honest for k = 0 or k = n,
@@ -29,6 +29,26 @@ pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
     Some(v[lo] + (h - lo as f64) * (v[hi] - v[lo]))
 }
 
+/// The median of `values` with its 95 % percentile-bootstrap interval (Efron 1979):
+/// 4000 resamples from a seeded ChaCha stream, so the interval is reproducible. For
+/// paired differences over seeds, where no distribution can be assumed. None when empty.
+pub fn bootstrap_median(values: &[f64], seed: u64) -> Option<(f64, f64, f64)> {
+    use rand::RngExt;
+    const RESAMPLES: usize = 4000;
+    let v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    let median = quantile(&v, 0.5)?;
+    let mut rng = babble_seeds::stream!(seed, "bootstrap");
+    let mut medians = Vec::with_capacity(RESAMPLES);
+    let mut draw = vec![0.0; v.len()];
+    for _ in 0..RESAMPLES {
+        for d in draw.iter_mut() {
+            *d = v[rng.random_range(0..v.len())];
+        }
+        medians.push(quantile(&draw, 0.5).expect("non-empty"));
+    }
+    Some((median, quantile(&medians, 0.025)?, quantile(&medians, 0.975)?))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -55,6 +75,22 @@ mod tests {
         assert_eq!(quantile(&v, 0.75), Some(3.25));
         assert_eq!(quantile(&[], 0.5), None);
         assert_eq!(quantile(&[7.0], 0.9), Some(7.0));
+    }
+
+    #[test]
+    fn the_bootstrap_interval_brackets_the_median_and_shrinks_with_more_seeds() {
+        let few: Vec<f64> = (0..6).map(|i| f64::from(i) - 2.0).collect();
+        let many: Vec<f64> = (0..60).map(|i| f64::from(i % 6) - 2.0).collect();
+        let (m, lo, hi) = bootstrap_median(&few, 1).unwrap();
+        assert!(lo <= m && m <= hi && lo < hi, "{lo} {m} {hi}");
+        let (m2, lo2, hi2) = bootstrap_median(&many, 1).unwrap();
+        assert_eq!(m, m2);
+        assert!(hi2 - lo2 < hi - lo, "{lo2}..{hi2} against {lo}..{hi}");
+        assert_eq!(bootstrap_median(&few, 1), bootstrap_median(&few, 1));
+        assert_eq!(bootstrap_median(&[], 1), None);
+        // All positive differences: the interval excludes zero.
+        let (_, lo, _) = bootstrap_median(&[0.5, 0.7, 0.9, 1.1, 0.6, 0.8, 1.0, 0.4], 3).unwrap();
+        assert!(lo > 0.0);
     }
 
     proptest! {

@@ -3,24 +3,10 @@
 
 use crate::column::{Column, ColumnType::*, TableSchema};
 
-pub const TRUTH: TableSchema = TableSchema {
-    name: "truth",
-    kind: "compare",
-    meaning: "The common evaluation set: the 3 cm grid points (anchored at the origin) that some observed hand \
-              position reaches within 2 cm, pooled over every run compared and the random postures.",
-    columns: &[
-        Column::new("goal", U32, "", "point id, in grid order (x fastest, then y, then z)"),
-        Column::new("x", F64, "m", "grid point, depth axis"),
-        Column::new("y", F64, "m", "grid point, lateral axis"),
-        Column::new("z", F64, "m", "grid point, vertical axis"),
-        Column::new("by_postures", Bool, "", "whether the random postures alone reach it"),
-    ],
-};
-
 pub const CURVES: TableSchema = TableSchema {
     name: "curves",
     kind: "compare",
-    meaning: "Each run's model, rebuilt from its samples every `every` samples, reaching the common set with the \
+    meaning: "Each run's model, rebuilt from its samples every `every` samples, reaching the ground truth with the \
               feedback controller of eq. 8 on a fresh simulated arm, against the robot commands spent to learn it.",
     columns: &[
         Column::new("method", Utf8, "", "the method's label (as given to `babble compare`)"),
@@ -34,22 +20,17 @@ pub const CURVES: TableSchema = TableSchema {
              learning samples' commands",
         ),
         Column::new("robot_time_s", F64, "s", "those commands at the arm's command rate"),
-        Column::new("goals", U32, "", "goals of the common set evaluated"),
-        Column::new("mean_m", F64, "m", "mean reaching error with feedback on the common set"),
+        Column::new("goals", U32, "", "goals of the ground truth evaluated"),
+        Column::new("mean_m", F64, "m", "mean reaching error with feedback on the ground truth"),
         Column::new("median_m", F64, "m", "median reaching error with feedback"),
-        Column::new(
-            "postures_mean_m",
-            F64,
-            "m",
-            "mean error on the part of the common set the random postures reach alone (no method's exploration in it)",
-        ),
+        Column::new("interior_mean_m", F64, "m", "mean error on the truth's interior points (truth/points `interior`)"),
     ],
 };
 
 pub const SETS: TableSchema = TableSchema {
     name: "sets",
     kind: "compare",
-    meaning: "Each run's goal sets against the common set: a goal is a true positive when the common set holds \
+    meaning: "Each run's goal sets against the ground truth: a goal is a true positive when the ground truth holds \
               the grid point of its cell, a common point is recalled when some goal lies in its cell.",
     columns: &[
         Column::new("method", Utf8, "", "the method's label"),
@@ -62,8 +43,9 @@ pub const SETS: TableSchema = TableSchema {
              (the grid points within the prototype radius of the model's prototypes: what the model reaches at all)",
         ),
         Column::new("goals", U32, "", "goals in the set"),
-        Column::new("precision", F64, "", "share of the set's goals whose cell is in the common set").within(0.0, 1.0),
-        Column::new("recall", F64, "", "share of the common set with a goal of the set in its cell").within(0.0, 1.0),
+        Column::new("precision", F64, "", "share of the set's goals whose cell is in the ground truth")
+            .within(0.0, 1.0),
+        Column::new("recall", F64, "", "share of the ground truth with a goal of the set in its cell").within(0.0, 1.0),
         Column::new("f1", F64, "", "harmonic mean of precision and recall").within(0.0, 1.0),
     ],
 };
@@ -71,19 +53,14 @@ pub const SETS: TableSchema = TableSchema {
 pub const RUNS: TableSchema = TableSchema {
     name: "runs",
     kind: "compare",
-    meaning: "One row per run compared: its cost, its final error on the common set and the paper's Fig. 7 result.",
+    meaning: "One row per run compared: its cost, its final error on the ground truth and the paper's Fig. 7 result.",
     columns: &[
         Column::new("method", Utf8, "", "the method's label"),
         Column::new("seed", U64, "", "the run's pipeline seed"),
         Column::new("samples", U32, "", "learning samples"),
         Column::new("commands", U64, "", "robot commands spent on learning (see `curves`)"),
-        Column::new("final_mean_m", F64, "m", "mean error with feedback on the common set, final model"),
-        Column::new(
-            "final_postures_mean_m",
-            F64,
-            "m",
-            "the same on the part of the common set the random postures reach alone",
-        ),
+        Column::new("final_mean_m", F64, "m", "mean error with feedback on the ground truth, final model"),
+        Column::new("final_interior_mean_m", F64, "m", "the same on the truth's interior points"),
         Column::new(
             "fig7_goals",
             U32,
@@ -94,14 +71,6 @@ pub const RUNS: TableSchema = TableSchema {
     ],
 };
 
-crate::columns!(TRUTH => truth {
-    GOAL: U32 = "goal",
-    X: F64 = "x",
-    Y: F64 = "y",
-    Z: F64 = "z",
-    BY_POSTURES: Bool = "by_postures",
-});
-
 crate::columns!(CURVES => curves {
     METHOD: Utf8 = "method",
     SEED: U64 = "seed",
@@ -111,7 +80,7 @@ crate::columns!(CURVES => curves {
     GOALS: U32 = "goals",
     MEAN_M: F64 = "mean_m",
     MEDIAN_M: F64 = "median_m",
-    POSTURES_MEAN_M: F64 = "postures_mean_m",
+    INTERIOR_MEAN_M: F64 = "interior_mean_m",
 });
 
 crate::columns!(SETS => sets {
@@ -130,7 +99,7 @@ crate::columns!(RUNS => runs {
     SAMPLES: U32 = "samples",
     COMMANDS: U64 = "commands",
     FINAL_MEAN_M: F64 = "final_mean_m",
-    FINAL_POSTURES_MEAN_M: F64 = "final_postures_mean_m",
+    FINAL_INTERIOR_MEAN_M: F64 = "final_interior_mean_m",
     FIG7_GOALS: U32 = "fig7_goals",
     FIG7_COMPARED: U32 = "fig7_compared",
 });

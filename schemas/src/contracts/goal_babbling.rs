@@ -16,13 +16,20 @@ pub const SAMPLES: TableSchema = TableSchema {
             "s",
             "robot time of the observation, since the stage opened the arm (evaluation moves included)",
         ),
-        Column::new("phase", Utf8, "", "`goal` (directed movement) or `home` (return to q_home)"),
+        Column::new(
+            "phase",
+            Utf8,
+            "",
+            "`goal` (directed movement), `home` (return to q_home) or `motor` (a random posture, when \
+             `motor-babbling` wrote the table)",
+        ),
         Column::new(
             "goal",
             U32,
             "",
             "id of the goal being pursued (the last one while returning home): its X_C id, or its attempt id in \
-             `active-goal-babbling/attempts` when that kind wrote the table",
+             `active-goal-babbling/attempts` when that kind wrote the table, the random posture's index when \
+             `motor-babbling` did",
         ),
         Column::new("tx", F64, "m", "target x*_t, depth axis"),
         Column::new("ty", F64, "m", "target x*_t, lateral axis"),

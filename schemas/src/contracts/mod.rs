@@ -27,3 +27,4 @@ pub mod ingest;
 pub mod outlier_cut;
 pub mod repeatability;
 pub mod study;
+pub mod truth;

@@ -371,7 +371,8 @@ impl Stage for ActiveGoalBabbling {
             (None, None) => {
                 return Err(StageError::ArmLacks {
                     arm: info.name.clone(),
-                    what: "its reach".into(),
+                    what: "its reach (a ROS arm's is measured into [arm.ros] reach: README, Running on the real arm)"
+                        .into(),
                     key: "box".into(),
                 });
             }
