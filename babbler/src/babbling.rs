@@ -16,10 +16,10 @@ use babble_model::{Llm, LlmParams, dist2};
 
 /// Where goals come from, and who hears how each attempt ended.
 pub trait GoalSource {
-    /// The next goal, drawn after `sample` samples: an id (the samples table's `goal`)
-    /// and its position. `rng` is babbling's own stream; a source with a stream of its
-    /// own leaves it untouched.
-    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, sample: usize) -> (u32, [f64; 3]);
+    /// The next goal, drawn after `sample` samples with the hand at `hand`: an id (the
+    /// samples table's `goal`) and its position. `rng` is babbling's own stream; a
+    /// source with a stream of its own leaves it untouched.
+    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, sample: usize, hand: [f64; 3]) -> (u32, [f64; 3]);
 
     /// The attempt at goal `id` ended at sample `sample` (samples learned so far) with
     /// the hand at `x`: `reached` when the targets arrived at the goal, otherwise it
@@ -31,7 +31,7 @@ pub trait GoalSource {
 pub struct UniformGoals(pub Vec<[f64; 3]>);
 
 impl GoalSource for UniformGoals {
-    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, _sample: usize) -> (u32, [f64; 3]) {
+    fn next_goal(&mut self, rng: &mut babble_seeds::StreamRng, _sample: usize, _hand: [f64; 3]) -> (u32, [f64; 3]) {
         assert!(!self.0.is_empty(), "goal babbling needs goals (the stage refuses an empty X_C)");
         let i = rng.random_range(0..self.0.len());
         (i as u32, self.0[i])
@@ -212,7 +212,7 @@ impl<G: GoalSource> Babbler<G> {
         let mut rng = babble_seeds::stream!(seed, "goal-babbling");
         let noise = ExplorationNoise::new(q_home.len(), params.sigma, params.sigma_delta, &mut rng);
         let model = Llm::new(params.llm, x_home, &q_home);
-        let goal = goals.next_goal(&mut rng, 0);
+        let goal = goals.next_goal(&mut rng, 0, x_home);
         Babbler {
             params,
             model,
@@ -233,7 +233,7 @@ impl<G: GoalSource> Babbler<G> {
     }
 
     fn new_goal(&mut self) {
-        self.goal = self.goals.next_goal(&mut self.rng, self.learned);
+        self.goal = self.goals.next_goal(&mut self.rng, self.learned, self.last_x);
         self.attempt = Attempt { best: f64::INFINITY, stalled: 0 };
     }
 

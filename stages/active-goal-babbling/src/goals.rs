@@ -67,26 +67,50 @@ pub struct ActiveGoals {
     pub attempts: Vec<Attempt>,
     /// Share of goals drawn in a uniformly chosen leaf.
     random_share: f64,
-    /// ε of the competence exp(−error/ε) (m).
-    scale: f64,
+    /// How an attempt's competence is measured.
+    measure: Competence,
+    /// Where the hand was when each attempt's goal was drawn (by attempt id).
+    starts: Vec<[f64; 3]>,
     rng: babble_seeds::StreamRng,
 }
 
-/// The competence of an attempt that missed its goal by `error`: exp(−error/ε), 1 for a
-/// hit, e⁻¹ at ε, and indistinguishable from 0 far beyond, so the spread of errors
-/// among unreachable goals (tens of centimetres, from where in a large region they
-/// were drawn) shows up neither as competence nor as progress.
-pub fn competence(error: f64, scale: f64) -> f64 {
-    (-error / scale).exp()
+/// How an attempt's competence is measured from where it ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Competence {
+    /// exp(−error/ε): 1 for a hit, e⁻¹ at ε, and indistinguishable from 0 far beyond, so
+    /// the spread of errors among unreachable goals (tens of centimetres, from where in
+    /// a large region they were drawn) shows up neither as competence nor as progress.
+    Exponential { scale: f64 },
+    /// SAGG-RIAC's (Baranes & Oudeyer 2013): the share of the start-to-goal distance the
+    /// attempt closed, 1 − ‖x_end − goal‖ / ‖x_start − goal‖, clipped to [0, 1], so a
+    /// far goal missed by a few centimetres counts as nearly competent.
+    Normalised,
+}
+
+impl Competence {
+    pub fn of(self, error: f64, start: [f64; 3], goal: [f64; 3]) -> f64 {
+        match self {
+            Competence::Exponential { scale } => (-error / scale).exp(),
+            Competence::Normalised => {
+                let from = dist2(start, goal).sqrt();
+                if from <= f64::EPSILON {
+                    f64::from(u8::from(error <= f64::EPSILON))
+                } else {
+                    (1.0 - error / from).clamp(0.0, 1.0)
+                }
+            }
+        }
+    }
 }
 
 impl ActiveGoals {
-    pub fn new(tree: Tree, random_share: f64, scale: f64, seed: u64) -> Self {
+    pub fn new(tree: Tree, random_share: f64, measure: Competence, seed: u64) -> Self {
         ActiveGoals {
             tree,
             attempts: Vec::new(),
             random_share,
-            scale,
+            measure,
+            starts: Vec::new(),
             rng: babble_seeds::stream!(seed, "active", "goals"),
         }
     }
@@ -154,18 +178,20 @@ impl ActiveGoals {
 }
 
 impl GoalSource for ActiveGoals {
-    fn next_goal(&mut self, _rng: &mut babble_seeds::StreamRng, sample: usize) -> (u32, [f64; 3]) {
+    fn next_goal(&mut self, _rng: &mut babble_seeds::StreamRng, sample: usize, hand: [f64; 3]) -> (u32, [f64; 3]) {
         let (region, mode) = self.draw_leaf();
         let r = &self.tree.regions[region];
         let goal: [f64; 3] = std::array::from_fn(|k| self.rng.random_range(r.lo[k]..=r.hi[k]));
         self.attempts.push(Attempt { start: sample, mode, region, goal, end: None });
+        self.starts.push(hand);
         ((self.attempts.len() - 1) as u32, goal)
     }
 
     fn attempt_ended(&mut self, id: u32, hand: [f64; 3], sample: usize, reached: bool) {
         let goal = self.attempts[id as usize].goal;
         let error = dist2(hand, goal).sqrt();
-        let region_after = self.tree.add(Judged { goal, competence: competence(error, self.scale) });
+        let start = self.starts[id as usize];
+        let region_after = self.tree.add(Judged { goal, competence: self.measure.of(error, start, goal) });
         self.attempts[id as usize].end = Some(Ended {
             sample,
             outcome: if reached { Outcome::Reached } else { Outcome::Abandoned },
@@ -183,9 +209,24 @@ mod tests {
     use super::*;
     use crate::tree::TreeParams;
 
+    #[test]
+    fn competence_is_exponential_in_the_error_or_the_share_of_the_distance_closed() {
+        let e = Competence::Exponential { scale: 0.1 };
+        assert!((e.of(0.1, [0.0; 3], [1.0, 0.0, 0.0]) - (-1.0f64).exp()).abs() < 1e-12);
+        assert_eq!(e.of(0.0, [9.0; 3], [0.0; 3]), 1.0);
+        let n = Competence::Normalised;
+        // Started 40 cm away, ended 10 cm away: three quarters of the way.
+        assert!((n.of(0.1, [0.0; 3], [0.4, 0.0, 0.0]) - 0.75).abs() < 1e-12);
+        // Ended farther than it started: none; at the goal: all.
+        assert_eq!(n.of(0.5, [0.0; 3], [0.4, 0.0, 0.0]), 0.0);
+        assert_eq!(n.of(0.0, [0.0; 3], [0.4, 0.0, 0.0]), 1.0);
+        // A far goal missed by the same 10 cm is more competent than a near one.
+        assert!(n.of(0.1, [0.0; 3], [0.8, 0.0, 0.0]) > n.of(0.1, [0.0; 3], [0.2, 0.0, 0.0]));
+    }
+
     fn goals(random_share: f64) -> ActiveGoals {
         let tree = Tree::new([[0.0; 3], [1.0; 3]], TreeParams { split_threshold: 10, window: 6, min_extent: 0.05 });
-        ActiveGoals::new(tree, random_share, 0.05, 3)
+        ActiveGoals::new(tree, random_share, Competence::Exponential { scale: 0.05 }, 3)
     }
 
     #[test]
@@ -195,7 +236,7 @@ mod tests {
         let mut rng = babble_seeds::stream!(1, "unused");
         let mut error_low = 0.2;
         for _ in 0..400 {
-            let (id, p) = g.next_goal(&mut rng, 0);
+            let (id, p) = g.next_goal(&mut rng, 0, [0.0; 3]);
             let e = if p[0] < 0.5 {
                 error_low = (error_low * 0.98f64).max(0.01);
                 error_low
@@ -216,7 +257,7 @@ mod tests {
         let mut g = goals(1.0);
         let mut rng = babble_seeds::stream!(1, "unused");
         for _ in 0..50 {
-            let (id, p) = g.next_goal(&mut rng, 0);
+            let (id, p) = g.next_goal(&mut rng, 0, [0.0; 3]);
             g.attempt_ended(id, p, 0, true);
         }
         assert!(g.attempts.iter().all(|a| a.mode == Mode::Random));
@@ -227,7 +268,7 @@ mod tests {
     fn the_open_attempt_is_closed_unjudged() {
         let mut g = goals(0.2);
         let mut rng = babble_seeds::stream!(1, "unused");
-        let (_, p) = g.next_goal(&mut rng, 5);
+        let (_, p) = g.next_goal(&mut rng, 5, [0.0; 3]);
         g.finish([p[0] + 0.1, p[1], p[2]], 9);
         let end = g.attempts[0].end.as_ref().unwrap();
         assert_eq!((end.outcome, end.sample), (Outcome::Unfinished, 9));

@@ -11,7 +11,7 @@ use babble_schemas::{SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
-use crate::goals::{ActiveGoals, Attempt};
+use crate::goals::{ActiveGoals, Attempt, Competence};
 use crate::task_space::{TaskPoint, task_space};
 use crate::tree::{Tree, TreeParams};
 
@@ -36,6 +36,12 @@ pub struct ActiveConfig {
     /// is competent when its window's mean competence is at least e⁻¹ (as if every
     /// attempt missed by ε).
     pub competent_error: f64,
+    /// How an attempt's competence is measured: `exponential` (exp(−error/ε), above) or
+    /// `normalised` (SAGG-RIAC's: the share of the start-to-goal distance it closed,
+    /// 1 − error / ‖x_start − goal‖ in [0, 1]; `competent_error` is then unused). A leaf
+    /// is competent at a mean of e⁻¹ either way.
+    #[serde(skip_serializing_if = "CompetenceKind::is_exponential")]
+    pub competence: CompetenceKind,
     /// Abandon an attempt after this many samples without the hand coming δx/4 closer
     /// to the goal (0: never, every path runs to its goal as in the paper).
     pub abandon_after: usize,
@@ -66,6 +72,7 @@ impl Default for ActiveConfig {
             window: 20,
             random_share: 0.2,
             competent_error: 0.10,
+            competence: CompetenceKind::Exponential,
             abandon_after: 5,
             grid_spacing: 0.03,
             history_every: 500,
@@ -83,7 +90,29 @@ impl Default for ActiveConfig {
     }
 }
 
+/// `competence`: how an attempt's competence is measured (see [`Competence`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CompetenceKind {
+    #[default]
+    Exponential,
+    Normalised,
+}
+
+impl CompetenceKind {
+    fn is_exponential(&self) -> bool {
+        *self == CompetenceKind::Exponential
+    }
+}
+
 impl ActiveConfig {
+    fn measure(&self) -> Competence {
+        match self.competence {
+            CompetenceKind::Exponential => Competence::Exponential { scale: self.competent_error },
+            CompetenceKind::Normalised => Competence::Normalised,
+        }
+    }
+
     /// The babbling keys as the babbler's settings, which it checks.
     fn babbling(&self) -> BabblingParams {
         BabblingParams {
@@ -393,7 +422,7 @@ impl Stage for ActiveGoalBabbling {
             TreeParams { split_threshold: c.split_threshold, window: c.window, min_extent: c.grid_spacing },
         );
         let seed = ctx.seed();
-        let goals = ActiveGoals::new(tree, c.random_share, c.competent_error, seed);
+        let goals = ActiveGoals::new(tree, c.random_share, c.measure(), seed);
         let mut babbler = Babbler::new(params, goals, x_home, q_home.clone(), seed);
         arm.event("active", serde_json::json!({ "phase": "start", "box": bounds, "home": x_home }).to_string())?;
 
@@ -526,6 +555,7 @@ mod tests {
             ("box", serde_json::json!([[0.0, 0.0, 0.0], [1.0, 0.01, 1.0]])),
             ("sigma", serde_json::json!(-1.0)),
             ("p_home", serde_json::json!(2.0)),
+            ("competence", serde_json::json!("linear")),
         ] {
             let e = (KIND.build)(serde_json::json!({ key: value })).err().unwrap_or_else(|| panic!("{key} accepted"));
             assert_eq!(e.key.as_deref(), Some(key), "{e}");

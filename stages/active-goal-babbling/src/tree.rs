@@ -228,7 +228,7 @@ mod tests {
     }
 
     fn judged(goal: [f64; 3], error: f64) -> Judged {
-        Judged { goal, competence: crate::goals::competence(error, 0.05) }
+        Judged { goal, competence: crate::goals::Competence::Exponential { scale: 0.05 }.of(error, goal, goal) }
     }
 
     #[test]
