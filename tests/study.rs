@@ -201,7 +201,7 @@ fn the_gmm_bic_study_on_the_dataset_reruns_only_the_fits() {
     let o = babble(&["compare", &format!("all={out_s}"), "--out", &cmp]);
     assert!(!o.ok && o.stderr.contains("a study of 4 variants") && o.stderr.contains("LABEL=DIR"), "{}", o.stderr);
     let variant = out.join("runs").join("gmm-fit.reg_covar=1e-6,gmm-fit.n_init=1").display().to_string();
-    let o = babble(&["compare", &format!("one={variant}"), "--out", &cmp, "--postures", "500", "--quiet"]);
+    let o = babble(&["compare", &format!("one={variant}"), "--out", &cmp, "--reaches", "500", "--quiet"]);
     assert!(o.ok && o.stdout.contains("| one | 1 |"), "{}{}", o.stdout, o.stderr);
 }
 
