@@ -5,8 +5,9 @@ use babble_study::compare::CompareRequest;
 use clap::Args;
 
 /// Judge methods (studies of different pipelines on the simulated arm) on one ground
-/// truth of its task space: error with feedback on a common set against the robot
-/// commands spent, goal-set precision/recall/F1, and the Fig. 7 result (docs/active.md).
+/// truth of its task space that none of them decides: error with feedback on it (and
+/// on its interior) against the robot commands spent, goal-set precision/recall/F1, the
+/// Fig. 7 result, and every pair of methods paired by seed (docs/active.md).
 #[derive(Args)]
 pub struct CompareArgs {
     /// LABEL=DIR per method: a study directory (its runs/<variant>/<seed>/), a directory

@@ -258,7 +258,7 @@ pub struct CurvePoint {
     pub interior_mean_m: f64,
 }
 
-/// One goal set of a run against the common set.
+/// One goal set of a run against the truth.
 #[derive(Debug, Clone, Serialize)]
 pub struct SetScore {
     pub set: String,
