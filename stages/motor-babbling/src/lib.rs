@@ -4,8 +4,9 @@
 //! as goal babbling's (same prototype radius, kernel width and learning rate), fed not
 //! by goal-directed movements but by uniform random postures, the classic motor
 //! babbling goal babbling was proposed to beat. Every command the arm answers is one
-//! sample (x, q) learned with weight 1, via-points included, so the learning samples
-//! are the robot commands and a comparison at equal commands is at equal samples.
+//! sample (x, q) learned with weight 1 (goal babbling's largest, its `w_eff_cap`),
+//! via-points included, so the learning samples are the robot commands and a
+//! comparison at equal commands is at equal samples.
 //!
 //! It writes goal babbling's `samples` and `model` (phase `motor`; the target is the
 //! observed position, as there is none) and goal-space's `home`, so `babble compare`
