@@ -25,6 +25,9 @@ pub enum ArmError {
     /// A stored arm state that cannot be continued from.
     #[error("cannot continue the simulated arm from its stored state: {0}")]
     State(String),
+    /// A preset file that cannot be read or holds a value outside the model's range.
+    #[error("{0}")]
+    Preset(String),
     #[error("unknown {kind} `{name}`; valid: {valid}")]
     Unknown { kind: &'static str, name: String, valid: String },
 }

@@ -37,6 +37,12 @@ pub struct ArmSpec {
     /// from the robot, kept to measure what the continuity changes.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub fresh_per_stage: bool,
+    /// SHA-256 of a preset file's bytes (`preset = "file:PATH"`), filled when the
+    /// pipeline loads and never written by hand: it keys the live stages (an edited
+    /// preset reruns them) and travels in their recordings' `arm_spec`, so a replay
+    /// needs the recording only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset_sha256: Option<String>,
 }
 
 fn default_plant() -> String {
@@ -56,6 +62,7 @@ impl Default for ArmSpec {
             disconnect_after: None,
             ros: None,
             fresh_per_stage: false,
+            preset_sha256: None,
         }
     }
 }
@@ -89,6 +96,19 @@ impl ArmSpec {
         Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
     }
 
+    /// Hash a preset file into [`Self::preset_sha256`]; a hand-written hash is refused.
+    pub fn resolve_preset(&mut self) -> Result<(), String> {
+        if self.preset_sha256.take().is_some() {
+            return Err("`preset_sha256` is set by babble when it reads a preset file; remove it".into());
+        }
+        if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
+            let hash = babble_schemas::file_hash(Path::new(path))
+                .map_err(|e| format!("preset `{}`: cannot read the preset file: {e}", self.preset))?;
+            self.preset_sha256 = Some(hash);
+        }
+        Ok(())
+    }
+
     /// Check the configuration without moving (or connecting to) anything; returns the
     /// arm's number of muscles (what a stage's memory footprint scales with).
     pub fn check(&self) -> Result<usize, String> {
@@ -116,8 +136,13 @@ impl ArmSpec {
         matches!(self.plant.as_str(), "sim" | "planar")
     }
 
+    /// `plant:preset`, and a preset file's hash prefix (`@1a2b3c4d`): two runs on
+    /// differently edited files of one path are on different arms.
     pub fn label(&self) -> String {
-        format!("{}:{}", self.plant, self.preset)
+        match &self.preset_sha256 {
+            Some(hash) => format!("{}:{}@{}", self.plant, self.preset, &hash[..8.min(hash.len())]),
+            None => format!("{}:{}", self.plant, self.preset),
+        }
     }
 
     /// Whether live stages continue one simulated arm from stage to stage (the `sim`
@@ -210,6 +235,7 @@ impl Pipeline {
             apply_set(&mut file, set).map_err(bad)?;
         }
         // Check the arm now, before any stage moves it.
+        file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
         let muscles = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
         if file.stages.is_empty() {
             return Err(bad(format!(

@@ -20,6 +20,7 @@
 pub mod equilibrium;
 pub mod muscle;
 pub mod preset;
+pub mod preset_file;
 pub mod skeleton;
 
 use rand::RngExt;
@@ -57,6 +58,14 @@ pub struct SimParams {
     pub creep_period: [f64; 2],
     /// Probability that the camera loses the marker on a command.
     pub marker_dropout: f64,
+    /// Scales every joint's passive stiffness (1 = the body's values): springs, tendons.
+    pub stiffness_scale: f64,
+    /// Scales every muscle's moment arms (1 = the body's values): where the tendons
+    /// attach, so both the torque a force makes and how fast a joint stretches the PAM.
+    pub moment_scale: f64,
+    /// Constant offset (m) of the camera's marker position from the body's: where the
+    /// tracker's base frame sits relative to the arm's first joint.
+    pub marker_offset: [f64; 3],
 }
 
 impl Default for SimParams {
@@ -80,6 +89,9 @@ impl SimParams {
             creep_amplitude: 0.03,
             creep_period: [1800.0, 7200.0],
             marker_dropout: 0.0,
+            stiffness_scale: 1.0,
+            moment_scale: 1.0,
+            marker_offset: [0.0; 3],
         }
     }
 
@@ -88,12 +100,72 @@ impl SimParams {
         SimParams { creep_amplitude: 0.0, ..SimParams::paper() }
     }
 
+    /// A built-in preset by name, or a preset file (`file:PATH`, as `babble calibrate`
+    /// writes them), each checked against [`SimParams::validate`].
     pub fn preset(name: &str) -> Result<Self, ArmError> {
-        match name {
-            "paper" => Ok(Self::paper()),
-            "stationary" => Ok(Self::stationary()),
-            _ => Err(ArmError::Unknown { kind: "sim preset", name: name.into(), valid: PRESETS.join(", ") }),
+        let params = match name {
+            "paper" => Self::paper(),
+            "stationary" => Self::stationary(),
+            _ => match name.strip_prefix(preset_file::PREFIX) {
+                Some(path) => preset_file::PresetFile::read(std::path::Path::new(path))?.params,
+                None => {
+                    return Err(ArmError::Unknown {
+                        kind: "sim preset",
+                        name: name.into(),
+                        valid: format!("{}, file:PATH (a preset file)", PRESETS.join(", ")),
+                    });
+                }
+            },
+        };
+        params.validate().map_err(|e| ArmError::Preset(format!("preset `{name}`: {e}")))?;
+        Ok(params)
+    }
+
+    /// Every parameter inside the range the model is meant for, refused by name before
+    /// an arm is opened: a preset file is user input like any pipeline setting.
+    pub fn validate(&self) -> Result<(), String> {
+        let ranges: [(&str, f64, [f64; 2], &str); 13] = [
+            ("command_rate_hz", self.command_rate_hz, [0.01, 1000.0], "Hz"),
+            ("regulator_tau", self.regulator_tau, [1e-4, 10.0], "s"),
+            ("pressure_noise", self.pressure_noise, [0.0, 0.05], "MPa"),
+            ("camera_noise_depth", self.camera_noise_depth, [0.0, 0.1], "m"),
+            ("camera_bound_depth", self.camera_bound_depth, [0.0, 0.5], "m"),
+            ("camera_noise_lateral", self.camera_noise_lateral, [0.0, 0.1], "m"),
+            ("camera_bound_lateral", self.camera_bound_lateral, [0.0, 0.5], "m"),
+            ("friction_scale", self.friction_scale, [0.0, 20.0], ""),
+            ("creep_amplitude", self.creep_amplitude, [0.0, 0.5], ""),
+            ("marker_dropout", self.marker_dropout, [0.0, 1.0], ""),
+            ("stiffness_scale", self.stiffness_scale, [0.05, 20.0], ""),
+            ("moment_scale", self.moment_scale, [0.2, 5.0], ""),
+            ("creep_period", self.creep_period[0], [1.0, 1e7], "s"),
+        ];
+        for (key, value, [lo, hi], unit) in ranges {
+            if !(value.is_finite() && (lo..=hi).contains(&value)) {
+                return Err(format!("`{key}` = {value} is outside [{lo}, {hi}] {unit}"));
+            }
         }
+        if !(self.creep_period[1].is_finite() && self.creep_period[1] >= self.creep_period[0]) {
+            return Err(format!("`creep_period` = {:?} is not an increasing pair of seconds", self.creep_period));
+        }
+        if let Some(v) = self.marker_offset.iter().find(|v| !(v.is_finite() && v.abs() <= 2.0)) {
+            return Err(format!("`marker_offset` has {v}, outside [-2, 2] m"));
+        }
+        Ok(())
+    }
+
+    /// The body these parameters scale: the `paper` skeleton and muscles.
+    pub fn statics(&self) -> Statics {
+        let mut skeleton = preset::paper_skeleton();
+        for joint in &mut skeleton.joints {
+            joint.stiffness *= self.stiffness_scale;
+        }
+        let mut muscles = preset::paper_muscles();
+        for m in &mut muscles {
+            for r in &mut m.moment {
+                *r *= self.moment_scale;
+            }
+        }
+        Statics::new(skeleton, muscles)
     }
 }
 
@@ -126,7 +198,7 @@ pub struct SimArm {
 
 impl SimArm {
     pub fn new(preset: &str, params: SimParams, seed: u64) -> Self {
-        let statics = Statics::new(preset::paper_skeleton(), preset::paper_muscles());
+        let statics = params.statics();
         let muscles = statics
             .muscles
             .iter()
@@ -238,9 +310,10 @@ impl SimArm {
         self.theta.into()
     }
 
-    /// The noiseless marker position now (m).
+    /// The noiseless marker position now (m), in the camera's frame.
     pub fn true_marker(&self) -> [f64; 3] {
-        self.statics.marker(&self.theta).into()
+        let m = self.statics.marker(&self.theta);
+        std::array::from_fn(|k| m[k] + self.params.marker_offset[k])
     }
 
     pub fn statics(&self) -> &Statics {
@@ -263,6 +336,49 @@ impl SimArm {
         }
         let n = Normal::new(0.0, sd).expect("finite positive sd");
         n.sample(&mut self.rng).clamp(-bound, bound)
+    }
+}
+
+/// One command period of the skeleton under effective pressures `p`: the frictionless
+/// equilibrium from `theta`, then each joint moved only as far as its friction allows.
+fn move_with_friction(
+    statics: &Statics,
+    friction_scale: f64,
+    theta: &mut Angles,
+    p: &[f64],
+) -> equilibrium::Equilibrium {
+    let eq = statics.solve(theta, p);
+    for j in 0..N_JOINTS {
+        let width = friction_scale * statics.skeleton.joints[j].friction / eq.stiffness[j].max(1e-6);
+        let d = eq.theta[j] - theta[j];
+        theta[j] += d.signum() * (d.abs() - width).max(0.0);
+    }
+    eq
+}
+
+/// The simulated arm without noise or creep, driven by *measured* pressures: what a
+/// twin predicts the marker does, for fitting the parameters to a recording.
+pub struct Predictor {
+    statics: Statics,
+    friction_scale: f64,
+    offset: [f64; 3],
+    theta: Angles,
+}
+
+impl Predictor {
+    /// The arm settled, from the straight posture, under measured pressures `q` (MPa):
+    /// a start state that forgets itself after a few moves (friction bounds the memory).
+    pub fn new(params: &SimParams, q: &[f64]) -> Self {
+        let statics = params.statics();
+        let theta = statics.solve(&Angles::zeros(), q).theta;
+        Predictor { statics, friction_scale: params.friction_scale, offset: params.marker_offset, theta }
+    }
+
+    /// The noiseless marker (m, camera frame) after the arm has felt pressures `q`.
+    pub fn step(&mut self, q: &[f64]) -> [f64; 3] {
+        move_with_friction(&self.statics, self.friction_scale, &mut self.theta, q);
+        let m = self.statics.marker(&self.theta);
+        std::array::from_fn(|k| m[k] + self.offset[k])
     }
 }
 
@@ -325,19 +441,13 @@ impl Plant for SimArm {
         }
         self.commanded = Some(command.iter().map(|c| c.clamp(PRESSURE_MIN, PRESSURE_MAX)).collect());
         let p = self.effective_pressures();
-        let eq = self.statics.solve(&self.theta, &p);
+        let eq = move_with_friction(&self.statics, self.params.friction_scale, &mut self.theta, &p);
         self.stats.solves += 1;
         self.stats.iterations += u64::from(eq.iterations);
         if !eq.converged {
             self.stats.unconverged += 1;
         }
-        for j in 0..N_JOINTS {
-            let width =
-                self.params.friction_scale * self.statics.skeleton.joints[j].friction / eq.stiffness[j].max(1e-6);
-            let d = eq.theta[j] - self.theta[j];
-            self.theta[j] += d.signum() * (d.abs() - width).max(0.0);
-        }
-        let marker = self.statics.marker(&self.theta);
+        let marker = self.true_marker();
         let dx = self.bounded_normal(self.params.camera_noise_depth, self.params.camera_bound_depth);
         let dy = self.bounded_normal(self.params.camera_noise_lateral, self.params.camera_bound_lateral);
         let dz = self.bounded_normal(self.params.camera_noise_lateral, self.params.camera_bound_lateral);
@@ -347,7 +457,7 @@ impl Plant for SimArm {
         Ok(Observation {
             t: crate::boundary::seconds(self.t_ns),
             q: self.measured.to_vec(),
-            x: [marker.x + dx, marker.y + dy, marker.z + dz],
+            x: [marker[0] + dx, marker[1] + dy, marker[2] + dz],
         })
     }
 }

@@ -1,0 +1,98 @@
+//! A recording as the calibration reads it: one row per command, the pressures the
+//! arm measured after it and the marker it saw.
+
+use std::path::Path;
+
+use babble_arm::sim::N_MUSCLES;
+use babble_schemas::ingest::{SAMPLES, samples};
+
+use crate::CalibrateError;
+
+#[derive(Debug, Clone)]
+pub struct Recording {
+    /// Where it was read from (or what made it), for messages and the preset file.
+    pub name: String,
+    /// SHA-256 of the file it was read from.
+    pub sha256: String,
+    /// Command times (s).
+    pub t: Vec<f64>,
+    /// Commanded pressures q* (MPa), one row of [`N_MUSCLES`] per sample.
+    pub command: Vec<[f64; N_MUSCLES]>,
+    /// Measured pressures q (MPa).
+    pub q: Vec<[f64; N_MUSCLES]>,
+    /// Marker positions (m).
+    pub x: Vec<[f64; 3]>,
+}
+
+impl Recording {
+    /// An `ingest/samples` table (`babble ingest`'s output), in time order.
+    pub fn from_samples(path: &Path) -> Result<Self, CalibrateError> {
+        let file = path.display().to_string();
+        let bad = |message: String| CalibrateError::Recording { file: file.clone(), message };
+        let (table, _) = babble_schemas::read_table(path, &SAMPLES)?;
+        let posture = |rows: babble_schemas::Rows<'_>, column: &str| {
+            if rows.width() != N_MUSCLES {
+                return Err(bad(format!(
+                    "column `{column}` has {} muscles; the simulated arm has {N_MUSCLES} (ingest with --muscles in its order)",
+                    rows.width()
+                )));
+            }
+            Ok(rows.iter().map(|r| std::array::from_fn(|i| r[i])).collect::<Vec<[f64; N_MUSCLES]>>())
+        };
+        let rec = Recording {
+            name: file.clone(),
+            sha256: babble_schemas::file_hash(path)?,
+            t: table.get(samples::T)?.to_vec(),
+            command: posture(table.get(samples::Q_COMMAND)?, "q_command")?,
+            q: posture(table.get(samples::Q)?, "q")?,
+            x: table.points(samples::X, samples::Y, samples::Z)?,
+        };
+        rec.check().map_err(bad)?;
+        Ok(rec)
+    }
+
+    pub fn len(&self) -> usize {
+        self.t.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.t.is_empty()
+    }
+
+    /// The first `n` samples (for measuring how much recording a fit needs).
+    pub fn truncated(&self, n: usize) -> Recording {
+        let n = n.min(self.len());
+        Recording {
+            name: format!("{} (first {n})", self.name),
+            sha256: self.sha256.clone(),
+            t: self.t[..n].to_vec(),
+            command: self.command[..n].to_vec(),
+            q: self.q[..n].to_vec(),
+            x: self.x[..n].to_vec(),
+        }
+    }
+
+    /// Finite values, pressures in range, times increasing: what the fit assumes.
+    pub fn check(&self) -> Result<(), String> {
+        let n = self.len();
+        if self.command.len() != n || self.q.len() != n || self.x.len() != n {
+            return Err("columns of different lengths".into());
+        }
+        for i in 0..n {
+            let pressures = self.command[i].iter().chain(&self.q[i]);
+            if let Some(p) = pressures.clone().find(|p| !p.is_finite()) {
+                return Err(format!("sample {i}: pressure {p} is not finite"));
+            }
+            if let Some(p) = pressures.clone().find(|p| !(-0.01..=0.45).contains(*p)) {
+                return Err(format!("sample {i}: pressure {p} MPa is outside the 0–0.4 MPa actuation range"));
+            }
+            if let Some(v) = self.x[i].iter().find(|v| !v.is_finite()) {
+                return Err(format!("sample {i}: marker coordinate {v} is not finite"));
+            }
+            if !self.t[i].is_finite() || (i > 0 && self.t[i] < self.t[i - 1]) {
+                return Err(format!("sample {i}: time {} is not after the previous sample's", self.t[i]));
+            }
+        }
+        Ok(())
+    }
+}
