@@ -37,7 +37,8 @@ fn main() {
     let (node_ros, node_stop) = (ros.clone(), stop.clone());
     let node = std::thread::spawn(move || {
         let plant = babble_arm::open_plant("sim", "paper", 1).unwrap();
-        let options = SimNodeOptions { ros: node_ros, node_name: "/sim_arm".into(), rate_hz: 1000.0, start: None };
+        let options =
+            SimNodeOptions { ros: node_ros, node_name: "/sim_arm".into(), rate_hz: 1000.0, start: None, fault: None };
         run(plant, &options, &node_stop, &mut |_| {}).unwrap();
     });
     let mut arm = RosArm::connect(&ros).expect("the in-process sim node");

@@ -31,6 +31,8 @@ enum Command {
     Truth(commands::compare::TruthArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
     Arm(commands::arm::ArmArgs),
+    /// Fit the simulated arm to recordings of an arm: a preset file for `preset = "file:PATH"`.
+    Calibrate(commands::calibrate::CalibrateArgs),
     /// Run the CMA-ES engine on a pycma test function (benchmark entry), printing JSON.
     Cmaes(commands::cmaes::CmaesArgs),
     /// Turn a recording of the arm stack (.mcap or ROS 1 .bag) into a sample table.
@@ -66,6 +68,7 @@ fn main() {
         Command::Figures(args) => commands::figures::run(args),
         Command::Report(args) => commands::figures::report(args),
         Command::Arm(args) => commands::arm::run(args),
+        Command::Calibrate(args) => commands::calibrate::run(args),
         Command::Cmaes(args) => commands::cmaes::run(args),
         Command::Gmm(args) => commands::gmm::run(args),
         Command::Ingest(args) => commands::ingest::run(args),

@@ -99,6 +99,17 @@ impl Node {
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
+
+    /// End it with `signal` (INT for babble, TERM for the rospy stand-in), so it
+    /// unregisters from the master as a node that is stopped does.
+    fn stop(&mut self, signal: &str) {
+        let _ = Command::new("kill").args([&format!("-{signal}"), &self.0.id().to_string()]).status();
+        let deadline = Instant::now() + Duration::from_secs(10);
+        while self.0.try_wait().ok().flatten().is_none() && Instant::now() < deadline {
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        self.kill();
+    }
 }
 
 impl Drop for Node {
@@ -661,7 +672,8 @@ impl Ros {
     fn sim_arm_with(&self, extra: &[&str]) -> Node {
         let mut child = self
             .command(env!("CARGO_BIN_EXE_babble"))
-            .args(["sim-arm", "--ros", "--rate", "200", "--master", &self.uri()])
+            .args(["sim-arm", "--ros", "--master", &self.uri()])
+            .args(if extra.contains(&"--rate") { &[][..] } else { &["--rate", "200"][..] })
             .args(extra)
             .stdout(Stdio::piped())
             .stderr(Stdio::inherit())
@@ -861,4 +873,118 @@ fn subscribers_that_never_read_stall_neither_the_arm_node_nor_babble() {
     assert!(slowed.as_secs_f64() < 1.3 * free.as_secs_f64() + 3.0, "{slowed:?} against {free:?}");
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert!(common::statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
+}
+
+/// `babble arm check` against `ros`: its checks as JSON, and whether it exited 0.
+fn arm_check(ros: &Ros, extra: &[&str]) -> (bool, Vec<serde_json::Value>) {
+    let out = ros
+        .command(env!("CARGO_BIN_EXE_babble"))
+        .args(["arm", "check", "--listen", "1.5", "--json"])
+        .args(extra)
+        .output()
+        .unwrap();
+    let checks: Vec<serde_json::Value> =
+        serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{e}: {}", String::from_utf8_lossy(&out.stderr)));
+    (out.status.success(), checks)
+}
+
+fn failed(checks: &[serde_json::Value]) -> Vec<String> {
+    checks.iter().filter(|c| c["status"] == "fail").map(|c| c["check"].as_str().unwrap().to_string()).collect()
+}
+
+/// The fix of the failed check named `name`, which must be the only failure.
+fn only_failure<'a>(checks: &'a [serde_json::Value], name: &str) -> &'a serde_json::Value {
+    assert_eq!(failed(checks), vec![name.to_string()], "{checks:#?}");
+    let c = checks.iter().find(|c| c["check"] == name).unwrap();
+    assert!(!c["fix"].as_str().unwrap().is_empty(), "a failure says what to do: {c}");
+    c
+}
+
+/// Issue 28: the preflight passes on the rospy stand-in of the arm stack and on the
+/// simulated arm node, and names each injected fault with its fix; it sends nothing.
+#[test]
+fn arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
+    let _one = serial();
+    let ros = Ros::start();
+    let master = ros.uri();
+
+    // The rospy stand-in: everything passes, the frame is reported, and nothing was
+    // published on the command topic (the stand-in would hold it).
+    let stand_in = |extra: &[&str]| {
+        let mut child = ros
+            .command("/usr/bin/python3")
+            .arg(root().join("tests/ros/arm_stack.py"))
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+        assert!(line.contains("ready"), "arm_stack.py: {line}");
+        Node(child)
+    };
+    let mut arm = stand_in(&[]);
+    let (ok, checks) = arm_check(&ros, &["--master", &master]);
+    assert!(ok, "{checks:#?}");
+    for name in ["master", "one driver", "topic /musculature/command", "topic /hand_pose", "marker visible", "home"] {
+        assert!(checks.iter().any(|c| c["check"] == name && c["status"] == "pass"), "{name}: {checks:#?}");
+    }
+    let frame = checks.iter().find(|c| c["check"] == "marker frame").unwrap();
+    assert!(frame["observed"].as_str().unwrap().contains("base_link"), "{frame}");
+    assert_eq!(ros.output("rostopic", &["info", "/musculature/command"]).matches("* /babble").count(), 0);
+    // A pipeline that expects another frame, and an active learner whose reach is elsewhere.
+    let pipeline = ["--pipeline", "pipelines/live-smoke.toml", "--set"];
+    let m = format!("arm.ros.master_uri={master}");
+    let (ok, checks) = arm_check(&ros, &[&pipeline[..], &[&m, "--set", "arm.ros.pose_frame=camera"]].concat());
+    assert!(!ok);
+    assert!(only_failure(&checks, "marker frame")["fix"].as_str().unwrap().contains("camera"));
+    let reach = "arm.ros.reach={ base = [1.0, 1.0, 1.0], radius = 0.2 }";
+    let (ok, checks) = arm_check(&ros, &[&pipeline[..], &[&m, "--set", reach]].concat());
+    assert!(!ok);
+    only_failure(&checks, "reach");
+    arm.stop("TERM");
+    // An arm stack built from other .msg files: same type name, another md5sum.
+    let mut arm = stand_in(&["--bad-md5"]);
+    let (ok, checks) = arm_check(&ros, &["--master", &master]);
+    assert!(!ok);
+    assert!(only_failure(&checks, "connection /musculature/state")["fix"].as_str().unwrap().contains("md5sum"));
+    arm.stop("TERM");
+
+    // The simulated arm node, healthy, then with each fault.
+    let mut sim = ros.sim_arm();
+    let (ok, checks) = arm_check(&ros, &["--master", &master]);
+    assert!(ok, "{checks:#?}");
+    sim.stop("INT");
+    for (fault, check, says) in [
+        ("no-pose", "topic /hand_pose", "no node publishes it"),
+        ("no-state", "topic /musculature/state", "no node publishes it"),
+        ("wrong-pose-type", "topic /hand_pose", "geometry_msgs/Point"),
+        ("nan-marker", "marker visible", "NaN"),
+        ("frozen-marker", "marker live", "all exactly"),
+    ] {
+        let mut sim = ros.sim_arm_with(&["--fault", fault]);
+        let (ok, checks) = arm_check(&ros, &["--master", &master]);
+        assert!(!ok, "{fault}: {checks:#?}");
+        let c = only_failure(&checks, check);
+        assert!(c["observed"].as_str().unwrap().contains(says), "{fault}: {c}");
+        sim.stop("INT");
+    }
+    // A slow publisher, against the live-smoke pipeline's 40 Hz commands.
+    let mut slow = ros.sim_arm_with(&["--rate", "20"]);
+    let (ok, checks) = arm_check(&ros, &[&pipeline[..], &[&m]].concat());
+    assert!(!ok);
+    let failures = failed(&checks);
+    assert!(failures.contains(&"rate /hand_pose".to_string()), "{checks:#?}");
+    assert!(failures.iter().all(|f| f.starts_with("rate ")), "{checks:#?}");
+    slow.stop("INT");
+    // No master at all.
+    drop(ros);
+    let out = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .args(["arm", "check", "--master", &master, "--json"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let checks: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
+    only_failure(&checks, "master");
 }

@@ -136,6 +136,13 @@ pub trait Plant: Send {
         None
     }
 
+    /// One more camera frame of the arm as it stands, with fresh tracking noise: what a
+    /// tracker publishes between commands (a simulator serving as a ROS node). None for
+    /// a backend that only observes per command.
+    fn frame(&mut self) -> Option<[f64; 3]> {
+        None
+    }
+
     /// Pass a stage's annotation on (a recording plant logs it; the others ignore it).
     fn annotate(&mut self, annotation: &Annotation) -> Result<(), ArmError> {
         let _ = annotation;

@@ -136,8 +136,8 @@ pub fn calibrate(
     let (u, es) = search(&params, &recordings, &split.train, split.burn_in, start_mse, options, options.seed)?;
     params = with(&params, &u);
     let (_, offset) = mse(&params, &recordings, &split.train, split.burn_in);
-    for k in 0..3 {
-        params.marker_offset[k] += offset[k];
+    for (o, d) in params.marker_offset.iter_mut().zip(offset) {
+        *o += d;
     }
     let residual_sd = residual_sd(&params, &recordings, &split.train, split.burn_in);
     params.camera_noise_depth = residual_sd[0].min(0.1);

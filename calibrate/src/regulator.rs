@@ -36,7 +36,7 @@ pub fn regulator(recordings: &[Recording]) -> Option<Regulator> {
     }
     dts.sort_by(f64::total_cmp);
     let period = dts[dts.len() / 2];
-    if !(period > 0.0) {
+    if period.is_nan() || period <= 0.0 {
         return None;
     }
     let (mut sab, mut sbb, mut pairs) = (0.0, 0.0, 0usize);

@@ -46,6 +46,27 @@ enum ArmCommand {
         #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
         pressures: Vec<f64>,
     },
+    /// Preflight a ROS arm before any stage moves it: the master, the topics and their
+    /// types, the rates, the marker, the muscles, the home posture, the reach. Sends no
+    /// command. Exits non-zero when a check fails.
+    Check {
+        /// A pipeline with `plant = "ros"`: its [arm.ros] and [arm.safety] are checked,
+        /// and the reach and goal box of an active stage.
+        #[arg(long)]
+        pipeline: Option<std::path::PathBuf>,
+        /// Overrides of the pipeline, as `babble run --set`.
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+        /// Without --pipeline: the ROS master (default $ROS_MASTER_URI, else
+        /// http://127.0.0.1:11311) and the default [arm.ros] settings.
+        #[arg(long)]
+        master: Option<String>,
+        /// Seconds to listen to the state and pose topics.
+        #[arg(long, default_value_t = 2.0)]
+        listen: f64,
+        #[arg(long)]
+        json: bool,
+    },
     /// The paper's repeatability protocol: P random postures, each reached R times; prints D.
     Repeatability {
         #[command(flatten)]
@@ -105,6 +126,9 @@ pub fn run(args: ArmArgs) -> Result<()> {
             });
             println!("{}", serde_json::to_string_pretty(&out)?);
         }
+        ArmCommand::Check { pipeline, sets, master, listen, json } => {
+            return check(pipeline, &sets, master, listen, json);
+        }
         ArmCommand::Repeatability { plant, postures, repeats, json } => {
             if postures == 0 || repeats < 2 {
                 bail!("--postures must be at least 1 and --repeats at least 2");
@@ -118,6 +142,83 @@ pub fn run(args: ArmArgs) -> Result<()> {
                 println!("{} commands, {:.0} s robot time", r.commands, r.robot_time);
             }
         }
+    }
+    Ok(())
+}
+
+fn check(
+    pipeline: Option<std::path::PathBuf>,
+    sets: &[String],
+    master: Option<String>,
+    listen: f64,
+    json: bool,
+) -> Result<()> {
+    use babble_ros::preflight::{PreflightOptions, Status, passed, preflight};
+    if !(listen.is_finite() && (0.2..=600.0).contains(&listen)) {
+        bail!("--listen {listen}: give seconds in [0.2, 600]");
+    }
+    let (ros, options) = match &pipeline {
+        Some(path) => {
+            if master.is_some() {
+                bail!(
+                    "--master is for checking without a pipeline; set [arm.ros] master_uri (or --set arm.ros.master_uri=…)"
+                );
+            }
+            let p = babble_runner::Pipeline::load(path, sets)?;
+            if p.arm.plant != "ros" {
+                bail!(
+                    "{}: plant is `{}`; babble arm check checks a ROS arm (set plant = \"ros\" and [arm.ros])",
+                    path.display(),
+                    p.arm.plant
+                );
+            }
+            let active: Vec<serde_json::Value> = p
+                .instances
+                .iter()
+                .filter(|i| i.kind.name == "active-goal-babbling")
+                .filter_map(|i| serde_json::from_str(&i.stage.config_json()).ok())
+                .collect();
+            let goal_box =
+                active.iter().find_map(|c| serde_json::from_value::<[[f64; 3]; 2]>(c.get("box")?.clone()).ok());
+            let options = PreflightOptions {
+                listen,
+                safety: p.arm.safety.clone(),
+                needs_reach: !active.is_empty() && goal_box.is_none(),
+                goal_box,
+            };
+            (p.arm.ros.clone().unwrap_or_default(), options)
+        }
+        None => {
+            if !sets.is_empty() {
+                bail!("--set needs --pipeline");
+            }
+            let master = master
+                .or_else(|| std::env::var("ROS_MASTER_URI").ok())
+                .unwrap_or_else(|| "http://127.0.0.1:11311".into());
+            let ros = babble_ros::RosConfig { master_uri: master, ..babble_ros::RosConfig::default() };
+            (ros, PreflightOptions { listen, safety: SafetyConfig::default(), needs_reach: false, goal_box: None })
+        }
+    };
+    let checks = preflight(&ros, &options);
+    if json {
+        println!("{}", serde_json::to_string_pretty(&checks)?);
+    } else {
+        println!("babble arm check: {} (sends no command)", ros.master_uri);
+        for c in &checks {
+            let mark = match c.status {
+                Status::Pass => "ok  ",
+                Status::Warn => "WARN",
+                Status::Fail => "FAIL",
+            };
+            println!("{mark} {:<28} {}", c.check, c.observed);
+            if !c.fix.is_empty() {
+                println!("     {:<28} fix: {}", "", c.fix);
+            }
+        }
+    }
+    if !passed(&checks) {
+        let failed: Vec<&str> = checks.iter().filter(|c| c.status == Status::Fail).map(|c| c.check.as_str()).collect();
+        bail!("{} check(s) failed: {}; fix them before a live stage moves this arm", failed.len(), failed.join(", "));
     }
     Ok(())
 }

@@ -1,4 +1,4 @@
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use babble_ingest::IngestSummary;
@@ -46,16 +46,8 @@ pub fn run(args: IngestArgs) -> Result<()> {
         "settle": args.settle,
         "muscles": args.muscles,
     });
-    let mut stages = toml::Table::new();
-    stages.insert("ingest".into(), toml::Value::try_from(&config)?);
-    let mut file = toml::Table::new();
-    file.insert("seed".into(), toml::Value::Integer(0));
-    file.insert("stages".into(), toml::Value::Table(stages));
-    let pipeline = Pipeline::parse(&toml::to_string(&file)?, "babble ingest", &[])?;
-    let options = RunOptions { out: args.out.clone(), quiet: true, ..Default::default() };
-    let report = babble_runner::run(&pipeline, &options)?;
+    let (report, path) = ingest(config, &args.out)?;
     let stored = &report.stages[0].summary;
-    let path = args.out.join("ingest").join(babble_schemas::ingest::SAMPLES.file_name());
     if args.json {
         println!("{}", serde_json::to_string_pretty(stored)?);
         return Ok(());
@@ -79,4 +71,23 @@ pub fn run(args: IngestArgs) -> Result<()> {
     let status = &report.stages[0].status;
     println!("{}  ({status}; {:.0} MB/s, {:.0} messages/s)", path.display(), s.mb_per_s, s.messages_per_s);
     Ok(())
+}
+
+/// Run the ingest stage with `config` (its keys) into `out`; the sample table's path.
+fn ingest(config: serde_json::Value, out: &Path) -> Result<(babble_runner::RunReport, PathBuf)> {
+    let mut stages = toml::Table::new();
+    stages.insert("ingest".into(), toml::Value::try_from(&config)?);
+    let mut file = toml::Table::new();
+    file.insert("seed".into(), toml::Value::Integer(0));
+    file.insert("stages".into(), toml::Value::Table(stages));
+    let pipeline = Pipeline::parse(&toml::to_string(&file)?, "babble ingest", &[])?;
+    let options = RunOptions { out: out.to_path_buf(), quiet: true, ..Default::default() };
+    let report = babble_runner::run(&pipeline, &options)?;
+    Ok((report, out.join("ingest").join(babble_schemas::ingest::SAMPLES.file_name())))
+}
+
+/// A recording with the default topics and settle time into `out`: the sample table's path.
+pub fn ingest_recording(log: &Path, out: &Path) -> Result<PathBuf> {
+    let config = serde_json::json!({ "recording": log });
+    Ok(ingest(config, out).with_context(|| format!("ingesting {}", log.display()))?.1)
 }

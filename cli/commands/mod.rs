@@ -1,4 +1,5 @@
 pub mod arm;
+pub mod calibrate;
 pub mod cmaes;
 pub mod compare;
 pub mod figures;

@@ -3,7 +3,7 @@ use std::sync::atomic::AtomicBool;
 
 use anyhow::{Result, bail};
 use babble_ros::RosConfig;
-use babble_ros::sim_node::{SimNodeOptions, run as run_node};
+use babble_ros::sim_node::{Fault, SimNodeOptions, run as run_node};
 use clap::Args;
 
 /// Run the simulated arm as a ROS 1 node: subscribes to /musculature/command, publishes
@@ -33,6 +33,10 @@ pub struct SimArmArgs {
     /// posture: 0 rehearses an arm that was deflated while a run was down.
     #[arg(long)]
     start_pressure: Option<f64>,
+    /// Rehearse a broken arm stack: no-pose, no-state, wrong-pose-type, nan-marker,
+    /// frozen-marker (a slow one: --rate).
+    #[arg(long)]
+    fault: Option<String>,
 }
 
 pub fn run(args: SimArmArgs) -> Result<()> {
@@ -55,7 +59,14 @@ pub fn run(args: SimArmArgs) -> Result<()> {
         Some(p) => bail!("--start-pressure {p}: give a pressure in [0, 0.4] MPa"),
         None => None,
     };
-    let options = SimNodeOptions { ros, node_name: args.name.clone(), rate_hz: args.rate, start };
+    let fault = match args.fault.as_deref() {
+        None => None,
+        Some(name) => Some(
+            Fault::parse(name)
+                .ok_or_else(|| anyhow::anyhow!("--fault {name}: not a fault; valid: {}", Fault::NAMES.join(", ")))?,
+        ),
+    };
+    let options = SimNodeOptions { ros, node_name: args.name.clone(), rate_hz: args.rate, start, fault };
     // Ctrl-C (see main) also ends the node's loop: it unregisters from the master.
     let stop = AtomicBool::new(false);
     let applied = run_node(plant, &options, &stop, &mut |node| {

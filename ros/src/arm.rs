@@ -57,6 +57,10 @@ pub struct RosConfig {
     /// sees this arm's base. Measure it (docs/live-runs.md) or give the stage's `box`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reach: Option<babble_arm::Reach>,
+    /// The frame the poses must be in (their header's frame_id, e.g. `base_link`);
+    /// `babble arm check` refuses another. None: not checked.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose_frame: Option<String>,
     /// Publish the live view (markers, events, progress, metrics) beside the commands.
     /// Off: babble advertises the command topic and nothing else.
     pub live_topics: bool,
@@ -95,6 +99,7 @@ impl Default for RosConfig {
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
             reach: None,
+            pose_frame: None,
             live_topics: true,
             markers_topic: "/babble/markers".into(),
             events_topic: "/babble/events".into(),

@@ -15,6 +15,7 @@
 pub mod arm;
 pub mod live;
 pub mod node;
+pub mod preflight;
 pub mod sim_node;
 pub mod tcpros;
 pub mod xmlrpc;

@@ -216,6 +216,9 @@ impl Drop for Publisher {
     }
 }
 
+/// Node names per topic, as the master lists them.
+pub type TopicNodes = BTreeMap<String, Vec<String>>;
+
 /// Messages of one topic, and how many publishers are connected right now.
 pub struct Subscription {
     pub rx: Receiver<Received>,
@@ -300,6 +303,36 @@ impl Node {
             .filter(|entry| entry.first().and_then(Value::as_str) == Some(topic))
             .flat_map(|entry| entry.get(1).and_then(Value::as_array).unwrap_or(&[]).iter())
             .filter_map(|n| n.as_str().map(String::from))
+            .collect())
+    }
+
+    /// Publishers and subscribers of every topic, by topic (getSystemState).
+    pub fn system_state(&self) -> Result<(TopicNodes, TopicNodes), RosError> {
+        let state = self.master_call("getSystemState", vec![Value::from(self.inner.name.as_str())])?;
+        let part = |k: usize| -> TopicNodes {
+            let entries = state.as_array().and_then(|a| a.get(k)).and_then(Value::as_array).unwrap_or(&[]);
+            entries
+                .iter()
+                .filter_map(Value::as_array)
+                .filter_map(|e| {
+                    let topic = e.first()?.as_str()?.to_string();
+                    let nodes = e.get(1)?.as_array()?.iter().filter_map(|n| n.as_str().map(String::from)).collect();
+                    Some((topic, nodes))
+                })
+                .collect()
+        };
+        Ok((part(0), part(1)))
+    }
+
+    /// The type of every topic the master knows (getTopicTypes).
+    pub fn topic_types(&self) -> Result<BTreeMap<String, String>, RosError> {
+        let types = self.master_call("getTopicTypes", vec![Value::from(self.inner.name.as_str())])?;
+        Ok(types
+            .as_array()
+            .unwrap_or(&[])
+            .iter()
+            .filter_map(Value::as_array)
+            .filter_map(|e| Some((e.first()?.as_str()?.to_string(), e.get(1)?.as_str()?.to_string())))
             .collect())
     }
 

@@ -23,6 +23,38 @@ pub struct SimNodeOptions {
     /// Pressures the arm holds when it comes up (MPa); None: its home posture. A
     /// deflated arm (all zero) rehearses a regulator that lost its air.
     pub start: Option<Vec<f64>>,
+    /// A fault of the arm stack to rehearse (and to test `babble arm check` against).
+    pub fault: Option<Fault>,
+}
+
+/// What a broken arm stack does, one at a time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Fault {
+    /// The tracker is not running: no pose, no training data.
+    NoPose,
+    /// The state publisher is not running.
+    NoState,
+    /// The pose topic carries geometry_msgs/Point instead of PoseStamped.
+    WrongPoseType,
+    /// The tracker lost the ball: every position is NaN.
+    NanMarker,
+    /// The tracker repeats its first position whatever the arm does.
+    FrozenMarker,
+}
+
+impl Fault {
+    pub const NAMES: [&'static str; 5] = ["no-pose", "no-state", "wrong-pose-type", "nan-marker", "frozen-marker"];
+
+    pub fn parse(name: &str) -> Option<Fault> {
+        Some(match name {
+            "no-pose" => Fault::NoPose,
+            "no-state" => Fault::NoState,
+            "wrong-pose-type" => Fault::WrongPoseType,
+            "nan-marker" => Fault::NanMarker,
+            "frozen-marker" => Fault::FrozenMarker,
+            _ => return None,
+        })
+    }
 }
 
 /// Seconds since the Unix epoch, as ROS stamps its headers.
@@ -42,14 +74,25 @@ pub fn run(
     config.name = options.node_name.clone();
     let node = Node::start(&config)?;
     let r = &options.ros;
-    let state_pub = node.advertise(&r.state_topic, &ros1::MUSCULATURE_STATE, false)?;
-    let pose_pub = node.advertise(&r.pose_topic, &ros1::POSE_STAMPED, false)?;
-    let training_pub = node.advertise(&r.training_topic, &ros1::TRAINING_DATA, false)?;
+    let fault = options.fault;
+    let state_pub = match fault {
+        Some(Fault::NoState) => None,
+        _ => Some(node.advertise(&r.state_topic, &ros1::MUSCULATURE_STATE, false)?),
+    };
+    let (pose_pub, training_pub) = match fault {
+        Some(Fault::NoPose) => (None, None),
+        Some(Fault::WrongPoseType) => (Some(node.advertise(&r.pose_topic, &ros1::POINT, false)?), None),
+        _ => (
+            Some(node.advertise(&r.pose_topic, &ros1::POSE_STAMPED, false)?),
+            Some(node.advertise(&r.training_topic, &ros1::TRAINING_DATA, false)?),
+        ),
+    };
     let commands = node.subscribe(&r.command_topic, &ros1::MUSCULATURE_COMMAND)?;
     let names: Vec<String> = plant.info().muscles.iter().map(|m| m.name.clone()).collect();
     let start = options.start.clone().unwrap_or_else(|| plant.info().home.clone());
     let mut desired = start.clone();
     let mut obs: Observation = plant.apply(&start).map_err(|e| RosError::Io(e.to_string()))?;
+    let first_x = obs.x;
     on_ready(&node);
     let period = Duration::from_secs_f64(1.0 / options.rate_hz);
     let mut next = Instant::now();
@@ -85,9 +128,25 @@ pub fn run(
         }
         seq = seq.wrapping_add(1);
         let t = ros_now();
-        state_pub.publish(&ros1::musculature_state(seq, t, &names, &desired, &obs.q));
-        pose_pub.publish(&ros1::pose_stamped(seq, t, obs.x));
-        training_pub.publish(&ros1::training_data(seq, t, &names, &desired, &obs.q, obs.x));
+        // A tracker measures every frame anew; a frozen one repeats itself.
+        let x = match fault {
+            Some(Fault::NanMarker) => [f64::NAN; 3],
+            Some(Fault::FrozenMarker) => first_x,
+            _ => plant.frame().unwrap_or(obs.x),
+        };
+        if let Some(p) = &state_pub {
+            p.publish(&ros1::musculature_state(seq, t, &names, &desired, &obs.q));
+        }
+        if let Some(p) = &pose_pub {
+            if fault == Some(Fault::WrongPoseType) {
+                p.publish(&x.iter().flat_map(|v| v.to_le_bytes()).collect::<Vec<u8>>());
+            } else {
+                p.publish(&ros1::pose_stamped(seq, t, x));
+            }
+        }
+        if let Some(p) = &training_pub {
+            p.publish(&ros1::training_data(seq, t, &names, &desired, &obs.q, x));
+        }
         next += period;
         let now = Instant::now();
         if next > now {

@@ -84,11 +84,21 @@ pub const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
-        id: "all_muscles_wider",
+        id: "variances_wider",
         section: "Fig. 7 caption",
         wording: "CMA-ES not only increased the means and standard deviations of all 24 muscle variances for the 10 \
                   queried goals",
-        test: "every muscle's pressure variance is larger in the CMA-ES draws than in the baseline draws, on every goal",
+        test: "on every goal, the mean and the standard deviation over the 24 muscles of the pressure variance are \
+               both larger in the CMA-ES draws than in the baseline draws",
+        holds: |r| variances_wider(r).map(|(wider, goals)| wider == goals),
+    },
+    Claim {
+        id: "every_muscle_wider",
+        section: "Fig. 7 caption, read strictly",
+        wording: "CMA-ES not only increased the means and standard deviations of all 24 muscle variances for the 10 \
+                  queried goals",
+        test: "a stricter reading than the caption's: every one of the 24 muscles' pressure variance is larger in \
+               the CMA-ES draws than in the baseline draws, on every goal",
         holds: |r| {
             let goals = r.canonical_goals();
             let cma: Vec<_> = goals.iter().filter(|g| g.dataset == "cma").collect();
@@ -174,6 +184,14 @@ pub const HEADLINES: &[Headline] = &[
         value: |r| Some(r.summary::<GmmEvaluate>()?.goals_with_paper_result as f64),
     },
     Headline {
+        id: "variances_wider_goals",
+        label: "goals whose CMA-ES draws have a larger mean and std of the 24 muscle variances",
+        unit: "goals",
+        scale: 1.0,
+        paper: Some(10.0),
+        value: |r| variances_wider(r).map(|(wider, _)| wider as f64),
+    },
+    Headline {
         id: "cma_error",
         label: "CMA-ES draws' mean error over goals",
         unit: "cm",
@@ -214,6 +232,18 @@ pub const HEADLINES: &[Headline] = &[
         value: |r| r.summary::<CmaBabbling>().map(|c| c.trials_reached_f_target as f64 / c.trials as f64),
     },
 ];
+
+/// Goals whose CMA-ES draws have both a larger mean and a larger standard deviation
+/// (over the muscles) of the per-muscle pressure variance than the baseline's, and
+/// the goals with both datasets.
+fn variances_wider(r: &RunFacts) -> Option<(usize, usize)> {
+    let goals = r.canonical_goals();
+    let of = |goal: u32, dataset: &str| goals.iter().find(|g| g.goal == goal && g.dataset == dataset);
+    let pairs: Vec<_> =
+        goals.iter().filter(|g| g.dataset == "cma").filter_map(|c| Some((of(c.goal, "baseline")?, c))).collect();
+    let wider = pairs.iter().filter(|(b, c)| c.variance_mean > b.variance_mean && c.variance_std > b.variance_std);
+    (!pairs.is_empty()).then(|| (wider.count(), pairs.len()))
+}
 
 fn mean_p(r: &RunFacts, dataset: &str) -> Option<f64> {
     let p: Vec<f64> =

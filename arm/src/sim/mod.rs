@@ -193,6 +193,9 @@ pub struct SimArm {
     /// Robot time in nanoseconds.
     t_ns: u64,
     rng: babble_seeds::StreamRng,
+    /// Tracker noise of [`Plant::frame`]: its own stream, so serving frames between
+    /// commands (a live node) leaves every command's observation as it was.
+    frames: babble_seeds::StreamRng,
     stats: SolverStats,
 }
 
@@ -231,6 +234,7 @@ impl SimArm {
             commanded: None,
             t_ns: 0,
             rng: babble_seeds::stream!(seed, "sim", "noise"),
+            frames: babble_seeds::stream!(seed, "sim", "frames"),
             stats: SolverStats::default(),
         };
         arm.settle_home();
@@ -331,12 +335,16 @@ impl SimArm {
     }
 
     fn bounded_normal(&mut self, sd: f64, bound: f64) -> f64 {
-        if sd <= 0.0 {
-            return 0.0;
-        }
-        let n = Normal::new(0.0, sd).expect("finite positive sd");
-        n.sample(&mut self.rng).clamp(-bound, bound)
+        bounded_normal(&mut self.rng, sd, bound)
     }
+}
+
+fn bounded_normal(rng: &mut babble_seeds::StreamRng, sd: f64, bound: f64) -> f64 {
+    if sd <= 0.0 {
+        return 0.0;
+    }
+    let n = Normal::new(0.0, sd).expect("finite positive sd");
+    n.sample(rng).clamp(-bound, bound)
 }
 
 /// One command period of the skeleton under effective pressures `p`: the frictionless
@@ -425,6 +433,16 @@ impl Plant for SimArm {
 
     fn current_command(&mut self) -> Option<Vec<f64>> {
         self.commanded.clone()
+    }
+
+    fn frame(&mut self) -> Option<[f64; 3]> {
+        let m = self.true_marker();
+        let p = &self.params;
+        let (sd, bd, sl, bl) =
+            (p.camera_noise_depth, p.camera_bound_depth, p.camera_noise_lateral, p.camera_bound_lateral);
+        let noise = [sd, sl, sl];
+        let bound = [bd, bl, bl];
+        Some(std::array::from_fn(|k| m[k] + bounded_normal(&mut self.frames, noise[k], bound[k])))
     }
 
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {

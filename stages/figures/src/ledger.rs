@@ -286,8 +286,18 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "sigma0_rule" },
         json!("variance"),
         "the default `std` takes the square root, a step in MPa: with the literal rule σ0 ≈ 0.003 MPa, and over 20 \
-         seeds no goal's variance widens and no goal shows Fig. 7 (median 0 of 10, against 7 with `std`; \
-         docs/fidelity.md)",
+         seeds CMA-ES widens the variance on 2 % of goals and Fig. 7 holds on a median of 0 goals of 10 (at most 1 \
+         in a run), against 7 with `std` (docs/fidelity.md)",
+    ));
+    out.push(key(
+        "§V, Alg. 1",
+        "σ0 without local postures",
+        "no rule (Alg. 1 assumes Q_x̂ ∪ Q_fb holds postures)",
+        r.cma,
+        Setting { kind: "cma-babbling", key: "default_sigma" },
+        Value::Null,
+        "babble's fallback where Q_x̂ ∪ Q_fb has fewer than 2 postures, so their variance is undefined: σ0 is this \
+         value (MPa), and the trial table's `init` column says `default_sigma`",
     ));
     out.push(key(
         "§V, Alg. 1",

@@ -122,7 +122,7 @@ pub fn build(
             "",
         );
     }
-    row("mean error on X_C with feedback", "3.5 cm", cm(babbled.as_ref().map(|b| b.xc_feedback.mean_m)), "");
+    row("mean error on X_C with feedback", "3.4 cm", cm(babbled.as_ref().map(|b| b.xc_feedback.mean_m)), "");
     row("mean error on X_S with feedback", "1.8 cm", cm(cut_.as_ref().map(|c| c.xs_feedback.mean_m)), "");
     row(
         "robot time of goal babbling incl. evaluations",

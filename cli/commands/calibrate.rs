@@ -1,0 +1,184 @@
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result, bail};
+use babble_arm::SimParams;
+use babble_calibrate::{FITTED, FitOptions, Recording};
+use clap::Args;
+
+/// Fit the simulated arm to recordings of an arm: write a preset file that
+/// `[arm] preset = "file:PATH"` runs any pipeline on (see docs/calibration.md).
+#[derive(Args)]
+pub struct CalibrateArgs {
+    /// Recordings to fit to: `ingest/samples.parquet` tables, or recordings (.mcap,
+    /// .bag), which are ingested first with the default topics.
+    #[arg(required = true)]
+    recordings: Vec<PathBuf>,
+    /// Recordings that only judge the fit (else every 4th segment of the others is held out).
+    #[arg(long)]
+    holdout: Vec<PathBuf>,
+    /// The preset the fit starts from and keeps what it does not fit (`paper`, `file:PATH`).
+    #[arg(long, default_value = "paper")]
+    start: String,
+    /// The preset file to write.
+    #[arg(long, required_unless_present = "judge")]
+    out: Option<PathBuf>,
+    /// Judge these presets instead of fitting: the RMS marker prediction error of each on
+    /// every recording given (e.g. a robot's own parameters: its noise floor).
+    #[arg(long)]
+    judge: Vec<String>,
+    /// Samples per segment; the twin restarts settled at each.
+    #[arg(long, default_value_t = FitOptions::default().segment)]
+    segment: usize,
+    /// Samples at each segment's start simulated but not scored.
+    #[arg(long, default_value_t = FitOptions::default().burn_in)]
+    burn_in: usize,
+    /// CMA-ES evaluations per fit.
+    #[arg(long, default_value_t = FitOptions::default().max_evaluations)]
+    evaluations: u64,
+    /// Disjoint blocks refitted for the parameters' standard errors (0: none).
+    #[arg(long, default_value_t = FitOptions::default().blocks)]
+    blocks: usize,
+    /// Use only the first N samples of each training recording (how much is needed).
+    #[arg(long)]
+    first: Option<usize>,
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Print JSON instead of tables.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn run(args: CalibrateArgs) -> Result<()> {
+    let options = FitOptions {
+        segment: args.segment,
+        burn_in: args.burn_in,
+        max_evaluations: args.evaluations,
+        blocks: args.blocks,
+        seed: args.seed,
+        ..FitOptions::default()
+    };
+    options.validate()?;
+    let start = SimParams::preset(&args.start).with_context(|| format!("--start {}", args.start))?;
+    let work = tempdir()?;
+    let load = |paths: &[PathBuf]| -> Result<Vec<Recording>> {
+        paths.iter().enumerate().map(|(i, p)| read(p, &work.0.join(i.to_string()))).collect()
+    };
+    let mut train = load(&args.recordings)?;
+    if let Some(n) = args.first {
+        train = train.iter().map(|r| r.truncated(n)).collect();
+    }
+    let holdout = {
+        let dir = work.0.join("holdout");
+        args.holdout.iter().enumerate().map(|(i, p)| read(p, &dir.join(i.to_string()))).collect::<Result<Vec<_>>>()?
+    };
+
+    if !args.judge.is_empty() {
+        let all: Vec<Recording> = train.into_iter().chain(holdout).collect();
+        let mut rows = Vec::new();
+        for name in &args.judge {
+            let params = SimParams::preset(name).with_context(|| format!("--judge {name}"))?;
+            rows.push((name.clone(), babble_calibrate::judge(&params, &all, &options)?));
+        }
+        if args.json {
+            let map: serde_json::Map<String, serde_json::Value> =
+                rows.iter().map(|(n, r)| (n.clone(), serde_json::json!({ "rms_m": r }))).collect();
+            println!("{}", serde_json::to_string_pretty(&map)?);
+        } else {
+            println!("{:<40} {:>14}", "preset", "RMS error (mm)");
+            for (n, r) in rows {
+                println!("{n:<40} {:>14.2}", r * 1e3);
+            }
+        }
+        return Ok(());
+    }
+
+    let out = args.out.expect("clap requires --out without --judge");
+    let c = babble_calibrate::calibrate(&args.start, &start, &train, &holdout, &options)?;
+    let text = format!(
+        "# Written by `babble calibrate` from {} recording(s); `[arm] preset = \"file:{}\"` runs a pipeline on it.\n{}",
+        train.len(),
+        out.display(),
+        c.preset.to_toml()
+    );
+    babble_schemas::write_atomic(&out, text.as_bytes())?;
+    let fit = c.preset.fit.as_ref().expect("a calibration reports its fit");
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&c.preset)?);
+        return Ok(());
+    }
+    let p = &c.preset.params;
+    let value = |key: &str| -> f64 {
+        match key {
+            "stiffness_scale" => p.stiffness_scale,
+            "moment_scale" => p.moment_scale,
+            "friction_scale" => p.friction_scale,
+            _ => f64::NAN,
+        }
+    };
+    let se = |key: &str| c.preset.uncertainty.get(key).map(|v| format!("± {v:.3}")).unwrap_or_default();
+    println!("{:<20} {:>10} {:>10} {:>10}", "parameter", &args.start, "fitted", "");
+    for (key, _, _) in FITTED {
+        let s = match key {
+            "stiffness_scale" => start.stiffness_scale,
+            "moment_scale" => start.moment_scale,
+            _ => start.friction_scale,
+        };
+        println!("{key:<20} {s:>10.3} {:>10.3} {:>10}", value(key), se(key));
+    }
+    println!(
+        "{:<20} {:>10.4} {:>10.4} {:>10}",
+        "regulator_tau (s)",
+        start.regulator_tau,
+        p.regulator_tau,
+        se("regulator_tau")
+    );
+    println!("{:<20} {:>10.4} {:>10.4}", "pressure_noise", start.pressure_noise, p.pressure_noise);
+    println!("{:<20} {:>10.4} {:>10.4}", "camera depth (m)", start.camera_noise_depth, p.camera_noise_depth);
+    println!("{:<20} {:>10.4} {:>10.4}", "camera lateral (m)", start.camera_noise_lateral, p.camera_noise_lateral);
+    println!(
+        "marker RMS error: {:.2} mm on {} training samples, {:.2} mm on {} held out ({:.2} mm for `{}`); CMA-ES {} evaluations, stopped by {}",
+        fit.train_rms_m * 1e3,
+        fit.train_samples,
+        fit.holdout_rms_m * 1e3,
+        fit.holdout_samples,
+        fit.start_holdout_rms_m * 1e3,
+        args.start,
+        fit.evaluations,
+        fit.stop
+    );
+    for (key, why) in &fit.kept {
+        println!("kept {key}: {why}");
+    }
+    println!("{}", out.display());
+    Ok(())
+}
+
+/// A samples table as is; a recording through the ingest stage into `dir` first.
+fn read(path: &Path, dir: &Path) -> Result<Recording> {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    let table = match ext {
+        "parquet" => path.to_path_buf(),
+        "mcap" | "bag" => super::ingest::ingest_recording(&std::path::absolute(path)?, dir)?,
+        _ => bail!("{}: not a samples table (.parquet) or a recording (.mcap, .bag)", path.display()),
+    };
+    let mut rec = Recording::from_samples(&table).with_context(|| format!("reading {}", path.display()))?;
+    rec.name = path.display().to_string();
+    rec.sha256 = babble_schemas::file_hash(path)?;
+    Ok(rec)
+}
+
+/// A scratch directory removed on drop (ingested tables of recordings).
+struct TempDir(PathBuf);
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn tempdir() -> Result<TempDir> {
+    let dir =
+        std::env::temp_dir().join(format!("babble-calibrate-{}{}", std::process::id(), babble_schemas::temp_suffix()));
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    Ok(TempDir(dir))
+}

@@ -1,0 +1,126 @@
+//! `babble calibrate` as a researcher runs it: the calibration protocol recorded on a
+//! hidden robot (a preset file the calibration never reads), its MCAP logs ingested and
+//! fitted, the twin judged on another recording against the robot's own parameters. A
+//! short version of tests/calibration/validate.sh (docs/calibration.md).
+
+use std::path::Path;
+use std::process::Command;
+
+fn babble(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_babble")).args(args).output().expect("run babble");
+    (out.status.success(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+fn record(robot: &str, seed: u64, samples: usize, out: &Path) {
+    let (ok, _, err) = babble(&[
+        "run",
+        "pipelines/calibrate.toml",
+        "--set",
+        &format!("arm.preset=file:{robot}"),
+        "--set",
+        &format!("seed={seed}"),
+        "--set",
+        &format!("motor-babbling.samples={samples}"),
+        "--set",
+        "repeatability.postures=5",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(ok, "{err}");
+}
+
+#[test]
+fn a_twin_of_a_hidden_stiffer_robot_predicts_it_to_its_noise_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    let robot = "datasets/robots/stiff.toml";
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    record(robot, 1, 1500, &a);
+    record(robot, 2, 600, &b);
+    let twin = dir.path().join("twin.toml");
+    let train = [a.join("repeatability/arm.mcap"), a.join("motor-babbling/arm.mcap")];
+    let holdout = b.join("motor-babbling/arm.mcap");
+    let (ok, out, err) = babble(&[
+        "calibrate",
+        train[0].to_str().unwrap(),
+        train[1].to_str().unwrap(),
+        "--holdout",
+        holdout.to_str().unwrap(),
+        "--out",
+        twin.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let fitted: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let p = &fitted["params"];
+    // The hidden values: stiffness ×2, moment arms ×0.8, friction as `paper`.
+    assert!((p["stiffness_scale"].as_f64().unwrap() / 2.0 - 1.0).abs() < 0.1, "{p}");
+    assert!((p["moment_scale"].as_f64().unwrap() / 0.8 - 1.0).abs() < 0.1, "{p}");
+    assert!((p["friction_scale"].as_f64().unwrap() - 1.0).abs() < 0.25, "{p}");
+    assert!((p["regulator_tau"].as_f64().unwrap() / 0.04 - 1.0).abs() < 0.1, "{p}");
+    assert!(fitted["uncertainty"]["stiffness_scale"].as_f64().unwrap() > 0.0);
+    assert_eq!(fitted["recordings"].as_array().unwrap().len(), 3, "every recording is named with its hash");
+
+    // Judged on the held-out recording: the twin is within 1.2× of the robot's own
+    // parameters (the best any twin can do), and far better than the default.
+    let (ok, out, err) = babble(&[
+        "calibrate",
+        holdout.to_str().unwrap(),
+        "--judge",
+        &format!("file:{robot}"),
+        "--judge",
+        &format!("file:{}", twin.display()),
+        "--judge",
+        "paper",
+        "--json",
+    ]);
+    assert!(ok, "{err}");
+    let judged: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let rms = |k: String| judged[&k]["rms_m"].as_f64().unwrap();
+    let (floor, twin_rms, paper) =
+        (rms(format!("file:{robot}")), rms(format!("file:{}", twin.display())), rms("paper".into()));
+    assert!(twin_rms < 1.2 * floor, "twin {twin_rms} against the floor {floor}");
+    assert!(paper > 2.0 * twin_rms, "paper {paper} against the twin {twin_rms}");
+
+    // The preset file runs a pipeline; editing it reruns the live stage, a bad value is
+    // refused at load naming the key, before anything moves.
+    let run = dir.path().join("run");
+    let preset = format!("arm.preset=file:{}", twin.display());
+    let args = ["run", "pipelines/calibrate.toml", "--set", &preset, "--set", "motor-babbling.samples=50", "-q"];
+    let run_dir = run.to_str().unwrap();
+    let with_out = |extra: &[&'static str]| -> Vec<&str> {
+        args.iter().copied().chain(extra.iter().copied()).chain(["--out", run_dir]).collect()
+    };
+    let (ok, _, err) = babble(&with_out(&["--set", "repeatability.postures=3"]));
+    assert!(ok, "{err}");
+    let record = run.join("repeatability/stage.json");
+    let first: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
+    assert!(first["arm"].as_str().unwrap().starts_with("sim:file:"), "{}", first["arm"]);
+    let text = std::fs::read_to_string(&twin).unwrap();
+    std::fs::write(&twin, text.replace("friction_scale = ", "friction_scale = 1.5 # was ")).unwrap();
+    let (ok, _, err) = babble(&with_out(&["--set", "repeatability.postures=3"]));
+    assert!(ok, "{err}");
+    let second: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
+    assert_ne!(first["key"], second["key"], "an edited preset file reruns the live stage");
+    std::fs::write(&twin, "[params]\nstiffness_scale = -3.0\n").unwrap();
+    let (ok, _, err) = babble(&with_out(&[]));
+    assert!(!ok && err.contains("stiffness_scale") && err.contains("outside"), "{err}");
+    let after: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&record).unwrap()).unwrap();
+    assert_eq!(after, second, "a refused preset leaves the run as it was");
+}
+
+#[test]
+fn too_short_or_unreadable_recordings_are_refused_with_what_to_do() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = dir.path().join("a");
+    record("datasets/robots/stiff.toml", 1, 100, &a);
+    let log = a.join("motor-babbling/arm.mcap");
+    let out = dir.path().join("twin.toml");
+    let (ok, _, err) = babble(&["calibrate", log.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("too little recording") && err.contains("pipelines/calibrate.toml"), "{err}");
+    assert!(!out.exists());
+    let (ok, _, err) = babble(&["calibrate", "no/such.mcap", "--out", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("no/such.mcap"), "{err}");
+    let (ok, _, err) = babble(&["calibrate", "README.md", "--out", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("README.md") && err.contains(".parquet"), "{err}");
+}

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Validation of `babble calibrate` without a real arm (docs/calibration.md): for each
+# hidden robot in datasets/robots/, record the calibration protocol on it twice (seed 1
+# to fit, seed 2 to judge), calibrate from `paper`, judge the twin, the robot's own
+# parameters (its noise floor) and `paper` on the held-out recording, measure the error
+# against recording length, then run the paper pipeline over seeds 1..SEEDS on the robot
+# and on its twin (paired by seed) and compare the headline numbers.
+#   tests/calibration/validate.sh [OUT=runs/calibration] [SEEDS=10]
+# About 15 minutes on 2 cores with the defaults.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+OUT=${1:-runs/calibration}
+SEEDS=${2:-10}
+BABBLE=${BABBLE:-./target/release/babble}
+PY=${PY:-$HOME/.cache/babble/venv/bin/python}
+[ -x "$BABBLE" ] || cargo build --release -q
+mkdir -p "$OUT"
+for robot in datasets/robots/*.toml; do
+  name=$(basename "$robot" .toml)
+  dir="$OUT/$name"
+  mkdir -p "$dir"
+  for seed in 1 2; do
+    "$BABBLE" run pipelines/calibrate.toml --set "arm.preset=file:$robot" --set "seed=$seed" --out "$dir/rec-$seed" -q
+  done
+  train=("$dir"/rec-1/repeatability/arm.mcap "$dir"/rec-1/motor-babbling/arm.mcap)
+  holdout="$dir/rec-2/motor-babbling/arm.mcap"
+  "$BABBLE" calibrate "${train[@]}" --holdout "$holdout" --out "$dir/twin.toml" --json > "$dir/twin.json"
+  "$BABBLE" calibrate "$holdout" --judge "file:$robot" --judge "file:$dir/twin.toml" --judge paper --json > "$dir/judge.json"
+  for n in 250 500 1000 2000; do
+    "$BABBLE" calibrate "$dir/rec-1/motor-babbling/arm.mcap" --first "$n" --holdout "$holdout" --blocks 0 \
+      --out "$dir/twin-first-$n.toml" --json > "$dir/twin-first-$n.json"
+  done
+  "$BABBLE" study pipelines/paper.toml --seeds "1..$SEEDS" -q --out "$dir/study" \
+    --variant "arm.preset=file:$robot" --variant "arm.preset=file:$dir/twin.toml"
+done
+"$PY" tests/calibration/tables.py "$OUT" | tee "$OUT/tables.md"
