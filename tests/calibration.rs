@@ -124,3 +124,71 @@ fn too_short_or_unreadable_recordings_are_refused_with_what_to_do() {
     let (ok, _, err) = babble(&["calibrate", "README.md", "--out", out.to_str().unwrap()]);
     assert!(!ok && err.contains("README.md") && err.contains(".parquet"), "{err}");
 }
+
+/// `babble calibrate --statistics`: a match to published numbers moves them towards
+/// their values, records what entered, and refuses a pipeline that runs a held-out kind.
+#[test]
+fn a_statistics_match_moves_towards_the_targets_and_holds_out_what_it_must() {
+    let dir = tempfile::tempdir().unwrap();
+    let pipeline = dir.path().join("d.toml");
+    std::fs::write(&pipeline, "seed = 1\n[stages.repeatability]\npostures = 4\nrepeats = 3\n").unwrap();
+    // A D well above `paper`'s (~1.2 cm): only more friction gets there.
+    let stats = |pipeline: &Path, held_out: &str| {
+        format!(
+            "description = \"test\"\npipeline = \"{}\"\nseeds = [1, 3]\nheld_out = [{held_out}]\nevaluations = 24\n\
+             [[target]]\nname = \"D\"\nsummary = \"repeatability.d_m\"\nvalue = 0.025\nsource = \"a test\"\n\
+             [[parameter]]\nkey = \"friction_scale\"\nrange = [0.5, 6.0]\nlog = true\n",
+            pipeline.display()
+        )
+    };
+    let file = dir.path().join("stats.toml");
+    std::fs::write(&file, stats(&pipeline, "\"cma-babbling\"")).unwrap();
+    let out = dir.path().join("matched.toml");
+    let (ok, json, err) =
+        babble(&["calibrate", "--statistics", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--json", "-q"]);
+    assert!(ok, "{err}");
+    let preset: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let t = &preset["matched"]["targets"][0];
+    let (published, matched, start) =
+        (t["published"].as_f64().unwrap(), t["matched"].as_f64().unwrap(), t["start"].as_f64().unwrap());
+    assert!((matched / published).ln().abs() < 0.5 * (start / published).ln().abs(), "{t}");
+    assert!(preset["params"]["friction_scale"].as_f64().unwrap() > 1.2, "{preset}");
+    assert_eq!(preset["matched"]["held_out"], serde_json::json!(["cma-babbling"]));
+    // The written file runs a pipeline.
+    let (ok, _, err) = babble(&[
+        "run",
+        pipeline.to_str().unwrap(),
+        "--set",
+        &format!("arm.preset=file:{}", out.display()),
+        "--out",
+        dir.path().join("run").to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(ok, "{err}");
+    // A pipeline that runs a held-out kind is refused before any candidate.
+    std::fs::write(&file, stats(Path::new("pipelines/paper.toml"), "\"cma-babbling\"")).unwrap();
+    let (ok, _, err) = babble(&["calibrate", "--statistics", file.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(!ok && err.contains("cma-babbling") && err.contains("holds out"), "{err}");
+}
+
+/// The pipeline the paper-robot preset was matched on runs exactly paper.toml's §III–IV.
+#[test]
+fn the_paper_robot_match_measures_the_paper_pipeline_without_section_v() {
+    let paper: toml::Table = toml::from_str(&std::fs::read_to_string("pipelines/paper.toml").unwrap()).unwrap();
+    let part: toml::Table =
+        toml::from_str(&std::fs::read_to_string("pipelines/paper-sections-3-4.toml").unwrap()).unwrap();
+    assert_eq!(paper["seed"], part["seed"]);
+    assert_eq!(paper["arm"], part["arm"]);
+    let stages = part["stages"].as_table().unwrap();
+    assert_eq!(stages.keys().collect::<Vec<_>>(), ["repeatability", "goal-space", "goal-babbling", "outlier-cut"]);
+    for (name, config) in stages {
+        assert_eq!(&paper["stages"][name], config, "{name}");
+    }
+    let stats: toml::Table =
+        toml::from_str(&std::fs::read_to_string("arm/presets/paper-robot.statistics.toml").unwrap()).unwrap();
+    assert_eq!(stats["pipeline"].as_str(), Some("pipelines/paper-sections-3-4.toml"));
+    let held: Vec<&str> = stats["held_out"].as_array().unwrap().iter().filter_map(|v| v.as_str()).collect();
+    for kind in ["cma-babbling", "gmm-fit", "gmm-evaluate"] {
+        assert!(held.contains(&kind), "{kind} is held out");
+    }
+}

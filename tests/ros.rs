@@ -230,17 +230,24 @@ fn live_smoke_over_ros_recorded_and_resumed() {
             babble_schemas::ingest::samples::Z,
         )
         .unwrap();
+    // The sim node, like a tracker, measures every frame anew: the bag's pose is one
+    // frame, the table's the mean of the adapter's window. They differ by the camera
+    // noise (4 mm in depth, bounded 1 mm laterally per frame), not by the centimetres
+    // between postures that a wrong match would show.
     let mut off: Vec<f64> = Vec::new();
+    let mut lateral: f64 = 0.0;
     use babble_schemas::goal_space::postures as pc;
     for (i, p) in postures.points(pc::X, pc::Y, pc::Z).unwrap().iter().enumerate() {
         let sent = postures.get(pc::Q_SENT).unwrap().row(i);
         if let Some(row) = bag_commands.iter().position(|c| c.as_slice() == sent) {
             off.push((0..3).map(|k| (xs[row][k] - p[k]).powi(2)).sum::<f64>().sqrt());
+            lateral = lateral.max((xs[row][1] - p[1]).abs()).max((xs[row][2] - p[2]).abs());
         }
     }
     assert!(off.len() + unmatched >= postures.rows(), "a posture's command is missing from the bag");
     off.sort_by(f64::total_cmp);
-    assert!(off[off.len() / 2] < 1e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
+    assert!(off[off.len() / 2] < 6e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
+    assert!(lateral <= 2.0e-3 + 1e-9, "largest lateral |x_bag − x_table| = {lateral} m");
 
     // (d) the sim node killed in the middle of goal babbling: the stage stops with a
     // clear error; after a restart, --resume finishes it.

@@ -216,6 +216,7 @@ pub fn calibrate(
         params,
         uncertainty,
         fit: Some(fit),
+        matched: None,
         recordings: refs,
     };
     Ok(Calibration { preset, regulator: reg, residual_sd, blocks, split })

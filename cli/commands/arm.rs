@@ -13,7 +13,7 @@ struct PlantArgs {
     /// Backend: `sim` (the simulated PAM arm) or `planar` (N-link planar arm).
     #[arg(long, default_value = "sim")]
     plant: String,
-    /// Preset of the backend: `paper` or `stationary` for sim, the link count for planar.
+    /// Preset of the backend: `paper`, `stationary`, `paper-robot` or `file:PATH` for sim, the link count for planar.
     #[arg(long, default_value = "paper")]
     preset: String,
     /// Seed of the arm's noise streams.

@@ -11,8 +11,16 @@ use clap::Args;
 pub struct CalibrateArgs {
     /// Recordings to fit to: `ingest/samples.parquet` tables, or recordings (.mcap,
     /// .bag), which are ingested first with the default topics.
-    #[arg(required = true)]
+    #[arg(required_unless_present = "statistics")]
     recordings: Vec<PathBuf>,
+    /// Match a robot's published statistics instead of recordings: a statistics file
+    /// (targets, pipeline, seeds, parameters, held-out stage kinds; e.g.
+    /// arm/presets/paper-robot.statistics.toml).
+    #[arg(long, conflicts_with_all = ["recordings", "holdout", "judge"])]
+    statistics: Option<PathBuf>,
+    /// With --statistics: no progress bar.
+    #[arg(short, long)]
+    quiet: bool,
     /// Recordings that only judge the fit (else every 4th segment of the others is held out).
     #[arg(long)]
     holdout: Vec<PathBuf>,
@@ -58,6 +66,14 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
         ..FitOptions::default()
     };
     options.validate()?;
+    if let Some(path) = &args.statistics {
+        return statistics(
+            path,
+            args.out.as_deref().expect("clap requires --out without --judge"),
+            args.quiet,
+            args.json,
+        );
+    }
     let start = SimParams::preset(&args.start).with_context(|| format!("--start {}", args.start))?;
     let work = tempdir()?;
     let load = |paths: &[PathBuf]| -> Result<Vec<Recording>> {
@@ -150,6 +166,35 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
         println!("kept {key}: {why}");
     }
     println!("{}", out.display());
+    Ok(())
+}
+
+fn statistics(path: &Path, out: &Path, quiet: bool, json: bool) -> Result<()> {
+    let file = babble_study::statistics::StatisticsFile::read(path)?;
+    let work = tempdir()?;
+    let preset = babble_study::statistics::match_statistics(&file, &work.0, !quiet)?;
+    let text = format!(
+        "# Written by `babble calibrate --statistics {}`; `[arm] preset = \"file:{}\"` runs a pipeline on it.\n{}",
+        path.display(),
+        out.display(),
+        preset.to_toml()
+    );
+    babble_schemas::write_atomic(out, text.as_bytes())?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&preset)?);
+        return Ok(());
+    }
+    let m = preset.matched.as_ref().expect("a statistics match reports its targets");
+    println!("{:<28} {:>12} {:>12} {:>12}", "target (median of seeds)", "published", &m.start, "matched");
+    for t in &m.targets {
+        println!("{:<28} {:>12.4} {:>12.4} {:>12.4}   {}", t.name, t.published, t.start, t.matched, t.source);
+    }
+    let v = serde_json::to_value(&preset.params)?;
+    for key in &m.fitted {
+        println!("{key:<28} {:>12}", v[key]);
+    }
+    println!("held out (refused in the pipeline): {}", m.held_out.join(", "));
+    println!("loss {:.4} after {} candidates ({}); {}", m.loss, m.evaluations, m.stop, out.display());
     Ok(())
 }
 

@@ -19,7 +19,7 @@ pub struct ArmSpec {
     /// `sim` or `planar`.
     #[serde(default = "default_plant")]
     pub plant: String,
-    /// `paper`/`stationary` for sim; the link count for planar.
+    /// `paper`, `stationary`, `paper-robot` or `file:PATH` (a preset file) for sim; the link count for planar.
     #[serde(default = "default_preset")]
     pub preset: String,
     #[serde(default)]

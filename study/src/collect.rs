@@ -111,7 +111,7 @@ impl RunFacts {
 
 /// Numbers as they are, booleans as 0/1, objects by dotted keys, arrays by index;
 /// per-item lists (`per_goal`, `fits`) are left to the goal table.
-fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, f64)>) {
+pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, f64)>) {
     match v {
         Value::Object(map) => {
             for (k, v) in map {

@@ -19,6 +19,7 @@ mod exec;
 mod figures;
 pub mod plan;
 pub mod report;
+pub mod statistics;
 pub mod stats;
 mod tables;
 pub mod truth;

@@ -32,6 +32,9 @@ pub struct StudyReport {
 pub struct VariantReport {
     pub variant: String,
     pub runs: usize,
+    /// The arms its runs' live stages ran on (`sim:paper`, `sim:paper-robot`, a
+    /// preset file with its hash, `ros:…`): which plant every number is of.
+    pub arms: Vec<String>,
     pub claims: Vec<ClaimRate>,
     pub headlines: Vec<Spread>,
 }
@@ -113,7 +116,15 @@ pub fn build(plan: &Plan, runs: &[RunFacts], missing: Vec<String>, figures: Vec<
                     }
                 })
                 .collect();
-            VariantReport { variant: variant.to_string(), runs: of_variant.len(), claims, headlines }
+            let mut arms: Vec<String> = of_variant
+                .iter()
+                .flat_map(|r| &r.records)
+                .map(|rec| rec.arm.clone())
+                .filter(|a| !a.is_empty())
+                .collect();
+            arms.sort();
+            arms.dedup();
+            VariantReport { variant: variant.to_string(), runs: of_variant.len(), arms, claims, headlines }
         })
         .collect();
     let mut chosen_p = Vec::new();
@@ -195,6 +206,17 @@ pub fn markdown(r: &StudyReport) -> String {
         let _ = writeln!(md, "- variants, numbered as in the tables and figures:");
         for (i, v) in r.variants.iter().enumerate() {
             let _ = writeln!(md, "  - V{}: `{}`", i + 1, v.variant);
+        }
+    }
+    let mut arms: Vec<&String> = r.variants.iter().flat_map(|v| &v.arms).collect();
+    arms.sort();
+    arms.dedup();
+    if arms.len() == 1 {
+        let _ = writeln!(md, "- arm: `{}`", arms[0]);
+    } else {
+        for (i, v) in r.variants.iter().enumerate().filter(|(_, v)| !v.arms.is_empty()) {
+            let shown: Vec<String> = v.arms.iter().map(|a| format!("`{a}`")).collect();
+            let _ = writeln!(md, "- arm of V{}: {}", i + 1, shown.join(", "));
         }
     }
     let _ = writeln!(md, "- runs: {} of {} present", r.runs_present, r.runs_planned);

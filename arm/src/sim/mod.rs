@@ -100,12 +100,19 @@ impl SimParams {
         SimParams { creep_amplitude: 0.0, ..SimParams::paper() }
     }
 
+    /// The paper's robot: `paper` matched to the paper's published §III–IV statistics
+    /// (arm/presets/paper-robot.toml, written by `babble calibrate --statistics`; §V held out).
+    pub fn paper_robot() -> Self {
+        preset_file::PresetFile::parse(PAPER_ROBOT).expect("the shipped paper-robot preset parses").params
+    }
+
     /// A built-in preset by name, or a preset file (`file:PATH`, as `babble calibrate`
     /// writes them), each checked against [`SimParams::validate`].
     pub fn preset(name: &str) -> Result<Self, ArmError> {
         let params = match name {
             "paper" => Self::paper(),
             "stationary" => Self::stationary(),
+            "paper-robot" => Self::paper_robot(),
             _ => match name.strip_prefix(preset_file::PREFIX) {
                 Some(path) => preset_file::PresetFile::read(std::path::Path::new(path))?.params,
                 None => {
@@ -169,7 +176,10 @@ impl SimParams {
     }
 }
 
-pub const PRESETS: [&str; 2] = ["paper", "stationary"];
+pub const PRESETS: [&str; 3] = ["paper", "stationary", "paper-robot"];
+
+/// The shipped `paper-robot` preset file.
+pub const PAPER_ROBOT: &str = include_str!("../../presets/paper-robot.toml");
 
 /// Diagnostics of the solver, for benchmarks and tests.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]

@@ -31,6 +31,10 @@ pub struct PresetFile {
     /// How the parameters were obtained: which were fitted, on what, how well.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit: Option<FitReport>,
+    /// How the parameters were matched to a robot's published statistics, when they
+    /// were (`babble calibrate --statistics`): what entered, what was held out.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub matched: Option<MatchReport>,
     /// The recordings fitted to (training and held out), by content hash.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub recordings: Vec<RecordingRef>,
@@ -61,6 +65,38 @@ pub struct FitReport {
     /// CMA-ES evaluations and why it stopped.
     pub evaluations: u64,
     pub stop: String,
+}
+
+/// A match to published statistics: every number that entered, with its source.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MatchReport {
+    pub version: String,
+    /// The pipeline measured on each candidate, and its seeds (first, last).
+    pub pipeline: String,
+    pub seeds: [u64; 2],
+    pub fitted: Vec<String>,
+    /// Stage kinds refused in the pipeline, so none of their numbers entered.
+    pub held_out: Vec<String>,
+    pub start: String,
+    pub targets: Vec<MatchedTarget>,
+    /// Mean weighted squared log ratio of the medians to the published values.
+    pub loss: f64,
+    pub evaluations: u64,
+    pub stop: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MatchedTarget {
+    pub name: String,
+    /// The summary number (or ratio of two) as `babble study` names it.
+    pub summary: String,
+    pub source: String,
+    pub published: f64,
+    /// The median over the seeds with the matched parameters, and with the start's.
+    pub matched: f64,
+    pub start: f64,
 }
 
 /// One recording a preset was fitted to or judged on.

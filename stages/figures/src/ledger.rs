@@ -76,6 +76,22 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Entry { section, element, paper, run, agrees, note, setting: Some(setting) }
     };
     use serde_json::json;
+    let arm = [r.repeatability, r.goal_space, r.goal_babbling, r.outlier_cut, r.cma, r.gmm_evaluate]
+        .into_iter()
+        .flatten()
+        .map(|v| v.arm.clone())
+        .find(|a| !a.is_empty());
+    out.push(Entry {
+        section: "§III",
+        element: "the arm",
+        paper: "the upper-limb robot of Hitzmann et al. (2018): 10 DoF, 24 PAMs",
+        agrees: arm.as_ref().map(|a| a.starts_with("ros")),
+        run: arm.unwrap_or_else(|| "—".into()),
+        note: "`sim:paper` is calibrated to D alone and is easier than the robot (docs/fidelity.md); \
+               `sim:paper-robot` is matched to the paper's §III–IV statistics with §V held out \
+               (arm/presets/paper-robot.toml); `sim:file:…` is a twin fitted by `babble calibrate`",
+        setting: None,
+    });
     out.push(key(
         "§III",
         "repeatability protocol: postures P",
