@@ -677,18 +677,21 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
 impl Ros {
     /// `babble sim-arm --ros` with extra flags (e.g. `--start-pressure 0`).
     fn sim_arm_with(&self, extra: &[&str]) -> Node {
-        let mut child = self
-            .command(env!("CARGO_BIN_EXE_babble"))
-            .args(["sim-arm", "--ros", "--master", &self.uri()])
+        let mut c = self.command(env!("CARGO_BIN_EXE_babble"));
+        c.args(["sim-arm", "--ros", "--master", &self.uri()])
             .args(if extra.contains(&"--rate") { &[][..] } else { &["--rate", "200"][..] })
-            .args(extra)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
+            .args(extra);
+        Node::ready(c, "sim-arm")
+    }
+}
+
+impl Node {
+    /// Spawn `command` and return once its first line of output says it is ready.
+    fn ready(mut command: Command, what: &str) -> Node {
+        let mut child = command.stdout(Stdio::piped()).stderr(Stdio::inherit()).spawn().unwrap();
         let mut line = String::new();
         BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
-        assert!(line.contains("ready"), "sim-arm: {line}");
+        assert!(line.contains("ready"), "{what}: {line}");
         Node(child)
     }
 }
@@ -918,18 +921,9 @@ fn arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
     // The rospy stand-in: everything passes, the frame is reported, and nothing was
     // published on the command topic (the stand-in would hold it).
     let stand_in = |extra: &[&str]| {
-        let mut child = ros
-            .command("/usr/bin/python3")
-            .arg(root().join("tests/ros/arm_stack.py"))
-            .args(extra)
-            .stdout(Stdio::piped())
-            .stderr(Stdio::inherit())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
-        assert!(line.contains("ready"), "arm_stack.py: {line}");
-        Node(child)
+        let mut c = ros.command("/usr/bin/python3");
+        c.arg(root().join("tests/ros/arm_stack.py")).args(extra);
+        Node::ready(c, "arm_stack.py")
     };
     let mut arm = stand_in(&[]);
     let (ok, checks) = arm_check(&ros, &["--master", &master]);
