@@ -6,7 +6,7 @@
 # against recording length, then run the paper pipeline over seeds 1..SEEDS on the robot
 # and on its twin (paired by seed) and compare the headline numbers.
 #   tests/calibration/validate.sh [OUT=runs/calibration] [SEEDS=10]
-# About 15 minutes on 2 cores with the defaults.
+# About 7 minutes on 2 cores with the defaults.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 OUT=${1:-runs/calibration}
