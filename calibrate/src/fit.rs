@@ -382,7 +382,9 @@ mod tests {
         let train = record(&hidden, 1, 1500);
         let holdout = record(&hidden, 2, 600);
         let t0 = std::time::Instant::now();
-        let c = calibrate("paper", &SimParams::paper(), &[train], &[holdout.clone()], &FitOptions::default()).unwrap();
+        let c =
+            calibrate("paper", &SimParams::paper(), &[train], std::slice::from_ref(&holdout), &FitOptions::default())
+                .unwrap();
         let p = &c.preset.params;
         let fit = c.preset.fit.as_ref().unwrap();
         let floor = judge(&hidden, &[holdout], &FitOptions::default()).unwrap();
