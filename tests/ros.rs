@@ -304,7 +304,7 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     let settings = [
         "repeatability.postures=3",
         "repeatability.repeats=3",
-        "active-goal-babbling.samples=1500",
+        "active-goal-babbling.samples=2500",
         "active-goal-babbling.history_every=500",
         "active-goal-babbling.competent_error=0.3",
         "active-goal-babbling.grid_spacing=0.06",
