@@ -123,23 +123,13 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
         return Ok(());
     }
     let p = &c.preset.params;
-    let value = |key: &str| -> f64 {
-        match key {
-            "stiffness_scale" => p.stiffness_scale,
-            "moment_scale" => p.moment_scale,
-            "friction_scale" => p.friction_scale,
-            _ => f64::NAN,
-        }
-    };
+    // Parameters by their key, as the preset file names them.
+    let (fitted, started) = (serde_json::to_value(p)?, serde_json::to_value(&start)?);
     let se = |key: &str| c.preset.uncertainty.get(key).map(|v| format!("± {v:.3}")).unwrap_or_default();
     println!("{:<20} {:>10} {:>10} {:>10}", "parameter", &args.start, "fitted", "");
     for (key, _, _) in FITTED {
-        let s = match key {
-            "stiffness_scale" => start.stiffness_scale,
-            "moment_scale" => start.moment_scale,
-            _ => start.friction_scale,
-        };
-        println!("{key:<20} {s:>10.3} {:>10.3} {:>10}", value(key), se(key));
+        let (s, f) = (started[key].as_f64().unwrap_or(f64::NAN), fitted[key].as_f64().unwrap_or(f64::NAN));
+        println!("{key:<20} {s:>10.3} {f:>10.3} {:>10}", se(key));
     }
     println!(
         "{:<20} {:>10.4} {:>10.4} {:>10}",
