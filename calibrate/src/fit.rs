@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 
 use babble_arm::sim::preset_file::{FitReport, PresetFile, RecordingRef};
 use babble_arm::sim::{Predictor, SimParams};
+use babble_cmaes::bounds::Axis;
 use babble_cmaes::{Cmaes, Options, StopOptions};
 use rayon::prelude::*;
 
@@ -13,8 +14,11 @@ use crate::{CalibrateError, Recording, Regulator, regulator};
 
 /// The parameters CMA-ES fits, with the range it searches (a scale is searched on a
 /// log axis: a factor of 2 either way is as far).
-pub const FITTED: [(&str, [f64; 2], bool); 3] =
-    [("stiffness_scale", [0.2, 5.0], true), ("moment_scale", [0.5, 2.0], true), ("friction_scale", [0.0, 6.0], false)];
+pub const FITTED: [(&str, Axis); 3] = [
+    ("stiffness_scale", Axis { range: [0.2, 5.0], log: true }),
+    ("moment_scale", Axis { range: [0.5, 2.0], log: true }),
+    ("friction_scale", Axis { range: [0.0, 6.0], log: false }),
+];
 
 #[derive(Debug, Clone, PartialEq)]
 pub struct FitOptions {
@@ -172,7 +176,7 @@ pub fn calibrate(
             let p = with(start, &ub);
             blocks.push([p.stiffness_scale, p.moment_scale, p.friction_scale]);
         }
-        for (k, (key, _, _)) in FITTED.iter().enumerate() {
+        for (k, (key, _)) in FITTED.iter().enumerate() {
             let values: Vec<f64> = blocks.iter().map(|b| b[k]).collect();
             uncertainty.insert(key.to_string(), sd(&values) / (values.len() as f64).sqrt());
         }
@@ -242,8 +246,7 @@ fn search(
     options: &FitOptions,
     seed: u64,
 ) -> Result<(Vec<f64>, Cmaes), CalibrateError> {
-    let u0: Vec<f64> =
-        FITTED.iter().map(|&(key, range, log)| to_unit(value(base, key), range, log).clamp(0.02, 0.98)).collect();
+    let u0: Vec<f64> = FITTED.iter().map(|&(key, axis)| axis.to_unit(value(base, key)).clamp(0.02, 0.98)).collect();
     let stop =
         StopOptions { maxfevals: Some(options.max_evaluations), tolx: 1e-4, tolfun: 1e-6, ..StopOptions::default() };
     let cma = Options { lambda: None, bounds: Some((vec![0.0; 3], vec![1.0; 3])), stop, seed };
@@ -258,36 +261,13 @@ fn search(
     Ok((es.best().0.to_vec(), es))
 }
 
-fn to_unit(v: f64, [lo, hi]: [f64; 2], log: bool) -> f64 {
-    if log { (v.ln() - lo.ln()) / (hi.ln() - lo.ln()) } else { (v - lo) / (hi - lo) }
-}
-
-fn from_unit(u: f64, [lo, hi]: [f64; 2], log: bool) -> f64 {
-    let u = u.clamp(0.0, 1.0);
-    if log { (lo.ln() + u * (hi.ln() - lo.ln())).exp() } else { lo + u * (hi - lo) }
-}
-
 fn value(p: &SimParams, key: &str) -> f64 {
-    match key {
-        "stiffness_scale" => p.stiffness_scale,
-        "moment_scale" => p.moment_scale,
-        "friction_scale" => p.friction_scale,
-        _ => unreachable!("FITTED lists these three"),
-    }
+    p.value(key).expect("FITTED names numeric parameters")
 }
 
 fn with(base: &SimParams, u: &[f64]) -> SimParams {
-    let mut p = base.clone();
-    for (&(key, range, log), &u) in FITTED.iter().zip(u) {
-        let v = from_unit(u, range, log);
-        match key {
-            "stiffness_scale" => p.stiffness_scale = v,
-            "moment_scale" => p.moment_scale = v,
-            "friction_scale" => p.friction_scale = v,
-            _ => unreachable!("FITTED lists these three"),
-        }
-    }
-    p
+    let values: Vec<(&str, f64)> = FITTED.iter().zip(u).map(|(&(key, axis), &u)| (key, axis.from_unit(u))).collect();
+    base.with(&values).expect("FITTED's ranges are inside the model's")
 }
 
 /// Observed minus predicted marker, on the scored samples of each segment in order.

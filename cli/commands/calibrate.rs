@@ -123,12 +123,10 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
         return Ok(());
     }
     let p = &c.preset.params;
-    // Parameters by their key, as the preset file names them.
-    let (fitted, started) = (serde_json::to_value(p)?, serde_json::to_value(&start)?);
     let se = |key: &str| c.preset.uncertainty.get(key).map(|v| format!("± {v:.3}")).unwrap_or_default();
     println!("{:<20} {:>10} {:>10} {:>10}", "parameter", &args.start, "fitted", "");
-    for (key, _, _) in FITTED {
-        let (s, f) = (started[key].as_f64().unwrap_or(f64::NAN), fitted[key].as_f64().unwrap_or(f64::NAN));
+    for (key, _) in FITTED {
+        let (s, f) = (start.value(key).unwrap_or(f64::NAN), p.value(key).unwrap_or(f64::NAN));
         println!("{key:<20} {s:>10.3} {f:>10.3} {:>10}", se(key));
     }
     println!(

@@ -110,3 +110,44 @@ mod tests {
         }
     }
 }
+
+/// One search coordinate in the unit interval, mapped to a range of a parameter, on a
+/// log axis for a scale (a factor of 2 either way is as far). For searching parameters
+/// of different units with one σ0 and the box [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Axis {
+    pub range: [f64; 2],
+    pub log: bool,
+}
+
+impl Axis {
+    /// The parameter at `u` (clamped to [0, 1]).
+    pub fn from_unit(&self, u: f64) -> f64 {
+        let (u, [lo, hi]) = (u.clamp(0.0, 1.0), self.range);
+        if self.log { (lo.ln() + u * (hi.ln() - lo.ln())).exp() } else { lo + u * (hi - lo) }
+    }
+
+    /// Where `v` lies on the axis (outside [0, 1] when outside the range).
+    pub fn to_unit(&self, v: f64) -> f64 {
+        let [lo, hi] = self.range;
+        if self.log { (v.ln() - lo.ln()) / (hi.ln() - lo.ln()) } else { (v - lo) / (hi - lo) }
+    }
+}
+
+#[cfg(test)]
+mod axis_tests {
+    use super::Axis;
+
+    #[test]
+    fn an_axis_maps_its_ends_and_round_trips() {
+        for axis in [Axis { range: [0.5, 2.0], log: true }, Axis { range: [0.0, 6.0], log: false }] {
+            assert!((axis.from_unit(0.0) - axis.range[0]).abs() < 1e-12);
+            assert!((axis.from_unit(1.0) - axis.range[1]).abs() < 1e-12);
+            assert!((axis.to_unit(axis.from_unit(0.3)) - 0.3).abs() < 1e-12);
+        }
+        assert!(
+            (Axis { range: [0.5, 2.0], log: true }.from_unit(0.5) - 1.0).abs() < 1e-12,
+            "log: the midpoint is the geometric mean"
+        );
+    }
+}

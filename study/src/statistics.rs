@@ -12,6 +12,7 @@ use std::path::{Path, PathBuf};
 
 use babble_arm::SimParams;
 use babble_arm::sim::preset_file::{MatchReport, MatchedTarget, PresetFile};
+use babble_cmaes::bounds::Axis;
 use babble_cmaes::{Cmaes, Options, StopOptions};
 use babble_runner::{Pipeline, RunOptions};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -115,8 +116,8 @@ impl StatisticsFile {
                     p.key, p.range
                 ));
             }
-            with(&start, &[(p.key.as_str(), lo)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
-            with(&start, &[(p.key.as_str(), hi)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
+            start.with(&[(p.key.as_str(), lo)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
+            start.with(&[(p.key.as_str(), hi)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
         }
         if self.evaluations < 10 {
             return Err(format!("evaluations = {}: CMA-ES needs at least 10", self.evaluations));
@@ -125,29 +126,10 @@ impl StatisticsFile {
     }
 }
 
-/// `start` with numeric keys set, validated.
-fn with(start: &SimParams, values: &[(&str, f64)]) -> Result<SimParams, String> {
-    let mut v = serde_json::to_value(start).expect("plain data");
-    for (key, value) in values {
-        match v.get_mut(*key) {
-            Some(slot @ serde_json::Value::Number(_)) => *slot = serde_json::json!(value),
-            _ => return Err(format!("`{key}` is not a numeric parameter of the simulated arm")),
-        }
+impl Parameter {
+    fn axis(&self) -> Axis {
+        Axis { range: self.range, log: self.log }
     }
-    let p: SimParams = serde_json::from_value(v).map_err(|e| e.to_string())?;
-    p.validate()?;
-    Ok(p)
-}
-
-fn from_unit(u: f64, p: &Parameter) -> f64 {
-    let u = u.clamp(0.0, 1.0);
-    let [lo, hi] = p.range;
-    if p.log { (lo.ln() + u * (hi.ln() - lo.ln())).exp() } else { lo + u * (hi - lo) }
-}
-
-fn to_unit(v: f64, p: &Parameter) -> f64 {
-    let [lo, hi] = p.range;
-    if p.log { (v.ln() - lo.ln()) / (hi.ln() - lo.ln()) } else { (v - lo) / (hi - lo) }
 }
 
 /// Medians over the seeds of every target's number on `params`.
@@ -229,16 +211,13 @@ pub fn match_statistics(file: &StatisticsFile, work: &Path, progress: bool) -> R
     let start = SimParams::preset(&file.start).map_err(|e| StudyError::Request(e.to_string()))?;
     let params_at = |u: &[f64]| -> SimParams {
         let values: Vec<(&str, f64)> =
-            file.parameters.iter().zip(u).map(|(p, &u)| (p.key.as_str(), from_unit(u, p))).collect();
-        with(&start, &values).expect("validated ranges")
+            file.parameters.iter().zip(u).map(|(p, &u)| (p.key.as_str(), p.axis().from_unit(u))).collect();
+        start.with(&values).expect("validated ranges")
     };
     let u0: Vec<f64> = file
         .parameters
         .iter()
-        .map(|p| {
-            let v = serde_json::to_value(&start).expect("plain data")[&p.key].as_f64().unwrap_or(p.range[0]);
-            to_unit(v, p).clamp(0.05, 0.95)
-        })
+        .map(|p| p.axis().to_unit(start.value(&p.key).unwrap_or(p.range[0])).clamp(0.05, 0.95))
         .collect();
     let n = u0.len();
     let stop = StopOptions { maxfevals: Some(file.evaluations), tolx: 1e-3, tolfun: 1e-4, ..StopOptions::default() };

@@ -160,6 +160,25 @@ impl SimParams {
         Ok(())
     }
 
+    /// A numeric parameter by its key (as preset files name it).
+    pub fn value(&self, key: &str) -> Option<f64> {
+        serde_json::to_value(self).expect("plain data").get(key)?.as_f64()
+    }
+
+    /// These parameters with numeric keys set, validated: how calibrations vary them.
+    pub fn with(&self, values: &[(&str, f64)]) -> Result<Self, String> {
+        let mut v = serde_json::to_value(self).expect("plain data");
+        for (key, value) in values {
+            match v.get_mut(*key) {
+                Some(slot @ serde_json::Value::Number(_)) => *slot = serde_json::json!(value),
+                _ => return Err(format!("`{key}` is not a numeric parameter of the simulated arm")),
+            }
+        }
+        let p: SimParams = serde_json::from_value(v).map_err(|e| e.to_string())?;
+        p.validate()?;
+        Ok(p)
+    }
+
     /// The body these parameters scale: the `paper` skeleton and muscles.
     pub fn statics(&self) -> Statics {
         let mut skeleton = preset::paper_skeleton();
