@@ -14,8 +14,11 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a pipeline file: its stages in order, tables under --out, cached when unchanged.
+    /// Run a pipeline (a file, or a shipped one by name): its stages in order, tables
+    /// under --out, cached when unchanged.
     Run(commands::run::RunArgs),
+    /// List the pipelines built into babble (`babble run NAME` runs one), or print one.
+    Pipelines(commands::pipelines::PipelinesArgs),
     /// Draw every paper figure from a run directory's tables (PNG and SVG).
     Figures(commands::figures::FiguresArgs),
     /// Write the reproduction report (Markdown and JSON) of a run directory.
@@ -61,6 +64,7 @@ fn main() {
     }
     let result: Result<()> = match cli.command {
         Command::Run(args) => commands::run::run(args),
+        Command::Pipelines(args) => commands::pipelines::run(args),
         Command::Study(args) => commands::study::run(args),
         Command::Compare(args) => commands::compare::run(args),
         Command::Truth(args) => commands::compare::truth(args),

@@ -140,7 +140,9 @@ fn bad_pipelines_and_options_are_clear_errors() {
         (&["run", PAPER, "--out", &out, "--set", "goal-space.n_posture=3"], "unknown field `n_posture`"),
         (&["run", PAPER, "--out", &out, "--set", "goal-babling.x=1"], "unknown stage `goal-babling`"),
         (&["run", PAPER, "--out", &out, "--only", "gmm"], "not a stage of this pipeline"),
-        (&["run", "pipelines/nope.toml", "--out", &out], "nope.toml: cannot read"),
+        (&["run", "pipelines/nope.toml", "--out", &out], "pipelines/nope.toml: no such pipeline file"),
+        (&["run", "papr", "--out", &out], "no shipped pipeline of that name; give a path, or one of paper,"),
+        (&["pipelines", "papr"], "papr: no shipped pipeline of that name; shipped: paper,"),
         (&["run", PAPER, "--out", &out, "--set", "goal-space.grid_spacing=-1"], "grid_spacing"),
         (&["run", PAPER, "--out", &out, "--set", "arm.plant=moon"], "valid: sim, planar"),
     ];
@@ -154,6 +156,35 @@ fn bad_pipelines_and_options_are_clear_errors() {
     std::fs::write(&bad, "seed = 1\n[stages.goal-space]\nn_postures = \"many\"\n").unwrap();
     let o = babble(&["run", bad.to_str().unwrap(), "--out", &out]);
     assert!(!o.ok && o.stderr.contains("bad.toml") && o.stderr.contains("n_postures"), "{}", o.stderr);
+}
+
+/// The pipelines in `pipelines/` are built in: listed, printed as they are, and run by
+/// name from a directory without them (the pip wheel's case; tests/wheel.sh installs it).
+#[test]
+fn shipped_pipelines_are_listed_printed_and_run_by_name_anywhere() {
+    let list = babble(&["pipelines"]);
+    assert!(list.ok, "{}", list.stderr);
+    for entry in std::fs::read_dir(root().join("pipelines")).unwrap().flatten() {
+        let name = entry.file_name().to_str().unwrap().strip_suffix(".toml").unwrap().to_string();
+        assert!(list.stdout.lines().any(|l| l.starts_with(&format!("{name} "))), "{name} not listed:\n{}", list.stdout);
+        let shown = babble(&["pipelines", &name]);
+        assert_eq!(shown.stdout, std::fs::read_to_string(entry.path()).unwrap(), "{name}");
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let elsewhere = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_babble")).current_dir(dir.path()).args(args).output().unwrap()
+    };
+    let o = elsewhere(&["run", "paper", "--out", "run", "--quiet"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(table_hashes(&dir.path().join("run")).len(), 24);
+    // A file of the name in the working directory wins over the shipped pipeline.
+    std::fs::write(dir.path().join("paper"), "seed = 1\n[stages.goal-space]\nn_postures = \"many\"\n").unwrap();
+    let o = elsewhere(&["run", "paper", "--out", "run"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && err.starts_with("error: paper: [stages.goal-space]") && err.contains("n_postures"),
+        "{err}"
+    );
 }
 
 #[test]

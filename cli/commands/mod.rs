@@ -7,6 +7,7 @@ pub mod gmm;
 pub mod ingest;
 pub mod inspect;
 pub mod log;
+pub mod pipelines;
 pub mod run;
 pub mod sim_arm;
 pub mod study;

@@ -6,7 +6,8 @@ use clap::Args;
 
 #[derive(Args)]
 pub struct RunArgs {
-    /// Pipeline file, e.g. pipelines/paper.toml.
+    /// Pipeline: a file (pipelines/paper.toml) or a shipped pipeline by name (`paper`;
+    /// `babble pipelines` lists them).
     pipeline: PathBuf,
     /// Run directory: each instance's tables land in OUT/<instance>/.
     #[arg(long, default_value = "runs/paper")]

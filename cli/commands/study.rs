@@ -6,7 +6,8 @@ use clap::Args;
 
 #[derive(Args)]
 pub struct StudyArgs {
-    /// Pipeline file, e.g. pipelines/paper.toml (not needed with --collect).
+    /// Pipeline: a file (pipelines/paper.toml) or a shipped one by name (`paper`); not
+    /// needed with --collect.
     #[arg(required_unless_present = "collect")]
     pipeline: Option<PathBuf>,
     /// Study directory: runs in OUT/runs/<variant>/<seed>/, tables and report in OUT.

@@ -14,12 +14,14 @@ mod pipeline;
 mod progress;
 pub mod registry;
 mod run;
+mod shipped;
 mod store;
 
 pub use babble_rundir::{RunReport, StageOutcome, StageRecord};
 pub use lock::{LOCK_FILE, RunLock};
 pub use pipeline::{ArmSpec, GraphError, Instance, Pipeline};
 pub use run::{RunOptions, run};
+pub use shipped::{PipelineSource, SHIPPED, Shipped};
 pub use store::Store;
 
 use thiserror::Error;

@@ -267,13 +267,10 @@ pub enum GraphError {
 }
 
 impl Pipeline {
+    /// Load a pipeline file, or a shipped pipeline by name (`paper`; see [`PipelineSource`]).
     pub fn load(path: &Path, sets: &[String]) -> Result<Self, RunError> {
-        let text = std::fs::read_to_string(path).map_err(|source| RunError::Io {
-            path: path.display().to_string(),
-            action: "read the pipeline file",
-            source,
-        })?;
-        Self::parse(&text, &path.display().to_string(), sets)
+        let source = crate::PipelineSource::resolve(path)?;
+        Self::parse(&source.text()?, &source.origin(), sets)
     }
 
     pub fn parse(text: &str, origin: &str, sets: &[String]) -> Result<Self, RunError> {
@@ -820,24 +817,6 @@ mod tests {
     }
 
     /// Every shipped pipeline file loads: each setting bounded, every input bound.
-    #[test]
-    fn every_shipped_pipeline_loads() {
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../pipelines");
-        let mut n = 0;
-        for entry in std::fs::read_dir(&dir).unwrap() {
-            let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "toml") {
-                // A recording's path is given on the command line.
-                let text = std::fs::read_to_string(&path).unwrap();
-                let sets =
-                    if text.contains("[stages.ingest]") { vec!["ingest.recording=a.bag".into()] } else { vec![] };
-                Pipeline::load(&path, &sets).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-                n += 1;
-            }
-        }
-        assert!(n >= 4, "{n} pipelines");
-    }
-
     /// `preset = "stage:NAME"`: every live instance reads the twin NAME writes, runs
     /// after it and is downstream of it; offline ones do not read it.
     #[test]

@@ -136,11 +136,12 @@ impl Plan {
                 )));
             }
         }
-        let pipeline_text = std::fs::read(&request.pipeline)
-            .map_err(|e| StudyError::Io { path: request.pipeline.display().to_string(), message: e.to_string() })?;
+        let pipeline_text = babble_runner::PipelineSource::resolve(&request.pipeline)
+            .and_then(|s| s.text())
+            .map_err(StudyError::Pipeline)?;
         let mut plan = Plan {
             version: BABBLE_VERSION.into(),
-            pipeline_hash: sha256_hex(&pipeline_text),
+            pipeline_hash: sha256_hex(pipeline_text.as_bytes()),
             instances,
             settings: Settings {
                 pipeline: request.pipeline.display().to_string(),

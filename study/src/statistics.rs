@@ -196,9 +196,9 @@ fn loss(file: &StatisticsFile, medians: &[f64]) -> f64 {
 
 /// Fit the file's parameters; the preset with what entered and what was held out.
 pub fn match_statistics(file: &StatisticsFile, work: &Path, progress: bool) -> Result<PresetFile, StudyError> {
-    let text = std::fs::read_to_string(&file.pipeline)
-        .map_err(|e| StudyError::Io { path: file.pipeline.display().to_string(), message: e.to_string() })?;
-    let pipeline = Pipeline::parse(&text, &file.pipeline.display().to_string(), &[]).map_err(StudyError::Pipeline)?;
+    let source = babble_runner::PipelineSource::resolve(&file.pipeline).map_err(StudyError::Pipeline)?;
+    let text = source.text().map_err(StudyError::Pipeline)?;
+    let pipeline = Pipeline::parse(&text, &source.origin(), &[]).map_err(StudyError::Pipeline)?;
     if let Some(i) = pipeline.instances.iter().find(|i| file.held_out.iter().any(|k| k == i.kind.name)) {
         return Err(StudyError::Request(format!(
             "{}: stage `{}` is of kind `{}`, which the statistics file holds out; its numbers must not enter the fit, \
