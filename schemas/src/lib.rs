@@ -73,7 +73,15 @@ pub fn catalogue_markdown() -> String {
          that writes the same contract, such as `active-goal-babbling` writing `goal-babbling/model`). \
          Files live at `RUN_DIR/<instance>/<table>.parquet`; an instance named after its kind (the canonical one) \
          writes to `RUN_DIR/<kind>/`.\n\n\
-         The contracts follow by the file declaring them (`schemas/src/contracts/<kind>.rs`, by name).\n",
+         The contracts follow by the file declaring them (`schemas/src/contracts/<kind>.rs`, by name).\n\n\
+         ## Bytes on disk\n\n\
+         Files are zstd-compressed (level 3). Each table is encoded twice, once with its floating-point columns \
+         split into byte planes (`BYTE_STREAM_SPLIT`, which pyarrow, polars and DuckDB read) and once plain, and \
+         the smaller file is kept: full-precision pressures and positions shrink by about a tenth when split, \
+         values that repeat exactly (a symmetric covariance) compress better plain. Both are lossless, and the \
+         choice depends on the values alone, so the bytes stay deterministic. A paper run's tables (seed 2026) \
+         are 46.4 MB, 53.4 MB before; what is left is 7.4 million float64 at 6.3 bytes each, which no lossless \
+         encoding Parquet offers shrinks further.\n",
     );
     for t in all_tables() {
         out.push_str(&format!(

@@ -16,6 +16,7 @@ use parquet::arrow::arrow_reader::ParquetRecordBatchReaderBuilder;
 use parquet::basic::{Compression, ZstdLevel};
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
+use parquet::schema::types::ColumnPath;
 
 use crate::column::{ColumnType, TableSchema};
 use crate::error::SchemaError;
@@ -166,17 +167,42 @@ pub fn write_open_table(
     let schema = Schema::new(fields).with_metadata(pairs.iter().cloned().collect::<BTreeMap<String, String>>());
     let batch = RecordBatch::try_new(Arc::new(schema), arrays)
         .map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
-    let props = WriterProperties::builder()
-        .set_compression(Compression::ZSTD(ZstdLevel::try_new(3).expect("valid level")))
-        .set_created_by(format!("babble {}", crate::BABBLE_VERSION))
-        .set_key_value_metadata(Some(pairs.into_iter().map(|(k, v)| KeyValue::new(k, v)).collect()))
-        .build();
-    let mut bytes = Vec::new();
-    {
-        let mut writer = ArrowWriter::try_new(&mut bytes, batch.schema(), Some(props))
-            .map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
-        writer.write(&batch).map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
-        writer.close().map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
+    // Pressures and positions are full-precision floats that zstd alone barely shrinks
+    // (7.7 of 8 bytes); split into byte planes (BYTE_STREAM_SPLIT), their exponents and
+    // high mantissa bytes compress, and a run's tables lose a tenth of their bytes and
+    // none of their bits. Where values repeat exactly (a symmetric covariance), the
+    // plain bytes compress better: each table is encoded both ways and the smaller kept
+    // (schemas/README.md, "Bytes on disk"). Both depend on the values alone.
+    let pq = |e: parquet::errors::ParquetError| SchemaError::Parquet { file: shown(path), message: e.to_string() };
+    let descriptor = parquet::arrow::ArrowSchemaConverter::new().convert(batch.schema().as_ref()).map_err(pq)?;
+    let floats: Vec<ColumnPath> = descriptor
+        .columns()
+        .iter()
+        .filter(|c| matches!(c.physical_type(), parquet::basic::Type::DOUBLE | parquet::basic::Type::FLOAT))
+        .map(|c| c.path().clone())
+        .collect();
+    let encode = |split: &[ColumnPath]| -> Result<Vec<u8>, SchemaError> {
+        let mut props = WriterProperties::builder()
+            .set_compression(Compression::ZSTD(ZstdLevel::try_new(3).expect("valid level")))
+            .set_created_by(format!("babble {}", crate::BABBLE_VERSION))
+            .set_key_value_metadata(Some(pairs.iter().map(|(k, v)| KeyValue::new(k.clone(), v.clone())).collect()));
+        for column in split {
+            props = props
+                .set_column_encoding(column.clone(), parquet::basic::Encoding::BYTE_STREAM_SPLIT)
+                .set_column_dictionary_enabled(column.clone(), false);
+        }
+        let mut bytes = Vec::new();
+        let mut writer = ArrowWriter::try_new(&mut bytes, batch.schema(), Some(props.build())).map_err(pq)?;
+        writer.write(&batch).map_err(pq)?;
+        writer.close().map_err(pq)?;
+        Ok(bytes)
+    };
+    let mut bytes = encode(&[])?;
+    if !floats.is_empty() {
+        let split = encode(&floats)?;
+        if split.len() < bytes.len() {
+            bytes = split;
+        }
     }
     write_atomic(path, &bytes)?;
     Ok(sha256_hex(&bytes))

@@ -81,6 +81,70 @@ fn round_trip_is_exact_and_bytes_are_deterministic() {
     assert_eq!(back, h);
 }
 
+/// Which float encoding a written file uses for column `name`.
+fn split_encoded(path: &std::path::Path, name: &str) -> bool {
+    use parquet::file::reader::FileReader;
+    let reader = parquet::file::reader::SerializedFileReader::new(std::fs::File::open(path).unwrap()).unwrap();
+    let rg = reader.metadata().row_group(0);
+    let column = rg.columns().iter().find(|c| c.column_path().string().starts_with(name)).unwrap();
+    column.encodings().any(|e| e == parquet::basic::Encoding::BYTE_STREAM_SPLIT)
+}
+
+/// Full-precision floats are stored in byte planes (smaller), exactly repeating ones
+/// plain (smaller still); either way they read back bit for bit.
+#[test]
+fn float_columns_take_the_smaller_lossless_encoding() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("postures.parquet");
+    let postures = |q: Vec<f64>| {
+        let n = q.len() / 24;
+        let xs: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
+        Table::new(
+            &POSTURES,
+            24,
+            vec![
+                postures::SAMPLE.with((0..n as u32).collect()),
+                postures::T.with(xs.clone()),
+                postures::Q_TARGET.with(q.clone()),
+                postures::Q_SENT.with(q.clone()),
+                postures::Q.with(q),
+                postures::X.with(xs.clone()),
+                postures::Y.with(xs.clone()),
+                postures::Z.with(xs),
+                postures::COMMANDS.with(vec![1; n]),
+                postures::CLAMPS.with(vec![0; n]),
+            ],
+        )
+        .unwrap()
+    };
+    // A pressure sensor's readings: every bit of the mantissa used.
+    let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+    let noisy: Vec<f64> = (0..24 * 2000)
+        .map(|_| {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            0.4 * (state >> 11) as f64 / (1u64 << 53) as f64
+        })
+        .collect();
+    let t = postures(noisy.clone());
+    let split_bytes = write_table(&p, &t, &provenance("postures", 24)).map(|_| std::fs::metadata(&p).unwrap().len());
+    assert!(split_encoded(&p, "q_target"), "full-precision floats should be split into byte planes");
+    assert_eq!(read_table(&p, &POSTURES).unwrap().0, t);
+    // Each value twice in a row, at scattered places (as in a symmetric covariance):
+    // the plain bytes repeat in 8-byte runs, the byte planes only in single bytes.
+    let repeated: Vec<f64> = noisy
+        .chunks(24)
+        .flat_map(|row| {
+            let half = &row[..12];
+            half.iter().copied().chain((0..12).map(|i| half[(i * 5 + 3) % 12])).collect::<Vec<_>>()
+        })
+        .collect();
+    let t = postures(repeated);
+    write_table(&p, &t, &provenance("postures", 24)).unwrap();
+    assert!(!split_encoded(&p, "q_target"), "exactly repeating floats should stay plain");
+    assert!(std::fs::metadata(&p).unwrap().len() < split_bytes.unwrap());
+    assert_eq!(read_table(&p, &POSTURES).unwrap().0, t);
+}
+
 #[test]
 fn invalid_tables_cannot_be_built() {
     let mut q = vec![0.2; 24];
