@@ -121,16 +121,64 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
         assert!(bytes(&whole.join(t)) == bytes(&sharded.join(t)), "{t} differs between the shards and the whole study");
     }
 
-    // A shard alone collects what is there and names what is missing.
+    // With a shard missing, --collect fails naming the missing runs and writes
+    // nothing; --partial collects what is there and names what is missing.
     let part = dir.path().join("part");
     let part_s = part.display().to_string();
-    let mut args = vec!["study", PAPER, "--out", &part_s, "--seeds", "1..3", "-q", "--shard", "2/3"];
-    args.extend_from_slice(&SMALL);
-    assert!(babble(&args).ok);
+    let shard = |k: &str, seeds: &str| {
+        let mut args = vec!["study", PAPER, "--out", &part_s, "--seeds", seeds, "-q", "--shard", k];
+        args.extend_from_slice(&SMALL);
+        babble(&args)
+    };
+    assert!(shard("2/3", "1..3").ok);
     let o = babble(&["study", "--collect", &part_s]);
+    assert!(!o.ok, "an incomplete study collected:\n{}", o.stdout);
+    assert!(o.stderr.contains("2 of 3 planned runs are missing") && o.stderr.contains("--partial"), "{}", o.stderr);
+    assert!(o.stderr.contains("base/1 (runs/base/1): not run") && !o.stderr.contains("base/2"), "{}", o.stderr);
+    assert!(!part.join("study.parquet").exists() && !part.join("study.md").exists());
+    let o = babble(&["study", "--collect", &part_s, "--partial"]);
     assert!(o.ok, "{}", o.stderr);
     assert!(o.stdout.contains("missing  base/1") && o.stdout.contains("missing  base/3"), "{}", o.stdout);
     assert!(!o.stdout.contains("missing  base/2"), "{}", o.stdout);
+    // The study is cut into 3: a shard saying /1 (a Slurm rerun once made --array=1
+    // the whole study) or of another plan is refused; a rerun of 2/3 is not.
+    let o = shard("1/1", "1..3");
+    assert!(!o.ok && o.stderr.contains("is cut into 3 shards") && o.stderr.contains("K/3"), "{}", o.stderr);
+    let o = shard("1/3", "1..4");
+    assert!(!o.ok && o.stderr.contains("holds shards of another plan"), "{}", o.stderr);
+    assert!(!part.join("runs/base/1").exists(), "a refused shard ran");
+    assert!(shard("2/3", "1..3").ok);
+    // Every run starts from the study's copy of the pipeline, wherever it is submitted.
+    assert_eq!(bytes(&part.join("pipeline.toml")), bytes(&root().join(PAPER)));
+
+    // Tables only: no arm logs, the same tables and study, cached when run again.
+    let lean = dir.path().join("lean");
+    study(&lean, &["--seeds", "1..3", "--keep", "tables"]);
+    let again = study(&lean, &["--seeds", "1..3", "--keep", "tables"]);
+    assert!(again["runs"].as_array().unwrap().iter().all(|r| r["status"] == "cached"), "{again}");
+    let size = |dir: &Path| -> u64 { walk(dir).iter().map(|p| std::fs::metadata(p).unwrap().len()).sum() };
+    for seed in 1..=3 {
+        let (full, kept) = (whole.join(format!("runs/base/{seed}")), lean.join(format!("runs/base/{seed}")));
+        assert_eq!(table_hashes(&kept), table_hashes(&full), "seed {seed}");
+        assert!(walk(&kept).iter().all(|p| p.extension().is_none_or(|e| e != "mcap")), "seed {seed} kept a log");
+        println!("seed {seed}: {} bytes with logs, {} tables only", size(&full), size(&kept));
+    }
+    for t in ["study.parquet", "study_goals.parquet", "study_fits.parquet"] {
+        assert!(bytes(&whole.join(t)) == bytes(&lean.join(t)), "{t} differs with --keep tables");
+    }
+}
+
+/// Every file under `dir`.
+fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
+        if e.path().is_dir() {
+            out.extend(walk(&e.path()));
+        } else {
+            out.push(e.path());
+        }
+    }
+    out
 }
 
 #[test]
@@ -274,6 +322,10 @@ fn bad_requests_are_clear_errors() {
     let robot_s = robot.display().to_string();
     let o = babble(&["study", &robot_s, "--out", &out_s, "--seeds", "1..2", "--jobs", "2"]);
     assert!(!o.ok && o.stderr.contains("--jobs 1") && o.stderr.contains("ros"), "{}", o.stderr);
+    // Its logs are the only record of what the arm did: they are never dropped.
+    let o = babble(&["study", &robot_s, "--out", &out_s, "--seeds", "1", "--jobs", "1", "--keep", "tables"]);
+    assert!(!o.ok && o.stderr.contains("--keep tables") && o.stderr.contains("--keep all"), "{}", o.stderr);
+    fails(&["--keep", "logs"], &["--keep logs", "`tables`"]);
     assert!(!out.join("runs").exists(), "nothing ran");
 
     let empty = dir.path().join("empty");

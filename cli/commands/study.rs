@@ -1,7 +1,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
-use babble_study::{Exec, Request, Shard, parse_seeds, parse_variant, parse_vary};
+use babble_study::{Exec, Keep, Request, Shard, parse_seeds, parse_variant, parse_vary};
 use clap::Args;
 
 #[derive(Args)]
@@ -44,9 +44,19 @@ pub struct StudyArgs {
     /// job; then `babble study --collect OUT` once all have finished.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
-    /// Build the tables, report and figures from the runs present in DIR (naming missing ones).
+    /// What each finished run keeps: `all`, or `tables` (tables, figures and records
+    /// without the arm logs: 39 % of a paper run's bytes; on the simulated arm the
+    /// run's seed regenerates the logs, so it is refused for a real arm).
+    #[arg(long, value_name = "all|tables", default_value = "all")]
+    keep: String,
+    /// Build the tables, report and figures from the runs in DIR; fails, naming them,
+    /// when planned runs are missing (see --partial).
     #[arg(long, value_name = "DIR", conflicts_with_all = ["seeds", "vary", "variants", "sets", "data", "from", "only", "shard"])]
     collect: Option<PathBuf>,
+    /// With --collect: collect the runs that are there even when others are missing
+    /// (the report names them).
+    #[arg(long, requires = "collect")]
+    partial: bool,
     /// No progress bar, no summary lines.
     #[arg(long, short)]
     quiet: bool,
@@ -58,7 +68,7 @@ pub struct StudyArgs {
 pub fn run(args: StudyArgs) -> Result<()> {
     let started = std::time::Instant::now();
     if let Some(dir) = &args.collect {
-        let report = babble_study::collect(dir)?;
+        let report = babble_study::collect(dir, args.partial)?;
         return print(&report, &[], &args, dir, started);
     }
     let pipeline = args.pipeline.clone().expect("clap requires it without --collect");
@@ -83,6 +93,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         jobs,
         threads: (cores / jobs).max(1),
         quiet: args.quiet || args.json,
+        keep: Keep::parse(&args.keep)?,
     };
     let outcome = babble_study::run(&request, &args.out, shard, &exec)?;
     for n in &outcome.notes {

@@ -24,7 +24,35 @@ pub struct Exec {
     /// Worker threads each run may use (`babble run --threads`).
     pub threads: usize,
     pub quiet: bool,
+    /// What a finished run keeps on disk.
+    pub keep: Keep,
 }
+
+/// What a finished run of a study keeps: everything, or its tables without the arm
+/// logs (`--keep tables`), which on the simulated arm its seed regenerates exactly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Keep {
+    #[default]
+    All,
+    Tables,
+}
+
+impl Keep {
+    pub fn parse(text: &str) -> Result<Keep, StudyError> {
+        match text {
+            "all" => Ok(Keep::All),
+            "tables" => Ok(Keep::Tables),
+            _ => Err(StudyError::Request(format!(
+                "--keep {text}: give `all` (tables, logs, figures) or `tables` (no arm logs: on the simulated arm \
+                 a run's seed regenerates them)"
+            ))),
+        }
+    }
+}
+
+/// The name of the study's copy of its pipeline, which every run is started from, so
+/// runs on any node and from any working directory read the same text.
+pub const PIPELINE_COPY: &str = "pipeline.toml";
 
 /// What one run did.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -60,6 +88,9 @@ pub fn execute(plan: &Plan, dir: &Path, selected: &[usize], exec: &Exec) -> Vec<
     bar.set_prefix("study");
     let next = AtomicUsize::new(0);
     let outcomes: Mutex<Vec<(usize, RunOutcome)>> = Mutex::new(Vec::new());
+    // Without a terminal (a batch job's log) the bar does not draw: a line per run instead.
+    let lines = !exec.quiet && !std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let done = AtomicUsize::new(0);
     std::thread::scope(|scope| {
         for _ in 0..exec.jobs.max(1).min(selected.len().max(1)) {
             scope.spawn(|| {
@@ -69,8 +100,19 @@ pub fn execute(plan: &Plan, dir: &Path, selected: &[usize], exec: &Exec) -> Vec<
                     let run = &plan.runs[index];
                     let outcome = run_one(plan, run, dir, exec);
                     bar.set_message(format!("{}/{}: {}", run.variant, run.seed, outcome.status));
+                    let n = done.fetch_add(1, Ordering::Relaxed) + 1;
                     if outcome.status == "failed" {
                         bar.suspend(|| eprintln!("study: run {}/{} failed: {}", run.variant, run.seed, outcome.error));
+                    } else if lines {
+                        eprintln!(
+                            "study: [{n}/{}] {}/{} {} in {:.1} s ({})",
+                            selected.len(),
+                            run.variant,
+                            run.seed,
+                            outcome.status,
+                            outcome.wall_seconds,
+                            dir.join(&run.dir).display()
+                        );
                     }
                     bar.inc(1);
                     outcomes.lock().expect("no panics while held").push((i, outcome));
@@ -94,7 +136,7 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             std::fs::remove_file(&marker).map_err(|e| format!("{}: {e}", marker.display()))?;
         }
         let mut cmd = Command::new(&exec.babble);
-        cmd.arg("run").arg(&plan.settings.pipeline).arg("--out").arg(&out).arg("--json");
+        cmd.arg("run").arg(dir.join(PIPELINE_COPY)).arg("--out").arg(&out).arg("--json");
         cmd.args(["--threads", &exec.threads.max(1).to_string()]);
         cmd.args(run.args(plan));
         cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
@@ -108,6 +150,9 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
         let report: babble_rundir::RunReport =
             serde_json::from_slice(&child.stdout).map_err(|e| format!("`babble run` printed no report ({e})"))?;
         let ran = report.stages.iter().any(|s| s.status == "ran");
+        if exec.keep == Keep::Tables {
+            drop_logs(&out)?;
+        }
         let marker_value = Marker { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
         babble_schemas::write_json_atomic(&marker, &marker_value).map_err(|e| e.to_string())?;
         Ok(if ran { "ran" } else { "cached" }.to_string())
@@ -121,6 +166,22 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             RunOutcome { variant: run.variant.clone(), seed: run.seed, status: "failed".into(), wall_seconds, error }
         }
     }
+}
+
+/// Remove a finished run's arm logs (`*/arm*.mcap`); its tables, records and arm states
+/// stay, so the run stays cached and later stages still continue its arm.
+fn drop_logs(run: &Path) -> Result<(), String> {
+    let stages = std::fs::read_dir(run).map_err(|e| format!("{}: {e}", run.display()))?;
+    for stage in stages.flatten().filter(|e| e.path().is_dir()) {
+        for file in std::fs::read_dir(stage.path()).map_err(|e| format!("{}: {e}", stage.path().display()))?.flatten() {
+            let name = file.file_name();
+            let name = name.to_string_lossy();
+            if name.starts_with("arm") && name.ends_with(".mcap") {
+                std::fs::remove_file(file.path()).map_err(|e| format!("{}: {e}", file.path().display()))?;
+            }
+        }
+    }
+    Ok(())
 }
 
 /// A study killed (even by SIGKILL) takes its runs with it: each child gets SIGTERM when
@@ -149,9 +210,15 @@ fn stop_with_this_process(cmd: &mut Command) {
     let _ = cmd;
 }
 
-/// Write the plan into the study directory; a different plan already there is replaced
-/// (a study that grows, e.g. more seeds, keeps the runs it shares), and the caller is told.
-pub fn write_plan(plan: &Plan, dir: &Path) -> Result<Option<String>, StudyError> {
+/// Write the plan and the pipeline's text (`pipeline.toml`, what every run starts from)
+/// into the study directory; a different plan already there is replaced (a study that
+/// grows, e.g. more seeds, keeps the runs it shares), and the caller is told.
+pub fn write_plan(plan: &Plan, pipeline_text: &str, dir: &Path) -> Result<Option<String>, StudyError> {
+    let copy = dir.join(PIPELINE_COPY);
+    if std::fs::read_to_string(&copy).ok().as_deref() != Some(pipeline_text) {
+        babble_schemas::write_atomic(&copy, pipeline_text.as_bytes())
+            .map_err(|e| StudyError::Io { path: copy.display().to_string(), message: e.to_string() })?;
+    }
     let path = Plan::path(dir);
     let note = match Plan::load(dir) {
         Ok(old) if old == *plan => None,

@@ -27,7 +27,7 @@ pub mod truth;
 use std::path::{Path, PathBuf};
 
 pub use collect::{GoalFacts, Missing, RunFacts};
-pub use exec::{Exec, RunOutcome};
+pub use exec::{Exec, Keep, RunOutcome};
 pub use plan::{Plan, PlannedRun, Request, Settings, Shard, parse_seeds, parse_variant, parse_vary};
 pub use report::StudyReport;
 use thiserror::Error;
@@ -48,6 +48,13 @@ pub enum StudyError {
     NoRuns { dir: String, planned: usize },
     #[error("{0}")]
     Figures(String),
+    #[error(
+        "{dir}: {} of {planned} planned runs are missing, so nothing was collected:\n  {}\nrun them (a shard that \
+         failed: rerun it), or collect what is there with --collect {dir} --partial",
+        missing.len(),
+        missing.join("\n  ")
+    )]
+    Incomplete { dir: String, planned: usize, missing: Vec<String> },
 }
 
 /// Compare the methods of `request` on one ground truth (see [`compare`]) and write
@@ -83,7 +90,23 @@ pub struct Outcome {
 /// Run the study `request` into `dir` (only the shard's runs with `shard`), then,
 /// without a shard, collect it.
 pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> Result<Outcome, StudyError> {
+    let source = babble_runner::PipelineSource::resolve(&request.pipeline).map_err(StudyError::Pipeline)?;
+    let pipeline_text = source.text().map_err(StudyError::Pipeline)?;
     let plan = Plan::new(request)?;
+    if babble_schemas::sha256_hex(pipeline_text.as_bytes()) != plan.pipeline_hash {
+        return Err(StudyError::Request(format!("{}: the file changed while the study was planned", source.origin())));
+    }
+    if exec.keep == Keep::Tables {
+        let base = babble_runner::Pipeline::parse(&pipeline_text, &source.origin(), &request.sets)
+            .map_err(StudyError::Pipeline)?;
+        if !base.arm.is_simulated() {
+            return Err(StudyError::Request(format!(
+                "--keep tables: the study's arm is {}, whose logs are the only record of what it did; only a \
+                 simulated arm's logs regenerate from the seed. Keep them (--keep all)",
+                base.arm.label()
+            )));
+        }
+    }
     if let Some(arm) = &plan.hardware
         && (exec.jobs > 1 || shard.is_some())
     {
@@ -97,27 +120,34 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
     // Shards of one study write its directory side by side by design (each run its own
     // locked run directory); a whole study takes the directory for itself.
     let _lock = if shard.is_none() { Some(lock(dir)?) } else { None };
-    let notes: Vec<String> = exec::write_plan(&plan, dir)?.into_iter().collect();
+    if let Some(s) = shard {
+        s.claim(&plan, dir)?;
+    }
+    let notes: Vec<String> = exec::write_plan(&plan, &pipeline_text, dir)?.into_iter().collect();
     let selected: Vec<usize> = (0..plan.runs.len()).filter(|&i| shard.is_none_or(|s| s.takes(i))).collect();
     let runs = exec::execute(&plan, dir, &selected, exec);
+    // A whole study collects what it has: its failed runs are named, and fail the command.
     let report = match shard {
         Some(_) => None,
-        None => Some(collect_plan(&plan, dir)?),
+        None => Some(collect_plan(&plan, dir, true)?),
     };
     Ok(Outcome { runs, report, notes })
 }
 
-/// Build the study's tables, report and figures from the runs present in `dir`.
-pub fn collect(dir: &Path) -> Result<StudyReport, StudyError> {
+/// Build the study's tables, report and figures from the runs in `dir`. Unless
+/// `partial`, every planned run must be there, finished: a missing one fails the
+/// collect (naming them all) and nothing is written, so a job that depends on it
+/// cannot take an unfinished study for a finished one.
+pub fn collect(dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
     let _lock = lock(dir)?;
-    collect_plan(&Plan::load(dir)?, dir)
+    collect_plan(&Plan::load(dir)?, dir, partial)
 }
 
 fn lock(dir: &Path) -> Result<babble_runner::RunLock, StudyError> {
     babble_runner::RunLock::acquire(dir).map_err(|e| StudyError::Request(e.to_string()))
 }
 
-fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
+fn collect_plan(plan: &Plan, dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
     let mut present = Vec::new();
     let mut missing = Vec::new();
     for run in &plan.runs {
@@ -145,6 +175,9 @@ fn collect_plan(plan: &Plan, dir: &Path) -> Result<StudyReport, StudyError> {
     }
     if present.is_empty() {
         return Err(StudyError::NoRuns { dir: dir.display().to_string(), planned: plan.runs.len() });
+    }
+    if !partial && !missing.is_empty() {
+        return Err(StudyError::Incomplete { dir: dir.display().to_string(), planned: plan.runs.len(), missing });
     }
     tables::write(plan, &present, dir)?;
     let figures = figures::draw_all(plan, &present, &dir.join("figures")).map_err(StudyError::Figures)?;

@@ -149,7 +149,11 @@ impl Plan {
                 vary: request.vary.clone(),
                 variant_sets: request.variants.clone(),
                 sets: request.sets.clone(),
-                data: request.data.as_ref().map(|d| d.display().to_string()),
+                // Absolute, so shards started from any directory read the same data.
+                data: request
+                    .data
+                    .as_ref()
+                    .map(|d| std::path::absolute(d).unwrap_or_else(|_| d.clone()).display().to_string()),
                 from: request.from.clone(),
                 only: request.only.clone(),
             },
@@ -251,6 +255,11 @@ impl Plan {
 
     pub fn path(dir: &Path) -> PathBuf {
         dir.join("plan.json")
+    }
+
+    /// SHA-256 of the plan's canonical JSON: which study this is.
+    pub fn hash(&self) -> String {
+        sha256_hex(canonical_json(&serde_json::to_value(self).expect("plain data")).as_bytes())
     }
 
     pub fn load(dir: &Path) -> Result<Plan, StudyError> {
@@ -455,7 +464,8 @@ impl Shard {
         }
         if k == 0 || k > n {
             return Err(bad(&format!(
-                "K must be 1..{n} (with Slurm, use --array=1-{n} so $SLURM_ARRAY_TASK_ID counts from 1)"
+                "K must be 1..{n} (in a Slurm array, N is the number of shards written in the script and \
+                 $SLURM_ARRAY_TASK_ID is K: --array=1-{n}, or --array=K to rerun shard K)"
             )));
         }
         Ok(Shard { k, n })
@@ -464,6 +474,66 @@ impl Shard {
     pub fn takes(&self, index: usize) -> bool {
         index % self.n == self.k - 1
     }
+
+    /// Record, for the first shard of a study, how it is cut and which plan it cuts;
+    /// check it for every later one. A shard's runs are its index modulo N, so a shard
+    /// with another N, or of another plan, would run runs that belong to other shards
+    /// (a rerun with `--array=1` once made the whole study one shard, silently).
+    pub fn claim(&self, plan: &Plan, dir: &Path) -> Result<(), StudyError> {
+        let path = dir.join(SHARDS_FILE);
+        let io = |e: std::io::Error| StudyError::Io { path: path.display().to_string(), message: e.to_string() };
+        let mine = Sharding { shards: self.n, plan: plan.hash() };
+        let text = serde_json::to_string_pretty(&mine).expect("plain data");
+        // Create-if-absent, atomically even on a shared filesystem: write aside, then
+        // hard-link into place, which fails when another shard got there first.
+        let tmp = dir.join(format!(".{SHARDS_FILE}.{}", std::process::id()));
+        std::fs::write(&tmp, &text).map_err(io)?;
+        let linked = std::fs::hard_link(&tmp, &path);
+        let _ = std::fs::remove_file(&tmp);
+        match linked {
+            Ok(()) => return Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {}
+            Err(e) => return Err(io(e)),
+        }
+        let stored: Sharding = serde_json::from_str(&std::fs::read_to_string(&path).map_err(io)?).map_err(|e| {
+            StudyError::Request(format!("{}: not a record of a study's shards ({e}); remove it", path.display()))
+        })?;
+        let here = format!("--shard {}/{}", self.k, self.n);
+        if stored.plan != mine.plan {
+            return Err(StudyError::Request(format!(
+                "{here}: {} holds shards of another plan ({}: plan {}, this one {}); every shard of a study runs the \
+                 same pipeline, seeds and settings. To grow or change it, remove {} first (the runs the plans share \
+                 are kept), or give another --out",
+                dir.display(),
+                path.display(),
+                &stored.plan[..12],
+                &mine.plan[..12],
+                path.display()
+            )));
+        }
+        if stored.shards != self.n {
+            return Err(StudyError::Request(format!(
+                "{here}: {} is cut into {} shards ({}), so every shard of it is K/{}: rerun shard K with --shard \
+                 K/{} (the Slurm script's N stays, only --array changes), or give another --out",
+                dir.display(),
+                stored.shards,
+                path.display(),
+                stored.shards,
+                stored.shards
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// The file in a sharded study's directory that says how it is cut.
+pub const SHARDS_FILE: &str = "shards.json";
+
+#[derive(Debug, Serialize, Deserialize)]
+struct Sharding {
+    shards: usize,
+    /// [`Plan::hash`] of the plan the shards cut.
+    plan: String,
 }
 
 #[cfg(test)]
