@@ -7,11 +7,14 @@
 
 pub use plotters;
 
+pub mod probe;
+
 use std::error::Error;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
 pub type DrawResult = Result<(), Box<dyn Error>>;
@@ -27,7 +30,7 @@ pub const FONT: &str = "sans-serif";
 
 static FONTS: Once = Once::new();
 
-fn register_fonts() {
+pub(crate) fn register_fonts() {
     FONTS.call_once(|| {
         // DejaVu Sans, embedded by the `dejavu` crate: both styles plotters asks for.
         let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
@@ -84,8 +87,13 @@ pub const BASELINE: RGBColor = RGBColor(70, 110, 200);
 pub const CMA: RGBColor = RGBColor(220, 90, 40);
 pub const GREY: RGBColor = RGBColor(150, 150, 150);
 
+/// The paper's pressure bands (MPa): green below the first, orange below the second,
+/// red above.
+pub const PRESSURE_BANDS: [f64; 2] = [0.4 / 3.0, 0.8 / 3.0];
+
 /// The paper's pressure colours: green low, orange middle, red high.
 pub fn pressure_colour(p: f64) -> RGBColor {
+    probe::note_value_colour();
     if p < 0.4 / 3.0 {
         RGBColor(40, 170, 60)
     } else if p < 0.8 / 3.0 {
@@ -97,6 +105,7 @@ pub fn pressure_colour(p: f64) -> RGBColor {
 
 /// Blue (negative) – white – red (positive), for covariances.
 pub fn diverging(v: f64, limit: f64) -> RGBColor {
+    probe::note_value_colour();
     let t = (v / limit.max(1e-12)).clamp(-1.0, 1.0);
     let mix = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
     if t >= 0.0 {
@@ -104,6 +113,129 @@ pub fn diverging(v: f64, limit: f64) -> RGBColor {
     } else {
         RGBColor(mix(255.0, 30.0, -t), mix(255.0, 80.0, -t), mix(255.0, 200.0, -t))
     }
+}
+
+/// Red (0) through yellow to green (1): a score such as competence.
+pub fn sequential(v: f64) -> RGBColor {
+    probe::note_value_colour();
+    let lerp = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
+    let v = v.clamp(0.0, 1.0);
+    if v < 0.5 {
+        let t = v / 0.5;
+        RGBColor(lerp(200.0, 230.0, t), lerp(50.0, 190.0, t), lerp(40.0, 50.0, t))
+    } else {
+        let t = (v - 0.5) / 0.5;
+        RGBColor(lerp(230.0, 40.0, t), lerp(190.0, 160.0, t), lerp(50.0, 70.0, t))
+    }
+}
+
+#[cfg(test)]
+#[test]
+fn sequential_runs_from_red_to_green() {
+    let (r0, r1) = (sequential(0.0), sequential(1.0));
+    assert!(r0.0 > r0.1 && r1.1 > r1.0);
+    assert_eq!(sequential(-1.0), r0);
+}
+
+/// Add the pressure bands to `chart`'s series legend (draw it with [`legend`]).
+pub fn pressure_key<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(chart: &mut ChartContext<'a, DB, CT>) -> DrawResult
+where
+    DB::ErrorType: 'static,
+    CT::From: 'a,
+{
+    let [lo, hi] = PRESSURE_BANDS;
+    for (label, p) in [
+        (format!("muscle < {lo:.2} MPa"), 0.0),
+        (format!("muscle {lo:.2}–{hi:.2} MPa"), 0.2),
+        (format!("muscle ≥ {hi:.2} MPa"), 0.4),
+    ] {
+        let c = pressure_colour(p);
+        // An empty series: only its legend entry is drawn.
+        chart
+            .draw_series(std::iter::empty::<PathElement<CT::From>>())?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], c.stroke_width(3)));
+    }
+    probe::note_key();
+    Ok(())
+}
+
+/// A vertical colour bar in `area`, from `range.start` to `range.end`, coloured by
+/// `colour`, its ticks formatted by `ticks` and titled `title` (the unit).
+pub fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+    range: std::ops::Range<f64>,
+    ticks: &dyn Fn(&f64) -> String,
+    colour: &dyn Fn(f64) -> RGBColor,
+) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let mut bar = ChartBuilder::on(area)
+        .caption(title, caption(14))
+        .margin(8)
+        .margin_top(40)
+        .x_label_area_size(30)
+        .y_label_area_size(62)
+        .build_cartesian_2d(0.0..1.0, range.clone())?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_labels(7)
+        .y_label_formatter(ticks)
+        .label_style(caption(11))
+        .draw()?;
+    let steps = 64;
+    let (lo, hi) = (range.start, range.end);
+    bar.draw_series((0..steps).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / steps as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / steps as f64;
+        Rectangle::new([(0.0, a), (1.0, b)], colour(0.5 * (a + b)).filled())
+    }))?;
+    probe::note_key();
+    Ok(())
+}
+
+/// A chart of metres against metres filling `area`: the ranges are widened so one
+/// metre spans as many pixels on both axes (a stretched arm misleads), the mesh is
+/// labelled with `labels`, and the panel is registered with a running probe, which
+/// checks it. Title the area first (`area.titled(…)`) if the panel has a title.
+pub fn spatial<'a, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    name: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    labels: (&str, &str),
+) -> Result<ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>, Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
+    let (margin, x_labels, y_labels) = (12u32, 40u32, 60u32);
+    let (w, h) = area.dim_in_pixel();
+    let plot = (w.saturating_sub(2 * margin + y_labels), h.saturating_sub(2 * margin + x_labels));
+    let (x, y) = equal_aspect(x, y, plot);
+    let mut chart = ChartBuilder::on(area)
+        .margin(margin)
+        .x_label_area_size(x_labels)
+        .y_label_area_size(y_labels)
+        .build_cartesian_2d(x, y)?;
+    chart.configure_mesh().x_desc(labels.0).y_desc(labels.1).label_style(caption(12)).draw()?;
+    note_spatial(&chart, name);
+    Ok(chart)
+}
+
+/// Tell a running probe that `chart` plots metres against metres, so it checks the
+/// two scales agree (for spatial charts not built by [`spatial`]).
+pub fn note_spatial<DB: DrawingBackend>(
+    chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    title: &str,
+) {
+    let (px, py) = chart.plotting_area().get_pixel_range();
+    let per_pixel = |r: std::ops::Range<f64>, p: std::ops::Range<i32>| {
+        (r.end - r.start).abs() / f64::from((p.end - p.start).max(1))
+    };
+    probe::note_panel(title, (per_pixel(chart.x_range(), px), per_pixel(chart.y_range(), py)));
 }
 
 /// The largest finite value (0 when there is none): chart bounds must be finite.

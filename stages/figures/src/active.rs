@@ -11,22 +11,12 @@ use plotters::prelude::*;
 
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
-use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, equal_aspect, finite_max, legend, span};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, sequential, span};
 
 type P3 = [f64; 3];
 
-/// Red (competence 0) through yellow to green (1).
-fn competence_colour(c: f64) -> RGBColor {
-    let c = c.clamp(0.0, 1.0);
-    let lerp = |a: f64, b: f64, t: f64| (a + (b - a) * t).round() as u8;
-    if c < 0.5 {
-        let t = c / 0.5;
-        RGBColor(lerp(200.0, 230.0, t), lerp(50.0, 190.0, t), lerp(40.0, 50.0, t))
-    } else {
-        let t = (c - 0.5) / 0.5;
-        RGBColor(lerp(230.0, 40.0, t), lerp(190.0, 160.0, t), lerp(50.0, 70.0, t))
-    }
-}
+/// A competent leaf's colour, where colour names a kind and not a value.
+const COMPETENT: RGBColor = RGBColor(40, 160, 70);
 
 struct Leaf {
     lo: P3,
@@ -66,25 +56,21 @@ impl Draw for Regions {
     where
         DB::ErrorType: 'static,
     {
-        let panels = root.split_evenly((1, 2));
+        let (body, scale) = root.split_horizontally(root.dim_in_pixel().0.saturating_sub(110));
+        babble_plot::colour_bar(&scale, "competence", 0.0..1.0, &|v| format!("{v:.1}"), &sequential)?;
+        let panels = body.split_evenly((1, 2));
         for (panel, (a, b, name, title)) in panels.iter().zip([
             (0usize, 2usize, "x (m)", "Leaves of the k-d tree by competence, side view"),
             (1, 2, "y (m)", "front view"),
         ]) {
-            let (w, h) = panel.dim_in_pixel();
-            let (ra, rb) = equal_aspect(
-                span(self.hand.iter().map(|p| p[a]), 0.25),
-                span(self.hand.iter().map(|p| p[b]), 0.25),
-                (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 30)),
-            );
-            let (xa, xb, ya, yb) = (ra.start, ra.end, rb.start, rb.end);
-            let mut chart = ChartBuilder::on(panel)
-                .caption(title, caption(20))
-                .margin(15)
-                .x_label_area_size(40)
-                .y_label_area_size(55)
-                .build_cartesian_2d(ra, rb)?;
-            chart.configure_mesh().x_desc(name).y_desc("z (m)").label_style(caption(12)).draw()?;
+            // A third more room above the hand's reach, for the legend.
+            let up = span(self.hand.iter().map(|p| p[b]), 0.25);
+            let up = up.start..up.end + 0.35 * (up.end - up.start);
+            let area = panel.titled(title, caption(18))?;
+            let mut chart =
+                babble_plot::spatial(&area, title, span(self.hand.iter().map(|p| p[a]), 0.25), up, (name, "z (m)"))?;
+            let (xa, xb) = (chart.x_range().start, chart.x_range().end);
+            let (ya, yb) = (chart.y_range().start, chart.y_range().end);
             // Each leaf's shadow on the plane, clipped to the view; the projections of
             // leaves behind one another overlap, so they are translucent.
             chart.draw_series(self.leaves.iter().filter_map(|l| {
@@ -93,7 +79,7 @@ impl Draw for Regions {
                 let y0 = l.lo[b].max(ya);
                 let y1 = l.hi[b].min(yb);
                 (x0 < x1 && y0 < y1).then(|| {
-                    let c = competence_colour(l.competence);
+                    let c = sequential(l.competence);
                     Rectangle::new([(x0, y0), (x1, y1)], c.mix(if l.competent { 0.45 } else { 0.12 }).filled())
                 })
             }))?;
@@ -112,14 +98,10 @@ impl Draw for Regions {
                 .label(format!("task space found ({} grid points)", self.task.len()))
                 .legend(|(x, y)| Circle::new((x, y), 4, BASELINE.filled()));
             chart
-                .draw_series(std::iter::once(Rectangle::new([(xa, ya), (xa, ya)], competence_colour(0.0).filled())))?
-                .label("leaf competence 0")
-                .legend(|(x, y)| Rectangle::new([(x - 6, y - 5), (x + 6, y + 5)], competence_colour(0.0).filled()));
-            chart
-                .draw_series(std::iter::once(Rectangle::new([(xa, ya), (xa, ya)], competence_colour(1.0).filled())))?
-                .label("leaf competence 1 (outlined: competent)")
-                .legend(|(x, y)| Rectangle::new([(x - 6, y - 5), (x + 6, y + 5)], competence_colour(1.0).filled()));
-            legend(&mut chart, 12, SeriesLabelPosition::LowerRight)?;
+                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
+                .label("leaf, by competence (outlined: competent)")
+                .legend(|(x, y)| Rectangle::new([(x - 6, y - 5), (x + 6, y + 5)], BLACK.stroke_width(1)));
+            legend(&mut chart, 12, SeriesLabelPosition::UpperLeft)?;
         }
         Ok(())
     }
@@ -173,26 +155,53 @@ impl Draw for Progress {
     {
         let panels = root.split_evenly((2, 1));
         let x_max = self.counts.last().map_or(1.0, |c| c.0).max(1.0);
-        let p_max = (finite_max(self.leaves.values().flatten().map(|p| p.1)) * 1.1).max(1e-3);
+        // The top third stays free for the legend.
+        let p_max = (finite_max(self.leaves.values().flatten().map(|p| p.1)) * 1.45).max(1e-3);
         let e_max = (finite_max(self.errors.iter().map(|e| e.1)) * 1.1).max(1e-3);
         let mut chart = ChartBuilder::on(&panels[0])
-            .caption("Learning progress of each leaf, and the attempts' error", caption(20))
+            .caption("Learning progress of the leaves, and the attempts' error", caption(20))
             .margin(15)
             .x_label_area_size(35)
             .y_label_area_size(60)
             .right_y_label_area_size(60)
             .build_cartesian_2d(0.0..x_max, 0.0..p_max)?
             .set_secondary_coord(0.0..x_max, 0.0..e_max);
-        chart.configure_mesh().x_desc("samples").y_desc("progress (Δ competence)").label_style(caption(12)).draw()?;
+        chart
+            .configure_mesh()
+            .x_desc("samples")
+            .y_desc("progress (Δ competence)")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(caption(12))
+            .draw()?;
         chart.configure_secondary_axes().y_desc("median attempt error (cm)").label_style(caption(12)).draw()?;
-        let mut first = true;
-        for series in self.leaves.values() {
-            let s = chart.draw_series(LineSeries::new(series.iter().copied(), GREY.mix(0.6)))?;
-            if first {
-                s.label("one leaf's progress").legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], GREY));
-                first = false;
-            }
+        // Hundreds of leaves' lines are a tangle: their spread per snapshot instead.
+        let mut at: BTreeMap<u64, Vec<f64>> = BTreeMap::new();
+        for &(x, p) in self.leaves.values().flatten() {
+            at.entry(x.to_bits()).or_default().push(p);
         }
+        let mut spread: Vec<(f64, [f64; 4])> = at
+            .into_iter()
+            .map(|(x, mut v)| {
+                v.sort_by(f64::total_cmp);
+                let q = |f: f64| v[((v.len() - 1) as f64 * f).round() as usize];
+                (f64::from_bits(x), [q(0.25), q(0.5), q(0.75), q(1.0)])
+            })
+            .collect();
+        spread.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let band: Vec<(f64, f64)> =
+            spread.iter().map(|(x, q)| (*x, q[2])).chain(spread.iter().rev().map(|(x, q)| (*x, q[0]))).collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(band, GREY.mix(0.3).filled())))?
+            .label("middle half of the leaves")
+            .legend(|(x, y)| Rectangle::new([(x - 10, y - 5), (x + 10, y + 5)], GREY.mix(0.3).filled()));
+        chart
+            .draw_series(LineSeries::new(spread.iter().map(|(x, q)| (*x, q[1])), BLACK.stroke_width(2)))?
+            .label("median leaf")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(spread.iter().map(|(x, q)| (*x, q[3])), BASELINE.stroke_width(1)))?
+            .label("most progressing leaf")
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BASELINE.stroke_width(1)));
         chart
             .draw_secondary_series(LineSeries::new(self.errors.iter().copied(), CMA.stroke_width(2)))?
             .label("median error of the last 25 attempts (right axis)")
@@ -206,31 +215,22 @@ impl Draw for Progress {
             .x_label_area_size(40)
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..x_max, 0.0..n_max)?;
-        chart.configure_mesh().x_desc("samples").y_desc("leaves").label_style(caption(12)).draw()?;
+        chart
+            .configure_mesh()
+            .x_desc("samples")
+            .y_desc("leaves")
+            .x_label_formatter(&|v| format!("{v:.0}"))
+            .label_style(caption(12))
+            .draw()?;
         chart
             .draw_series(LineSeries::new(self.counts.iter().map(|c| (c.0, c.1)), BASELINE.stroke_width(2)))?
             .label("leaves")
             .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BASELINE.stroke_width(2)));
         chart
-            .draw_series(LineSeries::new(
-                self.counts.iter().map(|c| (c.0, c.2)),
-                competence_colour(1.0).stroke_width(2),
-            ))?
+            .draw_series(LineSeries::new(self.counts.iter().map(|c| (c.0, c.2)), COMPETENT.stroke_width(2)))?
             .label("competent leaves")
-            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], competence_colour(1.0).stroke_width(2)));
+            .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], COMPETENT.stroke_width(2)));
         legend(&mut chart, 12, SeriesLabelPosition::UpperLeft)?;
         Ok(())
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::competence_colour;
-
-    #[test]
-    fn competence_runs_from_red_to_green() {
-        let (r0, r1) = (competence_colour(0.0), competence_colour(1.0));
-        assert!(r0.0 > r0.1 && r1.1 > r1.0);
-        assert_eq!(competence_colour(-1.0), r0);
     }
 }

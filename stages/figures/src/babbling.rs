@@ -83,7 +83,7 @@ impl Draw for ErrorCurve {
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(60)
-            .build_cartesian_2d(0.0..x_max * 1.02, 0.0..y_max)?;
+            .build_cartesian_2d(0.0..x_max * 1.04, 0.0..y_max)?;
         chart
             .configure_mesh()
             .x_desc("samples learned")
@@ -97,15 +97,21 @@ impl Draw for ErrorCurve {
             .label("X_C, open loop")
             .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BASELINE.stroke_width(2)));
         chart.draw_series(e.curve.iter().map(|&(x, y)| Circle::new((x, y), 4, BASELINE.filled())))?;
-        for (label, v, colour) in [("X_C with feedback", &e.xc_fb, GREY), ("X_S with feedback", &e.xs_fb, CMA)] {
-            if v.is_empty() {
-                continue;
-            }
-            let m = mean(v);
+        // With feedback is measured once, after learning: a marker there, not a line
+        // across samples it was never measured at.
+        if !e.xc_fb.is_empty() {
+            let m = mean(&e.xc_fb);
             chart
-                .draw_series(DashedLineSeries::new(vec![(0.0, m), (x_max, m)], 8, 5, colour.stroke_width(2)))?
-                .label(format!("{label}: {m:.2} cm"))
-                .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
+                .draw_series(std::iter::once(TriangleMarker::new((x_max, m), 8, GREY.filled())))?
+                .label(format!("X_C with feedback, after learning: {m:.2} cm"))
+                .legend(|(x, y)| TriangleMarker::new((x, y), 7, GREY.filled()));
+        }
+        if !e.xs_fb.is_empty() {
+            let m = mean(&e.xs_fb);
+            chart
+                .draw_series(std::iter::once(Cross::new((x_max, m), 7, CMA.stroke_width(3))))?
+                .label(format!("X_S with feedback, after learning: {m:.2} cm"))
+                .legend(|(x, y)| Cross::new((x, y), 6, CMA.stroke_width(3)));
         }
         legend(&mut chart, 15, SeriesLabelPosition::MiddleRight)?;
         Ok(())
@@ -213,6 +219,7 @@ impl Draw for Prototypes {
                 .y_label_area_size(55)
                 .build_cartesian_2d(ra, rb)?;
             chart.configure_mesh().x_desc(name).y_desc("z (m)").label_style(caption(12)).draw()?;
+            babble_plot::note_spatial(&chart, title);
             for c in &self.centres {
                 chart.draw_series(LineSeries::new(ring((c[a], c[b]), self.radius), CMA.mix(0.35)))?;
             }

@@ -68,12 +68,13 @@ impl Draw for SelectedGoals {
                 (w.saturating_sub(30 + 55), h.saturating_sub(30 + 40 + 25)),
             );
             let mut chart = ChartBuilder::on(panel)
-                .caption(title, caption(18))
+                .caption(&title, caption(18))
                 .margin(15)
                 .x_label_area_size(40)
                 .y_label_area_size(55)
                 .build_cartesian_2d(ra, rb)?;
             chart.configure_mesh().x_desc(name).y_desc("z (m)").label_style(caption(12)).draw()?;
+            babble_plot::note_spatial(&chart, &title);
             chart.draw_series(self.xs.iter().map(|p| Cross::new((p[a], p[b]), 3, GREY.mix(0.7))))?;
             chart.draw_series(self.local.iter().map(|(g, p)| Circle::new((p[a], p[b]), 2, colour(*g).filled())))?;
             for (g, p) in &self.goals {
@@ -96,8 +97,9 @@ struct Bar {
     variance: [(f64, f64); 2],
 }
 
-/// The bars, and how many postures each mixture's were drawn from (the run's `draws`).
-pub struct ErrorVariance(Vec<Bar>, u32);
+/// The bars, how many postures each mixture's were drawn from (the run's `draws`),
+/// and each goal's role in the paper's choice (from `cma-babbling/trials`).
+pub struct ErrorVariance(Vec<Bar>, u32, BTreeMap<u32, String>);
 
 impl ErrorVariance {
     pub fn from(t: &RunTables) -> Built<Self> {
@@ -117,7 +119,13 @@ impl ErrorVariance {
             return Err(Missing);
         }
         let draws = s.get(summary::SAMPLES)?.first().copied().unwrap_or(0);
-        Ok(ErrorVariance(bars.into_values().collect(), draws))
+        let mut roles = BTreeMap::new();
+        if let Ok(tr) = t.need(&TRIALS) {
+            for (g, r) in tr.get(trials::GOAL)?.iter().zip(tr.get(trials::ROLE)?) {
+                roles.insert(*g, r.replace('_', " "));
+            }
+        }
+        Ok(ErrorVariance(bars.into_values().collect(), draws, roles))
     }
 }
 
@@ -137,31 +145,50 @@ impl Draw for ErrorVariance {
                 .map(|(b, k)| get(b, k).0 + get(b, k).1)
                 .filter(|v| v.is_finite())
                 .fold(1e-6, f64::max);
+            // A whisker below 0 is cut there (an error or a variance is not negative): said.
+            let cut = self.0.iter().any(|b| (0..2).any(|k| get(b, k).0 < get(b, k).1));
+            let cut = if cut { "; whiskers cut at 0" } else { "" };
             let (title, unit) = if p == 0 {
                 (
-                    format!("Reaching error of {} postures drawn from each goal's mixture (mean ± std)", self.1),
+                    format!(
+                        "Reaching error of the {} postures drawn from each goal's mixture (bar: mean, whiskers: ± 1 std \
+                         of the draws{cut})",
+                        self.1
+                    ),
                     "error (cm)",
                 )
             } else {
                 (
-                    "Muscle-pressure variance of the drawn postures (mean ± std over muscles)".to_string(),
+                    format!(
+                        "Muscle-pressure variance of the drawn postures (bar: mean over the muscles, whiskers: ± 1 std \
+                         over the muscles{cut})"
+                    ),
                     "variance (10⁻³ MPa²)",
                 )
             };
+            // The top third is left free for the legend, so it covers no whisker.
             let mut chart = ChartBuilder::on(panel)
-                .caption(title, caption(18))
+                .caption(title, caption(15))
                 .margin(12)
-                .x_label_area_size(35)
+                .x_label_area_size(48)
                 .y_label_area_size(60)
-                .build_cartesian_2d(-0.5..n - 0.5, 0.0..top * 1.15)?;
-            let labels: Vec<String> = self.0.iter().map(|b| format!("goal {}", b.goal)).collect();
+                .build_cartesian_2d(-0.5..n - 0.5, 0.0..top * 1.4)?;
+            let labels: Vec<String> = self
+                .0
+                .iter()
+                .map(|b| match self.2.get(&b.goal) {
+                    Some(role) => format!("{} {role}", b.goal),
+                    None => b.goal.to_string(),
+                })
+                .collect();
             chart
                 .configure_mesh()
                 .disable_x_mesh()
                 .x_labels(self.0.len())
                 .x_label_formatter(&|x| labels.get(x.round() as usize).cloned().unwrap_or_default())
+                .x_desc("goal: id and role in the paper's choice")
                 .y_desc(unit)
-                .label_style(caption(12))
+                .label_style(caption(11))
                 .draw()?;
             for (k, (label, colour)) in
                 [("goal babbling (baseline)", BASELINE), ("CMA-ES", CMA)].into_iter().enumerate()

@@ -8,7 +8,7 @@ use plotters::prelude::*;
 use crate::skeleton::{self, Skeleton};
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
-use babble_plot::{BASELINE, Draw, DrawResult, caption, diverging, pressure_colour, span};
+use babble_plot::{BASELINE, Draw, DrawResult, caption, diverging, legend, pressure_colour, span};
 
 /// The goal with the largest covariance change, and its rank-1 pair.
 fn headline(t: &RunTables) -> Built<(u32, u32, u32, String, String, f64)> {
@@ -69,26 +69,7 @@ impl Draw for Covariances {
         let panels = body.split_evenly((1, 3));
         let limit = babble_plot::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
         // The colour scale every panel shares: blue negative, white 0, red positive.
-        let mut bar = ChartBuilder::on(&scale)
-            .caption("MPa²", caption(14))
-            .margin(8)
-            .margin_top(40)
-            .x_label_area_size(30)
-            .y_label_area_size(62)
-            .build_cartesian_2d(0.0..1.0, -limit..limit)?;
-        bar.configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .y_labels(7)
-            .y_label_formatter(&|v| format!("{v:+.3}"))
-            .label_style(caption(11))
-            .draw()?;
-        let steps = 64;
-        bar.draw_series((0..steps).map(|k| {
-            let lo = -limit + 2.0 * limit * k as f64 / steps as f64;
-            let hi = -limit + 2.0 * limit * (k + 1) as f64 / steps as f64;
-            Rectangle::new([(0.0, lo), (1.0, hi)], diverging(0.5 * (lo + hi), limit).filled())
-        }))?;
+        babble_plot::colour_bar(&scale, "MPa²", -limit..limit, &|v| format!("{v:+.3}"), &|v| diverging(v, limit))?;
         let n = self.n as f64;
         for (panel, (name, m)) in panels.iter().zip(&self.matrices) {
             let title = match name.as_str() {
@@ -99,12 +80,14 @@ impl Draw for Covariances {
             let mut chart = ChartBuilder::on(panel)
                 .caption(title, caption(16))
                 .margin(8)
-                .x_label_area_size(30)
-                .y_label_area_size(30)
+                .x_label_area_size(42)
+                .y_label_area_size(48)
                 .build_cartesian_2d(0.5..n + 0.5, (n + 0.5)..0.5)?;
             chart
                 .configure_mesh()
                 .disable_mesh()
+                .x_desc("muscle")
+                .y_desc("muscle")
                 .x_labels(self.n / 2)
                 .y_labels(self.n / 2)
                 .x_label_formatter(&|v| format!("{}", v.round()))
@@ -164,41 +147,62 @@ impl Draw for Synergy {
     where
         DB::ErrorType: 'static,
     {
-        let (title_area, body) = root.split_vertically(50);
+        let (title_area, body) = root.split_vertically(40);
         title_area.titled(
             &format!(
-                "Goal {}: two postures drawn from the CMA-ES mixture that reach the same point (side view; \
-                 muscles green < 0.13, orange < 0.27, red ≥ 0.27 MPa)",
+                "Goal {}: two postures drawn from the CMA-ES mixture that reach the same point (side view)",
                 self.goal
             ),
-            caption(15),
+            caption(16),
         )?;
         let panels = body.split_evenly((1, 2));
-        let all: Vec<[f64; 3]> = self.skeletons.iter().flat_map(|s| s.chain.iter().copied()).collect();
-        let (rx, rz) = (span(all.iter().map(|p| p[0]), 0.25), span(all.iter().map(|p| p[2]), 0.1));
+        // Muscles are drawn beside the bones they span, fanned out so each stays
+        // visible; the ranges hold every line drawn, at one scale on both axes.
+        let fan = |m: usize| 0.012 * ((m % 6) as f64 - 2.5);
+        let muscle = |s: &Skeleton, m: usize| {
+            let (a, b) = s.muscles[m];
+            let off = fan(m);
+            [(a[0] + off, a[2] + 0.3 * off), (b[0] + off, b[2] + 0.3 * off)]
+        };
+        let mut points: Vec<(f64, f64)> = Vec::new();
+        for (s, (_, x, _)) in self.skeletons.iter().zip(&self.postures) {
+            points.extend(s.chain.iter().map(|p| (p[0], p[2])));
+            points.extend((0..s.muscles.len()).flat_map(|m| muscle(s, m)));
+            points.push((x[0], x[2]));
+        }
+        let (rx, rz) = (span(points.iter().map(|p| p.0), 0.08), span(points.iter().map(|p| p.1), 0.08));
         for (k, panel) in panels.iter().enumerate() {
             let (q, x, e) = &self.postures[k];
             let s = &self.skeletons[k];
-            let mut chart = ChartBuilder::on(panel)
-                .caption(format!("posture {} (error {:.1} cm)", k + 1, e * 100.0), caption(16))
-                .margin(12)
-                .x_label_area_size(35)
-                .y_label_area_size(50)
-                .build_cartesian_2d(rx.clone(), rz.clone())?;
-            chart.configure_mesh().x_desc("x (m)").y_desc("z (m)").label_style(caption(11)).draw()?;
-            chart.draw_series(LineSeries::new(s.chain.iter().map(|p| (p[0], p[2])), BLACK.stroke_width(4)))?;
-            // Muscles beside the bones they span, fanned out so each stays visible.
-            for (m, (a, b)) in s.muscles.iter().enumerate() {
-                let off = 0.012 * ((m % 6) as f64 - 2.5);
-                let c = pressure_colour(q[m]);
-                chart.draw_series(LineSeries::new(
-                    vec![(a[0] + off, a[2] + 0.3 * off), (b[0] + off, b[2] + 0.3 * off)],
-                    c.stroke_width(3),
-                ))?;
+            let title = format!("posture {} (error {:.1} cm)", k + 1, e * 100.0);
+            let area = panel.titled(&title, caption(15))?;
+            let mut chart = babble_plot::spatial(&area, &title, rx.clone(), rz.clone(), ("x (m)", "z (m)"))?;
+            {
+                let chart = &mut chart;
+                chart
+                    .draw_series(LineSeries::new(s.chain.iter().map(|p| (p[0], p[2])), BLACK.stroke_width(4)))?
+                    .label("bones: the noiseless arm settled at these pressures")
+                    .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], BLACK.stroke_width(4)));
+                for (m, &p) in q.iter().enumerate().take(s.muscles.len()) {
+                    chart.draw_series(LineSeries::new(muscle(s, m), pressure_colour(p).stroke_width(3)))?;
+                }
+                chart
+                    .draw_series(s.chain.iter().map(|p| Circle::new((p[0], p[2]), 4, BASELINE.filled())))?
+                    .label("joints")
+                    .legend(|(x, y)| Circle::new((x, y), 4, BASELINE.filled()));
+                chart
+                    .draw_series(std::iter::once(Circle::new((x[0], x[2]), 7, RED.stroke_width(2))))?
+                    .label("hand marker, as reached")
+                    .legend(|(x, y)| Circle::new((x, y), 6, RED.stroke_width(2)));
+                chart
+                    .draw_series(std::iter::once(Circle::new((0.0, 0.0), 6, RED.filled())))?
+                    .label("base marker (origin)")
+                    .legend(|(x, y)| Circle::new((x, y), 5, RED.filled()));
+                if k == 0 {
+                    babble_plot::pressure_key(chart)?;
+                }
+                legend(chart, 12, SeriesLabelPosition::UpperRight)?;
             }
-            chart.draw_series(s.chain.iter().map(|p| Circle::new((p[0], p[2]), 4, BASELINE.filled())))?;
-            chart.draw_series(std::iter::once(Circle::new((x[0], x[2]), 7, RED.stroke_width(2))))?;
-            chart.draw_series(std::iter::once(Circle::new((0.0, 0.0), 6, RED.filled())))?;
         }
         Ok(())
     }

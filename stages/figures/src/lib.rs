@@ -18,6 +18,7 @@ mod tables;
 
 use std::path::{Path, PathBuf};
 
+use babble_plot::Draw;
 use babble_schemas::{SchemaError, TableSchema};
 
 pub use stage::{FiguresStage, KIND};
@@ -80,19 +81,70 @@ pub fn inputs() -> Vec<&'static TableSchema> {
 /// A figure not drawn, and why (its tables are missing).
 pub type Skipped = (&'static str, String);
 
+/// What is done with each figure that can be built.
+trait Sink {
+    fn figure<F: Draw>(
+        &mut self,
+        name: &'static str,
+        paper: &'static str,
+        title: &'static str,
+        size: (u32, u32),
+        f: &F,
+    ) -> Result<(), String>;
+}
+
 /// Draw every figure whose tables are present into `out`; returns the figures drawn
 /// and, for the others, why not. A present table lacking a column a figure reads is
 /// an error, not a skip: it means a stage and this crate disagree on a contract.
 pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), String> {
-    let mut done = Vec::new();
+    struct Render<'a>(&'a Path, Vec<Figure>);
+    impl Sink for Render<'_> {
+        fn figure<F: Draw>(
+            &mut self,
+            name: &'static str,
+            paper: &'static str,
+            title: &'static str,
+            size: (u32, u32),
+            f: &F,
+        ) -> Result<(), String> {
+            let (png, svg) = babble_plot::render(self.0, name, size, f)?;
+            self.1.push(Figure { name, paper, title, png, svg });
+            Ok(())
+        }
+    }
+    let mut sink = Render(out, Vec::new());
+    let skipped = each(t, &mut sink)?;
+    Ok((sink.1, skipped))
+}
+
+/// Every figure that can be built, drawn on a recording backend: what a reviewer
+/// would flag in each (`babble_plot::probe`), by name.
+pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe::Probe)>, String> {
+    struct Probes(Vec<(&'static str, babble_plot::probe::Probe)>);
+    impl Sink for Probes {
+        fn figure<F: Draw>(
+            &mut self,
+            name: &'static str,
+            _: &'static str,
+            _: &'static str,
+            size: (u32, u32),
+            f: &F,
+        ) -> Result<(), String> {
+            self.0.push((name, babble_plot::probe::probe(size, f)?));
+            Ok(())
+        }
+    }
+    let mut sink = Probes(Vec::new());
+    each(t, &mut sink)?;
+    Ok(sink.0)
+}
+
+fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, String> {
     let mut skipped = Vec::new();
     macro_rules! figure {
         ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
             match $build {
-                Ok(f) => {
-                    let (png, svg) = babble_plot::render(out, $name, $size, &f)?;
-                    done.push(Figure { name: $name, paper: $paper, title: $title, png, svg });
-                }
+                Ok(f) => sink.figure($name, $paper, $title, $size, &f)?,
                 Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
                 Err(Unbuilt::Schema(e)) => return Err(format!("{}: {e}", $name)),
             }
@@ -194,5 +246,5 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
         active::Progress::from(t),
         "active-goal-babbling/history, attempts"
     );
-    Ok((done, skipped))
+    Ok(skipped)
 }
