@@ -569,6 +569,14 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
     };
     let markers_echo = echo("/babble/markers");
     let progress_echo = echo("/babble/progress");
+    // The static transform is latched: one message, whenever rostopic joins.
+    let tf_echo = ros
+        .command("rostopic")
+        .args(["echo", "-n", "1", "/tf_static"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
     std::thread::sleep(Duration::from_secs(2));
     let out = dir.path().join("live");
     let (o, topics) = run_watching_topics(&ros, &mut ros.babble_run(&out, &[]));
@@ -580,6 +588,7 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
         "/rosout",
         "/babble/progress",
         "/babble/metrics/error",
+        "/tf_static",
     ] {
         assert!(topics.contains(t), "babble never published {t}: {topics:?}");
     }
@@ -604,6 +613,17 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
     };
     let live_markers = to_json(&markers.stdout);
     let live_progress = to_json(&progress.stdout);
+    // rviz's fixed frame base_link has a transform: world → base_link, identity.
+    let tf = tf_echo.wait_with_output().unwrap();
+    assert!(tf.status.success(), "rostopic echo /tf_static: {}", String::from_utf8_lossy(&tf.stderr));
+    let tf = to_json(&tf.stdout);
+    let t = &tf[0]["transforms"][0];
+    assert_eq!(
+        (t["header"]["frame_id"].as_str(), t["child_frame_id"].as_str()),
+        (Some("world"), Some("base_link")),
+        "{tf}"
+    );
+    assert_eq!(t["transform"]["rotation"]["w"], 1.0, "{tf}");
     assert_eq!(live_markers.as_array().unwrap().len(), 3, "{live_markers}");
     assert_eq!(live_progress.as_array().unwrap().len(), 3, "{live_progress}");
     for p in live_progress.as_array().unwrap() {
@@ -648,6 +668,12 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
             let key =
                 (k["ns"].as_str().unwrap().to_string(), k["id"].as_i64().unwrap(), k["type"].as_i64().unwrap(), points);
             assert_eq!(k["header"]["frame_id"], "base_link");
+            // The colour legend is for live viewers only (a log's viewer has the README).
+            if key.0 == babble_ros::live::LEGEND_NS {
+                assert_eq!(k["text"].as_str(), Some(babble_ros::live::LEGEND), "{k}");
+                namespaces.insert(key.0);
+                continue;
+            }
             assert!(
                 logged.contains(&key),
                 "marker {} {} (type {}, {} points) seen live is not in the logs",
@@ -660,8 +686,8 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
         }
     }
     assert!(
-        namespaces.iter().any(|ns| ns == "reached"),
-        "the live markers hold the cloud of reached positions: {namespaces:?}"
+        namespaces.iter().any(|ns| ns == "reached") && namespaces.contains(babble_ros::live::LEGEND_NS),
+        "the live markers hold the cloud of reached positions and the legend: {namespaces:?}"
     );
 
     // Off with one setting: the command topic and nothing else.

@@ -101,6 +101,10 @@ fn the_rviz_config_and_foxglove_layout_name_only_what_babble_publishes() {
                 }
             }
             "Plot" => {
+                // Current Foxglove titles a panel by `foxglovePanelTitle`; the old plot
+                // config's `title` is ignored, and the panel is headed "Plot".
+                assert!(config.get("title").is_none(), "{id}: `title` is the old plot key; use foxglovePanelTitle");
+                assert!(config["foxglovePanelTitle"].as_str().is_some_and(|t| !t.is_empty()), "{id}: no panel title");
                 for p in config["paths"].as_array().unwrap() {
                     let path = p["value"].as_str().unwrap();
                     let (topic, field) = path.split_once('.').unwrap();

@@ -56,6 +56,37 @@ pub static POSE_STAMPED: MsgType =
 pub static VECTOR3: MsgType =
     MsgType { name: "geometry_msgs/Vector3", text: "float64 x\nfloat64 y\nfloat64 z", deps: &[] };
 
+pub static TRANSFORM: MsgType = MsgType {
+    name: "geometry_msgs/Transform",
+    text: "Vector3 translation\nQuaternion rotation",
+    deps: &[&VECTOR3, &QUATERNION],
+};
+
+pub static TRANSFORM_STAMPED: MsgType = MsgType {
+    name: "geometry_msgs/TransformStamped",
+    text: "Header header\nstring child_frame_id\nTransform transform",
+    deps: &[&HEADER, &TRANSFORM],
+};
+
+pub static TF_MESSAGE: MsgType = MsgType {
+    name: "tf2_msgs/TFMessage",
+    text: "geometry_msgs/TransformStamped[] transforms",
+    deps: &[&TRANSFORM_STAMPED],
+};
+
+/// The frame babble's markers and poses are drawn in: the arm's base marker.
+pub const BASE_FRAME: &str = "base_link";
+
+/// A tf2_msgs/TFMessage with one identity transform from `parent` to `child`: what
+/// `/tf_static` carries so a viewer whose fixed frame is `child` (or `parent`) has a
+/// transform for it.
+pub fn static_transform(t: f64, parent: &str, child: &str) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.u32(1).header(0, t, parent).string(child);
+    e.f64(0.0).f64(0.0).f64(0.0).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
+    e.buf
+}
+
 pub static COLOR_RGBA: MsgType =
     MsgType { name: "std_msgs/ColorRGBA", text: "float32 r\nfloat32 g\nfloat32 b\nfloat32 a", deps: &[] };
 
@@ -293,6 +324,21 @@ pub fn diagnostics(seq: u32, t: f64, name: &str, message: &str, values: &[(&str,
 pub const SPHERE: i32 = 2;
 pub const SPHERE_LIST: i32 = 7;
 pub const POINTS: i32 = 8;
+pub const TEXT_VIEW_FACING: i32 = 9;
+
+/// A TEXT_VIEW_FACING marker `ns`/`id` at `position`, `height` metres tall, stamped 0
+/// (it stands for the whole run).
+pub fn text_marker(ns: &str, id: i32, position: [f64; 3], height: f64, rgba: [f32; 4], text: &str) -> Vec<u8> {
+    let mut e = Encoder::default();
+    e.header(0, 0.0, BASE_FRAME).string(ns).i32(id).i32(TEXT_VIEW_FACING).i32(0);
+    e.f64(position[0]).f64(position[1]).f64(position[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
+    e.f64(0.0).f64(0.0).f64(height);
+    for c in rgba {
+        e.f32(c);
+    }
+    e.i32(0).i32(0).u8(0).u32(0).u32(0).string(text).string("").u8(0);
+    e.buf
+}
 
 /// One visualization_msgs/Marker in `base_link`, action ADD, identity orientation.
 #[derive(Debug, Clone, PartialEq)]
@@ -317,7 +363,7 @@ impl<'a> MarkerSpec<'a> {
 /// The bytes of one Marker (a MarkerArray is a count and these, one after another).
 pub fn marker(seq: u32, t: f64, m: &MarkerSpec) -> Vec<u8> {
     let mut e = Encoder::default();
-    e.header(seq, t, "base_link").string(m.ns).i32(m.id).i32(m.kind).i32(0);
+    e.header(seq, t, BASE_FRAME).string(m.ns).i32(m.id).i32(m.kind).i32(0);
     let p = m.position;
     e.f64(p[0]).f64(p[1]).f64(p[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
     e.f64(m.scale[0]).f64(m.scale[1]).f64(m.scale[2]);
@@ -419,6 +465,9 @@ mod tests {
         assert_eq!(md5sum(&POSE_STAMPED), "d3812c3cbc69362b77dc0b19b345f8f5");
         assert_eq!(md5sum(&VECTOR3), "4a842b65f413084dc2b10fb484ea7f17");
         assert_eq!(md5sum(&COLOR_RGBA), "a29a96539573343b1310c73607334b00");
+        assert_eq!(md5sum(&TRANSFORM), "ac9eff44abf714214112b05d54a3cf9b");
+        assert_eq!(md5sum(&TRANSFORM_STAMPED), "b5764a33bfeb3588febc2682852579b0");
+        assert_eq!(md5sum(&TF_MESSAGE), "94810edda583a504dfda3829e70d7eec");
         assert_eq!(md5sum(&MARKER), "4048c9de2a16f4ae8e0538085ebf1b97");
         assert_eq!(md5sum(&MARKER_ARRAY), "d155b9ce5188fbaf89745847fd5882d7");
         // genpy's, from Debian's python3-diagnostic-msgs.

@@ -77,6 +77,13 @@ pub struct RosConfig {
     pub progress_topic: String,
     /// Prefix of the std_msgs/Float64 metric topics (`<prefix>/error`, `<prefix>/sigma`).
     pub metrics_topic: String,
+    /// tf2_msgs/TFMessage, latched: one identity transform from `tf_parent` to
+    /// `base_link`, the frame babble's markers are drawn in, so a viewer whose fixed
+    /// frame is either has a transform (rviz otherwise warns "No tf data").
+    pub tf_static_topic: String,
+    /// The parent frame of that transform; empty: publish none (the robot's own TF
+    /// tree already has `base_link`).
+    pub tf_parent: String,
 }
 
 impl Default for RosConfig {
@@ -106,6 +113,8 @@ impl Default for RosConfig {
             log_topic: "/rosout".into(),
             progress_topic: "/babble/progress".into(),
             metrics_topic: "/babble/metrics".into(),
+            tf_static_topic: "/tf_static".into(),
+            tf_parent: "world".into(),
         }
     }
 }
@@ -171,6 +180,7 @@ impl RosConfig {
             ("log_topic", &self.log_topic),
             ("progress_topic", &self.progress_topic),
             ("metrics_topic", &self.metrics_topic),
+            ("tf_static_topic", &self.tf_static_topic),
         ];
         for (i, (k, t)) in topics.iter().enumerate() {
             if !t.starts_with('/') || t.len() < 2 || t.contains(char::is_whitespace) {
@@ -179,6 +189,14 @@ impl RosConfig {
             if let Some((other, _)) = topics[..i].iter().find(|(_, o)| o == t) {
                 return Err(format!("[arm.ros] {k} and {other} are both `{t}`: give each topic its own name"));
             }
+        }
+        let base = babble_log::ros1::BASE_FRAME;
+        if self.tf_parent == base || self.tf_parent.starts_with('/') || self.tf_parent.contains(char::is_whitespace) {
+            return Err(format!(
+                "[arm.ros] tf_parent = `{}`: give a frame name other than `{base}` (no leading `/`, no spaces), \
+                 or \"\" to publish no transform",
+                self.tf_parent
+            ));
         }
         if !self.master_uri.starts_with("http://") {
             return Err(format!("[arm.ros] master_uri `{}`: expected http://host:port", self.master_uri));
@@ -635,5 +653,23 @@ impl Drop for RosArm {
         // The last markers and progress go out before the node leaves the graph.
         self.live.take();
         self.node.shutdown();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::RosConfig;
+
+    #[test]
+    fn the_static_transform_parent_is_a_frame_other_than_base_link_or_none() {
+        assert!(RosConfig::default().validate().is_ok());
+        for bad in ["base_link", "/world", "my world"] {
+            let c = RosConfig { tf_parent: bad.into(), ..RosConfig::default() };
+            let e = c.validate().unwrap_err();
+            assert!(e.contains("tf_parent") && e.contains(bad), "{e}");
+        }
+        assert!(RosConfig { tf_parent: String::new(), ..RosConfig::default() }.validate().is_ok());
+        let c = RosConfig { tf_static_topic: "/babble/markers".into(), ..RosConfig::default() };
+        assert!(c.validate().unwrap_err().contains("tf_static_topic"));
     }
 }

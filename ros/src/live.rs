@@ -10,6 +10,10 @@
 //!   node log rqt_console and Foxglove's Log panel list), progress (`diagnostic_msgs/DiagnosticArray`,
 //!   latched) and one `std_msgs/Float64` topic per metric (`<metrics>/error`, `…/sigma`).
 //!
+//! - a static transform (`tf2_msgs/TFMessage` on `/tf_static`, latched) from
+//!   `tf_parent` (default `world`) to `base_link`, and a text marker that says what the
+//!   colours mean.
+//!
 //! Publishing runs on its own thread behind a bounded queue: a viewer that stalls (a
 //! frozen rviz, a slow link) costs dropped view messages, never a late arm command.
 
@@ -53,7 +57,21 @@ struct Worker {
     metrics: BTreeMap<String, Publisher>,
     /// The latest version of every marker drawn, for viewers that join later.
     drawn: BTreeMap<MarkerKey, Vec<u8>>,
+    /// The static transform's topic, kept advertised while the view lives.
+    _tf: Option<Publisher>,
 }
+
+/// The namespace of the legend marker.
+pub const LEGEND_NS: &str = "legend";
+
+/// What the marker colours mean (README, "Watching a live run").
+pub const LEGEND: &str = "babble markers\n\
+grey dots: positions reached (goal space; 1 cm cloud)\n\
+blue: goals X_C\n\
+orange, translucent: prototype spheres\n\
+green: goals X_S (after the outlier cut)\n\
+red: the current goal, and the goals CMA-ES explores\n\
+yellow: the current target";
 
 impl Worker {
     fn run(mut self, rx: Receiver<Outgoing>) {
@@ -97,7 +115,16 @@ impl Worker {
 impl LiveTopics {
     /// Advertise the view topics of `config` on `node`.
     pub fn advertise(node: &Node, config: &RosConfig) -> Result<Self, RosError> {
+        // Latched, so a viewer that joins later still gets it, as long as the node lives.
+        let tf = if config.tf_parent.is_empty() {
+            None
+        } else {
+            let tf = node.advertise(&config.tf_static_topic, &ros1::TF_MESSAGE, true)?;
+            tf.publish(&ros1::static_transform(0.0, &config.tf_parent, ros1::BASE_FRAME));
+            Some(tf)
+        };
         let worker = Worker {
+            _tf: tf,
             node: node.clone(),
             markers: node.advertise(&config.markers_topic, &ros1::MARKER_ARRAY, true)?,
             events: node.advertise(&config.events_topic, &ros1::EVENT, false)?,
@@ -108,6 +135,9 @@ impl LiveTopics {
             drawn: BTreeMap::new(),
         };
         let (tx, rx) = sync_channel(QUEUE);
+        // What the marker colours mean, drawn beside the arm (and in the README).
+        let legend = ros1::text_marker(LEGEND_NS, 0, [0.15, 0.3, -0.4], 0.012, [1.0, 1.0, 1.0, 0.9], LEGEND);
+        let _ = tx.try_send(Outgoing::Markers(vec![((LEGEND_NS.to_string(), 0), legend)]));
         let worker = std::thread::Builder::new()
             .name("babble-live-view".into())
             .spawn(move || worker.run(rx))
