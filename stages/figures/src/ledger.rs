@@ -42,6 +42,43 @@ pub fn settings() -> Vec<Setting> {
     entries(&Records::default()).into_iter().filter_map(|e| e.setting).collect()
 }
 
+/// How a run's value reads in the ledger, with its unit and, where the value is a
+/// word or nothing, what it means: each row reads on its own.
+#[derive(Clone, Copy)]
+enum Show {
+    /// A count of things: `20 postures`.
+    Count(&'static str),
+    /// A quantity with its unit: `0.02 m`.
+    Unit(&'static str),
+    /// A pure number (a gain, a scale).
+    Number,
+    /// Nothing set reads as the first text; a value as a quantity in the unit.
+    NoneMeans(&'static str, &'static str),
+    /// Named choices: each value and what it means.
+    Choice(&'static [(&'static str, &'static str)]),
+    /// The upper end of a sweep from 1, and how one is chosen from it.
+    UpTo(&'static str),
+}
+
+fn show(v: &Value, how: Show) -> String {
+    let number = |v: &Value| match v {
+        Value::Number(n) => n.as_f64().map(|f| format!("{f}")).unwrap_or_else(|| n.to_string()),
+        other => shown(other),
+    };
+    match (how, v) {
+        (Show::NoneMeans(none, _), Value::Null) => none.to_string(),
+        (Show::NoneMeans(_, unit), v) | (Show::Unit(unit), v) => format!("{} {unit}", number(v)),
+        (Show::Count(things), v) => format!("{} {things}", number(v)),
+        (Show::Number, v) => number(v),
+        (Show::Choice(names), Value::String(s)) => match names.iter().find(|(n, _)| n == s) {
+            Some((n, meaning)) => format!("`{n}`: {meaning}"),
+            None => format!("`{s}`"),
+        },
+        (Show::Choice(_), v) => shown(v),
+        (Show::UpTo(how), v) => format!("1..{}, {how}", number(v)),
+    }
+}
+
 fn shown(v: &Value) -> String {
     match v {
         Value::Null => "none".into(),
@@ -59,7 +96,8 @@ pub fn entries(r: &Records) -> Vec<Entry> {
                record: Option<&StageRecord>,
                setting: Setting,
                expected: Value,
-               note: &'static str| {
+               note: &'static str,
+               how: Show| {
         let (run, agrees) = match record {
             None => ("—".to_string(), None),
             Some(record) => {
@@ -70,7 +108,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
                     }
                     (a, b) => a == b,
                 };
-                (shown(&v), Some(same))
+                (show(&v, how), Some(same))
             }
         };
         Entry { section, element, paper, run, agrees, note, setting: Some(setting) }
@@ -95,47 +133,52 @@ pub fn entries(r: &Records) -> Vec<Entry> {
     out.push(key(
         "§III",
         "repeatability protocol: postures P",
-        "20",
+        "20 postures",
         r.repeatability,
         Setting { kind: "repeatability", key: "postures" },
         json!(20),
         "",
+        Show::Count("postures"),
     ));
     out.push(key(
         "§III",
         "repeatability protocol: repeats R",
-        "20",
+        "20 repeats of each",
         r.repeatability,
         Setting { kind: "repeatability", key: "repeats" },
         json!(20),
         "",
+        Show::Count("repeats of each"),
     ));
     out.push(key(
         "§IV-A",
         "random postures for X_E",
-        "2000, uniform in [0, 0.4] MPa",
+        "2000 postures, uniform in [0, 0.4] MPa",
         r.goal_space,
         Setting { kind: "goal-space", key: "n_postures" },
         json!(2000),
         "",
+        Show::Count("postures"),
     ));
     out.push(key(
         "§IV-A",
         "goal grid spacing",
-        "3 cm",
+        "0.03 m (3 cm)",
         r.goal_space,
         Setting { kind: "goal-space", key: "grid_spacing" },
         json!(0.03),
         "",
+        Show::Unit("m"),
     ));
     out.push(key(
         "§IV-B",
         "goal-babbling samples T",
-        "20 000",
+        "20 000 samples",
         r.goal_babbling,
         Setting { kind: "goal-babbling", key: "samples" },
         json!(20000),
         "",
+        Show::Count("samples"),
     ));
     out.push(key(
         "§IV-B",
@@ -145,6 +188,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "goal-babbling", key: "step_x" },
         json!(0.02),
         "",
+        Show::Unit("m"),
     ));
     out.push(key(
         "§IV-B",
@@ -154,6 +198,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "goal-babbling", key: "eval_every" },
         json!(4000),
         "",
+        Show::Count("samples"),
     ));
     out.push(key(
         "§II, §IV-B",
@@ -163,6 +208,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "goal-babbling", key: "radius" },
         json!(0.02),
         "",
+        Show::Unit("m"),
     ));
     let fb_note = "for both evaluations (X_C and X_S): eq. (8) as written, α and T of §V (the paper gives no others for the evaluation), no bound on \
                    the target shift. The former defaults (α 0.3, 3 steps, 2 cm bound), tuned before a bug in \
@@ -176,24 +222,27 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "goal-babbling", key: "feedback_gain" },
         json!(0.05),
         fb_note,
+        Show::Number,
     ));
     out.push(key(
         "§II eq. (8)",
         "evaluation feedback steps on X_C",
-        "30",
+        "30 steps",
         r.goal_babbling,
         Setting { kind: "goal-babbling", key: "feedback_steps" },
         json!(30),
         "",
+        Show::Count("steps"),
     ));
     out.push(key(
         "§II eq. (8)",
         "evaluation target-shift bound on X_C",
-        "none",
+        "none: the target may shift any distance",
         r.goal_babbling,
         Setting { kind: "goal-babbling", key: "feedback_max_shift" },
         Value::Null,
         "",
+        Show::NoneMeans("none: the target may shift any distance", "m"),
     ));
     out.push(key(
         "§II eq. (8)",
@@ -203,24 +252,27 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "outlier-cut", key: "feedback_gain" },
         json!(0.05),
         "",
+        Show::Number,
     ));
     out.push(key(
         "§II eq. (8)",
         "evaluation feedback steps on X_S",
-        "30",
+        "30 steps",
         r.outlier_cut,
         Setting { kind: "outlier-cut", key: "feedback_steps" },
         json!(30),
         "",
+        Show::Count("steps"),
     ));
     out.push(key(
         "§II eq. (8)",
         "evaluation target-shift bound on X_S",
-        "none",
+        "none: the target may shift any distance",
         r.outlier_cut,
         Setting { kind: "outlier-cut", key: "feedback_max_shift" },
         Value::Null,
         "",
+        Show::NoneMeans("none: the target may shift any distance", "m"),
     ));
     out.push(key(
         "§IV-B",
@@ -230,6 +282,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "outlier-cut", key: "radius" },
         Value::Null,
         "none = the model's r",
+        Show::NoneMeans("the prototype radius r (no other radius set)", "m"),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -239,24 +292,27 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "alpha" },
         json!(0.05),
         "",
+        Show::Number,
     ));
     out.push(key(
         "§V, Alg. 1",
         "feedback iterations T",
-        "30",
+        "30 iterations",
         r.cma,
         Setting { kind: "cma-babbling", key: "feedback_steps" },
         json!(30),
         "",
+        Show::Count("iterations"),
     ));
     out.push(key(
         "§V, Alg. 1",
         "trials N per goal",
-        "5",
+        "5 trials",
         r.cma,
         Setting { kind: "cma-babbling", key: "trials" },
         json!(5),
         "",
+        Show::Count("trials"),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -266,6 +322,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "radius" },
         json!(0.02),
         "",
+        Show::Unit("m"),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -275,15 +332,17 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "c" },
         json!(10.0),
         "",
+        Show::Number,
     ));
     out.push(key(
         "§V, Alg. 1",
         "target f*",
-        "0.03 (3 mm)",
+        "0.03 (3 mm at c = 10)",
         r.cma,
         Setting { kind: "cma-babbling", key: "f_target" },
         json!(0.03),
         "",
+        Show::Number,
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -293,6 +352,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "popsize" },
         json!(13),
         "",
+        Show::NoneMeans("pycma's default", "candidates"),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -304,6 +364,10 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "the default `std` takes the square root, a step in MPa: with the literal rule σ0 ≈ 0.003 MPa, and over 20 \
          seeds CMA-ES widens the variance on 2 % of goals and Fig. 7 holds on a median of 0 goals of 10 (at most 1 \
          in a run), against 7 with `std` (docs/fidelity.md)",
+        Show::Choice(&[
+            ("variance", "the variance itself, as written (MPa²)"),
+            ("std", "its square root, a step in MPa"),
+        ]),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -314,6 +378,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Value::Null,
         "babble's fallback where Q_x̂ ∪ Q_fb has fewer than 2 postures, so their variance is undefined: σ0 is this \
          value (MPa), and the trial table's `init` column says `default_sigma`",
+        Show::NoneMeans("none", "MPa"),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -325,6 +390,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "`paper`: f*, plus the robot-time cap below and the engine's guards against numerical breakdown. \
          `pycma` with a 100-generation cap (the former default) ends more trials early: 75 % reach f* against \
          85 %, and the median number of Fig. 7 goals is 6 against 7 (docs/fidelity.md)",
+        Show::Choice(&[("paper", "at f* only"), ("pycma", "pycma's stopping rules")]),
     ));
     out.push(key(
         "§V, Alg. 1",
@@ -334,6 +400,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "max_generations" },
         Value::Null,
         "",
+        Show::NoneMeans("none", "generations"),
     ));
     out.push(Entry {
         section: "—",
@@ -361,11 +428,12 @@ pub fn entries(r: &Records) -> Vec<Entry> {
     out.push(key(
         "§V-C",
         "queried goals",
-        "10",
+        "10 goals",
         r.cma,
         Setting { kind: "cma-babbling", key: "n_goals" },
         json!(10),
         "",
+        Show::Count("goals"),
     ));
     out.push(key(
         "§V-C",
@@ -377,6 +445,10 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         "`farthest` (farthest-point from the centroid, the former default) takes mostly extremes, where goal \
          babbling left fewer samples: Fig. 7 then holds on more goals (median 8 against 7), so the paper's choice \
          is the harder test (docs/fidelity.md)",
+        Show::Choice(&[
+            ("paper", "2 near home, 4 at the edges, 4 in between"),
+            ("farthest", "farthest points from the centroid"),
+        ]),
     ));
     out.push(key(
         "§V-B",
@@ -386,15 +458,17 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "gmm-fit", key: "components_max" },
         json!(10),
         "",
+        Show::UpTo("the lowest BIC"),
     ));
     out.push(key(
         "§V-B",
         "postures drawn per mixture",
-        "200",
+        "200 postures",
         r.gmm_fit,
         Setting { kind: "gmm-fit", key: "draws" },
         json!(200),
         "",
+        Show::Count("postures"),
     ));
     // One robot: the arm continues from stage to stage, and trials run one after another.
     // Every live stage after the first continues its predecessor's arm (an `arm:`
