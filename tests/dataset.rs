@@ -77,7 +77,11 @@ fn every_figure_and_the_report_come_from_the_dataset() {
     for q in ["repeatability D", "|X_C|", "|X_S|", "with feedback", "robot time", "largest covariance change"] {
         assert!(rows.iter().any(|r| r["quantity"].as_str().unwrap().contains(q)), "no `{q}` row");
     }
-    assert_eq!(report["goals"].as_array().unwrap().len(), 4);
+    // One row per queried goal, as the dataset's pipeline asks.
+    let pipeline: toml::Value =
+        toml::from_str(&std::fs::read_to_string(format!("{DATASET}/pipeline.toml")).unwrap()).unwrap();
+    let n_goals = pipeline["stages"]["cma-babbling"]["n_goals"].as_integer().unwrap() as usize;
+    assert_eq!(report["goals"].as_array().unwrap().len(), n_goals);
     assert_eq!(report["figures"].as_array().unwrap().len(), 10);
     let md = std::fs::read_to_string(copy.join("report.md")).unwrap();
     assert!(md.contains("| paper | this run |") && md.matches("![Fig.").count() == 10, "{md}");
