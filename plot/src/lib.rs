@@ -137,6 +137,40 @@ fn sequential_runs_from_red_to_green() {
     assert_eq!(sequential(-1.0), r0);
 }
 
+/// A legend entry's mark, for [`legend_row`].
+#[derive(Debug, Clone, Copy)]
+pub enum Glyph {
+    /// A filled dot of this radius (px).
+    Dot(RGBColor, u32),
+    /// An outlined box.
+    Outline(RGBColor),
+}
+
+/// A legend as one row in its own `area` (e.g. a strip below the panels), for
+/// figures whose data fill the plot, where a legend inside would cover some of it.
+pub fn legend_row<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, items: &[(Glyph, String)], size: u32) -> DrawResult
+where
+    DB::ErrorType: 'static,
+{
+    let (_, h) = area.dim_in_pixel();
+    let y = (h / 2) as i32;
+    let mut x = 20i32;
+    for (glyph, label) in items {
+        match *glyph {
+            Glyph::Dot(c, r) => area.draw(&Circle::new((x, y), r, c.filled()))?,
+            Glyph::Outline(c) => area.draw(&Rectangle::new([(x - 7, y - 6), (x + 7, y + 6)], c.stroke_width(1)))?,
+        }
+        let style = TextStyle::from(caption(size)).pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Left,
+            plotters::style::text_anchor::VPos::Center,
+        ));
+        area.draw(&Text::new(label.clone(), (x + 14, y), style.clone()))?;
+        let (w, _) = area.estimate_text_size(label, &style)?;
+        x += 14 + w as i32 + 28;
+    }
+    Ok(())
+}
+
 /// Add the pressure bands to `chart`'s series legend (draw it with [`legend`]).
 pub fn pressure_key<'a, DB: DrawingBackend + 'a, CT: CoordTranslate>(chart: &mut ChartContext<'a, DB, CT>) -> DrawResult
 where

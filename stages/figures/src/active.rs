@@ -11,7 +11,7 @@ use plotters::prelude::*;
 
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
-use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, sequential, span};
+use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, Glyph, caption, finite_max, legend, sequential, span};
 
 type P3 = [f64; 3];
 
@@ -58,17 +58,25 @@ impl Draw for Regions {
     {
         let (body, scale) = root.split_horizontally(root.dim_in_pixel().0.saturating_sub(110));
         babble_plot::colour_bar(&scale, "competence", 0.0..1.0, &|v| format!("{v:.1}"), &sequential)?;
+        // The leaves fill the plot: the legend goes below it, covering nothing.
+        let (body, key) = body.split_vertically(body.dim_in_pixel().1.saturating_sub(36));
+        babble_plot::legend_row(
+            &key,
+            &[
+                (Glyph::Dot(GREY, 3), "hand (every 10th sample)".to_string()),
+                (Glyph::Dot(BASELINE, 4), format!("task space found ({} grid points)", self.task.len())),
+                (Glyph::Outline(BLACK), "leaf, shaded by competence (outlined: competent)".to_string()),
+            ],
+            13,
+        )?;
         let panels = body.split_evenly((1, 2));
         for (panel, (a, b, name, title)) in panels.iter().zip([
             (0usize, 2usize, "x (m)", "Leaves of the k-d tree by competence, side view"),
             (1, 2, "y (m)", "front view"),
         ]) {
-            // A third more room above the hand's reach, for the legend.
-            let up = span(self.hand.iter().map(|p| p[b]), 0.25);
-            let up = up.start..up.end + 0.35 * (up.end - up.start);
             let area = panel.titled(title, caption(18))?;
-            let mut chart =
-                babble_plot::spatial(&area, title, span(self.hand.iter().map(|p| p[a]), 0.25), up, (name, "z (m)"))?;
+            let (x, z) = (span(self.hand.iter().map(|p| p[a]), 0.25), span(self.hand.iter().map(|p| p[b]), 0.25));
+            let mut chart = babble_plot::spatial(&area, title, x, z, (name, "z (m)"))?;
             let (xa, xb) = (chart.x_range().start, chart.x_range().end);
             let (ya, yb) = (chart.y_range().start, chart.y_range().end);
             // Each leaf's shadow on the plane, clipped to the view; the projections of
@@ -89,19 +97,8 @@ impl Draw for Regions {
                     BLACK.stroke_width(1),
                 )
             }))?;
-            chart
-                .draw_series(self.hand.iter().step_by(10).map(|p| Circle::new((p[a], p[b]), 1, GREY.filled())))?
-                .label("hand (every 10th sample)")
-                .legend(|(x, y)| Circle::new((x, y), 3, GREY.filled()));
-            chart
-                .draw_series(self.task.iter().map(|p| Circle::new((p[a], p[b]), 4, BASELINE.filled())))?
-                .label(format!("task space found ({} grid points)", self.task.len()))
-                .legend(|(x, y)| Circle::new((x, y), 4, BASELINE.filled()));
-            chart
-                .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-                .label("leaf, by competence (outlined: competent)")
-                .legend(|(x, y)| Rectangle::new([(x - 6, y - 5), (x + 6, y + 5)], BLACK.stroke_width(1)));
-            legend(&mut chart, 12, SeriesLabelPosition::UpperLeft)?;
+            chart.draw_series(self.hand.iter().step_by(10).map(|p| Circle::new((p[a], p[b]), 1, GREY.filled())))?;
+            chart.draw_series(self.task.iter().map(|p| Circle::new((p[a], p[b]), 4, BASELINE.filled())))?;
         }
         Ok(())
     }
