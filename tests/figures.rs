@@ -22,6 +22,23 @@ fn problems(run: &Path, expect: &[&str]) -> Vec<String> {
     let mut out = Vec::new();
     for (name, probe) in &probes {
         assert!(probe.marks.len() > 50, "{name}: almost nothing drawn");
+        // What each mended figure must say, so a fault that comes back is seen.
+        let texts: Vec<&str> = probe.marks.iter().filter_map(|m| m.what.strip_prefix("text `")).collect();
+        let says = |what: &str| texts.iter().any(|t| t.contains(what));
+        let wants: &[&str] = match *name {
+            "fig03_error_curve" => &["with feedback, after learning"],
+            "fig07_error_variance" => &["bar: mean, whiskers: ± 1 std of the draws", "role in the paper's choice"],
+            "fig09_covariances" => &["muscle", "MPa²"],
+            "fig10_synergy" => &["hand marker, as reached", "base marker (origin)", "joints", "MPa"],
+            "active_regions" => &["competence", "leaf, shaded by competence"],
+            "active_progress" => &["median leaf", "middle half of the leaves"],
+            _ => &[],
+        };
+        for w in wants {
+            if !says(w) {
+                out.push(format!("{} {name}: no text `{w}`", run.display()));
+            }
+        }
         out.extend(probe.problems().into_iter().map(|p| format!("{} {name}: {p}", run.display())));
     }
     out

@@ -49,7 +49,7 @@ pub enum StudyError {
     #[error("{0}")]
     Figures(String),
     #[error(
-        "{dir}: {} of {planned} planned runs are missing, so nothing was collected:\n  {}\nrun them (a shard that \
+        "{dir}: {} of {planned} planned runs are missing or incomplete, so nothing was collected:\n  {}\nrun them (a shard that \
          failed: rerun it), or collect what is there with --collect {dir} --partial",
         missing.len(),
         missing.join("\n  ")

@@ -81,16 +81,17 @@ pub fn inputs() -> Vec<&'static TableSchema> {
 /// A figure not drawn, and why (its tables are missing).
 pub type Skipped = (&'static str, String);
 
+/// A figure's identity and canvas, as the list in [`each`] gives them.
+struct Spec {
+    name: &'static str,
+    paper: &'static str,
+    title: &'static str,
+    size: (u32, u32),
+}
+
 /// What is done with each figure that can be built.
 trait Sink {
-    fn figure<F: Draw>(
-        &mut self,
-        name: &'static str,
-        paper: &'static str,
-        title: &'static str,
-        size: (u32, u32),
-        f: &F,
-    ) -> Result<(), String>;
+    fn figure<F: Draw>(&mut self, spec: &Spec, f: &F) -> Result<(), String>;
 }
 
 /// Draw every figure whose tables are present into `out`; returns the figures drawn
@@ -99,16 +100,9 @@ trait Sink {
 pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), String> {
     struct Render<'a>(&'a Path, Vec<Figure>);
     impl Sink for Render<'_> {
-        fn figure<F: Draw>(
-            &mut self,
-            name: &'static str,
-            paper: &'static str,
-            title: &'static str,
-            size: (u32, u32),
-            f: &F,
-        ) -> Result<(), String> {
-            let (png, svg) = babble_plot::render(self.0, name, size, f)?;
-            self.1.push(Figure { name, paper, title, png, svg });
+        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), String> {
+            let (png, svg) = babble_plot::render(self.0, s.name, s.size, f)?;
+            self.1.push(Figure { name: s.name, paper: s.paper, title: s.title, png, svg });
             Ok(())
         }
     }
@@ -122,15 +116,8 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
 pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe::Probe)>, String> {
     struct Probes(Vec<(&'static str, babble_plot::probe::Probe)>);
     impl Sink for Probes {
-        fn figure<F: Draw>(
-            &mut self,
-            name: &'static str,
-            _: &'static str,
-            _: &'static str,
-            size: (u32, u32),
-            f: &F,
-        ) -> Result<(), String> {
-            self.0.push((name, babble_plot::probe::probe(size, f)?));
+        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), String> {
+            self.0.push((s.name, babble_plot::probe::probe(s.size, f)?));
             Ok(())
         }
     }
@@ -144,7 +131,7 @@ fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, String> {
     macro_rules! figure {
         ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
             match $build {
-                Ok(f) => sink.figure($name, $paper, $title, $size, &f)?,
+                Ok(f) => sink.figure(&Spec { name: $name, paper: $paper, title: $title, size: $size }, &f)?,
                 Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
                 Err(Unbuilt::Schema(e)) => return Err(format!("{}: {e}", $name)),
             }
