@@ -27,6 +27,7 @@ fn problems(run: &Path, expect: &[&str]) -> Vec<String> {
         let says = |what: &str| texts.iter().any(|t| t.contains(what));
         let wants: &[&str] = match *name {
             "fig03_error_curve" => &["with feedback, after learning"],
+            "fig08_cma_trial" => &["f* = "],
             "fig07_error_variance" => &["bar: mean, whiskers: ± 1 std of the draws", "role in the paper's choice"],
             "fig09_covariances" => &["muscle", "MPa²"],
             "fig10_synergy" => &["hand marker, as reached", "base marker (origin)", "joints", "MPa"],
@@ -72,6 +73,18 @@ fn every_figure_is_uncut_to_scale_and_keyed() {
             std::fs::read(&drawn).unwrap() == std::fs::read(&shown).unwrap_or_default(),
             "{} is not the full-size run's {f}: run docs/gallery/update.sh",
             shown.display()
+        );
+    }
+    // The stage draws what `babble figures` draws from the same tables: both read the
+    // writers' settings (f*, the local radius) from the files' provenance.
+    let redrawn = dir.path().join("redrawn");
+    let tables = RunTables::load(&paper, &inputs(), &BTreeMap::new()).unwrap();
+    babble_figures::render_all(&tables, &redrawn).unwrap();
+    for f in papers {
+        let (stage, cli) = (paper.join(format!("figures/{f}.png")), redrawn.join(format!("{f}.png")));
+        assert!(
+            std::fs::read(&stage).unwrap() == std::fs::read(&cli).unwrap(),
+            "{f}: the stage and babble figures differ"
         );
     }
     let mut all = problems(&paper, &papers);

@@ -486,7 +486,9 @@ impl Shard {
         let text = serde_json::to_string_pretty(&mine).expect("plain data");
         // Create-if-absent, atomically even on a shared filesystem: write aside, then
         // hard-link into place, which fails when another shard got there first.
-        let tmp = dir.join(format!(".{SHARDS_FILE}.{}", std::process::id()));
+        // Unique across nodes too: two shards on two machines may share a pid.
+        let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
+        let tmp = dir.join(format!(".{SHARDS_FILE}.{}.{}", host.trim(), babble_schemas::temp_suffix()));
         std::fs::write(&tmp, &text).map_err(io)?;
         let linked = std::fs::hard_link(&tmp, &path);
         let _ = std::fs::remove_file(&tmp);
@@ -506,7 +508,7 @@ impl Shard {
                  are kept), or give another --out",
                 dir.display(),
                 path.display(),
-                &stored.plan[..12],
+                stored.plan.get(..12).unwrap_or(&stored.plan),
                 &mine.plan[..12],
                 path.display()
             )));

@@ -254,7 +254,8 @@ impl Draw for CmaTrial {
     {
         let panels = root.split_evenly((2, 1));
         let gens = self.rows.last().map_or(1.0, |r| r.0);
-        let top = finite_max(self.rows.iter().map(|r| r.1.max(r.3))) * 1.1;
+        // The top third stays free for the legend.
+        let top = finite_max(self.rows.iter().map(|r| r.1.max(r.3))) * 1.45;
         let mut chart = ChartBuilder::on(&panels[0])
             .caption(format!("CMA-ES trial {} of goal {}: step size and spread", self.trial, self.goal), caption(20))
             .margin(12)
@@ -280,8 +281,8 @@ impl Draw for CmaTrial {
                 .label(label)
                 .legend(move |(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], colour.stroke_width(2)));
         }
-        legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
-        let f_top = finite_max(self.rows.iter().map(|r| r.4).chain(self.f_target)) * 1.1;
+        legend(&mut chart, 13, SeriesLabelPosition::UpperRight)?;
+        let f_top = finite_max(self.rows.iter().map(|r| r.4).chain(self.f_target)) * 1.45;
         let mut chart = ChartBuilder::on(&panels[1])
             .caption("best f = c·‖x* − x‖ per generation", caption(20))
             .margin(12)
@@ -305,7 +306,7 @@ impl Draw for CmaTrial {
                 .label(format!("f* = {f}"))
                 .legend(|(x, y)| PathElement::new(vec![(x - 10, y), (x + 10, y)], RED.stroke_width(2)));
         }
-        legend(&mut chart, 13, SeriesLabelPosition::MiddleRight)?;
+        legend(&mut chart, 13, SeriesLabelPosition::UpperRight)?;
         Ok(())
     }
 }

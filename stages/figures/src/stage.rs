@@ -52,7 +52,10 @@ impl Stage for FiguresStage {
         let mut tables = RunTables::default();
         for s in inputs() {
             if let Some(t) = ctx.optional_input(s) {
-                tables.insert(s, t.clone(), None);
+                // The writer's configuration (f*, the local radius) travels in the
+                // file's provenance: the figures read it as `babble figures` does.
+                let provenance = ctx.input_file(s).and_then(|(path, _)| babble_schemas::read_provenance(&path).ok());
+                tables.insert(s, t.clone(), provenance);
             }
         }
         let dir = ctx.stage_dir();
