@@ -94,9 +94,9 @@ pub const PRESSURE_BANDS: [f64; 2] = [0.4 / 3.0, 0.8 / 3.0];
 /// The paper's pressure colours: green low, orange middle, red high.
 pub fn pressure_colour(p: f64) -> RGBColor {
     probe::note_value_colour();
-    if p < 0.4 / 3.0 {
+    if p < PRESSURE_BANDS[0] {
         RGBColor(40, 170, 60)
-    } else if p < 0.8 / 3.0 {
+    } else if p < PRESSURE_BANDS[1] {
         RGBColor(240, 150, 20)
     } else {
         RGBColor(210, 30, 30)
