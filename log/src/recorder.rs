@@ -6,13 +6,15 @@
 //! `/babble/progress` (diagnostic_msgs/DiagnosticArray) and its metrics on
 //! `/babble/metrics/<name>` (std_msgs/Float64) — all `ros1msg` schemas
 //! and `ros1` encoding, so Foxglove Studio and the `mcap` tools open them. Chunks are
-//! zstd-compressed; on a wall-clock arm they are closed at least every second, so a
-//! crash loses at most the last second.
+//! zstd-compressed by a writer thread of the log's own; on a wall-clock arm they are
+//! closed at least every second, so a crash loses at most the last second.
 
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use babble_arm::{Annotation, ArmError, Clock, Observation, Plant};
@@ -20,6 +22,10 @@ use mcap::records::MessageHeader;
 use mcap::{Compression, WriteOptions, Writer};
 
 use crate::ros1::{self, MsgType};
+
+/// Uncompressed bytes per chunk (about 200 commands of a simulated arm): what a killed
+/// simulated run loses at most, and what `--resume` re-reads past.
+const CHUNK_BYTES: u64 = 256 * 1024;
 
 pub const COMMAND_TOPIC: &str = "/musculature/command";
 pub const STATE_TOPIC: &str = "/musculature/state";
@@ -68,16 +74,48 @@ struct Channels {
     metrics: BTreeMap<String, u16>,
 }
 
-/// An MCAP log of arm interactions.
+/// What the arm's thread hands the log's writer thread.
+enum Job {
+    Message {
+        channel: u16,
+        seq: u32,
+        nanos: u64,
+        data: Vec<u8>,
+    },
+    /// A channel added after the log started (a metric's); its id is the next one.
+    Channel {
+        t: &'static MsgType,
+        topic: String,
+    },
+}
+
+/// Messages go to the writer in batches of this many: one wake-up of the writer per
+/// message cost more than the writing. A wall-clock arm's log sends each message at
+/// once (it runs at a few hertz, and a crash should lose only what the disk has not seen).
+const BATCH: usize = 256;
+
+/// How many batches may wait for the writer: a few seconds of a slow disk, and a
+/// bounded loss if the process is killed.
+const QUEUE: usize = 16;
+
+/// An MCAP log of arm interactions. Messages are encoded on the caller's thread and
+/// written — framed, chunked, zstd-compressed — by a writer thread of the log's own, so
+/// the experiment's loop does not wait for compression (a third of a simulated run's
+/// work). One thread writes in order, so the file depends on the messages alone.
 pub struct Log {
     path: PathBuf,
-    writer: Option<Writer<BufWriter<File>>>,
+    sender: Option<std::sync::mpsc::SyncSender<Vec<Job>>>,
+    /// Messages not yet handed to the writer.
+    pending: Vec<Job>,
+    /// Hand each message over at once (a wall-clock arm).
+    unbatched: bool,
+    writer: Option<std::thread::JoinHandle<Result<(), String>>>,
+    /// Set by the writer thread when a write fails; the next call reports it.
+    failed: Arc<AtomicBool>,
     channels: Channels,
+    /// The next channel id the writer will assign (ids are given in order of addition).
+    next_channel: u16,
     seq: u32,
-    /// Close a chunk every second of wall time (real arms). Simulated arms leave chunking
-    /// to the chunk size, so their logs are byte-identical run to run.
-    timed_flush: bool,
-    last_flush: Instant,
 }
 
 fn add(writer: &mut Writer<BufWriter<File>>, t: &MsgType, topic: &str) -> mcap::McapResult<u16> {
@@ -85,6 +123,43 @@ fn add(writer: &mut Writer<BufWriter<File>>, t: &MsgType, topic: &str) -> mcap::
     let mut meta = BTreeMap::new();
     meta.insert("md5sum".to_string(), ros1::md5sum(t));
     writer.add_channel(schema, topic, "ros1", &meta)
+}
+
+/// The writer thread: every job in order, then the summary and footer. A wall-clock
+/// arm's log closes a chunk at least every second, so a crash loses at most the last
+/// second; a simulated arm's chunks close by size alone, so its logs are byte-identical
+/// run to run.
+fn write_jobs(
+    mut writer: Writer<BufWriter<File>>,
+    batches: std::sync::mpsc::Receiver<Vec<Job>>,
+    timed_flush: bool,
+    failed: &AtomicBool,
+) -> Result<(), String> {
+    let mut last_flush = Instant::now();
+    let mut run = || -> mcap::McapResult<()> {
+        for job in batches.iter().flatten() {
+            match job {
+                Job::Message { channel, seq, nanos, data } => {
+                    let header =
+                        MessageHeader { channel_id: channel, sequence: seq, log_time: nanos, publish_time: nanos };
+                    writer.write_to_known_channel(&header, &data)?;
+                    if timed_flush && last_flush.elapsed().as_secs_f64() >= 1.0 {
+                        writer.flush()?;
+                        last_flush = Instant::now();
+                    }
+                }
+                Job::Channel { t, topic } => {
+                    add(&mut writer, t, &topic)?;
+                }
+            }
+        }
+        writer.finish().map(|_| ())
+    };
+    let done = run().map_err(|e| with_causes(&e));
+    if done.is_err() {
+        failed.store(true, Ordering::Release);
+    }
+    done
 }
 
 impl Log {
@@ -97,11 +172,17 @@ impl Log {
             std::fs::create_dir_all(dir).map_err(|e| err(&e))?;
         }
         let file = File::create(path).map_err(|e| err(&e))?;
+        // Compression runs on the writer thread itself (no zstd worker pool): the arm's
+        // thread is the one that must not wait, and one more pool would compete with the
+        // stages' own parallel work for the cores. Level 1 compresses these messages
+        // within 1 % of level 3 at 1.5 times the speed (docs/performance.md).
         let mut writer = WriteOptions::new()
             .profile("ros1")
             .compression(Some(Compression::Zstd))
-            .chunk_size(Some(256 * 1024))
-            .create(BufWriter::new(file))
+            .compression_level(1)
+            .compression_threads(0)
+            .chunk_size(Some(CHUNK_BYTES))
+            .create(BufWriter::with_capacity(1 << 20, file))
             .map_err(|e| err(&e))?;
         let channels = Channels {
             command: add(&mut writer, &ros1::MUSCULATURE_COMMAND, COMMAND_TOPIC).map_err(|e| err(&e))?,
@@ -119,45 +200,74 @@ impl Log {
         // On disk now: a process killed before the first chunk fills still leaves a log
         // that says what it is, which --resume needs.
         writer.flush().map_err(|e| err(&e))?;
+        let next_channel = channels.rosout + 1;
+        let (sender, jobs) = std::sync::mpsc::sync_channel(QUEUE);
+        let failed = Arc::new(AtomicBool::new(false));
+        let flag = failed.clone();
+        let thread = std::thread::Builder::new()
+            .name("babble-log".into())
+            .spawn(move || write_jobs(writer, jobs, timed_flush, &flag))
+            .map_err(|e| err(&e))?;
         Ok(Log {
             path: path.to_path_buf(),
-            writer: Some(writer),
+            sender: Some(sender),
+            pending: Vec::with_capacity(BATCH),
+            unbatched: timed_flush,
+            writer: Some(thread),
+            failed,
             channels,
+            next_channel,
             seq: 0,
-            timed_flush,
-            last_flush: Instant::now(),
         })
     }
 
-    fn write(&mut self, channel: u16, t: f64, data: &[u8]) -> Result<(), LogError> {
-        let nanos = babble_arm::nanos(t);
-        let header = MessageHeader { channel_id: channel, sequence: self.seq, log_time: nanos, publish_time: nanos };
-        let file = self.path.display().to_string();
-        let writer = self
-            .writer
-            .as_mut()
-            .ok_or_else(|| LogError::Write { file: file.clone(), message: "already finished".into() })?;
-        writer
-            .write_to_known_channel(&header, data)
-            .map_err(|e| LogError::Write { file: file.clone(), message: with_causes(&e) })?;
-        if self.timed_flush && self.last_flush.elapsed().as_secs_f64() >= 1.0 {
-            writer.flush().map_err(|e| LogError::Write { file, message: with_causes(&e) })?;
-            self.last_flush = Instant::now();
+    fn error(&self, message: String) -> LogError {
+        LogError::Write { file: self.path.display().to_string(), message }
+    }
+
+    /// The writer's error, once it has stopped (it has dropped its end of the queue).
+    fn stopped(&mut self) -> LogError {
+        match self.finish() {
+            Err(e) => e,
+            Ok(()) => self.error("already finished".into()),
         }
-        Ok(())
+    }
+
+    fn send(&mut self, job: Job) -> Result<(), LogError> {
+        if self.failed.load(Ordering::Acquire) {
+            return Err(self.stopped());
+        }
+        if self.sender.is_none() {
+            return Err(self.error("already finished".into()));
+        }
+        self.pending.push(job);
+        if self.unbatched || self.pending.len() >= BATCH { self.hand_over() } else { Ok(()) }
+    }
+
+    fn hand_over(&mut self) -> Result<(), LogError> {
+        let batch = std::mem::replace(&mut self.pending, Vec::with_capacity(BATCH));
+        match &self.sender {
+            Some(sender) if batch.is_empty() || sender.send(batch).is_ok() => Ok(()),
+            _ => Err(self.stopped()),
+        }
+    }
+
+    fn write(&mut self, channel: u16, t: f64, data: Vec<u8>) -> Result<(), LogError> {
+        let nanos = babble_arm::nanos(t);
+        self.send(Job::Message { channel, seq: self.seq, nanos, data })
     }
 
     pub fn command(&mut self, t: f64, names: &[String], q: &[f64]) -> Result<(), LogError> {
         self.seq += 1;
         let data = ros1::musculature_command(self.seq, t, names, q);
-        self.write(self.channels.command, t, &data)
+        self.write(self.channels.command, t, data)
     }
 
     pub fn observation(&mut self, names: &[String], desired: &[f64], o: &Observation) -> Result<(), LogError> {
         let state = ros1::musculature_state(self.seq, o.t, names, desired, &o.q);
-        self.write(self.channels.state, o.t, &state)?;
+        self.write(self.channels.state, o.t, state)?;
         let pose = ros1::pose_stamped(self.seq, o.t, o.x);
-        self.write(self.channels.pose, o.t, &pose)
+        self.write(self.channels.pose, o.t, pose)
     }
 
     pub fn event(&mut self, t: f64, stage: &str, event: &str, data: &str) -> Result<(), LogError> {
@@ -167,14 +277,14 @@ impl Log {
     /// An event stamped with command `seq` (the last one sent, or the next one).
     fn event_at(&mut self, seq: u32, t: f64, stage: &str, event: &str, data: &str) -> Result<(), LogError> {
         let msg = ros1::event(seq, t, stage, event, data);
-        self.write(self.channels.event, t, &msg)?;
+        self.write(self.channels.event, t, msg)?;
         let level = match event {
             FAILURE_EVENT => ros1::LOG_ERROR,
             REBASE_EVENT => ros1::LOG_WARN,
             _ => ros1::LOG_INFO,
         };
         let line = ros1::event_log(seq, t, level, stage, event, data);
-        self.write(self.channels.rosout, t, &line)
+        self.write(self.channels.rosout, t, line)
     }
 
     /// The safety layer re-based on what the arm reports holding, before the next command.
@@ -191,7 +301,7 @@ impl Log {
         rgba: [f32; 4],
     ) -> Result<(), LogError> {
         let msg = ros1::sphere_markers(self.seq, t, ns, centres, radii, rgba);
-        self.write(self.channels.markers, t, &msg)
+        self.write(self.channels.markers, t, msg)
     }
 
     /// One cloud chunk (a POINTS marker).
@@ -206,12 +316,12 @@ impl Log {
     ) -> Result<(), LogError> {
         let spec = ros1::MarkerSpec::points(ns, id, points, size, rgba);
         let msg = ros1::marker_array([ros1::marker(self.seq, t, &spec).as_slice()]);
-        self.write(self.channels.markers, t, &msg)
+        self.write(self.channels.markers, t, msg)
     }
 
     pub fn progress(&mut self, t: f64, report: &babble_arm::ProgressReport) -> Result<(), LogError> {
         let msg = ros1::progress(self.seq, t, report);
-        self.write(self.channels.progress, t, &msg)
+        self.write(self.channels.progress, t, msg)
     }
 
     pub fn metric(&mut self, t: f64, name: &str, value: f64) -> Result<(), LogError> {
@@ -219,25 +329,27 @@ impl Log {
             Some(c) => *c,
             None => {
                 let topic = format!("{METRICS_PREFIX}/{name}");
-                let file = self.path.display().to_string();
-                let writer = self
-                    .writer
-                    .as_mut()
-                    .ok_or_else(|| LogError::Write { file: file.clone(), message: "already finished".into() })?;
-                let c = add(writer, &ros1::FLOAT64, &topic)
-                    .map_err(|e| LogError::Write { file, message: with_causes(&e) })?;
+                self.send(Job::Channel { t: &ros1::FLOAT64, topic })?;
+                let c = self.next_channel;
+                self.next_channel += 1;
                 self.channels.metrics.insert(name.to_string(), c);
                 c
             }
         };
-        self.write(channel, t, &ros1::float64(value))
+        self.write(channel, t, ros1::float64(value))
     }
 
-    /// Write the summary and footer; the file is complete after this.
+    /// Wait for the writer to write everything sent and the summary and footer; the file
+    /// is complete after this.
     pub fn finish(&mut self) -> Result<(), LogError> {
-        if let Some(mut w) = self.writer.take() {
-            w.finish()
-                .map_err(|e| LogError::Write { file: self.path.display().to_string(), message: with_causes(&e) })?;
+        if !self.pending.is_empty() && self.sender.is_some() && !self.failed.load(Ordering::Acquire) {
+            let batch = std::mem::take(&mut self.pending);
+            let _ = self.sender.as_ref().map(|s| s.send(batch));
+        }
+        self.sender = None;
+        if let Some(thread) = self.writer.take() {
+            let done = thread.join().unwrap_or_else(|_| Err("the log's writer thread panicked".into()));
+            done.map_err(|message| self.error(message))?;
         }
         Ok(())
     }
@@ -370,6 +482,35 @@ mod tests {
             }
         };
         assert!(e.contains("No space left on device"), "{e}");
+    }
+
+    /// Channels added once the writer runs (metrics) get the ids the writer gives them,
+    /// in order, and everything sent before `finish` is in the file.
+    #[test]
+    fn metrics_added_late_land_on_their_own_topics() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("arm.mcap");
+        let mut log = Log::create(&path, false, &BTreeMap::new()).unwrap();
+        for k in 0..1000 {
+            log.command(k as f64, &["m".into()], &[0.1]).unwrap();
+            log.metric(k as f64, if k % 2 == 0 { "even" } else { "odd" }, k as f64).unwrap();
+        }
+        log.metric(1000.0, "last", 1.0).unwrap();
+        log.finish().unwrap();
+        let bytes = std::fs::read(&path).unwrap();
+        let mut values: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            if m.channel.topic.starts_with(METRICS_PREFIX) {
+                assert_eq!(m.channel.schema.as_ref().unwrap().name, "std_msgs/Float64");
+                let v = f64::from_le_bytes(m.data[..8].try_into().unwrap());
+                values.entry(m.channel.topic.clone()).or_default().push(v);
+            }
+        }
+        assert_eq!(values.len(), 3);
+        assert_eq!(values["/babble/metrics/even"], (0..1000).step_by(2).map(f64::from).collect::<Vec<_>>());
+        assert_eq!(values["/babble/metrics/odd"], (1..1000).step_by(2).map(f64::from).collect::<Vec<_>>());
+        assert_eq!(values["/babble/metrics/last"], vec![1.0]);
     }
 
     #[test]

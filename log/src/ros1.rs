@@ -212,6 +212,12 @@ pub struct Encoder {
 }
 
 impl Encoder {
+    /// An encoder with room for `bytes`: a message's size is known from its fields, and
+    /// growing the buffer field by field was a tenth of a recording's cost.
+    pub fn with_capacity(bytes: usize) -> Self {
+        Encoder { buf: Vec::with_capacity(bytes) }
+    }
+
     pub fn u8(&mut self, v: u8) -> &mut Self {
         self.buf.push(v);
         self
@@ -252,7 +258,7 @@ impl Encoder {
 
 /// arl_hw_msgs/MusculatureCommand in pressure mode.
 pub fn musculature_command(seq: u32, t: f64, names: &[String], pressures: &[f64]) -> Vec<u8> {
-    let mut e = Encoder::default();
+    let mut e = Encoder::with_capacity(20 + names.iter().map(|n| 21 + n.len()).sum::<usize>());
     e.header(seq, t, "").u32(names.len() as u32);
     for (n, p) in names.iter().zip(pressures) {
         e.string(n).f64(*p).f64(0.0).u8(0);
@@ -262,7 +268,7 @@ pub fn musculature_command(seq: u32, t: f64, names: &[String], pressures: &[f64]
 
 /// arl_hw_msgs/MusculatureState: what was asked and what the regulators reached.
 pub fn musculature_state(seq: u32, t: f64, names: &[String], desired: &[f64], current: &[f64]) -> Vec<u8> {
-    let mut e = Encoder::default();
+    let mut e = Encoder::with_capacity(20 + names.iter().map(|n| 45 + n.len()).sum::<usize>());
     e.header(seq, t, "").u32(names.len() as u32);
     for ((n, d), c) in names.iter().zip(desired).zip(current) {
         e.string(n).f64(*d).f64(*c).f64(0.0).f64(0.0).f64(0.0).u8(0);
@@ -272,7 +278,7 @@ pub fn musculature_state(seq: u32, t: f64, names: &[String], desired: &[f64], cu
 
 /// geometry_msgs/PoseStamped of the marker in `base_link` (orientation unknown: identity).
 pub fn pose_stamped(seq: u32, t: f64, x: [f64; 3]) -> Vec<u8> {
-    let mut e = Encoder::default();
+    let mut e = Encoder::with_capacity(16 + 9 + 56);
     e.header(seq, t, "base_link").f64(x[0]).f64(x[1]).f64(x[2]).f64(0.0).f64(0.0).f64(0.0).f64(1.0);
     e.buf
 }

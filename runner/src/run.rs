@@ -1,5 +1,6 @@
 //! The executor: order, caching, partial reruns, provenance.
 
+use rayon::prelude::*;
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -620,9 +621,12 @@ fn commit(
         seed: plan.seed,
         arm: plan.arm,
     };
+    // Each table is its own file: they are encoded side by side.
+    let dir = store.stage_dir(name);
+    let written: Vec<_> = executed.out.tables.par_iter().map(|table| origin.write(&dir, table)).collect();
     let mut outputs = BTreeMap::new();
-    for table in &executed.out.tables {
-        outputs.insert(table.schema.name.to_string(), origin.write(&store.stage_dir(name), table)?);
+    for (table, hash) in executed.out.tables.iter().zip(written) {
+        outputs.insert(table.schema.name.to_string(), hash?);
     }
     let record = StageRecord {
         stage: name.into(),

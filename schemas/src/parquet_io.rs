@@ -197,13 +197,14 @@ pub fn write_open_table(
         writer.close().map_err(pq)?;
         Ok(bytes)
     };
-    let mut bytes = encode(&[])?;
-    if !floats.is_empty() {
-        let split = encode(&floats)?;
-        if split.len() < bytes.len() {
-            bytes = split;
-        }
-    }
+    // The two encodings are independent: on two cores they take the time of one.
+    let bytes = if floats.is_empty() {
+        encode(&[])?
+    } else {
+        let (plain, split) = rayon::join(|| encode(&[]), || encode(&floats));
+        let (plain, split) = (plain?, split?);
+        if split.len() < plain.len() { split } else { plain }
+    };
     write_atomic(path, &bytes)?;
     Ok(sha256_hex(&bytes))
 }

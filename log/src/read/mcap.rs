@@ -1,6 +1,6 @@
 //! MCAP through the `mcap` crate's sans-io reader, driven here so the record-length
-//! limit (a corrupt chunk must not allocate without bound) and the recovery of torn
-//! files are ours to decide. The records babble uses are parsed here too, every length
+//! limit (a corrupt chunk must not allocate without bound), the recovery of torn files
+//! and the decompression of chunks (on a thread of its own) are ours to decide. The records babble uses are parsed here too, every length
 //! checked against the bytes of its record before anything is reserved: the crate's own
 //! record parser reserves a string's claimed length first, so a 60 KB file claiming a
 //! 3 GB Metadata string would take 3 GB.
@@ -12,75 +12,243 @@ use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOp
 
 use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult, decompressed_limit};
 
+/// Chunks handed to the decompressing thread before the reader waits for it: enough to
+/// keep both threads busy, few enough to bound the memory (a chunk of ours is 256 KiB).
+const AHEAD: usize = 8;
+
+/// A chunk's records, still compressed, on their way to the decompressing thread.
+struct Packed {
+    compression: String,
+    uncompressed_size: u64,
+    uncompressed_crc: u32,
+    records: Vec<u8>,
+}
+
+impl Packed {
+    /// The chunk's records, decompressed and checked against its size and CRC; the size
+    /// is checked against `limit` before anything is reserved.
+    fn unpack(self, limit: usize) -> Result<Vec<u8>, String> {
+        let size = self.uncompressed_size;
+        if size > limit as u64 {
+            return Err(format!(
+                "the Chunk record's uncompressed size claims {size} bytes, which exceeds limit ({limit} bytes for a record of a file this size)"
+            ));
+        }
+        let data = match self.compression.as_str() {
+            "" => self.records,
+            "zstd" => zstd::bulk::decompress(&self.records, size as usize)
+                .map_err(|e| format!("Error during decompression: `{e}`"))?,
+            other => return Err(format!("Unsupported compression format `{other}`")),
+        };
+        if data.len() as u64 != size {
+            return Err(format!(
+                "the Chunk record claims {size} uncompressed bytes, but its records are {}",
+                data.len()
+            ));
+        }
+        if self.uncompressed_crc != 0 {
+            let calculated = crc32fast::hash(&data);
+            if calculated != self.uncompressed_crc {
+                return Err(format!("Chunk CRC failed (expected {:08X}, got {calculated:08X})", self.uncompressed_crc));
+            }
+        }
+        Ok(data)
+    }
+}
+
+/// Parse a Chunk record's fields; its records are copied out, still compressed.
+fn chunk(data: &[u8]) -> Result<Packed, String> {
+    let mut f = Fields { record: "Chunk", buf: data, pos: 0 };
+    f.u64("message start time")?;
+    f.u64("message end time")?;
+    let uncompressed_size = f.u64("uncompressed size")?;
+    let uncompressed_crc = f.u32("uncompressed crc")?;
+    let compression = f.string("compression")?;
+    let n = f.u64("records")?;
+    let records = f.take(usize::try_from(n).unwrap_or(usize::MAX), "records")?.to_vec();
+    Ok(Packed { compression, uncompressed_size, uncompressed_crc, records })
+}
+
+/// What the scan has learnt so far, and where the readable prefix ends.
+struct Scan<'v, 'f> {
+    file: &'f str,
+    visit: &'v mut dyn FnMut(MessageRef) -> VisitResult,
+    schemas: BTreeMap<u16, (String, String)>,
+    channels: BTreeMap<u16, ChannelInfo>,
+    summary: ScanSummary,
+    past_data_end: bool,
+    /// How far the file had been fed when the last record came out whole: where the
+    /// readable prefix ends (to within one read request).
+    intact: usize,
+}
+
+impl Scan<'_, '_> {
+    fn record(&mut self, record: Parsed) -> Result<(), ReadError> {
+        match record {
+            Parsed::Schema { id, name, data } => {
+                self.schemas.insert(id, (name, String::from_utf8_lossy(data).into_owned()));
+            }
+            Parsed::Channel { id, schema_id, topic, encoding, metadata } => {
+                let (type_name, definition) = self.schemas.get(&schema_id).cloned().unwrap_or_default();
+                let md5sum = metadata.get("md5sum").cloned();
+                self.channels.insert(id, ChannelInfo { topic, type_name, encoding, md5sum, definition });
+            }
+            Parsed::Message { channel_id, log_time, data } if !self.past_data_end => {
+                let channel = self.channels.get(&channel_id).ok_or_else(|| ReadError::Invalid {
+                    file: self.file.into(),
+                    message: format!(
+                        "message {} is on channel {channel_id}, which the file never declares",
+                        self.summary.messages
+                    ),
+                })?;
+                (self.visit)(MessageRef { channel, log_time, data })
+                    .map_err(|message| ReadError::Visit { file: self.file.into(), message })?;
+                self.summary.messages += 1;
+            }
+            Parsed::Metadata { name, metadata } if !self.past_data_end => self.summary.metadata.push((name, metadata)),
+            Parsed::DataEnd => self.past_data_end = true,
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// The records of a decompressed chunk that ended at byte `fed` of the file; Err is
+    /// the torn record, Ok(Err) a visitor's or a channel's error.
+    fn chunk_records(&mut self, records: &[u8], fed: usize) -> Result<Result<(), String>, ReadError> {
+        let mut pos = 0;
+        while pos < records.len() {
+            let left = records.len() - pos;
+            if left < 9 {
+                return Ok(Err(format!("near byte {fed}: Chunk ended in the middle of a record")));
+            }
+            let opcode = records[pos];
+            let len = u64::from_le_bytes(records[pos + 1..pos + 9].try_into().expect("8 bytes"));
+            if len > (left - 9) as u64 {
+                return Ok(Err(format!(
+                    "near byte {fed}: a record in the chunk claims {len} bytes, but only {} of the chunk remain",
+                    left - 9
+                )));
+            }
+            let body = &records[pos + 9..pos + 9 + len as usize];
+            pos += 9 + len as usize;
+            match parse(opcode, body) {
+                Ok(r) => self.record(r)?,
+                Err(e) => return Ok(Err(format!("near byte {fed}: {e}"))),
+            }
+        }
+        self.intact = fed;
+        Ok(Ok(()))
+    }
+}
+
+/// Every message of `bytes`, in file order. Chunks are decompressed (and their CRCs
+/// checked) on a second thread while this one decodes the chunk before: on the two-hour
+/// recording that halves the time of a read that did both in turn.
 pub fn scan(
     bytes: &[u8],
     file: &str,
     visit: &mut dyn FnMut(MessageRef) -> VisitResult,
 ) -> Result<ScanSummary, ReadError> {
+    let limit = decompressed_limit(bytes.len());
     let mut reader = LinearReader::new_with_options(
-        LinearReaderOptions::default()
-            .with_record_length_limit(decompressed_limit(bytes.len()))
-            .with_prevalidate_chunk_crcs(true),
+        LinearReaderOptions::default().with_record_length_limit(limit).with_emit_chunks(true),
     );
-    let mut schemas: BTreeMap<u16, (String, String)> = BTreeMap::new();
-    let mut channels: BTreeMap<u16, ChannelInfo> = BTreeMap::new();
-    let mut summary = ScanSummary { format: "mcap", ..Default::default() };
-    let mut fed = 0usize;
-    // How far the file had been fed when the last record came out whole: where the
-    // readable prefix ends (to within one read request).
-    let mut intact = 0usize;
-    let mut past_data_end = false;
-    loop {
-        let Some(event) = reader.next_event() else { break };
-        let record = match event {
-            Ok(LinearReadEvent::ReadRequest(need)) => {
-                let n = need.min(bytes.len() - fed);
-                reader.insert(n).copy_from_slice(&bytes[fed..fed + n]);
-                reader.notify_read(n);
-                fed += n;
-                continue;
-            }
-            Ok(LinearReadEvent::Record { data, opcode }) => match parse(opcode, data) {
-                Ok(r) => r,
-                Err(e) => {
-                    summary.truncated = Some(torn(format!("near byte {fed}: {e}"), intact, bytes.len()));
+    let mut scan = Scan {
+        file,
+        visit,
+        schemas: BTreeMap::new(),
+        channels: BTreeMap::new(),
+        summary: ScanSummary { format: "mcap", ..Default::default() },
+        past_data_end: false,
+        intact: 0,
+    };
+    std::thread::scope(|threads| -> Result<(), ReadError> {
+        let (to_unpack, packed) = std::sync::mpsc::sync_channel::<Packed>(AHEAD);
+        let (unpacked, from_unpack) = std::sync::mpsc::sync_channel::<Result<Vec<u8>, String>>(AHEAD);
+        threads.spawn(move || {
+            for p in packed {
+                if unpacked.send(p.unpack(limit)).is_err() {
                     break;
                 }
-            },
-            Err(e) => {
-                summary.truncated = Some(torn(format!("near byte {fed}: {e}"), intact, bytes.len()));
-                break;
+            }
+        });
+        // Chunks sent and not yet read, with the byte of the file each ended at.
+        let mut in_flight: std::collections::VecDeque<usize> = Default::default();
+        let mut fed = 0usize;
+        // The oldest chunk in flight, read; Ok(false) when it was torn.
+        let next = |scan: &mut Scan, in_flight: &mut std::collections::VecDeque<usize>| {
+            let end = in_flight.pop_front().expect("a chunk in flight");
+            let torn_chunk = match from_unpack.recv() {
+                Ok(Ok(records)) => scan.chunk_records(&records, end)?,
+                Ok(Err(e)) => Err(format!("near byte {end}: {e}")),
+                Err(_) => Err(format!("near byte {end}: the chunk was not decompressed")),
+            };
+            match torn_chunk {
+                Ok(()) => Ok(true),
+                Err(error) => {
+                    scan.summary.truncated = Some(torn(error, scan.intact, bytes.len()));
+                    Ok::<bool, ReadError>(false)
+                }
             }
         };
-        intact = fed;
-        match record {
-            Parsed::Schema { id, name, data } => {
-                schemas.insert(id, (name, String::from_utf8_lossy(data).into_owned()));
+        loop {
+            let Some(event) = reader.next_event() else { break };
+            let record = match event {
+                Ok(LinearReadEvent::ReadRequest(need)) => {
+                    let n = need.min(bytes.len() - fed);
+                    reader.insert(n).copy_from_slice(&bytes[fed..fed + n]);
+                    reader.notify_read(n);
+                    fed += n;
+                    continue;
+                }
+                Ok(LinearReadEvent::Record { data, opcode: op::CHUNK }) => match chunk(data) {
+                    Ok(p) => {
+                        if in_flight.len() == AHEAD && !next(&mut scan, &mut in_flight)? {
+                            return Ok(());
+                        }
+                        to_unpack.send(p).expect("the decompressing thread runs while the scan does");
+                        in_flight.push_back(fed);
+                        continue;
+                    }
+                    Err(e) => Err(format!("near byte {fed}: {e}")),
+                },
+                Ok(LinearReadEvent::Record { data, opcode }) => {
+                    parse(opcode, data).map_err(|e| format!("near byte {fed}: {e}"))
+                }
+                Err(e) => Err(format!("near byte {fed}: {e}")),
+            };
+            // A record babble reads waits for the chunks in flight: file order. The
+            // message index after every chunk is skipped unread, so it need not.
+            if matches!(record, Ok(Parsed::Skipped)) && !in_flight.is_empty() {
+                continue;
             }
-            Parsed::Channel { id, schema_id, topic, encoding, metadata } => {
-                let (type_name, definition) = schemas.get(&schema_id).cloned().unwrap_or_default();
-                let md5sum = metadata.get("md5sum").cloned();
-                channels.insert(id, ChannelInfo { topic, type_name, encoding, md5sum, definition });
+            while !in_flight.is_empty() {
+                if !next(&mut scan, &mut in_flight)? {
+                    return Ok(());
+                }
             }
-            Parsed::Message { channel_id, log_time, data } if !past_data_end => {
-                let channel = channels.get(&channel_id).ok_or_else(|| ReadError::Invalid {
-                    file: file.into(),
-                    message: format!(
-                        "message {} is on channel {channel_id}, which the file never declares",
-                        summary.messages
-                    ),
-                })?;
-                visit(MessageRef { channel, log_time, data })
-                    .map_err(|message| ReadError::Visit { file: file.into(), message })?;
-                summary.messages += 1;
+            match record {
+                Ok(r) => {
+                    scan.record(r)?;
+                    scan.intact = fed;
+                }
+                Err(error) => {
+                    scan.summary.truncated = Some(torn(error, scan.intact, bytes.len()));
+                    return Ok(());
+                }
             }
-            Parsed::Metadata { name, metadata } if !past_data_end => summary.metadata.push((name, metadata)),
-            Parsed::DataEnd => past_data_end = true,
-            _ => {}
         }
-    }
-    if summary.truncated.is_none() && !past_data_end {
-        summary.truncated = Some(torn("no data-end record: the writer never finished".into(), intact, bytes.len()));
+        while !in_flight.is_empty() {
+            if !next(&mut scan, &mut in_flight)? {
+                return Ok(());
+            }
+        }
+        Ok(())
+    })?;
+    let mut summary = scan.summary;
+    if summary.truncated.is_none() && !scan.past_data_end {
+        summary.truncated =
+            Some(torn("no data-end record: the writer never finished".into(), scan.intact, bytes.len()));
     }
     Ok(summary)
 }
@@ -239,6 +407,7 @@ mod tests {
             let t = s.truncated.unwrap_or_else(|| panic!("{what}: read as whole"));
             assert!(
                 t.error.contains("claims 3271557130 bytes")
+                    || t.error.contains("claims 1099511627776 bytes, which exceeds limit")
                     || t.error.contains("exceeds limit: `1099511627776`")
                     || t.error.contains("(3271557170) exceeds space in record"),
                 "{what}: {}",
@@ -249,6 +418,53 @@ mod tests {
             // What came before the lie is kept.
             assert_eq!(s.messages, if what == "header profile" { 0 } else { 1 }, "{what}: {}", t.error);
         }
+    }
+
+    /// More chunks than go to the decompressing thread at once: every message comes out
+    /// in file order, as the mcap crate's own reader gives them.
+    #[test]
+    fn chunks_decompressed_ahead_come_out_in_file_order() {
+        let mut c = std::io::Cursor::new(Vec::new());
+        crate::synth::write_arm_stack(&mut c, 200.0, 24, 7).unwrap();
+        let b = c.into_inner();
+        let summary = mcap::Summary::read(&b).unwrap().unwrap();
+        assert!(summary.chunk_indexes.len() > 2 * super::AHEAD, "{} chunks", summary.chunk_indexes.len());
+        let mut ours = Vec::new();
+        let s = super::super::scan(&b, "t.mcap", &mut |m| {
+            ours.push((m.channel.topic.clone(), m.log_time, m.data.to_vec()));
+            Ok(())
+        })
+        .unwrap();
+        assert_eq!(s.truncated, None);
+        let theirs: Vec<_> = mcap::MessageStream::new(&b)
+            .unwrap()
+            .map(|m| {
+                let m = m.unwrap();
+                (m.channel.topic.clone(), m.log_time, m.data.to_vec())
+            })
+            .collect();
+        assert_eq!(ours.len(), theirs.len());
+        assert!(ours == theirs, "the same messages in the same order");
+    }
+
+    /// A chunk whose bytes changed fails its CRC: what came before it is kept, the loss
+    /// is reported with the offset, and nothing after it is read.
+    #[test]
+    fn a_corrupt_chunk_ends_the_scan_where_it_starts() {
+        let mut c = std::io::Cursor::new(Vec::new());
+        crate::synth::write_arm_stack(&mut c, 200.0, 24, 7).unwrap();
+        let mut b = c.into_inner();
+        let summary = mcap::Summary::read(&b).unwrap().unwrap();
+        let third = &summary.chunk_indexes[3];
+        // A byte in the middle of the fourth chunk's compressed records.
+        let at = (third.chunk_start_offset + third.chunk_length / 2) as usize;
+        b[at] ^= 0x5a;
+        let full = count(&b).unwrap();
+        let t = full.truncated.expect("the corrupt chunk is reported");
+        assert!(t.error.contains("near byte"), "{}", t.error);
+        assert!(t.bytes_used <= third.chunk_start_offset, "{} > {}", t.bytes_used, third.chunk_start_offset);
+        let intact = count(&b[..third.chunk_start_offset as usize]).unwrap().messages;
+        assert_eq!(full.messages, intact, "every message of the first three chunks, none after");
     }
 
     proptest! {
