@@ -8,7 +8,7 @@ Writes a synthetic arm-stack recording (`babble log synth`: /musculature/state a
   - Python: make_reader + mcap_ros1's DecoderFactory over every message, pulling out
     the same fields (command pressures, current pressures, marker positions) — less
     work than babble does (no alignment, no table), so the ratio is conservative.
-Prints MB/s, messages/s and the ratio (target: at least 20x). Exits non-zero only if
+Prints MB/s, messages/s and the ratio (target: at least 25x). Exits non-zero only if
 the two disagree on the message count.
 """
 
@@ -63,7 +63,7 @@ def main():
     print(f"{'babble ingest (whole command)':<34}{babble_s:>9.2f}{mb / babble_s:>9.0f}{n / babble_s:>12.0f}")
     print(f"{'python mcap + mcap-ros1-support':<34}{python_s:>9.2f}{mb / python_s:>9.0f}{n / python_s:>12.0f}")
     ratio = python_s / babble_s
-    print(f"ratio: babble is {ratio:.1f}x faster (target >= 20x): {'MET' if ratio >= 20 else 'MISSED'}")
+    print(f"ratio: babble is {ratio:.1f}x faster (target >= 25x): {'MET' if ratio >= 25 else 'MISSED'}")
     if report["messages"] != n:
         print(f"message counts differ: babble {report['messages']}, python {n}")
         sys.exit(1)
