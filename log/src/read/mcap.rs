@@ -206,7 +206,12 @@ pub fn scan(
                         if in_flight.len() == AHEAD && !next(&mut scan, &mut in_flight)? {
                             return Ok(());
                         }
-                        to_unpack.send(p).expect("the decompressing thread runs while the scan does");
+                        if to_unpack.send(p).is_err() {
+                            // Only a decompressing thread that died drops its end.
+                            let error = format!("near byte {fed}: the chunk could not be decompressed");
+                            scan.summary.truncated = Some(torn(error, scan.intact, bytes.len()));
+                            return Ok(());
+                        }
                         in_flight.push_back(fed);
                         continue;
                     }
