@@ -37,6 +37,8 @@ def release_binary(rev, build=True):
     cache = os.path.join(os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "babble", "releases")
     full = subprocess.run(["git", "-C", ROOT, "rev-parse", "--verify", rev + "^{commit}"], capture_output=True,
                           text=True)
+    if full.returncode != 0 and not build:
+        return None
     if full.returncode != 0:
         sys.exit(f"previous release {rev}: not a commit of this clone ({full.stderr.strip()}); "
                  "give --before BIN or --before-rev REV")
