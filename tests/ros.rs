@@ -295,8 +295,11 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     let arm = &smoke[smoke.find("[arm]").unwrap()..smoke.find("[stages.").unwrap()];
     let active = std::fs::read_to_string(root().join("pipelines/active.toml")).unwrap();
     let stages = &active[active.find("[stages.").unwrap()..];
-    // 1500 samples at 40 Hz, a coarse grid and a tolerant ε so that so short a run
-    // finds a task space; CMA-ES on one goal, briefly.
+    // 2500 samples at 40 Hz, a coarse grid and a tolerant ε so that so short a run
+    // finds a task space; CMA-ES on one goal, briefly. The run is on the wall clock, so
+    // what it learns depends on the machine's load: at ε = 0.3 m it ended with 1 to 3
+    // competent leaves here (two other processes busy on both cores) and with none in
+    // one CI run; at ε = 0.5 m, 4 in each of 3 loaded runs.
     let pipeline = dir.path().join("active-ros.toml");
     // A ROS arm's reach is never defaulted: without it (or the stage's box) the
     // active learner refuses before the arm moves, naming both.
@@ -306,7 +309,7 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
         "repeatability.repeats=3",
         "active-goal-babbling.samples=2500",
         "active-goal-babbling.history_every=500",
-        "active-goal-babbling.competent_error=0.3",
+        "active-goal-babbling.competent_error=0.5",
         "active-goal-babbling.grid_spacing=0.06",
         "outlier-cut.feedback_steps=3",
         "cma-babbling.n_goals=1",
@@ -330,7 +333,12 @@ fn the_active_pipeline_runs_over_ros_and_replays() {
     let out = dir.path().join("active");
     let started = Instant::now();
     let o = ros.babble_pipeline(pipeline.to_str().unwrap(), &out, &extra).output().unwrap();
-    assert!(o.status.success(), "the active pipeline over ROS failed:\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        o.status.success(),
+        "the active pipeline over ROS failed:\n{}\nthe stages that ran (manifest.json):\n{}",
+        String::from_utf8_lossy(&o.stderr),
+        std::fs::read_to_string(out.join("manifest.json")).unwrap_or_default()
+    );
     println!("active pipeline over ROS: {:.1} s", started.elapsed().as_secs_f64());
     let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     for s in ["active-goal-babbling", "outlier-cut", "cma-babbling", "gmm-fit", "gmm-evaluate", "figures"] {
