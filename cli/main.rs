@@ -50,6 +50,13 @@ enum Command {
 
 fn main() {
     let cli = Cli::parse();
+    // `babble pipelines | grep -q paper`: a reader that stops early ends a command that
+    // only reads and prints, as it ends `ls`, instead of a panic on the next line.
+    // Its files are written atomically, so nothing half-written is left. A command that
+    // drives an arm keeps Rust's default (a failed write is an error it handles).
+    if !matches!(cli.command, Command::Run(_) | Command::SimArm(_) | Command::Arm(_) | Command::Study(_)) {
+        restore_sigpipe();
+    }
     // Ctrl-C while an arm moves: live stages stop at the next command with their logs
     // closed (resumable); a second Ctrl-C ends the process at once. Other commands keep
     // the default (Ctrl-C ends them).
@@ -84,6 +91,17 @@ fn main() {
         std::process::exit(1);
     }
 }
+
+#[cfg(unix)]
+fn restore_sigpipe() {
+    // SAFETY: setting a signal's disposition to the default before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
+#[cfg(not(unix))]
+fn restore_sigpipe() {}
 
 /// The error and its causes, each cause shown only when its text is not already part
 /// of the message (library errors embed their sources in their own messages).

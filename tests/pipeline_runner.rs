@@ -158,6 +158,19 @@ fn bad_pipelines_and_options_are_clear_errors() {
     assert!(!o.ok && o.stderr.contains("bad.toml") && o.stderr.contains("n_postures"), "{}", o.stderr);
 }
 
+/// `babble pipelines | grep -q paper`: a reader gone before the listing is printed
+/// ends babble as it ends `ls` (SIGPIPE), with no panic on stderr.
+#[test]
+fn a_listing_into_a_closed_pipe_ends_quietly() {
+    use std::os::unix::process::ExitStatusExt;
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_babble")).arg("pipelines").stdout(writer).output().unwrap();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert_eq!(o.status.signal(), Some(libc::SIGPIPE), "{:?}: {stderr}", o.status);
+}
+
 /// The pipelines in `pipelines/` are built in: listed, printed as they are, and run by
 /// name from a directory without them (the pip wheel's case; tests/wheel.sh installs it).
 #[test]

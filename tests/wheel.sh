@@ -34,7 +34,10 @@ cd "$tmp/work"
 user() { env -i HOME="$tmp/home" PATH="$tmp/venv/bin" LANG=C.UTF-8 "$@"; }
 user /bin/sh -c 'command -v cargo rustc' && fail "a Rust toolchain is on the user's PATH"
 user babble --version
-user babble pipelines | grep -q '^paper ' || fail "babble pipelines does not list paper"
+# Captured first: `grep -q` stops reading at the first match, and under pipefail the
+# writer's SIGPIPE would fail the check.
+pipelines=$(user babble pipelines)
+grep -q '^paper ' <<<"$pipelines" || fail "babble pipelines does not list paper: $pipelines"
 user babble run paper --out runs/paper --quiet
 for f in goal-babbling/samples.parquet gmm-fit/fits.parquet figures/fig07_error_variance.png figures/fig07_error_variance.svg manifest.json; do
   [ -s "runs/paper/$f" ] || fail "babble run paper wrote no runs/paper/$f"
