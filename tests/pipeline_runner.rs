@@ -72,6 +72,38 @@ fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     assert_eq!(table_hashes(&out), hashes);
 }
 
+/// A derived table (Q_cma: the collected rows of the evaluations) that a tables-only
+/// study dropped comes back bit for bit before a run decides what is stored, so the run
+/// stays cached. Built from evaluations changed since, it would be another table: it is
+/// not put back, and `--from` says why.
+#[test]
+fn a_dropped_derived_table_is_rebuilt_bit_for_bit_or_not_at_all() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let tiny = common::tiny_paper();
+    run_json(PAPER, &out, &tiny);
+    let hashes = table_hashes(&out);
+    let q_cma = out.join("cma-babbling/q_cma.parquet");
+    std::fs::remove_file(&q_cma).unwrap();
+    let r = run_json(PAPER, &out, &tiny);
+    assert!(statuses(&r).iter().all(|(_, s)| s == "cached"), "{:?}", statuses(&r));
+    assert_eq!(table_hashes(&out), hashes);
+
+    // Another seed's evaluations: a valid table, but not the one Q_cma came from.
+    let other = dir.path().join("other");
+    let mut seeded = tiny.clone();
+    seeded.extend(["--set", "seed=2"]);
+    run_json(PAPER, &other, &seeded);
+    std::fs::remove_file(&q_cma).unwrap();
+    let evaluations = "cma-babbling/evaluations.parquet";
+    std::fs::copy(other.join(evaluations), out.join(evaluations)).unwrap();
+    let mut args = vec!["run", PAPER, "--out", out.to_str().unwrap(), "--from", "gmm-fit"];
+    args.extend_from_slice(&tiny);
+    let o = babble(&args);
+    assert!(!o.ok && o.stderr.contains("q_cma.parquet: cannot rebuild it"), "{}", o.stderr);
+    assert!(!q_cma.exists());
+}
+
 #[test]
 fn only_and_from_rerun_from_stored_tables() {
     let dir = tempfile::tempdir().unwrap();

@@ -151,7 +151,9 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
     // Every run starts from the study's copy of the pipeline, wherever it is submitted.
     assert_eq!(bytes(&part.join("pipeline.toml")), bytes(&root().join(PAPER)));
 
-    // Tables only: no arm logs, the same tables and study, cached when run again.
+    // Tables only: no arm logs, no figure images, no Q_cma (the collected rows of the
+    // evaluations); every other table as in the full run; the same study, cached when
+    // run again.
     let lean = dir.path().join("lean");
     study(&lean, &["--seeds", "1..3", "--keep", "tables"]);
     let again = study(&lean, &["--seeds", "1..3", "--keep", "tables"]);
@@ -159,13 +161,42 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
     let size = |dir: &Path| -> u64 { walk(dir).iter().map(|p| std::fs::metadata(p).unwrap().len()).sum() };
     for seed in 1..=3 {
         let (full, kept) = (whole.join(format!("runs/base/{seed}")), lean.join(format!("runs/base/{seed}")));
-        assert_eq!(table_hashes(&kept), table_hashes(&full), "seed {seed}");
-        assert!(walk(&kept).iter().all(|p| p.extension().is_none_or(|e| e != "mcap")), "seed {seed} kept a log");
+        let (mut full_tables, kept_tables) = (table_hashes(&full), table_hashes(&kept));
+        let q_cma = full_tables.remove("cma-babbling/q_cma.parquet").unwrap();
+        assert_eq!(kept_tables, full_tables, "seed {seed}");
+        let files = walk(&kept);
+        let dropped = |e: &str| files.iter().all(|p| p.extension().is_none_or(|x| x != e));
+        assert!(dropped("mcap") && dropped("png") && dropped("svg"), "seed {seed} kept a log or an image");
+        // What went is listed with the full run's hashes, and comes back bit for bit.
+        let listed: serde_json::Value = serde_json::from_slice(&bytes(&kept.join("dropped.json"))).unwrap();
+        assert_eq!(listed["files"]["cma-babbling/q_cma.parquet"]["sha256"], q_cma.as_str(), "seed {seed}");
+        let figure = full.join("figures/fig08_cma_trial.png");
+        let hash = babble_schemas::file_hash(&figure).unwrap();
+        assert_eq!(listed["files"]["figures/fig08_cma_trial.png"]["sha256"], hash.as_str(), "seed {seed}");
         println!("seed {seed}: {} bytes with logs, {} tables only", size(&full), size(&kept));
     }
     for t in ["study.parquet", "study_goals.parquet", "study_fits.parquet"] {
         assert!(bytes(&whole.join(t)) == bytes(&lean.join(t)), "{t} differs with --keep tables");
     }
+    // What `dropped.json` says brings an image back does, and any `babble run` of a
+    // trimmed run first rebuilds Q_cma from the evaluations.
+    let (kept, full) = (lean.join("runs/base/2"), whole.join("runs/base/2"));
+    let listed: serde_json::Value = serde_json::from_slice(&bytes(&kept.join("dropped.json"))).unwrap();
+    let back = listed["files"]["figures/fig08_cma_trial.png"]["back"].as_str().unwrap().to_string();
+    let words: Vec<&str> = back.split(' ').collect();
+    let o = Command::new(words[0]).args(&words[1..]).output().unwrap();
+    assert!(o.status.success(), "{back}: {}", String::from_utf8_lossy(&o.stderr));
+    let figure = "figures/fig08_cma_trial.png";
+    assert!(bytes(&kept.join(figure)) == bytes(&full.join(figure)), "{back} drew another {figure}");
+    assert_eq!(table_hashes(&kept), table_hashes(&full), "Q_cma rebuilt");
+    // The analysis reruns on a trimmed run as on a full one.
+    std::fs::remove_file(kept.join("cma-babbling/q_cma.parquet")).unwrap();
+    let mut args = vec!["run", "pipelines/paper.toml", "--out", kept.to_str().unwrap(), "--from", "gmm-fit"];
+    args.extend_from_slice(&SMALL);
+    args.extend(["--set", "seed=2", "--set", "gmm-fit.components_max=2"]);
+    let o = babble(&args);
+    assert!(o.ok, "{}", o.stderr);
+    assert_eq!(table_hashes(&kept)["cma-babbling/q_cma.parquet"], table_hashes(&full)["cma-babbling/q_cma.parquet"]);
 }
 
 /// Every file under `dir`.

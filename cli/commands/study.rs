@@ -44,9 +44,11 @@ pub struct StudyArgs {
     /// job; then `babble study --collect OUT` once all have finished.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
-    /// What each finished run keeps: `all`, or `tables` (tables, figures and records
-    /// without the arm logs: 39 % of a paper run's bytes; on the simulated arm the
-    /// run's seed regenerates the logs, so it is refused for a real arm).
+    /// What each finished run keeps: `all`, or `tables` (its tables and records, without
+    /// the arm logs, the figures' images and Q_cma, which is rebuilt from the evaluations
+    /// it is a subset of: a third of a paper run's bytes. On the simulated arm the run's
+    /// seed regenerates what went, bit for bit, so it is refused for a real arm;
+    /// RUN/dropped.json says how each file comes back).
     #[arg(long, value_name = "all|tables", default_value = "all")]
     keep: String,
     /// Build the tables, report and figures from the runs in DIR; fails, naming them,

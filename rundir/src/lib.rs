@@ -10,12 +10,14 @@
 //! RUN/<instance>/<table>.parquet its tables (contracts in babble-schemas)
 //! RUN/<instance>/arm_state.json  a live instance's simulated arm at its end
 //! RUN/<instance>/arm*.mcap       its recorded interaction (babble-log)
+//! RUN/dropped.json               what a tables-only study removed, and how it comes back
 //! ```
 //!
 //! A record's inputs are keyed by [`InputRef`]; [`records`] decides whether a record
 //! can be trusted; [`RunDir`] finds a run's files, and the canonical instance of a
 //! contract.
 
+pub mod dropped;
 mod input;
 mod manifest;
 mod record;
@@ -26,6 +28,7 @@ use std::path::{Path, PathBuf};
 
 use babble_schemas::{TableSchema, read_provenance};
 
+pub use dropped::{DROPPED, Dropped, DroppedFile};
 pub use input::InputRef;
 pub use manifest::{RunReport, StageOutcome};
 pub use record::StageRecord;

@@ -10,7 +10,7 @@ use std::path::Path;
 
 use serde_json::Value;
 
-use babble_schemas::{canonical_json, file_hash, sha256_hex};
+use babble_schemas::{canonical_json, sha256_hex};
 
 use crate::StageRecord;
 use crate::input::InputRef;
@@ -129,9 +129,11 @@ fn own_files_hold(dir: &Path, record: &StageRecord) -> Result<(), String> {
     if let Some(h) = &record.arm_state {
         files.push((crate::ARM_STATE.into(), h));
     }
+    let run = dir.parent().unwrap_or(dir);
+    let dropped = crate::Dropped::read(run);
     for (file, hash) in files {
         let path = dir.join(&file);
-        if file_hash(&path).ok().as_ref() != Some(hash) {
+        if !dropped.holds(&path, &format!("{}/{file}", record.stage), hash) {
             return Err(format!("{} is missing or changed since its stage finished", path.display()));
         }
     }
@@ -162,6 +164,7 @@ fn stale_input(record: &StageRecord, trusted: &BTreeMap<String, StageRecord>) ->
 #[cfg(test)]
 mod tests {
     use super::*;
+    use babble_schemas::file_hash;
 
     #[test]
     fn a_sealed_record_reads_back_and_an_edited_one_does_not() {

@@ -8,6 +8,7 @@
 //! kind's code). An instance whose key matches what is stored is skipped.
 
 mod arms;
+pub mod derived;
 mod lock;
 mod memory;
 mod pipeline;

@@ -138,6 +138,15 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     }
     let _lock = RunLock::acquire(&options.out)?;
     let store = Store::new(&options.out);
+    // Tables a tables-only study dropped are built again from the stage's other tables
+    // before anything decides what is stored.
+    let mut unrestored = std::collections::BTreeMap::new();
+    for name in &names {
+        let (_, problems) = crate::derived::restore(&store, name);
+        if !problems.is_empty() {
+            unrestored.insert(*name, problems.join("; "));
+        }
+    }
     // What --from/--only rerun, and what they take as stored (checked before anything runs,
     // so a missing table is found before a live stage moves the arm).
     let (rerun, stored): (Vec<&str>, Vec<&str>) = match (&options.from, &options.only) {
@@ -169,6 +178,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
             }
         });
         if let Err(problem) = checked {
+            let problem = unrestored.get(name).cloned().unwrap_or(problem);
             let flag = if options.from.is_some() { "--from" } else { "--only" };
             let target = options.from.as_deref().or(options.only.as_deref()).unwrap_or_default();
             return Err(RunError::NotStored { flag, target: target.to_string(), instance: name.to_string(), problem });

@@ -9,7 +9,7 @@ use babble_rundir::InputRef;
 use babble_runner::{StageRecord, Store};
 use babble_schemas::gmm::{COVARIANCES, FITS, SUMMARY, covariances, fits, summary};
 use babble_schemas::summaries::{self, Summary};
-use babble_schemas::{canonical_json, file_hash, read_table, sha256_hex};
+use babble_schemas::{canonical_json, read_table, sha256_hex};
 use serde_json::Value;
 
 use crate::StudyError;
@@ -197,12 +197,15 @@ pub fn collect(dir: &Path, run: &PlannedRun, instances: &[String]) -> Result<Res
     Ok(Ok(RunFacts { run: run.clone(), records, goals, fits, hash }))
 }
 
-/// Whether `record`'s tables are as it wrote them and each of its inputs is the table
+/// Whether `record`'s tables are as it wrote them (or dropped, as derived, by `--keep
+/// tables`) and each of its inputs is the table
 /// its producer (already found consistent) holds now. A stage left from stored data
 /// whose inputs were rerun since (e.g. `gmm-evaluate` after `--only gmm-fit`) is not.
 fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bool {
+    let dropped = babble_rundir::Dropped::read(&store.root);
     let intact = record.outputs.iter().all(|(table, hash)| {
-        file_hash(&store.stage_dir(&record.stage).join(format!("{table}.parquet"))).ok().as_ref() == Some(hash)
+        let file = format!("{table}.parquet");
+        dropped.holds(&store.stage_dir(&record.stage).join(&file), &format!("{}/{file}", record.stage), hash)
     });
     intact
         && record.inputs.iter().all(|(input, hash)| match InputRef::parse(input) {

@@ -28,8 +28,8 @@ pub struct Exec {
     pub keep: Keep,
 }
 
-/// What a finished run of a study keeps: everything, or its tables without the arm
-/// logs (`--keep tables`), which on the simulated arm its seed regenerates exactly.
+/// What a finished run of a study keeps: everything, or (`--keep tables`) its tables
+/// without what the simulated arm regenerates exactly (see [`trim`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Keep {
     #[default]
@@ -43,8 +43,8 @@ impl Keep {
             "all" => Ok(Keep::All),
             "tables" => Ok(Keep::Tables),
             _ => Err(StudyError::Request(format!(
-                "--keep {text}: give `all` (tables, logs, figures) or `tables` (no arm logs: on the simulated arm \
-                 a run's seed regenerates them)"
+                "--keep {text}: give `all` (tables, logs, figures) or `tables` (no arm logs, figure images or \
+                 derived tables: on the simulated arm a run's seed regenerates them)"
             ))),
         }
     }
@@ -151,7 +151,14 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             serde_json::from_slice(&child.stdout).map_err(|e| format!("`babble run` printed no report ({e})"))?;
         let ran = report.stages.iter().any(|s| s.status == "ran");
         if exec.keep == Keep::Tables {
-            drop_logs(&out)?;
+            let again = format!(
+                "{} run {} --out {} {}",
+                exec.babble.display(),
+                dir.join(PIPELINE_COPY).display(),
+                out.display(),
+                run.args(plan).join(" ")
+            );
+            trim(&out, &again)?;
         }
         let marker_value = Marker { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
         babble_schemas::write_json_atomic(&marker, &marker_value).map_err(|e| e.to_string())?;
@@ -168,17 +175,55 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
     }
 }
 
-/// Remove a finished run's arm logs (`*/arm*.mcap`); its tables, records and arm states
-/// stay, so the run stays cached and later stages still continue its arm.
-fn drop_logs(run: &Path) -> Result<(), String> {
-    let stages = std::fs::read_dir(run).map_err(|e| format!("{}: {e}", run.display()))?;
-    for stage in stages.flatten().filter(|e| e.path().is_dir()) {
-        for file in std::fs::read_dir(stage.path()).map_err(|e| format!("{}: {e}", stage.path().display()))?.flatten() {
-            let name = file.file_name();
-            let name = name.to_string_lossy();
-            if name.starts_with("arm") && name.ends_with(".mcap") {
-                std::fs::remove_file(file.path()).map_err(|e| format!("{}: {e}", file.path().display()))?;
+/// What `--keep tables` removes from a finished run, every one of which comes back bit
+/// for bit on the simulated arm: its arm logs (`*/arm*.mcap`, by rerunning the stage),
+/// its figures' images (listed with their hashes in `figures.parquet`; by rerunning
+/// the figures stage) and its derived tables (rebuilt from their stage's other tables
+/// by any `babble run` of it, each checked by rebuilding it before it goes). Its other
+/// tables, records and arm states stay, so the run stays cached, `--from`/`--only`
+/// work, and `dropped.json` lists what went (written first).
+fn trim(run: &Path, again: &str) -> Result<(), String> {
+    fn io(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
+        move |e| format!("{}: {e}", p.display())
+    }
+    let store = babble_runner::Store::new(run);
+    // A run trimmed before (and cached since) keeps what it lists.
+    let mut dropped = babble_rundir::Dropped::read(run);
+    dropped.why = "babble study --keep tables: each file comes back bit for bit on the simulated arm by `back`".into();
+    let relative = |p: &Path| p.strip_prefix(run).unwrap_or(p).to_string_lossy().into_owned();
+    let mut stages: Vec<PathBuf> =
+        std::fs::read_dir(run).map_err(io(run))?.flatten().map(|e| e.path()).filter(|p| p.is_dir()).collect();
+    stages.sort();
+    for stage_dir in &stages {
+        let instance = stage_dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+        if store.record(&instance).is_none() {
+            continue;
+        }
+        let mut files: Vec<PathBuf> =
+            std::fs::read_dir(stage_dir).map_err(io(stage_dir))?.flatten().map(|e| e.path()).collect();
+        files.sort();
+        for file in files {
+            let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+            let log = name.starts_with("arm") && name.ends_with(".mcap");
+            if !(log || name.ends_with(".png") || name.ends_with(".svg")) {
+                continue;
             }
+            let back = format!("{again} --only {instance}");
+            let sha256 = babble_schemas::file_hash(&file).map_err(|e| e.to_string())?;
+            dropped.files.insert(relative(&file), babble_rundir::DroppedFile { sha256, back });
+        }
+        for (file, sha256) in babble_runner::derived::droppable(&store, &instance)? {
+            let back = format!(
+                "any `babble run` of this run directory (e.g. {again}) rebuilds it from {instance}'s other tables"
+            );
+            dropped.files.insert(relative(&file), babble_rundir::DroppedFile { sha256, back });
+        }
+    }
+    babble_schemas::write_json_atomic(&run.join(babble_rundir::DROPPED), &dropped).map_err(|e| e.to_string())?;
+    for file in dropped.files.keys() {
+        let path = run.join(file);
+        if path.exists() {
+            std::fs::remove_file(&path).map_err(io(&path))?;
         }
     }
     Ok(())

@@ -91,7 +91,9 @@ pub const EVALUATIONS: TableSchema = TableSchema {
 pub const QCMA: TableSchema = TableSchema {
     name: "q_cma",
     kind: "cma-babbling",
-    meaning: "Q_cma: every evaluated posture whose marker landed within r of its goal — the motor abundance found.",
+    meaning: "Q_cma: every evaluated posture whose marker landed within r of its goal — the motor abundance found. \
+              The `collected` rows of `cma-babbling/evaluations`, derived from them: `babble study --keep tables` drops \
+              it, and any `babble run` of the run directory rebuilds it bit for bit.",
     columns: &[
         Column::new("goal", U32, "", "queried goal id"),
         Column::new("trial", U32, "", "trial"),

@@ -126,6 +126,9 @@ pub enum StageError {
     /// Drawing a figure failed (the plotting backend's message).
     #[error("drawing {message}")]
     Render { message: String },
+    /// [`Stage::derive`] asked for an output the stage does not derive.
+    #[error("`{table}` is not derived from the stage's other outputs")]
+    NotDerived { table: String },
     /// The stage returned other tables than it declares: a bug in the stage.
     #[error("the stage wrote tables {written:?} but declares {declared:?} (a bug in the stage)")]
     WrongOutputs { written: Vec<String>, declared: Vec<String> },
@@ -339,6 +342,22 @@ pub trait Stage: Declared + Send + Sync {
         Vec::new()
     }
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError>;
+    /// Outputs that are a pure function of the stage's other outputs (rows of another
+    /// output, reshaped), so a run may drop them to save disk (`babble study --keep
+    /// tables`) and [`Stage::derive`] builds them again, bit for bit.
+    fn derived(&self) -> Vec<&'static TableSchema> {
+        Vec::new()
+    }
+    /// Build the derived output `table` from the stage's other outputs, which `output`
+    /// reads. `run` builds it through the same function, so the two cannot differ.
+    fn derive(
+        &self,
+        table: &'static TableSchema,
+        output: &mut dyn FnMut(&'static TableSchema) -> Result<Table, StageError>,
+    ) -> Result<Table, StageError> {
+        let _ = output;
+        Err(StageError::NotDerived { table: table.id() })
+    }
 }
 
 /// How the runner builds a stage from its table in a pipeline file.

@@ -279,6 +279,21 @@ impl Stage for CmaBabbling {
         vec![&TRIALS, &GENERATIONS, &EVALUATIONS, &QCMA, &QX]
     }
 
+    fn derived(&self) -> Vec<&'static TableSchema> {
+        vec![&QCMA]
+    }
+
+    fn derive(
+        &self,
+        table: &'static TableSchema,
+        output: &mut dyn FnMut(&'static TableSchema) -> Result<Table, StageError>,
+    ) -> Result<Table, StageError> {
+        if table.id() != QCMA.id() {
+            return Err(StageError::NotDerived { table: table.id() });
+        }
+        Ok(q_cma(&output(&EVALUATIONS)?, &output(&TRIALS)?)?)
+    }
+
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let c = &self.config;
         let xs_table = ctx.input(&XS)?;
@@ -444,7 +459,6 @@ fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
     let mut t = TrialCols::default();
     let mut g = GenCols::default();
     let mut e = EvalCols::default();
-    let mut q = QcmaCols::default();
     let mut l = LocalCols::default();
     for r in runs {
         for s in &r.local {
@@ -492,19 +506,11 @@ fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
                 e.f.push(ev.f);
                 e.collected.push(ev.collected);
                 e.t.push(ev.t);
-                if ev.collected {
-                    q.goal.push(r.id);
-                    q.trial.push(tr.trial);
-                    q.q.extend_from_slice(&ev.q_cmd);
-                    q.q_measured.extend_from_slice(&ev.q);
-                    q.x.push(ev.x);
-                    q.error.push(dist2(ev.x, r.x).sqrt());
-                }
             }
         }
     }
     let xyz = |v: &[[f64; 3]], k: usize| v.iter().map(|p| p[k]).collect();
-    Ok(vec![
+    let mut out = vec![
         Table::new(
             &TRIALS,
             0,
@@ -563,20 +569,6 @@ fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
             ],
         )?,
         Table::new(
-            &QCMA,
-            width,
-            vec![
-                qcma::GOAL.with(q.goal),
-                qcma::TRIAL.with(q.trial),
-                qcma::Q.with(q.q),
-                qcma::Q_MEASURED.with(q.q_measured),
-                qcma::X.with(xyz(&q.x, 0)),
-                qcma::Y.with(xyz(&q.x, 1)),
-                qcma::Z.with(xyz(&q.x, 2)),
-                qcma::ERROR.with(q.error),
-            ],
-        )?,
-        Table::new(
             &QX,
             width,
             vec![
@@ -589,7 +581,52 @@ fn tables(runs: &[GoalRun], width: usize) -> Result<Vec<Table>, SchemaError> {
                 qx::ERROR.with(l.error),
             ],
         )?,
-    ])
+    ];
+    // Q_cma is built from the evaluations as a run that dropped it rebuilds it.
+    let q = q_cma(&out[2], &out[0])?;
+    out.insert(3, q);
+    Ok(out)
+}
+
+/// Q_cma from a stage's `evaluations` and `trials`: the collected evaluations, in their
+/// order, with the distance to their goal. A pure function of the two tables, so
+/// `--keep tables` can drop `q_cma` and [`Stage::derive`] rebuild it bit for bit.
+pub fn q_cma(evaluations: &Table, trials: &Table) -> Result<Table, SchemaError> {
+    let goal_at: std::collections::HashMap<u32, [f64; 3]> =
+        trials.get(trials::GOAL)?.iter().copied().zip(trials.points(trials::GX, trials::GY, trials::GZ)?).collect();
+    let (goal, trial, collected) = (
+        evaluations.get(evaluations::GOAL)?,
+        evaluations.get(evaluations::TRIAL)?,
+        evaluations.get(evaluations::COLLECTED)?,
+    );
+    let (q_cmd, q_measured) = (evaluations.get(evaluations::Q_CMD)?, evaluations.get(evaluations::Q)?);
+    let x = evaluations.points(evaluations::X, evaluations::Y, evaluations::Z)?;
+    let rows: Vec<usize> = (0..evaluations.rows()).filter(|&r| collected[r]).collect();
+    let mut error = Vec::with_capacity(rows.len());
+    for &r in &rows {
+        let at = goal_at.get(&goal[r]).ok_or_else(|| SchemaError::BadColumn {
+            file: EVALUATIONS.id(),
+            column: "goal".into(),
+            message: format!("row {r} is of goal {}, which `{}` lacks", goal[r], TRIALS.id()),
+        })?;
+        error.push(dist2(x[r], *at).sqrt());
+    }
+    let postures = |q: babble_schemas::Rows| rows.iter().flat_map(|&r| q.row(r).iter().copied()).collect();
+    let column = |k: usize| rows.iter().map(|&r| x[r][k]).collect();
+    Table::new(
+        &QCMA,
+        evaluations.width,
+        vec![
+            qcma::GOAL.with(rows.iter().map(|&r| goal[r]).collect()),
+            qcma::TRIAL.with(rows.iter().map(|&r| trial[r]).collect()),
+            qcma::Q.with(postures(q_cmd)),
+            qcma::Q_MEASURED.with(postures(q_measured)),
+            qcma::X.with(column(0)),
+            qcma::Y.with(column(1)),
+            qcma::Z.with(column(2)),
+            qcma::ERROR.with(error),
+        ],
+    )
 }
 
 #[derive(Default)]
@@ -637,16 +674,6 @@ struct EvalCols {
     f: Vec<f64>,
     collected: Vec<bool>,
     t: Vec<f64>,
-}
-
-#[derive(Default)]
-struct QcmaCols {
-    goal: Vec<u32>,
-    trial: Vec<u32>,
-    q: Vec<f64>,
-    q_measured: Vec<f64>,
-    x: Vec<[f64; 3]>,
-    error: Vec<f64>,
 }
 
 #[derive(Default)]
