@@ -82,10 +82,12 @@ enum Job {
         nanos: u64,
         data: Vec<u8>,
     },
-    /// A channel added after the log started (a metric's); its id is the next one.
+    /// A channel added after the log started (a metric's), with the id the arm's thread
+    /// has already given its messages.
     Channel {
         t: &'static MsgType,
         topic: String,
+        id: u16,
     },
 }
 
@@ -136,26 +138,32 @@ fn write_jobs(
     failed: &AtomicBool,
 ) -> Result<(), String> {
     let mut last_flush = Instant::now();
-    let mut run = || -> mcap::McapResult<()> {
+    let mut run = || -> Result<(), String> {
+        let mcap = |e: mcap::McapError| with_causes(&e);
         for job in batches.iter().flatten() {
             match job {
                 Job::Message { channel, seq, nanos, data } => {
                     let header =
                         MessageHeader { channel_id: channel, sequence: seq, log_time: nanos, publish_time: nanos };
-                    writer.write_to_known_channel(&header, &data)?;
+                    writer.write_to_known_channel(&header, &data).map_err(mcap)?;
                     if timed_flush && last_flush.elapsed().as_secs_f64() >= 1.0 {
-                        writer.flush()?;
+                        writer.flush().map_err(mcap)?;
                         last_flush = Instant::now();
                     }
                 }
-                Job::Channel { t, topic } => {
-                    add(&mut writer, t, &topic)?;
+                Job::Channel { t, topic, id } => {
+                    let added = add(&mut writer, t, &topic).map_err(mcap)?;
+                    // mcap numbers channels in order of addition; were that to change,
+                    // the messages already sent would name the wrong channel.
+                    if added != id {
+                        return Err(format!("channel {topic} was given id {added}, not the expected {id}"));
+                    }
                 }
             }
         }
-        writer.finish().map(|_| ())
+        writer.finish().map(|_| ()).map_err(mcap)
     };
-    let done = run().map_err(|e| with_causes(&e));
+    let done = run();
     if done.is_err() {
         failed.store(true, Ordering::Release);
     }
@@ -329,8 +337,8 @@ impl Log {
             Some(c) => *c,
             None => {
                 let topic = format!("{METRICS_PREFIX}/{name}");
-                self.send(Job::Channel { t: &ros1::FLOAT64, topic })?;
                 let c = self.next_channel;
+                self.send(Job::Channel { t: &ros1::FLOAT64, topic, id: c })?;
                 self.next_channel += 1;
                 self.channels.metrics.insert(name.to_string(), c);
                 c
