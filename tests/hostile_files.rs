@@ -69,3 +69,67 @@ fn files_that_claim_gigabytes_are_refused_quickly_in_little_memory() {
         }
     }
 }
+
+/// Issue 41: every file babble reads has a ceiling. Endless devices, a pipe nobody
+/// writes, a 50 MB file, a 900 KB line the parser would echo, binary bytes and a huge
+/// `--set`, as a pipeline, a preset, a statistics file, a study's plan and a stage
+/// record: each ends within a second, non-zero, with an error under 64 KB.
+#[test]
+fn endless_huge_and_binary_inputs_end_within_a_second_with_a_short_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let path = |name: &str| d.join(name).to_str().unwrap().to_string();
+    std::fs::write(d.join("fifty.toml"), format!("seed = {}\n", "7".repeat(50 << 20))).unwrap();
+    std::fs::write(d.join("line.toml"), format!("[stages.goal-space]\nx = \"{}\n", "a".repeat(900 << 10))).unwrap();
+    std::fs::write(d.join("binary.toml"), (0..=255u8).cycle().take(200_000).collect::<Vec<u8>>()).unwrap();
+    assert!(Command::new("mkfifo").arg(d.join("fifo.toml")).status().unwrap().success());
+    // A study whose plan, and a run whose stage record, are endless devices.
+    std::fs::create_dir_all(d.join("study")).unwrap();
+    std::fs::write(d.join("study/.babble-run"), b"").unwrap();
+    std::os::unix::fs::symlink("/dev/zero", d.join("study/plan.json")).unwrap();
+    std::fs::create_dir_all(d.join("run/goal-space")).unwrap();
+    std::fs::write(d.join("run/.babble-run"), b"").unwrap();
+    std::os::unix::fs::symlink("/dev/zero", d.join("run/goal-space/stage.json")).unwrap();
+    let out = path("out");
+    // Past the 64 KiB a --set may be, within what one argument may be (128 KiB).
+    let long_set = format!("seed={}", "9".repeat(100 << 10));
+    let cases: Vec<Vec<String>> = vec![
+        vec!["run".into(), "/dev/zero".into(), "--out".into(), out.clone()],
+        vec!["run".into(), "/dev/urandom".into(), "--out".into(), out.clone()],
+        vec!["run".into(), path("fifo.toml"), "--out".into(), out.clone()],
+        vec!["run".into(), path("fifty.toml"), "--out".into(), out.clone()],
+        vec!["run".into(), path("line.toml"), "--out".into(), out.clone()],
+        vec!["run".into(), path("binary.toml"), "--out".into(), out.clone()],
+        vec![
+            "run".into(),
+            "pipelines/paper.toml".into(),
+            "--set".into(),
+            "arm.preset=file:/dev/zero".into(),
+            "--out".into(),
+            out.clone(),
+        ],
+        vec![
+            "run".into(),
+            "pipelines/paper.toml".into(),
+            "--set".into(),
+            format!("arm.preset=file:{}", path("fifo.toml")),
+            "--out".into(),
+            out.clone(),
+        ],
+        vec!["run".into(), "pipelines/paper.toml".into(), "--set".into(), long_set, "--out".into(), out.clone()],
+        vec!["calibrate".into(), "--statistics".into(), "/dev/zero".into(), "--out".into(), path("twin.toml")],
+        vec!["study".into(), "--collect".into(), path("study")],
+        vec!["report".into(), path("run")],
+    ];
+    for args in &cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let started = std::time::Instant::now();
+        let o = common::babble(&args);
+        let took = started.elapsed();
+        let shown: Vec<&str> = args.iter().map(|a| if a.len() > 80 { "<long>" } else { a }).collect();
+        assert!(!o.ok, "{shown:?} succeeded");
+        assert!(took < Duration::from_secs(1), "{shown:?} took {took:?}");
+        assert!(o.stderr.len() < 64 << 10, "{shown:?}: an error of {} bytes", o.stderr.len());
+        assert!(o.stderr.contains("error") && !o.stderr.contains("panicked"), "{shown:?}: {}", o.stderr);
+    }
+}

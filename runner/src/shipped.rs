@@ -90,11 +90,8 @@ impl PipelineSource {
     /// The text, read now for a file.
     pub fn text(&self) -> Result<String, RunError> {
         match self {
-            PipelineSource::File(path) => std::fs::read_to_string(path).map_err(|source| RunError::Io {
-                path: path.display().to_string(),
-                action: "read the pipeline file",
-                source,
-            }),
+            PipelineSource::File(path) => babble_files::read_text(path, babble_files::TEXT_LIMIT, "pipeline file")
+                .map_err(|e| RunError::Pipeline(e.to_string())),
             PipelineSource::Shipped(s) => Ok(s.text.to_string()),
         }
     }
