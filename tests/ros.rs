@@ -654,7 +654,7 @@ fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
                 md5_logged.insert(m.channel.md5sum.clone().unwrap_or_default());
             }
             if m.channel.topic == "/babble/markers" {
-                for k in babble_log::decode::marker_array(m.data).map_err(|e| e.to_string())? {
+                for k in babble_log::decode::marker_array(m.data).map_err(babble_log::read::VisitError::decode(&m))? {
                     logged.push((k.ns, k.id as i64, k.kind as i64, k.points));
                 }
             }
@@ -864,6 +864,58 @@ fn a_second_driver_is_refused_and_a_shutdown_from_the_master_stops_the_run() {
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success(), "babble drove on after the master told it to shut down");
     assert!(stderr.contains("told /babble to shut down") && !stderr.contains("panicked"), "{stderr}");
+}
+
+/// Issue 41: a driver that appears mid-stage (a rospy node of its own name publishing
+/// the command topic) stops the run, named, within a measured time; the log records
+/// it as an `arm/intruder` event, and `--resume` continues once the topic is babble's
+/// alone.
+#[test]
+fn a_driver_that_appears_mid_stage_stops_the_run_naming_it_and_resume_continues() {
+    let _serial = serial();
+    let ros = Ros::start();
+    let _sim = ros.sim_arm();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let child = ros.babble_run(&out, &[]).stdout(Stdio::null()).stderr(Stdio::piped()).spawn().unwrap();
+    let gb = out.join("goal-babbling");
+    wait_for(&gb.join("arm.mcap"), Duration::from_secs(1));
+    let script = root().join("tests/ros/intruder.py");
+    let mut intruder = ros
+        .command("/usr/bin/python3")
+        .args([script.to_str().unwrap(), "teleop", "10", "3"])
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(intruder.stdout.as_mut().unwrap()).read_line(&mut line).unwrap();
+    assert!(line.contains("advertised"), "the intruder did not start: {line}");
+    let advertised = Instant::now();
+    let o = child.wait_with_output().unwrap();
+    let stopped = advertised.elapsed();
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "babble drove on beside another driver");
+    assert!(
+        stderr.contains("another driver appeared")
+            && stderr.contains("/teleop")
+            && stderr.contains("rosnode kill /teleop")
+            && stderr.contains("--resume")
+            && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    eprintln!("a second driver: babble stopped {:.0} ms after it advertised", stopped.as_secs_f64() * 1e3);
+    assert!(stopped < Duration::from_secs(3), "noticed only after {stopped:?}");
+    // The log says who, at the command it stopped on.
+    let rec = babble_log::read_recording(&gb.join("arm.mcap")).unwrap();
+    let failure = rec.interactions.iter().rev().find_map(|i| match &i.outcome {
+        babble_log::Outcome::Failed(f) => Some(f.clone()),
+        _ => None,
+    });
+    assert!(failure.as_deref().is_some_and(|f| f.contains("/teleop")), "{failure:?}");
+    let _ = intruder.wait();
+    // Gone again (it unregistered): --resume continues the stage from its log.
+    let o = ros.babble_run(&out, &["--resume"]).output().unwrap();
+    assert!(o.status.success(), "--resume after the intruder left:\n{}", String::from_utf8_lossy(&o.stderr));
 }
 
 /// Issue 25: subscribers that never read (a frozen viewer, a stuck rosbag) on every

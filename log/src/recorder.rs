@@ -111,7 +111,7 @@ pub struct Log {
     pending: Vec<Job>,
     /// Hand each message over at once (a wall-clock arm).
     unbatched: bool,
-    writer: Option<std::thread::JoinHandle<Result<(), String>>>,
+    writer: Option<std::thread::JoinHandle<Result<(), WriterError>>>,
     /// Set by the writer thread when a write fails; the next call reports it.
     failed: Arc<AtomicBool>,
     channels: Channels,
@@ -127,6 +127,18 @@ fn add(writer: &mut Writer<BufWriter<File>>, t: &MsgType, topic: &str) -> mcap::
     writer.add_channel(schema, topic, "ros1", &meta)
 }
 
+/// Why the writer thread stopped writing.
+#[derive(Debug, thiserror::Error)]
+pub enum WriterError {
+    /// The mcap crate's error with its causes (an I/O error says why: a full disk).
+    #[error("{0}")]
+    Mcap(String),
+    #[error("channel {topic} was given id {added}, not the expected {id}")]
+    ChannelId { topic: String, added: u16, id: u16 },
+    #[error("the log's writer thread panicked")]
+    Panicked,
+}
+
 /// The writer thread: every job in order, then the summary and footer. A wall-clock
 /// arm's log closes a chunk at least every second, so a crash loses at most the last
 /// second; a simulated arm's chunks close by size alone, so its logs are byte-identical
@@ -136,10 +148,10 @@ fn write_jobs(
     batches: std::sync::mpsc::Receiver<Vec<Job>>,
     timed_flush: bool,
     failed: &AtomicBool,
-) -> Result<(), String> {
+) -> Result<(), WriterError> {
     let mut last_flush = Instant::now();
-    let mut run = || -> Result<(), String> {
-        let mcap = |e: mcap::McapError| with_causes(&e);
+    let mut run = || -> Result<(), WriterError> {
+        let mcap = |e: mcap::McapError| WriterError::Mcap(with_causes(&e));
         for job in batches.iter().flatten() {
             match job {
                 Job::Message { channel, seq, nanos, data } => {
@@ -156,7 +168,7 @@ fn write_jobs(
                     // mcap numbers channels in order of addition; were that to change,
                     // the messages already sent would name the wrong channel.
                     if added != id {
-                        return Err(format!("channel {topic} was given id {added}, not the expected {id}"));
+                        return Err(WriterError::ChannelId { topic, added, id });
                     }
                 }
             }
@@ -287,7 +299,7 @@ impl Log {
         let msg = ros1::event(seq, t, stage, event, data);
         self.write(self.channels.event, t, msg)?;
         let level = match event {
-            FAILURE_EVENT => ros1::LOG_ERROR,
+            FAILURE_EVENT | INTRUDER_EVENT => ros1::LOG_ERROR,
             REBASE_EVENT => ros1::LOG_WARN,
             _ => ros1::LOG_INFO,
         };
@@ -356,8 +368,8 @@ impl Log {
         }
         self.sender = None;
         if let Some(thread) = self.writer.take() {
-            let done = thread.join().unwrap_or_else(|_| Err("the log's writer thread panicked".into()));
-            done.map_err(|message| self.error(message))?;
+            let done = thread.join().unwrap_or(Err(WriterError::Panicked));
+            done.map_err(|e| self.error(e.to_string()))?;
         }
         Ok(())
     }
@@ -427,6 +439,10 @@ impl babble_arm::PlantLayer for RecordingPlant {
                 self.t = obs.t;
                 self.log.observation(&self.names, command, obs).map_err(lost)?;
             }
+            Err(ArmError::Intruder { nodes, .. }) => {
+                let data = serde_json::json!({ "error": o.as_ref().err().map(|e| e.to_string()), "nodes": nodes });
+                self.log.event(self.t, "arm", INTRUDER_EVENT, &data.to_string()).map_err(lost)?;
+            }
             Err(e) => {
                 let data = format!("{{\"error\":{:?}}}", e.to_string());
                 self.log.event(self.t, "arm", FAILURE_EVENT, &data).map_err(lost)?;
@@ -453,6 +469,10 @@ impl babble_arm::PlantLayer for RecordingPlant {
 
 /// The event a recording plant logs when a command fails (its data: `{"error": "…"}`).
 pub const FAILURE_EVENT: &str = "failure";
+
+/// The failure a recording plant logs when another node published the command topic
+/// while this run drove the arm (its data: `{"error": "…", "nodes": ["/name", …]}`).
+pub const INTRUDER_EVENT: &str = "intruder";
 
 /// The event a recording plant logs, stamped with the next command's seq, when the arm
 /// reported holding something other than the last command and the safety layer bounded

@@ -10,7 +10,7 @@ use babble_arm::{ArmInfo, Observation};
 use crate::decode;
 use crate::read::{self, ScanSummary};
 use crate::recorder::{
-    COMMAND_TOPIC, EVENT_TOPIC, FAILURE_EVENT, METADATA_NAME, POSE_TOPIC, REBASE_EVENT, STATE_TOPIC,
+    COMMAND_TOPIC, EVENT_TOPIC, FAILURE_EVENT, INTRUDER_EVENT, METADATA_NAME, POSE_TOPIC, REBASE_EVENT, STATE_TOPIC,
 };
 use crate::ros1;
 
@@ -55,7 +55,7 @@ impl Recording {
     /// The log's `babble` metadata, typed.
     pub fn babble(&self) -> Result<crate::LogMetadata, RecordingError> {
         crate::LogMetadata::from_map(&self.metadata)
-            .map_err(|message| RecordingError::Invalid { file: self.file.clone(), message })
+            .map_err(|e| RecordingError::Invalid { file: self.file.clone(), message: e.to_string() })
     }
 
     /// The arm the log was recorded on.
@@ -90,12 +90,13 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
     let scan = read::scan_file(path, &mut |m| {
         let Some((_, want)) = expected.iter().find(|(t, _)| *t == m.channel.topic) else { return Ok(()) };
         if m.channel.type_name != *want {
-            return Err(format!(
-                "topic {} has schema `{}`, expected `{want}`; this is not a babble arm log",
-                m.channel.topic, m.channel.type_name
-            ));
+            return Err(read::VisitError::NotArmLog {
+                topic: m.channel.topic.clone(),
+                found: m.channel.type_name.clone(),
+                expected: want.to_string(),
+            });
         }
-        let bad = |e: decode::DecodeError| format!("topic {} at {} ns: {e}", m.channel.topic, m.log_time);
+        let bad = read::VisitError::decode(&m);
         match m.channel.topic.as_str() {
             COMMAND_TOPIC => {
                 let c = decode::musculature_command(m.data).map_err(bad)?;
@@ -114,7 +115,7 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
             }
             _ => {
                 let e = decode::event(m.data).map_err(bad)?;
-                if e.stage == "arm" && e.event == FAILURE_EVENT {
+                if e.stage == "arm" && (e.event == FAILURE_EVENT || e.event == INTRUDER_EVENT) {
                     let msg = serde_json::from_str::<serde_json::Value>(&e.data)
                         .ok()
                         .and_then(|v| v["error"].as_str().map(String::from))
@@ -124,7 +125,7 @@ pub fn read_recording(path: &Path) -> Result<Recording, RecordingError> {
                     let reported = serde_json::from_str::<serde_json::Value>(&e.data)
                         .ok()
                         .and_then(|v| serde_json::from_value::<Vec<f64>>(v["reported"].clone()).ok())
-                        .ok_or_else(|| format!("event {REBASE_EVENT} at {} ns: no `reported` pressures", m.log_time))?;
+                        .ok_or(read::VisitError::NoReported { event: REBASE_EVENT, log_time: m.log_time })?;
                     by_seq.entry(e.header.seq).or_default().rebased_from = Some(reported);
                 } else {
                     events.push(e);

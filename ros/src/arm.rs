@@ -9,6 +9,7 @@
 //! command (re-sent by [`Plant::hold`]) and the stage stops with an error that
 //! `babble run --resume` continues from.
 
+use std::sync::Arc;
 use std::sync::mpsc::RecvTimeoutError;
 use std::time::{Duration, Instant};
 
@@ -18,7 +19,7 @@ use babble_log::ros1;
 use serde::{Deserialize, Serialize};
 
 use crate::live::LiveTopics;
-use crate::node::{Node, NodeConfig, Publisher, Subscription};
+use crate::node::{ForeignPublishers, Node, NodeConfig, Publisher, Subscription};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -119,56 +120,76 @@ impl Default for RosConfig {
     }
 }
 
+/// An `[arm.ros]` setting refused before babble joins the graph, by its key.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum RosConfigError {
+    #[error("[arm.ros] pose_source `{0}`: use hand_pose or training")]
+    PoseSource(String),
+    #[error("[arm.ros] home has {home} pressures but muscles names {muscles}")]
+    HomeLength { home: usize, muscles: usize },
+    #[error("[arm.ros] {key} = {value}: give seconds in [0, {max}]")]
+    Seconds { key: &'static str, value: f64, max: f64 },
+    #[error("[arm.ros] {key} = {value}: give a positive value of at most {max} {unit}")]
+    NotPositive { key: &'static str, value: f64, max: f64, unit: &'static str },
+    #[error("[arm.ros] muscles: {0} names; give the arm's muscles in command order (1 to {MAX_MUSCLES})")]
+    MuscleCount(usize),
+    #[error("[arm.ros] muscles: `{name}` is named twice (at {at} and before)")]
+    MuscleTwice { name: String, at: usize },
+    #[error("[arm.ros] home: {pressure} MPa for {muscle}: give pressures in [{PRESSURE_MIN}, {PRESSURE_MAX}] MPa")]
+    HomePressure { pressure: f64, muscle: String },
+    #[error("[arm.ros] reach: base {base:?}, radius {radius}: give a finite base and a positive radius in metres")]
+    Reach { base: [f64; 3], radius: f64 },
+    #[error("[arm.ros] {key} = `{topic}`: give a global ROS name such as /babble/markers")]
+    TopicName { key: &'static str, topic: String },
+    #[error("[arm.ros] {key} and {other} are both `{topic}`: give each topic its own name")]
+    SameTopic { key: &'static str, other: &'static str, topic: String },
+    #[error(
+        "[arm.ros] tf_parent = `{0}`: give a frame name other than `{base}` (no leading `/`, no spaces), or \"\" to \
+         publish no transform",
+        base = babble_log::ros1::BASE_FRAME
+    )]
+    TfParent(String),
+    #[error("[arm.ros] master_uri `{0}`: expected http://host:port")]
+    MasterUri(String),
+}
+
 impl RosConfig {
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), RosConfigError> {
         if !["hand_pose", "training"].contains(&self.pose_source.as_str()) {
-            return Err(format!("[arm.ros] pose_source `{}`: use hand_pose or training", self.pose_source));
+            return Err(RosConfigError::PoseSource(self.pose_source.clone()));
         }
         if self.home.len() != self.muscles.len() {
-            return Err(format!(
-                "[arm.ros] home has {} pressures but muscles names {}",
-                self.home.len(),
-                self.muscles.len()
-            ));
+            return Err(RosConfigError::HomeLength { home: self.home.len(), muscles: self.muscles.len() });
         }
         for (k, v, max) in
             [("settle", self.settle, 60.0), ("window", self.window, 60.0), ("timeout", self.timeout, 600.0)]
         {
             if !(v.is_finite() && (0.0..=max).contains(&v)) {
-                return Err(format!("[arm.ros] {k} = {v}: give seconds in [0, {max}]"));
+                return Err(RosConfigError::Seconds { key: k, value: v, max });
             }
         }
         for (k, v, max, unit) in
             [("max_jump", self.max_jump, 10.0, "m"), ("command_rate_hz", self.command_rate_hz, 1000.0, "Hz")]
         {
             if !(v.is_finite() && v > 0.0 && v <= max) {
-                return Err(format!("[arm.ros] {k} = {v}: give a positive value of at most {max} {unit}"));
+                return Err(RosConfigError::NotPositive { key: k, value: v, max, unit });
             }
         }
         if self.muscles.is_empty() || self.muscles.len() > MAX_MUSCLES {
-            return Err(format!(
-                "[arm.ros] muscles: {} names; give the arm's muscles in command order (1 to {MAX_MUSCLES})",
-                self.muscles.len()
-            ));
+            return Err(RosConfigError::MuscleCount(self.muscles.len()));
         }
         if let Some((i, name)) = self.muscles.iter().enumerate().find(|(i, m)| self.muscles[..*i].contains(m)) {
-            return Err(format!("[arm.ros] muscles: `{name}` is named twice (at {} and before)", i + 1));
+            return Err(RosConfigError::MuscleTwice { name: name.clone(), at: i + 1 });
         }
         if let Some((i, p)) =
             self.home.iter().enumerate().find(|(_, p)| !(p.is_finite() && (PRESSURE_MIN..=PRESSURE_MAX).contains(*p)))
         {
-            return Err(format!(
-                "[arm.ros] home: {p} MPa for {}: give pressures in [{PRESSURE_MIN}, {PRESSURE_MAX}] MPa",
-                self.muscles[i]
-            ));
+            return Err(RosConfigError::HomePressure { pressure: *p, muscle: self.muscles[i].clone() });
         }
         if let Some(r) = &self.reach
             && !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite()))
         {
-            return Err(format!(
-                "[arm.ros] reach: base {:?}, radius {}: give a finite base and a positive radius in metres",
-                r.base, r.radius
-            ));
+            return Err(RosConfigError::Reach { base: r.base, radius: r.radius });
         }
         let topics = [
             ("command_topic", &self.command_topic),
@@ -184,22 +205,18 @@ impl RosConfig {
         ];
         for (i, (k, t)) in topics.iter().enumerate() {
             if !t.starts_with('/') || t.len() < 2 || t.contains(char::is_whitespace) {
-                return Err(format!("[arm.ros] {k} = `{t}`: give a global ROS name such as /babble/markers"));
+                return Err(RosConfigError::TopicName { key: k, topic: t.to_string() });
             }
             if let Some((other, _)) = topics[..i].iter().find(|(_, o)| o == t) {
-                return Err(format!("[arm.ros] {k} and {other} are both `{t}`: give each topic its own name"));
+                return Err(RosConfigError::SameTopic { key: k, other, topic: t.to_string() });
             }
         }
         let base = babble_log::ros1::BASE_FRAME;
         if self.tf_parent == base || self.tf_parent.starts_with('/') || self.tf_parent.contains(char::is_whitespace) {
-            return Err(format!(
-                "[arm.ros] tf_parent = `{}`: give a frame name other than `{base}` (no leading `/`, no spaces), \
-                 or \"\" to publish no transform",
-                self.tf_parent
-            ));
+            return Err(RosConfigError::TfParent(self.tf_parent.clone()));
         }
         if !self.master_uri.starts_with("http://") {
-            return Err(format!("[arm.ros] master_uri `{}`: expected http://host:port", self.master_uri));
+            return Err(RosConfigError::MasterUri(self.master_uri.clone()));
         }
         Ok(())
     }
@@ -237,6 +254,8 @@ pub struct RosArm {
     live: Option<LiveTopics>,
     /// The stage driving the arm, as its events name it.
     stage: String,
+    /// Other publishers of the command topic, noticed while this run drives the arm.
+    foreign: Arc<ForeignPublishers>,
 }
 
 fn lost(e: impl std::fmt::Display) -> ArmError {
@@ -262,6 +281,15 @@ impl RosArm {
             node.shutdown();
             return Err(e);
         }
+        // From here on the master tells this node of every publisher of the command
+        // topic that registers; one other than this node stops the run (`intruder`).
+        let foreign = match node.watch_publishers(&config.command_topic, &ros1::MUSCULATURE_COMMAND) {
+            Ok(f) => f,
+            Err(e) => {
+                node.shutdown();
+                return Err(lost(e));
+            }
+        };
         let (states, poses) = if config.pose_source == "training" {
             (None, node.subscribe(&config.training_topic, &ros1::TRAINING_DATA).map_err(lost)?)
         } else {
@@ -348,6 +376,7 @@ impl RosArm {
             held,
             live,
             stage: String::new(),
+            foreign,
         })
     }
 
@@ -410,6 +439,9 @@ impl Plant for RosArm {
     fn apply(&mut self, command: &[f64]) -> Result<Observation, ArmError> {
         if command.len() != self.config.muscles.len() {
             return Err(ArmError::WrongLength { expected: self.config.muscles.len(), got: command.len() });
+        }
+        if let Some(e) = self.intruder() {
+            return Err(e);
         }
         // What arrived before this command says nothing about it.
         while self.poses.rx.try_recv().is_ok() {}
@@ -509,6 +541,11 @@ impl Plant for RosArm {
         let q = (0..self.config.muscles.len())
             .map(|i| (qs.iter().map(|s| s[i]).sum::<f64>() / m).clamp(PRESSURE_MIN, PRESSURE_MAX))
             .collect();
+        // Another driver that appeared during the window moved the arm too: this
+        // observation is not this command's.
+        if let Some(e) = self.intruder() {
+            return Err(e);
+        }
         self.last_x = Some(x);
         self.last_ok = Some(command.to_vec());
         if let Some(held) = last_state.and_then(|d| desired_pressures(&self.config, &d, training)) {
@@ -643,6 +680,48 @@ impl RosArm {
         })
     }
 
+    /// Another publisher of the command topic, once one is known: its node names (from
+    /// its connection, else from the master, else its API) in an error that says how to
+    /// go on.
+    fn intruder(&self) -> Option<ArmError> {
+        if !self.foreign.any() {
+            return None;
+        }
+        let seen = self.foreign.seen();
+        let me = self.node.name();
+        let listed: Vec<String> = self
+            .node
+            .publishers_of(&self.config.command_topic)
+            .unwrap_or_default()
+            .into_iter()
+            .filter(|n| n != me)
+            .collect();
+        let mut nodes: Vec<String> = seen.iter().filter_map(|f| f.callerid.clone()).filter(|n| n != me).collect();
+        for n in listed {
+            if !nodes.contains(&n) {
+                nodes.push(n);
+            }
+        }
+        if nodes.is_empty() {
+            nodes = seen.iter().map(|f| f.api.clone()).collect();
+        }
+        let heard = seen.iter().any(|f| f.heard);
+        Some(ArmError::Intruder {
+            message: format!(
+                "{} also {} {} on {}: another driver commands this arm, so what it does is no longer this run's \
+                 commands' effect; babble held its last answered command and stops. Stop that node \
+                 (`rosnode kill {}`), then continue with `babble run … --resume` once {} is babble's alone",
+                nodes.join(", "),
+                if heard { "publishes (its commands arrived)" } else { "advertises" },
+                self.config.command_topic,
+                self.config.master_uri,
+                nodes[0],
+                self.config.command_topic,
+            ),
+            nodes,
+        })
+    }
+
     fn pose_topic(&self) -> &str {
         if self.states.is_none() { &self.config.training_topic } else { &self.config.pose_topic }
     }
@@ -665,11 +744,11 @@ mod tests {
         assert!(RosConfig::default().validate().is_ok());
         for bad in ["base_link", "/world", "my world"] {
             let c = RosConfig { tf_parent: bad.into(), ..RosConfig::default() };
-            let e = c.validate().unwrap_err();
+            let e = c.validate().unwrap_err().to_string();
             assert!(e.contains("tf_parent") && e.contains(bad), "{e}");
         }
         assert!(RosConfig { tf_parent: String::new(), ..RosConfig::default() }.validate().is_ok());
         let c = RosConfig { tf_static_topic: "/babble/markers".into(), ..RosConfig::default() };
-        assert!(c.validate().unwrap_err().contains("tf_static_topic"));
+        assert!(c.validate().unwrap_err().to_string().contains("tf_static_topic"));
     }
 }

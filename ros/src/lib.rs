@@ -20,5 +20,5 @@ pub mod sim_node;
 pub mod tcpros;
 pub mod xmlrpc;
 
-pub use arm::{RosArm, RosConfig};
+pub use arm::{RosArm, RosConfig, RosConfigError};
 pub use node::{Node, NodeConfig, RosError};

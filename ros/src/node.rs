@@ -140,6 +140,55 @@ struct SubState {
     /// Publisher APIs with a live connection.
     connected: Mutex<BTreeSet<String>>,
     live: Arc<AtomicUsize>,
+    /// Set for a topic this node publishes itself and watches for other drivers: its
+    /// own API is not connected to, messages are not forwarded, and any other publisher
+    /// is noted here.
+    watch: Option<Arc<ForeignPublishers>>,
+}
+
+/// Other publishers of a topic this node publishes, as they became known: their API
+/// (from the master's publisher list) and, once connected, their `callerid`.
+#[derive(Debug, Default)]
+pub struct ForeignPublishers {
+    seen: Mutex<Vec<Foreign>>,
+    any: AtomicBool,
+}
+
+/// One other publisher of a watched topic.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Foreign {
+    /// Its XML-RPC API, as the master listed it.
+    pub api: String,
+    /// Its node name, from its TCPROS header (None until it answered).
+    pub callerid: Option<String>,
+    /// Whether a message of it arrived.
+    pub heard: bool,
+    /// When it was first listed.
+    pub at: Instant,
+}
+
+impl ForeignPublishers {
+    /// Whether any other publisher has been seen (cheap: checked before every command).
+    pub fn any(&self) -> bool {
+        self.any.load(Ordering::SeqCst)
+    }
+
+    pub fn seen(&self) -> Vec<Foreign> {
+        self.seen.lock().expect("no panics under the lock").clone()
+    }
+
+    fn note(&self, api: &str, update: impl FnOnce(&mut Foreign)) {
+        let mut seen = self.seen.lock().expect("no panics under the lock");
+        let i = match seen.iter().position(|f| f.api == api) {
+            Some(i) => i,
+            None => {
+                seen.push(Foreign { api: api.to_string(), callerid: None, heard: false, at: Instant::now() });
+                seen.len() - 1
+            }
+        };
+        update(&mut seen[i]);
+        self.any.store(true, Ordering::SeqCst);
+    }
 }
 
 struct Inner {
@@ -389,6 +438,26 @@ impl Node {
     }
 
     pub fn subscribe(&self, topic: &str, ty: &'static MsgType) -> Result<Subscription, RosError> {
+        self.subscribe_with(topic, ty, None)
+    }
+
+    /// Watch a topic this node publishes for any other publisher, for as long as the
+    /// node lives: this node subscribes to it, so the master tells it of every publisher
+    /// that registers (publisherUpdate), and it connects to each one other than itself,
+    /// which names the node (`callerid`) and hears whether it sends. Nothing it publishes
+    /// is forwarded anywhere.
+    pub fn watch_publishers(&self, topic: &str, ty: &'static MsgType) -> Result<Arc<ForeignPublishers>, RosError> {
+        let watch = Arc::new(ForeignPublishers::default());
+        self.subscribe_with(topic, ty, Some(watch.clone()))?;
+        Ok(watch)
+    }
+
+    fn subscribe_with(
+        &self,
+        topic: &str,
+        ty: &'static MsgType,
+        watch: Option<Arc<ForeignPublishers>>,
+    ) -> Result<Subscription, RosError> {
         let (tx, rx) = channel();
         let live = Arc::new(AtomicUsize::new(0));
         let state = Arc::new(SubState {
@@ -397,6 +466,7 @@ impl Node {
             tx: Mutex::new(tx),
             connected: Mutex::new(BTreeSet::new()),
             live: live.clone(),
+            watch,
         });
         self.inner.subs.lock().expect("no panics under the lock").insert(topic.into(), state.clone());
         let publishers = self.register("registerSubscriber", topic, ty)?;
@@ -502,6 +572,14 @@ fn accept_subscriber(mut stream: TcpStream, s: &PubState, name: &str, timeout: D
 
 fn connect_publishers(inner: &Arc<Inner>, s: &Arc<SubState>, publishers: &Value) {
     for api in publishers.as_array().unwrap_or(&[]).iter().filter_map(Value::as_str) {
+        if let Some(watch) = &s.watch {
+            // This node's own publisher is the one expected; any other is noted at once,
+            // before a connection names it.
+            if same_api(api, &inner.api) {
+                continue;
+            }
+            watch.note(api, |_| {});
+        }
         if !s.connected.lock().expect("no panics under the lock").insert(api.to_string()) {
             continue;
         }
@@ -517,14 +595,36 @@ fn connect_publishers(inner: &Arc<Inner>, s: &Arc<SubState>, publishers: &Value)
     }
 }
 
+/// Two spellings of one XML-RPC API (a trailing slash or not).
+fn same_api(a: &str, b: &str) -> bool {
+    a.trim_end_matches('/') == b.trim_end_matches('/')
+}
+
 /// Ask the publisher at `api` for a TCPROS connection and forward its messages.
-fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), String> {
+/// Why a subscription's connection to one publisher ended (printed, never fatal).
+#[derive(Debug, thiserror::Error)]
+enum SubscribeError {
+    #[error(transparent)]
+    XmlRpc(#[from] xmlrpc::XmlRpcError),
+    #[error(transparent)]
+    Io(#[from] std::io::Error),
+    #[error("requestTopic gave no TCPROS endpoint: {0}")]
+    NoEndpoint(String),
+    #[error("no address")]
+    NoAddress,
+    #[error("the publisher refused: {0}")]
+    Refused(String),
+    #[error("md5sum mismatch: {ty} is {here} here, {there} there")]
+    Md5 { ty: &'static str, here: String, there: String },
+}
+
+fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), SubscribeError> {
     let params = [
         Value::from(inner.name.as_str()),
         Value::from(s.topic.as_str()),
         Value::Array(vec![Value::Array(vec![Value::from("TCPROS")])]),
     ];
-    let reply = xmlrpc::call(api, "requestTopic", &params, inner.timeout).map_err(|e| e.to_string())?;
+    let reply = xmlrpc::call(api, "requestTopic", &params, inner.timeout)?;
     let a = reply.as_array().unwrap_or(&[]);
     let proto = a.get(2).and_then(Value::as_array).unwrap_or(&[]);
     let (Some("TCPROS"), Some(host), Some(port)) = (
@@ -532,10 +632,10 @@ fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), String> 
         proto.get(1).and_then(Value::as_str),
         proto.get(2).and_then(Value::as_i32),
     ) else {
-        return Err(format!("requestTopic gave no TCPROS endpoint: {reply:?}"));
+        return Err(SubscribeError::NoEndpoint(format!("{reply:?}")));
     };
-    let addr = (host, port as u16).to_socket_addrs().map_err(|e| e.to_string())?.next().ok_or("no address")?;
-    let mut stream = TcpStream::connect_timeout(&addr, inner.timeout).map_err(|e| e.to_string())?;
+    let addr = (host, port as u16).to_socket_addrs()?.next().ok_or(SubscribeError::NoAddress)?;
+    let mut stream = TcpStream::connect_timeout(&addr, inner.timeout)?;
     let md5 = ros1::md5sum(s.ty);
     let definition = ros1::full_definition(s.ty);
     tcpros::write_header(
@@ -548,21 +648,29 @@ fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), String> 
             ("message_definition", definition.as_str()),
             ("tcp_nodelay", "1"),
         ],
-    )
-    .map_err(|e| e.to_string())?;
-    stream.set_read_timeout(Some(inner.timeout)).map_err(|e| e.to_string())?;
-    let header = tcpros::read_header(&mut stream).map_err(|e| e.to_string())?;
+    )?;
+    stream.set_read_timeout(Some(inner.timeout))?;
+    let header = tcpros::read_header(&mut stream)?;
     if let Some(e) = header.get("error") {
-        return Err(format!("the publisher refused: {e}"));
+        return Err(SubscribeError::Refused(e.clone()));
+    }
+    if let Some(watch) = &s.watch {
+        let callerid = header.get("callerid").cloned();
+        watch.note(api, |f| f.callerid = callerid.or(f.callerid.take()));
     }
     if header.get("md5sum").is_some_and(|m| m != &md5 && m != "*") {
-        return Err(format!("md5sum mismatch: {} is {md5} here, {} there", s.ty.name, header["md5sum"]));
+        return Err(SubscribeError::Md5 { ty: s.ty.name, here: md5, there: header["md5sum"].clone() });
     }
     // Quiet topics are not errors: block until the publisher closes.
-    stream.set_read_timeout(None).map_err(|e| e.to_string())?;
+    stream.set_read_timeout(None)?;
     s.live.fetch_add(1, Ordering::SeqCst);
     let result = loop {
         match tcpros::read_message(&mut stream) {
+            Ok(_) if s.watch.is_some() => {
+                if let Some(watch) = &s.watch {
+                    watch.note(api, |f| f.heard = true);
+                }
+            }
             Ok(data) => {
                 let tx = s.tx.lock().expect("no panics under the lock").clone();
                 if tx.send(Received { at: Instant::now(), data }).is_err() {
@@ -570,7 +678,7 @@ fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), String> 
                 }
             }
             Err(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => break Ok(()),
-            Err(e) => break Err(e.to_string()),
+            Err(e) => break Err(SubscribeError::Io(e)),
         }
     };
     s.live.fetch_sub(1, Ordering::SeqCst);

@@ -46,7 +46,11 @@ pub struct PreflightOptions {
 /// Every check, in the order a researcher fixes them.
 pub fn preflight(config: &RosConfig, options: &PreflightOptions) -> Vec<Check> {
     let mut out = Checks::default();
-    match config.validate().and_then(|()| options.safety.validate()) {
+    match config
+        .validate()
+        .map_err(|e| e.to_string())
+        .and_then(|()| options.safety.validate().map_err(|e| e.to_string()))
+    {
         Ok(()) => {
             out.pass("settings", format!("[arm.ros] and [arm.safety] in range; {} muscles", config.muscles.len()))
         }
@@ -82,7 +86,7 @@ pub fn preflight(config: &RosConfig, options: &PreflightOptions) -> Vec<Check> {
     let result = listen_and_check(&node, config, options, &mut out);
     node.shutdown();
     if let Err(e) = result {
-        out.fail("master", e, "the master stopped answering during the check; restart it and check again");
+        out.fail("master", e.to_string(), "the master stopped answering during the check; restart it and check again");
     }
     out.done()
 }
@@ -92,9 +96,9 @@ fn listen_and_check(
     config: &RosConfig,
     options: &PreflightOptions,
     out: &mut Checks,
-) -> Result<(), String> {
-    let (pubs, subs) = node.system_state().map_err(|e| e.to_string())?;
-    let types = node.topic_types().map_err(|e| e.to_string())?;
+) -> Result<(), crate::RosError> {
+    let (pubs, subs) = node.system_state()?;
+    let types = node.topic_types()?;
     let of = |map: &crate::node::TopicNodes, t: &str| map.get(t).cloned().unwrap_or_default();
 
     // The command topic: the arm listens, and nobody else drives it.
@@ -145,7 +149,7 @@ fn listen_and_check(
         if !out.type_check(topic, ty, types.get(topic.as_str()), &publishers.join(", ")) {
             continue;
         }
-        let sub = node.subscribe(topic, ty).map_err(|e| e.to_string())?;
+        let sub = node.subscribe(topic, ty)?;
         listened.push((topic.clone(), ty, sub, publishers));
     }
     let start = Instant::now();

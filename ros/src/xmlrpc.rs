@@ -350,14 +350,25 @@ pub fn call(uri: &str, method: &str, params: &[Value], timeout: Duration) -> Res
 }
 
 /// Read one HTTP message: its first line and body (by Content-Length, or to EOF).
-fn read_http(stream: &mut TcpStream) -> Result<(String, String), String> {
+/// An HTTP message that could not be read whole.
+#[derive(Debug, thiserror::Error)]
+enum HttpError {
+    #[error(transparent)]
+    Io(std::io::Error),
+    #[error("the connection closed after {got} of the {length} bytes of its Content-Length")]
+    Short { got: usize, length: usize },
+    #[error("a {0}-byte body is too large")]
+    TooLarge(usize),
+}
+
+fn read_http(stream: &mut TcpStream) -> Result<(String, String), HttpError> {
     let mut reader = BufReader::new(stream);
     let mut first = String::new();
-    reader.read_line(&mut first).map_err(|e| e.to_string())?;
+    reader.read_line(&mut first).map_err(HttpError::Io)?;
     let mut length: Option<usize> = None;
     loop {
         let mut line = String::new();
-        if reader.read_line(&mut line).map_err(|e| e.to_string())? == 0 {
+        if reader.read_line(&mut line).map_err(HttpError::Io)? == 0 {
             break;
         }
         let line = line.trim_end();
@@ -374,17 +385,14 @@ fn read_http(stream: &mut TcpStream) -> Result<(String, String), String> {
     match length {
         Some(n) if n <= 16 << 20 => {
             // Grown as the body arrives: a Content-Length reserves nothing by itself.
-            reader.take(n as u64).read_to_end(&mut body).map_err(|e| e.to_string())?;
+            reader.take(n as u64).read_to_end(&mut body).map_err(HttpError::Io)?;
             if body.len() < n {
-                return Err(format!(
-                    "the connection closed after {} of the {n} bytes of its Content-Length",
-                    body.len()
-                ));
+                return Err(HttpError::Short { got: body.len(), length: n });
             }
         }
-        Some(n) => return Err(format!("a {n}-byte body is too large")),
+        Some(n) => return Err(HttpError::TooLarge(n)),
         None => {
-            reader.take(16 << 20).read_to_end(&mut body).map_err(|e| e.to_string())?;
+            reader.take(16 << 20).read_to_end(&mut body).map_err(HttpError::Io)?;
         }
     }
     Ok((first, String::from_utf8_lossy(&body).into_owned()))
@@ -447,7 +455,7 @@ mod tests {
         });
         let (mut stream, _) = listener.accept().unwrap();
         peer.join().unwrap();
-        let e = read_http(&mut stream).unwrap_err();
+        let e = read_http(&mut stream).unwrap_err().to_string();
         assert!(e.contains("closed after 12 of the 16000000 bytes"), "{e}");
     }
 
