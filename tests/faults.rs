@@ -108,6 +108,75 @@ fn two_processes_cannot_write_one_run_directory() {
     assert!(common::statuses(&report).iter().all(|(_, s)| s == "cached"), "{report}");
 }
 
+/// Issue 41: `--out` at a person's non-empty directory (their manifest.json, a table of
+/// a stage's name, hidden `.NAME.tmp-N` files, one in a folder) is refused, for a run,
+/// a study and `--data`, and every file keeps its bytes; marked as babble's, it is run.
+#[test]
+fn a_persons_directory_is_refused_as_out_and_keeps_every_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("thesis");
+    std::fs::create_dir_all(out.join("goal-space")).unwrap();
+    std::fs::create_dir_all(out.join("docs")).unwrap();
+    let files = [
+        (out.join("manifest.json"), &b"{\"mine\": true}"[..]),
+        (out.join("goal-space/goals.parquet"), b"my goals"),
+        (out.join(".profile.tmp-1"), b"my profile"),
+        (out.join("docs/.thesis.tex.tmp-3"), b"my thesis"),
+    ];
+    for (p, b) in &files {
+        std::fs::write(p, b).unwrap();
+    }
+    let o = out.to_str().unwrap();
+    let attempts: [&[&str]; 3] = [
+        &["run", "pipelines/paper.toml", "--out", o, "-q"],
+        &["run", "pipelines/paper.toml", "--out", o, "--data", "datasets/sim-paper-small", "--only", "gmm-fit", "-q"],
+        &["study", "pipelines/paper.toml", "--seeds", "1", "--out", o, "--json"],
+    ];
+    for args in attempts {
+        let r = babble(args);
+        assert!(!r.ok, "{args:?} wrote into a person's directory");
+        assert!(
+            r.stderr.contains("is not a babble run directory")
+                && r.stderr.contains(".babble-run")
+                && !r.stderr.contains("panicked"),
+            "{args:?}: {}",
+            r.stderr
+        );
+        for (p, b) in &files {
+            assert_eq!(std::fs::read(p).unwrap(), *b, "{args:?} changed {}", p.display());
+        }
+        let mut names: Vec<String> = walk(&out);
+        names.sort();
+        let mut expected = [".profile.tmp-1", "docs/.thesis.tex.tmp-3", "goal-space/goals.parquet", "manifest.json"];
+        expected.sort_unstable();
+        assert_eq!(names, expected, "{args:?} added files");
+    }
+    // The documented way on: mark it. babble then writes its own names and removes none
+    // of the person's hidden files.
+    std::fs::write(out.join(babble_runner::MARK_FILE), b"").unwrap();
+    let report = run_json("pipelines/paper.toml", &out, &tiny_paper());
+    assert!(common::statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
+    for (p, b) in &files[2..] {
+        assert_eq!(std::fs::read(p).unwrap(), *b, "{} changed", p.display());
+    }
+}
+
+/// Every file below `dir`, relative to it.
+fn walk(dir: &Path) -> Vec<String> {
+    let mut found = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        for e in std::fs::read_dir(&d).unwrap().flatten() {
+            if e.file_type().unwrap().is_dir() {
+                stack.push(e.path());
+            } else {
+                found.push(e.path().strip_prefix(dir).unwrap().to_string_lossy().into_owned());
+            }
+        }
+    }
+    found
+}
+
 #[test]
 fn temporaries_of_a_killed_write_are_cleared_and_nothing_else_is_touched() {
     let dir = tempfile::tempdir().unwrap();
@@ -183,5 +252,5 @@ fn a_copied_run_keeps_its_trust() {
     let dir = tempfile::tempdir().unwrap();
     let copy = dir.path().join("copy");
     copy_dir(&root().join("datasets/sim-paper-small"), &copy);
-    assert!(babble_rundir::records::check_run(&copy).problems.is_empty());
+    assert!(babble_rundir::RunDir::new(&copy).check_run().is_whole());
 }

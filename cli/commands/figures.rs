@@ -29,10 +29,10 @@ fn parse_instance(s: &str) -> Result<(String, String), String> {
 
 /// Refuse a run whose records cannot all be trusted: an edited record, a table changed
 /// by hand, or a stage downstream of one that was rerun or killed would put numbers the
-/// run never measured beside the paper's ([`babble_rundir::records`]).
+/// run never measured beside the paper's ([`babble_rundir::trust`]).
 fn trusted(run: &std::path::Path) -> Result<()> {
-    let check = babble_rundir::records::check_run(run);
-    if !check.problems.is_empty() {
+    let check = babble_rundir::RunDir::new(run).check_run();
+    if !check.is_whole() {
         bail!(
             "{}: not every stage's result can be trusted, so nothing is drawn from it:\n{}",
             run.display(),
@@ -55,7 +55,16 @@ pub fn run(args: FiguresArgs) -> Result<()> {
             args.run.display()
         );
     }
-    let out = args.out.unwrap_or_else(|| args.run.join("figures"));
+    // Figures go into the run (its figures/) unless --out names a directory elsewhere,
+    // which must be babble's to write.
+    let out = match args.out {
+        Some(out) if !out.starts_with(&args.run) => {
+            babble_rundir::lock::claim(&out)?;
+            out
+        }
+        Some(out) => out,
+        None => babble_rundir::RunDir::new(&args.run).figures_dir(),
+    };
     let (figures, skipped) = render_all(&tables, &out).map_err(anyhow::Error::msg)?;
     for f in &figures {
         println!("{:<8} {:<24} {}  (+ .svg)  {}", f.paper, f.name, f.png.display(), f.title);
@@ -66,7 +75,7 @@ pub fn run(args: FiguresArgs) -> Result<()> {
     Ok(())
 }
 
-/// Write RUN/report.md and RUN/report.json: the paper's headline numbers beside the
+/// Write the run's report (Markdown and JSON, [`babble_rundir::RunDir::write_report`]): the paper's headline numbers beside the
 /// run's, per-goal results, and the figures (drawn into RUN/figures when missing).
 #[derive(Args)]
 pub struct ReportArgs {
@@ -89,15 +98,12 @@ pub fn report(args: ReportArgs) -> Result<()> {
     if tables.is_empty() {
         bail!("{}: no stage tables found; run a pipeline into it first", args.run.display());
     }
-    let (figures, _) = render_all(&tables, &args.run.join("figures")).map_err(anyhow::Error::msg)?;
+    let rundir = babble_rundir::RunDir::new(&args.run);
+    let (figures, _) = render_all(&tables, &rundir.figures_dir()).map_err(anyhow::Error::msg)?;
     let report = babble_figures::report::build(&args.run, &tables, &figures, &instances)?;
-    let md = args.run.join("report.md");
-    let js = args.run.join("report.json");
-    let json = serde_json::to_string_pretty(&report)?;
-    babble_schemas::write_atomic(&md, babble_figures::report::markdown(&report).as_bytes())?;
-    babble_schemas::write_atomic(&js, json.as_bytes())?;
+    let (md, js) = rundir.write_report(&babble_figures::report::markdown(&report), &report)?;
     if args.json {
-        println!("{json}");
+        println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         for r in &report.rows {
             println!("{:<58} paper {:<16} run {}", r.quantity, r.paper, r.run);

@@ -11,7 +11,7 @@ use clap::Args;
 pub struct IngestArgs {
     /// The recording: an MCAP file (ours or any ros1-encoded one) or a ROS 1 bag (format 2.0).
     log: PathBuf,
-    /// Directory to write ingest/samples.parquet and ingest/report.json into.
+    /// The run directory to write ingest/samples.parquet (and its record) into.
     #[arg(long)]
     out: PathBuf,
     #[arg(long, default_value = "/musculature/command")]

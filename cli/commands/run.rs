@@ -70,7 +70,7 @@ pub fn run(args: RunArgs) -> Result<()> {
     let pipeline = Pipeline::load(&args.pipeline, &sets)?;
     if let Some(data) = &args.data {
         // Under the run directory's lock, as the run itself (which takes it again).
-        let _lock = babble_runner::RunLock::acquire(&args.out)?;
+        let _lock = babble_runner::RunLock::acquire(&args.out, &[])?;
         seed_from(data, &args.out)?;
     }
     let options = RunOptions {

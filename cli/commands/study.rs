@@ -48,7 +48,7 @@ pub struct StudyArgs {
     /// the arm logs, the figures' images and Q_cma, which is rebuilt from the evaluations
     /// it is a subset of: a third of a paper run's bytes. On the simulated arm the run's
     /// seed regenerates what went, bit for bit, so it is refused for a real arm;
-    /// RUN/dropped.json says how each file comes back).
+    /// the run's record of dropped files says how each comes back).
     #[arg(long, value_name = "all|tables", default_value = "all")]
     keep: String,
     /// Build the tables, report and figures from the runs in DIR; fails, naming them,

@@ -30,7 +30,10 @@ impl Dropped {
     /// The run's record of dropped files; empty when it has none (or an unreadable one,
     /// which then vouches for nothing).
     pub fn read(run: &Path) -> Dropped {
-        std::fs::read(run.join(DROPPED)).ok().and_then(|b| serde_json::from_slice(&b).ok()).unwrap_or_default()
+        babble_files::read(&run.join(DROPPED), babble_files::RECORD_LIMIT, "dropped-files record")
+            .ok()
+            .and_then(|b| serde_json::from_slice(&b).ok())
+            .unwrap_or_default()
     }
 
     /// Whether `relative` (`stage/table.parquet`) was dropped with hash `sha256`.

@@ -8,6 +8,7 @@
 //! kind's configuration, so a misspelt or renamed setting fails a test instead of
 //! showing "none".
 
+use serde::de::DeserializeOwned;
 use serde_json::Value;
 
 use crate::StageRecord;
@@ -17,6 +18,18 @@ use crate::StageRecord;
 pub struct Setting {
     pub kind: &'static str,
     pub key: &'static str,
+}
+
+impl Setting {
+    /// The value of this setting in `config`, the configuration of a stage of kind
+    /// `writer`, as `T`: None when the stage is of another kind, leaves the setting
+    /// out (an unset option), or gives it in another type.
+    pub fn read<T: DeserializeOwned>(&self, writer: &str, config: &Value) -> Option<T> {
+        if writer != self.kind {
+            return None;
+        }
+        config.get(self.key).filter(|v| !v.is_null()).and_then(|v| T::deserialize(v).ok())
+    }
 }
 
 impl StageRecord {
@@ -53,6 +66,9 @@ settings! {
     CMA_MAX_TRIAL_ROBOT_S = "cma-babbling"."max_trial_robot_s";
     CMA_GOAL_SELECTION = "cma-babbling"."goal_selection";
     CMA_PARALLEL_ARMS = "cma-babbling"."parallel_arms";
+    CMA_RADIUS = "cma-babbling"."radius";
+    CMA_F_TARGET = "cma-babbling"."f_target";
+    ACTIVE_BOX = "active-goal-babbling"."box";
     GMM_COMPONENTS_MAX = "gmm-fit"."components_max";
     GMM_DRAWS = "gmm-fit"."draws";
     EVALUATE_PARALLEL_ARMS = "gmm-evaluate"."parallel_arms";
@@ -87,6 +103,10 @@ mod tests {
         assert_eq!(cma.setting(CMA_MAX_GENERATIONS), None);
         assert_eq!(cma.setting(CMA_TRIALS), None);
         assert_eq!(record("gmm-fit", serde_json::json!({"n_goals": 3})).setting(CMA_GOALS), None);
+        let config = serde_json::json!({"radius": 0.03, "n_goals": "ten"});
+        assert_eq!(CMA_RADIUS.read::<f64>("cma-babbling", &config), Some(0.03));
+        assert_eq!(CMA_RADIUS.read::<f64>("outlier-cut", &config), None, "another kind's radius");
+        assert_eq!(CMA_GOALS.read::<u64>("cma-babbling", &config), None, "another type");
         let mut seen: Vec<(&str, &str)> = ALL.iter().map(|s| (s.kind, s.key)).collect();
         seen.sort_unstable();
         seen.dedup();

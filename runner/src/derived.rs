@@ -12,27 +12,53 @@ use babble_schemas::{Origin, TableSchema, canonical_json, file_hash, read_table}
 use babble_stage::{Stage, StageError};
 
 use crate::registry;
-use crate::store::Store;
+use babble_rundir::{RecordError, RunDir};
+
+/// Why a derived table cannot be rebuilt bit for bit.
+#[derive(Debug, thiserror::Error)]
+pub enum DeriveError {
+    #[error("stage kind `{0}` is unknown")]
+    UnknownKind(String),
+    #[error("[stages.{stage}] {source}")]
+    Config { stage: String, source: babble_stage::ConfigError },
+    #[error("its record lists no `{0}`")]
+    NotListed(&'static str),
+    #[error(transparent)]
+    Stage(#[from] StageError),
+    #[error(transparent)]
+    Schema(#[from] babble_schemas::SchemaError),
+    #[error(transparent)]
+    Record(#[from] RecordError),
+    #[error(
+        "rebuilt from the stage's other tables it hashes to {hash}, not the recorded {expected} (written by \
+         another babble version?)"
+    )]
+    OtherBytes { hash: String, expected: String },
+    #[error("cannot move {} into place: {source}", .from.display())]
+    Move { from: PathBuf, source: std::io::Error },
+    #[error("{}: {source}", .table.display())]
+    At { table: PathBuf, source: Box<DeriveError> },
+}
 
 /// The stage `record` describes, built from its recorded configuration.
-fn stage_of(record: &StageRecord) -> Result<Box<dyn Stage>, String> {
-    let kind = registry::find(&record.kind).ok_or_else(|| format!("stage kind `{}` is unknown", record.kind))?;
-    (kind.build)(record.config.clone()).map_err(|e| format!("[stages.{}] {e}", record.stage))
+fn stage_of(record: &StageRecord) -> Result<Box<dyn Stage>, DeriveError> {
+    let kind = registry::find(&record.kind).ok_or_else(|| DeriveError::UnknownKind(record.kind.clone()))?;
+    (kind.build)(record.config.clone()).map_err(|source| DeriveError::Config { stage: record.stage.clone(), source })
 }
 
 /// Build `table` of `record`'s instance from its other stored outputs into a hidden
 /// file beside where it belongs; the file only if its hash is the recorded one.
 fn rebuild(
-    store: &Store,
+    store: &RunDir,
     record: &StageRecord,
     stage: &dyn Stage,
     table: &'static TableSchema,
-) -> Result<PathBuf, String> {
-    let expected = record.outputs.get(table.name).ok_or_else(|| format!("its record lists no `{}`", table.name))?;
+) -> Result<PathBuf, DeriveError> {
+    let expected = record.outputs.get(table.name).ok_or(DeriveError::NotListed(table.name))?;
     let mut output = |schema: &'static TableSchema| -> Result<babble_schemas::Table, StageError> {
         Ok(read_table(&store.table_path(&record.stage, schema), schema)?.0)
     };
-    let built = stage.derive(table, &mut output).map_err(|e| e.to_string())?;
+    let built = stage.derive(table, &mut output)?;
     let origin = Origin {
         stage: record.stage.clone(),
         kind: record.kind.clone(),
@@ -43,13 +69,10 @@ fn rebuild(
     };
     let target = store.table_path(&record.stage, table);
     let tmp = hidden_beside(&target);
-    let hash = babble_schemas::write_table(&tmp, &built, &origin.provenance(&built)).map_err(|e| e.to_string())?;
+    let hash = babble_schemas::write_table(&tmp, &built, &origin.provenance(&built))?;
     if &hash != expected {
         let _ = std::fs::remove_file(&tmp);
-        return Err(format!(
-            "rebuilt from the stage's other tables it hashes to {hash}, not the recorded {expected} (written by \
-             another babble version?)"
-        ));
+        return Err(DeriveError::OtherBytes { hash, expected: expected.clone() });
     }
     Ok(tmp)
 }
@@ -63,9 +86,9 @@ fn hidden_beside(target: &Path) -> PathBuf {
 /// lacks. Returns the tables restored; a table that cannot be rebuilt bit for bit is
 /// left missing, with why, and the stage is then not intact (it reruns, or `--from`
 /// names the file).
-pub fn restore(store: &Store, instance: &str) -> (Vec<PathBuf>, Vec<String>) {
+pub fn restore(store: &RunDir, instance: &str) -> (Vec<PathBuf>, Vec<String>) {
     let (mut restored, mut problems) = (Vec::new(), Vec::new());
-    let Some(record) = store.record(instance) else { return (restored, problems) };
+    let Ok(record) = store.record(instance) else { return (restored, problems) };
     let Ok(stage) = stage_of(&record) else { return (restored, problems) };
     for table in stage.derived() {
         let target = store.table_path(instance, table);
@@ -73,7 +96,7 @@ pub fn restore(store: &Store, instance: &str) -> (Vec<PathBuf>, Vec<String>) {
             continue;
         }
         match rebuild(store, &record, stage.as_ref(), table).and_then(|tmp| {
-            std::fs::rename(&tmp, &target).map_err(|e| format!("cannot move {} into place: {e}", tmp.display()))
+            std::fs::rename(&tmp, &target).map_err(|source| DeriveError::Move { from: tmp.clone(), source })
         }) {
             Ok(()) => restored.push(target),
             Err(why) => problems.push(format!("{}: cannot rebuild it: {why}", target.display())),
@@ -84,8 +107,8 @@ pub fn restore(store: &Store, instance: &str) -> (Vec<PathBuf>, Vec<String>) {
 
 /// The derived tables of `instance` on disk that [`restore`] rebuilds bit for bit
 /// (checked by rebuilding each), with their recorded hashes: what a run may drop.
-pub fn droppable(store: &Store, instance: &str) -> Result<Vec<(PathBuf, String)>, String> {
-    let record = store.sealed_record(instance)?;
+pub fn droppable(store: &RunDir, instance: &str) -> Result<Vec<(PathBuf, String)>, DeriveError> {
+    let record = store.record(instance)?;
     let stage = stage_of(&record)?;
     let mut out = Vec::new();
     for table in stage.derived() {
@@ -94,7 +117,8 @@ pub fn droppable(store: &Store, instance: &str) -> Result<Vec<(PathBuf, String)>
         if file_hash(&target).ok().as_ref() != Some(hash) {
             continue;
         }
-        let tmp = rebuild(store, &record, stage.as_ref(), table).map_err(|e| format!("{}: {e}", target.display()))?;
+        let tmp = rebuild(store, &record, stage.as_ref(), table)
+            .map_err(|e| DeriveError::At { table: target.clone(), source: Box::new(e) })?;
         let _ = std::fs::remove_file(tmp);
         out.push((target, hash.clone()));
     }

@@ -4,6 +4,9 @@ use thiserror::Error;
 /// applies, the column, so the message says where to look.
 #[derive(Debug, Error)]
 pub enum SchemaError {
+    /// Not a regular file, or larger than any table babble reads.
+    #[error("{0}")]
+    Read(#[from] babble_files::ReadError),
     #[error("{file}: cannot {action}: {source}")]
     Io {
         file: String,

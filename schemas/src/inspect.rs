@@ -1,7 +1,6 @@
 //! `babble inspect`: what a Parquet file holds, babble's or anyone's.
 
 use std::fmt::Write as _;
-use std::fs::File;
 use std::path::Path;
 
 use arrow_array::{Array, BooleanArray, FixedSizeListArray, Float64Array, Int64Array, StringArray, UInt32Array};
@@ -42,7 +41,7 @@ fn cell(array: &dyn Array, row: usize) -> String {
 /// provenance metadata, and the first `rows` rows.
 pub fn inspect(path: &Path, rows: usize) -> Result<String, SchemaError> {
     let shown = path.display().to_string();
-    let file = File::open(path).map_err(|source| SchemaError::Io { file: shown.clone(), action: "open", source })?;
+    let (file, _) = babble_files::open(path, crate::parquet_io::TABLE_LIMIT, "table")?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(|e| SchemaError::Parquet { file: shown.clone(), message: e.to_string() })?;
     let meta = builder.metadata().file_metadata().clone();

@@ -29,9 +29,9 @@ pub use contracts::*;
 pub use error::SchemaError;
 pub use home::home_table;
 pub use parquet_io::{
-    FIELD_DESCRIPTION, FIELD_ROLE, FIELD_UNIT, OpenColumns, OpenValues, file_hash, read_matrix, read_open_table,
-    read_provenance, read_table, temp_suffix, unit_of_key, write_atomic, write_json_atomic, write_open_table,
-    write_table,
+    FIELD_DESCRIPTION, FIELD_ROLE, FIELD_UNIT, OpenColumns, OpenValues, file_hash, is_temp_name, read_matrix,
+    read_open_table, read_provenance, read_table, temp_suffix, unit_of_key, write_atomic, write_json_atomic,
+    write_open_table, write_table,
 };
 pub use provenance::{BABBLE_VERSION, Origin, Provenance, canonical_json, sha256_hex};
 pub use summaries::Summary;

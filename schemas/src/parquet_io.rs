@@ -368,6 +368,18 @@ pub fn temp_suffix() -> String {
     format!("tmp-{}-{}-{nanos}", std::process::id(), COUNTER.fetch_add(1, Ordering::Relaxed))
 }
 
+/// The largest table (or file hashed beside one) babble reads.
+pub const TABLE_LIMIT: u64 = babble_files::LOG_LIMIT;
+
+/// Whether `file_name` is one of babble's temporaries: `.<name>.tmp-<pid>-<counter>-<ns>`,
+/// as [`write_atomic`] names them. A person's `.profile.tmp-1` or `.notes.tmp` is not.
+pub fn is_temp_name(file_name: &str) -> bool {
+    let Some(rest) = file_name.strip_prefix('.') else { return false };
+    let Some(at) = rest.rfind(".tmp-") else { return false };
+    let numbers: Vec<&str> = rest[at + ".tmp-".len()..].split('-').collect();
+    at > 0 && numbers.len() == 3 && numbers.iter().all(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+}
+
 /// SHA-256 of a file's bytes: the content hash tables are cached and compared by.
 /// Streamed in 64 KiB blocks: hashing a run's tables (the cache, a study collecting
 /// hundreds of runs) holds one block in memory, not the largest file.
@@ -375,7 +387,10 @@ pub fn file_hash(path: &Path) -> Result<String, SchemaError> {
     use sha2::{Digest, Sha256};
     use std::io::Read;
     let io = |source| SchemaError::Io { file: shown(path), action: "read", source };
-    let mut file = File::open(path).map_err(io)?;
+    let (mut file, _) = babble_files::open(path, TABLE_LIMIT, "file").map_err(|e| match e {
+        babble_files::ReadError::Io { source, .. } => io(source),
+        e => SchemaError::Read(e),
+    })?;
     let mut hasher = Sha256::new();
     let mut block = vec![0u8; 64 * 1024];
     loop {
@@ -398,7 +413,7 @@ pub fn read_provenance(path: &Path) -> Result<Provenance, SchemaError> {
 type Opened = (ParquetRecordBatchReaderBuilder<File>, Provenance, BTreeMap<String, String>);
 
 fn open(path: &Path) -> Result<Opened, SchemaError> {
-    let file = File::open(path).map_err(|source| SchemaError::Io { file: shown(path), action: "open", source })?;
+    let (file, _) = babble_files::open(path, TABLE_LIMIT, "table")?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(file)
         .map_err(|e| SchemaError::Parquet { file: shown(path), message: e.to_string() })?;
     let pairs: BTreeMap<String, String> = builder
@@ -602,7 +617,7 @@ fn append(acc: &mut Values, array: &dyn Array) {
 /// Returns the values row-major, the row count and the width.
 pub fn read_matrix(path: &Path, columns: &[&str]) -> Result<(Vec<f64>, usize, usize), SchemaError> {
     let file = shown(path);
-    let f = File::open(path).map_err(|source| SchemaError::Io { file: file.clone(), action: "open", source })?;
+    let (f, _) = babble_files::open(path, TABLE_LIMIT, "table")?;
     let builder = ParquetRecordBatchReaderBuilder::try_new(f)
         .map_err(|e| SchemaError::Parquet { file: file.clone(), message: e.to_string() })?;
     let schema = builder.schema().clone();

@@ -482,3 +482,24 @@ fn a_fingerprint_follows_every_declared_property_of_a_contract() {
     assert_ne!(TableSchema { meaning: "other", ..same }.fingerprint(), A.fingerprint());
     assert_ne!(TableSchema { kind: "j", ..same }.fingerprint(), A.fingerprint());
 }
+
+/// Only the names babble's own atomic writes give are temporaries: a person's hidden
+/// files with `.tmp` in their names are not.
+#[test]
+fn only_babbles_own_temporary_names_are_temporaries() {
+    let ours = format!(".goals.parquet.{}", crate::temp_suffix());
+    assert!(crate::is_temp_name(&ours), "{ours}");
+    assert!(crate::is_temp_name(".manifest.tmp-4242-4-1"));
+    assert!(crate::is_temp_name(".shards.json.host.tmp-1-2-3"));
+    for theirs in [
+        ".profile.tmp-1",
+        ".thesis.tex.tmp-3",
+        ".notes.tmp",
+        "goals.parquet.tmp-1-2-3",
+        "..tmp-1-2-3",
+        ".x.tmp-1-2-",
+        ".x.tmp-a-2-3",
+    ] {
+        assert!(!crate::is_temp_name(theirs), "{theirs}");
+    }
+}

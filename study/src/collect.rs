@@ -5,23 +5,23 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use babble_rundir::InputRef;
-use babble_runner::{StageRecord, Store};
+use babble_rundir::{Distrust, InputRef, RunDir, StageRecord};
 use babble_schemas::gmm::{COVARIANCES, FITS, SUMMARY, covariances, fits, summary};
 use babble_schemas::summaries::{self, Summary};
 use babble_schemas::{canonical_json, read_table, sha256_hex};
 use serde_json::Value;
 
 use crate::StudyError;
-use crate::exec::{MARKER, Marker};
 use crate::plan::PlannedRun;
 
 /// One run as the study sees it.
 #[derive(Debug, Clone)]
 pub struct RunFacts {
     pub run: PlannedRun,
-    /// The consistent instances, in pipeline order: (instance, kind, record).
+    /// The trusted instances ([`RunDir::check_run`]), in pipeline order.
     pub records: Vec<StageRecord>,
+    /// The instances of the plan left out, and why.
+    pub left_out: BTreeMap<String, Distrust>,
     /// Per `gmm-evaluate` instance, goal and data set.
     pub goals: Vec<GoalFacts>,
     /// Per `gmm-fit` instance, goal, data set and P.
@@ -170,19 +170,13 @@ pub fn collect(dir: &Path, run: &PlannedRun, instances: &[String]) -> Result<Res
     if !root.is_dir() {
         return Ok(Err(Missing::NotRun));
     }
-    let marker: Option<Marker> =
-        std::fs::read_to_string(root.join(MARKER)).ok().and_then(|t| serde_json::from_str(&t).ok());
-    if marker.as_ref().map(|m| &m.spec) != Some(&run.spec) {
+    let store = RunDir::new(&root);
+    if store.study_run().as_ref().map(|m| &m.spec) != Some(&run.spec) {
         return Ok(Err(Missing::Unfinished));
     }
-    let store = Store::new(&root);
-    let mut records: Vec<StageRecord> = Vec::new();
-    for name in instances {
-        let Some(record) = store.record(name) else { continue };
-        if consistent(&store, &record, &records) {
-            records.push(record);
-        }
-    }
+    let mut check = store.check_run();
+    let records: Vec<StageRecord> = instances.iter().filter_map(|name| check.trusted.remove(name)).collect();
+    let left_out = check.problems.into_iter().filter(|(s, _)| instances.contains(s)).collect();
     let mut goals = Vec::new();
     for ev in records.iter().filter(|r| r.kind == "gmm-evaluate") {
         goals.extend(goal_facts(&store, ev, &records)?);
@@ -194,30 +188,7 @@ pub fn collect(dir: &Path, run: &PlannedRun, instances: &[String]) -> Result<Res
     let tables: BTreeMap<&str, &BTreeMap<String, String>> =
         records.iter().map(|r| (r.stage.as_str(), &r.outputs)).collect();
     let hash = sha256_hex(canonical_json(&tables).as_bytes());
-    Ok(Ok(RunFacts { run: run.clone(), records, goals, fits, hash }))
-}
-
-/// Whether `record`'s tables are as it wrote them (or dropped, as derived, by `--keep
-/// tables`) and each of its inputs is the table
-/// its producer (already found consistent) holds now. A stage left from stored data
-/// whose inputs were rerun since (e.g. `gmm-evaluate` after `--only gmm-fit`) is not.
-fn consistent(store: &Store, record: &StageRecord, before: &[StageRecord]) -> bool {
-    let dropped = babble_rundir::Dropped::read(&store.root);
-    let intact = record.outputs.iter().all(|(table, hash)| {
-        let file = format!("{table}.parquet");
-        dropped.holds(&store.stage_dir(&record.stage).join(&file), &format!("{}/{file}", record.stage), hash)
-    });
-    intact
-        && record.inputs.iter().all(|(input, hash)| match InputRef::parse(input) {
-            Some(InputRef::File(_)) => true,
-            Some(InputRef::ArmState { producer }) => {
-                before.iter().any(|p| p.stage == producer && p.arm_state.as_ref() == Some(hash))
-            }
-            Some(InputRef::Table { instance, table }) => {
-                before.iter().any(|p| p.stage == instance && p.outputs.get(&table) == Some(hash))
-            }
-            None => false,
-        })
+    Ok(Ok(RunFacts { run: run.clone(), records, left_out, goals, fits, hash }))
 }
 
 /// The instances whose tables `record` read (`instance/table` inputs; files and arm
@@ -247,7 +218,7 @@ fn upstream<'a>(record: &'a StageRecord, records: &'a [StageRecord], kind: &str)
     None
 }
 
-fn fit_facts(store: &Store, fit: &StageRecord) -> Result<Vec<FitFacts>, StudyError> {
+fn fit_facts(store: &RunDir, fit: &StageRecord) -> Result<Vec<FitFacts>, StudyError> {
     let schema = |e: babble_schemas::SchemaError| StudyError::Run(e.to_string());
     let (t, _) = read_table(&store.table_path(&fit.stage, &FITS), &FITS).map_err(schema)?;
     let (goal, dataset) = (t.get(fits::GOAL).map_err(schema)?, t.get(fits::DATASET).map_err(schema)?);
@@ -269,7 +240,7 @@ fn fit_facts(store: &Store, fit: &StageRecord) -> Result<Vec<FitFacts>, StudyErr
         .collect())
 }
 
-fn goal_facts(store: &Store, ev: &StageRecord, records: &[StageRecord]) -> Result<Vec<GoalFacts>, StudyError> {
+fn goal_facts(store: &RunDir, ev: &StageRecord, records: &[StageRecord]) -> Result<Vec<GoalFacts>, StudyError> {
     let schema = |e: babble_schemas::SchemaError| StudyError::Run(e.to_string());
     let (su, _) = read_table(&store.table_path(&ev.stage, &SUMMARY), &SUMMARY).map_err(schema)?;
     let (cov, _) = read_table(&store.table_path(&ev.stage, &COVARIANCES), &COVARIANCES).map_err(schema)?;

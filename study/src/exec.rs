@@ -67,16 +67,6 @@ pub struct RunOutcome {
     pub error: String,
 }
 
-/// Written into a run directory when its run finished: which planned run it holds.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Marker {
-    pub variant: String,
-    pub seed: u64,
-    pub spec: String,
-}
-
-pub const MARKER: &str = "study-run.json";
-
 /// Run `selected` (indices into the plan's runs), `exec.jobs` at a time.
 pub fn execute(plan: &Plan, dir: &Path, selected: &[usize], exec: &Exec) -> Vec<RunOutcome> {
     let bar = if exec.quiet { ProgressBar::hidden() } else { ProgressBar::new(selected.len() as u64) };
@@ -129,26 +119,24 @@ pub fn execute(plan: &Plan, dir: &Path, selected: &[usize], exec: &Exec) -> Vec<
 fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome {
     let started = Instant::now();
     let out = dir.join(&run.dir);
-    let result = (|| -> Result<String, String> {
+    let result = (|| -> Result<String, RunFailure> {
         // A run that starts over must not pass for finished if it is killed again.
-        let marker = out.join(MARKER);
-        if marker.exists() {
-            std::fs::remove_file(&marker).map_err(|e| format!("{}: {e}", marker.display()))?;
-        }
+        let rundir = babble_rundir::RunDir::new(&out);
+        rundir.clear_study_run()?;
         let mut cmd = Command::new(&exec.babble);
         cmd.arg("run").arg(dir.join(PIPELINE_COPY)).arg("--out").arg(&out).arg("--json");
         cmd.args(["--threads", &exec.threads.max(1).to_string()]);
         cmd.args(run.args(plan));
         cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
         stop_with_this_process(&mut cmd);
-        let child = cmd.output().map_err(|e| format!("cannot start {}: {e}", exec.babble.display()))?;
+        let child =
+            cmd.output().map_err(|source| RunFailure::Spawn { babble: exec.babble.display().to_string(), source })?;
         if !child.status.success() {
             let stderr = String::from_utf8_lossy(&child.stderr);
             let last: Vec<&str> = stderr.lines().filter(|l| !l.trim().is_empty()).collect();
-            return Err(last.last().copied().unwrap_or("exited without a message").to_string());
+            return Err(RunFailure::Failed(last.last().copied().unwrap_or("exited without a message").to_string()));
         }
-        let report: babble_rundir::RunReport =
-            serde_json::from_slice(&child.stdout).map_err(|e| format!("`babble run` printed no report ({e})"))?;
+        let report: babble_rundir::RunReport = serde_json::from_slice(&child.stdout).map_err(RunFailure::NoReport)?;
         let ran = report.stages.iter().any(|s| s.status == "ran");
         if exec.keep == Keep::Tables {
             let again = format!(
@@ -160,8 +148,8 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
             );
             trim(&out, &again)?;
         }
-        let marker_value = Marker { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
-        babble_schemas::write_json_atomic(&marker, &marker_value).map_err(|e| e.to_string())?;
+        let finished = babble_rundir::StudyRun { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
+        rundir.write_study_run(&finished)?;
         Ok(if ran { "ran" } else { "cached" }.to_string())
     })();
     let wall_seconds = started.elapsed().as_secs_f64();
@@ -169,10 +157,32 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
         Ok(status) => {
             RunOutcome { variant: run.variant.clone(), seed: run.seed, status, wall_seconds, error: String::new() }
         }
-        Err(error) => {
-            RunOutcome { variant: run.variant.clone(), seed: run.seed, status: "failed".into(), wall_seconds, error }
-        }
+        Err(error) => RunOutcome {
+            variant: run.variant.clone(),
+            seed: run.seed,
+            status: "failed".into(),
+            wall_seconds,
+            error: error.to_string(),
+        },
     }
+}
+
+/// Why one run of a study did not finish (its outcome's `error`).
+#[derive(Debug, thiserror::Error)]
+pub enum RunFailure {
+    #[error("cannot start {babble}: {source}")]
+    Spawn { babble: String, source: std::io::Error },
+    /// The run's own last line of error.
+    #[error("{0}")]
+    Failed(String),
+    #[error("`babble run` printed no report ({0})")]
+    NoReport(serde_json::Error),
+    #[error("{path}: {source}")]
+    Trim { path: String, source: std::io::Error },
+    #[error(transparent)]
+    Derived(#[from] babble_runner::derived::DeriveError),
+    #[error(transparent)]
+    Schema(#[from] babble_schemas::SchemaError),
 }
 
 /// What `--keep tables` removes from a finished run, every one of which comes back bit
@@ -181,14 +191,14 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
 /// the figures stage) and its derived tables (rebuilt from their stage's other tables
 /// by any `babble run` of it, each checked by rebuilding it before it goes). Its other
 /// tables, records and arm states stay, so the run stays cached, `--from`/`--only`
-/// work, and `dropped.json` lists what went (written first).
-fn trim(run: &Path, again: &str) -> Result<(), String> {
-    fn io(p: &Path) -> impl Fn(std::io::Error) -> String + '_ {
-        move |e| format!("{}: {e}", p.display())
+/// work, and the run's record of dropped files (`RunDir::write_dropped`) lists what went (written first).
+fn trim(run: &Path, again: &str) -> Result<(), RunFailure> {
+    fn io(p: &Path) -> impl Fn(std::io::Error) -> RunFailure + '_ {
+        move |source| RunFailure::Trim { path: p.display().to_string(), source }
     }
-    let store = babble_runner::Store::new(run);
+    let store = babble_rundir::RunDir::new(run);
     // A run trimmed before (and cached since) keeps what it lists.
-    let mut dropped = babble_rundir::Dropped::read(run);
+    let mut dropped = store.dropped();
     dropped.why = "babble study --keep tables: each file comes back bit for bit on the simulated arm by `back`".into();
     let relative = |p: &Path| p.strip_prefix(run).unwrap_or(p).to_string_lossy().into_owned();
     let mut stages: Vec<PathBuf> =
@@ -196,7 +206,7 @@ fn trim(run: &Path, again: &str) -> Result<(), String> {
     stages.sort();
     for stage_dir in &stages {
         let instance = stage_dir.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-        if store.record(&instance).is_none() {
+        if store.record(&instance).is_err() {
             continue;
         }
         let mut files: Vec<PathBuf> =
@@ -204,12 +214,12 @@ fn trim(run: &Path, again: &str) -> Result<(), String> {
         files.sort();
         for file in files {
             let name = file.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
-            let log = name.starts_with("arm") && name.ends_with(".mcap");
+            let log = babble_rundir::is_arm_log(&name);
             if !(log || name.ends_with(".png") || name.ends_with(".svg")) {
                 continue;
             }
             let back = format!("{again} --only {instance}");
-            let sha256 = babble_schemas::file_hash(&file).map_err(|e| e.to_string())?;
+            let sha256 = babble_schemas::file_hash(&file)?;
             dropped.files.insert(relative(&file), babble_rundir::DroppedFile { sha256, back });
         }
         for (file, sha256) in babble_runner::derived::droppable(&store, &instance)? {
@@ -219,7 +229,7 @@ fn trim(run: &Path, again: &str) -> Result<(), String> {
             dropped.files.insert(relative(&file), babble_rundir::DroppedFile { sha256, back });
         }
     }
-    babble_schemas::write_json_atomic(&run.join(babble_rundir::DROPPED), &dropped).map_err(|e| e.to_string())?;
+    store.write_dropped(&dropped)?;
     for file in dropped.files.keys() {
         let path = run.join(file);
         if path.exists() {
@@ -260,7 +270,8 @@ fn stop_with_this_process(cmd: &mut Command) {
 /// grows, e.g. more seeds, keeps the runs it shares), and the caller is told.
 pub fn write_plan(plan: &Plan, pipeline_text: &str, dir: &Path) -> Result<Option<String>, StudyError> {
     let copy = dir.join(PIPELINE_COPY);
-    if std::fs::read_to_string(&copy).ok().as_deref() != Some(pipeline_text) {
+    if babble_files::read_text(&copy, babble_files::TEXT_LIMIT, "pipeline file").ok().as_deref() != Some(pipeline_text)
+    {
         babble_schemas::write_atomic(&copy, pipeline_text.as_bytes())
             .map_err(|e| StudyError::Io { path: copy.display().to_string(), message: e.to_string() })?;
     }

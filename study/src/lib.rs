@@ -46,8 +46,12 @@ pub enum StudyError {
     Run(String),
     #[error("{dir}: no finished run of its plan ({planned} planned); run the study first")]
     NoRuns { dir: String, planned: usize },
+    #[error(transparent)]
+    Figures(#[from] babble_plot::PlotError),
+    /// A run of the study could not be started, finished or trimmed.
     #[error("{0}")]
-    Figures(String),
+    Child(#[from] exec::RunFailure),
+
     #[error(
         "{dir}: {} of {planned} planned runs are missing or incomplete, so nothing was collected:\n  {}\nrun them (a shard that \
          failed: rerun it), or collect what is there with --collect {dir} --partial",
@@ -115,8 +119,7 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
              share; give --jobs 1 without --shard (or rerun only offline stages with --only/--from on stored --data)"
         )));
     }
-    std::fs::create_dir_all(dir)
-        .map_err(|e| StudyError::Io { path: dir.display().to_string(), message: e.to_string() })?;
+    babble_rundir::lock::claim(dir).map_err(|e| StudyError::Request(e.to_string()))?;
     // Shards of one study write its directory side by side by design (each run its own
     // locked run directory); a whole study takes the directory for itself.
     let _lock = if shard.is_none() { Some(lock(dir)?) } else { None };
@@ -144,7 +147,7 @@ pub fn collect(dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
 }
 
 fn lock(dir: &Path) -> Result<babble_runner::RunLock, StudyError> {
-    babble_runner::RunLock::acquire(dir).map_err(|e| StudyError::Request(e.to_string()))
+    babble_runner::RunLock::acquire(dir, &[]).map_err(|e| StudyError::Request(e.to_string()))
 }
 
 fn collect_plan(plan: &Plan, dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
@@ -155,8 +158,7 @@ fn collect_plan(plan: &Plan, dir: &Path, partial: bool) -> Result<StudyReport, S
             Ok(facts) => {
                 // A stage whose record was edited, or whose inputs were rerun since, is
                 // left out of the run's facts: say so, rather than let its claims go quiet.
-                let check = babble_rundir::check_run(&dir.join(&run.dir));
-                for (stage, why) in check.problems.iter().filter(|(s, _)| plan.instances.contains(*s)) {
+                for (stage, why) in &facts.left_out {
                     missing.push(format!("{}/{} ({}): stage {stage} left out: {why}", run.variant, run.seed, run.dir));
                 }
                 present.push(facts)
@@ -180,7 +182,7 @@ fn collect_plan(plan: &Plan, dir: &Path, partial: bool) -> Result<StudyReport, S
         return Err(StudyError::Incomplete { dir: dir.display().to_string(), planned: plan.runs.len(), missing });
     }
     tables::write(plan, &present, dir)?;
-    let figures = figures::draw_all(plan, &present, &dir.join("figures")).map_err(StudyError::Figures)?;
+    let figures = figures::draw_all(plan, &present, &dir.join("figures"))?;
     let report = report::build(plan, &present, missing, figures);
     let io = |path: PathBuf| {
         move |e: babble_schemas::SchemaError| StudyError::Io {

@@ -257,8 +257,7 @@ impl Truth {
     /// Write `points.parquet` and `convergence.parquet` (atomically, with provenance:
     /// the request is the configuration) into `out`.
     pub fn write(&self, out: &Path) -> Result<(), StudyError> {
-        std::fs::create_dir_all(out)
-            .map_err(|e| StudyError::Io { path: out.display().to_string(), message: e.to_string() })?;
+        babble_rundir::lock::claim(out).map_err(|e| StudyError::Request(e.to_string()))?;
         let mut origin = Origin::new("truth", "truth", &self.request);
         origin.seed = self.request.seed;
         origin.arm = format!("sim:{}", self.request.preset);

@@ -13,7 +13,7 @@ use std::path::PathBuf;
 use babble_log::ingest::{IngestConfig, IngestReport, Row, ingest};
 use babble_schemas::ingest::SAMPLES;
 use babble_schemas::summaries::{Summary, nan_if_null};
-use babble_schemas::{Table, TableSchema, write_json_atomic};
+use babble_schemas::{Table, TableSchema};
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind, parse_config};
 use serde::{Deserialize, Serialize};
 
@@ -36,6 +36,7 @@ pub const KIND: StageKind = StageKind::of::<Ingest>();
 impl Kind for Ingest {
     const NAME: &'static str = "ingest";
     const LIVE: bool = false;
+    type Summary = IngestSummary;
     type Config = IngestSettings;
 
     /// `recording` is read apart, so that the reading settings keep refusing unknown keys.
@@ -126,7 +127,7 @@ impl Stage for Ingest {
     fn run(&self, ctx: &mut dyn Context) -> Result<Outputs, StageError> {
         let started = std::time::Instant::now();
         let file = self.config.recording.display().to_string();
-        let bytes = std::fs::read(&self.config.recording)
+        let bytes = babble_files::read(&self.config.recording, babble_files::LOG_LIMIT, "recording")
             .map_err(|e| StageError::File { file: file.clone(), message: format!("cannot read the recording: {e}") })?;
         let (rows, report): (Vec<Row>, IngestReport) = ingest(&bytes, &file, &self.config.config).map_err(|e| {
             let (file, message) = e.into_parts();
@@ -143,7 +144,6 @@ impl Stage for Ingest {
             table: ctx.stage_dir().join(SAMPLES.file_name()),
         }
         .to_json();
-        write_json_atomic(&ctx.stage_dir().join("report.json"), &summary)?;
         Ok(Outputs { tables: vec![table], summary })
     }
 }
