@@ -123,8 +123,9 @@ fn every_shipped_summary_has_its_kinds_shape() {
         let Ok(text) = std::fs::read_to_string(&path) else { continue };
         let record: serde_json::Value = serde_json::from_str(&text).unwrap();
         let kind = record["kind"].as_str().unwrap();
-        babble_schemas::summaries::fits_kind(kind, &record["summary"])
-            .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let declared =
+            babble_runner::registry::find(kind).unwrap_or_else(|| panic!("{}: no kind `{kind}`", path.display()));
+        (declared.fits)(&record["summary"]).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         checked += 1;
     }
     assert!(checked >= 8, "only {checked} records");

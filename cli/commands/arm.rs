@@ -172,14 +172,13 @@ fn check(
                     p.arm.plant
                 );
             }
-            let active: Vec<serde_json::Value> = p
-                .instances
-                .iter()
-                .filter(|i| i.kind.name == "active-goal-babbling")
-                .filter_map(|i| serde_json::from_str(&i.stage.config_json()).ok())
-                .collect();
-            let goal_box =
-                active.iter().find_map(|c| serde_json::from_value::<[[f64; 3]; 2]>(c.get("box")?.clone()).ok());
+            let box_setting = babble_rundir::settings::ACTIVE_BOX;
+            let active: Vec<&babble_runner::Instance> =
+                p.instances.iter().filter(|i| i.kind.name == box_setting.kind).collect();
+            let goal_box = active.iter().find_map(|i| {
+                let config = serde_json::from_str(&i.stage.config_json()).ok()?;
+                box_setting.read::<[[f64; 3]; 2]>(i.kind.name, &config)
+            });
             let options = PreflightOptions {
                 listen,
                 safety: p.arm.safety.clone(),

@@ -1,5 +1,5 @@
 //! What each stage kind reports besides its tables: its summary, one typed struct per
-//! kind, stored in the stage's record (`RUN/<instance>/stage.json`, key `summary`).
+//! kind, stored in the stage's record (babble-rundir's `StageRecord`, key `summary`).
 //!
 //! Stages build these and readers (the study's claims and tables, the report, the
 //! ledger, `babble compare`) read their fields, so a misspelt key does not compile.
@@ -371,29 +371,35 @@ impl Summary for Figures {
     const KIND: &'static str = "figures";
 }
 
-/// Whether `summary` has the shape of kind `kind`'s typed summary: the error says which
-/// field does not fit. A kind whose summary is declared beside it (`ingest`'s holds the
-/// log reader's report: `babble_ingest::IngestSummary`) or that has none always fits
-/// here.
-pub fn fits_kind(kind: &str, summary: &serde_json::Value) -> Result<(), String> {
-    fn parse<S: Summary>(v: &serde_json::Value) -> Result<(), String> {
-        S::deserialize(v).map(|_| ()).map_err(|e| format!("`{}` summary: {e}", S::KIND))
+/// A summary that is not its kind's typed summary: which field does not fit.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("`{kind}` summary: {message}")]
+pub struct SummaryError {
+    pub kind: &'static str,
+    pub message: String,
+}
+
+/// Whether `summary` has the shape of `S`, the summary its kind declares
+/// (`babble_stage::Kind::Summary`; the registry checks every stage's with it).
+pub fn fits<S: Summary>(summary: &serde_json::Value) -> Result<(), SummaryError> {
+    S::deserialize(summary).map(|_| ()).map_err(|e| SummaryError { kind: S::KIND, message: e.to_string() })
+}
+
+/// Whether two names are the same, at compile time (a kind declares the summary of its
+/// own name).
+pub const fn same_name(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
     }
-    match kind {
-        Repeatability::KIND => parse::<Repeatability>(summary),
-        Calibrate::KIND => parse::<Calibrate>(summary),
-        GoalSpace::KIND => parse::<GoalSpace>(summary),
-        GoalBabbling::KIND => parse::<GoalBabbling>(summary),
-        ActiveGoalBabbling::KIND => parse::<ActiveGoalBabbling>(summary),
-        MotorBabbling::KIND => parse::<MotorBabbling>(summary),
-        OutlierCut::KIND => parse::<OutlierCut>(summary),
-        CmaBabbling::KIND => parse::<CmaBabbling>(summary),
-        GmmFit::KIND => parse::<GmmFit>(summary),
-        GmmEvaluate::KIND => parse::<GmmEvaluate>(summary),
-        GmmTable::KIND => parse::<GmmTable>(summary),
-        Figures::KIND => parse::<Figures>(summary),
-        _ => Ok(()),
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
     }
+    true
 }
 
 #[cfg(test)]
@@ -416,7 +422,7 @@ mod tests {
         let back = OutlierCut::from_json(&json).unwrap();
         assert!(back.xs_feedback.median_m.is_nan());
         assert_eq!(back.xs_open_loop, s.xs_open_loop);
-        assert_eq!(fits_kind("outlier-cut", &json), Ok(()));
+        assert_eq!(fits::<OutlierCut>(&json), Ok(()));
     }
 
     #[test]
@@ -433,15 +439,15 @@ mod tests {
         assert!(json["d_m"].is_null() && json["worst_posture_m"].is_null(), "{json}");
         let back = Repeatability::from_json(&json).unwrap();
         assert!(back.d_m.is_nan() && back.worst_posture_m.is_nan());
-        assert_eq!(fits_kind("repeatability", &json), Ok(()));
+        assert_eq!(fits::<Repeatability>(&json), Ok(()));
     }
 
     #[test]
     fn a_summary_of_another_shape_is_named_not_read() {
         let json = serde_json::json!({ "goals_xc": 3, "goals_xss": 1 });
         assert!(OutlierCut::from_json(&json).is_none());
-        let e = fits_kind("outlier-cut", &json).unwrap_err();
+        let e = fits::<OutlierCut>(&json).unwrap_err().to_string();
         assert!(e.contains("outlier-cut") && e.contains("goals_xs"), "{e}");
-        assert_eq!(fits_kind("ingest", &json), Ok(()));
+        assert!(same_name("outlier-cut", OutlierCut::KIND) && !same_name("outlier-cut", "outlier-cuts"));
     }
 }

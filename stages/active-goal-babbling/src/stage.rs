@@ -204,6 +204,7 @@ pub const KIND: StageKind = StageKind::of::<ActiveGoalBabbling>();
 impl Kind for ActiveGoalBabbling {
     const NAME: &'static str = "active-goal-babbling";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::ActiveGoalBabbling;
     type Config = ActiveConfig;
 
     fn new(config: ActiveConfig) -> Result<Self, ConfigError> {

@@ -10,16 +10,17 @@
 //! ## Adding a stage kind
 //!
 //! A crate under `stages/` whose stage type implements [`Stage`] (what it reads, writes
-//! and does) and [`Kind`] (its name, whether it moves the arm, its configuration and the
-//! one guard that checks it), exporting `pub const KIND: StageKind =
-//! StageKind::of::<…>()`; and one dependency line in `runner/Cargo.toml`, which
-//! registers it (`runner/build.rs` lists every stage crate the runner depends on, with
-//! its code hash). Its contracts go in `schemas/src/contracts/`, which reruns no other
-//! stage. A whole offline stage, reading a contract through its typed columns and
-//! writing another:
+//! and does) and [`Kind`] (its name, whether it moves the arm, its configuration, the
+//! one guard that checks it and the summary it reports), exporting `pub const KIND:
+//! StageKind = StageKind::of::<…>()`; and one dependency line in `runner/Cargo.toml`,
+//! which registers it (`runner/build.rs` lists every stage crate the runner depends on,
+//! with its code hash). The README's "Adding a stage kind" lists every step, and
+//! `tests/new_kind.sh` takes them. A whole offline stage, reading a contract through
+//! its typed columns and writing another:
 //!
 //! ```
 //! use babble_schemas::goal_space::{GOALS, goals};
+//! use babble_schemas::summaries::Summary;
 //! use babble_schemas::typed::U32;
 //! use babble_schemas::{Cell, Col, Table, TableSchema};
 //! use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
@@ -34,6 +35,15 @@
 //!
 //! pub struct HighGoals(Config);
 //!
+//! // What it reports besides its table: a summary of its own kind's name.
+//! #[derive(Serialize, Deserialize)]
+//! pub struct Kept {
+//!     kept: usize,
+//! }
+//! impl Summary for Kept {
+//!     const KIND: &'static str = "high-goals";
+//! }
+//!
 //! // Its output contract: here the goal table's columns under the new kind; a real
 //! // stage declares its contracts in `schemas/src/contracts/`.
 //! static HIGH: TableSchema = TableSchema { kind: "high-goals", ..GOALS };
@@ -42,6 +52,7 @@
 //!     const NAME: &'static str = "high-goals";
 //!     const LIVE: bool = false;
 //!     type Config = Config;
+//!     type Summary = Kept;
 //!     fn new(c: Config) -> Result<Self, ConfigError> {
 //!         if !c.z_min.is_finite() {
 //!             return Err(ConfigError::key("z_min", "give a height in metres"));
@@ -70,7 +81,7 @@
 //!             ids(goals::GOAL)?, ids(goals::I)?, ids(goals::J)?, ids(goals::K)?,
 //!             goals::X.with(axis(0)), goals::Y.with(axis(1)), goals::Z.with(axis(2)),
 //!         ])?;
-//!         Ok(Outputs { tables: vec![table], summary: serde_json::json!({ "kept": keep.len() }) })
+//!         Ok(Outputs { tables: vec![table], summary: Kept { kept: keep.len() }.to_json() })
 //!     }
 //! }
 //!
@@ -81,11 +92,57 @@
 //! assert!(e.to_string().contains("unknown field `z_mni`"), "{e}");
 //! let e = (KIND.build)(serde_json::json!({ "z_min": f64::NAN })).err().unwrap();
 //! assert_eq!(e.key.as_deref(), Some("z_min"));
+//! assert!((KIND.fits)(&serde_json::json!({ "kept": 3 })).is_ok());
+//! assert!((KIND.fits)(&serde_json::json!({ "kep": 3 })).is_err());
+//! ```
+//!
+//! A kind that declares no summary does not compile:
+//!
+//! ```compile_fail
+//! use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
+//! use babble_schemas::TableSchema;
+//! struct Quiet;
+//! impl Kind for Quiet {
+//!     const NAME: &'static str = "quiet";
+//!     const LIVE: bool = false;
+//!     type Config = ();
+//!     fn new(_: ()) -> Result<Self, ConfigError> { Ok(Quiet) }
+//!     fn config(&self) -> &() { &() }
+//! }
+//! impl Stage for Quiet {
+//!     fn inputs(&self) -> Vec<&'static TableSchema> { vec![] }
+//!     fn outputs(&self) -> Vec<&'static TableSchema> { vec![] }
+//!     fn run(&self, _: &mut dyn Context) -> Result<Outputs, StageError> { unreachable!() }
+//! }
+//! pub const KIND: StageKind = StageKind::of::<Quiet>();
+//! ```
+//!
+//! Nor does one whose summary is another kind's:
+//!
+//! ```compile_fail
+//! use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
+//! use babble_schemas::TableSchema;
+//! struct Mislabelled;
+//! impl Kind for Mislabelled {
+//!     const NAME: &'static str = "mislabelled";
+//!     const LIVE: bool = false;
+//!     type Config = ();
+//!     type Summary = babble_schemas::summaries::GoalSpace;
+//!     fn new(_: ()) -> Result<Self, ConfigError> { Ok(Mislabelled) }
+//!     fn config(&self) -> &() { &() }
+//! }
+//! impl Stage for Mislabelled {
+//!     fn inputs(&self) -> Vec<&'static TableSchema> { vec![] }
+//!     fn outputs(&self) -> Vec<&'static TableSchema> { vec![] }
+//!     fn run(&self, _: &mut dyn Context) -> Result<Outputs, StageError> { unreachable!() }
+//! }
+//! pub const KIND: StageKind = StageKind::of::<Mislabelled>();
 //! ```
 
 use std::path::PathBuf;
 
 use babble_arm::{Arm, ArmError};
+use babble_schemas::summaries::{Summary, SummaryError, fits};
 use babble_schemas::{SchemaError, Table, TableSchema};
 use serde::Serialize;
 use serde::de::DeserializeOwned;
@@ -133,8 +190,8 @@ pub enum StageError {
     #[error("the stage wrote tables {written:?} but declares {declared:?} (a bug in the stage)")]
     WrongOutputs { written: Vec<String>, declared: Vec<String> },
     /// The stage's summary is not its kind's typed summary: a bug in the stage.
-    #[error("{message} (a bug in the stage: build the summary from `babble_schemas::summaries`)")]
-    WrongSummary { message: String },
+    #[error("{0} (a bug in the stage: build the summary as its kind's `Summary`)")]
+    WrongSummary(#[from] SummaryError),
 }
 
 /// A configuration the stage kind refuses: the key (when one is to blame) and why.
@@ -258,8 +315,7 @@ pub trait Context {
 /// What a stage returns: its tables and the headline numbers it reports.
 pub struct Outputs {
     pub tables: Vec<Table>,
-    /// Its kind's typed summary ([`babble_schemas::summaries`]) as JSON; the runner
-    /// refuses one of another shape. A kind without a typed summary may return any.
+    /// Its kind's [`Kind::Summary`] as JSON; the runner refuses one of another shape.
     pub summary: serde_json::Value,
 }
 
@@ -284,6 +340,10 @@ pub trait Kind: Stage + Sized + 'static {
     const LIVE: bool;
     /// The configuration as a pipeline file gives it (`#[serde(deny_unknown_fields, default)]`).
     type Config: Serialize + DeserializeOwned;
+    /// What it reports besides its tables (its [`Summary::KIND`] is [`Kind::NAME`]): the
+    /// runner refuses a summary of another shape, and a kind that declares none does
+    /// not compile.
+    type Summary: Summary;
 
     /// The one guard: every setting checked (the key named) before anything runs.
     fn new(config: Self::Config) -> Result<Self, ConfigError>;
@@ -372,12 +432,20 @@ pub struct StageKind {
     /// (`babble_codehash`), which registers every stage crate it depends on. Part of the
     /// cache key.
     pub code: &'static str,
+    /// Whether a summary has the shape of the kind's [`Kind::Summary`].
+    pub fits: fn(&serde_json::Value) -> Result<(), SummaryError>,
 }
 
 impl StageKind {
     /// The kind `K` declares, its code hash not yet known (the registry sets it).
     pub const fn of<K: Kind>() -> StageKind {
-        StageKind { name: K::NAME, live: K::LIVE, build: build::<K>, code: "" }
+        const {
+            assert!(
+                babble_schemas::summaries::same_name(K::NAME, <K::Summary as Summary>::KIND),
+                "a kind's Summary must be its own (Summary::KIND == Kind::NAME)"
+            )
+        };
+        StageKind { name: K::NAME, live: K::LIVE, build: build::<K>, code: "", fits: fits::<K::Summary> }
     }
 
     /// This kind with its code hash.

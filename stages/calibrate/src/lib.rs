@@ -64,6 +64,7 @@ pub const KIND: StageKind = StageKind::of::<Calibrate>();
 impl Kind for Calibrate {
     const NAME: &'static str = "calibrate";
     const LIVE: bool = false;
+    type Summary = babble_schemas::summaries::Calibrate;
     type Config = Config;
 
     fn new(config: Config) -> Result<Self, ConfigError> {

@@ -9,6 +9,8 @@ use babble_schemas::outlier_cut::{XS, xs};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use babble_rundir::settings;
+
 use crate::tables::RunTables;
 use crate::{Built, Unbuilt::Missing};
 use babble_plot::{BASELINE, CMA, Draw, DrawResult, GREY, caption, finite_max, legend, ring, span};
@@ -29,7 +31,9 @@ impl SelectedGoals {
         }
         let q = t.need(&QX)?;
         let local = q.get(qx::GOAL)?.iter().copied().zip(q.points(qx::X, qx::Y, qx::Z)?).collect();
-        let radius = t.config(&TRIALS, "radius").and_then(|v| v.as_f64()).unwrap_or(0.02);
+        // The radius the local samples were collected in: without it the figure cannot
+        // say what it draws, so it is skipped rather than drawn with a guess.
+        let radius = t.setting::<f64>(&TRIALS, settings::CMA_RADIUS).ok_or(Missing)?;
         // X_S is only the backdrop: without an outlier cut the goals are drawn alone.
         let xs = match t.get(&XS) {
             Some(x) => x.points(xs::X, xs::Y, xs::Z)?,
@@ -242,7 +246,7 @@ impl CmaTrial {
         }
         let ((goal, trial), rows) =
             by.into_iter().max_by_key(|(k, r)| (r.len(), std::cmp::Reverse(*k))).ok_or(Missing)?;
-        let f_target = t.config(&GENERATIONS, "f_target").and_then(|v| v.as_f64());
+        let f_target = t.setting::<f64>(&GENERATIONS, settings::CMA_F_TARGET);
         Ok(CmaTrial { goal, trial, rows, f_target })
     }
 }

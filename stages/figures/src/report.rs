@@ -96,8 +96,13 @@ pub fn build(
     row(
         &format!(
             "repeatability D ({} postures × {} repeats)",
-            setting(&rep, settings::REPEATABILITY_POSTURES).and_then(Value::as_u64).unwrap_or(20),
-            setting(&rep, settings::REPEATABILITY_REPEATS).and_then(Value::as_u64).unwrap_or(20)
+            // The run's own protocol; a run without the stage has none to show.
+            setting(&rep, settings::REPEATABILITY_POSTURES)
+                .and_then(Value::as_u64)
+                .map_or("—".into(), |v| v.to_string()),
+            setting(&rep, settings::REPEATABILITY_REPEATS)
+                .and_then(Value::as_u64)
+                .map_or("—".into(), |v| v.to_string())
         ),
         "1.2 cm",
         cm(summary::<Repeatability>(&rep).map(|s| s.d_m)),

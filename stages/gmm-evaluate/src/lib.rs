@@ -41,6 +41,7 @@ pub const KIND: StageKind = StageKind::of::<GmmEvaluate>();
 impl Kind for GmmEvaluate {
     const NAME: &'static str = "gmm-evaluate";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::GmmEvaluate;
     type Config = GmmEvaluateConfig;
 
     fn new(config: GmmEvaluateConfig) -> Result<Self, ConfigError> {

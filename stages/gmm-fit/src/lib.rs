@@ -64,6 +64,7 @@ pub fn em_params(s: EmSettings) -> Result<GmmParams, ConfigError> {
 impl Kind for GmmFit {
     const NAME: &'static str = "gmm-fit";
     const LIVE: bool = false;
+    type Summary = babble_schemas::summaries::GmmFit;
     type Config = GmmFitConfig;
 
     fn new(config: GmmFitConfig) -> Result<Self, ConfigError> {

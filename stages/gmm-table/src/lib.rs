@@ -62,6 +62,7 @@ pub const KIND: StageKind = StageKind::of::<GmmTable>();
 impl Kind for GmmTable {
     const NAME: &'static str = "gmm-table";
     const LIVE: bool = false;
+    type Summary = babble_schemas::summaries::GmmTable;
     type Config = GmmTableConfig;
 
     fn new(config: GmmTableConfig) -> Result<Self, ConfigError> {

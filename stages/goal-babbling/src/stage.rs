@@ -121,6 +121,7 @@ pub const KIND: StageKind = StageKind::of::<GoalBabbling>();
 impl Kind for GoalBabbling {
     const NAME: &'static str = "goal-babbling";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::GoalBabbling;
     type Config = GoalBabblingConfig;
 
     fn new(config: GoalBabblingConfig) -> Result<Self, ConfigError> {

@@ -37,6 +37,7 @@ pub const KIND: StageKind = StageKind::of::<GoalSpace>();
 impl Kind for GoalSpace {
     const NAME: &'static str = "goal-space";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::GoalSpace;
     type Config = GoalSpaceConfig;
 
     fn new(config: GoalSpaceConfig) -> Result<Self, ConfigError> {

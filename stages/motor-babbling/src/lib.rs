@@ -58,6 +58,7 @@ pub const KIND: StageKind = StageKind::of::<MotorBabbling>();
 impl Kind for MotorBabbling {
     const NAME: &'static str = "motor-babbling";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::MotorBabbling;
     type Config = MotorConfig;
 
     fn new(config: MotorConfig) -> Result<Self, ConfigError> {

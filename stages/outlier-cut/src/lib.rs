@@ -51,6 +51,7 @@ pub const KIND: StageKind = StageKind::of::<OutlierCut>();
 impl Kind for OutlierCut {
     const NAME: &'static str = "outlier-cut";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::OutlierCut;
     type Config = OutlierCutConfig;
 
     fn new(config: OutlierCutConfig) -> Result<Self, ConfigError> {

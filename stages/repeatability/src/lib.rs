@@ -44,6 +44,7 @@ pub const REPEATS: [usize; 2] = [2, 10_000];
 impl Kind for Repeatability {
     const NAME: &'static str = "repeatability";
     const LIVE: bool = true;
+    type Summary = babble_schemas::summaries::Repeatability;
     type Config = RepeatabilityConfig;
 
     fn new(config: RepeatabilityConfig) -> Result<Self, ConfigError> {
