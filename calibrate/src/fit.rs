@@ -250,14 +250,15 @@ fn search(
     let stop =
         StopOptions { maxfevals: Some(options.max_evaluations), tolx: 1e-4, tolfun: 1e-6, ..StopOptions::default() };
     let cma = Options { lambda: None, bounds: Some((vec![0.0; 3], vec![1.0; 3])), stop, seed };
-    let mut es = Cmaes::new(&u0, 0.2, cma)?;
+    let es = Cmaes::new(&u0, 0.2, cma)?;
     let scale = if scale > 0.0 { scale } else { 1.0 };
-    while es.stop().is_none() {
-        let xs = es.ask();
-        let fs: Vec<f64> =
-            xs.par_iter().map(|u| mse(&with(base, u), recordings, segments, burn_in).0 / scale).collect();
-        es.tell(&fs)?;
-    }
+    // Each candidate is a pure function of the recordings: a generation is scored in parallel.
+    let mut problem = babble_cmaes::Generations(|_, xs: &[Vec<f64>]| {
+        Ok::<_, CalibrateError>(
+            xs.par_iter().map(|u| mse(&with(base, u), recordings, segments, burn_in).0 / scale).collect(),
+        )
+    });
+    let es = babble_cmaes::run(es, &mut problem).map_err(babble_cmaes::ExecError::flatten)?.es;
     Ok((es.best().0.to_vec(), es))
 }
 

@@ -1,7 +1,5 @@
-use std::time::Instant;
-
 use anyhow::{Result, bail};
-use babble_cmaes::{Cmaes, Options, StopOptions, functions};
+use babble_cmaes::{Cmaes, CmaesError, Options, StopOptions, functions};
 use clap::Args;
 
 /// Run this project's CMA-ES on one of pycma's test functions (`cma.ff`) and print JSON.
@@ -47,19 +45,12 @@ pub fn run(args: CmaesArgs) -> Result<()> {
         stop: StopOptions { ftarget: args.ftarget, ..StopOptions::default() },
         seed: args.seed,
     };
-    let mut es = Cmaes::new(&vec![args.x0; args.dim], args.sigma0, options)?;
-    let (mut ask_tell, mut evaluating) = (0.0, 0.0);
-    while es.stop().is_none() {
-        let t0 = Instant::now();
-        let xs = es.ask();
-        let t1 = Instant::now();
-        let fs: Vec<f64> = xs.iter().map(|x| f(x)).collect();
-        let t2 = Instant::now();
-        es.tell(&fs)?;
-        let t3 = Instant::now();
-        ask_tell += (t1 - t0).as_secs_f64() + (t3 - t2).as_secs_f64();
-        evaluating += (t2 - t1).as_secs_f64();
-    }
+    let es = Cmaes::new(&vec![args.x0; args.dim], args.sigma0, options)?;
+    let mut problem =
+        babble_cmaes::Generations(|_, xs: &[Vec<f64>]| Ok::<_, CmaesError>(xs.iter().map(|x| f(x)).collect()));
+    let outcome = babble_cmaes::run(es, &mut problem).map_err(babble_cmaes::ExecError::flatten)?;
+    let (es, ask_tell, evaluating) =
+        (outcome.es, outcome.timing.engine.as_secs_f64(), outcome.timing.evaluating.as_secs_f64());
     let out = serde_json::json!({
         "function": args.function,
         "dim": args.dim,

@@ -15,23 +15,21 @@
 
 pub mod bounds;
 mod engine;
+pub mod executor;
 pub mod functions;
 pub mod params;
 pub mod stop;
 
 pub use engine::{Cmaes, CmaesError, Options};
+pub use executor::{ExecError, Generations, Outcome, Problem, Stopped, Told, run};
 pub use params::StrategyParams;
 pub use stop::{StopOptions, StopReason};
 
-/// Run to termination on a function: the convenience loop around ask/tell.
+/// Run to termination on a function ([`run`] with a plain function).
 pub fn minimize(f: impl Fn(&[f64]) -> f64, x0: &[f64], sigma0: f64, options: Options) -> Result<Cmaes, CmaesError> {
-    let mut es = Cmaes::new(x0, sigma0, options)?;
-    while es.stop().is_none() {
-        let xs = es.ask();
-        let fs: Vec<f64> = xs.iter().map(|x| f(x)).collect();
-        es.tell(&fs)?;
-    }
-    Ok(es)
+    let es = Cmaes::new(x0, sigma0, options)?;
+    let mut problem = Generations(|_, xs: &[Vec<f64>]| Ok::<_, CmaesError>(xs.iter().map(|x| f(x)).collect()));
+    Ok(run(es, &mut problem).map_err(ExecError::flatten)?.es)
 }
 
 #[cfg(test)]

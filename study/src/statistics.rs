@@ -88,42 +88,59 @@ pub struct Parameter {
 impl StatisticsFile {
     pub fn read(path: &Path) -> Result<Self, StudyError> {
         let io = |message: String| StudyError::Io { path: path.display().to_string(), message };
-        let text = std::fs::read_to_string(path).map_err(|e| io(e.to_string()))?;
-        let file: StatisticsFile = toml::from_str(&text).map_err(|e| io(e.to_string()))?;
-        file.validate().map_err(io)?;
+        let text = babble_files::read_text(path, babble_files::TEXT_LIMIT, "statistics file")
+            .map_err(|e| StudyError::Request(e.to_string()))?;
+        let file: StatisticsFile = toml::from_str(&text).map_err(|e| io(babble_files::cut(&e.to_string())))?;
+        file.validate().map_err(|e| io(e.to_string()))?;
         Ok(file)
     }
 
-    fn validate(&self) -> Result<(), String> {
+    fn validate(&self) -> Result<(), StatisticsError> {
         if self.seeds[1] < self.seeds[0] {
-            return Err(format!("seeds {:?}: give [first, last]", self.seeds));
+            return Err(StatisticsError::Seeds(self.seeds));
         }
         if self.targets.is_empty() || self.parameters.is_empty() {
-            return Err("give at least one [[target]] and one [[parameter]]".into());
+            return Err(StatisticsError::Nothing);
         }
         if let Some(t) = self.targets.iter().find(|t| !(t.value.is_finite() && t.value > 0.0 && t.weight > 0.0)) {
-            return Err(format!(
-                "target `{}`: value and weight must be positive (the fit compares log ratios)",
-                t.name
-            ));
+            return Err(StatisticsError::Target(t.name.clone()));
         }
-        let start = SimParams::preset(&self.start).map_err(|e| e.to_string())?;
+        let start = SimParams::preset(&self.start).map_err(StatisticsError::Start)?;
         for p in &self.parameters {
             let [lo, hi] = p.range;
             if !(lo.is_finite() && hi.is_finite() && lo < hi && (!p.log || lo > 0.0)) {
-                return Err(format!(
-                    "parameter `{}`: range {:?} is not an increasing (positive, for log) pair",
-                    p.key, p.range
-                ));
+                return Err(StatisticsError::Range { key: p.key.clone(), range: p.range });
             }
-            start.with(&[(p.key.as_str(), lo)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
-            start.with(&[(p.key.as_str(), hi)]).map_err(|e| format!("parameter `{}`: {e}", p.key))?;
+            for end in [lo, hi] {
+                start
+                    .with(&[(p.key.as_str(), end)])
+                    .map_err(|source| StatisticsError::Parameter { key: p.key.clone(), source })?;
+            }
         }
         if self.evaluations < 10 {
-            return Err(format!("evaluations = {}: CMA-ES needs at least 10", self.evaluations));
+            return Err(StatisticsError::Evaluations(self.evaluations));
         }
         Ok(())
     }
+}
+
+/// A statistics file that cannot be fitted, by what is wrong in it.
+#[derive(Debug, thiserror::Error)]
+pub enum StatisticsError {
+    #[error("seeds {0:?}: give [first, last]")]
+    Seeds([u64; 2]),
+    #[error("give at least one [[target]] and one [[parameter]]")]
+    Nothing,
+    #[error("target `{0}`: value and weight must be positive (the fit compares log ratios)")]
+    Target(String),
+    #[error(transparent)]
+    Start(babble_arm::ArmError),
+    #[error("parameter `{key}`: range {range:?} is not an increasing (positive, for log) pair")]
+    Range { key: String, range: [f64; 2] },
+    #[error("parameter `{key}`: {source}")]
+    Parameter { key: String, source: babble_arm::ParamError },
+    #[error("evaluations = {0}: CMA-ES needs at least 10")]
+    Evaluations(u64),
 }
 
 impl Parameter {
@@ -221,7 +238,7 @@ pub fn match_statistics(file: &StatisticsFile, work: &Path, progress: bool) -> R
         .collect();
     let n = u0.len();
     let stop = StopOptions { maxfevals: Some(file.evaluations), tolx: 1e-3, tolfun: 1e-4, ..StopOptions::default() };
-    let mut es = Cmaes::new(
+    let es = Cmaes::new(
         &u0,
         0.2,
         Options { lambda: None, bounds: Some((vec![0.0; n], vec![1.0; n])), stop, seed: file.seed },
@@ -235,10 +252,10 @@ pub fn match_statistics(file: &StatisticsFile, work: &Path, progress: bool) -> R
     bar.set_prefix("statistics");
     let mut k = 0usize;
     let mut best: Option<(f64, Vec<f64>, Vec<f64>)> = None;
-    while es.stop().is_none() {
-        let xs = es.ask();
+    // Candidates one at a time: each runs a whole study of seeds (in parallel) itself.
+    let mut problem = babble_cmaes::Generations(|_, xs: &[Vec<f64>]| {
         let mut fs = Vec::with_capacity(xs.len());
-        for u in &xs {
+        for u in xs {
             let dir = work.join(format!("candidate-{k}"));
             k += 1;
             let medians = measure(file, &text, &params_at(u), &dir)?;
@@ -251,8 +268,14 @@ pub fn match_statistics(file: &StatisticsFile, work: &Path, progress: bool) -> R
             bar.inc(1);
             bar.set_message(format!("best loss {:.4}", best.as_ref().map_or(f64::NAN, |b| b.0)));
         }
-        es.tell(&fs).map_err(|e| StudyError::Request(e.to_string()))?;
-    }
+        Ok::<_, StudyError>(fs)
+    });
+    let es = babble_cmaes::run(es, &mut problem)
+        .map_err(|e| match e {
+            babble_cmaes::ExecError::Engine(e) => StudyError::Request(e.to_string()),
+            babble_cmaes::ExecError::Problem(e) => e,
+        })?
+        .es;
     bar.finish_and_clear();
     let (f, u, medians) = best.expect("CMA-ES evaluated at least one candidate");
     let params = params_at(&u);

@@ -5,7 +5,7 @@ use babble_arm::{Arm, ArmError, PRESSURE_MAX, PRESSURE_MIN};
 use babble_model::{Feedback, Llm, dist2, feedback_from};
 use serde::{Deserialize, Serialize};
 
-use babble_cmaes::{Cmaes, Options, StopOptions};
+use babble_cmaes::{Cmaes, Options, StopOptions, Stopped, Told};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Params {
@@ -118,6 +118,78 @@ pub fn mean_variance(qs: &[&[f64]]) -> Option<f64> {
     Some(total / m as f64)
 }
 
+/// One trial's CMA-ES on the arm: each candidate reached in ask order (the arm is path
+/// dependent), the trial's robot time capped, every generation logged.
+struct TrialRun<'a> {
+    arm: &'a mut Arm,
+    x_star: [f64; 3],
+    p: &'a Params,
+    trial: usize,
+    /// Robot time at the trial's start (None: no feedback step observed).
+    t_start: Option<f64>,
+    generations: Vec<Generation>,
+    evaluations: Vec<Evaluation>,
+}
+
+impl babble_cmaes::Problem for TrialRun<'_> {
+    type Error = ArmError;
+
+    fn evaluate(&mut self, generation: u64, candidates: &[Vec<f64>]) -> Result<Vec<f64>, ArmError> {
+        let mut fs = Vec::with_capacity(candidates.len());
+        for (k, q) in candidates.iter().enumerate() {
+            let steps = self.arm.reach(q)?;
+            let o = &steps.last().expect("at least one step").observation;
+            let d = dist2(self.x_star, o.x).sqrt();
+            let f = self.p.c * d;
+            fs.push(f);
+            self.evaluations.push(Evaluation {
+                generation: generation as u32,
+                index: k as u32,
+                q_cmd: q.clone(),
+                q: o.q.clone(),
+                x: o.x,
+                f,
+                collected: d < self.p.radius,
+                t: o.t,
+            });
+        }
+        Ok(fs)
+    }
+
+    /// The trial's robot-time budget, once the engine would go on.
+    fn stop(&mut self, _: &Told) -> Option<&'static str> {
+        let t_now = self.evaluations.last().map_or(0.0, |e| e.t);
+        (t_now - self.t_start.unwrap_or(t_now) >= self.p.max_trial_robot_s).then_some("max_trial_robot_s")
+    }
+
+    fn observe(&mut self, told: &Told) -> Result<(), ArmError> {
+        let es = told.es;
+        let (min_std, max_std) = es.std_range();
+        let fs = told.fitness;
+        let best_f = fs.iter().cloned().fold(f64::INFINITY, f64::min);
+        let generation = told.generation as u32;
+        self.arm.event(
+            "generation",
+            serde_json::json!({ "trial": self.trial, "generation": generation, "sigma": es.sigma(), "best_f": best_f })
+                .to_string(),
+        )?;
+        self.arm.annotate(&babble_arm::Annotation::Metric {
+            name: babble_arm::annotation::metric::SIGMA,
+            value: es.sigma(),
+        })?;
+        self.generations.push(Generation {
+            generation,
+            sigma: es.sigma(),
+            best_f,
+            mean_f: fs.iter().sum::<f64>() / fs.len() as f64,
+            min_std,
+            max_std,
+            evaluations: es.evaluations() as u32,
+        });
+        Ok(())
+    }
+}
+
 /// Run the N trials of Algorithm 1 for goal `x_star`.
 pub fn run_goal(
     arm: &mut Arm,
@@ -168,66 +240,25 @@ pub fn run_goal(
             },
             seed: babble_seeds::derive(seed, &["trial".into(), (trial as u64).into()]),
         };
-        let mut es = Cmaes::new(&start_reach.q, sigma0, options).expect("a finite start in range and a positive σ0");
+        let es = Cmaes::new(&start_reach.q, sigma0, options).expect("a finite start in range and a positive σ0");
         arm.event(
             "trial",
             serde_json::json!({ "x_star": x_star, "trial": trial, "neighbour": neighbour, "sigma0": sigma0, "init": init })
                 .to_string(),
         )?;
         arm.annotate(&babble_arm::Annotation::Focus { goal: x_star, target: x_star })?;
-        let mut generations = Vec::new();
-        let mut evaluations = Vec::new();
-        let mut capped = false;
-        while es.stop().is_none() && !capped {
-            let candidates = es.ask();
-            let mut fs = Vec::with_capacity(candidates.len());
-            let generation = es.generation() as u32 + 1;
-            for (k, q) in candidates.iter().enumerate() {
-                let steps = arm.reach(q)?;
-                let o = &steps.last().expect("at least one step").observation;
-                let d = dist2(x_star, o.x).sqrt();
-                let f = p.c * d;
-                fs.push(f);
-                evaluations.push(Evaluation {
-                    generation,
-                    index: k as u32,
-                    q_cmd: q.clone(),
-                    q: o.q.clone(),
-                    x: o.x,
-                    f,
-                    collected: d < p.radius,
-                    t: o.t,
-                });
-            }
-            es.tell(&fs).expect("λ finite f-values");
-            let t_now = evaluations.last().map_or(0.0, |e: &Evaluation| e.t);
-            capped = es.stop().is_none() && t_now - t_start.unwrap_or(t_now) >= p.max_trial_robot_s;
-            let (min_std, max_std) = es.std_range();
-            let best_f = fs.iter().cloned().fold(f64::INFINITY, f64::min);
-            arm.event(
-                "generation",
-                serde_json::json!({ "trial": trial, "generation": generation, "sigma": es.sigma(), "best_f": best_f })
-                    .to_string(),
-            )?;
-            arm.annotate(&babble_arm::Annotation::Metric {
-                name: babble_arm::annotation::metric::SIGMA,
-                value: es.sigma(),
-            })?;
-            generations.push(Generation {
-                generation,
-                sigma: es.sigma(),
-                best_f,
-                mean_f: fs.iter().sum::<f64>() / fs.len() as f64,
-                min_std,
-                max_std,
-                evaluations: es.evaluations() as u32,
-            });
-        }
-        let best_f = es.best().1;
-        let stop = match es.stop() {
-            None => "max_trial_robot_s",
-            Some(babble_cmaes::StopReason::Maxiter) => "max_generations",
-            Some(reason) => reason.label(),
+        let mut run =
+            TrialRun { arm: &mut *arm, x_star, p, trial, t_start, generations: Vec::new(), evaluations: Vec::new() };
+        let outcome = babble_cmaes::run(es, &mut run).map_err(|e| match e {
+            babble_cmaes::ExecError::Problem(e) => e,
+            babble_cmaes::ExecError::Engine(e) => panic!("λ finite f-values: {e}"),
+        })?;
+        let TrialRun { generations, evaluations, .. } = run;
+        let best_f = outcome.es.best().1;
+        let stop = match outcome.stopped {
+            Stopped::Rule(rule) => rule,
+            Stopped::Engine(babble_cmaes::StopReason::Maxiter) => "max_generations",
+            Stopped::Engine(reason) => reason.label(),
         };
         trials.push(Trial {
             trial: trial as u32,
