@@ -25,7 +25,7 @@ pub use arm::{Arm, ArmStats, Step};
 pub use boundary::{
     Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach, nanos, seconds,
 };
-pub use error::ArmError;
+pub use error::{ArmError, ParamError};
 pub use fault::DropsConnection;
 pub use layer::PlantLayer;
 pub use planar::PlanarArm;

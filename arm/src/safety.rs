@@ -38,13 +38,13 @@ impl SafetyConfig {
 
     /// Both limits finite and within their physical ranges. A NaN or an absurd value
     /// would panic in the layer or, worse, switch a limit off; refused before anything moves.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), crate::error::ParamError> {
         for (key, v, [lo, hi], unit) in [
             ("max_step", self.max_step, Self::MAX_STEP, "MPa"),
             ("max_rate_hz", self.max_rate_hz, Self::MAX_RATE_HZ, "Hz"),
         ] {
             if !(v.is_finite() && (lo..=hi).contains(&v)) {
-                return Err(format!("[arm.safety] {key} = {v}: give a value in [{lo}, {hi}] {unit}"));
+                return Err(crate::error::ParamError::Safety { key, value: v, lo, hi, unit });
             }
         }
         Ok(())
@@ -192,6 +192,7 @@ mod tests {
             let e = SafetyConfig { max_step: step, max_rate_hz: rate }.validate().unwrap_err();
             let [lo, hi] = SafetyConfig::MAX_STEP;
             let key = if (lo..=hi).contains(&step) { "max_rate_hz" } else { "max_step" };
+            let e = e.to_string();
             assert!(e.contains(key) && e.contains("give a value in"), "{step} {rate}: {e}");
         }
         SafetyConfig::default().validate().unwrap();

@@ -23,7 +23,7 @@ mod regulator;
 mod split;
 pub mod twin;
 
-pub use error::CalibrateError;
+pub use error::{CalibrateError, RecordingFault, TwinError};
 pub use fit::{Calibration, FITTED, FitOptions, calibrate, judge};
 pub use recording::Recording;
 pub use regulator::{Regulator, regulator};

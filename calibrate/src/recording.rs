@@ -7,6 +7,7 @@ use babble_arm::sim::N_MUSCLES;
 use babble_schemas::ingest::{SAMPLES, samples};
 
 use crate::CalibrateError;
+use crate::error::RecordingFault;
 
 #[derive(Debug, Clone)]
 pub struct Recording {
@@ -52,7 +53,7 @@ impl Recording {
             q: posture(table.get(samples::Q)?, "q")?,
             x: table.points(samples::X, samples::Y, samples::Z)?,
         };
-        rec.check().map_err(bad)?;
+        rec.check().map_err(|e| bad(e.to_string()))?;
         Ok(rec)
     }
 
@@ -78,24 +79,24 @@ impl Recording {
     }
 
     /// Finite values, pressures in range, times increasing: what the fit assumes.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), RecordingFault> {
         let n = self.len();
         if self.command.len() != n || self.q.len() != n || self.x.len() != n {
-            return Err("columns of different lengths".into());
+            return Err(RecordingFault::Ragged);
         }
         for i in 0..n {
             let pressures = self.command[i].iter().chain(&self.q[i]);
-            if let Some(p) = pressures.clone().find(|p| !p.is_finite()) {
-                return Err(format!("sample {i}: pressure {p} is not finite"));
+            if let Some(&p) = pressures.clone().find(|p| !p.is_finite()) {
+                return Err(RecordingFault::PressureNotFinite { sample: i, pressure: p });
             }
-            if let Some(p) = pressures.clone().find(|p| !(-0.01..=0.45).contains(*p)) {
-                return Err(format!("sample {i}: pressure {p} MPa is outside the 0–0.4 MPa actuation range"));
+            if let Some(&p) = pressures.clone().find(|p| !(-0.01..=0.45).contains(*p)) {
+                return Err(RecordingFault::PressureOutOfRange { sample: i, pressure: p });
             }
-            if let Some(v) = self.x[i].iter().find(|v| !v.is_finite()) {
-                return Err(format!("sample {i}: marker coordinate {v} is not finite"));
+            if let Some(&v) = self.x[i].iter().find(|v| !v.is_finite()) {
+                return Err(RecordingFault::MarkerNotFinite { sample: i, value: v });
             }
             if !self.t[i].is_finite() || (i > 0 && self.t[i] < self.t[i - 1]) {
-                return Err(format!("sample {i}: time {} is not after the previous sample's", self.t[i]));
+                return Err(RecordingFault::TimeNotIncreasing { sample: i, t: self.t[i] });
             }
         }
         Ok(())

@@ -7,6 +7,8 @@ use babble_arm::sim::preset_file::PresetFile;
 use babble_schemas::calibrate::{TWIN, twin};
 use babble_schemas::{SchemaError, Table};
 
+use crate::error::TwinError;
+
 /// One row of the twin: a parameter's key (`marker_offset[2]` for an array's entry) and value.
 fn flatten(params: &SimParams) -> Vec<(String, &'static str, f64)> {
     let value = serde_json::to_value(params).expect("plain data");
@@ -57,22 +59,21 @@ pub fn table(preset: &PresetFile) -> Result<Table, SchemaError> {
 
 /// The simulated arm a twin table defines: every parameter given exactly once, none
 /// unknown, each in its range; `origin` names the table in messages.
-pub fn params(table: &Table, origin: &str) -> Result<SimParams, String> {
-    let keys = table.get(twin::PARAMETER).map_err(|e| e.to_string())?;
-    let values = table.get(twin::VALUE).map_err(|e| e.to_string())?;
+pub fn params(table: &Table, origin: &str) -> Result<SimParams, TwinError> {
+    let origin = origin.to_string();
+    let schema = |source| TwinError::Table { origin: origin.clone(), source };
+    let keys = table.get(twin::PARAMETER).map_err(schema)?;
+    let values = table.get(twin::VALUE).map_err(schema)?;
     let expected = flatten(&SimParams::paper());
     let mut seen = vec![false; expected.len()];
     let mut out = serde_json::to_value(SimParams::paper()).expect("plain data");
     for (row, (key, &value)) in keys.iter().zip(values).enumerate() {
         let Some(at) = expected.iter().position(|e| &e.0 == key) else {
-            let known: Vec<&str> = expected.iter().map(|e| e.0.as_str()).collect();
-            return Err(format!(
-                "{origin}: row {row}: unknown parameter `{key}`; the simulated arm's: {}",
-                known.join(", ")
-            ));
+            let known = expected.iter().map(|e| e.0.clone()).collect();
+            return Err(TwinError::Unknown { origin, row, key: key.clone(), known });
         };
         if std::mem::replace(&mut seen[at], true) {
-            return Err(format!("{origin}: row {row}: parameter `{key}` is given twice"));
+            return Err(TwinError::Twice { origin, row, key: key.clone() });
         }
         let slot = match key.split_once('[') {
             Some((name, index)) => {
@@ -84,10 +85,11 @@ pub fn params(table: &Table, origin: &str) -> Result<SimParams, String> {
         *slot = serde_json::json!(value);
     }
     if let Some(missing) = expected.iter().zip(&seen).find(|(_, s)| !**s) {
-        return Err(format!("{origin}: parameter `{}` is missing; a twin table gives every parameter", missing.0.0));
+        return Err(TwinError::Missing { origin, key: missing.0.0.clone() });
     }
-    let params: SimParams = serde_json::from_value(out).map_err(|e| format!("{origin}: {e}"))?;
-    params.validate().map_err(|e| format!("{origin}: {e}"))?;
+    let params: SimParams =
+        serde_json::from_value(out).map_err(|source| TwinError::Shape { origin: origin.clone(), source })?;
+    params.validate().map_err(|source| TwinError::Param { origin, source })?;
     Ok(params)
 }
 
@@ -164,7 +166,7 @@ mod tests {
                 ],
             )
             .unwrap();
-            params(&t, "twin.parquet").unwrap_err()
+            params(&t, "twin.parquet").unwrap_err().to_string()
         };
         let e = edit(&|k, v| {
             k.pop();

@@ -27,9 +27,20 @@ pub struct Hashed {
     pub crates: Vec<PathBuf>,
 }
 
+/// Why a crate's sources could not be hashed.
+#[derive(Debug, thiserror::Error)]
+pub enum CodehashError {
+    #[error("{}: {source}", .path.display())]
+    Io { path: PathBuf, source: std::io::Error },
+    #[error("{}: `{name}` is not in [workspace.dependencies] of {}", .manifest.display(), .root.display())]
+    NotInWorkspace { manifest: PathBuf, name: String, root: PathBuf },
+    #[error("{}: no workspace Cargo.toml above it", .dir.display())]
+    NoWorkspace { dir: PathBuf },
+}
+
 /// Hash the crate in `dir` and its babble dependencies (path dependencies of the
 /// workspace, found through `[workspace.dependencies]` or given as `path = …`).
-pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
+pub fn source_hash(dir: &Path) -> Result<Hashed, CodehashError> {
     let root = workspace_root(dir)?;
     let paths = workspace_paths(&root)?;
     let mut crates = vec![dir.to_path_buf()];
@@ -41,8 +52,10 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
         for (name, path) in babble_dependencies(&text) {
             let dep = match path {
                 Some(p) => crates[next].join(p),
-                None => paths.get(&name).cloned().ok_or_else(|| {
-                    format!("{}: `{name}` is not in [workspace.dependencies] of {}", manifest.display(), root.display())
+                None => paths.get(&name).cloned().ok_or_else(|| CodehashError::NotInWorkspace {
+                    manifest: manifest.clone(),
+                    name: name.clone(),
+                    root: root.clone(),
                 })?,
             };
             if seen.insert(canonical(&dep)) {
@@ -78,7 +91,7 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
     }
     let mut h = Sha256::new();
     for (rel, path) in &files {
-        let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let bytes = std::fs::read(path).map_err(|source| CodehashError::Io { path: path.clone(), source })?;
         h.update((rel.len() as u64).to_le_bytes());
         h.update(rel.as_bytes());
         h.update((bytes.len() as u64).to_le_bytes());
@@ -91,7 +104,7 @@ pub fn source_hash(dir: &Path) -> Result<Hashed, String> {
 /// The babble crates the crate in `dir` depends on whose directory lies under
 /// `<workspace>/<folder>`, in the order its `[dependencies]` lists them: for the
 /// runner, its stage kinds (`folder = "stages"`), registered by being depended on.
-pub fn dependencies_under(dir: &Path, folder: &str) -> Result<Vec<(String, PathBuf)>, String> {
+pub fn dependencies_under(dir: &Path, folder: &str) -> Result<Vec<(String, PathBuf)>, CodehashError> {
     let root = workspace_root(dir)?;
     let paths = workspace_paths(&root)?;
     let under = canonical(&root.join(folder));
@@ -100,8 +113,10 @@ pub fn dependencies_under(dir: &Path, folder: &str) -> Result<Vec<(String, PathB
     for (name, path) in babble_dependencies(&read(&manifest)?) {
         let dep = match path {
             Some(p) => dir.join(p),
-            None => paths.get(&name).cloned().ok_or_else(|| {
-                format!("{}: `{name}` is not in [workspace.dependencies] of {}", manifest.display(), root.display())
+            None => paths.get(&name).cloned().ok_or_else(|| CodehashError::NotInWorkspace {
+                manifest: manifest.clone(),
+                name: name.clone(),
+                root: root.clone(),
             })?,
         };
         if canonical(&dep).starts_with(&under) {
@@ -111,8 +126,8 @@ pub fn dependencies_under(dir: &Path, folder: &str) -> Result<Vec<(String, PathB
     Ok(out)
 }
 
-fn read(path: &Path) -> Result<String, String> {
-    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+fn read(path: &Path) -> Result<String, CodehashError> {
+    std::fs::read_to_string(path).map_err(|source| CodehashError::Io { path: path.to_path_buf(), source })
 }
 
 fn canonical(p: &Path) -> PathBuf {
@@ -125,7 +140,7 @@ fn relative(root: &Path, p: &Path) -> String {
 }
 
 /// The nearest directory at or above `dir` whose Cargo.toml has a `[workspace]`.
-fn workspace_root(dir: &Path) -> Result<PathBuf, String> {
+fn workspace_root(dir: &Path) -> Result<PathBuf, CodehashError> {
     let mut at = Some(dir);
     while let Some(d) = at {
         let manifest = d.join("Cargo.toml");
@@ -134,11 +149,11 @@ fn workspace_root(dir: &Path) -> Result<PathBuf, String> {
         }
         at = d.parent();
     }
-    Err(format!("{}: no workspace Cargo.toml above it", dir.display()))
+    Err(CodehashError::NoWorkspace { dir: dir.to_path_buf() })
 }
 
 /// `[workspace.dependencies]` entries `babble-x = { path = "dir" }`, as absolute paths.
-fn workspace_paths(root: &Path) -> Result<BTreeMap<String, PathBuf>, String> {
+fn workspace_paths(root: &Path) -> Result<BTreeMap<String, PathBuf>, CodehashError> {
     let text = read(&root.join("Cargo.toml"))?;
     Ok(entries(&text, "workspace.dependencies")
         .filter_map(|(name, value)| Some((name, root.join(inline_path(value)?))))
@@ -288,7 +303,7 @@ mod tests {
             &t.path().join("c/Cargo.toml"),
             "[package]\nname = \"babble-c\"\n[dependencies]\nbabble-z.workspace = true\n",
         );
-        let e = source_hash(&t.path().join("c")).unwrap_err();
+        let e = source_hash(&t.path().join("c")).unwrap_err().to_string();
         assert!(e.contains("babble-z"), "{e}");
     }
 }

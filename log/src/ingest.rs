@@ -158,11 +158,11 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
                 if let Some((want, _)) = usage
                     && m.channel.type_name != want
                 {
-                    return Err(format!(
-                        "topic {} carries `{}`, but ingest reads `{want}` there; name the right topic with the \
-                         --*-topic options",
-                        m.channel.topic, m.channel.type_name
-                    ));
+                    return Err(read::VisitError::WrongType {
+                        topic: m.channel.topic.clone(),
+                        found: m.channel.type_name.clone(),
+                        expected: want.to_string(),
+                    });
                 }
                 let count = TopicCount { type_name: m.channel.type_name.clone(), messages: 0 };
                 topics.entry(m.channel.topic.clone()).or_insert((count, usage.map(|u| u.1)))
@@ -170,7 +170,7 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         };
         entry.0.messages += 1;
         let Some(usage) = entry.1 else { return Ok(()) };
-        let bad = |e: decode::DecodeError| format!("topic {} at {} ns: {e}", m.channel.topic, m.log_time);
+        let bad = read::VisitError::decode(&m);
         match usage {
             Use::Command => {
                 let mut pressure_mode = true;

@@ -26,7 +26,7 @@ pub fn seconds_of(nanos: u64) -> f64 {
     babble_arm::seconds(nanos)
 }
 
-pub use metadata::LogMetadata;
+pub use metadata::{LogMetadata, MetadataError};
 pub use recorder::{Log, LogError, RecordingPlant};
 pub use recording::{Interaction, Outcome, Recording, RecordingError, read_recording, segment_path};
 pub use replay::{ReplayPlant, ResumePlant};

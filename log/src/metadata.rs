@@ -38,6 +38,15 @@ const START_COMMAND: &str = "start_command";
 const ARM_START: &str = "arm_start";
 const VERSION: &str = "version";
 
+/// A log's metadata that does not read back, by the key that does not parse.
+#[derive(Debug, thiserror::Error)]
+pub enum MetadataError {
+    #[error("{SEGMENT} `{value}`: {source}")]
+    Segment { value: String, source: std::num::ParseIntError },
+    #[error("{key}: {source}")]
+    Json { key: &'static str, source: serde_json::Error },
+}
+
 impl LogMetadata {
     /// As written into the log.
     pub fn to_map(&self) -> BTreeMap<String, String> {
@@ -61,18 +70,19 @@ impl LogMetadata {
     }
 
     /// Read back from a log's map; `Err` names the key that does not parse.
-    pub fn from_map(m: &BTreeMap<String, String>) -> Result<Self, String> {
+    pub fn from_map(m: &BTreeMap<String, String>) -> Result<Self, MetadataError> {
         let text = |k: &str| m.get(k).cloned().unwrap_or_default();
         let segment = match m.get(SEGMENT) {
-            Some(s) => s.parse().map_err(|e| format!("{SEGMENT} `{s}`: {e}"))?,
+            Some(s) => s.parse().map_err(|source| MetadataError::Segment { value: s.clone(), source })?,
             None => 0,
         };
+        let json = |key: &'static str| move |source| MetadataError::Json { key, source };
         let arm_info = match m.get(ARM_INFO) {
-            Some(s) => Some(serde_json::from_str(s).map_err(|e| format!("{ARM_INFO}: {e}"))?),
+            Some(s) => Some(serde_json::from_str(s).map_err(json(ARM_INFO))?),
             None => None,
         };
         let start_command = match m.get(START_COMMAND) {
-            Some(s) => serde_json::from_str(s).map_err(|e| format!("{START_COMMAND}: {e}"))?,
+            Some(s) => serde_json::from_str(s).map_err(json(START_COMMAND))?,
             None => None,
         };
         Ok(LogMetadata {
@@ -110,6 +120,6 @@ mod tests {
         let read = LogMetadata::from_map(&old).unwrap();
         assert_eq!((read.arm_info, read.arm_spec, read.start_command, read.segment), (m.arm_info, None, None, 0));
         let bad = BTreeMap::from([(SEGMENT.to_string(), "two".to_string())]);
-        assert!(LogMetadata::from_map(&bad).unwrap_err().contains("segment"));
+        assert!(LogMetadata::from_map(&bad).unwrap_err().to_string().contains("segment"));
     }
 }

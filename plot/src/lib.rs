@@ -38,23 +38,38 @@ pub(crate) fn register_fonts() {
     });
 }
 
+/// Why a figure was not drawn. The plotting backend's errors are generic over the
+/// backend and not `Send`, so their words are kept, beside what was being drawn.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PlotError {
+    #[error("{}: {message}", .dir.display())]
+    Dir { dir: PathBuf, message: String },
+    #[error("{figure}: {message}")]
+    Draw { figure: String, message: String },
+    #[error("{}: {message}", .file.display())]
+    Write { file: PathBuf, message: String },
+}
+
 /// Draw `figure` to `dir/name.png` and `dir/name.svg`; returns both paths.
-pub fn render(dir: &Path, name: &str, size: (u32, u32), figure: &impl Draw) -> Result<(PathBuf, PathBuf), String> {
+pub fn render(dir: &Path, name: &str, size: (u32, u32), figure: &impl Draw) -> Result<(PathBuf, PathBuf), PlotError> {
     register_fonts();
-    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    std::fs::create_dir_all(dir).map_err(|e| PlotError::Dir { dir: dir.to_path_buf(), message: e.to_string() })?;
     let png = dir.join(format!("{name}.png"));
     let svg = dir.join(format!("{name}.svg"));
+    let draw = |e: &dyn std::fmt::Display| PlotError::Draw { figure: name.to_string(), message: e.to_string() };
+    let write =
+        |file: &Path, e: &dyn std::fmt::Display| PlotError::Write { file: file.to_path_buf(), message: e.to_string() };
     {
         let root = BitMapBackend::new(&png, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        figure.draw(&root).map_err(|e| format!("{name}: {e}"))?;
-        root.present().map_err(|e| format!("{}: {e}", png.display()))?;
+        root.fill(&WHITE).map_err(|e| draw(&e))?;
+        figure.draw(&root).map_err(|e| draw(&e))?;
+        root.present().map_err(|e| write(&png, &e))?;
     }
     {
         let root = SVGBackend::new(&svg, size).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        figure.draw(&root).map_err(|e| format!("{name}: {e}"))?;
-        root.present().map_err(|e| format!("{}: {e}", svg.display()))?;
+        root.fill(&WHITE).map_err(|e| draw(&e))?;
+        figure.draw(&root).map_err(|e| draw(&e))?;
+        root.present().map_err(|e| write(&svg, &e))?;
     }
     Ok((png, svg))
 }

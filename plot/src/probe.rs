@@ -69,11 +69,12 @@ pub fn note_panel(title: &str, scale: (f64, f64)) {
 }
 
 /// Draw `figure` at `size` on the recording backend.
-pub fn probe(size: (u32, u32), figure: &impl Draw) -> Result<Probe, String> {
+pub fn probe(size: (u32, u32), figure: &impl Draw) -> Result<Probe, crate::PlotError> {
     crate::register_fonts();
     ACTIVE.with(|p| *p.borrow_mut() = Some(Probe { size, ..Probe::default() }));
     let root = Recorder { size }.into_drawing_area();
-    let drawn = figure.draw(&root).map_err(|e| e.to_string());
+    let drawn =
+        figure.draw(&root).map_err(|e| crate::PlotError::Draw { figure: "probe".into(), message: e.to_string() });
     let probe = ACTIVE.with(|p| p.borrow_mut().take()).expect("set above");
     drawn.map(|()| probe)
 }

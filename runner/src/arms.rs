@@ -16,7 +16,7 @@ use babble_log::{LogMetadata, Recording, RecordingPlant, ReplayPlant, ResumePlan
 use babble_schemas::BABBLE_VERSION;
 
 use crate::RunError;
-use crate::pipeline::ArmSpec;
+use crate::arm_spec::ArmSpec;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ArmMode {
@@ -107,23 +107,32 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
 impl StageArms {
     /// After a replayed stage: every recorded command must have been asked for, or the
     /// stage did less than the recording (its code or config changed).
-    pub fn check_replay_used(&self) -> Result<(), String> {
+    pub fn check_replay_used(&self) -> Result<(), ReplayUnused> {
         let used = self.used.lock().expect("no panics under the lock");
         for (base, total, done) in used.iter() {
             let done = done.load(std::sync::atomic::Ordering::SeqCst);
             if done != *total {
-                return Err(format!(
-                    "the stage finished after {done} of the {total} commands recorded in its log `{base}`; \
-                     the code or config changed since the recording"
-                ));
+                return Err(ReplayUnused::Short { base: base.clone(), done, total: *total });
             }
         }
         let opened: Vec<&str> = used.iter().map(|(b, ..)| b.as_str()).collect();
         if let Some(missing) = self.logs.keys().find(|b| !opened.contains(&b.as_str())) {
-            return Err(format!("the stage never opened the recorded arm log `{missing}`; the code or config changed"));
+            return Err(ReplayUnused::NeverOpened { base: missing.clone() });
         }
         Ok(())
     }
+}
+
+/// A replayed stage that did less than its recording: its code or config changed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReplayUnused {
+    #[error(
+        "the stage finished after {done} of the {total} commands recorded in its log `{base}`; the code or config \
+         changed since the recording"
+    )]
+    Short { base: String, done: usize, total: usize },
+    #[error("the stage never opened the recorded arm log `{base}`; the code or config changed")]
+    NeverOpened { base: String },
 }
 
 /// Opens the arms of one stage run.

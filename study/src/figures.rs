@@ -119,7 +119,7 @@ fn short_label(plan: &Plan, variant: &str, index: usize) -> String {
 
 /// Draw every headline number that some run has into `dir` as `study_<id>.png/.svg`;
 /// returns the file stems drawn.
-pub fn draw_all(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<Vec<String>, String> {
+pub fn draw_all(plan: &Plan, runs: &[RunFacts], dir: &Path) -> Result<Vec<String>, babble_plot::PlotError> {
     let mut drawn = Vec::new();
     for h in HEADLINES {
         let strips: Vec<(String, Vec<f64>)> = plan

@@ -28,7 +28,7 @@ use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 
 use crate::boundary::{ArmInfo, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant};
-use crate::error::ArmError;
+use crate::error::{ArmError, ParamError};
 use equilibrium::Statics;
 use skeleton::{Angles, N_JOINTS};
 
@@ -130,17 +130,17 @@ impl SimParams {
 
     /// Every parameter inside the range the model is meant for, refused by name before
     /// an arm is opened: a preset file is user input like any pipeline setting.
-    pub fn validate(&self) -> Result<(), String> {
+    pub fn validate(&self) -> Result<(), ParamError> {
         for (key, value, [lo, hi], unit) in self.ranges() {
             if !(value.is_finite() && (lo..=hi).contains(&value)) {
-                return Err(format!("`{key}` = {value} is outside [{lo}, {hi}] {unit}"));
+                return Err(ParamError::OutOfRange { key, value, lo, hi, unit });
             }
         }
         if !(self.creep_period[1].is_finite() && self.creep_period[1] >= self.creep_period[0]) {
-            return Err(format!("`creep_period` = {:?} is not an increasing pair of seconds", self.creep_period));
+            return Err(ParamError::CreepPeriod(self.creep_period));
         }
         if let Some(v) = self.marker_offset.iter().find(|v| !(v.is_finite() && v.abs() <= 2.0)) {
-            return Err(format!("`marker_offset` has {v}, outside [-2, 2] m"));
+            return Err(ParamError::MarkerOffset(*v));
         }
         Ok(())
     }
@@ -180,15 +180,15 @@ impl SimParams {
     }
 
     /// These parameters with numeric keys set, validated: how calibrations vary them.
-    pub fn with(&self, values: &[(&str, f64)]) -> Result<Self, String> {
+    pub fn with(&self, values: &[(&str, f64)]) -> Result<Self, ParamError> {
         let mut v = serde_json::to_value(self).expect("plain data");
         for (key, value) in values {
             match v.get_mut(*key) {
                 Some(slot @ serde_json::Value::Number(_)) => *slot = serde_json::json!(value),
-                _ => return Err(format!("`{key}` is not a numeric parameter of the simulated arm")),
+                _ => return Err(ParamError::NotNumeric(key.to_string())),
             }
         }
-        let p: SimParams = serde_json::from_value(v).map_err(|e| e.to_string())?;
+        let p: SimParams = serde_json::from_value(v).map_err(|e| ParamError::Shape(e.to_string()))?;
         p.validate()?;
         Ok(p)
     }

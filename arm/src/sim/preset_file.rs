@@ -113,13 +113,14 @@ pub struct RecordingRef {
 
 impl PresetFile {
     pub fn read(path: &Path) -> Result<Self, ArmError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ArmError::Preset(format!("cannot read the preset file {}: {e}", path.display())))?;
-        Self::parse(&text).map_err(|e| ArmError::Preset(format!("preset file {}: {e}", path.display())))
+        let text = babble_files::read_text(path, babble_files::TEXT_LIMIT, "preset file")
+            .map_err(|e| ArmError::Preset(format!("cannot read the preset file: {e}")))?;
+        Self::parse(&text)
+            .map_err(|e| ArmError::Preset(babble_files::cut(&format!("preset file {}: {e}", path.display()))))
     }
 
-    pub fn parse(text: &str) -> Result<Self, String> {
-        let file: PresetFile = toml::from_str(text).map_err(|e| e.to_string())?;
+    pub fn parse(text: &str) -> Result<Self, crate::error::ParamError> {
+        let file: PresetFile = toml::from_str(text).map_err(|e| crate::error::ParamError::Toml(e.to_string()))?;
         file.params.validate()?;
         Ok(file)
     }
@@ -142,11 +143,11 @@ mod tests {
 
     #[test]
     fn unknown_keys_and_out_of_range_values_are_refused_by_name() {
-        let e = PresetFile::parse("[params]\nstifness_scale = 2.0\n").unwrap_err();
+        let e = PresetFile::parse("[params]\nstifness_scale = 2.0\n").unwrap_err().to_string();
         assert!(e.contains("stifness_scale"), "{e}");
-        let e = PresetFile::parse("[params]\nfriction_scale = -1.0\n").unwrap_err();
+        let e = PresetFile::parse("[params]\nfriction_scale = -1.0\n").unwrap_err().to_string();
         assert!(e.contains("friction_scale") && e.contains("outside"), "{e}");
-        let e = PresetFile::parse("[params]\nmarker_offset = [0.0, 0.0, nan]\n").unwrap_err();
+        let e = PresetFile::parse("[params]\nmarker_offset = [0.0, 0.0, nan]\n").unwrap_err().to_string();
         assert!(e.contains("marker_offset"), "{e}");
         let e = SimParams::preset("file:/no/such/preset.toml").unwrap_err().to_string();
         assert!(e.contains("/no/such/preset.toml"), "{e}");

@@ -7,7 +7,7 @@
 use std::collections::BTreeMap;
 use std::io::Read;
 
-use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult};
+use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Torn, Truncation, VisitResult};
 
 pub const MAGIC: &[u8] = b"#ROSBAG V2.0\n";
 
@@ -22,22 +22,22 @@ struct Record<'a> {
 }
 
 impl Record<'_> {
-    fn op(&self) -> Result<u8, String> {
+    fn op(&self) -> Result<u8, Torn> {
         match self.fields.get("op") {
             Some([op]) => Ok(*op),
-            _ => Err("record without a one-byte `op` field".into()),
+            _ => Err(Torn::Bag("record without a one-byte `op` field")),
         }
     }
 
-    fn u32(&self, name: &str) -> Result<u32, String> {
+    fn u32(&self, name: &str) -> Result<u32, Torn> {
         match self.fields.get(name) {
             Some(v) if v.len() == 4 => Ok(u32::from_le_bytes((*v).try_into().expect("4 bytes"))),
-            _ => Err(format!("record without a 4-byte `{name}` field")),
+            _ => Err(Torn::BagU32(name.into())),
         }
     }
 
-    fn text(&self, name: &str) -> Result<String, String> {
-        let v = self.fields.get(name).ok_or_else(|| format!("record without a `{name}` field"))?;
+    fn text(&self, name: &str) -> Result<String, Torn> {
+        let v = self.fields.get(name).ok_or_else(|| Torn::BagField(name.into()))?;
         Ok(String::from_utf8_lossy(v).into_owned())
     }
 }
@@ -47,13 +47,13 @@ fn u32_at(buf: &[u8], pos: usize) -> Option<u32> {
 }
 
 /// `name=value` fields, each prefixed with its u32 length.
-fn fields(mut header: &[u8]) -> Result<BTreeMap<&str, &[u8]>, String> {
+fn fields(mut header: &[u8]) -> Result<BTreeMap<&str, &[u8]>, Torn> {
     let mut out = BTreeMap::new();
     while !header.is_empty() {
-        let len = u32_at(header, 0).ok_or("a header field's length is cut off")? as usize;
-        let field = header.get(4..4 + len).ok_or("a header field is longer than its header")?;
-        let eq = field.iter().position(|&b| b == b'=').ok_or("a header field without `=`")?;
-        let name = std::str::from_utf8(&field[..eq]).map_err(|_| "a header field name is not UTF-8")?;
+        let len = u32_at(header, 0).ok_or(Torn::Bag("a header field's length is cut off"))? as usize;
+        let field = header.get(4..4 + len).ok_or(Torn::Bag("a header field is longer than its header"))?;
+        let eq = field.iter().position(|&b| b == b'=').ok_or(Torn::Bag("a header field without `=`"))?;
+        let name = std::str::from_utf8(&field[..eq]).map_err(|_| Torn::Bag("a header field name is not UTF-8"))?;
         out.insert(name, &field[eq + 1..]);
         header = &header[4 + len..];
     }
@@ -61,17 +61,17 @@ fn fields(mut header: &[u8]) -> Result<BTreeMap<&str, &[u8]>, String> {
 }
 
 /// The record at `pos` and the position after it, or why there is none.
-fn record(buf: &[u8], pos: usize) -> Result<(Record<'_>, usize), String> {
-    let hlen = u32_at(buf, pos).ok_or("the file ends inside a record's header length")? as usize;
+fn record(buf: &[u8], pos: usize) -> Result<(Record<'_>, usize), Torn> {
+    let hlen = u32_at(buf, pos).ok_or(Torn::Bag("the file ends inside a record's header length"))? as usize;
     let hstart = pos + 4;
-    let header = buf.get(hstart..hstart + hlen).ok_or("the file ends inside a record header")?;
-    let dlen = u32_at(buf, hstart + hlen).ok_or("the file ends inside a record's data length")? as usize;
+    let header = buf.get(hstart..hstart + hlen).ok_or(Torn::Bag("the file ends inside a record header"))?;
+    let dlen = u32_at(buf, hstart + hlen).ok_or(Torn::Bag("the file ends inside a record's data length"))? as usize;
     let dstart = hstart + hlen + 4;
-    let data = buf.get(dstart..dstart + dlen).ok_or("the file ends inside a record's data")?;
+    let data = buf.get(dstart..dstart + dlen).ok_or(Torn::Bag("the file ends inside a record's data"))?;
     Ok((Record { fields: fields(header)?, data }, dstart + dlen))
 }
 
-fn connection(r: &Record) -> Result<(u32, ChannelInfo), String> {
+fn connection(r: &Record) -> Result<(u32, ChannelInfo), Torn> {
     let id = r.u32("conn")?;
     let topic = r.text("topic")?;
     // The data is itself a connection header: type, md5sum, message_definition…
@@ -89,24 +89,22 @@ fn connection(r: &Record) -> Result<(u32, ChannelInfo), String> {
     ))
 }
 
-fn time_nanos(r: &Record) -> Result<u64, String> {
+fn time_nanos(r: &Record) -> Result<u64, Torn> {
     match r.fields.get("time") {
         Some(v) if v.len() == 8 => {
             let secs = u32::from_le_bytes(v[0..4].try_into().expect("4 bytes")) as u64;
             let nsecs = u32::from_le_bytes(v[4..8].try_into().expect("4 bytes")) as u64;
             Ok(secs * 1_000_000_000 + nsecs)
         }
-        _ => Err("message record without an 8-byte `time` field".into()),
+        _ => Err(Torn::Bag("message record without an 8-byte `time` field")),
     }
 }
 
-fn decompress(r: &Record, file_len: usize) -> Result<Vec<u8>, String> {
+fn decompress(r: &Record, file_len: usize) -> Result<Vec<u8>, Torn> {
     let size = r.u32("size")? as usize;
     let limit = super::decompressed_limit(file_len);
     if size > limit {
-        return Err(format!(
-            "chunk claims {size} uncompressed bytes, more than the {limit} accepted from a {file_len}-byte bag"
-        ));
+        return Err(Torn::BagChunkLimit { size, limit, file_len });
     }
     let compression = r.text("compression")?;
     // Grown as data arrives, not reserved from a header that may lie.
@@ -117,26 +115,26 @@ fn decompress(r: &Record, file_len: usize) -> Result<Vec<u8>, String> {
             bzip2::read::BzDecoder::new(r.data)
                 .take(size as u64 + 1)
                 .read_to_end(&mut out)
-                .map_err(|e| format!("bz2 chunk does not decompress: {e}"))?;
+                .map_err(|e| Torn::BagDecompress { codec: "bz2", message: e.to_string() })?;
         }
         "lz4" => {
             lz4_flex::frame::FrameDecoder::new(r.data)
                 .take(size as u64 + 1)
                 .read_to_end(&mut out)
-                .map_err(|e| format!("lz4 chunk does not decompress: {e}"))?;
+                .map_err(|e| Torn::BagDecompress { codec: "lz4", message: e.to_string() })?;
         }
-        other => return Err(format!("chunk compression `{other}` is not one of none, bz2, lz4")),
+        other => return Err(Torn::BagCompression(other.to_string())),
     }
     if out.len() != size {
-        return Err(format!("chunk decompressed to {} bytes, its header says {size}", out.len()));
+        return Err(Torn::BagSize { got: out.len(), size });
     }
     Ok(out)
 }
 
 /// Why a record could not be used: the file is torn there, or the visitor said stop.
 enum Stop {
-    Torn(String),
-    Visit(String),
+    Torn(Torn),
+    Visit(super::VisitError),
 }
 
 pub fn scan(
@@ -152,12 +150,16 @@ pub fn scan(
     // record of it was read: a closed, complete bag has both.
     let mut index_pos = 0u64;
     let mut index_seen = false;
-    let visit_err = |message: String| ReadError::Visit { file: file.into(), message };
+    let visit_err = |e: super::VisitError| ReadError::Visit { file: file.into(), message: e.to_string() };
     while pos < bytes.len() {
         let (r, next) = match record(bytes, pos).and_then(|(r, n)| r.op().map(|op| (r, n, op))) {
             Ok((r, n, _)) => (r, n),
             Err(error) => {
-                summary.truncated = Some(Truncation { error, bytes_used: pos as u64, bytes_total: bytes.len() as u64 });
+                summary.truncated = Some(Truncation {
+                    error: error.to_string(),
+                    bytes_used: pos as u64,
+                    bytes_total: bytes.len() as u64,
+                });
                 break;
             }
         };
@@ -200,9 +202,7 @@ pub fn scan(
                             }
                             OP_MESSAGE => {
                                 let conn = rec.u32("conn").map_err(Stop::Torn)?;
-                                let channel = connections.get(&conn).ok_or_else(|| {
-                                    Stop::Torn(format!("a message on connection {conn}, which is never declared"))
-                                })?;
+                                let channel = connections.get(&conn).ok_or(Stop::Torn(Torn::Undeclared(conn)))?;
                                 let log_time = time_nanos(&rec).map_err(Stop::Torn)?;
                                 visit(MessageRef { channel, log_time, data: rec.data }).map_err(Stop::Visit)?;
                                 summary.messages += 1;
@@ -224,7 +224,11 @@ pub fn scan(
             // A visitor's own error ends the scan as an error, not as a torn file.
             Err(Stop::Visit(e)) => return Err(visit_err(e)),
             Err(Stop::Torn(error)) => {
-                summary.truncated = Some(Truncation { error, bytes_used: pos as u64, bytes_total: bytes.len() as u64 });
+                summary.truncated = Some(Truncation {
+                    error: error.to_string(),
+                    bytes_used: pos as u64,
+                    bytes_total: bytes.len() as u64,
+                });
                 break;
             }
         }

@@ -10,7 +10,7 @@ use std::collections::BTreeMap;
 use mcap::records::op;
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
-use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Truncation, VisitResult, decompressed_limit};
+use super::{ChannelInfo, MessageRef, ReadError, ScanSummary, Torn, Truncation, VisitResult, decompressed_limit};
 
 /// Chunks handed to the decompressing thread before the reader waits for it: enough to
 /// keep both threads busy, few enough to bound the memory (a chunk of ours is 256 KiB).
@@ -27,29 +27,25 @@ struct Packed {
 impl Packed {
     /// The chunk's records, decompressed and checked against its size and CRC; the size
     /// is checked against `limit` before anything is reserved.
-    fn unpack(self, limit: usize) -> Result<Vec<u8>, String> {
+    fn unpack(self, limit: usize) -> Result<Vec<u8>, Torn> {
         let size = self.uncompressed_size;
         if size > limit as u64 {
-            return Err(format!(
-                "the Chunk record's uncompressed size claims {size} bytes, which exceeds limit ({limit} bytes for a record of a file this size)"
-            ));
+            return Err(Torn::ChunkLimit { size, limit });
         }
         let data = match self.compression.as_str() {
             "" => self.records,
-            "zstd" => zstd::bulk::decompress(&self.records, size as usize)
-                .map_err(|e| format!("Error during decompression: `{e}`"))?,
-            other => return Err(format!("Unsupported compression format `{other}`")),
+            "zstd" => {
+                zstd::bulk::decompress(&self.records, size as usize).map_err(|e| Torn::Decompress(e.to_string()))?
+            }
+            other => return Err(Torn::Compression(other.to_string())),
         };
         if data.len() as u64 != size {
-            return Err(format!(
-                "the Chunk record claims {size} uncompressed bytes, but its records are {}",
-                data.len()
-            ));
+            return Err(Torn::ChunkSize { size, got: data.len() });
         }
         if self.uncompressed_crc != 0 {
             let calculated = crc32fast::hash(&data);
             if calculated != self.uncompressed_crc {
-                return Err(format!("Chunk CRC failed (expected {:08X}, got {calculated:08X})", self.uncompressed_crc));
+                return Err(Torn::Crc { expected: self.uncompressed_crc, got: calculated });
             }
         }
         Ok(data)
@@ -57,7 +53,7 @@ impl Packed {
 }
 
 /// Parse a Chunk record's fields; its records are copied out, still compressed.
-fn chunk(data: &[u8]) -> Result<Packed, String> {
+fn chunk(data: &[u8]) -> Result<Packed, Torn> {
     let mut f = Fields { record: "Chunk", buf: data, pos: 0 };
     f.u64("message start time")?;
     f.u64("message end time")?;
@@ -102,7 +98,7 @@ impl Scan<'_, '_> {
                     ),
                 })?;
                 (self.visit)(MessageRef { channel, log_time, data })
-                    .map_err(|message| ReadError::Visit { file: self.file.into(), message })?;
+                    .map_err(|e| ReadError::Visit { file: self.file.into(), message: e.to_string() })?;
                 self.summary.messages += 1;
             }
             Parsed::Metadata { name, metadata } if !self.past_data_end => self.summary.metadata.push((name, metadata)),
@@ -114,26 +110,23 @@ impl Scan<'_, '_> {
 
     /// The records of a decompressed chunk that ended at byte `fed` of the file; Err is
     /// the torn record, Ok(Err) a visitor's or a channel's error.
-    fn chunk_records(&mut self, records: &[u8], fed: usize) -> Result<Result<(), String>, ReadError> {
+    fn chunk_records(&mut self, records: &[u8], fed: usize) -> Result<Result<(), Torn>, ReadError> {
         let mut pos = 0;
         while pos < records.len() {
             let left = records.len() - pos;
             if left < 9 {
-                return Ok(Err(format!("near byte {fed}: Chunk ended in the middle of a record")));
+                return Ok(Err(Torn::RecordCut.near(fed)));
             }
             let opcode = records[pos];
             let len = u64::from_le_bytes(records[pos + 1..pos + 9].try_into().expect("8 bytes"));
             if len > (left - 9) as u64 {
-                return Ok(Err(format!(
-                    "near byte {fed}: a record in the chunk claims {len} bytes, but only {} of the chunk remain",
-                    left - 9
-                )));
+                return Ok(Err(Torn::RecordClaims { len, left: left - 9 }.near(fed)));
             }
             let body = &records[pos + 9..pos + 9 + len as usize];
             pos += 9 + len as usize;
             match parse(opcode, body) {
                 Ok(r) => self.record(r)?,
-                Err(e) => return Ok(Err(format!("near byte {fed}: {e}"))),
+                Err(e) => return Ok(Err(e.near(fed))),
             }
         }
         self.intact = fed;
@@ -164,7 +157,7 @@ pub fn scan(
     };
     std::thread::scope(|threads| -> Result<(), ReadError> {
         let (to_unpack, packed) = std::sync::mpsc::sync_channel::<Packed>(AHEAD);
-        let (unpacked, from_unpack) = std::sync::mpsc::sync_channel::<Result<Vec<u8>, String>>(AHEAD);
+        let (unpacked, from_unpack) = std::sync::mpsc::sync_channel::<Result<Vec<u8>, Torn>>(AHEAD);
         threads.spawn(move || {
             for p in packed {
                 if unpacked.send(p.unpack(limit)).is_err() {
@@ -180,8 +173,8 @@ pub fn scan(
             let end = in_flight.pop_front().expect("a chunk in flight");
             let torn_chunk = match from_unpack.recv() {
                 Ok(Ok(records)) => scan.chunk_records(&records, end)?,
-                Ok(Err(e)) => Err(format!("near byte {end}: {e}")),
-                Err(_) => Err(format!("near byte {end}: the chunk was not decompressed")),
+                Ok(Err(e)) => Err(e.near(end)),
+                Err(_) => Err(Torn::NotDecompressed.near(end)),
             };
             match torn_chunk {
                 Ok(()) => Ok(true),
@@ -208,19 +201,17 @@ pub fn scan(
                         }
                         if to_unpack.send(p).is_err() {
                             // Only a decompressing thread that died drops its end.
-                            let error = format!("near byte {fed}: the chunk could not be decompressed");
+                            let error = Torn::DecompressorGone.near(fed);
                             scan.summary.truncated = Some(torn(error, scan.intact, bytes.len()));
                             return Ok(());
                         }
                         in_flight.push_back(fed);
                         continue;
                     }
-                    Err(e) => Err(format!("near byte {fed}: {e}")),
+                    Err(e) => Err(e.near(fed)),
                 },
-                Ok(LinearReadEvent::Record { data, opcode }) => {
-                    parse(opcode, data).map_err(|e| format!("near byte {fed}: {e}"))
-                }
-                Err(e) => Err(format!("near byte {fed}: {e}")),
+                Ok(LinearReadEvent::Record { data, opcode }) => parse(opcode, data).map_err(|e| e.near(fed)),
+                Err(e) => Err(Torn::Mcap(e.to_string()).near(fed)),
             };
             // A record babble reads waits for the chunks in flight: file order. The
             // message index after every chunk is skipped unread, so it need not.
@@ -252,8 +243,7 @@ pub fn scan(
     })?;
     let mut summary = scan.summary;
     if summary.truncated.is_none() && !scan.past_data_end {
-        summary.truncated =
-            Some(torn("no data-end record: the writer never finished".into(), scan.intact, bytes.len()));
+        summary.truncated = Some(torn(Torn::NoDataEnd, scan.intact, bytes.len()));
     }
     Ok(summary)
 }
@@ -277,44 +267,40 @@ struct Fields<'a> {
 }
 
 impl<'a> Fields<'a> {
-    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], String> {
+    fn take(&mut self, n: usize, what: &str) -> Result<&'a [u8], Torn> {
         let left = self.buf.len() - self.pos;
         if n > left {
-            return Err(format!(
-                "the {} record's {what} claims {n} bytes, but only {left} of its {} remain",
-                self.record,
-                self.buf.len()
-            ));
+            return Err(Torn::FieldClaims { record: self.record, what: what.into(), n, left, len: self.buf.len() });
         }
         let s = &self.buf[self.pos..self.pos + n];
         self.pos += n;
         Ok(s)
     }
 
-    fn u16(&mut self, what: &str) -> Result<u16, String> {
+    fn u16(&mut self, what: &str) -> Result<u16, Torn> {
         Ok(u16::from_le_bytes(self.take(2, what)?.try_into().expect("2 bytes")))
     }
 
-    fn u32(&mut self, what: &str) -> Result<u32, String> {
+    fn u32(&mut self, what: &str) -> Result<u32, Torn> {
         Ok(u32::from_le_bytes(self.take(4, what)?.try_into().expect("4 bytes")))
     }
 
-    fn u64(&mut self, what: &str) -> Result<u64, String> {
+    fn u64(&mut self, what: &str) -> Result<u64, Torn> {
         Ok(u64::from_le_bytes(self.take(8, what)?.try_into().expect("8 bytes")))
     }
 
-    fn bytes(&mut self, what: &str) -> Result<&'a [u8], String> {
+    fn bytes(&mut self, what: &str) -> Result<&'a [u8], Torn> {
         let n = self.u32(what)? as usize;
         self.take(n, what)
     }
 
-    fn string(&mut self, what: &str) -> Result<String, String> {
+    fn string(&mut self, what: &str) -> Result<String, Torn> {
         let b = self.bytes(what)?;
-        String::from_utf8(b.to_vec()).map_err(|_| format!("the {} record's {what} is not UTF-8", self.record))
+        String::from_utf8(b.to_vec()).map_err(|_| Torn::NotUtf8 { record: self.record, what: what.into() })
     }
 
     /// A `map<string, string>`: its byte length, then key-value pairs within it.
-    fn map(&mut self, what: &str) -> Result<BTreeMap<String, String>, String> {
+    fn map(&mut self, what: &str) -> Result<BTreeMap<String, String>, Torn> {
         let inner = self.bytes(what)?;
         let mut f = Fields { record: self.record, buf: inner, pos: 0 };
         let mut out = BTreeMap::new();
@@ -332,7 +318,7 @@ impl<'a> Fields<'a> {
     }
 }
 
-fn parse(opcode: u8, data: &[u8]) -> Result<Parsed<'_>, String> {
+fn parse(opcode: u8, data: &[u8]) -> Result<Parsed<'_>, Torn> {
     let name = match opcode {
         op::HEADER => "Header",
         op::SCHEMA => "Schema",
@@ -373,8 +359,8 @@ fn parse(opcode: u8, data: &[u8]) -> Result<Parsed<'_>, String> {
     })
 }
 
-fn torn(error: String, used: usize, total: usize) -> Truncation {
-    Truncation { error, bytes_used: used as u64, bytes_total: total as u64 }
+fn torn(error: Torn, used: usize, total: usize) -> Truncation {
+    Truncation { error: error.to_string(), bytes_used: used as u64, bytes_total: total as u64 }
 }
 
 #[cfg(test)]

@@ -90,8 +90,97 @@ pub fn decompressed_limit(file_len: usize) -> usize {
     file_len.saturating_mul(256).clamp(16 << 20, 256 << 20)
 }
 
+/// Why a log stops being readable at some record: the file is torn or corrupt there,
+/// and what came before it is all that is read (kept in [`Truncation::error`]).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Torn {
+    #[error("near byte {at}: {source}")]
+    Near { at: usize, source: Box<Torn> },
+    #[error("the {record} record's {what} claims {n} bytes, but only {left} of its {len} remain")]
+    FieldClaims { record: &'static str, what: String, n: usize, left: usize, len: usize },
+    #[error("the {record} record's {what} is not UTF-8")]
+    NotUtf8 { record: &'static str, what: String },
+    #[error(
+        "the Chunk record's uncompressed size claims {size} bytes, which exceeds limit ({limit} bytes for a record \
+         of a file this size)"
+    )]
+    ChunkLimit { size: u64, limit: usize },
+    /// The decompressor's own words.
+    #[error("Error during decompression: `{0}`")]
+    Decompress(String),
+    #[error("Unsupported compression format `{0}`")]
+    Compression(String),
+    #[error("the Chunk record claims {size} uncompressed bytes, but its records are {got}")]
+    ChunkSize { size: u64, got: usize },
+    #[error("Chunk CRC failed (expected {expected:08X}, got {got:08X})")]
+    Crc { expected: u32, got: u32 },
+    #[error("Chunk ended in the middle of a record")]
+    RecordCut,
+    #[error("a record in the chunk claims {len} bytes, but only {left} of the chunk remain")]
+    RecordClaims { len: u64, left: usize },
+    #[error("the chunk was not decompressed")]
+    NotDecompressed,
+    #[error("the chunk could not be decompressed")]
+    DecompressorGone,
+    /// The mcap crate's linear reader's own error.
+    #[error("{0}")]
+    Mcap(String),
+    #[error("no data-end record: the writer never finished")]
+    NoDataEnd,
+    /// A bag whose framing is broken, in so many words.
+    #[error("{0}")]
+    Bag(&'static str),
+    #[error("record without a 4-byte `{0}` field")]
+    BagU32(String),
+    #[error("record without a `{0}` field")]
+    BagField(String),
+    #[error("chunk claims {size} uncompressed bytes, more than the {limit} accepted from a {file_len}-byte bag")]
+    BagChunkLimit { size: usize, limit: usize, file_len: usize },
+    #[error("{codec} chunk does not decompress: {message}")]
+    BagDecompress { codec: &'static str, message: String },
+    #[error("chunk compression `{0}` is not one of none, bz2, lz4")]
+    BagCompression(String),
+    #[error("chunk decompressed to {got} bytes, its header says {size}")]
+    BagSize { got: usize, size: usize },
+    #[error("a message on connection {0}, which is never declared")]
+    Undeclared(u32),
+}
+
+impl Torn {
+    /// This, found near byte `at` of the file.
+    pub fn near(self, at: usize) -> Torn {
+        Torn::Near { at, source: Box::new(self) }
+    }
+}
+
 /// What a visitor returns to stop the scan with an error.
-pub type VisitResult = Result<(), String>;
+pub type VisitResult = Result<(), VisitError>;
+
+/// Why a visitor stopped a scan: a message it cannot use.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum VisitError {
+    /// A topic of babble's arm log with another type: not a babble arm log.
+    #[error("topic {topic} has schema `{found}`, expected `{expected}`; this is not a babble arm log")]
+    NotArmLog { topic: String, found: String, expected: String },
+    /// A topic ingest reads with another type than it reads there.
+    #[error(
+        "topic {topic} carries `{found}`, but ingest reads `{expected}` there; name the right topic with the \
+         --*-topic options"
+    )]
+    WrongType { topic: String, found: String, expected: String },
+    #[error("topic {topic} at {log_time} ns: {source}")]
+    Decode { topic: String, log_time: u64, source: crate::decode::DecodeError },
+    /// A rebase event without the pressures it re-based on.
+    #[error("event {event} at {log_time} ns: no `reported` pressures")]
+    NoReported { event: &'static str, log_time: u64 },
+}
+
+impl VisitError {
+    /// A message of `m` that does not decode.
+    pub fn decode<'a>(m: &'a MessageRef<'a>) -> impl Fn(crate::decode::DecodeError) -> VisitError + 'a {
+        move |source| VisitError::Decode { topic: m.channel.topic.clone(), log_time: m.log_time, source }
+    }
+}
 
 /// Scan `bytes` (an MCAP file or a bag, told apart by their magic) and call `visit` for
 /// every message in file order.
@@ -114,6 +203,7 @@ pub fn scan(
 /// Read a whole file and [`scan`] it.
 pub fn scan_file(path: &Path, visit: &mut dyn FnMut(MessageRef) -> VisitResult) -> Result<ScanSummary, ReadError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|e| ReadError::Io { file: file.clone(), message: e.to_string() })?;
+    let bytes = babble_files::read(path, babble_files::LOG_LIMIT, "arm log")
+        .map_err(|e| ReadError::Io { file: file.clone(), message: e.to_string() })?;
     scan(&bytes, &file, visit)
 }

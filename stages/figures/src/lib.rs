@@ -89,18 +89,30 @@ struct Spec {
     size: (u32, u32),
 }
 
+/// Why the figures could not be drawn: a table that disagrees with its contract, or a
+/// figure the plotting backend failed on.
+#[derive(Debug, thiserror::Error)]
+pub enum FiguresError {
+    #[error("{figure}: {source}")]
+    Contract { figure: &'static str, source: babble_schemas::SchemaError },
+    #[error(transparent)]
+    Plot(#[from] babble_plot::PlotError),
+    #[error(transparent)]
+    Table(#[from] babble_schemas::SchemaError),
+}
+
 /// What is done with each figure that can be built.
 trait Sink {
-    fn figure<F: Draw>(&mut self, spec: &Spec, f: &F) -> Result<(), String>;
+    fn figure<F: Draw>(&mut self, spec: &Spec, f: &F) -> Result<(), FiguresError>;
 }
 
 /// Draw every figure whose tables are present into `out`; returns the figures drawn
 /// and, for the others, why not. A present table lacking a column a figure reads is
 /// an error, not a skip: it means a stage and this crate disagree on a contract.
-pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), String> {
+pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped>), FiguresError> {
     struct Render<'a>(&'a Path, Vec<Figure>);
     impl Sink for Render<'_> {
-        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), String> {
+        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), FiguresError> {
             let (png, svg) = babble_plot::render(self.0, s.name, s.size, f)?;
             self.1.push(Figure { name: s.name, paper: s.paper, title: s.title, png, svg });
             Ok(())
@@ -113,10 +125,10 @@ pub fn render_all(t: &RunTables, out: &Path) -> Result<(Vec<Figure>, Vec<Skipped
 
 /// Every figure that can be built, drawn on a recording backend: what a reviewer
 /// would flag in each (`babble_plot::probe`), by name.
-pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe::Probe)>, String> {
+pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe::Probe)>, FiguresError> {
     struct Probes(Vec<(&'static str, babble_plot::probe::Probe)>);
     impl Sink for Probes {
-        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), String> {
+        fn figure<F: Draw>(&mut self, s: &Spec, f: &F) -> Result<(), FiguresError> {
             self.0.push((s.name, babble_plot::probe::probe(s.size, f)?));
             Ok(())
         }
@@ -126,14 +138,14 @@ pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe:
     Ok(sink.0)
 }
 
-fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, String> {
+fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, FiguresError> {
     let mut skipped = Vec::new();
     macro_rules! figure {
         ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
             match $build {
                 Ok(f) => sink.figure(&Spec { name: $name, paper: $paper, title: $title, size: $size }, &f)?,
                 Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
-                Err(Unbuilt::Schema(e)) => return Err(format!("{}: {e}", $name)),
+                Err(Unbuilt::Schema(e)) => return Err(FiguresError::Contract { figure: $name, source: e }),
             }
         };
     }

@@ -21,6 +21,7 @@ pub const KIND: StageKind = StageKind::of::<FiguresStage>();
 impl Kind for FiguresStage {
     const NAME: &'static str = "figures";
     const LIVE: bool = false;
+    type Summary = babble_schemas::summaries::Figures;
     type Config = FiguresConfig;
 
     fn new(config: FiguresConfig) -> Result<Self, ConfigError> {
@@ -59,7 +60,8 @@ impl Stage for FiguresStage {
             }
         }
         let dir = ctx.stage_dir();
-        let (figures, skipped) = render_all(&tables, &dir).map_err(|message| StageError::Render { message })?;
+        let (figures, skipped) =
+            render_all(&tables, &dir).map_err(|e| StageError::Render { message: e.to_string() })?;
         let hash = |p: &std::path::Path| {
             std::fs::read(p)
                 .map(|b| sha256_hex(&b))

@@ -3,6 +3,7 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use babble_rundir::Setting;
 use babble_schemas::{Provenance, Table, TableSchema, read_table};
 
 use crate::{Built, Unbuilt};
@@ -27,7 +28,7 @@ impl RunTables {
         run: &Path,
         schemas: &[&'static TableSchema],
         instances: &BTreeMap<String, String>,
-    ) -> Result<Self, String> {
+    ) -> Result<Self, crate::FiguresError> {
         let mut t = RunTables::default();
         for s in schemas {
             let path = match instances.get(s.kind) {
@@ -42,7 +43,7 @@ impl RunTables {
             if !path.exists() {
                 continue;
             }
-            let (table, provenance) = read_table(&path, s).map_err(|e| e.to_string())?;
+            let (table, provenance) = read_table(&path, s)?;
             t.tables.insert((s.kind, s.name), (table, Some(provenance)));
         }
         Ok(t)
@@ -61,11 +62,13 @@ impl RunTables {
         self.get(schema).ok_or(Unbuilt::Missing)
     }
 
-    /// A key of the writing stage's configuration, from the table's provenance.
-    pub fn config(&self, schema: &TableSchema, key: &str) -> Option<serde_json::Value> {
+    /// A setting of the stage that wrote `schema`'s table, from the table's provenance:
+    /// None unless that stage is of the setting's kind and gives it as a `T`.
+    pub fn setting<T: serde::de::DeserializeOwned>(&self, schema: &TableSchema, setting: Setting) -> Option<T> {
         let (_, p) = self.tables.get(&(schema.kind, schema.name))?;
-        let config: serde_json::Value = serde_json::from_str(&p.as_ref()?.config).ok()?;
-        config.get(key).cloned()
+        let p = p.as_ref()?;
+        let config: serde_json::Value = serde_json::from_str(&p.config).ok()?;
+        setting.read(p.writer.as_deref().unwrap_or(&p.kind), &config)
     }
 
     pub fn is_empty(&self) -> bool {
