@@ -7,23 +7,23 @@
 //! and recording a cache key (configuration, inputs, seed, arm, and the hash of the
 //! kind's code). An instance whose key matches what is stored is skipped.
 
+mod arm_plan;
+mod arm_spec;
 mod arms;
 pub mod derived;
-mod lock;
 mod memory;
 mod pipeline;
 mod progress;
 pub mod registry;
 mod run;
 mod shipped;
-mod store;
 
+pub use arm_spec::{ArmSettingError, ArmSpec, STAGE_PRESET};
+pub use babble_rundir::{LOCK_FILE, MARK_FILE, RunLock};
 pub use babble_rundir::{RunReport, StageOutcome, StageRecord};
-pub use lock::{LOCK_FILE, RunLock};
-pub use pipeline::{ArmSpec, GraphError, Instance, Pipeline};
+pub use pipeline::{GraphError, Instance, Pipeline};
 pub use run::{RunOptions, run};
 pub use shipped::{PipelineSource, SHIPPED, Shipped};
-pub use store::Store;
 
 use thiserror::Error;
 
@@ -68,12 +68,9 @@ pub enum RunError {
     UnknownInstance { flag: &'static str, name: String, instances: Vec<String> },
     #[error("--from and --only exclude each other")]
     FromAndOnly,
-    /// Another process writes the run directory.
-    #[error(
-        "{out} is in use by another babble process ({holder}): two runs must not write one run directory; \
-         wait for it to finish, or give another --out"
-    )]
-    Busy { out: String, holder: String },
+    /// Another process writes the run directory, or it is not babble's to write.
+    #[error(transparent)]
+    Lock(#[from] babble_rundir::LockError),
     #[error(
         "{flag} {target} uses the stored tables of stage `{instance}`, but {problem}; \
          rerun `{instance}` first (or the pipeline without {flag})"

@@ -3,199 +3,13 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
-use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, SimArm, SimParams};
-use babble_ros::{RosArm, RosConfig};
 use babble_schemas::TableSchema;
-use babble_schemas::calibrate::TWIN;
 use babble_stage::{Stage, StageKind};
-use serde::{Deserialize, Serialize};
+use serde::Deserialize;
 
 use crate::RunError;
+use crate::arm_spec::ArmSpec;
 use crate::registry;
-
-/// Which arm live stages talk to.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ArmSpec {
-    /// `sim` or `planar`.
-    #[serde(default = "default_plant")]
-    pub plant: String,
-    /// `paper`, `stationary`, `paper-robot`, `file:PATH` (a preset file) or `stage:NAME`
-    /// (the twin instance NAME of kind `calibrate` writes) for sim; the link count for planar.
-    #[serde(default = "default_preset")]
-    pub preset: String,
-    #[serde(default)]
-    pub safety: SafetyConfig,
-    /// Rehearsal on a simulated arm: the connection drops after this many commands,
-    /// so the stop-and-hold path and `babble run --resume` can be practised.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub disconnect_after: Option<u64>,
-    /// `[arm.ros]`: master, topics, muscles and observation timing of the ROS 1 arm
-    /// (plant `ros`); see babble_ros::RosConfig for every key and its default.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub ros: Option<RosConfig>,
-    /// Open a fresh simulated arm (robot time 0, new creep phases and noise) for every
-    /// live stage instead of continuing one arm through the experiment. A deviation
-    /// from the robot, kept to measure what the continuity changes.
-    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
-    pub fresh_per_stage: bool,
-    /// SHA-256 of a preset file's bytes (`preset = "file:PATH"`), filled when the
-    /// pipeline loads and never written by hand: it keys the live stages (an edited
-    /// preset reruns them) and travels in their recordings' `arm_spec`, so a replay
-    /// needs the recording only.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub preset_sha256: Option<String>,
-    /// The twin's parameters (`preset = "stage:NAME"`), read from NAME's `calibrate/twin`
-    /// table when a live stage runs (its hash in [`Self::preset_sha256`]) and never
-    /// written by hand: a recording carries the arm it was made on.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub twin: Option<SimParams>,
-}
-
-/// What marks a preset as the twin a pipeline's `calibrate` instance writes.
-pub const STAGE_PRESET: &str = "stage:";
-
-fn default_plant() -> String {
-    "sim".into()
-}
-
-fn default_preset() -> String {
-    "paper".into()
-}
-
-impl Default for ArmSpec {
-    fn default() -> Self {
-        ArmSpec {
-            plant: default_plant(),
-            preset: default_preset(),
-            safety: SafetyConfig::default(),
-            disconnect_after: None,
-            ros: None,
-            fresh_per_stage: false,
-            preset_sha256: None,
-            twin: None,
-        }
-    }
-}
-
-impl ArmSpec {
-    /// The configured backend, without the safety layer.
-    pub fn open_plant(&self, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
-        self.open_plant_at(seed, None)
-    }
-
-    /// The configured backend continuing from `state` (a simulator's saved state).
-    pub fn open_plant_at(&self, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
-        self.open_stage_plant("", seed, state)
-    }
-
-    /// [`Self::open_plant_at`] for `stage` (a ROS arm names it in the events it publishes).
-    pub fn open_stage_plant(&self, stage: &str, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
-        let plant: Box<dyn Plant> = if self.plant == "ros" {
-            Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?.for_stage(stage))
-        } else if self.twin_source().is_some() {
-            let params = self.twin.clone().ok_or_else(|| {
-                ArmError::Preset(format!(
-                    "preset `{}`: the twin's parameters come from that instance's table when a live stage runs, \
-                     and this arm was opened without them (a bug in the runner)",
-                    self.preset
-                ))
-            })?;
-            match state {
-                Some(state) => Box::new(SimArm::restore(&self.preset, params, state)?),
-                None => Box::new(SimArm::new(&self.preset, params, seed)),
-            }
-        } else {
-            babble_arm::open_plant_at(&self.plant, &self.preset, seed, state)?
-        };
-        Ok(match self.disconnect_after {
-            Some(n) => Box::new(DropsConnection::new(plant, n)),
-            None => plant,
-        })
-    }
-
-    /// The configured backend behind the safety layer.
-    pub fn open(&self, seed: u64) -> Result<Arm, ArmError> {
-        Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
-    }
-
-    /// Hash a preset file into [`Self::preset_sha256`]; a hand-written hash is refused.
-    pub fn resolve_preset(&mut self) -> Result<(), String> {
-        if self.preset_sha256.take().is_some() {
-            return Err("`preset_sha256` is set by babble when it reads a preset file; remove it".into());
-        }
-        if self.twin.take().is_some() {
-            return Err(format!(
-                "`twin` is set by babble from a calibrate stage's table (preset = \"{STAGE_PRESET}NAME\"); remove it"
-            ));
-        }
-        if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
-            let hash = babble_schemas::file_hash(Path::new(path))
-                .map_err(|e| format!("preset `{}`: cannot read the preset file: {e}", self.preset))?;
-            self.preset_sha256 = Some(hash);
-        }
-        Ok(())
-    }
-
-    /// Check the configuration without moving (or connecting to) anything; returns the
-    /// arm's number of muscles (what a stage's memory footprint scales with).
-    pub fn check(&self) -> Result<usize, String> {
-        self.safety.validate()?;
-        if self.plant == "ros" {
-            let ros = self.ros.clone().unwrap_or_default();
-            return ros.validate().map(|()| ros.muscles.len());
-        }
-        if self.ros.is_some() {
-            return Err(format!("[arm.ros] is set but the plant is `{}`; set plant = \"ros\"", self.plant));
-        }
-        if self.disconnect_after.is_some() && !self.is_simulated() {
-            return Err("disconnect_after rehearses failures on simulated arms only".into());
-        }
-        if let Some(name) = self.twin_source() {
-            // The twin is the simulated arm with fitted parameters: its body, and its
-            // muscles, are the `sim` plant's; its parameters are checked when read.
-            if self.plant != "sim" {
-                return Err(format!(
-                    "preset `{STAGE_PRESET}{name}` is a twin of the simulated arm; set plant = \"sim\" (it is `{}`)",
-                    self.plant
-                ));
-            }
-            return Ok(babble_arm::sim::N_MUSCLES);
-        }
-        self.open(0).map(|arm| arm.info().n_muscles()).map_err(|e| match e {
-            ArmError::Unknown { kind: "plant", name, .. } => {
-                format!("unknown plant `{name}`; valid: {}, ros", babble_arm::PLANTS.join(", "))
-            }
-            e => e.to_string(),
-        })
-    }
-
-    /// The instance whose twin the live stages run on (`preset = "stage:NAME"`).
-    pub fn twin_source(&self) -> Option<&str> {
-        self.preset.strip_prefix(STAGE_PRESET)
-    }
-
-    /// Simulated plants can be opened many times, independently.
-    pub fn is_simulated(&self) -> bool {
-        matches!(self.plant.as_str(), "sim" | "planar")
-    }
-
-    /// `plant:preset`, and a preset file's hash prefix (`@1a2b3c4d`): two runs on
-    /// differently edited files of one path are on different arms.
-    pub fn label(&self) -> String {
-        match &self.preset_sha256 {
-            Some(hash) => format!("{}:{}@{}", self.plant, self.preset, &hash[..8.min(hash.len())]),
-            None => format!("{}:{}", self.plant, self.preset),
-        }
-    }
-
-    /// Whether live stages continue one simulated arm from stage to stage (the `sim`
-    /// plant): each starts from the state its predecessor's arm stopped in, as one robot
-    /// runs the whole experiment. A real arm carries its state by itself.
-    pub fn continues(&self) -> bool {
-        self.plant == "sim" && !self.fresh_per_stage
-    }
-}
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -218,7 +32,7 @@ pub struct Instance {
     /// Each input contract and the instance it is read from, in the stage's input order.
     pub bindings: Vec<(&'static TableSchema, String)>,
     /// The live instance whose arm this live instance continues: its end state
-    /// (`arm_state.json`) is an input like a table, bound as `arm` (see [`ARM_INPUT`]).
+    /// (`babble_rundir::ARM_STATE`) is an input like a table, bound as `arm` (see [`ARM_INPUT`]).
     pub arm_from: Option<String>,
     /// For a live instance on a twin (`[arm] preset = "stage:NAME"`): NAME, whose
     /// `calibrate/twin` table is the arm it drives, an input like a table.
@@ -266,6 +80,9 @@ pub enum GraphError {
     TwinSource { name: String, why: String },
 }
 
+/// The longest `--set KEY=VALUE` (a value is a number, a name, a path or a short list).
+pub const MAX_SET_BYTES: usize = 64 << 10;
+
 impl Pipeline {
     /// Load a pipeline file, or a shipped pipeline by name (`paper`; see [`PipelineSource`]).
     pub fn load(path: &Path, sets: &[String]) -> Result<Self, RunError> {
@@ -274,11 +91,18 @@ impl Pipeline {
     }
 
     pub fn parse(text: &str, origin: &str, sets: &[String]) -> Result<Self, RunError> {
-        let bad = |msg: String| RunError::Pipeline(format!("{origin}: {msg}"));
+        // A parser echoes the offending line, and a --set its value: cut to a readable length.
+        let bad = |msg: String| RunError::Pipeline(babble_files::cut(&format!("{origin}: {msg}")));
         let graph = |error: GraphError| RunError::Graph { origin: origin.to_string(), error };
         let mut file: PipelineFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
         for set in sets {
-            apply_set(&mut file, set).map_err(bad)?;
+            if set.len() > MAX_SET_BYTES {
+                return Err(bad(format!(
+                    "a --set of {} bytes is longer than a setting may be ({MAX_SET_BYTES} bytes): {set}",
+                    set.len()
+                )));
+            }
+            apply_set(&mut file, set).map_err(|e| bad(e.to_string()))?;
         }
         // Check the arm now, before any stage moves it.
         file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
@@ -636,16 +460,20 @@ fn bind_arm(
 fn twin_source(name: &str, declared: &[Declared]) -> Result<String, GraphError> {
     let writers: Vec<&str> = declared
         .iter()
-        .filter(|d| d.stage.outputs().iter().any(|o| o.id() == TWIN.id()))
+        .filter(|d| d.stage.outputs().iter().any(|o| o.id() == ArmSpec::RESOURCE.id()))
         .map(|d| d.name.as_str())
         .collect();
     let why = |why: String| GraphError::TwinSource { name: name.into(), why };
     match declared.iter().find(|d| d.name == name) {
         Some(d) if writers.contains(&name) => Ok(d.name.clone()),
-        Some(d) => Err(why(format!("`{name}` is of kind `{}`, which does not write `{}`", d.kind.name, TWIN.id()))),
+        Some(d) => Err(why(format!(
+            "`{name}` is of kind `{}`, which does not write `{}`",
+            d.kind.name,
+            ArmSpec::RESOURCE.id()
+        ))),
         None if writers.is_empty() => Err(why(format!(
             "the pipeline has no instance `{name}`; add [stages.{name}] (kind `calibrate`, which writes `{}`)",
-            TWIN.id()
+            ArmSpec::RESOURCE.id()
         ))),
         None => Err(why(format!(
             "the pipeline has no instance `{name}`; its instances writing a twin: {}",
@@ -690,8 +518,8 @@ fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> 
 /// `--set NAME.key=value` (or `arm.key=value`, `seed=value`): the value is read as
 /// TOML (numbers, booleans, arrays), or taken as a string when it is not TOML. NAME is
 /// an instance of the pipeline, or a stage kind, which adds its canonical instance.
-fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
-    let (path, raw) = set.split_once('=').ok_or_else(|| format!("--set {set}: expected stage.key=value"))?;
+fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
+    let (path, raw) = set.split_once('=').ok_or_else(|| SetError::NoValue { set: set.into() })?;
     let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
         .ok()
         .and_then(|mut t| t.remove("v"))
@@ -699,40 +527,33 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
     // The deepest real key is four parts (`arm.ros.reach.radius`); past a few more a
     // key is a mistake, and a nesting of thousands would overflow the stack.
     if path.split('.').nth(MAX_SET_DEPTH).is_some() {
-        return Err(format!(
-            "--set {}…: a key of more than {MAX_SET_DEPTH} dotted parts; keys are stage.key, arm.group.key or seed",
-            set.chars().take(60).collect::<String>()
-        ));
+        return Err(SetError::TooDeep { start: set.chars().take(60).collect() });
     }
     let parts: Vec<&str> = path.split('.').collect();
     if let Some(i) = parts.iter().position(|p| p.trim().is_empty()) {
-        return Err(format!("--set {set}: part {} of the key is empty", i + 1));
+        return Err(SetError::EmptyPart { set: set.into(), part: i + 1 });
     }
     match parts.as_slice() {
         ["seed"] => {
-            file.seed = value
-                .as_integer()
-                .and_then(|v| u64::try_from(v).ok())
-                .ok_or("--set seed=: give a non-negative integer")?;
+            file.seed = value.as_integer().and_then(|v| u64::try_from(v).ok()).ok_or(SetError::Seed)?;
         }
         ["arm", rest @ ..] if !rest.is_empty() => {
-            let mut arm = toml::Value::try_from(&file.arm).map_err(|e| e.to_string())?;
+            let mut arm = toml::Value::try_from(&file.arm).map_err(SetError::ArmAsToml)?;
             insert(&mut arm, rest, value)?;
-            file.arm = arm.try_into().map_err(|e: toml::de::Error| format!("--set {set}: [arm]: {e}"))?;
+            file.arm = arm.try_into().map_err(|e: toml::de::Error| SetError::Arm { set: set.into(), source: e })?;
         }
         [stage, rest @ ..] if !rest.is_empty() => {
             if !file.stages.contains_key(*stage) && registry::find(stage).is_none() {
-                let names: Vec<&str> = file.stages.keys().map(String::as_str).collect();
-                return Err(format!(
-                    "--set {set}: unknown stage `{stage}`; the pipeline's instances: {}; kinds: {}",
-                    names.join(", "),
-                    registry::names().join(", ")
-                ));
+                return Err(SetError::UnknownStage {
+                    set: set.into(),
+                    stage: stage.to_string(),
+                    instances: file.stages.keys().cloned().collect(),
+                });
             }
             let entry = file.stages.entry(stage.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
             insert(entry, rest, value)?;
         }
-        _ => return Err(format!("--set {set}: expected stage.key=value, arm.key=value or seed=value")),
+        _ => return Err(SetError::Shape { set: set.into() }),
     }
     Ok(())
 }
@@ -740,8 +561,37 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), String> {
 /// The most dotted parts a `--set` key may have.
 pub const MAX_SET_DEPTH: usize = 8;
 
-fn insert(target: &mut toml::Value, path: &[&str], value: toml::Value) -> Result<(), String> {
-    let table = target.as_table_mut().ok_or("--set: cannot set a key inside a non-table value")?;
+/// A `--set` that cannot be applied.
+#[derive(Debug, thiserror::Error)]
+pub enum SetError {
+    #[error("--set {set}: expected stage.key=value")]
+    NoValue { set: String },
+    #[error(
+        "--set {start}…: a key of more than {MAX_SET_DEPTH} dotted parts; keys are stage.key, arm.group.key or seed"
+    )]
+    TooDeep { start: String },
+    #[error("--set {set}: part {part} of the key is empty")]
+    EmptyPart { set: String, part: usize },
+    #[error("--set seed=: give a non-negative integer")]
+    Seed,
+    #[error("--set {set}: [arm]: {source}")]
+    Arm { set: String, source: toml::de::Error },
+    #[error(
+        "--set {set}: unknown stage `{stage}`; the pipeline's instances: {}; kinds: {}",
+        .instances.join(", "),
+        registry::names().join(", ")
+    )]
+    UnknownStage { set: String, stage: String, instances: Vec<String> },
+    #[error("--set {set}: expected stage.key=value, arm.key=value or seed=value")]
+    Shape { set: String },
+    #[error("--set: cannot set a key inside a non-table value")]
+    NotATable,
+    #[error("--set arm.…: the [arm] table does not write back as TOML: {0}")]
+    ArmAsToml(toml::ser::Error),
+}
+
+fn insert(target: &mut toml::Value, path: &[&str], value: toml::Value) -> Result<(), SetError> {
+    let table = target.as_table_mut().ok_or(SetError::NotATable)?;
     if path.len() == 1 {
         table.insert(path[0].to_string(), value);
         return Ok(());

@@ -6,17 +6,17 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use babble_arm::Arm;
-use babble_schemas::calibrate::TWIN;
 use babble_schemas::{BABBLE_VERSION, Origin, Table, TableSchema, canonical_json, file_hash, read_table, sha256_hex};
 use babble_stage::{Context, Progress, StageError};
 
 use crate::RunError;
 use crate::RunLock;
+use crate::arm_plan::ArmPlan;
+use crate::arm_spec::ArmSpec;
 use crate::arms::{ArmMode, Logs, StageArms, load_logs, next_segment, recorded_spec};
-use crate::pipeline::{ArmSpec, Instance, Pipeline};
+use crate::pipeline::{Instance, Pipeline};
 use crate::progress;
-use crate::store::{Store, write_json_atomic};
-use babble_rundir::{InputRef, MANIFEST, RunReport, StageOutcome, StageRecord};
+use babble_rundir::{InputRef, RunDir, RunReport, StageOutcome, StageRecord, Want};
 
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
@@ -136,8 +136,8 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     if options.from.is_some() && options.only.is_some() {
         return Err(RunError::FromAndOnly);
     }
-    let _lock = RunLock::acquire(&options.out)?;
-    let store = Store::new(&options.out);
+    let _lock = RunLock::acquire(&options.out, &names)?;
+    let store = RunDir::new(&options.out);
     // Tables a tables-only study dropped are built again from the stage's other tables
     // before anything decides what is stored.
     let mut unrestored = std::collections::BTreeMap::new();
@@ -168,15 +168,18 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
     for name in &needed {
         let instance = pipeline.instance(name).expect("a pipeline instance");
         let continued = rerun.iter().any(|r| pipeline.arm_predecessor(r) == Some(name));
-        let checked = store.check(name, &instance.stage.outputs()).and_then(|record| {
-            if continued && record.arm_state.is_none() && options.replay.is_none() {
-                Err("it has no arm state to continue from (it was recorded before live stages continued one \
+        let checked = store
+            .trust(name, Want::Reuse { outputs: &instance.stage.outputs() })
+            .map_err(|e| e.to_string())
+            .and_then(|record| {
+                if continued && record.arm_state.is_none() && options.replay.is_none() {
+                    Err("it has no arm state to continue from (it was recorded before live stages continued one \
                      arm); rerun it, or give --set arm.fresh_per_stage=true"
-                    .to_string())
-            } else {
-                Ok(record)
-            }
-        });
+                        .to_string())
+                } else {
+                    Ok(record)
+                }
+            });
         if let Err(problem) = checked {
             let problem = unrestored.get(name).cloned().unwrap_or(problem);
             let flag = if options.from.is_some() { "--from" } else { "--only" };
@@ -192,7 +195,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
             // reruns first (it was interrupted too) is checked when the stage runs.
             let start = match pipeline.arm_predecessor(&instance.name) {
                 None => Some(String::new()),
-                Some(p) => store.record(p).map(|r| r.arm_state.unwrap_or_default()),
+                Some(p) => store.record(p).ok().map(|r| r.arm_state.unwrap_or_default()),
             };
             // A twin that is rerun first is known only then: the stage is checked when it runs.
             let spec = match instance.twin_from.as_deref() {
@@ -211,7 +214,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
             let mode = if forced { Mode::Force } else { Mode::Auto };
             outcomes.push(run_stage(pipeline, instance, &store, mode, options)?);
         } else if options.from.is_some()
-            && let Some(record) = store.intact(name, &instance.stage.outputs())
+            && let Ok(record) = store.trust(name, Want::Reuse { outputs: &instance.stage.outputs() })
         {
             outcomes.push(outcome(&record, "kept"));
         }
@@ -225,7 +228,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         arm: pipeline.arm.label(),
         stages: outcomes,
     };
-    write_json_atomic(&options.out.join(MANIFEST), &report)?;
+    store.write_manifest(&report)?;
     Ok(report)
 }
 
@@ -242,28 +245,29 @@ fn outcome(record: &StageRecord, status: &str) -> StageOutcome {
     }
 }
 
-/// One instance through its four phases: [`plan`] (what it reads, its key, whether the
-/// stored result stands), [`prepare`] (the arm it drives: live, resumed or replayed),
-/// [`execute`] (the stage itself, its outputs checked) and [`commit`] (tables, arm
-/// state and the sealed record, written last).
+/// One instance through its four phases: [`plan`] (what it reads, its key, the arm it
+/// drives, whether the stored result stands), [`prepare`] (resume, the stage directory
+/// cleared of what the new result replaces), [`execute`] (the stage itself, its outputs
+/// checked, its arm's end state) and [`commit`] (tables, arm state and the sealed
+/// record, written last).
 fn run_stage(
     pipeline: &Pipeline,
     instance: &Instance,
-    store: &Store,
+    store: &RunDir,
     mode: Mode,
     options: &RunOptions,
 ) -> Result<StageOutcome, RunError> {
-    let plan = plan(pipeline, instance, store, options)?;
+    let mut plan = plan(pipeline, instance, store, options)?;
     if mode == Mode::Auto
-        && let Some(record) = store.intact(&instance.name, &instance.stage.outputs())
-        && record.key == plan.key
+        && let Ok(record) = store.trust(&instance.name, Want::Reuse { outputs: &instance.stage.outputs() })
+        && record.key == plan.keyed.key
     {
         return Ok(outcome(&record, "cached"));
     }
-    let (mut plan, arms) = prepare(pipeline, instance, store, options, plan)?;
-    let executed = execute(instance, options, &mut plan, arms)?;
-    let notes = std::mem::take(&mut plan.notes);
-    let record = commit(pipeline, instance, store, plan, executed)?;
+    let arms = prepare(pipeline, instance, store, options, &mut plan)?;
+    let Plan { keyed, inputs, arm, notes } = plan;
+    let executed = execute(instance, options, &keyed, inputs, arm.as_ref(), arms)?;
+    let record = commit(instance, store, keyed, executed)?;
     let mut done = outcome(&record, "ran");
     done.notes = notes;
     Ok(done)
@@ -271,35 +275,41 @@ fn run_stage(
 
 /// What an instance reads and what its result is keyed by, decided before anything runs.
 struct Plan {
+    keyed: Keyed,
+    inputs: StageInputs,
+    /// The arm a live instance drives; None for an offline one.
+    arm: Option<ArmPlan>,
+    /// What the runner noticed (recovered logs, resumed prefixes).
+    notes: Vec<String>,
+}
+
+/// What the result is keyed by, and what its record and provenance say made it.
+struct Keyed {
     /// Input key ([`InputRef`]) → SHA-256: tables, files, the arm state continued from.
     input_hashes: BTreeMap<String, String>,
-    /// Input contract id → the table read.
-    inputs: BTreeMap<String, Table>,
-    /// Input contract id → the file read and its SHA-256.
-    files: BTreeMap<String, (PathBuf, String)>,
-    /// The simulated arm state this live stage continues from.
-    start_state: Option<String>,
-    arm_mode: ArmMode,
-    logs: Logs,
-    spec: ArmSpec,
-    notes: Vec<String>,
     seed: u64,
+    /// The configuration as canonical JSON.
     config: String,
     /// The arm's label (live stages only).
     arm: String,
     key: String,
-    /// A replayed stage's recorded end state (set by [`prepare`]).
-    replayed_state: Option<String>,
+}
+
+/// The tables and files the stage reads, by input contract id.
+struct StageInputs {
+    tables: BTreeMap<String, Table>,
+    /// The file each table was read from, and its SHA-256.
+    files: BTreeMap<String, (PathBuf, String)>,
 }
 
 fn stage_error(name: &str) -> impl Fn(StageError) -> RunError + '_ {
     move |source| RunError::Stage { stage: name.to_string(), source }
 }
 
-fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOptions) -> Result<Plan, RunError> {
+fn plan(pipeline: &Pipeline, instance: &Instance, store: &RunDir, options: &RunOptions) -> Result<Plan, RunError> {
     let name = instance.name.as_str();
     let stage = instance.stage.as_ref();
-    let Inputs { mut input_hashes, tables: inputs, files, start_state } = read_inputs(instance, store, options)?;
+    let Inputs { mut input_hashes, tables, files, start_state } = read_inputs(instance, store, options)?;
     for file in stage.files() {
         let hash = file_hash(&file).map_err(|e| {
             stage_error(name)(StageError::File { file: file.display().to_string(), message: e.to_string() })
@@ -310,31 +320,47 @@ fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOp
     // A replay stands in for the recorded arm, so its key and provenance are the
     // recording's and the replayed tables are byte-identical to the recorded run's.
     let mut notes = Vec::new();
-    // A live stage on a twin reads the twin like a table: its hash keys the stage.
-    let twin = match instance.twin_from.as_deref() {
-        Some(source) if stage.live() => {
-            let twin = twin_arm(pipeline, name, source, store)?;
-            input_hashes.insert(twin.key.clone(), twin.hash.clone());
-            Some(twin.spec)
-        }
-        _ => None,
-    };
-    let (arm_mode, logs, spec) = match &options.replay {
-        Some(source) if stage.live() => {
-            let dir = source.join(name);
-            let (logs, recovered) = load_logs(&dir)?;
-            notes.extend(recovered);
-            let spec = recorded_spec(&logs, &dir)?;
-            (ArmMode::Replay, logs, spec)
-        }
-        _ => (ArmMode::Live, Logs::new(), twin.unwrap_or_else(|| pipeline.arm.clone())),
+    let arm = if stage.live() {
+        // A live stage on a twin reads the twin like a table: its hash keys the stage.
+        let twin = match instance.twin_from.as_deref() {
+            Some(source) => {
+                let twin = twin_arm(pipeline, name, source, store)?;
+                input_hashes.insert(twin.key.clone(), twin.hash.clone());
+                Some(twin.spec)
+            }
+            None => None,
+        };
+        let (mode, logs, spec) = match &options.replay {
+            Some(source) => {
+                let dir = source.join(name);
+                let (logs, recovered) = load_logs(&dir)?;
+                notes.extend(recovered);
+                let spec = recorded_spec(&logs, &dir)?;
+                (ArmMode::Replay, logs, spec)
+            }
+            None => (ArmMode::Live, Logs::new(), twin.unwrap_or_else(|| pipeline.arm.clone())),
+        };
+        Some(ArmPlan {
+            spec,
+            mode,
+            start_state,
+            logs,
+            continues: pipeline.arm_continues(),
+            handover: None,
+            replayed_end: None,
+            record: true,
+        })
+    } else {
+        None
     };
     let seed =
         stage.seed_override().unwrap_or_else(|| babble_seeds::derive(pipeline.seed, &["stage".into(), name.into()]));
     let config = stage.config_json();
-    let arm = if stage.live() { spec.label() } else { String::new() };
-    let arm_config =
-        if stage.live() { serde_json::to_value(&spec).expect("plain data") } else { serde_json::Value::Null };
+    let arm_label = arm.as_ref().map(|a| a.spec.label()).unwrap_or_default();
+    let arm_config = match &arm {
+        Some(a) => serde_json::to_value(&a.spec).expect("plain data"),
+        None => serde_json::Value::Null,
+    };
     // The contracts' declarations are not in the kind's code hash: what the stage reads
     // and writes is keyed by their fingerprints, so a change to another contract, or a
     // new one, leaves this stage cached.
@@ -359,19 +385,10 @@ fn plan(pipeline: &Pipeline, instance: &Instance, store: &Store, options: &RunOp
         .as_bytes(),
     );
     Ok(Plan {
-        input_hashes,
-        inputs,
-        files,
-        start_state,
-        arm_mode,
-        logs,
-        spec,
-        notes,
-        seed,
-        config,
+        keyed: Keyed { input_hashes, seed, config, arm: arm_label, key },
+        inputs: StageInputs { tables, files },
         arm,
-        key,
-        replayed_state: None,
+        notes,
     })
 }
 
@@ -389,7 +406,7 @@ struct Inputs {
 
 /// The bound tables and arm state, read from the run directory even when their stage
 /// just ran, so a rerun from stored tables takes exactly the path a full run takes.
-fn read_inputs(instance: &Instance, store: &Store, options: &RunOptions) -> Result<Inputs, RunError> {
+fn read_inputs(instance: &Instance, store: &RunDir, options: &RunOptions) -> Result<Inputs, RunError> {
     let name = instance.name.as_str();
     let mut input_hashes = BTreeMap::new();
     let mut inputs = BTreeMap::new();
@@ -410,7 +427,7 @@ fn read_inputs(instance: &Instance, store: &Store, options: &RunOptions) -> Resu
 /// table of a finished run of its stage, never a mix of an interrupted rerun's new and
 /// old files, nor a file changed since.
 fn stored_table(
-    store: &Store,
+    store: &RunDir,
     instance: &str,
     producer: &str,
     schema: &'static TableSchema,
@@ -422,7 +439,7 @@ fn stored_table(
         producer: producer.into(),
         path: path.display().to_string(),
     })?;
-    if store.record(producer).as_ref().and_then(|r| r.outputs.get(schema.name)) != Some(&hash) {
+    if store.record(producer).ok().as_ref().and_then(|r| r.outputs.get(schema.name)) != Some(&hash) {
         return Err(RunError::InputChanged { producer: producer.into(), path: path.display().to_string() });
     }
     Ok((path, hash))
@@ -433,27 +450,27 @@ fn stored_table(
 /// like a table.
 fn read_arm_state(
     instance: &Instance,
-    store: &Store,
+    store: &RunDir,
     options: &RunOptions,
     input_hashes: &mut BTreeMap<String, String>,
 ) -> Result<Option<String>, RunError> {
     let name = instance.name.as_str();
     let Some(pred) = instance.arm_from.as_deref() else { return Ok(None) };
     let path = store.arm_state_path(pred);
-    match std::fs::read_to_string(&path) {
+    match babble_files::read_text(&path, babble_files::RECORD_LIMIT, "arm state") {
         Ok(text) => {
             let hash = babble_schemas::sha256_hex(text.as_bytes());
-            if store.record(pred).and_then(|r| r.arm_state).as_ref() != Some(&hash) {
+            if store.record(pred).ok().and_then(|r| r.arm_state).as_ref() != Some(&hash) {
                 return Err(RunError::InputChanged { producer: pred.into(), path: path.display().to_string() });
             }
             input_hashes.insert(InputRef::ArmState { producer: pred.to_string() }.key(), hash);
             Ok(Some(text))
         }
         // A recording made before arms continued has no state to replay from.
-        Err(_) if options.replay.is_some() && store.record(pred).is_some_and(|r| r.arm_state.is_none()) => Ok(None),
+        Err(_) if options.replay.is_some() && store.record(pred).is_ok_and(|r| r.arm_state.is_none()) => Ok(None),
         Err(_) => Err(RunError::InputMissing {
             instance: name.into(),
-            table: "the arm state it continues from (arm_state.json)".into(),
+            table: format!("the arm state it continues from ({})", babble_rundir::ARM_STATE),
             producer: pred.into(),
             path: path.display().to_string(),
         }),
@@ -467,91 +484,106 @@ struct TwinArm {
     hash: String,
 }
 
-/// The configured arm with the twin instance `source` wrote (`[arm] preset =
-/// "stage:NAME"`), its table checked against `source`'s record like any input and its
-/// parameters like a preset file's, before the arm is opened.
-fn twin_arm(pipeline: &Pipeline, instance: &str, source: &str, store: &Store) -> Result<TwinArm, RunError> {
-    let (path, hash) = stored_table(store, instance, source, &TWIN)?;
-    let (table, _) = read_table(&path, &TWIN)?;
-    let params = babble_calibrate::twin::params(&table, &path.display().to_string()).map_err(|e| {
+/// The configured arm on the twin instance `source` wrote (`[arm] preset =
+/// "stage:NAME"`): the arm resource's input ([`ArmSpec::RESOURCE`]), checked against
+/// `source`'s record like any table and its parameters like a preset file's, before
+/// the arm is opened.
+fn twin_arm(pipeline: &Pipeline, instance: &str, source: &str, store: &RunDir) -> Result<TwinArm, RunError> {
+    let (path, hash) = stored_table(store, instance, source, ArmSpec::RESOURCE)?;
+    let (table, _) = read_table(&path, ArmSpec::RESOURCE)?;
+    let spec = pipeline.arm.with_resource(&table, &path.display().to_string(), &hash).map_err(|e| {
         stage_error(instance)(StageError::Arm(babble_arm::ArmError::Preset(format!("the twin it runs on: {e}"))))
     })?;
-    let mut spec = pipeline.arm.clone();
-    spec.preset_sha256 = Some(hash.clone());
-    spec.twin = Some(params);
-    Ok(TwinArm { spec, key: InputRef::Table { instance: source.into(), table: TWIN.name.into() }.key(), hash })
+    let key = InputRef::Table { instance: source.into(), table: ArmSpec::RESOURCE.name.into() }.key();
+    Ok(TwinArm { spec, key, hash })
 }
 
-/// The arm the stage will drive: a resumed stage continues its recorded prefix; the
-/// stage's directory is cleared of what the new result replaces.
+/// Before the stage runs: a resumed stage continues its recorded prefix, a replay's
+/// end state is read, the state a stage that never opens its arm hands on is decided,
+/// and the stage's directory is cleared of what the new result replaces. Returns the
+/// arms the stage opens.
 fn prepare(
     pipeline: &Pipeline,
     instance: &Instance,
-    store: &Store,
+    store: &RunDir,
     options: &RunOptions,
-    mut plan: Plan,
-) -> Result<(Plan, StageArms), RunError> {
+    plan: &mut Plan,
+) -> Result<StageArms, RunError> {
     let name = instance.name.as_str();
     let stage = instance.stage.as_ref();
-    let start_hash = plan.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default();
-    if options.resume
-        && stage.live()
-        && plan.arm_mode == ArmMode::Live
-        && let Some((recorded, resumed)) = resume_prefix(store, name, &plan.spec, Some(start_hash.as_str()))?
-    {
-        plan.notes.extend(resumed);
-        plan.arm_mode = ArmMode::Resume;
-        plan.logs = recorded;
+    let mut keep_logs = false;
+    if let Some(arm) = &mut plan.arm {
+        let start_hash =
+            arm.start_state.as_deref().map(|s| babble_schemas::sha256_hex(s.as_bytes())).unwrap_or_default();
+        if options.resume
+            && arm.mode == ArmMode::Live
+            && let Some((recorded, resumed)) = resume_prefix(store, name, &arm.spec, Some(start_hash.as_str()))?
+        {
+            plan.notes.extend(resumed);
+            arm.mode = ArmMode::Resume;
+            arm.logs = recorded;
+        }
+        // A replay in place answers from the logs the directory holds: they stay.
+        let in_place = arm.mode == ArmMode::Replay
+            && options.replay.as_ref().is_some_and(|src| same_dir(&src.join(name), &store.stage_dir(name)));
+        arm.record = !in_place;
+        // What a replayed stage's arm ended in is what the recorded one ended in (read
+        // before the directory is cleared: a replay in place reads its own).
+        if let Some(source) = options.replay.as_ref().filter(|_| arm.mode == ArmMode::Replay && arm.continues) {
+            let source = RunDir::new(source);
+            let recorded = source.record(name).ok().and_then(|r| r.arm_state);
+            let path = source.arm_state_path(name);
+            arm.replayed_end = match babble_files::read_text(&path, babble_files::RECORD_LIMIT, "arm state") {
+                Ok(text) if recorded.as_deref() == Some(&babble_schemas::sha256_hex(text.as_bytes())) => Some(text),
+                Ok(_) | Err(_) if recorded.is_some() => {
+                    return Err(RunError::InputChanged { producer: name.into(), path: path.display().to_string() });
+                }
+                _ => None,
+            };
+        }
+        arm.prepare_handover(plan.keyed.seed);
+        // A resumed stage keeps its logs: they are the prefix it continues from.
+        keep_logs = arm.mode == ArmMode::Resume || in_place;
     }
     if !options.quiet {
         for n in &plan.notes {
             eprintln!("{name}: {n}");
         }
     }
-    // A resumed stage keeps its logs: they are the prefix it continues from; so does a
-    // replay in place: the logs it answers from are the recording.
-    let in_place = plan.arm_mode == ArmMode::Replay
-        && options.replay.as_ref().is_some_and(|src| same_dir(&src.join(name), &store.stage_dir(name)));
-    // What a replayed stage's arm ended in is what the recorded one ended in (read
-    // before the directory is cleared: a replay in place reads its own).
-    plan.replayed_state = match &options.replay {
-        Some(source) if plan.arm_mode == ArmMode::Replay && pipeline.arm_continues() => {
-            let recorded = Store::new(source).record(name).and_then(|r| r.arm_state);
-            let path = source.join(name).join(babble_rundir::ARM_STATE);
-            match std::fs::read_to_string(&path) {
-                Ok(text) if recorded.as_deref() == Some(&babble_schemas::sha256_hex(text.as_bytes())) => Some(text),
-                Ok(_) | Err(_) if recorded.is_some() => {
-                    return Err(RunError::InputChanged { producer: name.into(), path: path.display().to_string() });
-                }
-                _ => None,
-            }
+    store.invalidate(name, &stage.outputs(), keep_logs)?;
+    let dir = store.stage_dir(name);
+    Ok(match &mut plan.arm {
+        Some(arm) => arm.arms(name, &dir),
+        // An offline stage cannot open an arm (its context refuses): these are never used.
+        None => ArmPlan {
+            spec: pipeline.arm.clone(),
+            mode: ArmMode::Live,
+            start_state: None,
+            logs: Logs::new(),
+            continues: false,
+            handover: None,
+            replayed_end: None,
+            record: false,
         }
-        _ => None,
-    };
-    store.invalidate(name, &stage.outputs(), plan.arm_mode == ArmMode::Resume || in_place)?;
-    let arms = StageArms {
-        mode: plan.arm_mode,
-        spec: plan.spec.clone(),
-        stage: name.to_string(),
-        dir: store.stage_dir(name),
-        logs: std::mem::take(&mut plan.logs),
-        record: !in_place,
-        used: Default::default(),
-        start_state: plan.start_state.clone(),
-        end_state: Default::default(),
-        status: Default::default(),
-    };
-    Ok((plan, arms))
+        .arms(name, &dir),
+    })
 }
 
-/// What a stage returned, and where its arm ended.
+/// What a stage returned, and the arm state it hands on.
 struct Executed {
     out: babble_stage::Outputs,
-    end_state: Option<String>,
+    arm_state: Option<String>,
     wall_seconds: f64,
 }
 
-fn execute(instance: &Instance, options: &RunOptions, plan: &mut Plan, arms: StageArms) -> Result<Executed, RunError> {
+fn execute(
+    instance: &Instance,
+    options: &RunOptions,
+    keyed: &Keyed,
+    inputs: StageInputs,
+    arm: Option<&ArmPlan>,
+    arms: StageArms,
+) -> Result<Executed, RunError> {
     let name = instance.name.as_str();
     let stage = instance.stage.as_ref();
     let fail = stage_error(name);
@@ -559,9 +591,9 @@ fn execute(instance: &Instance, options: &RunOptions, plan: &mut Plan, arms: Sta
     let end_state = arms.end_state.clone();
     let mut ctx = RunContext {
         stage: name.to_string(),
-        seed: plan.seed,
-        inputs: std::mem::take(&mut plan.inputs),
-        files: std::mem::take(&mut plan.files),
+        seed: keyed.seed,
+        inputs: inputs.tables,
+        files: inputs.files,
         arms,
         live: stage.live(),
         opened: false,
@@ -569,7 +601,7 @@ fn execute(instance: &Instance, options: &RunOptions, plan: &mut Plan, arms: Sta
     };
     let out = stage.run(&mut ctx).map_err(&fail)?;
     if ctx.arms.mode == ArmMode::Replay {
-        ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e))))?;
+        ctx.arms.check_replay_used().map_err(|e| fail(StageError::Arm(babble_arm::ArmError::Replay(e.to_string()))))?;
     }
     drop(ctx);
     let wall_seconds = started.elapsed().as_secs_f64();
@@ -583,53 +615,31 @@ fn execute(instance: &Instance, options: &RunOptions, plan: &mut Plan, arms: Sta
     }
     // Readers take a summary by its kind's type: one of another shape would read as
     // "not evaluated" later, so it is refused now, before anything is written.
-    babble_schemas::summaries::fits_kind(instance.kind.name, &out.summary)
-        .map_err(|message| fail(StageError::WrongSummary { message }))?;
-    let end_state = end_state.lock().ok().and_then(|mut s| s.take());
-    Ok(Executed { out, end_state, wall_seconds })
+    (instance.kind.fits)(&out.summary).map_err(|e| fail(StageError::WrongSummary(e)))?;
+    // Where this stage's arm stopped (or, if it never opened it, what it hands on).
+    let ended = end_state.lock().ok().and_then(|mut s| s.take());
+    let arm_state = arm.and_then(|a| a.end_state(ended));
+    Ok(Executed { out, arm_state, wall_seconds })
 }
 
 /// Write what the stage produced: the arm state the next live stage continues from,
 /// the tables with their provenance, and last the sealed record.
-fn commit(
-    pipeline: &Pipeline,
-    instance: &Instance,
-    store: &Store,
-    plan: Plan,
-    executed: Executed,
-) -> Result<StageRecord, RunError> {
+fn commit(instance: &Instance, store: &RunDir, keyed: Keyed, executed: Executed) -> Result<StageRecord, RunError> {
     let name = instance.name.as_str();
-    let stage = instance.stage.as_ref();
-    // Where this stage's arm stopped (or, if it never opened it, where it was handed over).
-    let arm_state = if stage.live() && pipeline.arm_continues() {
-        let ended = if plan.arm_mode == ArmMode::Replay {
-            plan.replayed_state
-        } else {
-            executed.end_state.or(plan.start_state).or_else(|| {
-                // The first live stage left its arm unopened: hand on the fresh arm it
-                // would have opened, so the next stage starts where the experiment does.
-                let seed = babble_seeds::derive(plan.seed, &["arm".into()]);
-                plan.spec.open_plant_at(seed, None).ok().and_then(|p| p.save_state())
-            })
-        };
-        match ended {
-            Some(text) => {
-                let path = store.arm_state_path(name);
-                babble_schemas::write_atomic(&path, text.as_bytes())?;
-                Some(babble_schemas::sha256_hex(text.as_bytes()))
-            }
-            None => None,
+    let arm_state = match &executed.arm_state {
+        Some(text) => {
+            store.write_arm_state(name, text)?;
+            Some(babble_schemas::sha256_hex(text.as_bytes()))
         }
-    } else {
-        None
+        None => None,
     };
     let origin = Origin {
         stage: name.into(),
         kind: instance.kind.name.into(),
-        config: plan.config.clone(),
-        inputs: plan.input_hashes,
-        seed: plan.seed,
-        arm: plan.arm,
+        config: keyed.config.clone(),
+        inputs: keyed.input_hashes,
+        seed: keyed.seed,
+        arm: keyed.arm,
     };
     // Each table is its own file: they are encoded side by side.
     let dir = store.stage_dir(name);
@@ -642,9 +652,9 @@ fn commit(
         stage: name.into(),
         kind: instance.kind.name.into(),
         code: instance.kind.code.into(),
-        key: plan.key,
-        config: serde_json::from_str(&plan.config).expect("canonical JSON"),
-        seed: plan.seed,
+        key: keyed.key,
+        config: serde_json::from_str(&keyed.config).expect("canonical JSON"),
+        seed: keyed.seed,
         version: BABBLE_VERSION.into(),
         arm: origin.arm,
         inputs: origin.inputs,
@@ -663,12 +673,12 @@ fn commit(
 /// continuing from the arm state whose hash is `start` (`""`: a fresh arm; None: not
 /// known yet, as when the predecessor reruns first).
 fn resume_prefix(
-    store: &Store,
+    store: &RunDir,
     name: &str,
     spec: &ArmSpec,
     start: Option<&str>,
 ) -> Result<Option<(Logs, Vec<String>)>, RunError> {
-    if store.record(name).is_some() {
+    if store.record(name).is_ok() {
         return Ok(None);
     }
     let dir = store.stage_dir(name);
@@ -727,7 +737,7 @@ fn same_dir(a: &std::path::Path, b: &std::path::Path) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::pipeline::ArmSpec;
+    use crate::arm_spec::ArmSpec;
 
     #[test]
     fn only_a_live_stage_opens_the_arm() {

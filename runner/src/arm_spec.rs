@@ -1,0 +1,234 @@
+//! The arm a pipeline's live stages drive, as a resource declared once in `[arm]`:
+//! which plant, which preset (or the twin a `calibrate` instance writes), its safety
+//! limits and its ROS settings; checked when the pipeline loads, before anything moves.
+//! A twin (`preset = "stage:NAME"`) is this resource's one input: the table
+//! [`ArmSpec::RESOURCE`] of instance NAME, bound and hashed like any stage input.
+
+use std::path::Path;
+
+use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, SimArm, SimParams};
+use babble_ros::{RosArm, RosConfig};
+use babble_schemas::{Table, TableSchema};
+use serde::{Deserialize, Serialize};
+/// Which arm live stages talk to.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArmSpec {
+    /// `sim` or `planar`.
+    #[serde(default = "default_plant")]
+    pub plant: String,
+    /// `paper`, `stationary`, `paper-robot`, `file:PATH` (a preset file) or `stage:NAME`
+    /// (the twin instance NAME of kind `calibrate` writes) for sim; the link count for planar.
+    #[serde(default = "default_preset")]
+    pub preset: String,
+    #[serde(default)]
+    pub safety: SafetyConfig,
+    /// Rehearsal on a simulated arm: the connection drops after this many commands,
+    /// so the stop-and-hold path and `babble run --resume` can be practised.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub disconnect_after: Option<u64>,
+    /// `[arm.ros]`: master, topics, muscles and observation timing of the ROS 1 arm
+    /// (plant `ros`); see babble_ros::RosConfig for every key and its default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ros: Option<RosConfig>,
+    /// Open a fresh simulated arm (robot time 0, new creep phases and noise) for every
+    /// live stage instead of continuing one arm through the experiment. A deviation
+    /// from the robot, kept to measure what the continuity changes.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub fresh_per_stage: bool,
+    /// SHA-256 of a preset file's bytes (`preset = "file:PATH"`), filled when the
+    /// pipeline loads and never written by hand: it keys the live stages (an edited
+    /// preset reruns them) and travels in their recordings' `arm_spec`, so a replay
+    /// needs the recording only.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset_sha256: Option<String>,
+    /// The twin's parameters (`preset = "stage:NAME"`), read from NAME's `calibrate/twin`
+    /// table when a live stage runs (its hash in [`Self::preset_sha256`]) and never
+    /// written by hand: a recording carries the arm it was made on.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub twin: Option<SimParams>,
+}
+
+/// What marks a preset as the twin a pipeline's `calibrate` instance writes.
+pub const STAGE_PRESET: &str = "stage:";
+
+fn default_plant() -> String {
+    "sim".into()
+}
+
+fn default_preset() -> String {
+    "paper".into()
+}
+
+impl Default for ArmSpec {
+    fn default() -> Self {
+        ArmSpec {
+            plant: default_plant(),
+            preset: default_preset(),
+            safety: SafetyConfig::default(),
+            disconnect_after: None,
+            ros: None,
+            fresh_per_stage: false,
+            preset_sha256: None,
+            twin: None,
+        }
+    }
+}
+
+impl ArmSpec {
+    /// The configured backend, without the safety layer.
+    pub fn open_plant(&self, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
+        self.open_plant_at(seed, None)
+    }
+
+    /// The configured backend continuing from `state` (a simulator's saved state).
+    pub fn open_plant_at(&self, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
+        self.open_stage_plant("", seed, state)
+    }
+
+    /// [`Self::open_plant_at`] for `stage` (a ROS arm names it in the events it publishes).
+    pub fn open_stage_plant(&self, stage: &str, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
+        let plant: Box<dyn Plant> = if self.plant == "ros" {
+            Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?.for_stage(stage))
+        } else if self.twin_source().is_some() {
+            let params = self.twin.clone().ok_or_else(|| {
+                ArmError::Preset(format!(
+                    "preset `{}`: the twin's parameters come from that instance's table when a live stage runs, \
+                     and this arm was opened without them (a bug in the runner)",
+                    self.preset
+                ))
+            })?;
+            match state {
+                Some(state) => Box::new(SimArm::restore(&self.preset, params, state)?),
+                None => Box::new(SimArm::new(&self.preset, params, seed)),
+            }
+        } else {
+            babble_arm::open_plant_at(&self.plant, &self.preset, seed, state)?
+        };
+        Ok(match self.disconnect_after {
+            Some(n) => Box::new(DropsConnection::new(plant, n)),
+            None => plant,
+        })
+    }
+
+    /// The configured backend behind the safety layer.
+    pub fn open(&self, seed: u64) -> Result<Arm, ArmError> {
+        Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
+    }
+
+    /// Hash a preset file into [`Self::preset_sha256`]; a hand-written hash is refused.
+    pub fn resolve_preset(&mut self) -> Result<(), ArmSettingError> {
+        if self.preset_sha256.take().is_some() {
+            return Err(ArmSettingError::HashGiven);
+        }
+        if self.twin.take().is_some() {
+            return Err(ArmSettingError::TwinGiven);
+        }
+        if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
+            let hash = babble_schemas::file_hash(Path::new(path))
+                .map_err(|source| ArmSettingError::PresetFile { preset: self.preset.clone(), source })?;
+            self.preset_sha256 = Some(hash);
+        }
+        Ok(())
+    }
+
+    /// Check the configuration without moving (or connecting to) anything; returns the
+    /// arm's number of muscles (what a stage's memory footprint scales with).
+    pub fn check(&self) -> Result<usize, ArmSettingError> {
+        self.safety.validate()?;
+        if self.plant == "ros" {
+            let ros = self.ros.clone().unwrap_or_default();
+            return ros.validate().map(|()| ros.muscles.len()).map_err(ArmSettingError::from);
+        }
+        if self.ros.is_some() {
+            return Err(ArmSettingError::RosWithoutPlant { plant: self.plant.clone() });
+        }
+        if self.disconnect_after.is_some() && !self.is_simulated() {
+            return Err(ArmSettingError::DisconnectNotSimulated);
+        }
+        if let Some(name) = self.twin_source() {
+            // The twin is the simulated arm with fitted parameters: its body, and its
+            // muscles, are the `sim` plant's; its parameters are checked when read.
+            if self.plant != "sim" {
+                return Err(ArmSettingError::TwinNotSim { name: name.into(), plant: self.plant.clone() });
+            }
+            return Ok(babble_arm::sim::N_MUSCLES);
+        }
+        self.open(0).map(|arm| arm.info().n_muscles()).map_err(|e| match e {
+            ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },
+            e => ArmSettingError::Arm(e),
+        })
+    }
+
+    /// The instance whose twin the live stages run on (`preset = "stage:NAME"`).
+    pub fn twin_source(&self) -> Option<&str> {
+        self.preset.strip_prefix(STAGE_PRESET)
+    }
+
+    /// Simulated plants can be opened many times, independently.
+    pub fn is_simulated(&self) -> bool {
+        matches!(self.plant.as_str(), "sim" | "planar")
+    }
+
+    /// `plant:preset`, and a preset file's hash prefix (`@1a2b3c4d`): two runs on
+    /// differently edited files of one path are on different arms.
+    pub fn label(&self) -> String {
+        match &self.preset_sha256 {
+            Some(hash) => format!("{}:{}@{}", self.plant, self.preset, &hash[..8.min(hash.len())]),
+            None => format!("{}:{}", self.plant, self.preset),
+        }
+    }
+
+    /// Whether live stages continue one simulated arm from stage to stage (the `sim`
+    /// plant): each starts from the state its predecessor's arm stopped in, as one robot
+    /// runs the whole experiment. A real arm carries its state by itself.
+    pub fn continues(&self) -> bool {
+        self.plant == "sim" && !self.fresh_per_stage
+    }
+}
+
+impl ArmSpec {
+    /// The table contract a twin preset is read from (`preset = "stage:NAME"`: NAME's).
+    pub const RESOURCE: &'static TableSchema = &babble_schemas::calibrate::TWIN;
+
+    /// This arm on the twin `table` defines (read from `origin`, whose bytes hash to
+    /// `hash`): the twin's parameters, checked as a preset file's, and its hash, which
+    /// keys the live stages like a preset file's.
+    pub fn with_resource(
+        &self,
+        table: &Table,
+        origin: &str,
+        hash: &str,
+    ) -> Result<ArmSpec, babble_calibrate::TwinError> {
+        let params = babble_calibrate::twin::params(table, origin)?;
+        let mut spec = self.clone();
+        spec.preset_sha256 = Some(hash.to_string());
+        spec.twin = Some(params);
+        Ok(spec)
+    }
+}
+
+/// An `[arm]` setting refused when the pipeline loads, before anything moves.
+#[derive(Debug, thiserror::Error)]
+pub enum ArmSettingError {
+    #[error("`preset_sha256` is set by babble when it reads a preset file; remove it")]
+    HashGiven,
+    #[error("`twin` is set by babble from a calibrate stage's table (preset = \"{STAGE_PRESET}NAME\"); remove it")]
+    TwinGiven,
+    #[error("preset `{preset}`: cannot read the preset file: {source}")]
+    PresetFile { preset: String, source: babble_schemas::SchemaError },
+    #[error(transparent)]
+    Safety(#[from] babble_arm::ParamError),
+    #[error(transparent)]
+    Ros(#[from] babble_ros::RosConfigError),
+    #[error("[arm.ros] is set but the plant is `{plant}`; set plant = \"ros\"")]
+    RosWithoutPlant { plant: String },
+    #[error("disconnect_after rehearses failures on simulated arms only")]
+    DisconnectNotSimulated,
+    #[error("preset `{STAGE_PRESET}{name}` is a twin of the simulated arm; set plant = \"sim\" (it is `{plant}`)")]
+    TwinNotSim { name: String, plant: String },
+    #[error("unknown plant `{name}`; valid: {}, ros", babble_arm::PLANTS.join(", "))]
+    UnknownPlant { name: String },
+    #[error(transparent)]
+    Arm(ArmError),
+}
