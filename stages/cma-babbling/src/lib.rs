@@ -7,6 +7,11 @@
 //! knows nothing of arms.
 
 pub mod algorithm;
+mod config;
+mod goals;
 mod stage;
+mod summary;
+mod tables;
 
-pub use stage::{CmaBabbling, CmaBabblingConfig, GoalSelection, KIND, select_goals, select_goals_paper};
+pub use config::{CmaBabbling, CmaBabblingConfig, KIND};
+pub use goals::{GoalSelection, select_goals, select_goals_paper};

@@ -10,6 +10,15 @@ use serde::{Deserialize, Serialize};
 
 use crate::StudyError;
 
+mod args;
+mod naming;
+mod shard;
+
+pub use args::{parse_seeds, parse_variant, parse_vary};
+use naming::grid;
+pub use naming::{MAX_DIR_NAME, dir_name, variant_name};
+pub use shard::{SHARDS_FILE, Shard};
+
 /// A study as asked for on the command line.
 #[derive(Debug, Clone, Default)]
 pub struct Request {
@@ -264,278 +273,15 @@ impl Plan {
 
     pub fn load(dir: &Path) -> Result<Plan, StudyError> {
         let path = Plan::path(dir);
-        let text = std::fs::read_to_string(&path).map_err(|e| {
+        let text = babble_files::read_text(&path, babble_files::RECORD_LIMIT, "study plan").map_err(|e| {
             StudyError::Request(format!(
-                "{}: {e}; --collect reads the plan a `babble study … --out {}` wrote there",
-                path.display(),
+                "{e}; --collect reads the plan a `babble study … --out {}` wrote there",
                 dir.display()
             ))
         })?;
         serde_json::from_str(&text)
             .map_err(|e| StudyError::Request(format!("{}: not a study plan ({e})", path.display())))
     }
-}
-
-/// Every combination of the varied values, the first key varying slowest.
-fn grid(vary: &[(String, Vec<String>)]) -> Vec<Vec<(String, String)>> {
-    let mut out = vec![Vec::new()];
-    for (key, values) in vary {
-        out = out
-            .into_iter()
-            .flat_map(|prefix: Vec<(String, String)>| {
-                values.iter().map(move |v| {
-                    let mut p = prefix.clone();
-                    p.push((key.clone(), v.clone()));
-                    p
-                })
-            })
-            .collect();
-    }
-    out
-}
-
-/// `key=value` pairs joined by `,`; `base` when nothing is varied.
-pub fn variant_name(settings: &[(String, String)]) -> String {
-    if settings.is_empty() {
-        return "base".into();
-    }
-    settings.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(",")
-}
-
-/// A variant as a directory name: characters other than letters, digits and
-/// `._=,+-` are percent-encoded, so values such as `[1, 2]` or a path stay one name.
-/// A name longer than [`MAX_DIR_NAME`] bytes (file systems allow 255) keeps its first
-/// part and ends in a hash of the whole variant, so it stays unique.
-pub fn dir_name(variant: &str) -> String {
-    let full = encoded(variant);
-    if full.len() <= MAX_DIR_NAME {
-        return full;
-    }
-    let mut cut = MAX_DIR_NAME - 18;
-    while !full.is_char_boundary(cut) {
-        cut -= 1;
-    }
-    format!("{}~{}", &full[..cut], &sha256_hex(variant.as_bytes())[..16])
-}
-
-/// The longest variant directory name kept whole.
-pub const MAX_DIR_NAME: usize = 120;
-
-fn encoded(variant: &str) -> String {
-    let mut out = String::new();
-    for (i, c) in variant.chars().enumerate() {
-        // A leading dot would hide the directory (or make `..`).
-        if c.is_ascii_alphanumeric() || "=,+-".contains(c) || (c == '.' && i > 0) || (c == '_' && i > 0) {
-            out.push(c);
-        } else {
-            let mut buf = [0u8; 4];
-            for b in c.encode_utf8(&mut buf).bytes() {
-                out.push_str(&format!("%{b:02X}"));
-            }
-        }
-    }
-    out
-}
-
-/// `--seeds`: `A..B` (inclusive), a list `1,2,5`, or both (`1..4,9`).
-pub fn parse_seeds(text: &str) -> Result<Vec<u64>, StudyError> {
-    let bad = |m: String| StudyError::Request(format!("--seeds {text}: {m}"));
-    let mut seeds = Vec::new();
-    for part in text.split(',').map(str::trim) {
-        if part.is_empty() {
-            return Err(bad("an empty item; give A..B or a list such as 1,2,5".into()));
-        }
-        let number =
-            |s: &str| s.trim().parse::<u64>().map_err(|_| bad(format!("`{s}` is not a seed (a whole number ≥ 0)")));
-        if let Some((a, b)) = part.split_once("..") {
-            let (a, b) = (number(a)?, number(b.trim_start_matches('='))?);
-            if b < a {
-                return Err(bad(format!("{part}: the range is empty (give A..B with A ≤ B)")));
-            }
-            if b - a >= 100_000 {
-                return Err(bad(format!("{part}: more than 100 000 seeds")));
-            }
-            seeds.extend(a..=b);
-        } else {
-            seeds.push(number(part)?);
-        }
-    }
-    let mut sorted = seeds.clone();
-    sorted.sort_unstable();
-    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
-        return Err(bad(format!("seed {} is given twice", w[0])));
-    }
-    Ok(seeds)
-}
-
-/// `--vary KEY=V1,V2,…`. Commas inside brackets, braces or quotes belong to a value,
-/// so `cma-babbling.goals=[1,2],[3]` has two values.
-pub fn parse_vary(text: &str) -> Result<(String, Vec<String>), StudyError> {
-    let bad = |m: String| StudyError::Request(format!("--vary {text}: {m}"));
-    let (key, values) = text.split_once('=').ok_or_else(|| bad("give KEY=V1,V2,… (e.g. gmm-fit.n_init=1,5)".into()))?;
-    let key = key.trim();
-    if key.is_empty() {
-        return Err(bad("no key before `=`".into()));
-    }
-    if values.trim().is_empty() {
-        return Err(bad(format!("no values after `=`; give {key}=V1,V2")));
-    }
-    let items = split_outside(values, ',').map_err(|m| bad(m.replace("an empty item", "an empty value")))?;
-    let mut sorted = items.clone();
-    sorted.sort();
-    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
-        return Err(bad(format!("value {} is given twice", w[0])));
-    }
-    Ok((key.to_string(), items))
-}
-
-/// `--variant KEY=V;KEY=V…`: one variant setting several keys (`;` inside brackets or
-/// quotes belongs to a value); `base` for the pipeline as it is.
-pub fn parse_variant(text: &str) -> Result<Vec<(String, String)>, StudyError> {
-    let bad = |m: String| StudyError::Request(format!("--variant {text}: {m}"));
-    if text.trim() == "base" {
-        return Ok(Vec::new());
-    }
-    let mut out: Vec<(String, String)> = Vec::new();
-    for item in split_outside(text, ';').map_err(bad)? {
-        let (k, v) = item.split_once('=').ok_or_else(|| bad(format!("`{item}`: give KEY=VALUE")))?;
-        let (k, v) = (k.trim(), v.trim());
-        if k.is_empty() || v.is_empty() {
-            return Err(bad(format!("`{item}`: give KEY=VALUE")));
-        }
-        if out.iter().any(|(key, _)| key == k) {
-            return Err(bad(format!("{k} is set twice")));
-        }
-        out.push((k.to_string(), v.to_string()));
-    }
-    Ok(out)
-}
-
-/// `text` split at `sep` outside brackets, braces and quotes.
-fn split_outside(text: &str, sep: char) -> Result<Vec<String>, String> {
-    let (mut depth, mut quote) = (0i32, None::<char>);
-    let mut items = vec![String::new()];
-    for c in text.chars() {
-        match (quote, c) {
-            (Some(q), c) if c == q => quote = None,
-            (Some(_), _) => {}
-            (None, '"' | '\'') => quote = Some(c),
-            (None, '[' | '{') => depth += 1,
-            (None, ']' | '}') => {
-                depth -= 1;
-                if depth < 0 {
-                    return Err("a closing bracket without its opening one".into());
-                }
-            }
-            (None, c) if c == sep && depth == 0 => {
-                items.push(String::new());
-                continue;
-            }
-            _ => {}
-        }
-        items.last_mut().expect("never empty").push(c);
-    }
-    if depth != 0 || quote.is_some() {
-        return Err("unbalanced brackets or quotes".into());
-    }
-    let items: Vec<String> = items.into_iter().map(|s| s.trim().to_string()).collect();
-    if items.iter().any(String::is_empty) {
-        return Err(format!("an empty item between `{sep}`s"));
-    }
-    Ok(items)
-}
-
-/// `--shard K/N`: the K-th (1-based) of N slices, runs K, K+N, K+2N, … in plan order,
-/// so every shard gets a share of every variant.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Shard {
-    pub k: usize,
-    pub n: usize,
-}
-
-impl Shard {
-    pub fn parse(text: &str) -> Result<Shard, StudyError> {
-        let bad = |m: &str| StudyError::Request(format!("--shard {text}: {m}"));
-        let (k, n) = text.split_once('/').ok_or_else(|| bad("give K/N, e.g. 2/8 (K counts from 1)"))?;
-        let k: usize = k.trim().parse().map_err(|_| bad("K is not a whole number"))?;
-        let n: usize = n.trim().parse().map_err(|_| bad("N is not a whole number"))?;
-        if n == 0 {
-            return Err(bad("N must be at least 1"));
-        }
-        if k == 0 || k > n {
-            return Err(bad(&format!(
-                "K must be 1..{n} (in a Slurm array, N is the number of shards written in the script and \
-                 $SLURM_ARRAY_TASK_ID is K: --array=1-{n}, or --array=K to rerun shard K)"
-            )));
-        }
-        Ok(Shard { k, n })
-    }
-
-    pub fn takes(&self, index: usize) -> bool {
-        index % self.n == self.k - 1
-    }
-
-    /// Record, for the first shard of a study, how it is cut and which plan it cuts;
-    /// check it for every later one. A shard's runs are its index modulo N, so a shard
-    /// with another N, or of another plan, would run runs that belong to other shards
-    /// (a rerun with `--array=1` once made the whole study one shard, silently).
-    pub fn claim(&self, plan: &Plan, dir: &Path) -> Result<(), StudyError> {
-        let path = dir.join(SHARDS_FILE);
-        let io = |e: std::io::Error| StudyError::Io { path: path.display().to_string(), message: e.to_string() };
-        let mine = Sharding { shards: self.n, plan: plan.hash() };
-        let text = serde_json::to_string_pretty(&mine).expect("plain data");
-        // Create-if-absent, atomically even on a shared filesystem: write aside, then
-        // hard-link into place, which fails when another shard got there first.
-        // Unique across nodes too: two shards on two machines may share a pid.
-        let host = std::fs::read_to_string("/proc/sys/kernel/hostname").unwrap_or_default();
-        let tmp = dir.join(format!(".{SHARDS_FILE}.{}.{}", host.trim(), babble_schemas::temp_suffix()));
-        std::fs::write(&tmp, &text).map_err(io)?;
-        let linked = std::fs::hard_link(&tmp, &path);
-        let _ = std::fs::remove_file(&tmp);
-        match linked {
-            Ok(()) => return Ok(()),
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {}
-            Err(e) => return Err(io(e)),
-        }
-        let stored: Sharding = serde_json::from_str(&std::fs::read_to_string(&path).map_err(io)?).map_err(|e| {
-            StudyError::Request(format!("{}: not a record of a study's shards ({e}); remove it", path.display()))
-        })?;
-        let here = format!("--shard {}/{}", self.k, self.n);
-        if stored.plan != mine.plan {
-            return Err(StudyError::Request(format!(
-                "{here}: {} holds shards of another plan ({}: plan {}, this one {}); every shard of a study runs the \
-                 same pipeline, seeds and settings. To grow or change it, remove {} first (the runs the plans share \
-                 are kept), or give another --out",
-                dir.display(),
-                path.display(),
-                stored.plan.get(..12).unwrap_or(&stored.plan),
-                &mine.plan[..12],
-                path.display()
-            )));
-        }
-        if stored.shards != self.n {
-            return Err(StudyError::Request(format!(
-                "{here}: {} is cut into {} shards ({}), so every shard of it is K/{}: rerun shard K with --shard \
-                 K/{} (the Slurm script's N stays, only --array changes), or give another --out",
-                dir.display(),
-                stored.shards,
-                path.display(),
-                stored.shards,
-                stored.shards
-            )));
-        }
-        Ok(())
-    }
-}
-
-/// The file in a sharded study's directory that says how it is cut.
-pub const SHARDS_FILE: &str = "shards.json";
-
-#[derive(Debug, Serialize, Deserialize)]
-struct Sharding {
-    shards: usize,
-    /// [`Plan::hash`] of the plan the shards cut.
-    plan: String,
 }
 
 #[cfg(test)]
