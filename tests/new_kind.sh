@@ -35,7 +35,7 @@ seed = 7
 [stages.goal-space]
 n_postures = 300
 [stages.probe-kind]
-z_min = 0.0
+z_min = -100.0
 TOML
 sed '/^\[stages.probe-kind\]/,$d' "$work/pipeline.toml" > "$work/before.toml"
 cargo build --release --quiet --bin babble
