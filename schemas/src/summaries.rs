@@ -386,7 +386,7 @@ pub fn fits<S: Summary>(summary: &serde_json::Value) -> Result<(), SummaryError>
 }
 
 /// Whether two names are the same, at compile time (a kind declares the summary of its
-/// own name).
+/// own name; a typed column handle names a column of its table).
 pub const fn same_name(a: &str, b: &str) -> bool {
     let (a, b) = (a.as_bytes(), b.as_bytes());
     if a.len() != b.len() {

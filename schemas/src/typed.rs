@@ -169,27 +169,12 @@ impl<T: Kind> Col<T> {
     }
 }
 
-const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
-
 /// The column `name` of `table` as a `T`. In a `const`, a name the contract lacks or a
 /// type it does not have stops the build.
 pub const fn col<T: Kind>(table: &'static TableSchema, name: &'static str) -> Col<T> {
     let mut i = 0;
     while i < table.columns.len() {
-        if same(table.columns[i].name, name) {
+        if crate::summaries::same_name(table.columns[i].name, name) {
             assert!(table.columns[i].ty as u8 == T::TYPE as u8, "the contract gives this column another type");
             return Col { table, index: i, kind: PhantomData };
         }
