@@ -2,9 +2,10 @@
 //!
 //! Every file babble reads is read through here, with a limit that suits what it is
 //! (a pipeline file is small, an arm log may be gigabytes). The limit is checked before
-//! the first byte is read, and again while reading, so a file that grows, a pipe, or a
-//! device that never ends (`/dev/zero`) cannot make babble read forever: anything that
-//! is not a regular file is refused at once. Text that goes into an error message
+//! the first byte is read, and [`read`] checks it again while reading, so a file that
+//! grows, a pipe, or a device that never ends (`/dev/zero`) cannot make babble read
+//! forever: anything that is not a regular file is refused at once. A streaming reader
+//! ([`open`]: Parquet, hashing) reads a file that was within its limit when opened. Text that goes into an error message
 //! (a TOML parser echoes the offending line) is cut to a readable length with [`cut`].
 
 use std::io::Read;

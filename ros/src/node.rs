@@ -600,7 +600,6 @@ fn same_api(a: &str, b: &str) -> bool {
     a.trim_end_matches('/') == b.trim_end_matches('/')
 }
 
-/// Ask the publisher at `api` for a TCPROS connection and forward its messages.
 /// Why a subscription's connection to one publisher ended (printed, never fatal).
 #[derive(Debug, thiserror::Error)]
 enum SubscribeError {
@@ -618,6 +617,7 @@ enum SubscribeError {
     Md5 { ty: &'static str, here: String, there: String },
 }
 
+/// Ask the publisher at `api` for a TCPROS connection and forward its messages.
 fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), SubscribeError> {
     let params = [
         Value::from(inner.name.as_str()),
@@ -661,8 +661,9 @@ fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), Subscrib
     if header.get("md5sum").is_some_and(|m| m != &md5 && m != "*") {
         return Err(SubscribeError::Md5 { ty: s.ty.name, here: md5, there: header["md5sum"].clone() });
     }
-    // Quiet topics are not errors: block until the publisher closes.
-    stream.set_read_timeout(None)?;
+    // Quiet topics are not errors: block until the publisher closes. A watch forwards
+    // nothing, so it wakes now and then to end with its node.
+    stream.set_read_timeout(s.watch.as_ref().map(|_| inner.timeout))?;
     s.live.fetch_add(1, Ordering::SeqCst);
     let result = loop {
         match tcpros::read_message(&mut stream) {
@@ -678,6 +679,14 @@ fn read_publisher(inner: &Inner, s: &SubState, api: &str) -> Result<(), Subscrib
                 }
             }
             Err(e) if e.kind() == std::io::ErrorKind::UnexpectedEof => break Ok(()),
+            Err(e)
+                if s.watch.is_some()
+                    && matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut) =>
+            {
+                if inner.shutdown.load(Ordering::SeqCst) {
+                    break Ok(());
+                }
+            }
             Err(e) => break Err(SubscribeError::Io(e)),
         }
     };

@@ -349,7 +349,6 @@ pub fn call(uri: &str, method: &str, params: &[Value], timeout: Duration) -> Res
     parse_response(&body).map_err(|e| fail(format!("{method}: {e}")))
 }
 
-/// Read one HTTP message: its first line and body (by Content-Length, or to EOF).
 /// An HTTP message that could not be read whole.
 #[derive(Debug, thiserror::Error)]
 enum HttpError {
@@ -361,6 +360,7 @@ enum HttpError {
     TooLarge(usize),
 }
 
+/// Read one HTTP message: its first line and body (by Content-Length, or to EOF).
 fn read_http(stream: &mut TcpStream) -> Result<(String, String), HttpError> {
     let mut reader = BufReader::new(stream);
     let mut first = String::new();

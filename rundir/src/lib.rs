@@ -16,7 +16,8 @@
 //! RUN/.babble-run, .babble.lock  whose directory it is, and who writes it now (lock)
 //! ```
 //!
-//! Every one of these is named and written here and nowhere else. A record's inputs are
+//! Every one of these but the arm logs (babble-log names and writes their segments) is
+//! named and written here and nowhere else. A record's inputs are
 //! keyed by [`InputRef`]; [`records`] reads a sealed record; [`trust`] decides whether a
 //! stage's result may be trusted; [`RunDir`] finds and writes a run's files, and the
 //! canonical instance of a contract.
@@ -165,7 +166,11 @@ impl RunDir {
             .into_iter()
             .flatten()
             .flatten()
-            .filter(|e| e.file_type().is_ok_and(|t| t.is_file()) && is_arm_log(&e.file_name().to_string_lossy()))
+            .filter(|e| {
+                // A link is removed as a link (never followed into its target).
+                e.file_type().is_ok_and(|t| t.is_file() || t.is_symlink())
+                    && is_arm_log(&e.file_name().to_string_lossy())
+            })
             .map(|e| e.path())
             .collect();
         logs.sort();

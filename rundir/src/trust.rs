@@ -77,7 +77,9 @@ impl RunCheck {
 
 impl RunDir {
     /// Whether `instance`'s result may be used as `want` says (the module's rules), its
-    /// inputs judged against its producers' sealed records.
+    /// inputs judged against its producers' sealed records; whether those producers'
+    /// own files still hold is theirs to answer (the runner judges them first, in
+    /// pipeline order; [`RunDir::check_run`] judges every stage and follows the chain).
     pub fn trust(&self, instance: &str, want: Want) -> Result<StageRecord, Distrust> {
         let record = self.record(instance)?;
         self.own_files_hold(&record, want)?;
@@ -229,8 +231,8 @@ mod tests {
         assert!(check.trusted.is_empty());
     }
 
-    /// One rule: a stage is trusted for reading exactly when `check_run` trusts it, and
-    /// reuse wants its declared tables on disk.
+    /// One rule: a whole run trusts what `trust` trusts of each stage alone, dropped and
+    /// vouched-for tables count for reading, and reuse wants its declared tables on disk.
     #[test]
     fn trust_and_check_run_agree_and_reuse_wants_the_declared_tables_on_disk() {
         let dir = tempfile::tempdir().unwrap();
