@@ -1,7 +1,7 @@
 //! The registry of stage kinds, generated: every crate under `stages/` the runner
 //! depends on is a kind (its `KIND`), with the code hash of its sources and the babble
-//! crates it uses (`babble_codehash`). Adding a kind is its crate and its dependency
-//! line in `runner/Cargo.toml`.
+//! crates it uses (`babble_codehash`). Adding a kind: the README's four steps, of which
+//! its dependency line in `runner/Cargo.toml` is what registers it here.
 
 use std::path::PathBuf;
 

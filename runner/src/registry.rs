@@ -1,7 +1,7 @@
 //! Every stage kind the runner knows: each stage crate it depends on (its `KIND`),
-//! listed by `build.rs` with its code hash. Adding a kind: its crate under `stages/`
-//! (a type implementing `babble_stage::Kind`, and `pub const KIND: StageKind =
-//! StageKind::of::<…>()`), and one dependency line in `runner/Cargo.toml`.
+//! listed by `build.rs` with its code hash; each carries the summary check its
+//! `Kind::Summary` gives. Adding a kind: the README's four steps ("Adding a stage
+//! kind"), which `tests/new_kind.sh` takes.
 
 use babble_stage::StageKind;
 
