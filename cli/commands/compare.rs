@@ -36,12 +36,11 @@ pub struct CompareArgs {
     quiet: bool,
 }
 
-fn parse_method(s: &str) -> Result<(String, PathBuf), String> {
-    let (label, dir) = s.split_once('=').ok_or_else(|| format!("{s}: give LABEL=DIR, e.g. paper=runs/study-paper"))?;
-    if label.is_empty() || dir.is_empty() {
-        return Err(format!("{s}: give LABEL=DIR, e.g. paper=runs/study-paper"));
+fn parse_method(s: &str) -> Result<(String, PathBuf)> {
+    match s.split_once('=') {
+        Some((label, dir)) if !label.is_empty() && !dir.is_empty() => Ok((label.to_string(), PathBuf::from(dir))),
+        _ => anyhow::bail!("{s}: give LABEL=DIR, e.g. paper=runs/study-paper"),
     }
-    Ok((label.to_string(), PathBuf::from(dir)))
 }
 
 pub fn run(args: CompareArgs) -> Result<()> {

@@ -19,12 +19,11 @@ pub struct FiguresArgs {
     instances: Vec<(String, String)>,
 }
 
-fn parse_instance(s: &str) -> Result<(String, String), String> {
-    let (k, n) = s.split_once('=').ok_or_else(|| format!("{s}: give KIND=NAME, e.g. gmm-fit=gmm-fit-b"))?;
-    if k.is_empty() || n.is_empty() {
-        return Err(format!("{s}: give KIND=NAME, e.g. gmm-fit=gmm-fit-b"));
+fn parse_instance(s: &str) -> Result<(String, String)> {
+    match s.split_once('=') {
+        Some((k, n)) if !k.is_empty() && !n.is_empty() => Ok((k.to_string(), n.to_string())),
+        _ => bail!("{s}: give KIND=NAME, e.g. gmm-fit=gmm-fit-b"),
     }
-    Ok((k.to_string(), n.to_string()))
 }
 
 /// Refuse a run whose records cannot all be trusted: an edited record, a table changed

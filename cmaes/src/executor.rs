@@ -152,11 +152,11 @@ mod tests {
 
         struct Three(Vec<u64>);
         impl Problem for Three {
-            type Error = String;
-            fn evaluate(&mut self, _: u64, xs: &[Vec<f64>]) -> Result<Vec<f64>, String> {
+            type Error = std::convert::Infallible;
+            fn evaluate(&mut self, _: u64, xs: &[Vec<f64>]) -> Result<Vec<f64>, Self::Error> {
                 Ok(xs.iter().map(|x| functions::sphere(x)).collect())
             }
-            fn observe(&mut self, told: &Told) -> Result<(), String> {
+            fn observe(&mut self, told: &Told) -> Result<(), Self::Error> {
                 self.0.push(told.generation);
                 Ok(())
             }
