@@ -38,8 +38,10 @@ impl GoalSource for UniformGoals {
     }
 }
 
+/// Goal babbling's settings, embedded in the stage configurations that babble
+/// (`#[serde(flatten)]`), whose keys they keep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default)]
 pub struct BabblingParams {
     /// Target step δx (m per sample; paper: 0.02 at 5 Hz).
     pub step_x: f64,
@@ -53,11 +55,14 @@ pub struct BabblingParams {
     pub sigma_delta: f64,
     /// Upper bound of w_eff (m/MPa).
     pub w_eff_cap: f64,
+    #[serde(flatten)]
     pub llm: LlmParams,
     /// Abandon an attempt whose hand has not come δx/4 closer to the goal for this many
     /// samples, and start the next path from the hand instead of the goal. None: the
-    /// paper's directed goal babbling, where every path runs to its goal.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// paper's directed goal babbling, where every path runs to its goal. Not a key of
+    /// the embedded settings: a stage that offers it has a key of its own (the paper's
+    /// `goal-babbling` does not).
+    #[serde(skip)]
     pub abandon_after: Option<usize>,
 }
 
@@ -73,7 +78,7 @@ impl Default for BabblingParams {
             sigma: 0.08,
             sigma_delta: 0.008,
             w_eff_cap: 1.0,
-            llm: LlmParams { radius: 0.02, width: 0.04, rate: 1.0 },
+            llm: LlmParams::default(),
             abandon_after: None,
         }
     }

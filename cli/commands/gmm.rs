@@ -64,7 +64,6 @@ pub fn run(args: GmmArgs) -> Result<()> {
     };
     // The one guard gmm-fit and gmm-table apply, with the flag for the key.
     let params = EmSettings {
-        components_min: lo,
         components_max: hi,
         n_init: args.n_init,
         max_iter: args.max_iter,
@@ -72,7 +71,7 @@ pub fn run(args: GmmArgs) -> Result<()> {
         tol: args.tol,
         init,
     }
-    .check()
+    .check_from(lo)
     .map_err(|e| {
         let flag = if e.key.starts_with("components") { "components".into() } else { e.key.replace('_', "-") };
         anyhow::anyhow!("--{flag} {}", e.message)

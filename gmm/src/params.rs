@@ -39,11 +39,11 @@ pub struct ParamError {
 }
 
 /// The settings of a BIC sweep, unchecked. Defaults are scikit-learn's
-/// `GaussianMixture` and the paper's P ∈ [1, 10].
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `GaussianMixture` and the paper's P ∈ [1, 10]. Embedded in the stage configurations
+/// that fit mixtures (`#[serde(flatten)]`) under these keys.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct EmSettings {
-    /// Smallest P reported (the sweep fits from 1 regardless, so seeds do not shift).
-    pub components_min: usize,
     /// Largest P fitted.
     pub components_max: usize,
     pub n_init: usize,
@@ -57,27 +57,25 @@ pub struct EmSettings {
 
 impl Default for EmSettings {
     fn default() -> Self {
-        EmSettings {
-            components_min: 1,
-            components_max: 10,
-            n_init: 1,
-            max_iter: 100,
-            reg_covar: 1e-6,
-            tol: 1e-3,
-            init: Init::Kmeans,
-        }
+        EmSettings { components_max: 10, n_init: 1, max_iter: 100, reg_covar: 1e-6, tol: 1e-3, init: Init::Kmeans }
     }
 }
 
 impl EmSettings {
-    /// The one guard from settings to parameters.
+    /// The one guard from settings to parameters: every P from 1 reported.
     pub fn check(&self) -> Result<GmmParams, ParamError> {
+        self.check_from(1)
+    }
+
+    /// The guard with P reported from `components_min` (the sweep fits from 1
+    /// regardless, so seeds do not shift).
+    pub fn check_from(&self, components_min: usize) -> Result<GmmParams, ParamError> {
         use limits::{COMPONENTS, MAX_ITER, N_INIT, REG_COVAR_MAX};
         count("components_max", self.components_max, COMPONENTS, "paper: P in [1, 10]")?;
-        if self.components_min == 0 || self.components_min > self.components_max {
+        if components_min == 0 || components_min > self.components_max {
             return Err(ParamError {
                 key: "components_min",
-                message: format!("{}: give 1 ≤ components_min ≤ components_max", self.components_min),
+                message: format!("{components_min}: give 1 ≤ components_min ≤ components_max"),
             });
         }
         count("n_init", self.n_init, N_INIT, "EM restarts per P")?;
@@ -92,7 +90,7 @@ impl EmSettings {
         if !(self.tol.is_finite() && self.tol > 0.0) {
             return Err(ParamError { key: "tol", message: format!("{}: must be > 0", self.tol) });
         }
-        Ok(GmmParams { settings: *self })
+        Ok(GmmParams { settings: *self, components_min })
     }
 }
 
@@ -108,12 +106,13 @@ fn count(key: &'static str, value: usize, [min, max]: [usize; 2], why: &str) -> 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GmmParams {
     settings: EmSettings,
+    components_min: usize,
 }
 
 impl Default for GmmParams {
     /// scikit-learn's defaults, P in [1, 10].
     fn default() -> Self {
-        GmmParams { settings: EmSettings::default() }
+        GmmParams { settings: EmSettings::default(), components_min: 1 }
     }
 }
 
@@ -122,7 +121,7 @@ impl GmmParams {
         &self.settings
     }
     pub fn components_min(&self) -> usize {
-        self.settings.components_min
+        self.components_min
     }
     pub fn components_max(&self) -> usize {
         self.settings.components_max
@@ -144,7 +143,7 @@ impl GmmParams {
     }
     /// The same settings with one restart (the sweep runs each restart as its own task).
     pub(crate) fn one_restart(&self) -> Self {
-        GmmParams { settings: EmSettings { n_init: 1, ..self.settings } }
+        GmmParams { settings: EmSettings { n_init: 1, ..self.settings }, ..*self }
     }
 }
 
@@ -157,8 +156,6 @@ mod tests {
         let bad = [
             ("components_max", EmSettings { components_max: 0, ..Default::default() }),
             ("components_max", EmSettings { components_max: 101, ..Default::default() }),
-            ("components_min", EmSettings { components_min: 0, ..Default::default() }),
-            ("components_min", EmSettings { components_min: 11, ..Default::default() }),
             ("n_init", EmSettings { n_init: 0, ..Default::default() }),
             ("max_iter", EmSettings { max_iter: 100_001, ..Default::default() }),
             ("reg_covar", EmSettings { reg_covar: f64::NAN, ..Default::default() }),
@@ -168,6 +165,10 @@ mod tests {
         for (key, s) in bad {
             assert_eq!(s.check().unwrap_err().key, key, "{s:?}");
         }
+        for min in [0, 11] {
+            assert_eq!(EmSettings::default().check_from(min).unwrap_err().key, "components_min", "{min}");
+        }
+        assert_eq!(EmSettings::default().check_from(10).unwrap().components_min(), 10);
         assert_eq!(EmSettings::default().check().unwrap(), GmmParams::default());
     }
 }

@@ -13,14 +13,25 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Embedded in stage configurations (`#[serde(flatten)]`) under their keys `radius`,
+/// `width` and `learning_rate`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
 pub struct LlmParams {
     /// Prototype radius r (m): a new prototype when the nearest centre is farther.
     pub radius: f64,
     /// Kernel width h (m) of the responsibilities.
     pub width: f64,
     /// Learning rate η.
+    #[serde(rename = "learning_rate")]
     pub rate: f64,
+}
+
+impl Default for LlmParams {
+    /// The paper's r = 0.02 m; h and η from Rolf et al.'s goal-babbling papers.
+    fn default() -> Self {
+        LlmParams { radius: 0.02, width: 0.04, rate: 1.0 }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]

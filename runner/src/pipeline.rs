@@ -854,7 +854,7 @@ mod bounds {
     use super::*;
     use proptest::prelude::*;
 
-    /// A kind's keys, from serde's own list ("expected one of …") for an unknown one.
+    /// A kind's keys, from the list an unknown one is refused with ("expected one of …").
     fn keys_of(kind: &str, base: &str) -> Vec<String> {
         let text = format!("seed = 1\n[stages.{kind}]\n{base}__probe__ = 1\n");
         let e = Pipeline::parse(&text, "probe", &[]).err().expect("an unknown key is refused").to_string();

@@ -16,15 +16,15 @@ use crate::task_space::{TaskPoint, task_space};
 use crate::tree::{Tree, TreeParams};
 
 /// Parameters of stage `active-goal-babbling`. The babbling keys are goal-babbling's,
-/// with its defaults; the reasons for the active ones are in the README.
+/// with its defaults, embedded flat; the reasons for the active ones are in the README.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct ActiveConfig {
     /// Learning samples T.
     pub samples: usize,
     /// The goal box `[[x, y, z], [x, y, z]]` (m, lower and upper corner); the bounding
     /// box of the arm's reported reach when absent.
-    #[serde(rename = "box", skip_serializing_if = "Option::is_none")]
+    #[serde(rename = "box")]
     pub bounds: Option<[[f64; 3]; 2]>,
     /// A leaf with more judged attempts than this is split.
     pub split_threshold: usize,
@@ -39,9 +39,9 @@ pub struct ActiveConfig {
     /// How an attempt's competence is measured: `exponential` (exp(−error/ε), above) or
     /// `normalised` (SAGG-RIAC's: the share of the start-to-goal distance it closed,
     /// 1 − error / ‖x_start − goal‖ in [0, 1]; `competent_error` is then unused). A leaf
-    /// is competent at a mean of e⁻¹ either way.
-    #[serde(skip_serializing_if = "CompetenceKind::is_exponential")]
-    pub competence: CompetenceKind,
+    /// is competent at a mean of e⁻¹ either way. Unset: exponential (the kind's first
+    /// measure, so a configuration that never named one keeps its stored bytes).
+    pub competence: Option<CompetenceKind>,
     /// Abandon an attempt after this many samples without the hand coming δx/4 closer
     /// to the goal (0: never, every path runs to its goal as in the paper).
     pub abandon_after: usize,
@@ -49,22 +49,13 @@ pub struct ActiveConfig {
     pub grid_spacing: f64,
     /// Snapshot the leaves into `history` every this many samples.
     pub history_every: usize,
-    pub step_x: f64,
-    pub step_q: f64,
-    pub p_home: f64,
-    pub sigma: f64,
-    pub sigma_delta: f64,
-    pub w_eff_cap: f64,
-    pub radius: f64,
-    pub width: f64,
-    pub learning_rate: f64,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(flatten)]
+    pub babbling: BabblingParams,
     pub seed: Option<u64>,
 }
 
 impl Default for ActiveConfig {
     fn default() -> Self {
-        let b = BabblingParams::default();
         ActiveConfig {
             samples: 10_000,
             bounds: None,
@@ -72,19 +63,11 @@ impl Default for ActiveConfig {
             window: 20,
             random_share: 0.2,
             competent_error: 0.10,
-            competence: CompetenceKind::Exponential,
+            competence: None,
             abandon_after: 5,
             grid_spacing: 0.03,
             history_every: 500,
-            step_x: b.step_x,
-            step_q: b.step_q,
-            p_home: b.p_home,
-            sigma: b.sigma,
-            sigma_delta: b.sigma_delta,
-            w_eff_cap: b.w_eff_cap,
-            radius: b.llm.radius,
-            width: b.llm.width,
-            learning_rate: b.llm.rate,
+            babbling: BabblingParams::default(),
             seed: None,
         }
     }
@@ -99,15 +82,9 @@ pub enum CompetenceKind {
     Normalised,
 }
 
-impl CompetenceKind {
-    fn is_exponential(&self) -> bool {
-        *self == CompetenceKind::Exponential
-    }
-}
-
 impl ActiveConfig {
     fn measure(&self) -> Competence {
-        match self.competence {
+        match self.competence.unwrap_or_default() {
             CompetenceKind::Exponential => Competence::Exponential { scale: self.competent_error },
             CompetenceKind::Normalised => Competence::Normalised,
         }
@@ -116,14 +93,8 @@ impl ActiveConfig {
     /// The babbling keys as the babbler's settings, which it checks.
     fn babbling(&self) -> BabblingParams {
         BabblingParams {
-            step_x: self.step_x,
-            step_q: self.step_q,
-            p_home: self.p_home,
-            sigma: self.sigma,
-            sigma_delta: self.sigma_delta,
-            w_eff_cap: self.w_eff_cap,
-            llm: babble_model::LlmParams { radius: self.radius, width: self.width, rate: self.learning_rate },
             abandon_after: (self.abandon_after > 0).then_some(self.abandon_after),
+            ..self.babbling.clone()
         }
     }
 
@@ -155,12 +126,12 @@ impl ActiveConfig {
         babble_stage::check_number("grid_spacing", self.grid_spacing, limits::GRID_SPACING, "m", "paper: 0.03")?;
         check_at_most("competent_error", self.competent_error, limits::DISTANCE_MAX, "m")?;
         // The task space visits every grid point within r of each prototype.
-        if self.radius > MAX_CELLS_PER_RADIUS * self.grid_spacing {
+        if self.babbling.llm.radius > MAX_CELLS_PER_RADIUS * self.grid_spacing {
             return Err(ConfigError::key(
                 "radius",
                 format!(
                     "{} m: at most {MAX_CELLS_PER_RADIUS} grid spacings ({} m) for the task space's grid",
-                    self.radius,
+                    self.babbling.llm.radius,
                     MAX_CELLS_PER_RADIUS * self.grid_spacing
                 ),
             ));
@@ -207,8 +178,13 @@ impl Kind for ActiveGoalBabbling {
     type Summary = babble_schemas::summaries::ActiveGoalBabbling;
     type Config = ActiveConfig;
 
-    fn new(config: ActiveConfig) -> Result<Self, ConfigError> {
+    fn new(mut config: ActiveConfig) -> Result<Self, ConfigError> {
         config.validate()?;
+        // Named or not, exponential is stored as unset: the bytes a configuration had
+        // before `competence` existed.
+        if config.competence == Some(CompetenceKind::Exponential) {
+            config.competence = None;
+        }
         Ok(ActiveGoalBabbling { config })
     }
 
@@ -469,8 +445,13 @@ impl Stage for ActiveGoalBabbling {
         let model = &babbler.model;
         let states = leaf_states(goals);
         let competent: Vec<usize> = states.iter().filter(|s| s.competent).map(|s| s.region).collect();
-        let points =
-            task_space(&goals.tree, |leaf| competent.contains(&leaf), &model.centres, c.radius, c.grid_spacing);
+        let points = task_space(
+            &goals.tree,
+            |leaf| competent.contains(&leaf),
+            &model.centres,
+            c.babbling.llm.radius,
+            c.grid_spacing,
+        );
         let task: Vec<(u32, [f64; 3])> = points.iter().enumerate().map(|(i, p)| (i as u32, p.position)).collect();
         let task_positions: Vec<[f64; 3]> = points.iter().map(|p| p.position).collect();
         arm.annotate(&Annotation::Spheres {

@@ -455,8 +455,29 @@ impl StageKind {
 }
 
 /// Deserialize a stage configuration with a message that names the key.
-pub fn parse_config<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, ConfigError> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
+///
+/// Configurations embed shared parameter structs with `#[serde(flatten)]` (the TOML
+/// stays flat), which serde cannot combine with `deny_unknown_fields` and whose errors
+/// carry no key. So this does both: a key the configuration never reads is refused
+/// with serde's own words and the list of the keys it has, and an error without a path
+/// is pinned to the first key whose removal changes it.
+pub fn parse_config<T: DeserializeOwned + Serialize>(value: serde_json::Value) -> Result<T, ConfigError> {
+    let config: T = deserialize(&value).map_err(|e| pin_to_key::<T>(&value, e))?;
+    let serde_json::Value::Object(given) = &value else { return Ok(config) };
+    let known = keys_of(&config);
+    for key in given.keys() {
+        if !known.contains(key) && !reads::<T>(&value, key) {
+            let list = known.iter().map(|k| format!("`{k}`")).collect::<Vec<_>>().join(", ");
+            let expected =
+                if known.is_empty() { "there are no fields".to_string() } else { format!("expected one of {list}") };
+            return Err(ConfigError::key(key, format!("unknown field `{key}`, {expected}")));
+        }
+    }
+    Ok(config)
+}
+
+fn deserialize<T: DeserializeOwned>(value: &serde_json::Value) -> Result<T, ConfigError> {
+    serde_path_to_error::deserialize(value.clone()).map_err(|e| {
         let path = e.path().to_string();
         if path == "." || path.is_empty() {
             ConfigError::whole(e.inner().to_string())
@@ -466,7 +487,132 @@ pub fn parse_config<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, 
     })
 }
 
+/// The keys a parsed configuration has: its own serialisation, where an unset option is
+/// `null` (see [`config_json`]).
+fn keys_of<T: Serialize>(config: &T) -> Vec<String> {
+    match serde_json::to_value(config) {
+        Ok(serde_json::Value::Object(map)) => map.keys().cloned().collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// Whether `T` reads `key`: a value no setting can take there makes it fail.
+fn reads<T: DeserializeOwned>(value: &serde_json::Value, key: &str) -> bool {
+    let mut probe = value.clone();
+    probe[key] = serde_json::json!([[[]], { "": [] }, "", -1.5, true]);
+    serde_json::from_value::<T>(probe).is_err()
+}
+
+/// An error serde gave without a key (a flattened struct's) named after the first key
+/// whose removal changes it.
+fn pin_to_key<T: DeserializeOwned>(value: &serde_json::Value, e: ConfigError) -> ConfigError {
+    let (None, serde_json::Value::Object(given)) = (&e.key, value) else { return e };
+    for key in given.keys() {
+        let mut without = given.clone();
+        without.remove(key);
+        match serde_json::from_value::<T>(serde_json::Value::Object(without)) {
+            Err(other) if other.to_string() == e.message => {}
+            _ => return ConfigError::key(key, e.message),
+        }
+    }
+    e
+}
+
 /// Canonical JSON of a configuration.
+///
+/// An unset option is left out (as `skip_serializing_if` would), so a configuration
+/// can serialise it as `null` for [`parse_config`]'s list of keys and still store the
+/// bytes it always has.
 pub fn config_json<T: Serialize>(config: &T) -> String {
-    babble_schemas::canonical_json(config)
+    let mut value = serde_json::to_value(config).expect("configs are plain data");
+    if let serde_json::Value::Object(map) = &mut value {
+        map.retain(|_, v| !v.is_null());
+    }
+    babble_schemas::canonical_json(&value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use serde::Deserialize;
+    use serde_json::json;
+
+    /// Shared settings, as `BabblingParams` or `EmSettings` are.
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    #[serde(default)]
+    struct Shared {
+        step: f64,
+        #[serde(flatten)]
+        inner: Inner,
+    }
+    impl Default for Shared {
+        fn default() -> Self {
+            Shared { step: 0.02, inner: Inner { rate: 1.0 } }
+        }
+    }
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    #[serde(default)]
+    struct Inner {
+        #[serde(rename = "learning_rate")]
+        rate: f64,
+    }
+    impl Default for Inner {
+        fn default() -> Self {
+            Inner { rate: 1.0 }
+        }
+    }
+    /// A stage configuration embedding them, with an option and a value left out.
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    #[serde(default)]
+    struct Config {
+        samples: usize,
+        #[serde(flatten)]
+        shared: Shared,
+        seed: Option<u64>,
+        #[serde(skip_serializing_if = "is_zero")]
+        quiet: u8,
+    }
+    fn is_zero(v: &u8) -> bool {
+        *v == 0
+    }
+    impl Default for Config {
+        fn default() -> Self {
+            Config { samples: 5, shared: Shared::default(), seed: None, quiet: 0 }
+        }
+    }
+
+    #[test]
+    fn embedded_keys_stay_flat_and_an_unknown_one_is_named_with_the_list() {
+        let c: Config = parse_config(json!({ "step": 0.5, "learning_rate": 0.25, "seed": 3 })).unwrap();
+        assert_eq!((c.shared.step, c.shared.inner.rate, c.seed), (0.5, 0.25, Some(3)));
+        let e = parse_config::<Config>(json!({ "samples": 2, "learning_rat": 1.0 })).unwrap_err();
+        assert_eq!(e.key.as_deref(), Some("learning_rat"), "{e}");
+        let m = e.to_string();
+        assert!(m.contains("unknown field `learning_rat`, expected one of"), "{m}");
+        for key in ["samples", "step", "learning_rate", "seed"] {
+            assert!(m.contains(&format!("`{key}`")), "{key} listed: {m}");
+        }
+    }
+
+    #[test]
+    fn a_key_whose_value_is_not_stored_is_still_known() {
+        // `quiet = 0` is left out of the serialisation, yet it is read.
+        let c: Config = parse_config(json!({ "quiet": 0 })).unwrap();
+        assert_eq!(c, Config::default());
+        assert!(parse_config::<Config>(json!({ "quiet": 1 })).is_ok());
+    }
+
+    #[test]
+    fn a_bad_value_inside_an_embedded_struct_names_its_key() {
+        for (key, value) in [("learning_rate", json!("fast")), ("step", json!([1])), ("samples", json!(-1))] {
+            let e = parse_config::<Config>(json!({ "samples": 2, key: value, "seed": 1 })).unwrap_err();
+            assert_eq!(e.key.as_deref(), Some(key), "{e}");
+        }
+    }
+
+    #[test]
+    fn an_unset_option_is_not_stored_and_the_bytes_are_canonical() {
+        let c: Config = parse_config(json!({ "learning_rate": 0.5 })).unwrap();
+        assert_eq!(config_json(&c), r#"{"learning_rate":0.5,"samples":5,"step":0.02}"#);
+    }
 }

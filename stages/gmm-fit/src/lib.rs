@@ -15,37 +15,23 @@ use babble_schemas::{Col, SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
-use babble_gmm::{DATASETS, Dataset, EmSettings, FitRow, GmmParams, Init, chosen, components_table, fits_table, sweep};
+use babble_gmm::{DATASETS, Dataset, EmSettings, FitRow, GmmParams, chosen, components_table, fits_table, sweep};
 
+/// The EM keys (`components_max`, paper: 10; `n_init`, `reg_covar`, `tol`, `max_iter`,
+/// `init`) are `babble-gmm`'s settings, embedded flat.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct GmmFitConfig {
-    /// Largest number of components tried (paper: 10).
-    pub components_max: usize,
-    pub n_init: usize,
-    pub reg_covar: f64,
-    pub tol: f64,
-    pub max_iter: usize,
-    pub init: Init,
+    #[serde(flatten)]
+    pub em: EmSettings,
     /// Postures drawn from each chosen mixture (paper: 200).
     pub draws: usize,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
 }
 
 impl Default for GmmFitConfig {
     fn default() -> Self {
-        let p = EmSettings::default();
-        GmmFitConfig {
-            components_max: p.components_max,
-            n_init: p.n_init,
-            reg_covar: p.reg_covar,
-            tol: p.tol,
-            max_iter: p.max_iter,
-            init: p.init,
-            draws: 200,
-            seed: None,
-        }
+        GmmFitConfig { em: EmSettings::default(), draws: 200, seed: None }
     }
 }
 
@@ -69,15 +55,7 @@ impl Kind for GmmFit {
 
     fn new(config: GmmFitConfig) -> Result<Self, ConfigError> {
         let c = config;
-        let params = em_params(EmSettings {
-            components_min: 1,
-            components_max: c.components_max,
-            n_init: c.n_init,
-            max_iter: c.max_iter,
-            reg_covar: c.reg_covar,
-            tol: c.tol,
-            init: c.init,
-        })?;
+        let params = em_params(c.em)?;
         babble_stage::check_count("draws", c.draws, DRAWS_RANGE, "paper: 200; each is reached on the arm")?;
         Ok(GmmFit { config: c, params })
     }

@@ -12,39 +12,31 @@ use babble_schemas::{Col, ColumnType, TableSchema, all_tables, find_id};
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
-use babble_gmm::{EmSettings, GmmParams, Init, TableFit};
+use babble_gmm::{EmSettings, GmmParams, TableFit};
 
+/// The EM keys (`components_max`, `n_init`, `reg_covar`, `tol`, `max_iter`, `init`)
+/// are `babble-gmm`'s settings, embedded flat.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct GmmTableConfig {
     /// The contract to read, `kind/table` (e.g. `ingest/samples`).
     pub table: String,
     /// Its posture column.
     pub column: String,
+    /// Smallest P reported.
     pub components_min: usize,
-    pub components_max: usize,
-    pub n_init: usize,
-    pub reg_covar: f64,
-    pub tol: f64,
-    pub max_iter: usize,
-    pub init: Init,
-    #[serde(skip_serializing_if = "Option::is_none")]
+    #[serde(flatten)]
+    pub em: EmSettings,
     pub seed: Option<u64>,
 }
 
 impl Default for GmmTableConfig {
     fn default() -> Self {
-        let p = EmSettings::default();
         GmmTableConfig {
             table: String::new(),
             column: "q".into(),
-            components_min: p.components_min,
-            components_max: p.components_max,
-            n_init: p.n_init,
-            reg_covar: p.reg_covar,
-            tol: p.tol,
-            max_iter: p.max_iter,
-            init: p.init,
+            components_min: 1,
+            em: EmSettings::default(),
             seed: None,
         }
     }
@@ -94,17 +86,7 @@ impl Kind for GmmTable {
                 ),
             ));
         };
-        let params = EmSettings {
-            components_min: c.components_min,
-            components_max: c.components_max,
-            n_init: c.n_init,
-            max_iter: c.max_iter,
-            reg_covar: c.reg_covar,
-            tol: c.tol,
-            init: c.init,
-        }
-        .check()
-        .map_err(|e| ConfigError::key(e.key, e.message))?;
+        let params = c.em.check_from(c.components_min).map_err(|e| ConfigError::key(e.key, e.message))?;
         Ok(GmmTable { config: c, input, column, params })
     }
 

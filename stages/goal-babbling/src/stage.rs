@@ -7,65 +7,40 @@ use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, Stage
 use serde::{Deserialize, Serialize};
 
 use babble_model::errors::{mean, median, summary as stats};
-use babble_model::{Evaluation, Feedback, LlmParams, model_table};
+use babble_model::{Evaluation, Feedback, model_table};
 
 use babble_babbler::{Babbler, BabblingParams, SampleColumns, UniformGoals};
 
 /// Parameters of stage `goal-babbling`. Defaults: the paper where it says (T, δx,
 /// 4000-sample evaluation, r = 0.02 m, 5 Hz); elsewhere values in the range of Rolf
-/// et al.'s goal-babbling papers, tuned on the simulated `paper` arm (see README).
+/// et al.'s goal-babbling papers, tuned on the simulated `paper` arm (see README). The
+/// babbling keys (`step_x`, `step_q`, `p_home`, `sigma`, `sigma_delta`, `w_eff_cap`,
+/// `radius`, `width`, `learning_rate`) are the babbler's own settings, embedded flat.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct GoalBabblingConfig {
     /// Learning samples T (paper: 20 000).
     pub samples: usize,
     /// Evaluate the open-loop model on X_C every this many samples (paper: 4000).
     pub eval_every: usize,
-    /// Target step δx (m; paper: 0.02).
-    pub step_x: f64,
-    /// Home-return step δq (MPa, Euclidean over all muscles).
-    pub step_q: f64,
-    /// Probability of returning home after a goal (Rolf & Steil 2014: 0.1).
-    pub p_home: f64,
-    /// σ of the exploratory noise entries.
-    pub sigma: f64,
-    /// σ_Δ of the noise random walk.
-    pub sigma_delta: f64,
-    /// Cap of the efficiency weight w_eff (m/MPa).
-    pub w_eff_cap: f64,
-    /// Prototype radius r (m; paper: 0.02).
-    pub radius: f64,
-    /// Kernel width h (m).
-    pub width: f64,
-    /// Learning rate η.
-    pub learning_rate: f64,
+    #[serde(flatten)]
+    pub babbling: BabblingParams,
     /// Feedback controller gain α (eq. 8; paper: 0.05, the α of §V).
     pub feedback_gain: f64,
     /// Feedback controller steps per goal (paper: T = 30).
     pub feedback_steps: usize,
     /// Anti-windup: largest target shift of the feedback controller (m). None: eq. 8
     /// as written, which has no bound.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub feedback_max_shift: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
 }
 
 impl Default for GoalBabblingConfig {
     fn default() -> Self {
-        let b = BabblingParams::default();
         GoalBabblingConfig {
             samples: 20_000,
             eval_every: 4000,
-            step_x: b.step_x,
-            step_q: b.step_q,
-            p_home: b.p_home,
-            sigma: b.sigma,
-            sigma_delta: b.sigma_delta,
-            w_eff_cap: b.w_eff_cap,
-            radius: b.llm.radius,
-            width: b.llm.width,
-            learning_rate: b.llm.rate,
+            babbling: BabblingParams::default(),
             feedback_gain: 0.05,
             feedback_steps: 30,
             feedback_max_shift: None,
@@ -76,16 +51,7 @@ impl Default for GoalBabblingConfig {
 
 impl GoalBabblingConfig {
     pub fn params(&self) -> BabblingParams {
-        BabblingParams {
-            step_x: self.step_x,
-            step_q: self.step_q,
-            p_home: self.p_home,
-            sigma: self.sigma,
-            sigma_delta: self.sigma_delta,
-            w_eff_cap: self.w_eff_cap,
-            llm: LlmParams { radius: self.radius, width: self.width, rate: self.learning_rate },
-            abandon_after: None,
-        }
+        self.babbling.clone()
     }
 
     pub fn validate(&self) -> Result<(), ConfigError> {
@@ -268,5 +234,17 @@ mod tests {
         assert_eq!(e.key.as_deref(), Some("radius"), "{e}");
         let e = (KIND.build)(serde_json::json!({ "sigmaa": 0.1 })).err().unwrap().to_string();
         assert!(e.contains("unknown field `sigmaa`") && e.contains("sigma_delta"), "{e}");
+        // The embedded babbler's settings keep their flat keys and their names in errors.
+        let e = (KIND.build)(serde_json::json!({ "learning_rate": "fast" })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("learning_rate"), "{e}");
+        let e = (KIND.build)(serde_json::json!({ "learning_rate": -1.0 })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("learning_rate"), "{e}");
+        // Abandoning is active goal babbling's, not the paper's directed goal babbling.
+        let e = (KIND.build)(serde_json::json!({ "abandon_after": 5 })).err().unwrap().to_string();
+        assert!(e.contains("unknown field `abandon_after`") && e.contains("feedback_max_shift"), "{e}");
+        let stage = (KIND.build)(serde_json::json!({ "width": 0.05, "seed": 3 })).unwrap();
+        let stored = stage.config_json();
+        assert!(stored.contains("\"width\":0.05") && stored.contains("\"learning_rate\":1.0"), "{stored}");
+        assert!(!stored.contains("feedback_max_shift") && !stored.contains("llm"), "{stored}");
     }
 }

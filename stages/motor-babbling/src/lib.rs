@@ -23,29 +23,21 @@ use rand::RngExt;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct MotorConfig {
     /// Learning samples: robot commands, each one learned.
     pub samples: usize,
-    /// The local linear map's prototype radius r, kernel width and learning rate (m, m,
-    /// —), goal babbling's defaults.
-    pub radius: f64,
-    pub width: f64,
-    pub learning_rate: f64,
+    /// The local linear map's `radius` r, kernel `width` and `learning_rate` (m, m, —),
+    /// goal babbling's settings and defaults, embedded flat.
+    #[serde(flatten)]
+    pub llm: LlmParams,
     /// Seed of the postures; derived from the pipeline seed when absent.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
 }
 
 impl Default for MotorConfig {
     fn default() -> Self {
-        MotorConfig { samples: 10_000, radius: 0.02, width: 0.04, learning_rate: 1.0, seed: None }
-    }
-}
-
-impl MotorConfig {
-    fn llm(&self) -> LlmParams {
-        LlmParams { radius: self.radius, width: self.width, rate: self.learning_rate }
+        MotorConfig { samples: 10_000, llm: LlmParams::default(), seed: None }
     }
 }
 
@@ -64,9 +56,10 @@ impl Kind for MotorBabbling {
     fn new(config: MotorConfig) -> Result<Self, ConfigError> {
         use babble_stage::{check_count, check_number, limits};
         check_count("samples", config.samples, [1, limits::SAMPLES[1]], "robot commands to learn from")?;
-        check_number("radius", config.radius, [1e-4, limits::DISTANCE_MAX], "m", "goal babbling's: 0.02")?;
-        check_number("width", config.width, [1e-4, limits::DISTANCE_MAX], "m", "goal babbling's: 0.04")?;
-        check_number("learning_rate", config.learning_rate, [1e-6, 1.0], "", "goal babbling's: 1")?;
+        let llm = &config.llm;
+        check_number("radius", llm.radius, [1e-4, limits::DISTANCE_MAX], "m", "goal babbling's: 0.02")?;
+        check_number("width", llm.width, [1e-4, limits::DISTANCE_MAX], "m", "goal babbling's: 0.04")?;
+        check_number("learning_rate", llm.rate, [1e-6, 1.0], "", "goal babbling's: 1")?;
         Ok(MotorBabbling { config })
     }
 
@@ -100,7 +93,7 @@ impl Stage for MotorBabbling {
         let [lo, hi] = info.pressure_range;
         let q_home = info.home.clone();
         let home = arm.forward(&q_home)?;
-        let mut model = Llm::new(c.llm(), home.observation.x, &q_home);
+        let mut model = Llm::new(c.llm, home.observation.x, &q_home);
         let mut rng = babble_seeds::stream!(ctx.seed(), "motor-babbling", "postures");
         let bar = ctx.progress(c.samples as u64, "samples");
         let mut samples = SampleColumns::with_capacity(c.samples, info.n_muscles());
