@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 python="${BABBLE_PYTHON:-${XDG_CACHE_HOME:-$HOME/.cache}/babble/venv/bin/python}"
-BABBLE_WRITE_FUZZ_CORPUS=1 cargo test --release --quiet --test fuzz_corpus
+BABBLE_WRITE_FUZZ_CORPUS=1 cargo test --release --quiet --test e2e fuzz_corpus::
 seeds=fuzz/corpus/read_log
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT

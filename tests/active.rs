@@ -3,7 +3,7 @@
 //! threads, replay from its logs, clear refusals, and `babble compare` against the
 //! paper pipeline on one ground truth. Over ROS: tests/ros.rs.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

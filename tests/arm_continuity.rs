@@ -3,7 +3,7 @@
 //! pressures, noise), each stage stores that state with its tables, and a stage rerun
 //! from stored data continues from the stored state and reproduces its tables.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

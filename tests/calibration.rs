@@ -3,7 +3,7 @@
 //! fitted, the twin judged on another recording against the robot's own parameters. A
 //! short version of tests/calibration/validate.sh (docs/calibration.md).
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Command;

@@ -1,7 +1,7 @@
 //! Local online motor babbling on the simulated `paper` arm, end to end, and the
 //! `babble cmaes` benchmark entry.
 
-mod common;
+use crate::common;
 
 use common::{babble, run_json, stage, table_hashes};
 

@@ -2,7 +2,7 @@
 //! silently go stale), every figure and the report come straight from it, and the
 //! GMM/BIC analysis reruns on it with other settings without any live stage.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

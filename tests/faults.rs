@@ -3,7 +3,7 @@
 //! rerun that was killed; two processes cannot write one run directory; what a killed
 //! write left is cleared; a killed study takes its runs with it.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::{Command, Stdio};

@@ -2,7 +2,7 @@
 //! read from the run's records (a changed setting shows up as a departure), and the
 //! report's other statements come from the run too (the number of draws, D).
 
-mod common;
+use crate::common;
 
 use common::{babble, run_json};
 

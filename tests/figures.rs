@@ -4,7 +4,7 @@
 //! drawn to one scale on both axes, and every colour that encodes a value must have a
 //! legend or colour bar. The README's gallery must be that full-size run's figures.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::Path;

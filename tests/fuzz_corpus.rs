@@ -5,7 +5,7 @@
 //! adds recordings by Python's mcap and Debian's rosbag); otherwise this test checks
 //! they are there and unchanged.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;

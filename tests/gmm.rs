@@ -1,7 +1,7 @@
 //! Gaussian mixtures end to end: the paper pipeline's gmm stages, a parallel rerun of
 //! the analysis with other settings, and `babble gmm` on a stored table.
 
-mod common;
+use crate::common;
 
 use common::{babble, run_json, statuses, table_hashes};
 

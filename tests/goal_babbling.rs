@@ -1,7 +1,7 @@
 //! Goal babbling and the outlier cut on the simulated `paper` arm: the paper's
 //! relations (not its exact numbers), and reruns from stored tables.
 
-mod common;
+use crate::common;
 
 use common::{run_json, status, statuses, table_hashes};
 

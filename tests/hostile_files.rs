@@ -2,7 +2,7 @@
 //! `babble log info` and `babble ingest` must refuse each with a message naming what
 //! lies and where, in well under a second, never reserving what the file claims.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Command;

@@ -2,7 +2,7 @@
 //! mcap-ros1-support; Debian's rosbag, uncompressed, bz2 and lz4), on babble's own
 //! stage logs, and on corrupted files.
 
-mod common;
+use crate::common;
 
 use babble_schemas::goal_space::postures as pc;
 use babble_schemas::ingest::samples as ic;

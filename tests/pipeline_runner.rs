@@ -1,7 +1,7 @@
 //! The pipeline runner end to end: determinism, caching, partial reruns, provenance,
 //! errors, and the goal-space stage's figures on the simulated `paper` arm.
 
-mod common;
+use crate::common;
 
 use common::{babble, root, run_json, stage, status, statuses, table_hashes};
 

@@ -2,7 +2,7 @@
 //! `mcap-ros1-support` (installed by `tests/run`) decodes every message with the arm's
 //! ROS 1 types, and the counts match the stage.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

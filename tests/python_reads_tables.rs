@@ -1,7 +1,7 @@
 //! The tables are readable outside Rust: pyarrow and polars (installed by `tests/run`)
 //! read every goal-space table with the documented types and row counts.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

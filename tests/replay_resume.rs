@@ -3,7 +3,7 @@
 //! that differs, and an interrupted run — by a dropped connection or by a crash that
 //! tore its log at a random byte — resumes to the tables of an uninterrupted run.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -83,13 +83,60 @@ impl Ros {
     }
 }
 
-/// One ROS test at a time: each runs a master, 200 Hz sim nodes, rosbag and Python
-/// clients, and two of them at once on two cores delay messages enough to make the
-/// tests about the machine's load instead of babble.
-static SERIAL: Mutex<()> = Mutex::new(());
+/// How many ROS tests run at once. Each has its own master port, ROS_HOME, arm and
+/// nodes, so most of them, which wait on the arm's clock far more than they compute,
+/// share the two cores in pairs. A test whose assertion is about timing (a rate, a
+/// slow-down against a free run, a pairing by arrival, a marker timeout) runs alone,
+/// so the machine's load cannot decide it.
+const SLOTS: usize = 2;
 
-fn serial() -> std::sync::MutexGuard<'static, ()> {
-    SERIAL.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+struct Slots {
+    /// Slots taken, and whether a test waits to run alone (then no new test starts).
+    state: Mutex<(usize, bool)>,
+    freed: std::sync::Condvar,
+}
+
+static RUNNING: Slots = Slots { state: Mutex::new((0, false)), freed: std::sync::Condvar::new() };
+
+/// Held for the whole test; frees its slots when dropped, also on a failed assertion.
+struct Slot(usize);
+
+fn take(n: usize) -> Slot {
+    let lock = |m: &'static Mutex<(usize, bool)>| m.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    let mut state = lock(&RUNNING.state);
+    loop {
+        let (used, alone_waiting) = *state;
+        let free = used + n <= SLOTS;
+        if free && (n == SLOTS || !alone_waiting) {
+            state.0 += n;
+            if n == SLOTS {
+                state.1 = false;
+            }
+            return Slot(n);
+        }
+        if n == SLOTS {
+            state.1 = true;
+        }
+        state = RUNNING.freed.wait(state).unwrap_or_else(|poisoned| poisoned.into_inner());
+    }
+}
+
+impl Drop for Slot {
+    fn drop(&mut self) {
+        let mut state = RUNNING.state.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        state.0 -= self.0;
+        RUNNING.freed.notify_all();
+    }
+}
+
+/// A ROS test that mostly waits: it shares the machine with one other.
+fn shared() -> Slot {
+    take(1)
+}
+
+/// A ROS test whose assertion is about timing: it runs alone.
+fn alone() -> Slot {
+    take(SLOTS)
 }
 
 struct Node(Child);
@@ -129,7 +176,7 @@ impl Drop for Ros {
 
 #[test]
 fn sim_arm_node_is_a_ros_node_to_rostopic_and_rospy() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
 
@@ -158,7 +205,7 @@ fn sim_arm_node_is_a_ros_node_to_rostopic_and_rospy() {
 
 #[test]
 fn live_smoke_over_ros_recorded_and_resumed() {
-    let _serial = serial();
+    let _slot = alone();
     let ros = Ros::start();
     let mut sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -287,7 +334,7 @@ fn live_smoke_over_ros_recorded_and_resumed() {
 /// the same run replayed from its logs without ROS gives the same tables.
 #[test]
 fn the_active_pipeline_runs_over_ros_and_replays() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let mut sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -429,7 +476,7 @@ fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
 /// A stand-in arm stack in this process whose marker misbehaves on request.
 #[test]
 fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {
-    let _serial = serial();
+    let _slot = alone();
     use babble_arm::{ArmError, Plant};
     use babble_log::ros1;
     use babble_ros::{Node, NodeConfig, RosArm, RosConfig};
@@ -561,7 +608,7 @@ fn run_watching_topics(ros: &Ros, cmd: &mut Command) -> (std::process::Output, s
 /// `live_topics = false` babble advertises the command topic alone.
 #[test]
 fn the_live_view_is_on_ros_and_in_the_log_and_off_with_one_setting() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -746,7 +793,7 @@ fn wait_for(path: &Path, extra: Duration) {
 /// reports, not of the log's last command, and the log says it re-based there.
 #[test]
 fn after_an_arm_restart_resume_steps_from_the_pressures_the_arm_reports() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("restarts");
@@ -827,7 +874,7 @@ fn after_an_arm_restart_resume_steps_from_the_pressures_the_arm_reports() {
 /// instead of driving on.
 #[test]
 fn a_second_driver_is_refused_and_a_shutdown_from_the_master_stops_the_run() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -872,7 +919,7 @@ fn a_second_driver_is_refused_and_a_shutdown_from_the_master_stops_the_run() {
 /// alone.
 #[test]
 fn a_driver_that_appears_mid_stage_stops_the_run_naming_it_and_resume_continues() {
-    let _serial = serial();
+    let _slot = shared();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -923,7 +970,7 @@ fn a_driver_that_appears_mid_stage_stops_the_run_naming_it_and_resume_continues(
 /// without them and its commands are all answered.
 #[test]
 fn subscribers_that_never_read_stall_neither_the_arm_node_nor_babble() {
-    let _serial = serial();
+    let _slot = alone();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
     let dir = tempfile::tempdir().unwrap();
@@ -1000,7 +1047,7 @@ fn only_failure<'a>(checks: &'a [serde_json::Value], name: &str) -> &'a serde_js
 /// simulated arm node, and names each injected fault with its fix; it sends nothing.
 #[test]
 fn arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
-    let _one = serial();
+    let _slot = alone();
     let ros = Ros::start();
     let master = ros.uri();
 

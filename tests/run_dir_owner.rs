@@ -3,7 +3,7 @@
 //! `RunDir::check_run`) decides what may be trusted: no other crate names a run
 //! directory's files or keeps a trust check of its own.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 

@@ -2,7 +2,7 @@
 //! the paper's, ambiguity caught before any arm moves, reruns by instance name, and a
 //! pipeline that begins from a recording.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

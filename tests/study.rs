@@ -3,7 +3,7 @@
 //! dataset runs no live stage, a killed study continues, bad requests are clear errors,
 //! and the study tables open in polars as they are.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::process::Command;

@@ -3,7 +3,7 @@
 //! the topics of a real run's MCAP logs, which the live arm publishes under the same
 //! default names.
 
-mod common;
+use crate::common;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::process::Command;
