@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The cache knows the code: editing one stage's source and rebuilding reruns that
-# stage and what its changed tables feed, and nothing else; adding a table contract
-# reruns nothing. Run by tests/run after the release build; it edits sources in this
-# checkout, rebuilds, and restores them (also on failure or Ctrl-C), then rebuilds once
-# more.
+# stage and what its changed tables feed, and nothing else (that adding a table
+# contract reruns nothing, tests/new_kind.sh checks with the kind it adds). Run by
+# tests/run after the release build; it edits sources in this checkout, rebuilds, and
+# restores them (also on failure or Ctrl-C), then rebuilds once more.
 #   tests/code_cache.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,13 +15,10 @@ contracts=schemas/src/contracts
 cp "$contracts/goal_space.rs" "$run/goal_space.rs"
 cp "$cut_src" "$run/cut.rs"
 cp "$cma_src" "$run/cma.rs"
-cp "$contracts/mod.rs" "$run/contracts.rs"
 restore() {
   cp "$run/cut.rs" "$cut_src"
   cp "$run/cma.rs" "$cma_src"
-  cp "$run/contracts.rs" "$contracts/mod.rs"
   cp "$run/goal_space.rs" "$contracts/goal_space.rs"
-  rm -f "$contracts/probe.rs"
   rm -rf "$run"
 }
 trap restore EXIT
@@ -61,35 +58,16 @@ sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "
 build
 expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
 
-# A new kind's contract file, as adding a stage kind brings one: every stage stays
-# cached, live ones included (their keys hold the fingerprints of the contracts they
-# use, not the contract files).
+# A new contract file, as adding a stage kind brings one, reruns nothing: tests/new_kind.sh
+# checks that with the kind it adds (one rebuild of the whole tree for both).
 cp "$run/cut.rs" "$cut_src"
 cp "$run/cma.rs" "$cma_src"
 build
 statuses >/dev/null
-cat > "$contracts/probe.rs" <<'RS'
-//! A contract only tests/code_cache.sh declares.
-use crate::column::{Column, ColumnType::*, TableSchema};
-
-pub const PROBE: TableSchema = TableSchema {
-    name: "probe",
-    kind: "probe",
-    meaning: "Added by tests/code_cache.sh.",
-    columns: &[Column::new("x", F64, "m", "a position")],
-};
-RS
-# The file and its module line are the whole edit: the contract list is generated.
-sed -i 's/^pub mod study;$/pub mod probe;\npub mod study;/' "$contracts/mod.rs"
-grep -q '^pub mod probe;$' "$contracts/mod.rs"
-build
-expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "a contract added"
 
 # A contract file edited (its column handles decide what stages read): the stages that
 # read or write goal-space's contracts rerun; their tables keep their bytes, so the
 # stages after them that do not use those contracts stay cached.
-cp "$run/contracts.rs" "$contracts/mod.rs"
-rm -f "$contracts/probe.rs"
 printf '\n// edited by tests/code_cache.sh\n' >> "$contracts/goal_space.rs"
 build
 expect "$(statuses)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached figures=ran" "a contract file edited"
@@ -97,4 +75,4 @@ expect "$(statuses)" "repeatability=cached goal-space=ran goal-babbling=ran outl
 restore
 trap - EXIT
 build
-echo "code cache: 5 passed, 0 failed"
+echo "code cache: 4 passed, 0 failed"

@@ -3,8 +3,12 @@
 # markers), no more: this takes exactly those steps for a throwaway offline kind
 # `probe-kind` (it keeps the goals above a height), rebuilds, and runs it in a pipeline
 # after goal-space: the kind runs, reports its own summary, and leaves goal-space
-# cached. Then it checks that the kind without its `Summary` does not compile. Run by
-# tests/run; it edits this checkout and restores it (also on failure or Ctrl-C).
+# cached; a paper run made before the edit stays cached in every stage, live ones too
+# (a new contract file reruns nothing: stages' keys hold the fingerprints of the
+# contracts they use, not the contract files). Then it checks that the kind without its
+# `Summary` does not compile. Run by tests/run; it edits this checkout and restores it
+# (also on failure or Ctrl-C), then rebuilds, unless BABBLE_NO_REBUILD=1 (tests/run's
+# last step: the next cargo build restores the binary).
 #   tests/new_kind.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,6 +44,14 @@ TOML
 sed '/^\[stages.probe-kind\]/,$d' "$work/pipeline.toml" > "$work/before.toml"
 cargo build --release --quiet --bin babble
 "$babble" run "$work/before.toml" --out "$work/run" --quiet
+small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set goal-babbling.eval_every=1000
+  --set cma-babbling.n_goals=3 --set cma-babbling.trials=2 --set cma-babbling.max_generations=15
+  --set gmm-fit.components_max=3 --set gmm-fit.draws=40)
+paper_statuses() {
+  "$babble" run pipelines/paper.toml --out "$work/paper" "${small[@]}" --json |
+    python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
+}
+paper_statuses >/dev/null
 
 # Step 1: the crate, its stage, its kind and its summary.
 mkdir -p "$crate/src"
@@ -152,6 +164,10 @@ assert set(summary) == {"kept"} and summary["kept"] > 0, summary
 print("new kind: probe-kind ran beside a cached goal-space, summary", summary)
 PY
 "$babble" pipelines >/dev/null
+cached="repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached"
+got="$(paper_statuses)"
+[ "$got" = "$cached" ] || fail "with a contract and a kind added, the paper run reran: $got"
+echo "new kind: with its contract added, every stage of a paper run stays cached"
 
 # Without its summary the kind does not compile.
 sed -i '/^    type Summary = Kept;$/d' "$crate/src/lib.rs"
@@ -162,5 +178,9 @@ grep -q 'Summary' "$work/build.log" || fail "the build failed for another reason
 echo "new kind: without its Summary it does not compile"
 restore
 trap - EXIT
-cargo build --release --quiet --bin babble
-echo "new kind: checkout restored"
+if [ "${BABBLE_NO_REBUILD:-0}" = 1 ]; then
+  echo "new kind: checkout restored (not rebuilt: BABBLE_NO_REBUILD=1)"
+else
+  cargo build --release --quiet --bin babble
+  echo "new kind: checkout restored"
+fi

@@ -4,7 +4,9 @@
 # holds nothing but that venv (no cargo, no rustc), run the shipped paper pipeline by
 # name and a two-seed study of it. The installed binary must be byte for byte the one
 # `cargo build --release` makes, and its paper run must give the tables a run of the
-# clone's pipelines/paper.toml gives.
+# clone's pipelines/paper.toml gives. With BABBLE_WHEEL_BUILT=1 (tests/run, after the
+# test build) the wheel must compile nothing: one feature set serves the tests, the
+# binary and the wheel (Cargo.toml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo="$PWD"
@@ -13,7 +15,13 @@ tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "tests/wheel.sh: $*" >&2; exit 1; }
 
-BABBLE_WHEEL_DIR="$tmp/wheels" wheel/build.sh
+BABBLE_WHEEL_DIR="$tmp/wheels" wheel/build.sh 2>&1 | tee "$tmp/build.log"
+if [ "${BABBLE_WHEEL_BUILT:-0}" = 1 ]; then
+  compiled="$(grep -E '^ *Compiling ' "$tmp/build.log" || true)"
+  [ -z "$compiled" ] || fail "the wheel compiled what the test build had built (the features differ):
+$compiled"
+  echo "wheel: compiled nothing, the test build's artefacts reused"
+fi
 wheels=("$tmp"/wheels/*.whl)
 [ ${#wheels[@]} -eq 1 ] || fail "expected one wheel, found: ${wheels[*]}"
 wheel="${wheels[0]}"
