@@ -37,7 +37,9 @@ pub struct StudyArgs {
     /// Rerun only STAGE in every run, from stored tables.
     #[arg(long, value_name = "STAGE")]
     only: Option<String>,
-    /// Runs at a time (default: the machine's cores). Tables do not depend on it.
+    /// Runs at a time (default: the machine's cores, each run on cores/jobs threads: the
+    /// best throughput `cargo bench --bench study` measures, docs/study.md). Tables do
+    /// not depend on it.
     #[arg(long)]
     jobs: Option<usize>,
     /// Run only the K-th of N slices of the study (K = 1..N), e.g. from a Slurm array
@@ -71,7 +73,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
     let started = std::time::Instant::now();
     if let Some(dir) = &args.collect {
         let report = babble_study::collect(dir, args.partial)?;
-        return print(&report, &[], &args, dir, started);
+        return print(&report, &[], &args, dir, started, None);
     }
     let pipeline = args.pipeline.clone().expect("clap requires it without --collect");
     let request = Request {
@@ -108,7 +110,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
         .map(|r| format!("{}/{}: {}", r.variant, r.seed, r.error))
         .collect();
     match &outcome.report {
-        Some(report) => print(report, &outcome.runs, &args, &args.out, started)?,
+        Some(report) => print(report, &outcome.runs, &args, &args.out, started, Some((jobs, exec.threads)))?,
         None if !args.quiet => {
             let ran = outcome.runs.iter().filter(|r| r.status == "ran").count();
             let cached = outcome.runs.iter().filter(|r| r.status == "cached").count();
@@ -139,11 +141,14 @@ fn print(
     args: &StudyArgs,
     dir: &std::path::Path,
     started: std::time::Instant,
+    jobs_threads: Option<(usize, usize)>,
 ) -> Result<()> {
     if args.json {
         let value = serde_json::json!({
             "report": report,
             "runs": runs,
+            "jobs": jobs_threads.map(|j| j.0),
+            "threads": jobs_threads.map(|j| j.1),
             "wall_seconds": started.elapsed().as_secs_f64(),
             "peak_rss_bytes": peak_rss_bytes(),
         });
