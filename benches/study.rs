@@ -1,9 +1,9 @@
 //! A study's throughput and parallel efficiency on this machine: 8 seeds of the paper
 //! pipeline. Each seed is first run alone on one thread (`babble run --threads 1`), its
 //! wall and CPU time taken, and one seed alone with every core (`babble run`); then the
-//! whole study runs once for every distinct `--jobs` in {1, cores/2, cores} (each run
-//! gets cores/jobs threads, and keeps its arm log's writer thread besides) and once
-//! with the default `--jobs`.
+//! whole study runs once with the default `--jobs` and once for every other distinct
+//! `--jobs` in {1, cores/2, cores} (each run gets cores/jobs threads, and keeps its arm
+//! log's writer thread besides).
 //!
 //! Throughput = runs per minute of study wall time, beside one run at a time with every
 //! core; the default `--jobs` must be within 5 % of the best measured. Efficiency =
@@ -61,6 +61,9 @@ fn main() {
         }
         babble(&args)
     };
+    // The default first: its --jobs (from the report) is not run twice.
+    let (default_wall, default_report) = study(seeds, "study-default", None);
+    let default_jobs = default_report["jobs"].as_u64().map(|j| j as usize);
     let mut tried: Vec<usize> = vec![1, (cores / 2).max(1), cores];
     tried.dedup();
     println!("study of {seeds} seeds of pipelines/paper.toml on {cores} cores:");
@@ -77,10 +80,15 @@ fn main() {
     let mut best = (0, 0.0);
     let mut at_cores = (f64::NAN, serde_json::Value::Null);
     for &jobs in &tried {
-        let (wall, report) = study(seeds, &format!("study-{jobs}"), Some(jobs));
+        let (wall, report) = if Some(jobs) == default_jobs {
+            (default_wall, default_report.clone())
+        } else {
+            study(seeds, &format!("study-{jobs}"), Some(jobs))
+        };
         let rate = per_minute(wall);
+        let default = if Some(jobs) == default_jobs { ", the default" } else { "" };
         println!(
-            "  --jobs {jobs} ({} threads per run): {wall:.2} s wall, {rate:.1} runs/min ({:.2}× one run at a time)",
+            "  --jobs {jobs} ({} threads per run{default}): {wall:.2} s wall, {rate:.1} runs/min ({:.2}× one run at a time)",
             (cores / jobs).max(1),
             rate * alone_wall / 60.0
         );
@@ -92,11 +100,10 @@ fn main() {
         }
     }
     let (wall, report) = at_cores;
-    let (default_wall, default_report) = study(seeds, "study-default", None);
-    let default_jobs = default_report["jobs"].as_u64().map_or("?".to_string(), |j| j.to_string());
     let default_rate = per_minute(default_wall);
     println!(
-        "  default --jobs ({default_jobs}): {default_wall:.2} s wall, {default_rate:.1} runs/min; best measured --jobs {}: {:.1} runs/min (default within 5 %: {})",
+        "  default --jobs {}: {default_rate:.1} runs/min; best measured --jobs {}: {:.1} runs/min (default within 5 %: {})",
+        default_jobs.map_or("?".to_string(), |j| j.to_string()),
         best.0,
         best.1,
         if default_rate >= 0.95 * best.1 { "MET" } else { "MISSED" }

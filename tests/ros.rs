@@ -83,12 +83,13 @@ impl Ros {
     }
 }
 
-/// How many ROS tests run at once. Each has its own master port, ROS_HOME, arm and
-/// nodes, so most of them, which wait on the arm's clock far more than they compute,
-/// share the two cores in pairs. A test whose assertion is about timing (a rate, a
-/// slow-down against a free run, a pairing by arrival, a marker timeout) runs alone,
-/// so the machine's load cannot decide it.
-const SLOTS: usize = 2;
+/// How many ROS tests run at once (with as many test threads: tests/run gives
+/// `--test-threads=3`). Each has its own master port, ROS_HOME, arm and nodes, and most
+/// of them wait on the arm's clock far more than they compute (all eleven together:
+/// 24 s of CPU in 412 s one at a time), so they share the machine. A test whose
+/// assertion is about timing (a rate, a slow-down against a free run, a pairing by
+/// arrival, a marker timeout) runs alone, so the machine's load cannot decide it.
+const SLOTS: usize = 3;
 
 struct Slots {
     /// Slots taken, and whether a test waits to run alone (then no new test starts).
@@ -102,8 +103,7 @@ static RUNNING: Slots = Slots { state: Mutex::new((0, false)), freed: std::sync:
 struct Slot(usize);
 
 fn take(n: usize) -> Slot {
-    let lock = |m: &'static Mutex<(usize, bool)>| m.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
-    let mut state = lock(&RUNNING.state);
+    let mut state = RUNNING.state.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
     loop {
         let (used, alone_waiting) = *state;
         let free = used + n <= SLOTS;
@@ -129,7 +129,7 @@ impl Drop for Slot {
     }
 }
 
-/// A ROS test that mostly waits: it shares the machine with one other.
+/// A ROS test that mostly waits: it shares the machine with others like it.
 fn shared() -> Slot {
     take(1)
 }
