@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The cache knows the code: editing one stage's source and rebuilding reruns that
 # stage and what its changed tables feed, and nothing else (that adding a table
-# contract reruns nothing, tests/new_kind.sh checks with the kind it adds). Run by
-# tests/run after the release build; it edits sources in this checkout, rebuilds, and
-# restores them (also on failure or Ctrl-C), then rebuilds once more.
+# contract reruns nothing, tests/new_kind.sh checks with the kind it adds). It edits
+# sources in this checkout, rebuilds, and restores them (also on failure or Ctrl-C),
+# then rebuilds once more, unless BABBLE_NO_REBUILD=1. BABBLE_UNEDITED_BIN names a
+# babble built from this checkout as it is (tests/run passes the test build's), so
+# nothing is built before the first edit.
 #   tests/code_cache.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,6 +17,13 @@ contracts=schemas/src/contracts
 cp "$contracts/goal_space.rs" "$run/goal_space.rs"
 cp "$cut_src" "$run/cut.rs"
 cp "$cma_src" "$run/cma.rs"
+if [ -n "${BABBLE_UNEDITED_BIN:-}" ]; then
+  unedited="$BABBLE_UNEDITED_BIN"
+else
+  cargo build --release --quiet --bin babble
+  unedited="$run/babble-unedited"
+  cp "$babble" "$unedited"
+fi
 restore() {
   cp "$run/cut.rs" "$cut_src"
   cp "$run/cma.rs" "$cma_src"
@@ -27,9 +36,10 @@ small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set go
   --set cma-babbling.n_goals=3 --set cma-babbling.trials=2 --set cma-babbling.max_generations=15
   --set gmm-fit.components_max=3 --set gmm-fit.draws=40)
 build() { cargo build --release --quiet --bin babble; }
-# "instance status" lines of a run, in pipeline order.
+# "instance status" lines of a run (in the directory $1, by the binary $2), in
+# pipeline order.
 statuses() {
-  "$babble" run pipelines/paper.toml --out "$run/paper" "${small[@]}" --json |
+  "${2:-$babble}" run pipelines/paper.toml --out "$run/${1:-paper}" "${small[@]}" --json |
     python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
 }
 expect() {
@@ -41,9 +51,11 @@ expect() {
   printf 'code cache: %s: %s\n' "$what" "$got"
 }
 
-build
-statuses >/dev/null
-expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
+statuses paper "$unedited" >/dev/null
+expect "$(statuses paper "$unedited")" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
+# The run the contract edit below is measured against, made before any edit (so one
+# build both restores the two edits before it and makes that one).
+statuses contract "$unedited" >/dev/null
 
 # A comment in outlier-cut: the stage reruns; its tables come out byte-identical, so
 # nothing downstream does.
@@ -60,19 +72,22 @@ expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cache
 
 # A new contract file, as adding a stage kind brings one, reruns nothing: tests/new_kind.sh
 # checks that with the kind it adds (one rebuild of the whole tree for both).
+
+# A contract file edited (its column handles decide what stages read), the two edits
+# above undone, against the run made before any edit: the stages that read or write
+# goal-space's contracts rerun; their tables keep their bytes, so the stages after them
+# that do not use those contracts stay cached.
 cp "$run/cut.rs" "$cut_src"
 cp "$run/cma.rs" "$cma_src"
-build
-statuses >/dev/null
-
-# A contract file edited (its column handles decide what stages read): the stages that
-# read or write goal-space's contracts rerun; their tables keep their bytes, so the
-# stages after them that do not use those contracts stay cached.
 printf '\n// edited by tests/code_cache.sh\n' >> "$contracts/goal_space.rs"
 build
-expect "$(statuses)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached figures=ran" "a contract file edited"
+expect "$(statuses contract)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached figures=ran" "a contract file edited"
 
 restore
 trap - EXIT
-build
+if [ "${BABBLE_NO_REBUILD:-0}" = 1 ]; then
+  echo "code cache: checkout restored (not rebuilt: BABBLE_NO_REBUILD=1)"
+else
+  build
+fi
 echo "code cache: 4 passed, 0 failed"

@@ -8,7 +8,8 @@
 # contracts they use, not the contract files). Then it checks that the kind without its
 # `Summary` does not compile. Run by tests/run; it edits this checkout and restores it
 # (also on failure or Ctrl-C), then rebuilds, unless BABBLE_NO_REBUILD=1 (tests/run's
-# last step: the next cargo build restores the binary).
+# last step: the next cargo build restores the binary). BABBLE_UNEDITED_BIN names a
+# babble built from this checkout as it is, which makes the runs before the edit.
 #   tests/new_kind.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,16 +43,22 @@ n_postures = 300
 z_min = -100.0
 TOML
 sed '/^\[stages.probe-kind\]/,$d' "$work/pipeline.toml" > "$work/before.toml"
-cargo build --release --quiet --bin babble
-"$babble" run "$work/before.toml" --out "$work/run" --quiet
+if [ -n "${BABBLE_UNEDITED_BIN:-}" ]; then
+  unedited="$BABBLE_UNEDITED_BIN"
+else
+  cargo build --release --quiet --bin babble
+  unedited="$work/babble-unedited"
+  cp "$babble" "$unedited"
+fi
+"$unedited" run "$work/before.toml" --out "$work/run" --quiet
 small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set goal-babbling.eval_every=1000
   --set cma-babbling.n_goals=3 --set cma-babbling.trials=2 --set cma-babbling.max_generations=15
   --set gmm-fit.components_max=3 --set gmm-fit.draws=40)
 paper_statuses() {
-  "$babble" run pipelines/paper.toml --out "$work/paper" "${small[@]}" --json |
+  "${1:-$babble}" run pipelines/paper.toml --out "$work/paper" "${small[@]}" --json |
     python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
 }
-paper_statuses >/dev/null
+paper_statuses "$unedited" >/dev/null
 
 # Step 1: the crate, its stage, its kind and its summary.
 mkdir -p "$crate/src"

@@ -88,7 +88,9 @@ impl Ros {
 /// of them wait on the arm's clock far more than they compute (all eleven together:
 /// 24 s of CPU in 412 s one at a time), so they share the machine. A test whose
 /// assertion is about timing (a rate, a slow-down against a free run, a pairing by
-/// arrival, a marker timeout) runs alone, so the machine's load cannot decide it.
+/// arrival, a marker timeout) runs alone, so the machine's load cannot decide it; its
+/// name starts with `timing_`, so tests/run can run those with nothing beside them
+/// and the others beside the fuzz build.
 const SLOTS: usize = 3;
 
 struct Slots {
@@ -129,14 +131,27 @@ impl Drop for Slot {
     }
 }
 
-/// A ROS test that mostly waits: it shares the machine with others like it.
+/// A ROS test that mostly waits: it shares the machine with others like it (and, in
+/// tests/run, with the fuzz build at nice 19: `--skip timing_`).
 fn shared() -> Slot {
+    named_for(false);
     take(1)
 }
 
-/// A ROS test whose assertion is about timing: it runs alone.
+/// A ROS test whose assertion is about timing: it runs alone (tests/run runs the tests
+/// named `timing_…` on their own, with nothing beside them).
 fn alone() -> Slot {
+    named_for(true);
     take(SLOTS)
+}
+
+/// tests/run tells the two kinds apart by name; a test whose name says otherwise
+/// than its slot would run beside a build, or hold the machine for nothing.
+fn named_for(alone: bool) {
+    let thread = std::thread::current();
+    let Some(name) = thread.name().filter(|n| *n != "main") else { return };
+    let timing = name.starts_with("timing_");
+    assert_eq!(timing, alone, "{name}: a ROS test that runs alone is named timing_…, and only such a test");
 }
 
 struct Node(Child);
@@ -204,7 +219,7 @@ fn sim_arm_node_is_a_ros_node_to_rostopic_and_rospy() {
 }
 
 #[test]
-fn live_smoke_over_ros_recorded_and_resumed() {
+fn timing_live_smoke_over_ros_recorded_and_resumed() {
     let _slot = alone();
     let ros = Ros::start();
     let mut sim = ros.sim_arm();
@@ -475,7 +490,7 @@ fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
 
 /// A stand-in arm stack in this process whose marker misbehaves on request.
 #[test]
-fn a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {
+fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {
     let _slot = alone();
     use babble_arm::{ArmError, Plant};
     use babble_log::ros1;
@@ -969,7 +984,7 @@ fn a_driver_that_appears_mid_stage_stops_the_run_naming_it_and_resume_continues(
 /// topic of the arm node and of babble delay neither: live-smoke runs as fast as
 /// without them and its commands are all answered.
 #[test]
-fn subscribers_that_never_read_stall_neither_the_arm_node_nor_babble() {
+fn timing_subscribers_that_never_read_stall_neither_the_arm_node_nor_babble() {
     let _slot = alone();
     let ros = Ros::start();
     let _sim = ros.sim_arm();
@@ -1046,7 +1061,7 @@ fn only_failure<'a>(checks: &'a [serde_json::Value], name: &str) -> &'a serde_js
 /// Issue 28: the preflight passes on the rospy stand-in of the arm stack and on the
 /// simulated arm node, and names each injected fault with its fix; it sends nothing.
 #[test]
-fn arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
+fn timing_arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
     let _slot = alone();
     let ros = Ros::start();
     let master = ros.uri();

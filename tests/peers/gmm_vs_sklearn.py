@@ -1,6 +1,6 @@
 """babble's Gaussian-mixture sweep against scikit-learn's GaussianMixture.
 
-Usage: python tests/peers/gmm_vs_sklearn.py path/to/babble [RUN_DIR]
+Usage: python tests/peers/gmm_vs_sklearn.py path/to/babble [RUN_DIR] [--short]
 Installs scikit-learn when missing. Data sets: 24-D three-component mixtures in
 [0, 0.4] with N = 200, 1000, 5000, and (with RUN_DIR) the largest Q_x and Q_cma of a
 run's cma-babbling stage. For each: P = 1..10, full covariances, sklearn single-threaded
@@ -14,7 +14,9 @@ printed: there the larger P have more parameters than samples (24-D full covaria
 324 per component), EM's optimum depends on the k-means seeds, and the two libraries'
 seeds differ; to show how much, each library's chosen P is also printed for seeds 1
 and 2 (scikit-learn's own choice moves between seeds there). The speed targets (at N = 200 and 1000: 5x faster on one thread, 8x on two)
-are printed as met or missed; speed is measured here, not asserted.
+are printed as met or missed; speed is measured here, not asserted. --short (CI's
+version, tests/run) shows the seed-to-seed choice on the run's smaller set only: on the
+larger Q_cma those extra sweeps are most of the script's time and assert nothing.
 """
 import json
 import subprocess
@@ -33,8 +35,10 @@ import pyarrow.parquet as pq
 from sklearn.mixture import GaussianMixture
 from threadpoolctl import threadpool_limits
 
-babble = sys.argv[1]
-run_dir = Path(sys.argv[2]) if len(sys.argv) > 2 else None
+args = [a for a in sys.argv[1:] if a != "--short"]
+short = len(args) < len(sys.argv) - 1
+babble = args[0]
+run_dir = Path(args[1]) if len(args) > 1 else None
 tmp = Path(tempfile.mkdtemp(prefix="babble-gmm-peer-"))
 P_MAX = 10
 
@@ -134,7 +138,7 @@ for label, path, n_init in datasets:
         problems.append(f"{label}: babble chose P = {chosen}, sklearn P = {sk_p}")
     if ll_bb < ll_sk - 1e-3:
         problems.append(f"{label}: log-likelihood {ll_bb:.5f} below sklearn's {ll_sk:.5f} at P = {sk_p}")
-    if not label.startswith("mixture"):
+    if not label.startswith("mixture") and not (short and len(x) > 1000):
         # How stable is the choice at all? Each library with two more seeds.
         sk_ps = [sk_p] + [best_p(sklearn_sweep(x, n_init, 1, seed)[0]) for seed in (1, 2)]
         bb_ps = [chosen] + [babble_sweep(path, 2, n_init, 1, seed)[1] for seed in (1, 2)]
