@@ -36,11 +36,21 @@ small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set go
   --set cma-babbling.n_goals=3 --set cma-babbling.trials=2 --set cma-babbling.max_generations=15
   --set gmm-fit.components_max=3 --set gmm-fit.draws=40)
 build() { cargo build --release --quiet --bin babble; }
+# §III–IV and the figures of their tables: no stage downstream of outlier-cut uses
+# the CMA-ES library, so this pipeline shows outlier-cut's edit alone.
+sections="$run/sections.toml"
+{ cat pipelines/paper-sections-3-4.toml; printf '\n[stages.figures]\n'; } > "$sections"
+sections_small=(--set goal-space.n_postures=400 --set goal-babbling.samples=2000 --set goal-babbling.eval_every=1000)
+report_statuses() {
+  python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
+}
 # "instance status" lines of a run (in the directory $1, by the binary $2), in
 # pipeline order.
 statuses() {
-  "${2:-$babble}" run pipelines/paper.toml --out "$run/${1:-paper}" "${small[@]}" --json |
-    python3 -c 'import json,sys; print(" ".join(s["stage"] + "=" + s["status"] for s in json.load(sys.stdin)["stages"]))'
+  "${2:-$babble}" run pipelines/paper.toml --out "$run/${1:-paper}" "${small[@]}" --json | report_statuses
+}
+sections_statuses() {
+  "${1:-$babble}" run "$sections" --out "$run/sections" "${sections_small[@]}" --json | report_statuses
 }
 expect() {
   local got="$1" want="$2" what="$3"
@@ -53,22 +63,22 @@ expect() {
 
 statuses paper "$unedited" >/dev/null
 expect "$(statuses paper "$unedited")" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
-# The run the contract edit below is measured against, made before any edit (so one
-# build both restores the two edits before it and makes that one).
+# The runs the edits below are measured against, made before any edit, so that one
+# build makes both edits of a stage and a library, and one more restores them and
+# edits a contract.
 statuses contract "$unedited" >/dev/null
+sections_statuses "$unedited" >/dev/null
 
-# A comment in outlier-cut: the stage reruns; its tables come out byte-identical, so
-# nothing downstream does.
+# One build, two edits. A comment in outlier-cut: the stage reruns; its tables come
+# out byte-identical, so nothing downstream does (figures, in §III–IV's pipeline, which
+# uses no CMA-ES). A constant of the CMA-ES library: cma-babbling reruns with other
+# results, and so does everything downstream of it; the stages upstream stay cached.
 printf '\n// edited by tests/code_cache.sh\n' >> "$cut_src"
-build
-expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "outlier-cut edited"
-
-# A constant of the CMA-ES library: cma-babbling reruns with other results, and so does
-# everything downstream of it; the stages upstream stay cached.
 grep -q '^const EIGEN_LAZINESS: f64 = 5.0;' "$cma_src"
 sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "$cma_src"
 build
-expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling edited"
+expect "$(sections_statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran figures=cached" "outlier-cut edited"
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling's library edited"
 
 # A new contract file, as adding a stage kind brings one, reruns nothing: tests/new_kind.sh
 # checks that with the kind it adds (one rebuild of the whole tree for both).

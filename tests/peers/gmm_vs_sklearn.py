@@ -15,8 +15,9 @@ printed: there the larger P have more parameters than samples (24-D full covaria
 seeds differ; to show how much, each library's chosen P is also printed for seeds 1
 and 2 (scikit-learn's own choice moves between seeds there). The speed targets (at N = 200 and 1000: 5x faster on one thread, 8x on two)
 are printed as met or missed; speed is measured here, not asserted. --short (CI's
-version, tests/run) shows the seed-to-seed choice on the run's smaller set only: on the
-larger Q_cma those extra sweeps are most of the script's time and assert nothing.
+version, tests/run) leaves scikit-learn out on the run's Q_cma (the largest set, where
+the comparison is printed, not asserted) and shows the seed-to-seed choice on the run's
+Q_x only; babble still fits Q_cma on 1 and 2 threads, which must agree.
 """
 import json
 import subprocess
@@ -122,11 +123,15 @@ for label, path, n_init in datasets:
     # Best of three runs where the speed targets apply, so one slow run on a shared
     # machine does not decide the ratio; once elsewhere.
     repeats = 3 if label.startswith("mixture") and "N=5000" not in label else 1
-    sk, sk_s = sklearn_sweep(x, n_init, repeats)
     fits, chosen, b1 = babble_sweep(path, 1, n_init, repeats)
     fits2, chosen2, b2 = babble_sweep(path, 2, n_init, repeats)
     if fits2 != fits or chosen2 != chosen:
         failures.append(f"{label}: babble's fits differ between 1 and 2 threads")
+    if short and not label.startswith("mixture") and len(x) > 1000:
+        print(f"{label:<28} {'—':>4} {chosen:>4} {'—':>11} {'—':>11} {'—':>9} {b1:>9.3f} {'—':>6} {b2:>9.3f} {'—':>6}"
+              "  (--short: scikit-learn not run)")
+        continue
+    sk, sk_s = sklearn_sweep(x, n_init, repeats)
     sk_bic = [s[0] if s else np.inf for s in sk]
     sk_p = best_p(sk)
     ll_sk, ll_bb = sk[sk_p - 1][1], fits[sk_p]["log_likelihood"]
@@ -138,7 +143,7 @@ for label, path, n_init in datasets:
         problems.append(f"{label}: babble chose P = {chosen}, sklearn P = {sk_p}")
     if ll_bb < ll_sk - 1e-3:
         problems.append(f"{label}: log-likelihood {ll_bb:.5f} below sklearn's {ll_sk:.5f} at P = {sk_p}")
-    if not label.startswith("mixture") and not (short and len(x) > 1000):
+    if not label.startswith("mixture"):
         # How stable is the choice at all? Each library with two more seeds.
         sk_ps = [sk_p] + [best_p(sklearn_sweep(x, n_init, 1, seed)[0]) for seed in (1, 2)]
         bb_ps = [chosen] + [babble_sweep(path, 2, n_init, 1, seed)[1] for seed in (1, 2)]
