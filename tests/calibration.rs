@@ -291,3 +291,88 @@ fn a_pipeline_calibrates_a_twin_and_runs_its_live_stages_on_it() {
     );
     assert_eq!(std::fs::read(a.join("repeatability/stage.json")).unwrap(), before, "nothing ran");
 }
+
+/// Issue 43: a fit against an arm the simulator family cannot express ends with "this
+/// simulator family does not describe this arm" and the numbers, and writes nothing;
+/// `--force` writes it marked as no twin. The mismatch: the calibration protocol
+/// recorded on `paper`, ingested with its muscles in reverse order (an arm wired
+/// otherwise than the PAM arm: each command moves other muscles than the model's).
+/// An arm of another muscle count is refused naming both counts.
+#[test]
+fn a_fit_the_family_cannot_express_is_refused_with_its_numbers_and_forced_is_marked() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("rec");
+    record("arm/presets/paper-robot.toml", 3, 600, &run);
+    let reversed: Vec<String> = (1..=24).rev().map(|i| format!("muscle_{i}")).collect();
+    let table = dir.path().join("ingested");
+    let (ok, _, err) = babble(&[
+        "ingest",
+        run.join("motor-babbling/arm.mcap").to_str().unwrap(),
+        "--out",
+        table.to_str().unwrap(),
+        "--muscles",
+        &reversed.join(","),
+    ]);
+    assert!(ok, "{err}");
+    let samples = table.join("ingest/samples.parquet");
+    let out = dir.path().join("twin.toml");
+    let fast = ["--evaluations", "60", "--blocks", "0"];
+    let (ok, _, err) =
+        babble(&[&["calibrate", samples.to_str().unwrap(), "--out", out.to_str().unwrap()][..], &fast].concat());
+    assert!(!ok, "a misfit fit passed: {err}");
+    assert!(err.contains("this simulator family does not describe this arm"), "{err}");
+    assert!(err.contains("held-out error") && err.contains(" mm") && err.contains("noise floor:"), "{err}");
+    println!("the misfit, as babble calibrate says it:\n{err}");
+    assert!(!out.exists(), "a misfit wrote its preset");
+    // With the arm's own repeatability as the floor, the floor is the arm's.
+    let d = {
+        let record = std::fs::read_to_string(run.join("repeatability/stage.json")).unwrap();
+        serde_json::from_str::<serde_json::Value>(&record).unwrap()["summary"]["d_m"].as_f64().unwrap()
+    };
+    let floor_out = dir.path().join("floor.toml");
+    let with_d = ["calibrate", samples.to_str().unwrap(), "--out", floor_out.to_str().unwrap(), "--force"];
+    let (_, _, err) = babble(&[&with_d[..], &["--repeatability", run.to_str().unwrap()], &fast].concat());
+    let floor = format!(
+        "noise floor: {:.2} mm RMS (1.09 × the arm's repeatability D = {:.2} mm)",
+        (3.0 * std::f64::consts::PI / 8.0).sqrt() * d * 1e3,
+        d * 1e3
+    );
+    assert!(err.contains(&floor), "want `{floor}` in:\n{err}");
+
+    let forced = ["calibrate", samples.to_str().unwrap(), "--out", out.to_str().unwrap(), "--force", "--json"];
+    let (ok, out_json, err) = babble(&[&forced[..], &fast].concat());
+    assert!(ok, "{err}");
+    let preset: serde_json::Value = serde_json::from_str(&out_json).unwrap();
+    assert!(preset["description"].as_str().unwrap().starts_with("NOT A TWIN"), "{}", preset["description"]);
+    assert!(preset["fit"]["misfit"].as_str().unwrap().contains("does not describe this arm"));
+    assert!(std::fs::read_to_string(&out).unwrap().contains("NOT A TWIN"));
+
+    // A recording of another muscle count: named, with both counts.
+    let spatial = dir.path().join("spatial");
+    let (ok, _, err) = babble(&[
+        "run",
+        "pipelines/calibrate.toml",
+        "--set",
+        "arm.plant=\"spatial\"",
+        "--set",
+        "arm.preset=\"3\"",
+        "--set",
+        "motor-babbling.samples=300",
+        "--set",
+        "repeatability.postures=3",
+        "--out",
+        spatial.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(ok, "{err}");
+    let (ok, _, err) = babble(&[
+        "calibrate",
+        spatial.join("motor-babbling/arm.mcap").to_str().unwrap(),
+        "--out",
+        dir.path().join("no.toml").to_str().unwrap(),
+    ]);
+    assert!(
+        !ok && err.contains("has 8 muscles") && err.contains("has 24") && err.contains("does not describe"),
+        "{err}"
+    );
+}

@@ -6,6 +6,7 @@
 mod common;
 
 mod active;
+mod any_arm;
 mod arm_continuity;
 mod calibration;
 mod cli_arm;

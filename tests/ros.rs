@@ -1137,3 +1137,95 @@ fn timing_arm_check_passes_on_a_healthy_arm_and_names_each_fault() {
     let checks: Vec<serde_json::Value> = serde_json::from_slice(&out.stdout).unwrap();
     only_failure(&checks, "master");
 }
+
+/// Issue 43: an arm that is not the paper's robot, over ROS. `babble sim-arm --ros
+/// --plant spatial --preset 3` serves the rehearsal arm of 8 muscles and a 0.6 m reach
+/// on the paper arm's topics; a pipeline declaring it (`preset = "rehearsal"`, its
+/// muscles and home in [arm.ros]) runs every paper stage over ROS, and the run, its
+/// report and ledger, CMA-ES's population and the muscle labels describe that arm.
+/// Without its muscles the same pipeline is refused before anything moves.
+#[test]
+fn another_arm_over_ros_is_described_as_that_arm_and_an_undescribed_one_is_refused() {
+    let _slot = shared();
+    let ros = Ros::start();
+    let _sim = ros.sim_arm_with(&["--plant", "spatial", "--preset", "3"]);
+    let dir = tempfile::tempdir().unwrap();
+    let described = r#"
+muscles = ["muscle_1", "muscle_2", "muscle_3", "muscle_4", "muscle_5", "muscle_6", "muscle_7", "muscle_8"]
+home = [0.2, 0.2, 0.3, 0.1, 0.15, 0.25, 0.15, 0.25]
+reach = { base = [0.0, 0.0, 0.0], radius = 0.6 }
+"#;
+    let pipeline = |arm_ros: &str| {
+        format!(
+            r#"seed = 7
+[arm]
+plant = "ros"
+preset = "rehearsal"
+[arm.safety]
+max_step = 0.2
+max_rate_hz = 40.0
+[arm.ros]
+settle = 0.01
+window = 0.01
+command_rate_hz = 40.0
+{arm_ros}
+[stages.repeatability]
+postures = 4
+repeats = 3
+[stages.goal-space]
+n_postures = 200
+grid_spacing = 0.08
+[stages.goal-babbling]
+samples = 600
+eval_every = 300
+feedback_steps = 5
+[stages.outlier-cut]
+[stages.cma-babbling]
+n_goals = 2
+trials = 2
+max_generations = 4
+[stages.gmm-fit]
+components_max = 2
+draws = 20
+[stages.gmm-evaluate]
+[stages.figures]
+"#
+        )
+    };
+    let file = dir.path().join("undescribed.toml");
+    std::fs::write(&file, pipeline("")).unwrap();
+    let o = ros.babble_pipeline(file.to_str().unwrap(), &dir.path().join("refused"), &[]).output().unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success() && e.contains("[arm.ros] muscles") && e.contains("preset = \"rehearsal\""), "{e}");
+
+    let file = dir.path().join("rehearsal.toml");
+    std::fs::write(&file, pipeline(described)).unwrap();
+    let out = dir.path().join("run");
+    let o = ros.babble_pipeline(file.to_str().unwrap(), &out, &[]).output().unwrap();
+    assert!(o.status.success(), "the rehearsal arm over ROS:\n{}", String::from_utf8_lossy(&o.stderr));
+    let run: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(run["arm"], "ros:rehearsal");
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("cma-babbling/stage.json")).unwrap()).unwrap();
+    assert_eq!(record["config"]["popsize"], 10, "4 + ⌊3 ln 8⌋: {}", record["config"]);
+
+    let o = babble(&["report", out.to_str().unwrap(), "--json"]);
+    assert!(o.ok, "babble report: {}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let ledger =
+        |element: &str| report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == element).unwrap().clone();
+    assert_eq!(
+        (ledger("the arm")["run"].clone(), ledger("the arm")["agrees"].clone()),
+        ("ros:rehearsal".into(), false.into())
+    );
+    assert_eq!(ledger("population λ")["run"], "10 candidates");
+    // Its muscles by its own names: none of the paper's Table I.
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap().to_lowercase();
+    for paper_only in ["serratus", "supinator", "deltoid", "biceps"] {
+        assert!(!md.contains(paper_only), "the report names a PAM muscle ({paper_only})");
+    }
+    let rows = report["rows"].as_array().unwrap();
+    if let Some(pair) = rows.iter().find(|r| r["quantity"] == "largest covariance change: muscle pair") {
+        assert!(pair["run"].as_str().unwrap().contains("muscle_"), "{pair}");
+    }
+}

@@ -19,6 +19,7 @@ pub mod planar;
 pub mod repeatability;
 pub mod safety;
 pub mod sim;
+pub mod spatial;
 
 pub use annotation::ProgressReport;
 pub use arm::{Arm, ArmStats, Step};
@@ -31,12 +32,14 @@ pub use layer::PlantLayer;
 pub use planar::PlanarArm;
 pub use safety::{Clamps, SafetyConfig};
 pub use sim::{SimArm, SimParams};
+pub use spatial::SpatialArm;
 
 /// Plants selectable by name from the command line and pipeline files.
-pub const PLANTS: [&str; 2] = ["sim", "planar"];
+pub const PLANTS: [&str; 3] = ["sim", "planar", "spatial"];
 
-/// Open a plant by name: `sim` with a preset (`paper`, `stationary`), or `planar`
-/// with its number of links as the preset (e.g. `10`).
+/// Open a plant by name: `sim` with a preset (`paper`, `stationary`), or `planar` or
+/// `spatial` (the rehearsal arm that is not the paper's) with its number of links as
+/// the preset (e.g. `10`).
 pub fn open_plant(plant: &str, preset: &str, seed: u64) -> Result<Box<dyn Plant>, ArmError> {
     open_plant_at(plant, preset, seed, None)
 }
@@ -54,6 +57,12 @@ pub fn open_plant_at(plant: &str, preset: &str, seed: u64, state: Option<&str>) 
                 ArmError::Unknown { kind: "planar link count", name: preset.into(), valid: "1..=64".into() }
             })?;
             Ok(Box::new(PlanarArm::new(links, 0.5)))
+        }
+        "spatial" => {
+            let links = preset.parse::<usize>().ok().filter(|&n| (1..=64).contains(&n)).ok_or_else(|| {
+                ArmError::Unknown { kind: "spatial link count", name: preset.into(), valid: "1..=64".into() }
+            })?;
+            Ok(Box::new(SpatialArm::new(links, seed)))
         }
         _ => Err(ArmError::Unknown { kind: "plant", name: plant.into(), valid: PLANTS.join(", ") }),
     }

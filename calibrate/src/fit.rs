@@ -203,6 +203,8 @@ pub fn calibrate(
         start_holdout_rms_m: start_holdout,
         evaluations: es.evaluations(),
         stop: es.stop().map(|s| s.label().to_string()).unwrap_or_else(|| "none".into()),
+        warnings: Vec::new(),
+        misfit: None,
     };
     let role = |i: usize| if flags[i] { "holdout" } else { "train" };
     let refs = recordings

@@ -18,6 +18,7 @@
 
 mod error;
 mod fit;
+mod misfit;
 mod recording;
 mod regulator;
 mod split;
@@ -25,6 +26,7 @@ pub mod twin;
 
 pub use error::{CalibrateError, RecordingFault, TwinError};
 pub use fit::{Calibration, FITTED, FitOptions, calibrate, judge};
+pub use misfit::{ABOVE_FLOOR, AT_BOUND, Assessment, BETTER, Floor, NEAR_FLOOR, assess, noise_floor};
 pub use recording::Recording;
 pub use regulator::{Regulator, regulator};
 pub use split::{Segment, Split};

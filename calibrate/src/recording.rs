@@ -39,7 +39,9 @@ impl Recording {
         let posture = |rows: babble_schemas::Rows<'_>, column: &str| {
             if rows.width() != N_MUSCLES {
                 return Err(bad(format!(
-                    "column `{column}` has {} muscles; the simulated arm has {N_MUSCLES} (ingest with --muscles in its order)",
+                    "column `{column}` has {} muscles, and the simulator family calibrate fits (the simulated PAM arm) \
+                     has {N_MUSCLES}: this simulator family does not describe this arm, so no twin can be fitted to \
+                     it (if it is the PAM arm recorded with other names, ingest with --muscles in its order)",
                     rows.width()
                 )));
             }

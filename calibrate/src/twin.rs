@@ -114,6 +114,8 @@ mod tests {
             start_holdout_rms_m: 0.0,
             evaluations: 1,
             stop: "none".into(),
+            warnings: Vec::new(),
+            misfit: None,
         };
         PresetFile {
             description: String::new(),

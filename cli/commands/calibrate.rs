@@ -51,9 +51,28 @@ pub struct CalibrateArgs {
     first: Option<usize>,
     #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// The recorded arm's own noise floor: a run directory whose `repeatability` stage
+    /// measured its D on that arm (else the starting preset's camera noise is the floor).
+    #[arg(long)]
+    repeatability: Option<PathBuf>,
+    /// Write the preset even when the fit is not a twin of the arm (marked as such in
+    /// the file: its description and `fit.misfit`).
+    #[arg(long)]
+    force: bool,
     /// Print JSON instead of tables.
     #[arg(long)]
     json: bool,
+}
+
+/// D (m) of the `repeatability` stage of run `run`.
+fn repeatability_d(run: &Path) -> Result<f64> {
+    let record = babble_rundir::RunDir::new(run)
+        .record("repeatability")
+        .with_context(|| format!("--repeatability {}: its repeatability stage", run.display()))?;
+    match record.summary["d_m"].as_f64() {
+        Some(d) if d.is_finite() && d > 0.0 => Ok(d),
+        _ => bail!("--repeatability {}: its repeatability stage reports no positive D (summary.d_m)", run.display()),
+    }
 }
 
 pub fn run(args: CalibrateArgs) -> Result<()> {
@@ -109,7 +128,29 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
     }
 
     let out = args.out.expect("clap requires --out without --judge");
-    let c = babble_calibrate::calibrate(&args.start, &start, &train, &holdout, &options)?;
+    let floor = match &args.repeatability {
+        Some(run) => babble_calibrate::Floor::Repeatability(repeatability_d(run)?),
+        None => babble_calibrate::Floor::Start,
+    };
+    let mut c = babble_calibrate::calibrate(&args.start, &start, &train, &holdout, &options)?;
+    let judged = babble_calibrate::assess(&c, &start, &args.start, floor);
+    for w in &judged.warnings {
+        eprintln!("warning: {w}");
+    }
+    eprintln!("noise floor: {:.2} mm RMS ({})", judged.floor_m * 1e3, judged.floor_from);
+    if let Some(misfit) = &judged.misfit {
+        if !args.force {
+            bail!(
+                "{misfit}. No preset written (a preset of this family would not be a twin; --force writes it, marked)"
+            );
+        }
+        eprintln!("NOT A TWIN (written because of --force): {misfit}");
+        c.preset.description = format!("NOT A TWIN (written with --force): {misfit}. {}", c.preset.description);
+    }
+    if let Some(fit) = c.preset.fit.as_mut() {
+        fit.warnings = judged.warnings.clone();
+        fit.misfit = judged.misfit.clone();
+    }
     let text = format!(
         "# Written by `babble calibrate` from {} recording(s); `[arm] preset = \"file:{}\"` runs a pipeline on it.\n{}",
         train.len(),

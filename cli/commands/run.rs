@@ -93,6 +93,9 @@ pub fn run(args: RunArgs) -> Result<()> {
                 println!("{:<14}   {}", "", args.out.join(&s.stage).join(format!("{table}.parquet")).display());
             }
         }
+        for flag in &report.flags {
+            println!("flagged: {flag}");
+        }
     }
     Ok(())
 }

@@ -13,6 +13,10 @@ pub struct SimArmArgs {
     /// Serve over ROS 1 (the only mode: the simulator is otherwise built into every stage).
     #[arg(long)]
     ros: bool,
+    /// The simulated plant: `sim` (the PAM arm), or `spatial` / `planar` with the link
+    /// count as --preset (rehearsal arms that are not the paper's).
+    #[arg(long, default_value = "sim")]
+    plant: String,
     #[arg(long, default_value = "paper")]
     preset: String,
     /// ROS master; default $ROS_MASTER_URI, else http://127.0.0.1:11311.
@@ -51,7 +55,7 @@ pub fn run(args: SimArmArgs) -> Result<()> {
     let master =
         args.master.or_else(|| std::env::var("ROS_MASTER_URI").ok()).unwrap_or_else(|| "http://127.0.0.1:11311".into());
     let ros = RosConfig { master_uri: master.clone(), host: args.host, ..RosConfig::default() };
-    let plant = babble_arm::open_plant("sim", &args.preset, args.seed)?;
+    let plant = babble_arm::open_plant(&args.plant, &args.preset, args.seed)?;
     let start = match args.start_pressure {
         Some(p) if (babble_arm::PRESSURE_MIN..=babble_arm::PRESSURE_MAX).contains(&p) => {
             Some(vec![p; plant.info().n_muscles()])

@@ -34,9 +34,19 @@ pub struct RosConfig {
     pub training_topic: String,
     /// `hand_pose` (state and pose topics) or `training` (the tracker's TrainingData).
     pub pose_source: String,
-    /// Muscle names in command order; the arm stack calls them muscle_1…muscle_24.
+    /// Muscle names in command order; the paper arm's stack calls them
+    /// muscle_1…muscle_24. Not given: the paper arm's, for `preset = "paper"` only
+    /// ([`RosConfig::described`]); any other arm names its own.
+    #[serde(default)]
     pub muscles: Vec<String>,
-    /// Home posture in MPa (the first command is step-bounded from it).
+    /// What each muscle is (e.g. `rear deltoid`), in command order, for reports and
+    /// figures. Not given: the paper's Table I for `preset = "paper"`, the names for
+    /// any other arm.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub labels: Vec<String>,
+    /// Home posture in MPa (the first command is step-bounded from it). Not given: the
+    /// paper arm's, for `preset = "paper"` only.
+    #[serde(default)]
     pub home: Vec<f64>,
     /// Seconds between publishing a command and starting to observe.
     pub settle: f64,
@@ -45,7 +55,11 @@ pub struct RosConfig {
     /// Seconds without a pose (after settling) before the marker counts as lost;
     /// also the timeout of every master call and handshake.
     pub timeout: f64,
-    /// Largest believable move of the marker between two observations, in metres.
+    /// Largest believable move of the marker between two observations, in metres. Not
+    /// given: 0.5 m for the paper's robot; for any other arm the diameter of its reach
+    /// (a larger move is impossible, so certainly a tracking error; a smaller one may be
+    /// the arm's own, as a 0.6 m arm moving 0.4 m in one command; [`RosConfig::described`]).
+    #[serde(default = "unset")]
     pub max_jump: f64,
     /// Commands per second the stages are paced at (the safety layer's max_rate_hz caps it).
     pub command_rate_hz: f64,
@@ -98,12 +112,13 @@ impl Default for RosConfig {
             pose_topic: "/hand_pose".into(),
             training_topic: "/training/state_data".into(),
             pose_source: "hand_pose".into(),
-            muscles: (1..=24).map(|i| format!("muscle_{i}")).collect(),
+            muscles: paper_muscle_names(),
+            labels: Vec::new(),
             home: babble_arm::sim::preset::paper_home().to_vec(),
             settle: 0.15,
             window: 0.04,
             timeout: 1.0,
-            max_jump: 0.5,
+            max_jump: PAPER_MAX_JUMP,
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
             reach: None,
@@ -127,6 +142,14 @@ pub enum RosConfigError {
     PoseSource(String),
     #[error("[arm.ros] home has {home} pressures but muscles names {muscles}")]
     HomeLength { home: usize, muscles: usize },
+    #[error(
+        "[arm.ros] {key}: not given, and only the paper's robot (preset = \"paper\") has defaults; this arm is \
+         preset = \"{preset}\": give its {key} (muscles and home in command order; reach as {{ base = [x, y, z], \
+         radius = r }} in metres, which the stages' lengths are derived from)"
+    )]
+    NotDescribed { key: &'static str, preset: String },
+    #[error("[arm.ros] labels has {labels} entries but muscles names {muscles}: give one label per muscle, or none")]
+    LabelCount { labels: usize, muscles: usize },
     #[error("[arm.ros] {key} = {value}: give seconds in [0, {max}]")]
     Seconds { key: &'static str, value: f64, max: f64 },
     #[error("[arm.ros] {key} = {value}: give a positive value of at most {max} {unit}")]
@@ -153,7 +176,63 @@ pub enum RosConfigError {
     MasterUri(String),
 }
 
+/// The paper arm's largest believable marker move in one command (m).
+pub const PAPER_MAX_JUMP: f64 = 0.5;
+
+/// A length not given in the pipeline, derived in [`RosConfig::described`].
+fn unset() -> f64 {
+    f64::NAN
+}
+
+/// The paper arm stack's names of its 24 PAMs, in command order.
+fn paper_muscle_names() -> Vec<String> {
+    (1..=babble_arm::sim::N_MUSCLES).map(|i| format!("muscle_{i}")).collect()
+}
+
 impl RosConfig {
+    /// This arm as described once: for the paper's robot (`paper`, the arm's
+    /// `preset = "paper"`) what is not given is the paper arm's (its 24 muscle names,
+    /// home and Table I's labels); any other arm must name its muscles and home, and
+    /// is labelled by its names where it gives no labels.
+    pub fn described(mut self, paper: bool, preset: &str) -> Result<RosConfig, RosConfigError> {
+        if paper {
+            if self.muscles.is_empty() {
+                self.muscles = paper_muscle_names();
+            }
+            if self.home.is_empty() {
+                self.home = babble_arm::sim::preset::paper_home().to_vec();
+            }
+            if self.labels.is_empty() && self.muscles == paper_muscle_names() {
+                self.labels = babble_arm::sim::preset::paper_muscles().iter().map(|m| m.label.to_string()).collect();
+            }
+        } else {
+            // The reach: the stages' lengths (grid, steps, radii, f*) are derived from it
+            // on an arm other than the paper's (babble_stage::Kind::arm_lengths).
+            for (key, missing) in
+                [("muscles", self.muscles.is_empty()), ("home", self.home.is_empty()), ("reach", self.reach.is_none())]
+            {
+                if missing {
+                    return Err(RosConfigError::NotDescribed { key, preset: preset.to_string() });
+                }
+            }
+        }
+        if self.max_jump.is_nan() {
+            self.max_jump = match (paper, self.reach) {
+                (false, Some(r)) => 2.0 * r.radius,
+                _ => PAPER_MAX_JUMP,
+            };
+        }
+        if !self.labels.is_empty() && self.labels.len() != self.muscles.len() {
+            return Err(RosConfigError::LabelCount { labels: self.labels.len(), muscles: self.muscles.len() });
+        }
+        Ok(self)
+    }
+
+    /// Each muscle's label, in command order: the given labels, else its name.
+    pub fn muscle_labels(&self) -> Vec<String> {
+        (0..self.muscles.len()).map(|i| self.labels.get(i).unwrap_or(&self.muscles[i]).clone()).collect()
+    }
+
     pub fn validate(&self) -> Result<(), RosConfigError> {
         if !["hand_pose", "training"].contains(&self.pose_source.as_str()) {
             return Err(RosConfigError::PoseSource(self.pose_source.clone()));
@@ -344,15 +423,11 @@ impl RosArm {
         } else {
             None
         };
-        let labels = babble_arm::sim::preset::paper_muscles();
         let muscles = config
             .muscles
             .iter()
-            .enumerate()
-            .map(|(i, name)| MuscleInfo {
-                name: name.clone(),
-                label: labels.get(i).map_or_else(|| name.clone(), |m| m.label.to_string()),
-            })
+            .zip(config.muscle_labels())
+            .map(|(name, label)| MuscleInfo { name: name.clone(), label })
             .collect();
         let info = ArmInfo {
             name: format!("ros:{}", config.master_uri),

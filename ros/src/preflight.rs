@@ -232,7 +232,13 @@ fn key_of(config: &RosConfig, topic: &str) -> &'static str {
 
 fn rate_check(out: &mut Checks, topic: &str, n: usize, seconds: f64, config: &RosConfig) {
     let rate = n as f64 / seconds;
-    let needed = 2.0 * config.command_rate_hz;
+    // What an observation needs: after a command it waits `settle`, then takes what
+    // arrives; the next command is due one period after this one, or once the window
+    // has passed when that is later. A publisher slower than one message in that time
+    // leaves some commands without a fresh message before the next is due.
+    let period = 1.0 / config.command_rate_hz;
+    let after_settling = (period.max(config.settle + config.window) - config.settle).max(1e-3);
+    let needed = 1.0 / after_settling;
     let full = 1.0 / config.window.max(1e-3);
     let observed = format!("{rate:.1} Hz ({n} messages in {seconds:.1} s)");
     let name = format!("rate {topic}");
@@ -243,8 +249,10 @@ fn rate_check(out: &mut Checks, topic: &str, n: usize, seconds: f64, config: &Ro
             &name,
             observed,
             &format!(
-                "below twice the command rate ({needed:.0} Hz): commands would be judged on stale data; raise the \
-                 publisher's rate or lower [arm.ros] command_rate_hz"
+                "below {needed:.0} Hz, one message in the {:.0} ms an observation has after settling (the \
+                 command period, or settle + window when longer, less settle): some commands would have no fresh \
+                 message before the next is due; raise the publisher's rate or lower [arm.ros] command_rate_hz",
+                after_settling * 1e3
             ),
         );
     } else if rate < full {
@@ -466,4 +474,31 @@ impl Checks {
 /// Whether the arm may be driven: no check failed.
 pub fn passed(checks: &[Check]) -> bool {
     checks.iter().all(|c| c.status != Status::Fail)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rate_status(publisher_hz: f64, command_hz: f64, settle: f64, window: f64) -> Status {
+        let config = RosConfig { command_rate_hz: command_hz, settle, window, ..RosConfig::default() };
+        let mut out = Checks::default();
+        rate_check(&mut out, "/hand_pose", (publisher_hz * 10.0) as usize, 10.0, &config);
+        out.0[0].status
+    }
+
+    #[test]
+    fn the_rate_a_publisher_needs_is_what_an_observation_needs() {
+        // Issue 43: the real stack's documented 100 Hz against 50 Hz commands passes
+        // (with the default settle and window an observation takes 190 ms anyway)...
+        assert_eq!(rate_status(99.5, 50.0, 0.15, 0.04), Status::Pass);
+        // ...and with short ones: 20 ms periods, 15 ms after settling (a warning only:
+        // a 5 ms window averages one message).
+        assert_eq!(rate_status(99.5, 50.0, 0.005, 0.005), Status::Warn);
+        // live-smoke's 40 Hz with 10 ms settle: 15 ms left, so 20 Hz fails and 200 Hz passes.
+        assert_eq!(rate_status(20.0, 40.0, 0.01, 0.01), Status::Fail);
+        assert_eq!(rate_status(200.0, 40.0, 0.01, 0.01), Status::Pass);
+        // Enough for every command, but some windows average one message.
+        assert_eq!(rate_status(22.0, 5.0, 0.15, 0.04), Status::Warn);
+    }
 }

@@ -29,4 +29,8 @@ pub struct RunReport {
     pub out: String,
     pub arm: String,
     pub stages: Vec<StageOutcome>,
+    /// Results that are not a learned model, in words (`babble_figures::verdict`,
+    /// from the stages' summaries); none when no rule is met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
 }

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArmSpec {
-    /// `sim` or `planar`.
+    /// `sim`, `planar`, `spatial` (a rehearsal arm that is not the paper's) or `ros`.
     #[serde(default = "default_plant")]
     pub plant: String,
     /// `paper`, `stationary`, `paper-robot`, `file:PATH` (a preset file) or `stage:NAME`
@@ -51,6 +51,10 @@ pub struct ArmSpec {
 
 /// What marks a preset as the twin a pipeline's `calibrate` instance writes.
 pub const STAGE_PRESET: &str = "stage:";
+
+/// The paper's arm: a simulated arm's preset, and what a ROS arm declares itself when
+/// it is the paper's robot (24 PAMs, Table I; the ledger's "the arm" agrees only then).
+pub const PAPER_PRESET: &str = "paper";
 
 fn default_plant() -> String {
     "sim".into()
@@ -124,6 +128,15 @@ impl ArmSpec {
         if self.twin.take().is_some() {
             return Err(ArmSettingError::TwinGiven);
         }
+        if self.plant == "ros" {
+            let paper = self.preset == PAPER_PRESET;
+            let ros = match self.ros.take() {
+                Some(ros) => ros,
+                None if paper => RosConfig::default(),
+                None => return Err(ArmSettingError::RosUndescribed { preset: self.preset.clone() }),
+            };
+            self.ros = Some(ros.described(paper, &self.preset)?);
+        }
         if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
             let hash = babble_schemas::file_hash(Path::new(path))
                 .map_err(|source| ArmSettingError::PresetFile { preset: self.preset.clone(), source })?;
@@ -132,13 +145,15 @@ impl ArmSpec {
         Ok(())
     }
 
-    /// Check the configuration without moving (or connecting to) anything; returns the
-    /// arm's number of muscles (what a stage's memory footprint scales with).
-    pub fn check(&self) -> Result<usize, ArmSettingError> {
+    /// Check the configuration without moving (or connecting to) anything; returns what
+    /// the stages' arm-dependent defaults derive from: the arm's number of muscles
+    /// (also what a stage's memory footprint scales with) and its reach.
+    pub fn check(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
         self.safety.validate()?;
         if self.plant == "ros" {
             let ros = self.ros.clone().unwrap_or_default();
-            return ros.validate().map(|()| ros.muscles.len()).map_err(ArmSettingError::from);
+            ros.validate()?;
+            return Ok(babble_stage::ArmFacts { muscles: ros.muscles.len(), reach_m: ros.reach.map(|r| r.radius) });
         }
         if self.ros.is_some() {
             return Err(ArmSettingError::RosWithoutPlant { plant: self.plant.clone() });
@@ -152,12 +167,20 @@ impl ArmSpec {
             if self.plant != "sim" {
                 return Err(ArmSettingError::TwinNotSim { name: name.into(), plant: self.plant.clone() });
             }
-            return Ok(babble_arm::sim::N_MUSCLES);
+            return Ok(babble_stage::ArmFacts {
+                muscles: babble_arm::sim::N_MUSCLES,
+                reach_m: Some(babble_arm::sim::preset::paper_reach().radius),
+            });
         }
-        self.open(0).map(|arm| arm.info().n_muscles()).map_err(|e| match e {
-            ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },
-            e => ArmSettingError::Arm(e),
-        })
+        self.open(0)
+            .map(|arm| babble_stage::ArmFacts {
+                muscles: arm.info().n_muscles(),
+                reach_m: arm.info().reach.map(|r| r.radius),
+            })
+            .map_err(|e| match e {
+                ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },
+                e => ArmSettingError::Arm(e),
+            })
     }
 
     /// The instance whose twin the live stages run on (`preset = "stage:NAME"`).
@@ -167,7 +190,7 @@ impl ArmSpec {
 
     /// Simulated plants can be opened many times, independently.
     pub fn is_simulated(&self) -> bool {
-        matches!(self.plant.as_str(), "sim" | "planar")
+        matches!(self.plant.as_str(), "sim" | "planar" | "spatial")
     }
 
     /// `plant:preset`, and a preset file's hash prefix (`@1a2b3c4d`): two runs on
@@ -221,6 +244,11 @@ pub enum ArmSettingError {
     Safety(#[from] babble_arm::ParamError),
     #[error(transparent)]
     Ros(#[from] babble_ros::RosConfigError),
+    #[error(
+        "plant = \"ros\" with preset = \"{preset}\" and no [arm.ros]: an arm other than the paper's robot \
+         (preset = \"paper\") declares its muscles and home there"
+    )]
+    RosUndescribed { preset: String },
     #[error("[arm.ros] is set but the plant is `{plant}`; set plant = \"ros\"")]
     RosWithoutPlant { plant: String },
     #[error("disconnect_after rehearses failures on simulated arms only")]

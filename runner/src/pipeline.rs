@@ -106,7 +106,8 @@ impl Pipeline {
         }
         // Check the arm now, before any stage moves it.
         file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
-        let muscles = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+        let facts = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+        let muscles = facts.muscles;
         if file.stages.is_empty() {
             return Err(bad(format!(
                 "no stages; add a table such as [stages.goal-space] (valid kinds: {})",
@@ -115,7 +116,7 @@ impl Pipeline {
         }
         let mut declared = Vec::new();
         for (name, value) in &file.stages {
-            declared.push(declare(name, value).map_err(|e| match e {
+            declared.push(declare(name, value, &facts).map_err(|e| match e {
                 Declare::Graph(error) => graph(error),
                 Declare::Config(error) => RunError::Config { origin: origin.into(), instance: name.clone(), error },
                 Declare::Bad(msg) => bad(msg),
@@ -274,7 +275,7 @@ enum Declare {
     Bad(String),
 }
 
-fn declare(name: &str, value: &toml::Value) -> Result<Declared, Declare> {
+fn declare(name: &str, value: &toml::Value, arm: &babble_stage::ArmFacts) -> Result<Declared, Declare> {
     let bad = |msg: String| Declare::Bad(msg);
     if name.is_empty() || !name.chars().all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-' || c == '_') {
         return Err(Declare::Graph(GraphError::BadName { instance: name.into(), name: name.into() }));
@@ -310,7 +311,7 @@ fn declare(name: &str, value: &toml::Value) -> Result<Declared, Declare> {
         }
     }
     let json = serde_json::to_value(toml::Value::Table(table)).map_err(|e| bad(e.to_string()))?;
-    let stage = (kind.build)(json).map_err(Declare::Config)?;
+    let stage = (kind.build_on)(json, arm).map_err(Declare::Config)?;
     // Each output is a file `RUN/<instance>/<table>.parquet`: two contracts of one name
     // (say `goal-babbling/evaluation` and `outlier-cut/evaluation`) cannot share it.
     let outputs = stage.outputs();

@@ -120,6 +120,28 @@ enum Mode {
     Force,
 }
 
+/// What of the run is not a learned model, by `babble_figures::verdict`'s rules, from
+/// the summaries of each kind's canonical instance (the one named after its kind,
+/// else its first).
+fn not_learned(outcomes: &[StageOutcome]) -> Vec<String> {
+    use babble_schemas::summaries::{CmaBabbling, GoalBabbling, OutlierCut, Repeatability, Summary};
+    fn of<S: Summary>(outcomes: &[StageOutcome]) -> Option<S> {
+        let mut of_kind = outcomes.iter().filter(|o| o.kind == S::KIND);
+        let first = of_kind.clone().next();
+        of_kind.find(|o| o.stage == S::KIND).or(first).and_then(|o| S::from_json(&o.summary))
+    }
+    babble_figures::verdict::flags(
+        of::<Repeatability>(outcomes).as_ref(),
+        of::<GoalBabbling>(outcomes).as_ref(),
+        of::<OutlierCut>(outcomes).as_ref(),
+        of::<CmaBabbling>(outcomes).as_ref(),
+        &[],
+    )
+    .into_iter()
+    .map(|f| f.says)
+    .collect()
+}
+
 pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunError> {
     let names = pipeline.instance_names();
     let check = |flag: &'static str, name: &str| {
@@ -220,6 +242,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         }
     }
 
+    let flags = not_learned(&outcomes);
     let report = RunReport {
         version: BABBLE_VERSION.into(),
         seed: pipeline.seed,
@@ -227,6 +250,7 @@ pub fn run(pipeline: &Pipeline, options: &RunOptions) -> Result<RunReport, RunEr
         out: options.out.display().to_string(),
         arm: pipeline.arm.label(),
         stages: outcomes,
+        flags,
     };
     store.write_manifest(&report)?;
     Ok(report)

@@ -37,6 +37,11 @@ pub struct VariantReport {
     pub arms: Vec<String>,
     pub claims: Vec<ClaimRate>,
     pub headlines: Vec<Spread>,
+    /// Runs whose learner's results are not a learned model by a rule of
+    /// `babble_figures::verdict` (far above D, did not learn, feedback worse), and per
+    /// rule (those and CMA-ES short of f*) how many runs meet it.
+    pub flagged_runs: usize,
+    pub flags: std::collections::BTreeMap<String, usize>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -124,7 +129,30 @@ pub fn build(plan: &Plan, runs: &[RunFacts], missing: Vec<String>, figures: Vec<
                 .collect();
             arms.sort();
             arms.dedup();
-            VariantReport { variant: variant.to_string(), runs: of_variant.len(), arms, claims, headlines }
+            let mut flags = std::collections::BTreeMap::new();
+            let mut flagged_runs = 0;
+            for r in &of_variant {
+                let raised = babble_figures::verdict::flags(
+                    r.summary().as_ref(),
+                    r.summary().as_ref(),
+                    r.summary().as_ref(),
+                    r.summary().as_ref(),
+                    &[],
+                );
+                flagged_runs += usize::from(raised.iter().any(|f| f.about_the_learner()));
+                for f in raised {
+                    *flags.entry(f.kind.to_string()).or_insert(0) += 1;
+                }
+            }
+            VariantReport {
+                variant: variant.to_string(),
+                runs: of_variant.len(),
+                arms,
+                claims,
+                headlines,
+                flagged_runs,
+                flags,
+            }
         })
         .collect();
     let mut chosen_p = Vec::new();
@@ -220,6 +248,18 @@ pub fn markdown(r: &StudyReport) -> String {
         }
     }
     let _ = writeln!(md, "- runs: {} of {} present", r.runs_present, r.runs_planned);
+    for (i, v) in r.variants.iter().enumerate().filter(|(_, v)| !v.flags.is_empty()) {
+        let rules: Vec<String> = v.flags.iter().map(|(k, n)| format!("{k} in {n}")).collect();
+        let _ = writeln!(
+            md,
+            "- flags of V{} (babble_figures::verdict; docs/fidelity.md): {} of {} runs **not a learned model**; \
+             per rule, runs: {}",
+            i + 1,
+            v.flagged_runs,
+            v.runs,
+            rules.join(", ")
+        );
+    }
     if !r.missing.is_empty() {
         let _ = writeln!(md, "\n**Missing runs** (rerun the study, or collect again when they finish):\n");
         for m in &r.missing {

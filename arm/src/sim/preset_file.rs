@@ -65,6 +65,12 @@ pub struct FitReport {
     /// CMA-ES evaluations and why it stopped.
     pub evaluations: u64,
     pub stop: String,
+    /// Fitted parameters at their bounds, in words (babble_calibrate's misfit rules).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+    /// Set when the fit is not a twin (written only with `--force`): why, with the numbers.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub misfit: Option<String>,
 }
 
 /// A match to published statistics: every number that entered, with its source.

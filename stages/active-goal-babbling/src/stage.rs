@@ -178,6 +178,17 @@ impl Kind for ActiveGoalBabbling {
     type Summary = babble_schemas::summaries::ActiveGoalBabbling;
     type Config = ActiveConfig;
 
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        let d = ActiveConfig::default();
+        vec![
+            ("step_x", d.babbling.step_x),
+            ("radius", d.babbling.llm.radius),
+            ("width", d.babbling.llm.width),
+            ("grid_spacing", d.grid_spacing),
+            ("competent_error", d.competent_error),
+        ]
+    }
+
     fn new(mut config: ActiveConfig) -> Result<Self, ConfigError> {
         config.validate()?;
         // Named or not, exponential is stored as unset: the bytes a configuration had

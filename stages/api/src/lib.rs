@@ -361,6 +361,41 @@ pub trait Kind: Stage + Sized + 'static {
     fn parse(value: serde_json::Value) -> Result<Self::Config, ConfigError> {
         parse_config(value)
     }
+
+    /// Fill the settings whose default depends on the arm (CMA-ES's population from
+    /// the muscle count), when the pipeline loads and the arm is known: the stored
+    /// configuration then holds the value the stage runs with, not "the default".
+    fn arm_defaults(config: &mut Self::Config, arm: &ArmFacts) {
+        let _ = (config, arm);
+    }
+
+    /// Settings that are lengths on the arm (m), each with its default (the paper's, set
+    /// for the PAM arm): one not given is derived from the arm's reach when the pipeline
+    /// loads, the default × [`ArmFacts::scale`] (exactly the default on the PAM arm),
+    /// and stored so (docs/fidelity.md, "Lengths on another arm").
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        Vec::new()
+    }
+}
+
+/// What a pipeline knows of its arm when it loads, before anything moves: what the
+/// arm-dependent defaults of [`Kind::arm_defaults`] are derived from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmFacts {
+    /// The arm's muscle count (the motor space's dimension).
+    pub muscles: usize,
+    /// The radius of the ball the hand never leaves (m), when the arm states one.
+    pub reach_m: Option<f64>,
+}
+
+impl ArmFacts {
+    /// The arm's size against the paper's PAM arm: its reach over the PAM arm's (1 on
+    /// any arm of that skeleton; None when the arm states no reach, as the paper's robot
+    /// over ROS, whose lengths are then the paper's).
+    pub fn scale(&self) -> Option<f64> {
+        let paper = babble_arm::sim::preset::paper_reach().radius;
+        self.reach_m.filter(|r| r.is_finite() && *r > 0.0).map(|r| r / paper)
+    }
 }
 
 impl<K: Kind> Declared for K {
@@ -377,6 +412,17 @@ impl<K: Kind> Declared for K {
 
 fn build<K: Kind>(value: serde_json::Value) -> Result<Box<dyn Stage>, ConfigError> {
     Ok(Box::new(K::new(K::parse(value)?)?))
+}
+
+fn build_on<K: Kind>(mut value: serde_json::Value, arm: &ArmFacts) -> Result<Box<dyn Stage>, ConfigError> {
+    if let (Some(scale), Some(given)) = (arm.scale(), value.as_object_mut()) {
+        for (key, paper) in K::arm_lengths() {
+            given.entry(key.to_string()).or_insert_with(|| serde_json::json!(paper * scale));
+        }
+    }
+    let mut config = K::parse(value)?;
+    K::arm_defaults(&mut config, arm);
+    Ok(Box::new(K::new(config)?))
 }
 
 pub trait Stage: Declared + Send + Sync {
@@ -420,6 +466,9 @@ pub trait Stage: Declared + Send + Sync {
     }
 }
 
+/// [`StageKind::build_on`]: a configuration and the arm's facts to a stage.
+pub type BuildOn = fn(serde_json::Value, &ArmFacts) -> Result<Box<dyn Stage>, ConfigError>;
+
 /// How the runner builds a stage from its table in a pipeline file.
 #[derive(Clone, Copy)]
 pub struct StageKind {
@@ -427,6 +476,9 @@ pub struct StageKind {
     pub live: bool,
     /// Parse and validate a configuration (JSON object); errors name the bad key and list the valid ones.
     pub build: fn(serde_json::Value) -> Result<Box<dyn Stage>, ConfigError>,
+    /// [`Self::build`] for a pipeline whose arm is known: the arm-dependent defaults
+    /// filled ([`Kind::arm_defaults`]) before the guard and the stored configuration.
+    pub build_on: BuildOn,
     /// SHA-256 of the sources that can change this kind's output: its crate and every
     /// babble crate it uses, hashed at build time by the runner's build script
     /// (`babble_codehash`), which registers every stage crate it depends on. Part of the
@@ -445,7 +497,14 @@ impl StageKind {
                 "a kind's Summary must be its own (Summary::KIND == Kind::NAME)"
             )
         };
-        StageKind { name: K::NAME, live: K::LIVE, build: build::<K>, code: "", fits: fits::<K::Summary> }
+        StageKind {
+            name: K::NAME,
+            live: K::LIVE,
+            build: build::<K>,
+            build_on: build_on::<K>,
+            code: "",
+            fits: fits::<K::Summary>,
+        }
     }
 
     /// This kind with its code hash.

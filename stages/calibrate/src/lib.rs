@@ -38,6 +38,10 @@ pub struct Config {
     pub max_evaluations: u64,
     /// Disjoint blocks of the training segments refitted for the standard errors (0: none).
     pub blocks: usize,
+    /// Write the twin even when the fit is not one (babble_calibrate's misfit rules: no
+    /// better than the start, or far above the noise floor), marked in its preset file.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub force: bool,
 }
 
 impl Default for Config {
@@ -50,6 +54,7 @@ impl Default for Config {
             holdout_every: o.holdout_every,
             max_evaluations: o.max_evaluations,
             blocks: o.blocks,
+            force: false,
         }
     }
 }
@@ -120,7 +125,23 @@ impl Stage for Calibrate {
                 CalibrateError::Table(e) => StageError::Schema(e),
                 e => insufficient(e.to_string()),
             })?;
-        let preset = calibration.preset;
+        // The recorded arm's noise floor is the start's camera: a stage has no
+        // repeatability of the recorded arm to read (`babble calibrate --repeatability`).
+        let judged = babble_calibrate::assess(&calibration, &self.start, &c.start, babble_calibrate::Floor::Start);
+        let mut preset = calibration.preset;
+        if let Some(misfit) = &judged.misfit {
+            if !c.force {
+                return Err(insufficient(format!(
+                    "{misfit}. No twin written (force = true writes it, marked){}",
+                    judged.warnings.iter().map(|w| format!("; {w}")).collect::<String>()
+                )));
+            }
+            preset.description = format!("NOT A TWIN (written with force = true): {misfit}. {}", preset.description);
+        }
+        if let Some(fit) = preset.fit.as_mut() {
+            fit.warnings = judged.warnings;
+            fit.misfit = judged.misfit;
+        }
         let path = ctx.stage_dir().join(PRESET_FILE);
         let text = format!(
             "# Written by stage `{}` (kind calibrate) from {}; `[arm] preset = \"file:{}\"` runs a pipeline on it.\n{}",

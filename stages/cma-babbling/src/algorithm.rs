@@ -15,8 +15,8 @@ pub struct Params {
     pub feedback_steps: usize,
     /// Trials N, one per neighbouring goal (paper: 5).
     pub trials: usize,
-    /// CMA-ES population λ (paper: 13).
-    pub popsize: usize,
+    /// CMA-ES population λ (paper: 13); None: the engine's 4 + ⌊3 ln n⌋.
+    pub popsize: Option<usize>,
     /// Radius r of "local" (m; paper: 0.02).
     pub radius: f64,
     /// Objective scale c in f = c·‖x* − x‖ (paper: 10).
@@ -230,7 +230,7 @@ pub fn run_goal(
             }
         };
         let options = Options {
-            lambda: Some(p.popsize),
+            lambda: p.popsize,
             bounds: Some((vec![PRESSURE_MIN; n_muscles], vec![PRESSURE_MAX; n_muscles])),
             stop: StopOptions {
                 ftarget: Some(p.f_target),

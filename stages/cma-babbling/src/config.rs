@@ -21,7 +21,10 @@ pub struct CmaBabblingConfig {
     pub alpha: f64,
     pub feedback_steps: usize,
     pub trials: usize,
-    pub popsize: usize,
+    /// Population λ. Unset: pycma's default 4 + ⌊3 ln n⌋ for the arm's n muscles (13
+    /// for the paper's 24, Algorithm 1's λ), filled in when the pipeline loads.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub popsize: Option<usize>,
     pub radius: f64,
     pub c: f64,
     pub f_target: f64,
@@ -57,7 +60,7 @@ impl Default for CmaBabblingConfig {
             alpha: 0.05,
             feedback_steps: 30,
             trials: 5,
-            popsize: 13,
+            popsize: None,
             radius: 0.02,
             c: 10.0,
             f_target: 0.03,
@@ -104,6 +107,16 @@ impl Kind for CmaBabbling {
     type Summary = babble_schemas::summaries::CmaBabbling;
     type Config = CmaBabblingConfig;
 
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        // f* = c · (a distance to the goal): a length times c.
+        let d = CmaBabblingConfig::default();
+        vec![("radius", d.radius), ("f_target", d.f_target)]
+    }
+
+    fn arm_defaults(config: &mut CmaBabblingConfig, arm: &babble_stage::ArmFacts) {
+        config.popsize.get_or_insert(babble_cmaes::StrategyParams::default_lambda(arm.muscles));
+    }
+
     fn new(config: CmaBabblingConfig) -> Result<Self, ConfigError> {
         let c = config;
         for (key, v) in [
@@ -121,7 +134,9 @@ impl Kind for CmaBabbling {
         use babble_stage::{check_at_most, check_count, limits};
         check_count("n_goals", c.n_goals, N_GOALS, "paper: 10")?;
         check_count("trials", c.trials, TRIALS_PER_GOAL, "paper: N = 5")?;
-        check_count("popsize", c.popsize, POPSIZE, "paper: λ = 13")?;
+        if let Some(popsize) = c.popsize {
+            check_count("popsize", popsize, POPSIZE, "paper: λ = 13; unset: 4 + ⌊3 ln n⌋ for n muscles")?;
+        }
         check_count("feedback_steps", c.feedback_steps, limits::FEEDBACK_STEPS, "paper: T = 30")?;
         if let Some(g) = c.max_generations {
             let g = usize::try_from(g).unwrap_or(usize::MAX);

@@ -30,6 +30,8 @@ impl ArmGoalSpace {
         let goals = t.need(&GOALS)?.points(goals::X, goals::Y, goals::Z)?;
         let reached = t.need(&POSTURES)?.points(postures::X, postures::Y, postures::Z)?;
         let h = t.get(&HOME).filter(|h| h.rows() > 0).ok_or(Missing)?;
+        // Only the simulated PAM arm's skeleton is known; any other arm's figure shows
+        // what was measured (its positions and goals) and says so.
         let arm = skeleton::at(h.get(home::Q_HOME)?.row(0)).map(|s| s.chain).unwrap_or_default();
         Ok(ArmGoalSpace { reached, goals, arm })
     }
@@ -67,10 +69,16 @@ impl Draw for ArmGoalSpace {
     {
         let all: Vec<P3> = self.reached.iter().chain(&self.goals).chain(&self.arm).copied().collect();
         let [xr, yr, zr] = ranges(&all);
-        let mut chart = ChartBuilder::on(root)
-            .caption("The simulated arm at home and its goal space (m)", caption(22))
-            .margin(20)
-            .build_cartesian_3d(xr.clone(), zr.clone(), yr.clone())?;
+        let title = if self.arm.is_empty() {
+            "The arm's reached positions and goal space (m; no skeleton of this arm is known)"
+        } else {
+            "The simulated arm at home and its goal space (m)"
+        };
+        let mut chart = ChartBuilder::on(root).caption(title, caption(22)).margin(20).build_cartesian_3d(
+            xr.clone(),
+            zr.clone(),
+            yr.clone(),
+        )?;
         chart.with_projection(|mut p| {
             p.yaw = 0.6;
             p.pitch = 0.25;
@@ -87,10 +95,12 @@ impl Draw for ArmGoalSpace {
             .draw_series(self.goals.iter().map(|p| Circle::new((p[0], p[2], p[1]), 3, BASELINE.filled())))?
             .label(format!("goals X_C ({})", self.goals.len()))
             .legend(|(x, y)| Circle::new((x, y), 3, BASELINE.filled()));
-        chart
-            .draw_series(LineSeries::new(self.arm.iter().map(|p| (p[0], p[2], p[1])), BLACK.stroke_width(3)))?
-            .label("arm at home (base marker → hand marker)")
-            .legend(|(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
+        if !self.arm.is_empty() {
+            chart
+                .draw_series(LineSeries::new(self.arm.iter().map(|p| (p[0], p[2], p[1])), BLACK.stroke_width(3)))?
+                .label("arm at home (base marker → hand marker)")
+                .legend(|(x, y)| PathElement::new(vec![(x - 8, y), (x + 8, y)], BLACK.stroke_width(3)));
+        }
         chart.draw_series(std::iter::once(Circle::new((0.0, 0.0, 0.0), 6, RED.filled())))?;
         chart
             .configure_series_labels()

@@ -8,6 +8,13 @@ use babble_schemas::summaries::{CmaBabbling, Summary};
 use serde::Serialize;
 use serde_json::Value;
 
+/// How a length on the arm is set when the pipeline gives none (babble_stage::Kind::arm_lengths).
+const LENGTH_RULE: &str = "unset: the paper's value × the arm's reach / the PAM arm's reach (exactly the paper's on \
+                           the PAM arm), filled in when the pipeline loads";
+
+/// The run label of the paper's own robot: a ROS arm declared as the paper's.
+pub const PAPER_ROBOT: &str = "ros:paper";
+
 #[derive(Debug, Clone, Serialize)]
 pub struct Entry {
     pub section: &'static str,
@@ -123,9 +130,12 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         section: "§III",
         element: "the arm",
         paper: "the upper-limb robot of Hitzmann et al. (2018): 10 DoF, 24 PAMs",
-        agrees: arm.as_ref().map(|a| a.starts_with("ros")),
+        // The paper's robot is the one a ROS arm declares as `preset = "paper"` (its
+        // 24 PAMs and Table I); any other arm, however it is reached, is not.
+        agrees: arm.as_ref().map(|a| a == PAPER_ROBOT),
         run: arm.unwrap_or_else(|| "—".into()),
-        note: "`sim:paper` is calibrated to D alone and is easier than the robot (docs/fidelity.md); \
+        note: "the paper's robot is a ROS arm declared `preset = \"paper\"` (`ros:paper`); \
+               `sim:paper` is calibrated to D alone and is easier than the robot (docs/fidelity.md); \
                `sim:paper-robot` is matched to the paper's §III–IV statistics with §V held out \
                (arm/presets/paper-robot.toml); `sim:file:…` is a twin fitted by `babble calibrate`",
         setting: None,
@@ -167,7 +177,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.goal_space,
         Setting { kind: "goal-space", key: "grid_spacing" },
         json!(0.03),
-        "",
+        LENGTH_RULE,
         Show::Unit("m"),
     ));
     out.push(key(
@@ -187,7 +197,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.goal_babbling,
         Setting { kind: "goal-babbling", key: "step_x" },
         json!(0.02),
-        "",
+        LENGTH_RULE,
         Show::Unit("m"),
     ));
     out.push(key(
@@ -207,7 +217,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.goal_babbling,
         Setting { kind: "goal-babbling", key: "radius" },
         json!(0.02),
-        "",
+        LENGTH_RULE,
         Show::Unit("m"),
     ));
     let fb_note = "for both evaluations (X_C and X_S): eq. (8) as written, α and T of §V (the paper gives no others for the evaluation), no bound on \
@@ -321,7 +331,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         Setting { kind: "cma-babbling", key: "radius" },
         json!(0.02),
-        "",
+        LENGTH_RULE,
         Show::Unit("m"),
     ));
     out.push(key(
@@ -341,7 +351,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         Setting { kind: "cma-babbling", key: "f_target" },
         json!(0.03),
-        "",
+        LENGTH_RULE,
         Show::Number,
     ));
     out.push(key(
@@ -351,7 +361,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         Setting { kind: "cma-babbling", key: "popsize" },
         json!(13),
-        "",
+        "unset: 4 + ⌊3 ln n⌋ for the run's arm of n muscles, filled in when the pipeline loads",
         Show::NoneMeans("pycma's default", "candidates"),
     ));
     out.push(key(

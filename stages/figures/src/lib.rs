@@ -15,6 +15,7 @@ pub mod report;
 mod skeleton;
 mod stage;
 mod tables;
+pub mod verdict;
 
 use std::path::{Path, PathBuf};
 

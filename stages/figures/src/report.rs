@@ -26,16 +26,19 @@ pub struct Row {
     pub note: String,
 }
 
+/// One goal's mixtures; a data set without a fitted mixture (fewer than two
+/// postures, or none in the table) is None, shown as "none", never as 0.
 #[derive(Debug, Clone, Serialize)]
 pub struct GoalRow {
     pub goal: u32,
-    pub baseline_error_cm: f64,
-    pub cma_error_cm: f64,
-    pub baseline_variance: f64,
-    pub cma_variance: f64,
-    pub baseline_components: u32,
-    pub cma_components: u32,
-    /// CMA-ES: smaller error and larger variance, as in the paper.
+    pub baseline_error_cm: Option<f64>,
+    pub cma_error_cm: Option<f64>,
+    pub baseline_variance: Option<f64>,
+    pub cma_variance: Option<f64>,
+    pub baseline_components: Option<u32>,
+    pub cma_components: Option<u32>,
+    /// CMA-ES: smaller error and larger variance, as in the paper (false without
+    /// both mixtures).
     pub paper_result: bool,
 }
 
@@ -45,6 +48,9 @@ pub struct Report {
     pub arm: String,
     pub version: String,
     pub rows: Vec<Row>,
+    /// Results that are not a learned model, in words (crate::verdict); empty when
+    /// none of its rules is met.
+    pub flags: Vec<crate::verdict::Flag>,
     pub goals: Vec<GoalRow>,
     /// Postures drawn per mixture (gmm-fit's `draws`), for the per-goal table.
     pub draws: Option<u64>,
@@ -117,7 +123,15 @@ pub fn build(
     row("random postures for X_E", "2000", count(setting(&gs, settings::GOAL_SPACE_POSTURES)), "");
     let (space, babbled, cut_) = (summary::<GoalSpace>(&gs), summary::<GoalBabbling>(&gb), summary::<OutlierCut>(&cut));
     let dash = || "—".to_string();
-    row("|X_C| (3 cm grid inside X_E)", "179", space.as_ref().map_or_else(dash, |s| s.goals_xc.to_string()), "");
+    let grid = setting(&gs, settings::GOAL_SPACE_GRID)
+        .and_then(Value::as_f64)
+        .map_or_else(|| "grid".to_string(), |g| format!("{} cm grid", (1000.0 * g).round() / 10.0));
+    row(
+        &format!("|X_C| ({grid} inside X_E)"),
+        "179 (3 cm grid)",
+        space.as_ref().map_or_else(dash, |s| s.goals_xc.to_string()),
+        "",
+    );
     row("|X_S| = S ∩ X_C", "94", cut_.as_ref().map_or_else(dash, |s| s.goals_xs.to_string()), "");
     for c in babbled.iter().flat_map(|b| &b.curve) {
         row(
@@ -177,15 +191,21 @@ pub fn build(
         for i in 0..s.rows() {
             let g = goals.entry(goal[i]).or_insert(GoalRow {
                 goal: goal[i],
-                baseline_error_cm: 0.0,
-                cma_error_cm: 0.0,
-                baseline_variance: 0.0,
-                cma_variance: 0.0,
-                baseline_components: 0,
-                cma_components: 0,
+                baseline_error_cm: None,
+                cma_error_cm: None,
+                baseline_variance: None,
+                cma_variance: None,
+                baseline_components: None,
+                cma_components: None,
                 paper_result: false,
             });
-            let (e, v, p) = (100.0 * error_mean[i], variance_mean[i], components[i]);
+            // A mixture of no components (a data set too small to fit) describes nothing.
+            let fitted = components[i] > 0 && error_mean[i].is_finite();
+            let (e, v, p) = if fitted {
+                (Some(100.0 * error_mean[i]), Some(variance_mean[i]), Some(components[i]))
+            } else {
+                (None, None, None)
+            };
             if dataset[i] == "cma" {
                 (g.cma_error_cm, g.cma_variance, g.cma_components) = (e, v, p);
             } else {
@@ -194,7 +214,28 @@ pub fn build(
         }
     }
     for g in goals.values_mut() {
-        g.paper_result = g.cma_error_cm < g.baseline_error_cm && g.cma_variance > g.baseline_variance;
+        g.paper_result = match (g.cma_error_cm, g.baseline_error_cm, g.cma_variance, g.baseline_variance) {
+            (Some(ce), Some(be), Some(cv), Some(bv)) => ce < be && cv > bv,
+            _ => false,
+        };
+    }
+    let missing: Vec<u32> = goals
+        .values()
+        .filter(|g| g.baseline_components.is_none() || g.cma_components.is_none())
+        .map(|g| g.goal)
+        .collect();
+    let flags = crate::verdict::flags(
+        summary::<Repeatability>(&rep).as_ref(),
+        babbled.as_ref(),
+        cut_.as_ref(),
+        summary::<CmaBabbling>(&cma).as_ref(),
+        &missing,
+    );
+    if flags.iter().any(|f| matches!(f.kind, "far-above-d" | "did-not-learn")) {
+        // The error rows are the learner's numbers: say beside them what they are.
+        for r in rows.iter_mut().filter(|r| r.quantity.starts_with("mean error")) {
+            r.note = "NOT A LEARNED MODEL: see \"Is it a learned model?\"".into();
+        }
     }
     let fit = read("gmm-fit");
     let ledger = crate::ledger::entries(&crate::ledger::Records {
@@ -211,6 +252,7 @@ pub fn build(
         arm,
         version: babble_schemas::BABBLE_VERSION.into(),
         rows,
+        flags,
         goals: goals.into_values().collect(),
         draws: setting(&fit, settings::GMM_DRAWS).and_then(Value::as_u64),
         ledger,
@@ -241,6 +283,18 @@ pub fn markdown(r: &Report) -> String {
             cell(&row.note)
         ));
     }
+    s.push_str("\n## Is it a learned model?\n\n");
+    if r.flags.is_empty() {
+        s.push_str(
+            "No rule of crate `babble-figures`' verdict module is met: the final error is within 10 D, the learner \
+             ended below half its starting error, feedback did not make errors worse, every CMA-ES trial reached f* \
+             and every goal has both mixtures.\n",
+        );
+    } else {
+        for f in &r.flags {
+            s.push_str(&format!("- **{}**: {}\n", f.kind, f.says));
+        }
+    }
     if !r.goals.is_empty() {
         let draws = r.draws.map_or("the".to_string(), |d| d.to_string());
         s.push_str(&format!(
@@ -248,16 +302,17 @@ pub fn markdown(r: &Report) -> String {
              | goal | error baseline (cm) | error CMA-ES (cm) | variance baseline (MPa²) | variance CMA-ES (MPa²) \
              | P baseline | P CMA-ES | paper's result |\n|---|---|---|---|---|---|---|---|\n",
         ));
+        let or_none = |v: Option<f64>, digits: usize| v.map_or("none".to_string(), |v| format!("{v:.digits$}"));
         for g in &r.goals {
             s.push_str(&format!(
-                "| {} | {:.2} | {:.2} | {:.5} | {:.5} | {} | {} | {} |\n",
+                "| {} | {} | {} | {} | {} | {} | {} | {} |\n",
                 g.goal,
-                g.baseline_error_cm,
-                g.cma_error_cm,
-                g.baseline_variance,
-                g.cma_variance,
-                g.baseline_components,
-                g.cma_components,
+                or_none(g.baseline_error_cm, 2),
+                or_none(g.cma_error_cm, 2),
+                or_none(g.baseline_variance, 5),
+                or_none(g.cma_variance, 5),
+                g.baseline_components.map_or("none".to_string(), |p| p.to_string()),
+                g.cma_components.map_or("none".to_string(), |p| p.to_string()),
                 if g.paper_result { "yes" } else { "no" }
             ));
         }

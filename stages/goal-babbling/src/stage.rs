@@ -90,6 +90,11 @@ impl Kind for GoalBabbling {
     type Summary = babble_schemas::summaries::GoalBabbling;
     type Config = GoalBabblingConfig;
 
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        let d = GoalBabblingConfig::default().babbling;
+        vec![("step_x", d.step_x), ("radius", d.llm.radius), ("width", d.llm.width)]
+    }
+
     fn new(config: GoalBabblingConfig) -> Result<Self, ConfigError> {
         config.validate()?;
         Ok(GoalBabbling { config })

@@ -40,6 +40,10 @@ impl Kind for GoalSpace {
     type Summary = babble_schemas::summaries::GoalSpace;
     type Config = GoalSpaceConfig;
 
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        vec![("grid_spacing", GoalSpaceConfig::default().grid_spacing)]
+    }
+
     fn new(config: GoalSpaceConfig) -> Result<Self, ConfigError> {
         babble_stage::check_count("n_postures", config.n_postures, N_POSTURES, "a 3-D hull needs 4; paper: 2000")?;
         let spacing = babble_stage::limits::GRID_SPACING;

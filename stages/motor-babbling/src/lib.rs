@@ -53,6 +53,11 @@ impl Kind for MotorBabbling {
     type Summary = babble_schemas::summaries::MotorBabbling;
     type Config = MotorConfig;
 
+    fn arm_lengths() -> Vec<(&'static str, f64)> {
+        let d = MotorConfig::default().llm;
+        vec![("radius", d.radius), ("width", d.width)]
+    }
+
     fn new(config: MotorConfig) -> Result<Self, ConfigError> {
         use babble_stage::{check_count, check_number, limits};
         check_count("samples", config.samples, [1, limits::SAMPLES[1]], "robot commands to learn from")?;

@@ -1,0 +1,120 @@
+//! Issue 43: an arm that is not the paper's is described as itself. The paper pipeline
+//! on the `spatial` rehearsal arm (8 muscles, a 0.6 m reach, a camera with 1 mm noise)
+//! gets CMA-ES's population from its 8 muscles, a report and ledger that do not call it
+//! the paper's robot, its own muscle labels, and a goal-space figure that draws no PAM
+//! skeleton; and a learner that ends far above D is flagged in the run's summary and in
+//! the report, in words. (tests/ros.rs runs the same arm over ROS.)
+
+use crate::common::{babble, run_json, stage, tiny_paper};
+
+fn report(run: &std::path::Path) -> serde_json::Value {
+    let o = babble(&["report", run.to_str().unwrap(), "--json"]);
+    assert!(o.ok, "babble report: {}", o.stderr);
+    serde_json::from_str(&o.stdout).unwrap()
+}
+
+fn ledger_row<'a>(report: &'a serde_json::Value, element: &str) -> &'a serde_json::Value {
+    report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == element).unwrap()
+}
+
+#[test]
+fn the_paper_pipeline_on_another_arm_describes_that_arm() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("spatial");
+    let mut args = tiny_paper();
+    // The grid that suits this arm's workspace (the paper's 3 cm holds thousands of goals here).
+    args.extend([
+        "--set",
+        "arm.plant=\"spatial\"",
+        "--set",
+        "arm.preset=\"3\"",
+        "--set",
+        "goal-space.grid_spacing=0.08",
+    ]);
+    let run = run_json("pipelines/paper.toml", &out, &args);
+    assert_eq!(run["arm"], "spatial:3");
+
+    // CMA-ES's population: pycma's default for 8 muscles, 4 + ⌊3 ln 8⌋ = 10, stored as run.
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("cma-babbling/stage.json")).unwrap()).unwrap();
+    assert_eq!(record["config"]["popsize"], 10, "{}", record["config"]);
+
+    let r = report(&out);
+    assert_eq!(r["arm"], "spatial:3");
+    let arm = ledger_row(&r, "the arm");
+    assert_eq!(arm["agrees"], false, "{arm}");
+    assert_eq!(arm["run"], "spatial:3");
+    let lambda = ledger_row(&r, "population λ");
+    assert_eq!(
+        (&lambda["run"], &lambda["agrees"]),
+        (&serde_json::json!("10 candidates"), &serde_json::json!(false)),
+        "{lambda}"
+    );
+    // The grid row says the grid this run used.
+    let rows = r["rows"].as_array().unwrap();
+    assert!(rows.iter().any(|row| row["quantity"] == "|X_C| (8 cm grid inside X_E)"), "{rows:?}");
+
+    // Muscles are named as this arm names them (the paper's Table I is the PAM arm's).
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for paper_only in ["serratus", "supinator", "deltoid", "biceps"] {
+        assert!(!md.to_lowercase().contains(paper_only), "the report names a PAM muscle ({paper_only}):\n{md}");
+    }
+    if let Some(pair) = rows.iter().find(|row| row["quantity"] == "largest covariance change: muscle pair") {
+        let pair = pair["run"].as_str().unwrap();
+        assert!(pair.contains("joint") || pair.contains("turn"), "{pair}");
+    }
+
+    // Fig. 1 draws no PAM skeleton for this arm, and its caption says so.
+    let svg = std::fs::read_to_string(out.join("figures/fig01_arm_goal_space.svg")).unwrap();
+    assert!(svg.contains("no skeleton of this arm is known") && !svg.contains("arm at home"), "Fig. 1 caption");
+}
+
+#[test]
+fn a_learner_far_above_d_is_flagged_in_the_summary_and_the_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("unlearned");
+    let mut args = tiny_paper();
+    // A learner that barely moves from its start (a learning rate of 10⁻⁶), on an arm
+    // whose D (its 1 mm camera) is small against its reach: the spatial arm.
+    args.extend([
+        "--set",
+        "goal-babbling.learning_rate=0.000001",
+        "--set",
+        "cma-babbling.n_goals=2",
+        "--set",
+        "arm.plant=\"spatial\"",
+        "--set",
+        "arm.preset=\"3\"",
+        "--set",
+        "goal-space.grid_spacing=0.08",
+    ]);
+    let run = run_json("pipelines/paper.toml", &out, &args);
+    let flags: Vec<&str> = run["flags"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
+    assert!(flags.iter().any(|f| f.starts_with("not a learned model: the mean error on X_C")), "{flags:?}");
+    assert!(flags.iter().any(|f| f.starts_with("goal babbling did not learn")), "{flags:?}");
+    // The stages' own numbers are what the flags quote.
+    let d = stage(&run, "repeatability")["summary"]["d_m"].as_f64().unwrap();
+    let xc = stage(&run, "goal-babbling")["summary"]["xc_feedback"]["mean_m"].as_f64().unwrap();
+    assert!(xc > 10.0 * d, "D {d}, X_C {xc}");
+    // The terminal summary says it too.
+    let out_s = out.display().to_string();
+    let mut again = vec!["run", "pipelines/paper.toml", "--out", &out_s];
+    again.extend_from_slice(&args);
+    let o = babble(&again);
+    assert!(o.ok && o.stdout.contains("flagged: not a learned model"), "{}", o.stdout);
+
+    let r = report(&out);
+    let kinds: Vec<&str> = r["flags"].as_array().unwrap().iter().map(|f| f["kind"].as_str().unwrap()).collect();
+    assert!(kinds.contains(&"far-above-d") && kinds.contains(&"did-not-learn"), "{kinds:?}");
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("## Is it a learned model?\n\n- **far-above-d**: not a learned model"), "{md}");
+    let feedback =
+        r["rows"].as_array().unwrap().iter().find(|row| row["quantity"] == "mean error on X_C with feedback");
+    assert!(feedback.unwrap()["note"].as_str().unwrap().starts_with("NOT A LEARNED MODEL"), "{feedback:?}");
+
+    // The paper's settings on the PAM arm raise neither flag.
+    let fine = dir.path().join("learned");
+    let run = run_json("pipelines/paper.toml", &fine, &tiny_paper());
+    let flags: Vec<&str> = run["flags"].as_array().map_or(vec![], |f| f.iter().map(|f| f.as_str().unwrap()).collect());
+    assert!(!flags.iter().any(|f| f.starts_with("not a learned model") || f.contains("did not learn")), "{flags:?}");
+}
