@@ -13,16 +13,10 @@ fn report(run: &std::path::Path) -> serde_json::Value {
     serde_json::from_str(&o.stdout).unwrap()
 }
 
-fn ledger_row<'a>(report: &'a serde_json::Value, element: &str) -> &'a serde_json::Value {
-    report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == element).unwrap()
-}
-
-#[test]
-fn the_paper_pipeline_on_another_arm_describes_that_arm() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("spatial");
+/// The tiny paper pipeline on the rehearsal arm `spatial:3`, with the grid that suits
+/// its workspace (the paper's 3 cm, even scaled by reach, holds thousands of goals there).
+fn tiny_on_spatial() -> Vec<&'static str> {
     let mut args = tiny_paper();
-    // The grid that suits this arm's workspace (the paper's 3 cm holds thousands of goals here).
     args.extend([
         "--set",
         "arm.plant=\"spatial\"",
@@ -31,6 +25,18 @@ fn the_paper_pipeline_on_another_arm_describes_that_arm() {
         "--set",
         "goal-space.grid_spacing=0.08",
     ]);
+    args
+}
+
+fn ledger_row<'a>(report: &'a serde_json::Value, element: &str) -> &'a serde_json::Value {
+    report["ledger"].as_array().unwrap().iter().find(|e| e["element"] == element).unwrap()
+}
+
+#[test]
+fn the_paper_pipeline_on_another_arm_describes_that_arm() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("spatial");
+    let args = tiny_on_spatial();
     let run = run_json("pipelines/paper.toml", &out, &args);
     assert_eq!(run["arm"], "spatial:3");
 
@@ -73,21 +79,10 @@ fn the_paper_pipeline_on_another_arm_describes_that_arm() {
 fn a_learner_far_above_d_is_flagged_in_the_summary_and_the_report() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("unlearned");
-    let mut args = tiny_paper();
     // A learner that barely moves from its start (a learning rate of 10⁻⁶), on an arm
     // whose D (its 1 mm camera) is small against its reach: the spatial arm.
-    args.extend([
-        "--set",
-        "goal-babbling.learning_rate=0.000001",
-        "--set",
-        "cma-babbling.n_goals=2",
-        "--set",
-        "arm.plant=\"spatial\"",
-        "--set",
-        "arm.preset=\"3\"",
-        "--set",
-        "goal-space.grid_spacing=0.08",
-    ]);
+    let mut args = tiny_on_spatial();
+    args.extend(["--set", "goal-babbling.learning_rate=0.000001", "--set", "cma-babbling.n_goals=2"]);
     let run = run_json("pipelines/paper.toml", &out, &args);
     let flags: Vec<&str> = run["flags"].as_array().unwrap().iter().map(|f| f.as_str().unwrap()).collect();
     assert!(flags.iter().any(|f| f.starts_with("not a learned model: the mean error on X_C")), "{flags:?}");
