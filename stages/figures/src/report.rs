@@ -151,7 +151,7 @@ pub fn build(
     );
     let of = |pair: Option<(usize, usize)>| pair.map_or_else(dash, |(k, n)| format!("{k} of {n}"));
     let cma_ = summary::<CmaBabbling>(&cma);
-    row("CMA-ES trials reaching f*", "—", of(cma_.map(|c| (c.trials_reached_f_target, c.trials))), "");
+    row("CMA-ES trials reaching f*", "—", of(cma_.as_ref().map(|c| (c.trials_reached_f_target, c.trials))), "");
     row(
         "goals where CMA-ES gives smaller error and larger variance",
         "all 10 (Fig. 7)",
@@ -228,7 +228,7 @@ pub fn build(
         summary::<Repeatability>(&rep).as_ref(),
         babbled.as_ref(),
         cut_.as_ref(),
-        summary::<CmaBabbling>(&cma).as_ref(),
+        cma_.as_ref(),
         &missing,
     );
     if flags.iter().any(|f| matches!(f.kind, "far-above-d" | "did-not-learn")) {
