@@ -89,6 +89,42 @@ pub fn stream(seed: u64, path: &[Label<'_>]) -> StreamRng {
     StreamRng::from_seed(key)
 }
 
+/// Where a stream stands, as text a saved state can carry (ChaCha key as 64 hex
+/// digits, stream, word position as a decimal u128), so a restored stream draws on
+/// exactly where the saved one stopped.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Position {
+    pub seed: String,
+    pub stream: u64,
+    pub word_pos: String,
+}
+
+/// `rng`'s [`Position`].
+pub fn position(rng: &StreamRng) -> Position {
+    Position {
+        seed: rng.get_seed().iter().map(|b| format!("{b:02x}")).collect(),
+        stream: rng.get_stream(),
+        word_pos: rng.get_word_pos().to_string(),
+    }
+}
+
+/// The stream at `position`; None when its key is not 64 hex digits or its word
+/// position not a number.
+pub fn resume(position: &Position) -> Option<StreamRng> {
+    let hex = &position.seed;
+    if hex.len() != 64 || !hex.is_ascii() {
+        return None;
+    }
+    let mut key = [0u8; 32];
+    for (i, b) in key.iter_mut().enumerate() {
+        *b = u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).ok()?;
+    }
+    let mut rng = StreamRng::from_seed(key);
+    rng.set_stream(position.stream);
+    rng.set_word_pos(position.word_pos.parse().ok()?);
+    Some(rng)
+}
+
 /// Convenience macro: `stream!(seed, "goal-space", 3u64)`.
 #[macro_export]
 macro_rules! stream {
@@ -101,6 +137,17 @@ macro_rules! stream {
 mod tests {
     use super::*;
     use rand::Rng;
+
+    #[test]
+    fn a_resumed_stream_draws_on_where_the_saved_one_stopped() {
+        let mut a = stream!(3, "sim", "noise");
+        a.next_u64();
+        let at = position(&a);
+        let mut b = resume(&at).unwrap();
+        assert_eq!((a.next_u64(), a.next_u64()), (b.next_u64(), b.next_u64()));
+        assert!(resume(&Position { seed: "zz".repeat(32), ..at.clone() }).is_none());
+        assert!(resume(&Position { word_pos: "x".into(), ..at }).is_none());
+    }
 
     #[test]
     fn same_path_same_stream() {

@@ -256,6 +256,8 @@ impl SimArm {
             name: format!("sim:{preset}"),
             muscles,
             pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
+            unit: crate::boundary::MPA.into(),
+            settles: false,
             command_rate_hz: params.command_rate_hz,
             home: home.clone(),
             reach: Some(preset::paper_reach()),
@@ -303,8 +305,9 @@ impl SimArm {
         if s.measured.iter().chain(&s.theta).any(|v| !v.is_finite()) {
             return Err(bad("a pressure or joint angle is not finite".into()));
         }
-        let seed = decode_seed(&s.rng_seed).ok_or_else(|| bad("rng_seed is not 64 hex digits".into()))?;
-        let word_pos: u128 = s.rng_word_pos.parse().map_err(|_| bad("rng_word_pos is not a number".into()))?;
+        let position = babble_seeds::Position { seed: s.rng_seed, stream: s.rng_stream, word_pos: s.rng_word_pos };
+        let rng = babble_seeds::resume(&position)
+            .ok_or_else(|| bad("rng_seed is not 64 hex digits or rng_word_pos not a number".into()))?;
         let mut arm = SimArm::new(preset, params, 0);
         if s.commanded.as_ref().is_some_and(|c| c.len() != N_MUSCLES || c.iter().any(|v| !v.is_finite())) {
             return Err(bad(format!("the last command is not {N_MUSCLES} finite pressures")));
@@ -316,14 +319,12 @@ impl SimArm {
         for (c, v) in arm.creep.iter_mut().zip(&s.creep) {
             *c = *v;
         }
-        let mut rng = <babble_seeds::StreamRng as rand::SeedableRng>::from_seed(seed);
-        rng.set_stream(s.rng_stream);
-        rng.set_word_pos(word_pos);
         arm.rng = rng;
         Ok(arm)
     }
 
     fn state(&self) -> SimState {
+        let rng = babble_seeds::position(&self.rng);
         SimState {
             preset: self.preset.clone(),
             t_ns: self.t_ns,
@@ -331,9 +332,9 @@ impl SimArm {
             measured: self.measured.to_vec(),
             creep: self.creep.to_vec(),
             commanded: self.commanded.clone(),
-            rng_seed: self.rng.get_seed().iter().map(|b| format!("{b:02x}")).collect(),
-            rng_stream: self.rng.get_stream(),
-            rng_word_pos: self.rng.get_word_pos().to_string(),
+            rng_seed: rng.seed,
+            rng_stream: rng.stream,
+            rng_word_pos: rng.word_pos,
         }
     }
 
@@ -452,17 +453,6 @@ struct SimState {
     rng_seed: String,
     rng_stream: u64,
     rng_word_pos: String,
-}
-
-fn decode_seed(hex: &str) -> Option<[u8; 32]> {
-    if hex.len() != 64 || !hex.is_ascii() {
-        return None;
-    }
-    let mut out = [0u8; 32];
-    for (i, b) in out.iter_mut().enumerate() {
-        *b = u8::from_str_radix(&hex[2 * i..2 * i + 2], 16).ok()?;
-    }
-    Some(out)
 }
 
 impl Plant for SimArm {
