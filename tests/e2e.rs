@@ -20,6 +20,7 @@ mod gmm;
 mod goal_babbling;
 mod hostile_files;
 mod ingest;
+mod mujoco;
 mod pipeline_runner;
 mod python_reads_logs;
 mod python_reads_tables;

@@ -1239,3 +1239,64 @@ draws = 20
         assert!(pair["run"].as_str().unwrap().contains("muscle_"), "{pair}");
     }
 }
+
+/// Issue 44: the MuJoCo myoArm served over ROS (`babble sim-arm --ros --pipeline
+/// pipelines/myoarm.toml`) and driven as a ROS arm described in its own unit and range:
+/// every command goes out, and is recorded, as an activation in [0, 1], none held to
+/// the PAM arm's 0.4 MPa; the tables say so in their metadata.
+#[test]
+fn the_myoarm_over_ros_is_driven_in_its_own_unit_and_range() {
+    let _slot = shared();
+    let o = babble(&["arm", "info", "--pipeline", "pipelines/myoarm.toml", "--json"]);
+    assert!(o.ok, "the myoArm (MuJoCo from tests/run's venv, MUJOCO_DIR): {}", o.stderr);
+    let info: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let names: Vec<String> = info["muscles"].as_array().unwrap().iter().map(|m| m["name"].to_string()).collect();
+    let reach = &info["reach"];
+    let ros = Ros::start();
+    let _sim = ros.sim_arm_with(&["--pipeline", "pipelines/myoarm.toml"]);
+    let dir = tempfile::tempdir().unwrap();
+    // The node holds each command until the hand is still (up to 10 s of simulated time,
+    // about 0.1 s of wall time): the adapter waits that out before it observes.
+    let pipeline = format!(
+        r#"seed = 9
+[arm]
+plant = "ros"
+preset = "myoarm"
+[arm.safety]
+max_rate_hz = 4.0
+[arm.ros]
+settle = 0.2
+window = 0.02
+command_rate_hz = 4.0
+unit = "activation"
+range = [0.0, 1.0]
+muscles = [{}]
+home = {}
+reach = {{ base = {}, radius = {} }}
+[stages.repeatability]
+postures = 3
+repeats = 2
+[stages.goal-space]
+n_postures = 40
+grid_spacing = 0.2
+"#,
+        names.join(", "),
+        info["home"],
+        reach["base"],
+        reach["radius"]
+    );
+    let file = dir.path().join("myoarm-ros.toml");
+    std::fs::write(&file, pipeline).unwrap();
+    let out = dir.path().join("run");
+    let o = ros.babble_pipeline(file.to_str().unwrap(), &out, &[]).output().unwrap();
+    assert!(o.status.success(), "the myoArm over ROS:\n{}", String::from_utf8_lossy(&o.stderr));
+    let run: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(run["arm"], "ros:myoarm");
+    let (postures, provenance) =
+        babble_schemas::read_table(&out.join("goal-space/postures.parquet"), &POSTURES).unwrap();
+    assert_eq!(provenance.commands, babble_schemas::Commands { unit: "activation".into(), range: [0.0, 1.0] });
+    let q = postures.get(babble_schemas::goal_space::postures::Q_SENT).unwrap().flat().to_vec();
+    assert!(q.iter().all(|v| (0.0..=1.0).contains(v)), "a command outside [0, 1]");
+    let above = q.iter().filter(|v| **v > 0.4).count();
+    assert!(above > q.len() / 3, "{above} of {} commands above 0.4: held to the PAM arm's range?", q.len());
+}

@@ -37,6 +37,8 @@ pub struct Arm {
     safety: SafetyLayer,
     stats: ArmStats,
     last_wall: Option<Instant>,
+    /// Robot times of the first and the last observation.
+    observed: Option<(f64, f64)>,
 }
 
 impl Arm {
@@ -48,7 +50,7 @@ impl Arm {
         let mut layer = SafetyLayer::new(safety, plant.info());
         let start = reported(plant.as_mut()).unwrap_or_else(|| plant.info().home.clone());
         layer.assume_sent(&start);
-        Arm { plant, safety: layer, stats: ArmStats::default(), last_wall: None }
+        Arm { plant, safety: layer, stats: ArmStats::default(), last_wall: None, observed: None }
     }
 
     pub fn info(&self) -> &ArmInfo {
@@ -61,6 +63,16 @@ impl Arm {
 
     pub fn stats(&self) -> ArmStats {
         self.stats
+    }
+
+    /// Robot time the commands so far took: commands × the command period on an arm
+    /// paced at its rate; on one that [`ArmInfo::settles`], from the first observation's
+    /// robot time to the last one's, plus the shortest hold for the first command.
+    pub fn robot_time(&self) -> f64 {
+        match self.observed {
+            Some((first, last)) if self.info().settles => last - first + self.info().command_period(),
+            _ => self.stats.commands as f64 * self.info().command_period(),
+        }
     }
 
     /// The plant's state, to continue the same arm later ([`Plant::save_state`]).
@@ -102,6 +114,8 @@ impl Arm {
         match result {
             Ok(observation) => {
                 self.safety.commit(sent.clone());
+                let first = self.observed.map_or(observation.t, |(first, _)| first);
+                self.observed = Some((first, observation.t));
                 Ok(Step { requested: command.to_vec(), sent, clamps, observation })
             }
             Err(e) => {
@@ -302,6 +316,8 @@ mod safety_tests {
             name: "fake".into(),
             muscles: (1..=2).map(|i| MuscleInfo { name: format!("muscle_{i}"), label: String::new() }).collect(),
             pressure_range: [0.0, 0.4],
+            unit: crate::boundary::MPA.into(),
+            settles: false,
             command_rate_hz: 50.0,
             home: vec![0.2, 0.2],
             reach: None,

@@ -9,6 +9,21 @@ use crate::error::ArmError;
 pub const PRESSURE_MIN: f64 = 0.0;
 pub const PRESSURE_MAX: f64 = 0.4;
 
+/// The unit of a PAM arm's commands, the paper's and the default of every arm.
+pub const MPA: &str = "MPa";
+
+/// The width of the paper arm's actuation range (MPa): what a command-valued default,
+/// set for the PAM arm, is scaled against on an arm of another range.
+pub const PAPER_SPAN: f64 = PRESSURE_MAX - PRESSURE_MIN;
+
+fn mpa() -> String {
+    MPA.into()
+}
+
+fn is_mpa(unit: &str) -> bool {
+    unit == MPA
+}
+
 /// One muscle as the stages and tables name it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct MuscleInfo {
@@ -43,8 +58,19 @@ pub struct ArmInfo {
     /// Backend and preset, e.g. `sim:paper`.
     pub name: String,
     pub muscles: Vec<MuscleInfo>,
-    /// Actuation range `[min, max]` in MPa, the same for every muscle.
+    /// Actuation range `[min, max]` in [`Self::unit`], the same for every muscle (the
+    /// key keeps the PAM arm's name, so every recording made before reads as it did).
     pub pressure_range: [f64; 2],
+    /// What a command is: [`MPA`] (a PAM's pressure, unwritten in JSON) or another unit,
+    /// e.g. `activation` (a muscle model's excitation in [0, 1]). The range, the home
+    /// posture and every command-valued setting are in it.
+    #[serde(default = "mpa", skip_serializing_if = "is_mpa")]
+    pub unit: String,
+    /// Each command is held until the arm is still, so holds vary: the observations'
+    /// robot times say how long each took, and `command_rate_hz` is the fastest rate
+    /// (the shortest hold). False (unwritten) for an arm paced at its command rate.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub settles: bool,
     /// Commands per second the arm is driven at (the paper: 5 Hz).
     pub command_rate_hz: f64,
     /// Home posture q_home in MPa, one entry per muscle.
@@ -59,7 +85,14 @@ impl ArmInfo {
         self.muscles.len()
     }
 
-    /// Seconds between two commands.
+    /// The actuation range's width against the paper arm's 0.4 MPa: what a
+    /// command-valued default set for the PAM arm is multiplied by on this arm (1 on
+    /// every PAM arm; 2.5 on an arm of activations in [0, 1]).
+    pub fn command_scale(&self) -> f64 {
+        (self.pressure_range[1] - self.pressure_range[0]) / PAPER_SPAN
+    }
+
+    /// Seconds between two commands (on an arm that [`Self::settles`], the shortest).
     pub fn command_period(&self) -> f64 {
         1.0 / self.command_rate_hz
     }

@@ -24,7 +24,8 @@ pub mod spatial;
 pub use annotation::ProgressReport;
 pub use arm::{Arm, ArmStats, Step};
 pub use boundary::{
-    Annotation, ArmInfo, Clock, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach, nanos, seconds,
+    Annotation, ArmInfo, Clock, MPA, MuscleInfo, Observation, PAPER_SPAN, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach,
+    nanos, seconds,
 };
 pub use error::{ArmError, ParamError};
 pub use fault::DropsConnection;

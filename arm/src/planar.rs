@@ -35,6 +35,8 @@ impl PlanarArm {
                 name: format!("planar:{links}"),
                 muscles,
                 pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
+                unit: crate::boundary::MPA.into(),
+                settles: false,
                 command_rate_hz: 5.0,
                 home,
                 // Links of 1/links m from the origin: the arm is 1 m long.

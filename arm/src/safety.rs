@@ -13,9 +13,12 @@ use crate::error::ArmError;
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SafetyConfig {
-    /// Largest change of any muscle's command between two commands, in MPa.
-    /// Half the range by default: a full-range jump in one 0.2 s period is what
-    /// makes a PAM arm whip. [`crate::Arm::reach`] plans via-points within it.
+    /// Largest change of any muscle's command between two commands, in the arm's unit
+    /// (MPa on a PAM arm). Half the range by default: a full-range jump in one 0.2 s
+    /// period is what makes a PAM arm whip. [`crate::Arm::reach`] plans via-points
+    /// within it. Not given in a pipeline file, it is unset (NaN) until the arm is
+    /// known, then half of that arm's range ([`Self::on_arm`]): 0.2 MPa on the PAM arm.
+    #[serde(default = "unset", deserialize_with = "given_step", skip_serializing_if = "is_unset")]
     pub max_step: f64,
     /// Highest command rate in Hz; on a wall-clock arm the layer waits to keep it.
     pub max_rate_hz: f64,
@@ -27,10 +30,32 @@ impl Default for SafetyConfig {
     }
 }
 
+fn unset() -> f64 {
+    f64::NAN
+}
+
+fn is_unset(v: &f64) -> bool {
+    v.is_nan()
+}
+
+/// A `max_step` written in a file is a number: NaN stands for "not given" only.
+fn given_step<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    let v = f64::deserialize(d)?;
+    if v.is_nan() {
+        return Err(serde::de::Error::custom(
+            "max_step = nan: give a number in the arm's command unit, or leave it out (half the arm's range)",
+        ));
+    }
+    Ok(v)
+}
+
 impl SafetyConfig {
-    /// `max_step` in MPa: at least 1 kPa (a regulator's resolution; a full-range move
-    /// then takes 400 via-points), at most the whole actuation range.
+    /// `max_step` on the PAM arm, in MPa: at least 1 kPa (a regulator's resolution; a
+    /// full-range move then takes 400 via-points), at most the whole actuation range.
+    /// On another arm, the same shares of its range ([`Self::validate_on`]).
     pub const MAX_STEP: [f64; 2] = [0.001, 0.4];
+    /// The PAM arm's default step bound (MPa): half its range.
+    pub const PAPER_MAX_STEP: f64 = 0.2;
     /// `max_rate_hz`: from one command per 100 s (a wall-clock arm never sleeps longer
     /// between two commands) to 1 kHz (the fastest loopback rehearsal, `benches/ros_soak.rs`).
     /// Above the arm's own command rate the layer simply never waits.
@@ -39,10 +64,27 @@ impl SafetyConfig {
     /// Both limits finite and within their physical ranges. A NaN or an absurd value
     /// would panic in the layer or, worse, switch a limit off; refused before anything moves.
     pub fn validate(&self) -> Result<(), crate::error::ParamError> {
-        for (key, v, [lo, hi], unit) in [
-            ("max_step", self.max_step, Self::MAX_STEP, "MPa"),
-            ("max_rate_hz", self.max_rate_hz, Self::MAX_RATE_HZ, "Hz"),
-        ] {
+        self.validate_on(1.0)
+    }
+
+    /// The configuration on an arm whose range is `command_scale` times the PAM arm's
+    /// ([`crate::ArmInfo::command_scale`]): an unset `max_step` becomes half that range.
+    pub fn on_arm(&self, command_scale: f64) -> SafetyConfig {
+        let mut config = self.clone();
+        if config.max_step.is_nan() {
+            config.max_step = Self::PAPER_MAX_STEP * command_scale;
+        }
+        config
+    }
+
+    /// [`Self::validate`] on an arm whose range is `command_scale` times the PAM arm's:
+    /// `max_step` within the same shares of that range.
+    pub fn validate_on(&self, command_scale: f64) -> Result<(), crate::error::ParamError> {
+        let step = Self::MAX_STEP.map(|v| v * command_scale);
+        let unit = if command_scale == 1.0 { "MPa" } else { "(the arm's command unit)" };
+        for (key, v, [lo, hi], unit) in
+            [("max_step", self.max_step, step, unit), ("max_rate_hz", self.max_rate_hz, Self::MAX_RATE_HZ, "Hz")]
+        {
             if !(v.is_finite() && (lo..=hi).contains(&v)) {
                 return Err(crate::error::ParamError::Safety { key, value: v, lo, hi, unit });
             }
@@ -80,9 +122,16 @@ pub struct SafetyLayer {
 }
 
 impl SafetyLayer {
+    /// The layer for `info`'s arm. A PAM arm's range is also held to the regulators'
+    /// [0, 0.4] MPa whatever the arm reports; an arm of another unit is held to its own.
+    /// An unset step bound becomes half the arm's range ([`SafetyConfig::on_arm`]).
     pub fn new(config: SafetyConfig, info: &ArmInfo) -> Self {
-        let range = [info.pressure_range[0].max(PRESSURE_MIN), info.pressure_range[1].min(PRESSURE_MAX)];
-        SafetyLayer { config, range, last_sent: None }
+        let range = if info.unit == crate::boundary::MPA {
+            [info.pressure_range[0].max(PRESSURE_MIN), info.pressure_range[1].min(PRESSURE_MAX)]
+        } else {
+            info.pressure_range
+        };
+        SafetyLayer { config: config.on_arm(info.command_scale()), range, last_sent: None }
     }
 
     pub fn config(&self) -> &SafetyConfig {
@@ -143,6 +192,8 @@ mod tests {
             name: "test".into(),
             muscles: (1..=n).map(|i| MuscleInfo { name: format!("muscle_{i}"), label: String::new() }).collect(),
             pressure_range: [0.0, 0.4],
+            unit: crate::boundary::MPA.into(),
+            settles: false,
             command_rate_hz: 5.0,
             home: vec![0.2; n],
             reach: None,

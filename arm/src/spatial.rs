@@ -53,6 +53,8 @@ impl SpatialArm {
                 name: format!("spatial:{links}"),
                 muscles,
                 pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
+                unit: crate::boundary::MPA.into(),
+                settles: false,
                 command_rate_hz: 5.0,
                 home,
                 reach: Some(Reach { base: [0.0; 3], radius: REACH }),

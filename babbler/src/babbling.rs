@@ -66,6 +66,21 @@ pub struct BabblingParams {
     pub abandon_after: Option<usize>,
 }
 
+impl BabblingParams {
+    /// The settings in the arm's command unit, with their defaults in `d` and the
+    /// powers of (command unit, length) they carry, for a stage's `Kind::arm_commands`.
+    /// σ and σ_Δ scale as b's entries (MPa); A's entries (MPa/m) share the key and so
+    /// the command scale, not the length one.
+    pub fn command_settings(d: &BabblingParams) -> Vec<(&'static str, f64, i32, i32)> {
+        vec![
+            ("step_q", d.step_q, 1, 0),
+            ("sigma", d.sigma, 1, 0),
+            ("sigma_delta", d.sigma_delta, 1, 0),
+            ("w_eff_cap", d.w_eff_cap, -1, 1),
+        ]
+    }
+}
+
 impl Default for BabblingParams {
     /// The paper where it says (δx, r); elsewhere values in the range of Rolf et al.'s
     /// goal-babbling papers, tuned on the simulated `paper` arm (see the goal-babbling

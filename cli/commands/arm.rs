@@ -10,7 +10,11 @@ pub struct ArmArgs {
 
 #[derive(Args, Clone)]
 struct PlantArgs {
-    /// Backend: `sim` (the simulated PAM arm) or `planar` (N-link planar arm).
+    /// The arm a pipeline's [arm] describes (e.g. a MuJoCo model, pipelines/myoarm.toml),
+    /// with its safety settings, instead of --plant and --preset.
+    #[arg(long, conflicts_with_all = ["plant", "preset"])]
+    pipeline: Option<std::path::PathBuf>,
+    /// Backend: `sim` (the simulated PAM arm), `planar` or `spatial` (N-link rehearsal arms).
     #[arg(long, default_value = "sim")]
     plant: String,
     /// Preset of the backend: `paper`, `stationary`, `paper-robot` or `file:PATH` for sim, the link count for planar.
@@ -23,6 +27,10 @@ struct PlantArgs {
 
 impl PlantArgs {
     fn open(&self) -> Result<Arm> {
+        if let Some(path) = &self.pipeline {
+            let pipeline = babble_runner::Pipeline::load(path, &[])?;
+            return Ok(pipeline.arm.open(self.seed)?);
+        }
         let plant = open_plant(&self.plant, &self.preset, self.seed)?;
         Ok(Arm::new(plant, SafetyConfig::default()))
     }
@@ -91,15 +99,19 @@ pub fn run(args: ArmArgs) -> Result<()> {
             }
             println!("arm            {}", info.name);
             println!("muscles        {}", info.n_muscles());
-            println!("pressure range [{}, {}] MPa", info.pressure_range[0], info.pressure_range[1]);
+            let unit = &info.unit;
+            println!("command range  [{}, {}] {unit}", info.pressure_range[0], info.pressure_range[1]);
             println!("command rate   {} Hz", info.command_rate_hz);
+            if let Some(reach) = info.reach {
+                println!("reach          {:.4} m around {:?}", reach.radius, reach.base);
+            }
             println!(
-                "safety         max step {} MPa per command, max rate {} Hz",
+                "safety         max step {} {unit} per command, max rate {} Hz",
                 arm.safety().max_step,
                 arm.safety().max_rate_hz
             );
             println!();
-            println!("{:<11} {:<26} {:>10}", "muscle", "label", "home (MPa)");
+            println!("{:<11} {:<26} {:>10}", "muscle", "label", format!("home ({unit})"));
             for (m, h) in info.muscles.iter().zip(&info.home) {
                 println!("{:<11} {:<26} {:>10.3}", m.name, m.label, h);
             }

@@ -17,6 +17,10 @@ pub struct SimArmArgs {
     /// count as --preset (rehearsal arms that are not the paper's).
     #[arg(long, default_value = "sim")]
     plant: String,
+    /// Serve the simulated arm a pipeline's [arm] describes (e.g. a MuJoCo model:
+    /// pipelines/myoarm.toml) instead of --plant and --preset.
+    #[arg(long, conflicts_with_all = ["plant", "preset"])]
+    pipeline: Option<std::path::PathBuf>,
     #[arg(long, default_value = "paper")]
     preset: String,
     /// ROS master; default $ROS_MASTER_URI, else http://127.0.0.1:11311.
@@ -55,12 +59,24 @@ pub fn run(args: SimArmArgs) -> Result<()> {
     let master =
         args.master.or_else(|| std::env::var("ROS_MASTER_URI").ok()).unwrap_or_else(|| "http://127.0.0.1:11311".into());
     let ros = RosConfig { master_uri: master.clone(), host: args.host, ..RosConfig::default() };
-    let plant = babble_arm::open_plant(&args.plant, &args.preset, args.seed)?;
-    let start = match args.start_pressure {
-        Some(p) if (babble_arm::PRESSURE_MIN..=babble_arm::PRESSURE_MAX).contains(&p) => {
-            Some(vec![p; plant.info().n_muscles()])
+    let plant = match &args.pipeline {
+        Some(path) => {
+            let pipeline = babble_runner::Pipeline::load(path, &[])?;
+            if !pipeline.arm.is_simulated() {
+                bail!(
+                    "--pipeline {}: its arm is `{}`, not a simulated one to serve",
+                    path.display(),
+                    pipeline.arm.plant
+                );
+            }
+            pipeline.arm.open_plant(args.seed)?
         }
-        Some(p) => bail!("--start-pressure {p}: give a pressure in [0, 0.4] MPa"),
+        None => babble_arm::open_plant(&args.plant, &args.preset, args.seed)?,
+    };
+    let [lo, hi] = plant.info().pressure_range;
+    let start = match args.start_pressure {
+        Some(p) if (lo..=hi).contains(&p) => Some(vec![p; plant.info().n_muscles()]),
+        Some(p) => bail!("--start-pressure {p}: give a command in the arm's range [{lo}, {hi}] {}", plant.info().unit),
         None => None,
     };
     let fault = match args.fault.as_deref() {

@@ -302,6 +302,8 @@ mod tests {
             name: "probe".into(),
             muscles: vec![],
             pressure_range: [0.0, 0.4],
+            unit: babble_arm::MPA.into(),
+            settles: false,
             command_rate_hz: 5.0,
             home: vec![0.0],
             reach: None,

@@ -48,6 +48,14 @@ pub struct RosConfig {
     /// paper arm's, for `preset = "paper"` only.
     #[serde(default)]
     pub home: Vec<f64>,
+    /// What a command is: `MPa` (the PAM arm stack's pressures) or another unit (e.g.
+    /// `activation`, a MuJoCo model served by `babble sim-arm --ros --pipeline`).
+    #[serde(default = "mpa", skip_serializing_if = "is_mpa")]
+    pub unit: String,
+    /// The actuation range `[min, max]` in `unit`, the same for every muscle: the
+    /// safety layer clamps to it. [0, 0.4] (MPa) when not given.
+    #[serde(default = "pam_range", skip_serializing_if = "is_pam_range")]
+    pub range: [f64; 2],
     /// Seconds between publishing a command and starting to observe.
     pub settle: f64,
     /// Seconds of poses and states averaged into one observation.
@@ -115,6 +123,8 @@ impl Default for RosConfig {
             muscles: paper_muscle_names(),
             labels: Vec::new(),
             home: babble_arm::sim::preset::paper_home().to_vec(),
+            unit: mpa(),
+            range: pam_range(),
             settle: 0.15,
             window: 0.04,
             timeout: 1.0,
@@ -133,6 +143,22 @@ impl Default for RosConfig {
             tf_parent: "world".into(),
         }
     }
+}
+
+fn mpa() -> String {
+    babble_arm::MPA.into()
+}
+
+fn is_mpa(unit: &str) -> bool {
+    unit == babble_arm::MPA
+}
+
+fn pam_range() -> [f64; 2] {
+    [PRESSURE_MIN, PRESSURE_MAX]
+}
+
+fn is_pam_range(range: &[f64; 2]) -> bool {
+    *range == pam_range()
 }
 
 /// An `[arm.ros]` setting refused before babble joins the graph, by its key.
@@ -158,8 +184,12 @@ pub enum RosConfigError {
     MuscleCount(usize),
     #[error("[arm.ros] muscles: `{name}` is named twice (at {at} and before)")]
     MuscleTwice { name: String, at: usize },
-    #[error("[arm.ros] home: {pressure} MPa for {muscle}: give pressures in [{PRESSURE_MIN}, {PRESSURE_MAX}] MPa")]
-    HomePressure { pressure: f64, muscle: String },
+    #[error("[arm.ros] home: {pressure} {unit} for {muscle}: give commands in [{}, {}] {unit} (`range`)", range[0], range[1])]
+    HomePressure { pressure: f64, muscle: String, range: [f64; 2], unit: String },
+    #[error(
+        "[arm.ros] range = {range:?} {unit}: give an increasing pair of finite commands (a PAM arm's in [0, 0.4] MPa)"
+    )]
+    Range { range: [f64; 2], unit: String },
     #[error("[arm.ros] reach: base {base:?}, radius {radius}: give a finite base and a positive radius in metres")]
     Reach { base: [f64; 3], radius: f64 },
     #[error("[arm.ros] {key} = `{topic}`: give a global ROS name such as /babble/markers")]
@@ -260,10 +290,19 @@ impl RosConfig {
         if let Some((i, name)) = self.muscles.iter().enumerate().find(|(i, m)| self.muscles[..*i].contains(m)) {
             return Err(RosConfigError::MuscleTwice { name: name.clone(), at: i + 1 });
         }
-        if let Some((i, p)) =
-            self.home.iter().enumerate().find(|(_, p)| !(p.is_finite() && (PRESSURE_MIN..=PRESSURE_MAX).contains(*p)))
+        let [lo, hi] = self.range;
+        if !(lo.is_finite() && hi.is_finite() && lo < hi)
+            || (self.unit == babble_arm::MPA && (lo < PRESSURE_MIN || hi > PRESSURE_MAX))
         {
-            return Err(RosConfigError::HomePressure { pressure: *p, muscle: self.muscles[i].clone() });
+            return Err(RosConfigError::Range { range: self.range, unit: self.unit.clone() });
+        }
+        if let Some((i, p)) = self.home.iter().enumerate().find(|(_, p)| !(p.is_finite() && (lo..=hi).contains(*p))) {
+            return Err(RosConfigError::HomePressure {
+                pressure: *p,
+                muscle: self.muscles[i].clone(),
+                range: self.range,
+                unit: self.unit.clone(),
+            });
         }
         if let Some(r) = &self.reach
             && !(r.radius.is_finite() && r.radius > 0.0 && r.base.iter().all(|b| b.is_finite()))
@@ -432,7 +471,9 @@ impl RosArm {
         let info = ArmInfo {
             name: format!("ros:{}", config.master_uri),
             muscles,
-            pressure_range: [PRESSURE_MIN, PRESSURE_MAX],
+            pressure_range: config.range,
+            unit: config.unit.clone(),
+            settles: false,
             command_rate_hz: config.command_rate_hz,
             home: config.home.clone(),
             reach: config.reach,
@@ -614,7 +655,7 @@ impl Plant for RosArm {
         // Averaging 0.4 three times gives 0.4000000000000001, and a regulator's sensor
         // reads a few kPa past its range: the tables hold measured pressures within it.
         let q = (0..self.config.muscles.len())
-            .map(|i| (qs.iter().map(|s| s[i]).sum::<f64>() / m).clamp(PRESSURE_MIN, PRESSURE_MAX))
+            .map(|i| (qs.iter().map(|s| s[i]).sum::<f64>() / m).clamp(self.config.range[0], self.config.range[1]))
             .collect();
         // Another driver that appeared during the window moved the arm too: this
         // observation is not this command's.
@@ -708,7 +749,8 @@ fn desired_pressures(config: &RosConfig, data: &[u8], training: bool) -> Option<
     } else {
         decode::visit_muscles(data, MuscleField::DesiredPressure, &mut |n, v, _| put(n, v)).ok()?;
     }
-    q.iter().all(|v| v.is_finite()).then(|| q.iter().map(|v| v.clamp(PRESSURE_MIN, PRESSURE_MAX)).collect())
+    let [lo, hi] = config.range;
+    q.iter().all(|v| v.is_finite()).then(|| q.iter().map(|v| v.clamp(lo, hi)).collect())
 }
 
 /// Refuse to drive an arm someone else drives: the command topic must have no other

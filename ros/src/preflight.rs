@@ -8,7 +8,7 @@
 
 use std::time::{Duration, Instant};
 
-use babble_arm::{PRESSURE_MAX, PRESSURE_MIN, SafetyConfig};
+use babble_arm::SafetyConfig;
 use babble_log::decode;
 use babble_log::ros1::{self, MsgType};
 use serde::Serialize;
@@ -292,7 +292,10 @@ fn state_check(out: &mut Checks, config: &RosConfig, data: &[u8], training: bool
         );
         return;
     }
-    let range = PRESSURE_MIN - 0.01..=PRESSURE_MAX + 0.01;
+    // A sensor reads a little past its range: 2.5 % of the range's width (10 kPa on
+    // the PAM arm's 0.4 MPa).
+    let slack = 0.025 * (config.range[1] - config.range[0]);
+    let range = config.range[0] - slack..=config.range[1] + slack;
     let bad = config
         .muscles
         .iter()

@@ -7,6 +7,7 @@
 use std::path::Path;
 
 use babble_arm::{Arm, ArmError, DropsConnection, Plant, SafetyConfig, SimArm, SimParams};
+use babble_mujoco::{MujocoArm, MujocoConfig};
 use babble_ros::{RosArm, RosConfig};
 use babble_schemas::{Table, TableSchema};
 use serde::{Deserialize, Serialize};
@@ -14,14 +15,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ArmSpec {
-    /// `sim`, `planar`, `spatial` (a rehearsal arm that is not the paper's) or `ros`.
+    /// `sim`, `planar`, `spatial` (a rehearsal arm that is not the paper's), `mujoco`
+    /// (a MuJoCo model, `[arm.mujoco]`) or `ros`.
     #[serde(default = "default_plant")]
     pub plant: String,
     /// `paper`, `stationary`, `paper-robot`, `file:PATH` (a preset file) or `stage:NAME`
     /// (the twin instance NAME of kind `calibrate` writes) for sim; the link count for planar.
     #[serde(default = "default_preset")]
     pub preset: String,
-    #[serde(default)]
+    /// The safety layer's limits; `max_step` not given is half the arm's range
+    /// (filled when the pipeline loads, once the arm is known).
+    #[serde(default = "unset_safety")]
     pub safety: SafetyConfig,
     /// Rehearsal on a simulated arm: the connection drops after this many commands,
     /// so the stop-and-hold path and `babble run --resume` can be practised.
@@ -31,6 +35,10 @@ pub struct ArmSpec {
     /// (plant `ros`); see babble_ros::RosConfig for every key and its default.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub ros: Option<RosConfig>,
+    /// `[arm.mujoco]`: the model, its commanded actuators, marker, base frame and settle
+    /// rule (plant `mujoco`); see babble_mujoco::MujocoConfig.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mujoco: Option<MujocoConfig>,
     /// Open a fresh simulated arm (robot time 0, new creep phases and noise) for every
     /// live stage instead of continuing one arm through the experiment. A deviation
     /// from the robot, kept to measure what the continuity changes.
@@ -49,12 +57,22 @@ pub struct ArmSpec {
     pub twin: Option<SimParams>,
 }
 
+/// The plant of a MuJoCo model, described in `[arm.mujoco]`.
+pub const MUJOCO_PLANT: &str = "mujoco";
+
+const MUJOCO_UNDESCRIBED: &str =
+    "plant = \"mujoco\" needs [arm.mujoco] with at least `model` (an MJCF file) and `marker` (the hand's site)";
+
 /// What marks a preset as the twin a pipeline's `calibrate` instance writes.
 pub const STAGE_PRESET: &str = "stage:";
 
 /// The paper's arm: a simulated arm's preset, and what a ROS arm declares itself when
 /// it is the paper's robot (24 PAMs, Table I; the ledger's "the arm" agrees only then).
 pub const PAPER_PRESET: &str = "paper";
+
+fn unset_safety() -> SafetyConfig {
+    SafetyConfig { max_step: f64::NAN, ..SafetyConfig::default() }
+}
 
 fn default_plant() -> String {
     "sim".into()
@@ -72,6 +90,7 @@ impl Default for ArmSpec {
             safety: SafetyConfig::default(),
             disconnect_after: None,
             ros: None,
+            mujoco: None,
             fresh_per_stage: false,
             preset_sha256: None,
             twin: None,
@@ -94,6 +113,13 @@ impl ArmSpec {
     pub fn open_stage_plant(&self, stage: &str, seed: u64, state: Option<&str>) -> Result<Box<dyn Plant>, ArmError> {
         let plant: Box<dyn Plant> = if self.plant == "ros" {
             Box::new(RosArm::connect(&self.ros.clone().unwrap_or_default())?.for_stage(stage))
+        } else if self.plant == MUJOCO_PLANT {
+            let config = self.mujoco.as_ref().ok_or_else(|| ArmError::Preset(MUJOCO_UNDESCRIBED.into()))?;
+            let name = self.arm_name();
+            match state {
+                Some(state) => Box::new(MujocoArm::restore(&name, config, state)?),
+                None => Box::new(MujocoArm::new(&name, config, seed).map_err(|e| ArmError::Preset(e.to_string()))?),
+            }
         } else if self.twin_source().is_some() {
             let params = self.twin.clone().ok_or_else(|| {
                 ArmError::Preset(format!(
@@ -120,6 +146,12 @@ impl ArmSpec {
         Ok(Arm::new(self.open_plant(seed)?, self.safety.clone()))
     }
 
+    /// Settle what depends on the arm once `facts` are known: an unset step bound
+    /// becomes half the arm's range ([`SafetyConfig::on_arm`]).
+    pub fn settle_on(&mut self, facts: &babble_stage::ArmFacts) {
+        self.safety = self.safety.on_arm(facts.command_scale());
+    }
+
     /// Hash a preset file into [`Self::preset_sha256`]; a hand-written hash is refused.
     pub fn resolve_preset(&mut self) -> Result<(), ArmSettingError> {
         if self.preset_sha256.take().is_some() {
@@ -137,6 +169,20 @@ impl ArmSpec {
             };
             self.ros = Some(ros.described(paper, &self.preset)?);
         }
+        if let Some(mujoco) = &mut self.mujoco {
+            if mujoco.model_sha256.take().is_some() {
+                return Err(ArmSettingError::ModelHashGiven);
+            }
+            let hash = match babble_mujoco::builtin(&mujoco.model) {
+                Some(xml) => babble_schemas::sha256_hex(xml.as_bytes()),
+                None => {
+                    let path = babble_mujoco::model_path(&mujoco.model).map_err(ArmSettingError::Mujoco)?;
+                    babble_schemas::file_hash(&path)
+                        .map_err(|source| ArmSettingError::PresetFile { preset: mujoco.model.clone(), source })?
+                }
+            };
+            mujoco.model_sha256 = Some(hash);
+        }
         if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
             let hash = babble_schemas::file_hash(Path::new(path))
                 .map_err(|source| ArmSettingError::PresetFile { preset: self.preset.clone(), source })?;
@@ -149,14 +195,37 @@ impl ArmSpec {
     /// the stages' arm-dependent defaults derive from: the arm's number of muscles
     /// (also what a stage's memory footprint scales with) and its reach.
     pub fn check(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
-        self.safety.validate()?;
+        let facts = self.facts()?;
+        self.safety.on_arm(facts.command_scale()).validate_on(facts.command_scale())?;
+        Ok(facts)
+    }
+
+    /// [`Self::check`] but for the safety layer, which is checked against what this finds.
+    fn facts(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
+        let pam = [babble_arm::PRESSURE_MIN, babble_arm::PRESSURE_MAX];
         if self.plant == "ros" {
             let ros = self.ros.clone().unwrap_or_default();
             ros.validate()?;
-            return Ok(babble_stage::ArmFacts { muscles: ros.muscles.len(), reach_m: ros.reach.map(|r| r.radius) });
+            return Ok(babble_stage::ArmFacts {
+                muscles: ros.muscles.len(),
+                reach_m: ros.reach.map(|r| r.radius),
+                range: ros.range,
+                unit: ros.unit.clone(),
+            });
         }
         if self.ros.is_some() {
             return Err(ArmSettingError::RosWithoutPlant { plant: self.plant.clone() });
+        }
+        match (&self.mujoco, self.plant == MUJOCO_PLANT) {
+            (Some(_), false) => return Err(ArmSettingError::MujocoWithoutPlant { plant: self.plant.clone() }),
+            (None, true) => {
+                return Err(ArmSettingError::Mujoco(babble_mujoco::MujocoError::Setting {
+                    key: "model",
+                    value: "(none)".into(),
+                    expected: MUJOCO_UNDESCRIBED.into(),
+                }));
+            }
+            _ => {}
         }
         if self.disconnect_after.is_some() && !self.is_simulated() {
             return Err(ArmSettingError::DisconnectNotSimulated);
@@ -170,12 +239,16 @@ impl ArmSpec {
             return Ok(babble_stage::ArmFacts {
                 muscles: babble_arm::sim::N_MUSCLES,
                 reach_m: Some(babble_arm::sim::preset::paper_reach().radius),
+                range: pam,
+                unit: babble_arm::MPA.into(),
             });
         }
-        self.open(0)
-            .map(|arm| babble_stage::ArmFacts {
-                muscles: arm.info().n_muscles(),
-                reach_m: arm.info().reach.map(|r| r.radius),
+        self.open_plant(0)
+            .map(|plant| babble_stage::ArmFacts {
+                muscles: plant.info().n_muscles(),
+                reach_m: plant.info().reach.map(|r| r.radius),
+                range: plant.info().pressure_range,
+                unit: plant.info().unit.clone(),
             })
             .map_err(|e| match e {
                 ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },
@@ -190,13 +263,20 @@ impl ArmSpec {
 
     /// Simulated plants can be opened many times, independently.
     pub fn is_simulated(&self) -> bool {
-        matches!(self.plant.as_str(), "sim" | "planar" | "spatial")
+        matches!(self.plant.as_str(), "sim" | "planar" | "spatial" | MUJOCO_PLANT)
+    }
+
+    /// The name the arm reports itself by (`ArmInfo::name`) for a plant configured here
+    /// rather than by preset: `mujoco:PRESET`.
+    fn arm_name(&self) -> String {
+        format!("{}:{}", self.plant, self.preset)
     }
 
     /// `plant:preset`, and a preset file's hash prefix (`@1a2b3c4d`): two runs on
     /// differently edited files of one path are on different arms.
     pub fn label(&self) -> String {
-        match &self.preset_sha256 {
+        let model = self.mujoco.as_ref().and_then(|m| m.model_sha256.as_ref());
+        match model.or(self.preset_sha256.as_ref()) {
             Some(hash) => format!("{}:{}@{}", self.plant, self.preset, &hash[..8.min(hash.len())]),
             None => format!("{}:{}", self.plant, self.preset),
         }
@@ -206,7 +286,7 @@ impl ArmSpec {
     /// plant): each starts from the state its predecessor's arm stopped in, as one robot
     /// runs the whole experiment. A real arm carries its state by itself.
     pub fn continues(&self) -> bool {
-        self.plant == "sim" && !self.fresh_per_stage
+        matches!(self.plant.as_str(), "sim" | MUJOCO_PLANT) && !self.fresh_per_stage
     }
 }
 
@@ -251,11 +331,17 @@ pub enum ArmSettingError {
     RosUndescribed { preset: String },
     #[error("[arm.ros] is set but the plant is `{plant}`; set plant = \"ros\"")]
     RosWithoutPlant { plant: String },
+    #[error("[arm.mujoco] is set but the plant is `{plant}`; set plant = \"mujoco\"")]
+    MujocoWithoutPlant { plant: String },
+    #[error("`model_sha256` is set by babble when it reads the model file; remove it from [arm.mujoco]")]
+    ModelHashGiven,
+    #[error(transparent)]
+    Mujoco(babble_mujoco::MujocoError),
     #[error("disconnect_after rehearses failures on simulated arms only")]
     DisconnectNotSimulated,
     #[error("preset `{STAGE_PRESET}{name}` is a twin of the simulated arm; set plant = \"sim\" (it is `{plant}`)")]
     TwinNotSim { name: String, plant: String },
-    #[error("unknown plant `{name}`; valid: {}, ros", babble_arm::PLANTS.join(", "))]
+    #[error("unknown plant `{name}`; valid: {}, {MUJOCO_PLANT}, ros", babble_arm::PLANTS.join(", "))]
     UnknownPlant { name: String },
     #[error(transparent)]
     Arm(ArmError),

@@ -88,7 +88,11 @@ pub fn recorded_spec(logs: &Logs, dir: &Path) -> Result<ArmSpec, RunError> {
         })?;
         let this: ArmSpec = serde_json::from_str(&text)
             .map_err(|e| RunError::Log(format!("{}: its arm_spec metadata does not parse: {e}", segment.file)))?;
-        this.safety.validate().map_err(|e| RunError::Log(format!("{}: its recorded arm_spec: {e}", segment.file)))?;
+        // The step bound is in the recorded arm's unit, bounded by its range.
+        let scale = meta.arm_info.as_ref().map_or(1.0, |info| info.command_scale());
+        this.safety
+            .validate_on(scale)
+            .map_err(|e| RunError::Log(format!("{}: its recorded arm_spec: {e}", segment.file)))?;
         if let Some((first, s)) = &spec
             && (s.label() != this.label() || s.safety != this.safety)
         {

@@ -55,10 +55,15 @@ fn rebuild(
     table: &'static TableSchema,
 ) -> Result<PathBuf, DeriveError> {
     let expected = record.outputs.get(table.name).ok_or(DeriveError::NotListed(table.name))?;
+    let mut commands = None;
     let mut output = |schema: &'static TableSchema| -> Result<babble_schemas::Table, StageError> {
-        Ok(read_table(&store.table_path(&record.stage, schema), schema)?.0)
+        let (table, provenance) = read_table(&store.table_path(&record.stage, schema), schema)?;
+        commands.get_or_insert(provenance.commands);
+        Ok(table)
     };
     let built = stage.derive(table, &mut output)?;
+    // On the arm the tables it was derived from were written on.
+    let built = built.on_arm(&commands.unwrap_or_default())?;
     let origin = Origin {
         stage: record.stage.clone(),
         kind: record.kind.clone(),

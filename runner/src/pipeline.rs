@@ -55,6 +55,9 @@ pub struct Pipeline {
     pub instances: Vec<Instance>,
     /// SHA-256 of the file as given plus the overrides.
     pub source_hash: String,
+    /// The unit and range of the arm's commands: every table the run writes is stamped
+    /// with them (its command columns checked against that range).
+    pub commands: babble_schemas::Commands,
 }
 
 /// What is wrong with a pipeline's stage graph; each names the instance and the table.
@@ -107,6 +110,7 @@ impl Pipeline {
         // Check the arm now, before any stage moves it.
         file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
         let facts = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+        file.arm.settle_on(&facts);
         let muscles = facts.muscles;
         if file.stages.is_empty() {
             return Err(bad(format!(
@@ -193,6 +197,7 @@ impl Pipeline {
             arm: file.arm,
             instances,
             source_hash: babble_schemas::sha256_hex(hashed.as_bytes()),
+            commands: babble_schemas::Commands { unit: facts.unit.clone(), range: facts.range },
         })
     }
 

@@ -291,7 +291,7 @@ fn run_stage(
     let arms = prepare(pipeline, instance, store, options, &mut plan)?;
     let Plan { keyed, inputs, arm, notes } = plan;
     let executed = execute(instance, options, &keyed, inputs, arm.as_ref(), arms)?;
-    let record = commit(instance, store, keyed, executed)?;
+    let record = commit(instance, store, keyed, executed, &pipeline.commands)?;
     let mut done = outcome(&record, "ran");
     done.notes = notes;
     Ok(done)
@@ -648,7 +648,13 @@ fn execute(
 
 /// Write what the stage produced: the arm state the next live stage continues from,
 /// the tables with their provenance, and last the sealed record.
-fn commit(instance: &Instance, store: &RunDir, keyed: Keyed, executed: Executed) -> Result<StageRecord, RunError> {
+fn commit(
+    instance: &Instance,
+    store: &RunDir,
+    keyed: Keyed,
+    mut executed: Executed,
+    commands: &babble_schemas::Commands,
+) -> Result<StageRecord, RunError> {
     let name = instance.name.as_str();
     let arm_state = match &executed.arm_state {
         Some(text) => {
@@ -667,6 +673,11 @@ fn commit(instance: &Instance, store: &RunDir, keyed: Keyed, executed: Executed)
     };
     // Each table is its own file: they are encoded side by side.
     let dir = store.stage_dir(name);
+    // Stamped with the arm's command unit and range: a posture outside them is refused here.
+    executed.out.tables = std::mem::take(&mut executed.out.tables)
+        .into_iter()
+        .map(|table| table.on_arm(commands))
+        .collect::<Result<_, _>>()?;
     let written: Vec<_> = executed.out.tables.par_iter().map(|table| origin.write(&dir, table)).collect();
     let mut outputs = BTreeMap::new();
     for (table, hash) in executed.out.tables.iter().zip(written) {

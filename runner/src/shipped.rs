@@ -31,6 +31,7 @@ pub const SHIPPED: &[Shipped] = shipped!(
     "twin",
     "from-recording",
     "live-smoke",
+    "myoarm",
 );
 
 impl Shipped {

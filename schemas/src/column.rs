@@ -83,6 +83,18 @@ impl Column {
         self.range = Some((lo, hi));
         self
     }
+
+    /// A column of commands (a posture, a home command): declared in MPa over the PAM
+    /// arm's [0, 0.4]. On another arm it holds that arm's unit over its range
+    /// ([`crate::Commands`]).
+    pub fn is_command(&self) -> bool {
+        self.unit == "MPa" && self.range == Some((0.0, crate::commands::PAM_MAX))
+    }
+
+    /// The range this column's values must lie in on an arm of `commands`.
+    pub fn range_on(&self, commands: &crate::Commands) -> Option<(f64, f64)> {
+        if self.is_command() { Some((commands.range[0], commands.range[1])) } else { self.range }
+    }
 }
 
 /// A table contract: its name (also the file stem) and its columns, in order.

@@ -5,7 +5,8 @@
 //! `schemas/README.md` is generated from these definitions (and a test keeps it so).
 //!
 //! Conventions, the same in every table:
-//! - units are metres, MPa and seconds;
+//! - units are metres, MPa and seconds; a posture is in the arm's command unit (MPa on a
+//!   PAM arm; [`Commands`] says what, in the table's metadata, when it is another);
 //! - a posture is one `FixedSizeList<Float64, n_muscles>` column in muscle order
 //!   (a Jacobian one `FixedSizeList<Float64, 3·n_muscles>`, row-major);
 //! - a position is three `Float64` columns `x`, `y`, `z` in the base-marker frame;
@@ -14,6 +15,7 @@
 //! - the file carries its provenance as key-value metadata (`babble.*`, see [`provenance`]).
 
 pub mod column;
+pub mod commands;
 mod contracts;
 mod error;
 mod home;
@@ -25,6 +27,7 @@ mod table;
 pub mod typed;
 
 pub use column::{Column, ColumnType, TableSchema};
+pub use commands::{COMMANDS_KEY, Commands};
 pub use contracts::*;
 pub use error::SchemaError;
 pub use home::home_table;

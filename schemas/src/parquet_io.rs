@@ -116,6 +116,7 @@ pub fn write_open_table(
     provenance: &Provenance,
 ) -> Result<String, SchemaError> {
     let io = |action: &'static str| move |source| SchemaError::Io { file: shown(path), action, source };
+    table.check_commands(&provenance.commands, &shown(path))?;
     let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     std::fs::create_dir_all(dir).map_err(io("create its directory"))?;
     let mut fields: Vec<Field> = arrow_schema(table).fields().iter().map(|f| f.as_ref().clone()).collect();
@@ -586,7 +587,7 @@ fn read_columns(
         seen += batch.num_rows();
     }
     let columns = schema.columns.iter().map(|c| c.name).zip(acc).collect();
-    let table = Table::build(schema, width, columns, &file)?;
+    let table = Table::build(schema, width, columns, &file, Some(&provenance.commands))?;
     Ok((table, extra, provenance))
 }
 

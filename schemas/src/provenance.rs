@@ -33,6 +33,9 @@ pub struct Provenance {
     pub n_muscles: usize,
     /// The arm a live stage talked to (`sim:paper`, …), empty for offline stages.
     pub arm: String,
+    /// The unit and range of the command columns (`babble.commands`, written only when
+    /// they are not the PAM arm's MPa in [0, 0.4]).
+    pub commands: crate::Commands,
 }
 
 pub const KEYS: [&str; 10] = [
@@ -112,6 +115,7 @@ impl Origin {
             version: BABBLE_VERSION.into(),
             n_muscles: table.width,
             arm: self.arm.clone(),
+            commands: table.commands().clone(),
         }
     }
 
@@ -139,6 +143,9 @@ impl Provenance {
         if let Some(writer) = &self.writer {
             pairs.push((WRITER_KEY.into(), writer.clone()));
         }
+        if !self.commands.is_pam() {
+            pairs.push((crate::COMMANDS_KEY.into(), serde_json::to_string(&self.commands).expect("plain data")));
+        }
         pairs
     }
 
@@ -159,6 +166,13 @@ impl Provenance {
             version: get(KEYS[6])?,
             n_muscles: get(KEYS[7])?.parse().map_err(|e: std::num::ParseIntError| (KEYS[7], e.to_string()))?,
             arm: get(KEYS[8])?,
+            commands: match pairs.get(crate::COMMANDS_KEY) {
+                None => crate::Commands::pam(),
+                Some(json) => serde_json::from_str::<crate::Commands>(json)
+                    .ok()
+                    .filter(crate::Commands::valid)
+                    .ok_or((crate::COMMANDS_KEY, format!("{json}: not a unit and an increasing range")))?,
+            },
         })
     }
 }
@@ -191,6 +205,7 @@ mod tests {
             version: BABBLE_VERSION.into(),
             n_muscles: 24,
             arm: "sim:paper".into(),
+            commands: crate::Commands::pam(),
         };
         let map: BTreeMap<String, String> = p.to_pairs().into_iter().collect();
         assert_eq!(Provenance::from_pairs(&map).unwrap(), p);

@@ -59,20 +59,66 @@ pub struct Table {
     pub width: usize,
     columns: Vec<Values>,
     rows: usize,
+    /// The unit and range of the command columns (the PAM arm's unless stamped
+    /// otherwise by [`Table::on_arm`]).
+    commands: crate::Commands,
 }
 
 impl Table {
     /// `columns` in any order, each made by a typed handle of the contract; every
     /// column must be given once.
+    /// The command columns ([`crate::Column::is_command`]) are checked against the
+    /// arm's range when the table is stamped with it ([`Self::on_arm`]) or written
+    /// (the PAM arm's, unless stamped otherwise), not here: a stage builds its tables
+    /// without knowing the arm's range, the runner stamps them.
     pub fn new(schema: &'static TableSchema, width: usize, columns: Vec<Cell>) -> Result<Self, SchemaError> {
-        Self::build(schema, width, columns.into_iter().map(|c| (c.name, c.values)).collect(), "<memory>")
+        Self::build(schema, width, columns.into_iter().map(|c| (c.name, c.values)).collect(), "<memory>", None)
     }
 
+    /// This table on an arm of `commands`: its command columns checked against their
+    /// range (the file or column, row and value named when one is outside).
+    pub fn on_arm(mut self, commands: &crate::Commands) -> Result<Self, SchemaError> {
+        self.check_commands(commands, "<memory>")?;
+        self.commands = commands.clone();
+        Ok(self)
+    }
+
+    pub fn commands(&self) -> &crate::Commands {
+        &self.commands
+    }
+
+    /// Every command column within `commands`' range.
+    pub(crate) fn check_commands(&self, commands: &crate::Commands, origin: &str) -> Result<(), SchemaError> {
+        for (col, values) in self.schema.columns.iter().zip(&self.columns) {
+            let (Some((lo, hi)), Values::F64(v) | Values::Posture(v)) = (col.range_on(commands), values) else {
+                continue;
+            };
+            if !col.is_command() {
+                continue;
+            }
+            let per_row = col.ty.list_len(self.width).unwrap_or(1).max(1);
+            if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(lo..=hi).contains(*x)) {
+                return Err(SchemaError::OutOfRange {
+                    file: origin.into(),
+                    column: col.name,
+                    row: i / per_row,
+                    value: *x,
+                    lo,
+                    hi,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// `commands`: the range command columns are checked against; None: not checked
+    /// (yet: [`Self::new`]).
     pub(crate) fn build(
         schema: &'static TableSchema,
         width: usize,
         mut columns: Vec<(&str, Values)>,
         origin: &str,
+        commands: Option<&crate::Commands>,
     ) -> Result<Self, SchemaError> {
         if let Some((name, _)) = columns.iter().find(|(n, _)| schema.column(n).is_none()) {
             return Err(SchemaError::UnexpectedColumn {
@@ -123,7 +169,12 @@ impl Table {
                     if !x.is_finite() {
                         return Err(SchemaError::NotFinite { file: origin.into(), column: col.name, row: i / per_row });
                     }
-                    if let Some((lo, hi)) = col.range
+                    let range = match commands {
+                        Some(commands) => col.range_on(commands),
+                        None if col.is_command() => None,
+                        None => col.range,
+                    };
+                    if let Some((lo, hi)) = range
                         && !(lo..=hi).contains(x)
                     {
                         return Err(SchemaError::OutOfRange {
@@ -139,7 +190,8 @@ impl Table {
             }
             ordered.push(values);
         }
-        Ok(Table { schema, width, columns: ordered, rows: rows.unwrap_or(0) })
+        let commands = commands.cloned().unwrap_or_default();
+        Ok(Table { schema, width, columns: ordered, rows: rows.unwrap_or(0), commands })
     }
 
     pub fn rows(&self) -> usize {

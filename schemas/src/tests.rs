@@ -24,6 +24,7 @@ fn provenance(table: &str, n: usize) -> Provenance {
         version: BABBLE_VERSION.into(),
         n_muscles: n,
         arm: "sim:paper".into(),
+        commands: Commands::pam(),
     }
 }
 
@@ -150,10 +151,29 @@ fn invalid_tables_cannot_be_built() {
     let mut q = vec![0.2; 24];
     q[5] = f64::NAN;
     assert!(matches!(home(q), Err(SchemaError::NotFinite { column: "q_home", row: 0, .. })));
+    // A command outside the arm's range: refused when the table is stamped with the
+    // arm's range, and when it is written.
     let mut q = vec![0.2; 24];
     q[5] = 0.41;
-    let err = home(q).unwrap_err();
+    let err = home(q.clone()).unwrap().on_arm(&Commands::pam()).unwrap_err();
     assert!(matches!(err, SchemaError::OutOfRange { column: "q_home", .. }), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let err =
+        write_table(&dir.path().join("home.parquet"), &home(q.clone()).unwrap(), &provenance("home", 24)).unwrap_err();
+    assert!(matches!(err, SchemaError::OutOfRange { column: "q_home", .. }), "{err}");
+    assert!(!dir.path().join("home.parquet").exists());
+    // On an arm of activations in [0, 1] the same command is in range, and is read back so.
+    let activation = Commands { unit: "activation".into(), range: [0.0, 1.0] };
+    let t = home(q).unwrap().on_arm(&activation).unwrap();
+    let p = dir.path().join("home.parquet");
+    let mut prov = provenance("home", 24);
+    prov.commands = activation.clone();
+    write_table(&p, &t, &prov).unwrap();
+    let (back, prov_back) = read_table(&p, &HOME).unwrap();
+    assert_eq!((back.commands(), &prov_back.commands), (&activation, &activation));
+    let mut q = vec![0.2; 24];
+    q[5] = 1.5;
+    assert!(home(q).unwrap().on_arm(&activation).is_err());
     let missing = Table::new(&GOALS, 0, vec![goals::GOAL.with(vec![1])]).unwrap_err();
     assert!(missing.to_string().contains("lacks column `x`"), "{missing}");
 }

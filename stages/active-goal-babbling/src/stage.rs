@@ -189,6 +189,10 @@ impl Kind for ActiveGoalBabbling {
         ]
     }
 
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        babble_babbler::BabblingParams::command_settings(&ActiveConfig::default().babbling)
+    }
+
     fn new(mut config: ActiveConfig) -> Result<Self, ConfigError> {
         config.validate()?;
         // Named or not, exponential is stored as unset: the bytes a configuration had
@@ -507,7 +511,7 @@ impl Stage for ActiveGoalBabbling {
             random_goals: random,
             // No goals, no error: absent rather than a perfect 0 m.
             xc_open_loop: (!open_loop.is_empty()).then(|| stats(&open_loop)),
-            robot_time_s: stats_arm.commands as f64 * period,
+            robot_time_s: arm.robot_time(),
             learning_time_s: learning_commands as f64 * period,
             learning_commands,
             commands: stats_arm.commands,

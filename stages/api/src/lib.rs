@@ -376,16 +376,30 @@ pub trait Kind: Stage + Sized + 'static {
     fn arm_lengths() -> Vec<(&'static str, f64)> {
         Vec::new()
     }
+
+    /// Settings in the arm's command unit (MPa on the PAM arm), each with its default
+    /// (the paper's, set for the PAM arm) and the powers of the command unit and of
+    /// length it carries (`("sigma", 0.08, 1, 0)` is MPa; `w_eff_cap`, m/MPa, is
+    /// `(-1, 1)`): one not given is the default × [`ArmFacts::command_scale`]^c ×
+    /// [`ArmFacts::scale`]^l when the pipeline loads (exactly the default on the PAM
+    /// arm; docs/fidelity.md, "Commands on another arm").
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        Vec::new()
+    }
 }
 
 /// What a pipeline knows of its arm when it loads, before anything moves: what the
 /// arm-dependent defaults of [`Kind::arm_defaults`] are derived from.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ArmFacts {
     /// The arm's muscle count (the motor space's dimension).
     pub muscles: usize,
     /// The radius of the ball the hand never leaves (m), when the arm states one.
     pub reach_m: Option<f64>,
+    /// The actuation range `[min, max]`, in the arm's command unit (MPa on a PAM arm).
+    pub range: [f64; 2],
+    /// The command unit (`MPa` on a PAM arm, `activation` on a MuJoCo muscle model).
+    pub unit: String,
 }
 
 impl ArmFacts {
@@ -395,6 +409,12 @@ impl ArmFacts {
     pub fn scale(&self) -> Option<f64> {
         let paper = babble_arm::sim::preset::paper_reach().radius;
         self.reach_m.filter(|r| r.is_finite() && *r > 0.0).map(|r| r / paper)
+    }
+
+    /// The actuation range against the PAM arm's 0.4 MPa (1 on every PAM arm, 2.5 on an
+    /// arm of activations in [0, 1]): what a command-valued default is multiplied by.
+    pub fn command_scale(&self) -> f64 {
+        (self.range[1] - self.range[0]) / babble_arm::PAPER_SPAN
     }
 }
 
@@ -418,6 +438,17 @@ fn build_on<K: Kind>(mut value: serde_json::Value, arm: &ArmFacts) -> Result<Box
     if let (Some(scale), Some(given)) = (arm.scale(), value.as_object_mut()) {
         for (key, paper) in K::arm_lengths() {
             given.entry(key.to_string()).or_insert_with(|| serde_json::json!(paper * scale));
+        }
+    }
+    if let Some(given) = value.as_object_mut() {
+        let command = arm.command_scale();
+        // An arm that states no reach keeps the paper's lengths (as arm_lengths does).
+        let length = arm.scale().unwrap_or(1.0);
+        for (key, paper, c, l) in K::arm_commands() {
+            if command != 1.0 || length != 1.0 {
+                let value = paper * command.powi(c) * length.powi(l);
+                given.entry(key.to_string()).or_insert_with(|| serde_json::json!(value));
+            }
         }
     }
     let mut config = K::parse(value)?;

@@ -1,7 +1,7 @@
 //! Algorithm 1 of the paper for one queried goal, over an arm and the learned model.
 //! Pure of tables and files: the stage adapts it.
 
-use babble_arm::{Arm, ArmError, PRESSURE_MAX, PRESSURE_MIN};
+use babble_arm::{Arm, ArmError};
 use babble_model::{Feedback, Llm, dist2, feedback_from};
 use serde::{Deserialize, Serialize};
 
@@ -201,6 +201,7 @@ pub fn run_goal(
     seed: u64,
 ) -> Result<Vec<Trial>, ArmError> {
     let n_muscles = arm.info().n_muscles();
+    let [lo, hi] = arm.info().pressure_range;
     let mut trials = Vec::with_capacity(neighbours.len());
     for (trial, &(neighbour, start)) in neighbours.iter().enumerate().take(p.trials) {
         // Feedback controller from the neighbour towards x* (no anti-windup: as in Algorithm 1).
@@ -231,7 +232,7 @@ pub fn run_goal(
         };
         let options = Options {
             lambda: p.popsize,
-            bounds: Some((vec![PRESSURE_MIN; n_muscles], vec![PRESSURE_MAX; n_muscles])),
+            bounds: Some((vec![lo; n_muscles], vec![hi; n_muscles])),
             stop: StopOptions {
                 ftarget: Some(p.f_target),
                 maxiter: p.max_generations.or(if p.stopping == Stopping::Paper { Some(u64::MAX) } else { None }),

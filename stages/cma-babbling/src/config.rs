@@ -49,6 +49,14 @@ pub struct CmaBabblingConfig {
     pub parallel_arms: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub seed: Option<u64>,
+    /// The actuation range of the arm the pipeline drives, from the arm when the
+    /// pipeline loads (not a key: it is the arm's, and keys nothing).
+    #[serde(skip, default = "pam_range")]
+    pub range: [f64; 2],
+}
+
+fn pam_range() -> [f64; 2] {
+    [babble_arm::PRESSURE_MIN, babble_arm::PRESSURE_MAX]
 }
 
 impl Default for CmaBabblingConfig {
@@ -72,6 +80,7 @@ impl Default for CmaBabblingConfig {
             goal_selection: GoalSelection::Paper,
             parallel_arms: false,
             seed: None,
+            range: pam_range(),
         }
     }
 }
@@ -113,8 +122,13 @@ impl Kind for CmaBabbling {
         vec![("radius", d.radius), ("f_target", d.f_target)]
     }
 
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        vec![("default_sigma", CmaBabblingConfig::default().default_sigma, 1, 0)]
+    }
+
     fn arm_defaults(config: &mut CmaBabblingConfig, arm: &babble_stage::ArmFacts) {
         config.popsize.get_or_insert(babble_cmaes::StrategyParams::default_lambda(arm.muscles));
+        config.range = arm.range;
     }
 
     fn new(config: CmaBabblingConfig) -> Result<Self, ConfigError> {
@@ -143,7 +157,8 @@ impl Kind for CmaBabbling {
             check_count("max_generations", g, MAX_GENERATIONS, "none by default, as in Algorithm 1")?;
         }
         check_at_most("radius", c.radius, limits::RADIUS_MAX, "m")?;
-        check_at_most("default_sigma", c.default_sigma, babble_arm::PRESSURE_MAX, "MPa")?;
+        // At most the whole actuation range, of the arm the pipeline drives.
+        check_at_most("default_sigma", c.default_sigma, c.range[1] - c.range[0], "(the arm's command unit)")?;
         check_at_most("max_trial_robot_s", c.max_trial_robot_s, MAX_TRIAL_ROBOT_S, "s")?;
         if c.goals.as_ref().is_some_and(|g| g.len() > N_GOALS[1])
             || c.positions.as_ref().is_some_and(|p| p.len() > N_GOALS[1])

@@ -27,11 +27,19 @@ pub struct GmmFitConfig {
     /// Postures drawn from each chosen mixture (paper: 200).
     pub draws: usize,
     pub seed: Option<u64>,
+    /// The actuation range draws are clamped into: the arm's, when the pipeline loads
+    /// (not a key: it is the arm's, and keys nothing).
+    #[serde(skip, default = "pam_range")]
+    pub range: [f64; 2],
+}
+
+fn pam_range() -> [f64; 2] {
+    [PRESSURE_MIN, PRESSURE_MAX]
 }
 
 impl Default for GmmFitConfig {
     fn default() -> Self {
-        GmmFitConfig { em: EmSettings::default(), draws: 200, seed: None }
+        GmmFitConfig { em: EmSettings::default(), draws: 200, seed: None, range: pam_range() }
     }
 }
 
@@ -52,6 +60,15 @@ impl Kind for GmmFit {
     const LIVE: bool = false;
     type Summary = babble_schemas::summaries::GmmFit;
     type Config = GmmFitConfig;
+
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        // A variance: the command unit squared.
+        vec![("reg_covar", EmSettings::default().reg_covar, 2, 0)]
+    }
+
+    fn arm_defaults(config: &mut GmmFitConfig, arm: &babble_stage::ArmFacts) {
+        config.range = arm.range;
+    }
 
     fn new(config: GmmFitConfig) -> Result<Self, ConfigError> {
         let c = config;
@@ -141,7 +158,7 @@ impl Stage for GmmFit {
             if let Some(i) = best {
                 let fit = selections[i].fit.as_ref().expect("chosen fits exist");
                 let mut rng = babble_seeds::stream!(ctx.seed(), "draws", u64::from(g), s as u64);
-                let (draws, clamps) = fit.gmm.sample(c.draws, PRESSURE_MIN, PRESSURE_MAX, &mut rng);
+                let (draws, clamps) = fit.gmm.sample(c.draws, c.range[0], c.range[1], &mut rng);
                 for (k, (q, clamped)) in draws.chunks_exact(d).zip(clamps).enumerate() {
                     dg.push(g);
                     dds.push(DATASETS[s].to_string());

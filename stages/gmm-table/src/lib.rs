@@ -57,6 +57,11 @@ impl Kind for GmmTable {
     type Summary = babble_schemas::summaries::GmmTable;
     type Config = GmmTableConfig;
 
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        // A variance: the command unit squared (as gmm-fit's).
+        vec![("reg_covar", EmSettings::default().reg_covar, 2, 0)]
+    }
+
     fn new(config: GmmTableConfig) -> Result<Self, ConfigError> {
         let c = config;
         let with_postures = || {

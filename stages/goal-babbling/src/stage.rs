@@ -95,6 +95,10 @@ impl Kind for GoalBabbling {
         vec![("step_x", d.step_x), ("radius", d.llm.radius), ("width", d.llm.width)]
     }
 
+    fn arm_commands() -> Vec<(&'static str, f64, i32, i32)> {
+        babble_babbler::BabblingParams::command_settings(&GoalBabblingConfig::default().babbling)
+    }
+
     fn new(config: GoalBabblingConfig) -> Result<Self, ConfigError> {
         config.validate()?;
         Ok(GoalBabbling { config })
@@ -177,8 +181,12 @@ impl Stage for GoalBabbling {
         bar.set_error(mean(&e0));
         let mut samples = SampleColumns::with_capacity(c.samples, arm.info().n_muscles());
         let mut learning_commands = 0u64;
+        // On an arm whose holds vary, the robot time the learning steps took, measured.
+        let mut learning_robot_s = 0.0;
         for t in 1..=c.samples {
+            let before = arm.robot_time();
             let s = babbler.step(&mut arm)?;
+            learning_robot_s += arm.robot_time() - before;
             learning_commands += u64::from(s.commands);
             samples.push(&s);
             bar.inc(1);
@@ -214,8 +222,8 @@ impl Stage for GoalBabbling {
             prototypes: model.len(),
             curve,
             xc_feedback: stats(&xc_fb),
-            robot_time_s: stats_arm.commands as f64 * period,
-            learning_time_s: learning_commands as f64 * period,
+            robot_time_s: arm.robot_time(),
+            learning_time_s: if arm.info().settles { learning_robot_s } else { learning_commands as f64 * period },
             commands: stats_arm.commands,
             clamps: stats_arm.clamps.range + stats_arm.clamps.step,
         }

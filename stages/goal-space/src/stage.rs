@@ -113,7 +113,7 @@ impl Stage for GoalSpace {
         bar.finish();
         let positions: Vec<[f64; 3]> = (0..count).map(|i| [x[i], y[i], z[i]]).collect();
         // The stage's own robot time (the arm's clock continues from the previous stage).
-        let robot_time = arm.stats().commands as f64 * arm.info().command_period();
+        let robot_time = arm.robot_time();
 
         let hull = ConvexHull::of(&positions).map_err(too_little)?;
         arm.annotate(&Annotation::Spheres {

@@ -118,13 +118,12 @@ impl Stage for MotorBabbling {
         }
         bar.finish();
         let stats = arm.stats();
-        let period = info.command_period();
         let summary = summaries::MotorBabbling {
             samples: samples.len(),
             postures: posture as usize + 1,
             prototypes: model.len(),
             commands: stats.commands,
-            robot_time_s: stats.commands as f64 * period,
+            robot_time_s: arm.robot_time(),
         }
         .to_json();
         let o = &home.observation;

@@ -154,7 +154,7 @@ impl Stage for OutlierCut {
             radius_m: radius,
             xs_feedback: stats(&err),
             xs_open_loop: stats(&xs_open),
-            robot_time_s: arm.stats().commands as f64 * arm.info().command_period(),
+            robot_time_s: arm.robot_time(),
         }
         .to_json();
         let xs_table = Table::new(

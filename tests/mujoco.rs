@@ -1,0 +1,234 @@
+//! Issue 44: a MuJoCo model as the arm. MyoSuite's myoArm (32 muscles, activations in
+//! [0, 1]) runs the paper's pipeline in process: it describes itself (muscles, unit,
+//! range, reach), its runs are the same bits on 1 thread or 2, replayed from their logs
+//! and resumed after a dropped connection; another MyoSuite model (the 6-muscle elbow)
+//! opens as its own arm; and a machine without MuJoCo is told what to install. The
+//! offsets babble reads MuJoCo's structs at are checked against the installed headers.
+//! Needs `mujoco==3.17.0` and `myo-sim` in tests/run's venv (it installs them).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use crate::common::{babble, peer_python, root, status, statuses, table_hashes};
+
+/// The installed wheel's package directory (libmujoco and `include/`).
+fn mujoco_dir() -> PathBuf {
+    if let Some(dir) = std::env::var_os("MUJOCO_DIR") {
+        return PathBuf::from(dir);
+    }
+    let out = Command::new(peer_python())
+        .args(["-c", "import mujoco, os; print(os.path.dirname(mujoco.__file__))"])
+        .output()
+        .expect("run the peers' Python");
+    assert!(
+        out.status.success(),
+        "MuJoCo is not in the peers' venv: run tests/run (it installs mujoco==3.17.0 and myo-sim): {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    PathBuf::from(String::from_utf8_lossy(&out.stdout).trim())
+}
+
+/// `babble` with MuJoCo found where tests/run installed it.
+fn babble_mj(args: &[&str]) -> crate::common::Out {
+    let out = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .current_dir(root())
+        .env("MUJOCO_DIR", mujoco_dir())
+        .args(args)
+        .output()
+        .expect("run babble");
+    crate::common::Out {
+        ok: out.status.success(),
+        stdout: String::from_utf8_lossy(&out.stdout).into(),
+        stderr: String::from_utf8_lossy(&out.stderr).into(),
+    }
+}
+
+/// The myoArm pipeline at its smallest that runs every stage on one continuing arm: a
+/// coarse grid and large prototypes (the workspace is ~170 L), holds of at most 2 s,
+/// few samples, goals, trials and draws.
+const TINY: [&str; 30] = [
+    "--set",
+    "arm.mujoco.settle.max_s=2.0",
+    "--set",
+    "repeatability.postures=3",
+    "--set",
+    "repeatability.repeats=2",
+    "--set",
+    "goal-space.n_postures=60",
+    "--set",
+    "goal-space.grid_spacing=0.15",
+    "--set",
+    "goal-babbling.samples=200",
+    "--set",
+    "goal-babbling.eval_every=100",
+    "--set",
+    "goal-babbling.radius=0.1",
+    "--set",
+    "cma-babbling.n_goals=2",
+    "--set",
+    "cma-babbling.trials=1",
+    "--set",
+    "cma-babbling.max_trial_robot_s=40",
+    "--set",
+    "gmm-fit.components_max=2",
+    "--set",
+    "gmm-fit.draws=8",
+    "--set",
+    "goal-babbling.feedback_steps=3",
+    "--set",
+    "cma-babbling.feedback_steps=3",
+];
+
+fn run_tiny(out: &Path, extra: &[&str]) -> serde_json::Value {
+    let out_s = out.display().to_string();
+    let mut args = vec!["run", "pipelines/myoarm.toml", "--out", &out_s, "--json", "-q"];
+    args.extend_from_slice(&TINY);
+    args.extend_from_slice(extra);
+    let o = babble_mj(&args);
+    assert!(o.ok, "babble {args:?}: {}", o.stderr);
+    serde_json::from_str(&o.stdout).unwrap_or_else(|e| panic!("{e}: {}", o.stdout))
+}
+
+#[test]
+fn the_offsets_babble_reads_mujoco_at_are_the_installed_headers() {
+    let out =
+        Command::new(root().join("mujoco/layout/generate.sh")).arg(mujoco_dir()).output().expect("run generate.sh");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let committed = std::fs::read_to_string(root().join("mujoco/src/layout.rs")).unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stdout),
+        committed,
+        "mujoco/src/layout.rs is not what the installed MuJoCo's headers give: regenerate it \
+         (mujoco/layout/generate.sh DIR > mujoco/src/layout.rs) and pin the wheel to that version"
+    );
+}
+
+#[test]
+fn the_myoarm_is_described_as_itself() {
+    let o = babble_mj(&["arm", "info", "--pipeline", "pipelines/myoarm.toml", "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let info: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(info["name"], "mujoco:myoarm");
+    assert_eq!(info["unit"], "activation");
+    assert_eq!(info["pressure_range"], serde_json::json!([0.0, 1.0]));
+    let muscles: Vec<&str> = info["muscles"].as_array().unwrap().iter().map(|m| m["name"].as_str().unwrap()).collect();
+    assert_eq!(muscles.len(), 32);
+    assert_eq!((muscles[0], muscles[15], muscles[31]), ("DELT1", "TRIlong", "PQ"));
+    assert_eq!(info["home"], serde_json::json!(vec![0.5; 32]), "home: the middle of the range");
+    assert_eq!(info["settles"], true);
+    // The links from the sternoclavicular joint to the carpus: a human arm's length.
+    let radius = info["reach"]["radius"].as_f64().unwrap();
+    assert!((0.6..1.0).contains(&radius), "reach {radius} m");
+
+    // The safety step not given is half the range (0.5, not the PAM arm's 0.2 MPa).
+    let o = babble_mj(&["arm", "info", "--pipeline", "pipelines/myoarm.toml"]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(o.stdout.contains("max step 0.5 activation per command"), "{}", o.stdout);
+    assert!(o.stdout.contains("command range  [0, 1] activation"), "{}", o.stdout);
+}
+
+#[test]
+fn another_myosuite_model_opens_as_its_own_arm_and_bad_settings_are_named() {
+    let elbow = [
+        "--set",
+        "arm.mujoco.model=\"myo-sim:legacy/elbow/myoelbow_2dof6muscles.xml\"",
+        "--set",
+        "arm.mujoco.marker=\"wrist\"",
+    ];
+    let dir = tempfile::tempdir().unwrap();
+    let pipeline = dir.path().join("elbow.toml");
+    let text = std::fs::read_to_string(root().join("pipelines/myoarm.toml")).unwrap();
+    std::fs::write(&pipeline, text.replace("preset = \"myoarm\"", "preset = \"myoelbow\"")).unwrap();
+    let p = pipeline.to_str().unwrap();
+    let run = dir.path().join("elbow-run");
+    let mut args = vec!["run", p, "--out", run.to_str().unwrap(), "--only", "repeatability", "--json", "-q"];
+    args.extend_from_slice(&elbow);
+    args.extend(["--set", "repeatability.postures=3", "--set", "repeatability.repeats=2"]);
+    let o = babble_mj(&args);
+    assert!(o.ok, "{}", o.stderr);
+    let rec: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("repeatability/stage.json")).unwrap()).unwrap();
+    assert!(rec.to_string().contains("myoelbow"), "{rec}");
+
+    // Each wrong setting is refused when the pipeline loads, by its key, naming what is there.
+    let far = format!("arm.mujoco.home=[{}]", vec!["1.5"; 32].join(", "));
+    for (set, expect) in [
+        ("arm.mujoco.marker=\"no_such_site\"", "marker = no_such_site"),
+        ("arm.mujoco.actuators=[\"DELT*\", \"NOPE\"]", "actuators = NOPE"),
+        ("arm.mujoco.base=\"nobody\"", "base = nobody"),
+        ("arm.mujoco.timestep=0.5", "timestep"),
+        ("arm.mujoco.model=\"/no/such/model.xml\"", "no such file"),
+        ("arm.mujoco.home=[0.5]", "one per commanded actuator (32)"),
+        (far.as_str(), "range [0, 1]"),
+    ] {
+        let o = babble_mj(&[
+            "run",
+            "pipelines/myoarm.toml",
+            "--out",
+            dir.path().join("bad").to_str().unwrap(),
+            "--set",
+            set,
+        ]);
+        assert!(!o.ok, "{set} was accepted");
+        assert!(o.stderr.contains(expect), "{set}: {}", o.stderr);
+        assert!(!o.stderr.contains("panicked"), "{}", o.stderr);
+        assert!(!dir.path().join("bad").exists(), "{set}: a refused pipeline wrote a run directory");
+    }
+}
+
+#[test]
+fn without_mujoco_the_arm_says_what_to_install() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_babble"))
+        .current_dir(root())
+        .env("MUJOCO_DIR", dir.path().join("none"))
+        .env("HOME", dir.path())
+        .env("XDG_CACHE_HOME", dir.path())
+        .env("BABBLE_VENV", dir.path().join("none"))
+        .env_remove("VIRTUAL_ENV")
+        .args(["run", "pipelines/myoarm.toml", "--out", dir.path().join("run").to_str().unwrap()])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(stderr.contains("pip install mujoco==3.17.0") && stderr.contains("MUJOCO_DIR"), "{stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    // The built-in arm needs none of it.
+    let o = babble(&["arm", "info", "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+}
+
+#[test]
+fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
+    let dir = tempfile::tempdir().unwrap();
+    let one = dir.path().join("one");
+    let report = run_tiny(&one, &["--threads", "1"]);
+    assert!(statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
+    // The arm and its model's hash prefix: an edited model is another arm.
+    assert!(report["arm"].as_str().unwrap().starts_with("mujoco:myoarm@"), "{}", report["arm"]);
+    let reference = table_hashes(&one);
+    assert!(one.join("goal-babbling/arm.mcap").exists());
+
+    let two = dir.path().join("two");
+    run_tiny(&two, &["--threads", "2"]);
+    assert_eq!(table_hashes(&two), reference, "1 thread and 2 give other tables");
+
+    // A replay of the logs answers every command without MuJoCo's physics.
+    let replayed = dir.path().join("replayed");
+    let source = format!("replay:{}", one.display());
+    run_tiny(&replayed, &["--arm", &source]);
+    assert_eq!(table_hashes(&replayed), reference, "the replay differs");
+
+    // A connection dropped mid goal babbling, then --resume: the same tables.
+    let dropped = dir.path().join("dropped");
+    crate::common::copy_dir(&one, &dropped);
+    let out_s = dropped.display().to_string();
+    let mut args = vec!["run", "pipelines/myoarm.toml", "--out", &out_s, "-q", "--from", "goal-babbling"];
+    args.extend_from_slice(&TINY);
+    args.extend(["--set", "arm.disconnect_after=200"]);
+    let o = babble_mj(&args);
+    assert!(!o.ok && o.stderr.contains("rehearsed disconnection"), "{}", o.stderr);
+    let report = run_tiny(&dropped, &["--resume"]);
+    assert_eq!(status(&report, "goal-babbling"), "ran");
+    assert_eq!(table_hashes(&dropped), reference, "resumed after a dropped connection");
+}
