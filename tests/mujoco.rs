@@ -209,6 +209,17 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     let reference = table_hashes(&one);
     assert!(one.join("goal-babbling/arm.mcap").exists());
 
+    // The figures say what a command is on this arm: no pressure in MPa anywhere.
+    let svgs: Vec<String> = std::fs::read_dir(one.join("figures"))
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().extension().is_some_and(|x| x == "svg"))
+        .map(|e| std::fs::read_to_string(e.path()).unwrap())
+        .collect();
+    assert!(!svgs.is_empty());
+    assert!(svgs.iter().all(|s| !s.contains("MPa")), "a figure of the myoArm speaks of MPa");
+    assert!(svgs.iter().any(|s| s.contains("activation")), "no figure names the command unit");
+
     let two = dir.path().join("two");
     run_tiny(&two, &["--threads", "2"]);
     assert_eq!(table_hashes(&two), reference, "1 thread and 2 give other tables");

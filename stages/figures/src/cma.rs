@@ -103,7 +103,8 @@ struct Bar {
 
 /// The bars, how many postures each mixture's were drawn from (the run's `draws`),
 /// and each goal's role in the paper's choice (from `cma-babbling/trials`).
-pub struct ErrorVariance(Vec<Bar>, u32, BTreeMap<u32, String>);
+/// And the command unit and its word (`MPa`, `pressure` on a PAM arm).
+pub struct ErrorVariance(Vec<Bar>, u32, BTreeMap<u32, String>, (String, &'static str));
 
 impl ErrorVariance {
     pub fn from(t: &RunTables) -> Built<Self> {
@@ -129,7 +130,7 @@ impl ErrorVariance {
                 roles.insert(*g, r.replace('_', " "));
             }
         }
-        Ok(ErrorVariance(bars.into_values().collect(), draws, roles))
+        Ok(ErrorVariance(bars.into_values().collect(), draws, roles, (t.command_unit(), t.command_word())))
     }
 }
 
@@ -152,6 +153,7 @@ impl Draw for ErrorVariance {
             // A whisker below 0 is cut there (an error or a variance is not negative): said.
             let cut = self.0.iter().any(|b| (0..2).any(|k| get(b, k).0 < get(b, k).1));
             let cut = if cut { "; whiskers cut at 0" } else { "" };
+            let variance_unit = format!("variance (10⁻³ {}²)", self.3.0);
             let (title, unit) = if p == 0 {
                 (
                     format!(
@@ -164,10 +166,11 @@ impl Draw for ErrorVariance {
             } else {
                 (
                     format!(
-                        "Muscle-pressure variance of the drawn postures (bar: mean over the muscles, whiskers: ± 1 std \
-                         over the muscles{cut})"
+                        "Muscle-{} variance of the drawn postures (bar: mean over the muscles, whiskers: ± 1 std \
+                         over the muscles{cut})",
+                        self.3.1
                     ),
-                    "variance (10⁻³ MPa²)",
+                    &*variance_unit,
                 )
             };
             // The top third is left free for the legend, so it covers no whisker.
@@ -224,6 +227,8 @@ pub struct CmaTrial {
     trial: u32,
     rows: Vec<GenerationRow>,
     f_target: Option<f64>,
+    /// The command unit σ and the stds are in.
+    unit: String,
 }
 
 impl CmaTrial {
@@ -247,7 +252,7 @@ impl CmaTrial {
         let ((goal, trial), rows) =
             by.into_iter().max_by_key(|(k, r)| (r.len(), std::cmp::Reverse(*k))).ok_or(Missing)?;
         let f_target = t.setting::<f64>(&GENERATIONS, settings::CMA_F_TARGET);
-        Ok(CmaTrial { goal, trial, rows, f_target })
+        Ok(CmaTrial { goal, trial, rows, f_target, unit: t.command_unit() })
     }
 }
 
@@ -269,7 +274,7 @@ impl Draw for CmaTrial {
         chart
             .configure_mesh()
             .x_desc("generation")
-            .y_desc("MPa")
+            .y_desc(self.unit.as_str())
             .x_label_formatter(&|v| format!("{v:.0}"))
             .label_style(caption(12))
             .draw()?;

@@ -33,6 +33,8 @@ pub struct Covariances {
     n: usize,
     matrices: Vec<(String, Vec<f64>)>,
     pair: (u32, u32, String, String, f64),
+    /// The command unit and its word (`MPa`, `pressure` on a PAM arm).
+    unit: (String, &'static str),
 }
 
 impl Covariances {
@@ -47,7 +49,7 @@ impl Covariances {
             let i = (0..cov.rows()).find(|&i| goals[i] == goal && datasets[i] == name).ok_or(Missing)?;
             matrices.push((name.to_string(), covariance.row(i).to_vec()));
         }
-        Ok(Covariances { goal, n, matrices, pair: (a, b, la, lb, change) })
+        Ok(Covariances { goal, n, matrices, pair: (a, b, la, lb, change), unit: (t.command_unit(), t.command_word()) })
     }
 }
 
@@ -60,8 +62,10 @@ impl Draw for Covariances {
         let (title_area, body) = root.split_vertically(50);
         title_area.titled(
             &format!(
-                "Goal {}: muscle-pressure covariance (MPa²); largest change at muscles {a} ({la}) and {b} ({lb}): {change:+.4}",
-                self.goal
+                "Goal {}: muscle-{word} covariance ({unit}²); largest change at muscles {a} ({la}) and {b} ({lb}): {change:+.4}",
+                self.goal,
+                unit = self.unit.0,
+                word = self.unit.1
             ),
             caption(18),
         )?;
@@ -69,7 +73,8 @@ impl Draw for Covariances {
         let panels = body.split_evenly((1, 3));
         let limit = babble_plot::finite_max(self.matrices.iter().flat_map(|(_, m)| m.iter().map(|v| v.abs())));
         // The colour scale every panel shares: blue negative, white 0, red positive.
-        babble_plot::colour_bar(&scale, "MPa²", -limit..limit, &|v| format!("{v:+.3}"), &|v| diverging(v, limit))?;
+        let squared = format!("{}²", self.unit.0);
+        babble_plot::colour_bar(&scale, &squared, -limit..limit, &|v| format!("{v:+.3}"), &|v| diverging(v, limit))?;
         let n = self.n as f64;
         for (panel, (name, m)) in panels.iter().zip(&self.matrices) {
             let title = match name.as_str() {

@@ -49,6 +49,19 @@ impl RunTables {
         Ok(t)
     }
 
+    /// The unit the run's commands are in (its tables' stamp): `MPa` on a PAM arm.
+    pub fn command_unit(&self) -> String {
+        self.tables
+            .values()
+            .find_map(|(t, _)| (!t.commands().is_pam()).then(|| t.commands().unit.clone()))
+            .unwrap_or_else(|| "MPa".into())
+    }
+
+    /// What a muscle's command is called in a caption: its pressure on a PAM arm.
+    pub fn command_word(&self) -> &'static str {
+        if self.command_unit() == "MPa" { "pressure" } else { "command" }
+    }
+
     pub fn insert(&mut self, schema: &'static TableSchema, table: Table, provenance: Option<Provenance>) {
         self.tables.insert((schema.kind, schema.name), (table, provenance));
     }
