@@ -9,6 +9,8 @@
 //! babble's boundary, and the three must leave the hand at the same place. Then what the
 //! settle rule costs and buys: commands per second, the mean hold, and how far each
 //! settled hand is from where the same command leaves it after a fixed 20 s hold.
+//! `-- --short` (tests/run's): 100 commands, and no 20 s holds (docs/mujoco.md quotes
+//! the full run).
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -45,7 +47,8 @@ fn distance(a: &[f64], b: &[f64]) -> f64 {
 
 fn main() {
     std::env::set_current_dir(env!("CARGO_MANIFEST_DIR")).unwrap();
-    let n = 200;
+    let short = std::env::args().any(|a| a == "--short");
+    let n = if short { 100 } else { 200 };
     let mut rng = babble_seeds::stream!(1, "bench", "mujoco");
     let commands: Vec<Vec<f64>> = (0..n).map(|_| (0..32).map(|_| rng.random_range(0.0..=1.0)).collect()).collect();
 
@@ -90,14 +93,6 @@ fn main() {
     let last = observed.last().unwrap().x;
     let (loop_gap, rollout_gap) = (distance(&last, &point("loop_hand")), distance(&last, &point("rollout_hand")));
 
-    let mut fixed = c.clone();
-    fixed.settle.min_s = 20.0;
-    fixed.settle.max_s = 20.0;
-    let mut long = MujocoArm::new("mujoco:myoarm", &fixed, 1).unwrap();
-    let mut gaps: Vec<f64> =
-        commands.iter().zip(&observed).map(|(q, o)| distance(&o.x, &long.apply(q).unwrap().x)).collect();
-    gaps.sort_by(f64::total_cmp);
-
     let rollout = number("rollout_steps_per_s");
     println!("myoArm (32 muscles, 10 ms implicitfast steps), {n} random commands, {} steps, one core:", s.steps);
     println!("  babble MujocoArm (settle rule)      {babble_steps_per_s:>9.0} steps/s");
@@ -118,6 +113,17 @@ fn main() {
         s.unsettled,
         c.settle.max_s
     );
+    if short {
+        println!("  settled hand vs a 20 s hold: not measured (--short)");
+        return;
+    }
+    let mut fixed = c.clone();
+    fixed.settle.min_s = 20.0;
+    fixed.settle.max_s = 20.0;
+    let mut long = MujocoArm::new("mujoco:myoarm", &fixed, 1).unwrap();
+    let mut gaps: Vec<f64> =
+        commands.iter().zip(&observed).map(|(q, o)| distance(&o.x, &long.apply(q).unwrap().x)).collect();
+    gaps.sort_by(f64::total_cmp);
     println!(
         "  settled hand vs a 20 s hold: median {:.2} mm, 95 % {:.2} mm, max {:.1} mm, {} of {n} over 1 cm",
         percentile(&gaps, 0.5) * 1e3,
