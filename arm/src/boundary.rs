@@ -110,6 +110,17 @@ pub fn nanos(seconds: f64) -> u64 {
     (seconds.max(0.0) * 1e9).round() as u64
 }
 
+/// `at` as a camera with Gaussian noise of `sd` (m) on each coordinate sees it, drawn
+/// from `rng`; exactly `at` when `sd` is 0. What every simulated tracker uses.
+pub fn seen_by_camera(rng: &mut babble_seeds::StreamRng, sd: f64, at: [f64; 3]) -> [f64; 3] {
+    use rand_distr::Distribution;
+    if sd == 0.0 {
+        return at;
+    }
+    let noise = rand_distr::Normal::new(0.0, sd).expect("a finite, positive sd");
+    at.map(|v| v + noise.sample(rng))
+}
+
 /// What the arm reports after one command has settled.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Observation {

@@ -25,7 +25,7 @@ pub use annotation::ProgressReport;
 pub use arm::{Arm, ArmStats, Step};
 pub use boundary::{
     Annotation, ArmInfo, Clock, MPA, MuscleInfo, Observation, PAPER_SPAN, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach,
-    nanos, seconds,
+    nanos, seconds, seen_by_camera,
 };
 pub use error::{ArmError, ParamError};
 pub use fault::DropsConnection;

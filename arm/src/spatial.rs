@@ -7,8 +7,6 @@
 //! it ran on. Kinematic (no dynamics, no creep): joint j turns by
 //! θ_j = span·(p_{2j+2} − p_{2j+3}) / 0.4 and the plane by φ = span·(p_0 − p_1) / 0.4.
 
-use rand_distr::{Distribution, Normal};
-
 use crate::boundary::{ArmInfo, MuscleInfo, Observation, PRESSURE_MAX, PRESSURE_MIN, Plant, Reach};
 use crate::error::ArmError;
 
@@ -81,8 +79,7 @@ impl SpatialArm {
     }
 
     fn seen(rng: &mut babble_seeds::StreamRng, at: [f64; 3]) -> [f64; 3] {
-        let noise = Normal::new(0.0, CAMERA_SD).expect("a positive sd");
-        at.map(|v| v + noise.sample(rng))
+        crate::boundary::seen_by_camera(rng, CAMERA_SD, at)
     }
 }
 

@@ -9,7 +9,6 @@
 use std::path::{Path, PathBuf};
 
 use babble_arm::{ArmError, ArmInfo, MuscleInfo, Observation, Plant, Reach};
-use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 
 use crate::MujocoError;
@@ -253,14 +252,6 @@ impl MujocoArm {
         }
         Ok(())
     }
-
-    fn seen(rng: &mut babble_seeds::StreamRng, sd: f64, at: [f64; 3]) -> [f64; 3] {
-        if sd == 0.0 {
-            return at;
-        }
-        let noise = Normal::new(0.0, sd).expect("a checked, finite sd");
-        at.map(|v| v + noise.sample(rng))
-    }
 }
 
 impl Plant for MujocoArm {
@@ -282,7 +273,7 @@ impl Plant for MujocoArm {
         Ok(Observation {
             t: babble_arm::seconds(self.t_ns),
             q: command.to_vec(),
-            x: Self::seen(&mut self.noise, self.config.marker_noise_m, at),
+            x: babble_arm::seen_by_camera(&mut self.noise, self.config.marker_noise_m, at),
         })
     }
 
@@ -310,7 +301,7 @@ impl Plant for MujocoArm {
 
     fn frame(&mut self) -> Option<[f64; 3]> {
         let at = self.hand?;
-        Some(Self::seen(&mut self.frames, self.config.marker_noise_m, at))
+        Some(babble_arm::seen_by_camera(&mut self.frames, self.config.marker_noise_m, at))
     }
 }
 

@@ -64,6 +64,10 @@ pub struct Table {
     commands: crate::Commands,
 }
 
+fn out_of_range(origin: &str, column: &'static str, row: usize, value: f64, (lo, hi): (f64, f64)) -> SchemaError {
+    SchemaError::OutOfRange { file: origin.into(), column, row, value, lo, hi }
+}
+
 impl Table {
     /// `columns` in any order, each made by a typed handle of the contract; every
     /// column must be given once.
@@ -98,14 +102,7 @@ impl Table {
             }
             let per_row = col.ty.list_len(self.width).unwrap_or(1).max(1);
             if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(lo..=hi).contains(*x)) {
-                return Err(SchemaError::OutOfRange {
-                    file: origin.into(),
-                    column: col.name,
-                    row: i / per_row,
-                    value: *x,
-                    lo,
-                    hi,
-                });
+                return Err(out_of_range(origin, col.name, i / per_row, *x, (lo, hi)));
             }
         }
         Ok(())
@@ -177,14 +174,7 @@ impl Table {
                     if let Some((lo, hi)) = range
                         && !(lo..=hi).contains(x)
                     {
-                        return Err(SchemaError::OutOfRange {
-                            file: origin.into(),
-                            column: col.name,
-                            row: i / per_row,
-                            value: *x,
-                            lo,
-                            hi,
-                        });
+                        return Err(out_of_range(origin, col.name, i / per_row, *x, (lo, hi)));
                     }
                 }
             }
