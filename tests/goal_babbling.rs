@@ -28,7 +28,7 @@ fn the_paper_relations_hold_on_the_simulated_arm() {
         curve.iter().map(|e| (e * 1000.0).round() / 10.0).collect::<Vec<_>>()
     );
     println!(
-        "with feedback: X_C {:.2} cm, X_S {:.2} cm (paper: 3.4–3.5, 1.8); robot time {robot_h:.2} h",
+        "with feedback: X_C {:.2} cm, X_S {:.2} cm (paper: 3.4, its Fig. 4 caption 3.5; 1.8); robot time {robot_h:.2} h",
         xc_fb * 100.0,
         xs_fb * 100.0
     );

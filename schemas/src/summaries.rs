@@ -44,7 +44,7 @@ pub struct ErrorSummary {
     pub goals: usize,
 }
 
-/// `repeatability`: D of §III.
+/// `repeatability`: D of §IV (its opening paragraph).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Repeatability {
     /// D: the mean distance of the repeats from their posture's mean position (m).
@@ -85,6 +85,20 @@ pub struct Calibrate {
     pub stop: String,
     /// The twin as a preset file (`[arm] preset = "file:PATH"`).
     pub preset: std::path::PathBuf,
+    /// The noise floor the fit was judged against (m RMS; 0: unknown) and its source.
+    #[serde(default, deserialize_with = "nan_if_null")]
+    pub noise_floor_m: f64,
+    #[serde(default)]
+    pub noise_floor_from: String,
+    /// Fitted parameters at their bounds, in words.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
+    /// Why the fit is not a twin (only with `force = true`; otherwise the stage fails).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub misfit: Option<String>,
+    /// How another arm's commands drove the family's muscles (unset for the PAM arm).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub recorded_arm: Option<String>,
 }
 
 impl Summary for Calibrate {

@@ -54,7 +54,7 @@ pub const CLAIMS: &[Claim] = &[
     },
     Claim {
         id: "d_range",
-        section: "§III",
+        section: "§IV",
         wording: "By repeating P=20 random postures for R=20 times each, the average Euclidean norm error is computed \
                   to be D=1.2 cm",
         test: "D lies in [0.8, 1.6] cm",

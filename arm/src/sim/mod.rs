@@ -100,7 +100,7 @@ impl SimParams {
         SimParams { creep_amplitude: 0.0, ..SimParams::paper() }
     }
 
-    /// The paper's robot: `paper` matched to the paper's published §III–IV statistics
+    /// The paper's robot: `paper` matched to the paper's published §IV statistics
     /// (arm/presets/paper-robot.toml, written by `babble calibrate --statistics`; §V held out).
     pub fn paper_robot() -> Self {
         preset_file::PresetFile::parse(PAPER_ROBOT).expect("the shipped paper-robot preset parses").params

@@ -1,4 +1,4 @@
-//! Tables of stage `repeatability` (paper §III): the arm's control accuracy D, measured
+//! Tables of stage `repeatability` (paper §IV, its opening paragraph): the arm's control accuracy D, measured
 //! on the arm the experiment runs on.
 
 use crate::column::{Column, ColumnType::*, TableSchema};

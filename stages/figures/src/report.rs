@@ -115,7 +115,7 @@ pub fn build(
         if rep.is_none() {
             "not measured in this run: add a `[stages.repeatability]` to its pipeline"
         } else {
-            "measured on the run's arm by stage `repeatability` (paper §III protocol)"
+            "measured on the run's arm by stage `repeatability` (paper §IV protocol)"
         },
     );
     // A run without the stage (the active pipeline has no goal-space) shows a dash.

@@ -1,4 +1,4 @@
-//! # Stage `repeatability`: the arm's control accuracy D (paper §III)
+//! # Stage `repeatability`: the arm's control accuracy D (paper §IV, its opening paragraph)
 //!
 //! Before learning, the paper tests how precisely the arm returns to a posture: P = 20
 //! random postures, each commanded R = 20 times, every round in a fresh random order,
