@@ -29,6 +29,13 @@ pub struct IngestArgs {
     /// Muscle order of the table (comma-separated names); default: the first command's order.
     #[arg(long, value_delimiter = ',')]
     muscles: Vec<String>,
+    /// The recorded arm's command unit, for a recording that does not carry it (a rosbag
+    /// of an arm that is not the PAM arm; babble's own logs carry it). With --range.
+    #[arg(long, requires = "range")]
+    unit: Option<String>,
+    /// The recorded arm's command range, `MIN,MAX` in --unit.
+    #[arg(long, value_delimiter = ',', requires = "unit")]
+    range: Option<Vec<f64>>,
     /// Print the report as JSON.
     #[arg(long)]
     json: bool,
@@ -46,6 +53,11 @@ pub fn run(args: IngestArgs) -> Result<()> {
         "settle": args.settle,
         "muscles": args.muscles,
     });
+    let mut config = config;
+    if let (Some(unit), Some(range)) = (&args.unit, &args.range) {
+        config["unit"] = serde_json::json!(unit);
+        config["range"] = serde_json::json!(range);
+    }
     let (report, path) = ingest(config, &args.out)?;
     let stored = &report.stages[0].summary;
     if args.json {

@@ -21,10 +21,19 @@ pub struct IngestConfig {
     pub pose_topic: String,
     /// `arl_hand_tracker_msgs/TrainingData`: state and hand pose in one message.
     pub training_topic: String,
-    /// Seconds after a command within which its answer is taken (the settle time).
+    /// Seconds after a command within which its answer is taken (the settle time). A
+    /// log of an arm that settles (babble's metadata says so: each command is held until
+    /// the arm is still) takes the last answer before the next command instead.
     pub settle: f64,
     /// Muscle order of the output; empty: the order of the first command.
     pub muscles: Vec<String>,
+    /// The recorded arm's command unit and range, for a recording that does not say
+    /// (a rosbag of an arm that is not the PAM arm). Unset: the recording's own (babble
+    /// writes its arm into every log), else the PAM arm's, MPa in [0, 0.4].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unit: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub range: Option<[f64; 2]>,
 }
 
 impl Default for IngestConfig {
@@ -36,6 +45,8 @@ impl Default for IngestConfig {
             training_topic: "/training/state_data".into(),
             settle: 0.2,
             muscles: Vec::new(),
+            unit: None,
+            range: None,
         }
     }
 }
@@ -94,6 +105,12 @@ pub struct IngestReport {
     /// Topics not used (listed, then skipped).
     pub skipped_topics: Vec<String>,
     pub muscles: Vec<String>,
+    /// The recorded arm's command unit and range when it is not the PAM arm's: from the
+    /// settings, else from the log's own arm (babble's metadata).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub command_unit: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub command_range: Option<[f64; 2]>,
     /// Where states and poses came from: the state and pose topics, or the training topic.
     pub pose_source: String,
     pub commands: u64,
@@ -232,7 +249,19 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
     states.sort_by_key(|s| s.0);
     poses.sort_by_key(|p| p.0);
 
-    let settle = babble_arm::nanos(config.settle);
+    // The recorded arm, when the log is babble's (its metadata names it).
+    let logged = scan
+        .metadata
+        .iter()
+        .find(|(name, _)| name == crate::recorder::METADATA_NAME)
+        .and_then(|(_, m)| crate::LogMetadata::from_map(m).ok())
+        .and_then(|m| m.arm_info);
+    // An arm that holds each command until it is still (a MuJoCo model) answers when it
+    // has settled, however long that took: the answer is the last before the next command.
+    let settle = match &logged {
+        Some(info) if info.settles => u64::MAX,
+        _ => babble_arm::nanos(config.settle),
+    };
     // The earliest message, not the first in the file: merged bags interleave.
     let t0 = [commands.first().map(|c| c.t), states.first().map(|s| s.0), poses.first().map(|p| p.0)]
         .into_iter()
@@ -264,6 +293,21 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         }
     }
     report.muscles = names;
+    let (unit, range) = match (&config.unit, config.range, logged.map(|info| (info.unit, info.pressure_range))) {
+        (Some(u), Some(r), _) => (u.clone(), r),
+        (None, None, Some(logged)) => logged,
+        (None, None, None) => {
+            (babble_arm::MPA.to_string(), [babble_arm::boundary::PRESSURE_MIN, babble_arm::boundary::PRESSURE_MAX])
+        }
+        _ => return Err(invalid("give the recorded arm's command unit and range together (or neither)".into())),
+    };
+    if !(range.iter().all(|v| v.is_finite()) && range[0] < range[1]) || unit.trim().is_empty() {
+        return Err(invalid(format!("command unit `{unit}` and range {range:?}: give a unit and an increasing range")));
+    }
+    if unit != babble_arm::MPA || range != [babble_arm::boundary::PRESSURE_MIN, babble_arm::boundary::PRESSURE_MAX] {
+        report.command_unit = Some(unit);
+        report.command_range = Some(range);
+    }
     report.commands = commands.len() as u64 + rejected;
     report.rejected_commands = rejected;
     report.rows = rows.len() as u64;

@@ -673,10 +673,11 @@ fn commit(
     };
     // Each table is its own file: they are encoded side by side.
     let dir = store.stage_dir(name);
-    // Stamped with the arm's command unit and range: a posture outside them is refused here.
+    // Stamped with the arm's command unit and range: a posture outside them is refused
+    // here. A recording's table (ingest) keeps the recorded arm's.
     executed.out.tables = std::mem::take(&mut executed.out.tables)
         .into_iter()
-        .map(|table| table.on_arm(commands))
+        .map(|table| table.on_pipeline_arm(commands))
         .collect::<Result<_, _>>()?;
     let written: Vec<_> = executed.out.tables.par_iter().map(|table| origin.write(&dir, table)).collect();
     let mut outputs = BTreeMap::new();

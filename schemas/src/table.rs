@@ -52,7 +52,7 @@ impl Values {
 
 /// Rows of one table kind. Construction checks column names, types, lengths,
 /// finiteness and ranges, so a table that exists is a valid table.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct Table {
     pub schema: &'static TableSchema,
     /// Entries per posture (the arm's muscle count); 0 if the table has no posture column.
@@ -62,6 +62,21 @@ pub struct Table {
     /// The unit and range of the command columns (the PAM arm's unless stamped
     /// otherwise by [`Table::on_arm`]).
     commands: crate::Commands,
+    /// Set by [`Table::of_recorded_arm`]: the stage that built the table knows which
+    /// arm its commands came from (a recording's), so the runner keeps that arm's unit
+    /// and range instead of stamping the pipeline's.
+    recorded: bool,
+}
+
+/// Equal rows on an equal arm (how the commands came to be stamped is not the data).
+impl PartialEq for Table {
+    fn eq(&self, other: &Self) -> bool {
+        self.schema == other.schema
+            && self.width == other.width
+            && self.rows == other.rows
+            && self.commands == other.commands
+            && self.columns == other.columns
+    }
 }
 
 fn out_of_range(origin: &str, column: &'static str, row: usize, value: f64, (lo, hi): (f64, f64)) -> SchemaError {
@@ -89,6 +104,20 @@ impl Table {
 
     pub fn commands(&self) -> &crate::Commands {
         &self.commands
+    }
+
+    /// This table's commands are a recorded arm's (`commands`), not the pipeline's:
+    /// [`Self::on_arm`], and [`Self::on_pipeline_arm`] then keeps them.
+    pub fn of_recorded_arm(self, commands: &crate::Commands) -> Result<Self, SchemaError> {
+        let mut t = self.on_arm(commands)?;
+        t.recorded = true;
+        Ok(t)
+    }
+
+    /// A stage's output on the pipeline's arm `commands` (what the runner stamps),
+    /// unless the stage stamped the recorded arm's ([`Self::of_recorded_arm`]).
+    pub fn on_pipeline_arm(self, commands: &crate::Commands) -> Result<Self, SchemaError> {
+        if self.recorded { Ok(self) } else { self.on_arm(commands) }
     }
 
     /// Every command column within `commands`' range.
@@ -181,7 +210,7 @@ impl Table {
             ordered.push(values);
         }
         let commands = commands.cloned().unwrap_or_default();
-        Ok(Table { schema, width, columns: ordered, rows: rows.unwrap_or(0), commands })
+        Ok(Table { schema, width, columns: ordered, rows: rows.unwrap_or(0), commands, recorded: false })
     }
 
     pub fn rows(&self) -> usize {

@@ -133,7 +133,18 @@ impl Stage for Ingest {
             let (file, message) = e.into_parts();
             StageError::File { file, message }
         })?;
-        let table = samples_table(&rows, report.muscles.len())?;
+        // The recorded arm's unit and range, not the pipeline's: a twin pipeline's arm is
+        // the simulated one, the recording may be of any arm.
+        let recorded = match (&report.command_unit, report.command_range) {
+            (Some(unit), Some(range)) => babble_schemas::Commands { unit: unit.clone(), range },
+            _ => babble_schemas::Commands::pam(),
+        };
+        let table = samples_table(&rows, report.muscles.len())?.of_recorded_arm(&recorded).map_err(|e| {
+            StageError::File {
+                file: file.clone(),
+                message: format!("{e}: the recording's commands are outside the recorded arm's range; give its unit and range (`unit`, `range`)"),
+            }
+        })?;
         let elapsed = started.elapsed().as_secs_f64();
         let messages_per_s = report.messages as f64 / elapsed;
         let summary = IngestSummary {
