@@ -297,7 +297,8 @@ fn a_pipeline_calibrates_a_twin_and_runs_its_live_stages_on_it() {
 /// `--force` writes it marked as no twin. The mismatch: the calibration protocol
 /// recorded on `paper`, ingested with its muscles in reverse order (an arm wired
 /// otherwise than the PAM arm: each command moves other muscles than the model's).
-/// An arm of another muscle count is refused naming both counts.
+/// A fit the family cannot express (a mislabelled PAM arm, an arm of another muscle
+/// count) is refused with its numbers; forced, it is marked.
 #[test]
 fn a_fit_the_family_cannot_express_is_refused_with_its_numbers_and_forced_is_marked() {
     let dir = tempfile::tempdir().unwrap();
@@ -347,7 +348,8 @@ fn a_fit_the_family_cannot_express_is_refused_with_its_numbers_and_forced_is_mar
     assert!(preset["fit"]["misfit"].as_str().unwrap().contains("does not describe this arm"));
     assert!(std::fs::read_to_string(&out).unwrap().contains("NOT A TWIN"));
 
-    // A recording of another muscle count: named, with both counts.
+    // A recording of another muscle count: fitted through the stated map (by position),
+    // judged on the floor its own revisited postures give, and refused as no twin.
     let spatial = dir.path().join("spatial");
     let (ok, _, err) = babble(&[
         "run",
@@ -367,12 +369,17 @@ fn a_fit_the_family_cannot_express_is_refused_with_its_numbers_and_forced_is_mar
     assert!(ok, "{err}");
     let (ok, _, err) = babble(&[
         "calibrate",
+        spatial.join("repeatability/arm.mcap").to_str().unwrap(),
         spatial.join("motor-babbling/arm.mcap").to_str().unwrap(),
         "--out",
         dir.path().join("no.toml").to_str().unwrap(),
+        "--evaluations",
+        "60",
+        "--blocks",
+        "0",
     ]);
-    assert!(
-        !ok && err.contains("has 8 muscles") && err.contains("has 24") && err.contains("does not describe"),
-        "{err}"
-    );
+    println!("an 8-muscle arm, as babble calibrate says it:\n{err}");
+    assert!(err.contains("another arm: the recorded arm has 8 muscles commanded in MPa"), "{err}");
+    assert!(err.contains("postures the recording revisits"), "{err}");
+    assert!(!ok && err.contains("does not describe"), "{err}");
 }

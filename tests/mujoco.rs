@@ -243,3 +243,85 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert_eq!(status(&report, "goal-babbling"), "ran");
     assert_eq!(table_hashes(&dropped), reference, "resumed after a dropped connection");
 }
+
+/// Issue 43/44: `babble calibrate` on recordings of the myoArm. The PAM family takes the
+/// 32 activations through the stated map (muscles by position, scaled onto 0–0.4 MPa),
+/// the noise floor comes from the postures the recording revisits (the protocol's
+/// repeatability part; the arm has no preset), and a fit that is not a twin is refused
+/// with its numbers, or written marked with --force.
+#[test]
+fn the_pam_family_fitted_to_the_myoarm_says_how_far_it_is() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("cal");
+    let run_s = run.display().to_string();
+    let o = babble_mj(&[
+        "run",
+        "pipelines/calibrate-myoarm.toml",
+        "--out",
+        &run_s,
+        "-q",
+        "--set",
+        "arm.mujoco.settle.max_s=2.0",
+        "--set",
+        "repeatability.postures=4",
+        "--set",
+        "repeatability.repeats=3",
+        "--set",
+        "motor-babbling.samples=400",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    // The ingested recording keeps the recorded arm's unit and range.
+    let table = dir.path().join("ingested");
+    let o = babble_mj(&[
+        "ingest",
+        run.join("motor-babbling/arm.mcap").to_str().unwrap(),
+        "--out",
+        table.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(
+        (report["command_unit"].as_str(), &report["command_range"]),
+        (Some("activation"), &serde_json::json!([0.0, 1.0]))
+    );
+    assert_eq!(report["muscles"].as_array().unwrap().len(), 32);
+
+    let preset = dir.path().join("myo.toml");
+    let args = |extra: &[&str]| {
+        let mut a = vec![
+            "calibrate".to_string(),
+            run.join("repeatability/arm.mcap").display().to_string(),
+            run.join("motor-babbling/arm.mcap").display().to_string(),
+            "--out".into(),
+            preset.display().to_string(),
+            "--evaluations".into(),
+            "60".into(),
+            "--blocks".into(),
+            "0".into(),
+        ];
+        a.extend(extra.iter().map(|s| s.to_string()));
+        a
+    };
+    let refused = babble_mj(&args(&[]).iter().map(String::as_str).collect::<Vec<_>>());
+    println!("babble calibrate on the myoArm:\n{}{}", refused.stdout, refused.stderr);
+    let err = &refused.stderr;
+    assert!(
+        err.contains("another arm: the recorded arm has 32 muscles commanded in activation [0, 1]")
+            && err.contains("by position"),
+        "{err}"
+    );
+    assert!(err.contains("postures the recording revisits"), "the floor is not the recording's D: {err}");
+    assert!(!refused.ok && err.contains("this simulator family does not describe this arm"), "{err}");
+    assert!(!preset.exists());
+
+    let forced = babble_mj(&args(&["--force", "--json"]).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(forced.ok, "{}", forced.stderr);
+    let p: serde_json::Value = serde_json::from_str(&forced.stdout).unwrap();
+    assert!(p["description"].as_str().unwrap().starts_with("NOT A TWIN"), "{}", p["description"]);
+    assert!(p["fit"]["recorded_arm"].as_str().unwrap().contains("32 muscles"), "{}", p["fit"]);
+    // A map that names a muscle the arm does not have is refused, naming it.
+    let bad =
+        babble_mj(&args(&["--muscles", &vec!["40"; 24].join(",")]).iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(!bad.ok && bad.stderr.contains("muscle index 40") && bad.stderr.contains("32 muscles"), "{}", bad.stderr);
+}

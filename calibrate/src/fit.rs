@@ -87,6 +87,13 @@ pub fn calibrate(
         return Err(CalibrateError::Setting("no recording to fit to".into()));
     }
     let recordings: Vec<Recording> = train.iter().chain(holdout).cloned().collect();
+    if let Some(other) = recordings.iter().find(|r| r.map != recordings[0].map) {
+        return Err(CalibrateError::Setting(format!(
+            "{} and {} are recordings of different arms (muscles, unit or range) or were mapped differently onto \
+             the family: fit one arm at a time",
+            recordings[0].name, other.name
+        )));
+    }
     let flags: Vec<bool> = (0..recordings.len()).map(|i| i >= train.len()).collect();
     let split = Split::new(&recordings, &flags, options.segment, options.burn_in, options.holdout_every);
     let needed = 3 * options.segment;
@@ -205,6 +212,7 @@ pub fn calibrate(
         stop: es.stop().map(|s| s.label().to_string()).unwrap_or_else(|| "none".into()),
         warnings: Vec::new(),
         misfit: None,
+        recorded_arm: recordings[0].map.describe(),
     };
     let role = |i: usize| if flags[i] { "holdout" } else { "train" };
     let refs = recordings
@@ -338,24 +346,17 @@ mod tests {
     pub(crate) fn record(params: &SimParams, seed: u64, n: usize) -> Recording {
         let mut arm = Arm::new(Box::new(SimArm::new("hidden", params.clone(), seed)), SafetyConfig::default());
         let mut rng = babble_seeds::stream!(seed, "test", "postures");
-        let mut rec = Recording {
-            name: format!("sim seed {seed}"),
-            sha256: String::new(),
-            t: vec![],
-            command: vec![],
-            q: vec![],
-            x: vec![],
-        };
-        while rec.len() < n {
+        let (mut t, mut command, mut q, mut x) = (vec![], vec![], vec![], vec![]);
+        while t.len() < n {
             let target: Vec<f64> = (0..N_MUSCLES).map(|_| rng.random_range(0.0..=0.4)).collect();
             for step in arm.reach(&target).unwrap() {
-                rec.t.push(step.observation.t);
-                rec.command.push(std::array::from_fn(|i| step.sent[i]));
-                rec.q.push(std::array::from_fn(|i| step.observation.q[i]));
-                rec.x.push(step.observation.x);
+                t.push(step.observation.t);
+                command.push(std::array::from_fn(|i| step.sent[i]));
+                q.push(std::array::from_fn(|i| step.observation.q[i]));
+                x.push(step.observation.x);
             }
         }
-        rec.truncated(n)
+        Recording::of_pam_arm(&format!("sim seed {seed}"), t, command, q, x).truncated(n)
     }
 
     #[test]

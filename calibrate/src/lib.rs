@@ -19,6 +19,7 @@
 mod error;
 mod fit;
 mod misfit;
+mod muscle_map;
 mod recording;
 mod regulator;
 mod split;
@@ -26,7 +27,8 @@ pub mod twin;
 
 pub use error::{CalibrateError, RecordingFault, TwinError};
 pub use fit::{Calibration, FITTED, FitOptions, calibrate, judge};
-pub use misfit::{ABOVE_FLOOR, AT_BOUND, Assessment, BETTER, Floor, NEAR_FLOOR, assess, noise_floor};
+pub use misfit::{ABOVE_FLOOR, AT_BOUND, Assessment, BETTER, Floor, NEAR_FLOOR, assess, floor_for, noise_floor};
+pub use muscle_map::MuscleMap;
 pub use recording::Recording;
 pub use regulator::{Regulator, regulator};
 pub use split::{Segment, Split};

@@ -9,10 +9,15 @@
 //!   the noise floor (the error a perfect model of the arm would still make, the
 //!   camera's), or when it is not at least [`BETTER`] below the starting preset's while
 //!   above [`NEAR_FLOOR`] × the floor (the fit found nothing the start lacked, and the
-//!   start was no twin either; a start already near the floor has nothing to gain). The floor is the starting preset's camera noise when the
-//!   recorded arm is that preset's (a simulated arm), else from the arm's measured
-//!   repeatability D: for isotropic Gaussian marker noise the mean distance from the
-//!   mean is σ·√(8/π) and the RMS 3-D error σ·√3, so the floor is D·√(3π/8) ≈ 1.09 D.
+//!   start was no twin either; a start already near the floor has nothing to gain).
+//!
+//! The floor ([`floor_for`]), in this order: from the arm's repeatability D when it is
+//! given (a run's repeatability stage); the starting preset's camera noise when the
+//! recorded arm is a PAM arm (the family's own muscles and unit); from D measured on
+//! the recording's revisited postures (the calibration protocol's repeatability part)
+//! for any other arm; else unknown, and only the comparison with the start judges. For
+//! isotropic Gaussian marker noise the mean distance from the mean is σ·√(8/π) and the
+//! RMS 3-D error σ·√3, so a floor from D is D·√(3π/8) ≈ 1.09 D.
 
 use babble_arm::SimParams;
 
@@ -36,6 +41,25 @@ pub enum Floor {
     Start,
     /// The recorded arm's repeatability D (m), from its repeatability protocol.
     Repeatability(f64),
+    /// D (m) measured on the recording's own revisited postures, of `postures` postures.
+    Revisits { d: f64, postures: usize },
+    /// Nothing measures the arm's noise: no floor (only the start's error judges).
+    Unknown,
+}
+
+/// The floor of a fit to `recordings`, `d` the arm's repeatability D when a run of
+/// its repeatability stage gives it (the rule in this module's documentation).
+pub fn floor_for(recordings: &[crate::Recording], d: Option<f64>) -> Floor {
+    if let Some(d) = d {
+        return Floor::Repeatability(d);
+    }
+    if recordings.iter().all(|r| r.map.is_identity()) {
+        return Floor::Start;
+    }
+    match crate::Recording::revisit_d(recordings) {
+        Some((d, postures)) => Floor::Revisits { d, postures },
+        None => Floor::Unknown,
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -59,6 +83,16 @@ pub fn noise_floor(floor: Floor, start: &SimParams, start_name: &str) -> (f64, S
         Floor::Repeatability(d) => (
             (3.0 * std::f64::consts::PI / 8.0).sqrt() * d,
             format!("1.09 × the arm's repeatability D = {:.2} mm", d * 1e3),
+        ),
+        Floor::Revisits { d, postures } => (
+            (3.0 * std::f64::consts::PI / 8.0).sqrt() * d,
+            format!("1.09 × D = {:.2} mm, measured on {postures} postures the recording revisits", d * 1e3),
+        ),
+        Floor::Unknown => (
+            0.0,
+            "unknown: the recorded arm is not a PAM arm and the recording revisits no posture (record the \
+             calibration protocol's repeatability part, or give --repeatability)"
+                .into(),
         ),
     }
 }

@@ -69,14 +69,13 @@ mod tests {
     use super::*;
 
     fn rec(n: usize) -> Recording {
-        Recording {
-            name: "r".into(),
-            sha256: String::new(),
-            t: (0..n).map(|i| i as f64 * 0.2).collect(),
-            command: vec![[0.2; 24]; n],
-            q: vec![[0.2; 24]; n],
-            x: vec![[0.0; 3]; n],
-        }
+        Recording::of_pam_arm(
+            "r",
+            (0..n).map(|i| i as f64 * 0.2).collect(),
+            vec![[0.2; 24]; n],
+            vec![[0.2; 24]; n],
+            vec![[0.0; 3]; n],
+        )
     }
 
     #[test]

@@ -116,6 +116,7 @@ mod tests {
             stop: "none".into(),
             warnings: Vec::new(),
             misfit: None,
+            recorded_arm: None,
         };
         PresetFile {
             description: String::new(),

@@ -59,6 +59,10 @@ pub struct CalibrateArgs {
     /// the file: its description and `fit.misfit`).
     #[arg(long)]
     force: bool,
+    /// For a recording of another arm: the recorded muscle (0-based index) each of the
+    /// family's 24 PAMs takes, comma-separated (default: by position, ⌊j·m/24⌋ of m).
+    #[arg(long, value_delimiter = ',')]
+    muscles: Option<Vec<usize>>,
     /// Print JSON instead of tables.
     #[arg(long)]
     json: bool,
@@ -95,8 +99,9 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
     }
     let start = SimParams::preset(&args.start).with_context(|| format!("--start {}", args.start))?;
     let work = tempdir()?;
+    let muscles = args.muscles.as_deref();
     let load = |paths: &[PathBuf]| -> Result<Vec<Recording>> {
-        paths.iter().enumerate().map(|(i, p)| read(p, &work.0.join(i.to_string()))).collect()
+        paths.iter().enumerate().map(|(i, p)| read(p, &work.0.join(i.to_string()), muscles)).collect()
     };
     let mut train = load(&args.recordings)?;
     if let Some(n) = args.first {
@@ -104,7 +109,11 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
     }
     let holdout = {
         let dir = work.0.join("holdout");
-        args.holdout.iter().enumerate().map(|(i, p)| read(p, &dir.join(i.to_string()))).collect::<Result<Vec<_>>>()?
+        args.holdout
+            .iter()
+            .enumerate()
+            .map(|(i, p)| read(p, &dir.join(i.to_string()), muscles))
+            .collect::<Result<Vec<_>>>()?
     };
 
     if !args.judge.is_empty() {
@@ -128,14 +137,15 @@ pub fn run(args: CalibrateArgs) -> Result<()> {
     }
 
     let out = args.out.expect("clap requires --out without --judge");
-    let floor = match &args.repeatability {
-        Some(run) => babble_calibrate::Floor::Repeatability(repeatability_d(run)?),
-        None => babble_calibrate::Floor::Start,
-    };
+    let d = args.repeatability.as_deref().map(repeatability_d).transpose()?;
+    let floor = babble_calibrate::floor_for(&train.iter().chain(&holdout).cloned().collect::<Vec<_>>(), d);
     let mut c = babble_calibrate::calibrate(&args.start, &start, &train, &holdout, &options)?;
     let judged = babble_calibrate::assess(&c, &start, &args.start, floor);
     for w in &judged.warnings {
         eprintln!("warning: {w}");
+    }
+    if let Some(arm) = c.preset.fit.as_ref().and_then(|f| f.recorded_arm.as_ref()) {
+        eprintln!("another arm: {arm}");
     }
     eprintln!("noise floor: {:.2} mm RMS ({})", judged.floor_m * 1e3, judged.floor_from);
     if let Some(misfit) = &judged.misfit {
@@ -228,14 +238,15 @@ fn statistics(path: &Path, out: &Path, quiet: bool, json: bool) -> Result<()> {
 }
 
 /// A samples table as is; a recording through the ingest stage into `dir` first.
-fn read(path: &Path, dir: &Path) -> Result<Recording> {
+fn read(path: &Path, dir: &Path, muscles: Option<&[usize]>) -> Result<Recording> {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
     let table = match ext {
         "parquet" => path.to_path_buf(),
         "mcap" | "bag" => super::ingest::ingest_recording(&std::path::absolute(path)?, dir)?,
         _ => bail!("{}: not a samples table (.parquet) or a recording (.mcap, .bag)", path.display()),
     };
-    let mut rec = Recording::from_samples(&table).with_context(|| format!("reading {}", path.display()))?;
+    let mut rec =
+        Recording::from_samples_mapped(&table, muscles).with_context(|| format!("reading {}", path.display()))?;
     rec.name = path.display().to_string();
     rec.sha256 = babble_schemas::file_hash(path)?;
     Ok(rec)

@@ -32,6 +32,7 @@ pub const SHIPPED: &[Shipped] = shipped!(
     "from-recording",
     "live-smoke",
     "myoarm",
+    "calibrate-myoarm",
 );
 
 impl Shipped {

@@ -71,6 +71,10 @@ pub struct FitReport {
     /// Set when the fit is not a twin (written only with `--force`): why, with the numbers.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub misfit: Option<String>,
+    /// How a recorded arm that is not the family's (another muscle count or unit) drove
+    /// the twin's 24 PAMs, in words; unset for the PAM arm.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub recorded_arm: Option<String>,
 }
 
 /// A match to published statistics: every number that entered, with its source.

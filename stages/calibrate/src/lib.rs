@@ -42,6 +42,11 @@ pub struct Config {
     /// better than the start, or far above the noise floor), marked in its preset file.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub force: bool,
+    /// The recorded muscle (0-based index) each of the family's 24 PAMs takes, for a
+    /// recording of another arm; unset: by position, ⌊j·m/24⌋ of m (babble_calibrate's
+    /// `MuscleMap`), the identity for 24.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub muscles: Option<Vec<usize>>,
 }
 
 impl Default for Config {
@@ -55,6 +60,7 @@ impl Default for Config {
             max_evaluations: o.max_evaluations,
             blocks: o.blocks,
             force: false,
+            muscles: None,
         }
     }
 }
@@ -118,16 +124,23 @@ impl Stage for Calibrate {
             seed: ctx.seed(),
         };
         let (file, sha256) = ctx.input_file(&SAMPLES).unwrap_or_else(|| (PathBuf::from(SAMPLES.id()), String::new()));
-        let recording = Recording::from_table(ctx.input(&SAMPLES)?, &file.display().to_string(), sha256)
-            .map_err(|e| insufficient(e.to_string()))?;
+        let recording = Recording::from_table_mapped(
+            ctx.input(&SAMPLES)?,
+            &file.display().to_string(),
+            sha256,
+            c.muscles.as_deref(),
+        )
+        .map_err(|e| insufficient(e.to_string()))?;
+        let floor = babble_calibrate::floor_for(std::slice::from_ref(&recording), None);
         let calibration =
             babble_calibrate::calibrate(&c.start, &self.start, &[recording], &[], &options).map_err(|e| match e {
                 CalibrateError::Table(e) => StageError::Schema(e),
                 e => insufficient(e.to_string()),
             })?;
-        // The recorded arm's noise floor is the start's camera: a stage has no
-        // repeatability of the recorded arm to read (`babble calibrate --repeatability`).
-        let judged = babble_calibrate::assess(&calibration, &self.start, &c.start, babble_calibrate::Floor::Start);
+        // A stage has no repeatability run of the recorded arm to read (`babble
+        // calibrate --repeatability`): the floor is the start's camera on a PAM arm, else
+        // from the recording's revisited postures.
+        let judged = babble_calibrate::assess(&calibration, &self.start, &c.start, floor);
         let mut preset = calibration.preset;
         if let Some(misfit) = &judged.misfit {
             if !c.force {
@@ -139,8 +152,8 @@ impl Stage for Calibrate {
             preset.description = format!("NOT A TWIN (written with force = true): {misfit}. {}", preset.description);
         }
         if let Some(fit) = preset.fit.as_mut() {
-            fit.warnings = judged.warnings;
-            fit.misfit = judged.misfit;
+            fit.warnings = judged.warnings.clone();
+            fit.misfit = judged.misfit.clone();
         }
         let path = ctx.stage_dir().join(PRESET_FILE);
         let text = format!(
@@ -162,6 +175,11 @@ impl Stage for Calibrate {
             evaluations: fit.evaluations,
             stop: fit.stop.clone(),
             preset: path,
+            noise_floor_m: judged.floor_m,
+            noise_floor_from: judged.floor_from,
+            warnings: judged.warnings,
+            misfit: judged.misfit,
+            recorded_arm: fit.recorded_arm.clone(),
         };
         Ok(Outputs { tables: vec![babble_calibrate::twin::table(&preset)?], summary: summary.to_json() })
     }
