@@ -113,3 +113,55 @@ fn a_learner_far_above_d_is_flagged_in_the_summary_and_the_report() {
     let flags: Vec<&str> = run["flags"].as_array().map_or(vec![], |f| f.iter().map(|f| f.as_str().unwrap()).collect());
     assert!(!flags.iter().any(|f| f.starts_with("not a learned model") || f.contains("did not learn")), "{flags:?}");
 }
+
+/// Issue 43: `babble arm scale` measures an arm before anything learns on it, and the
+/// `[arm.measured]` section it writes sets every length a pipeline leaves unset. On
+/// `paper` the measurement is `PAPER_WORKSPACE_M3` to the bit (a scale of exactly 1);
+/// on the `spatial` arm the goal grid follows that arm's measured workspace.
+#[test]
+fn the_scale_measured_on_the_arm_sets_the_lengths_and_is_one_on_the_paper_arm() {
+    let o = babble(&["arm", "scale", "--plant", "sim", "--preset", "paper", "--json", "-q"]);
+    assert!(o.ok, "{}", o.stderr);
+    let m: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    let paper = babble_arm::sim::preset::PAPER_WORKSPACE_M3;
+    assert_eq!(m["workspace_m3"].as_f64().unwrap().to_bits(), paper.to_bits(), "{m}");
+    let d = m["d_m"].as_f64().unwrap();
+    assert!((0.005..0.03).contains(&d), "D {d} m on `paper` (a run's: 1.2–1.3 cm)");
+    let hold = m["hold_median_s"].as_f64().unwrap();
+    assert!((hold - 0.2).abs() < 1e-9, "the PAM arm is paced at 5 Hz: {hold}");
+
+    let dir = tempfile::tempdir().unwrap();
+    let section = dir.path().join("spatial-scale.toml");
+    let scale_args = ["arm", "scale", "--plant", "spatial", "--preset", "3", "-q", "--out", section.to_str().unwrap()];
+    let o = babble(&scale_args);
+    assert!(o.ok, "{}", o.stderr);
+    let o = babble(&scale_args);
+    assert!(!o.ok && o.stderr.contains("exists"), "an existing file is not overwritten: {}", o.stderr);
+    let text = std::fs::read_to_string(&section).unwrap();
+    assert!(text.contains("[arm.measured]") && text.contains("babble arm scale --plant spatial"), "{text}");
+    let parsed: toml::Value = toml::from_str(&text).unwrap();
+    let workspace = parsed["arm"]["measured"]["workspace_m3"].as_float().unwrap();
+
+    let pipeline = dir.path().join("paper-on-spatial.toml");
+    let paper_text = std::fs::read_to_string("pipelines/paper.toml").unwrap();
+    std::fs::write(&pipeline, format!("{paper_text}\n{text}")).unwrap();
+    let out = dir.path().join("run");
+    let args = [
+        "--set",
+        "arm.plant=\"spatial\"",
+        "--set",
+        "arm.preset=\"3\"",
+        "--set",
+        "goal-space.n_postures=300",
+        "--only",
+        "goal-space",
+        "-q",
+    ];
+    run_json(pipeline.to_str().unwrap(), &out, &args);
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("goal-space/stage.json")).unwrap()).unwrap();
+    let spacing = record["config"]["grid_spacing"].as_f64().unwrap();
+    let want = 0.03 * (workspace / paper).cbrt();
+    assert_eq!(spacing, want, "the grid is the paper's 3 cm × (workspace / paper's)^(1/3)");
+    assert!(workspace > 20.0 * paper, "the spatial arm's workspace {workspace} m³ against paper's {paper}");
+}

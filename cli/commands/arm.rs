@@ -75,6 +75,30 @@ enum ArmCommand {
         #[arg(long)]
         json: bool,
     },
+    /// Measure the arm's scale before any learning: the hand's workspace over random
+    /// postures, its box, D and how long commands were held. Prints (or writes, --out) the
+    /// `[arm.measured]` section that sets a pipeline's default lengths from it.
+    Scale {
+        #[command(flatten)]
+        plant: PlantArgs,
+        /// Random postures for the workspace (the goal-space stage's paper-sized 2000).
+        #[arg(long, default_value_t = babble_runner::measured::ScaleOptions::default().postures)]
+        postures: usize,
+        /// The repeatability protocol's postures and repeats for D (0 postures: no D).
+        #[arg(long, default_value_t = babble_runner::measured::ScaleOptions::default().repeat_postures)]
+        repeat_postures: usize,
+        #[arg(long, default_value_t = babble_runner::measured::ScaleOptions::default().repeats)]
+        repeats: usize,
+        /// Write the section to this file (a new file) instead of printing it.
+        #[arg(long)]
+        out: Option<std::path::PathBuf>,
+        /// No progress bar.
+        #[arg(short, long)]
+        quiet: bool,
+        /// Print the measurement as JSON.
+        #[arg(long)]
+        json: bool,
+    },
     /// The paper's repeatability protocol: P random postures, each reached R times; prints D.
     Repeatability {
         #[command(flatten)]
@@ -140,6 +164,37 @@ pub fn run(args: ArmArgs) -> Result<()> {
         }
         ArmCommand::Check { pipeline, sets, master, listen, json } => {
             return check(pipeline, &sets, master, listen, json);
+        }
+        ArmCommand::Scale { plant, postures, repeat_postures, repeats, out, quiet, json } => {
+            let options =
+                babble_runner::measured::ScaleOptions { postures, repeat_postures, repeats, seed: plant.seed };
+            if let Some(out) = &out
+                && out.exists()
+            {
+                bail!("--out {}: the file exists; babble writes the scale into a new file", out.display());
+            }
+            let mut arm = plant.open()?;
+            let name = arm.info().name.clone();
+            let by = match &plant.pipeline {
+                Some(p) => format!("babble arm scale --pipeline {} --seed {}", p.display(), plant.seed),
+                None => {
+                    format!("babble arm scale --plant {} --preset {} --seed {}", plant.plant, plant.preset, plant.seed)
+                }
+            };
+            let by = format!("{by} --postures {postures} --repeat-postures {repeat_postures} --repeats {repeats}");
+            let scale = babble_runner::measured::measure(&mut arm, &options, by, !quiet)?;
+            if json {
+                println!("{}", serde_json::to_string_pretty(&scale)?);
+                return Ok(());
+            }
+            let text = babble_runner::measured::to_toml(&scale, &name);
+            match out {
+                Some(out) => {
+                    babble_schemas::write_atomic(&out, text.as_bytes())?;
+                    eprintln!("{}", out.display());
+                }
+                None => print!("{text}"),
+            }
         }
         ArmCommand::Repeatability { plant, postures, repeats, json } => {
             if postures == 0 || repeats < 2 {

@@ -55,6 +55,11 @@ pub struct ArmSpec {
     /// written by hand: a recording carries the arm it was made on.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub twin: Option<SimParams>,
+    /// `[arm.measured]`: the arm's scale as `babble arm scale` measured it on this arm;
+    /// its workspace sets the stages' default lengths (docs/fidelity.md, "Lengths on
+    /// another arm").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measured: Option<crate::measured::MeasuredScale>,
 }
 
 /// The plant of a MuJoCo model, described in `[arm.mujoco]`.
@@ -94,6 +99,7 @@ impl Default for ArmSpec {
             fresh_per_stage: false,
             preset_sha256: None,
             twin: None,
+            measured: None,
         }
     }
 }
@@ -202,6 +208,16 @@ impl ArmSpec {
 
     /// [`Self::check`] but for the safety layer, which is checked against what this finds.
     fn facts(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
+        if let Some(m) = &self.measured {
+            m.validate().map_err(ArmSettingError::Measured)?;
+        }
+        let mut facts = self.stated_facts()?;
+        facts.workspace_m3 = self.measured.as_ref().map(|m| m.workspace_m3);
+        Ok(facts)
+    }
+
+    /// What the arm states of itself (its muscles, range, unit and reach).
+    fn stated_facts(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
         let pam = [babble_arm::PRESSURE_MIN, babble_arm::PRESSURE_MAX];
         if self.plant == "ros" {
             let ros = self.ros.clone().unwrap_or_default();
@@ -211,6 +227,7 @@ impl ArmSpec {
                 reach_m: ros.reach.map(|r| r.radius),
                 range: ros.range,
                 unit: ros.unit.clone(),
+                workspace_m3: None,
             });
         }
         if self.ros.is_some() {
@@ -241,6 +258,7 @@ impl ArmSpec {
                 reach_m: Some(babble_arm::sim::preset::paper_reach().radius),
                 range: pam,
                 unit: babble_arm::MPA.into(),
+                workspace_m3: None,
             });
         }
         self.open_plant(0)
@@ -249,6 +267,7 @@ impl ArmSpec {
                 reach_m: plant.info().reach.map(|r| r.radius),
                 range: plant.info().pressure_range,
                 unit: plant.info().unit.clone(),
+                workspace_m3: None,
             })
             .map_err(|e| match e {
                 ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },
@@ -337,6 +356,8 @@ pub enum ArmSettingError {
     ModelHashGiven,
     #[error(transparent)]
     Mujoco(babble_mujoco::MujocoError),
+    #[error("[arm.measured]: {0}")]
+    Measured(String),
     #[error("disconnect_after rehearses failures on simulated arms only")]
     DisconnectNotSimulated,
     #[error("preset `{STAGE_PRESET}{name}` is a twin of the simulated arm; set plant = \"sim\" (it is `{plant}`)")]

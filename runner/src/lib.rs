@@ -11,6 +11,7 @@ mod arm_plan;
 mod arm_spec;
 mod arms;
 pub mod derived;
+pub mod measured;
 mod memory;
 mod pipeline;
 mod progress;

@@ -65,6 +65,13 @@ pub fn paper_reach() -> crate::Reach {
     crate::Reach { base: [s.base.x, s.base.y, s.base.z], radius }
 }
 
+/// The `paper` arm's workspace: the volume (m³) of the convex hull of its hand over
+/// 2000 uniform random postures, each reached by via-points from the last, as `babble
+/// arm scale --plant sim --preset paper` measures it (seed 1). The length rule on
+/// another arm compares that arm's measured workspace with this (docs/fidelity.md,
+/// "Lengths on another arm"); tests/any_arm.rs measures it again and wants these bits.
+pub const PAPER_WORKSPACE_M3: f64 = 0.004313514767327412;
+
 /// Moment arms (m) on the ten joints, in the order of the module docs.
 const MOMENTS: [(&str, f64, [f64; N_JOINTS]); 24] = [
     ("upper trapezius", 0.005, [0.030, 0.0, 0.015, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]),

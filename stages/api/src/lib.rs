@@ -400,15 +400,35 @@ pub struct ArmFacts {
     pub range: [f64; 2],
     /// The command unit (`MPa` on a PAM arm, `activation` on a MuJoCo muscle model).
     pub unit: String,
+    /// The hand's workspace (m³) as `babble arm scale` measured it on this arm, when the
+    /// pipeline gives it (`[arm.measured]`).
+    pub workspace_m3: Option<f64>,
 }
 
 impl ArmFacts {
-    /// The arm's size against the paper's PAM arm: its reach over the PAM arm's (1 on
-    /// any arm of that skeleton; None when the arm states no reach, as the paper's robot
-    /// over ROS, whose lengths are then the paper's).
+    /// The arm's size against the paper's PAM arm. Measured (`[arm.measured]`): the
+    /// cube root of its workspace over the `paper` arm's, measured the same way
+    /// ([`babble_arm::sim::preset::PAPER_WORKSPACE_M3`]; exactly 1 on `paper` at the
+    /// same seed). Else stated: its reach over the PAM arm's (1 on any arm of that
+    /// skeleton; None when the arm states no reach, as the paper's robot over ROS,
+    /// whose lengths are then the paper's).
     pub fn scale(&self) -> Option<f64> {
+        if let Some(v) = self.workspace_m3.filter(|v| v.is_finite() && *v > 0.0) {
+            return Some((v / babble_arm::sim::preset::PAPER_WORKSPACE_M3).cbrt());
+        }
         let paper = babble_arm::sim::preset::paper_reach().radius;
         self.reach_m.filter(|r| r.is_finite() && *r > 0.0).map(|r| r / paper)
+    }
+
+    /// Where [`Self::scale`] comes from, in words (for the ledger and `arm info`).
+    pub fn scale_rule(&self) -> &'static str {
+        if self.workspace_m3.is_some_and(|v| v.is_finite() && v > 0.0) {
+            "(measured workspace / the paper arm's)^(1/3)"
+        } else if self.scale().is_some() {
+            "stated reach / the paper arm's reach"
+        } else {
+            "the paper's (the arm states no reach and no measured workspace)"
+        }
     }
 
     /// The actuation range against the PAM arm's 0.4 MPa (1 on every PAM arm, 2.5 on an

@@ -9,8 +9,9 @@ use serde::Serialize;
 use serde_json::Value;
 
 /// How a length on the arm is set when the pipeline gives none (babble_stage::Kind::arm_lengths).
-const LENGTH_RULE: &str = "unset: the paper's value × the arm's reach / the PAM arm's reach (exactly the paper's on \
-                           the PAM arm), filled in when the pipeline loads";
+const LENGTH_RULE: &str = "unset: the paper's value × the arm's scale, filled in when the pipeline loads: (its \
+                           measured workspace / the paper arm's)^(1/3) with [arm.measured] (`babble arm scale`), else \
+                           its stated reach / the PAM arm's reach (exactly the paper's on the PAM arm)";
 
 /// The run label of the paper's own robot: a ROS arm declared as the paper's.
 pub const PAPER_ROBOT: &str = "ros:paper";
@@ -127,7 +128,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         .map(|v| v.arm.clone())
         .find(|a| !a.is_empty());
     out.push(Entry {
-        section: "§III",
+        section: "§IV",
         element: "the arm",
         paper: "the upper-limb robot of Hitzmann et al. (2018): 10 DoF, 24 PAMs",
         // The paper's robot is the one a ROS arm declares as `preset = "paper"` (its
@@ -136,12 +137,12 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         run: arm.unwrap_or_else(|| "—".into()),
         note: "the paper's robot is a ROS arm declared `preset = \"paper\"` (`ros:paper`); \
                `sim:paper` is calibrated to D alone and is easier than the robot (docs/fidelity.md); \
-               `sim:paper-robot` is matched to the paper's §III–IV statistics with §V held out \
+               `sim:paper-robot` is matched to the paper's §IV statistics with §V held out \
                (arm/presets/paper-robot.toml); `sim:file:…` is a twin fitted by `babble calibrate`",
         setting: None,
     });
     out.push(key(
-        "§III",
+        "§IV",
         "repeatability protocol: postures P",
         "20 postures",
         r.repeatability,
@@ -151,7 +152,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Show::Count("postures"),
     ));
     out.push(key(
-        "§III",
+        "§IV",
         "repeatability protocol: repeats R",
         "20 repeats of each",
         r.repeatability,
@@ -452,9 +453,10 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         r.cma,
         Setting { kind: "cma-babbling", key: "goal_selection" },
         json!("paper"),
-        "`farthest` (farthest-point from the centroid, the former default) takes mostly extremes, where goal \
-         babbling left fewer samples: Fig. 7 then holds on more goals (median 8 against 7), so the paper's choice \
-         is the harder test (docs/fidelity.md)",
+        "`farthest` (farthest-point from the centroid, the former default) takes mostly extremes: Fig. 7 then \
+         holds on more goals (median 8 against 7), so the paper's choice is the harder test. Its 2 goals near home \
+         tie: there the baseline is better than away (more local samples) and CMA-ES worse (not explained by \
+         them; docs/fidelity.md)",
         Show::Choice(&[
             ("paper", "2 near home, 4 at the edges, 4 in between"),
             ("farthest", "farthest points from the centroid"),

@@ -1,0 +1,207 @@
+//! `[arm.measured]`: an arm's scale measured on the arm before any learning, by `babble
+//! arm scale` (which prints this section): the hand's workspace over random postures,
+//! its box, the repeatability D and how long commands were held. The workspace sets
+//! the stages' default lengths ([`babble_stage::ArmFacts::scale`]); the rest says what
+//! the arm was measured to be, beside it in the pipeline and its stored configuration.
+
+use serde::{Deserialize, Serialize};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MeasuredScale {
+    /// Volume of the convex hull of the hand over `postures` random postures (m³).
+    pub workspace_m3: f64,
+    /// The random postures reached.
+    pub postures: usize,
+    /// The hand's extent over them, `[[min x, min y, min z], [max x, max y, max z]]` (m,
+    /// in the arm's frame).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub box_m: Option<[[f64; 3]; 2]>,
+    /// The repeatability D (m): the paper's protocol, over fewer postures than a run's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub d_m: Option<f64>,
+    /// Robot time a command was held, median and longest (s): the arm's settle time on
+    /// an arm that settles, its command period on one paced at a rate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_median_s: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hold_max_s: Option<f64>,
+    /// The command that measured it, and the arm it ran on.
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub by: String,
+}
+
+impl MeasuredScale {
+    /// Every value finite and in a range an arm can have.
+    pub fn validate(&self) -> Result<(), String> {
+        let bad = |key: &str, v: f64, range: &str| Err(format!("{key} = {v}: {range}"));
+        if !(self.workspace_m3.is_finite() && self.workspace_m3 > 1e-12 && self.workspace_m3 < 1e3) {
+            return bad(
+                "workspace_m3",
+                self.workspace_m3,
+                "give a volume in (0, 1000) m³, as `babble arm scale` prints",
+            );
+        }
+        if self.postures < 4 {
+            return Err(format!("postures = {}: a hull needs at least 4 postures", self.postures));
+        }
+        for (key, v) in [("d_m", self.d_m), ("hold_median_s", self.hold_median_s), ("hold_max_s", self.hold_max_s)] {
+            if let Some(v) = v
+                && !(v.is_finite() && (0.0..1e4).contains(&v))
+            {
+                return bad(key, v, "give a finite, non-negative value");
+            }
+        }
+        if let Some([lo, hi]) = self.box_m
+            && !(0..3).all(|k| lo[k].is_finite() && hi[k].is_finite() && lo[k] <= hi[k])
+        {
+            return Err(format!("box_m = {:?}: give [[min x, min y, min z], [max x, max y, max z]]", self.box_m));
+        }
+        Ok(())
+    }
+}
+
+/// How `babble arm scale` measures: `postures` uniform random postures for the
+/// workspace, then the repeatability protocol over `repeat_postures` × `repeats`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ScaleOptions {
+    pub postures: usize,
+    pub repeat_postures: usize,
+    pub repeats: usize,
+    pub seed: u64,
+}
+
+impl Default for ScaleOptions {
+    /// The goal-space stage's 2000 postures (the paper's); D over 10 × 5.
+    fn default() -> Self {
+        ScaleOptions { postures: 2000, repeat_postures: 10, repeats: 5, seed: 1 }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ScaleError {
+    #[error(transparent)]
+    Arm(#[from] babble_arm::ArmError),
+    #[error("the hand's positions over {postures} postures span no volume: {message}")]
+    Hull { postures: usize, message: String },
+    #[error("{0}")]
+    Setting(String),
+}
+
+/// Measure the scale of `arm` (through its safety layer: every command is one a stage
+/// could send). Uniform random postures within the arm's range, each reached by
+/// via-points from the last as the goal-space stage reaches them, from seed stream
+/// (seed, "arm-scale", "postures"); then D. `by` names the command for the record.
+pub fn measure(
+    arm: &mut babble_arm::Arm,
+    options: &ScaleOptions,
+    by: String,
+    progress: bool,
+) -> Result<MeasuredScale, ScaleError> {
+    use rand::RngExt;
+    if options.postures < 4 {
+        return Err(ScaleError::Setting(format!("--postures {}: a hull needs at least 4", options.postures)));
+    }
+    if options.repeat_postures > 0 && options.repeats < 2 {
+        return Err(ScaleError::Setting("--repeats must be at least 2 (or --repeat-postures 0: no D)".into()));
+    }
+    let n = arm.info().n_muscles();
+    let [lo, hi] = arm.info().pressure_range;
+    let mut rng = babble_seeds::stream!(options.seed, "arm-scale", "postures");
+    let bar =
+        if progress { indicatif::ProgressBar::new(options.postures as u64) } else { indicatif::ProgressBar::hidden() };
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} postures, {per_sec}, ETA {eta}")
+            .expect("valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix("arm scale");
+    let (mut positions, mut holds, mut last_t) = (Vec::with_capacity(options.postures), Vec::new(), None);
+    for _ in 0..options.postures {
+        let target: Vec<f64> = (0..n).map(|_| rng.random_range(lo..=hi)).collect();
+        let steps = arm.reach(&target)?;
+        for s in &steps {
+            if let Some(t0) = last_t {
+                holds.push(s.observation.t - t0);
+            }
+            last_t = Some(s.observation.t);
+        }
+        positions.push(steps.last().expect("reach returns at least one step").observation.x);
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let hull = babble_goal_space::hull::ConvexHull::of(&positions)
+        .map_err(|e| ScaleError::Hull { postures: positions.len(), message: e.to_string() })?;
+    let lo_hi = |f: fn(f64, f64) -> f64, start: f64| -> [f64; 3] {
+        std::array::from_fn(|k| positions.iter().map(|p| p[k]).fold(start, f))
+    };
+    let box_m = [lo_hi(f64::min, f64::INFINITY), lo_hi(f64::max, f64::NEG_INFINITY)];
+    let d_m = if options.repeat_postures > 0 {
+        Some(babble_arm::repeatability::measure(arm, options.repeat_postures, options.repeats, options.seed)?.d)
+    } else {
+        None
+    };
+    holds.sort_by(f64::total_cmp);
+    let median = (!holds.is_empty()).then(|| holds[holds.len() / 2]);
+    let scale = MeasuredScale {
+        workspace_m3: hull.volume(),
+        postures: options.postures,
+        box_m: Some(box_m),
+        d_m,
+        hold_median_s: median,
+        hold_max_s: holds.last().copied(),
+        by,
+    };
+    scale.validate().map_err(ScaleError::Setting)?;
+    Ok(scale)
+}
+
+/// The scale as the TOML section a pipeline's `[arm]` takes, with a header saying what
+/// it sets.
+pub fn to_toml(scale: &MeasuredScale, arm: &str) -> String {
+    #[derive(Serialize)]
+    struct Arm<'a> {
+        measured: &'a MeasuredScale,
+    }
+    #[derive(Serialize)]
+    struct Wrapper<'a> {
+        arm: Arm<'a>,
+    }
+    let s = (scale.workspace_m3 / babble_arm::sim::preset::PAPER_WORKSPACE_M3).cbrt();
+    format!(
+        "# The scale of `{arm}`, measured on it by `{}` (babble {}).\n\
+         # In a pipeline's [arm], every length a stage does not set is the paper's × (workspace /\n\
+         # the paper arm's {:.6} m³)^(1/3) = {s:.4} (docs/fidelity.md, \"Lengths on another arm\").\n{}",
+        scale.by,
+        env!("CARGO_PKG_VERSION"),
+        babble_arm::sim::preset::PAPER_WORKSPACE_M3,
+        toml::to_string(&Wrapper { arm: Arm { measured: scale } }).expect("plain data")
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_measurement_out_of_range_is_named() {
+        let ok = MeasuredScale {
+            workspace_m3: 0.166,
+            postures: 2000,
+            box_m: Some([[-0.5, -0.5, -0.5], [0.5, 0.5, 0.5]]),
+            d_m: Some(0.015),
+            hold_median_s: Some(3.0),
+            hold_max_s: Some(10.0),
+            by: String::new(),
+        };
+        assert!(ok.validate().is_ok());
+        let e = MeasuredScale { workspace_m3: f64::NAN, ..ok.clone() }.validate().unwrap_err();
+        assert!(e.contains("workspace_m3"), "{e}");
+        let e = MeasuredScale { d_m: Some(-1.0), ..ok.clone() }.validate().unwrap_err();
+        assert!(e.contains("d_m"), "{e}");
+        let e = MeasuredScale { box_m: Some([[1.0; 3], [0.0; 3]]), ..ok.clone() }.validate().unwrap_err();
+        assert!(e.contains("box_m"), "{e}");
+        let e = MeasuredScale { postures: 2, ..ok }.validate().unwrap_err();
+        assert!(e.contains("postures"), "{e}");
+    }
+}
