@@ -91,6 +91,20 @@ fn a_learner_far_above_d_is_flagged_in_the_summary_and_the_report() {
     let d = stage(&run, "repeatability")["summary"]["d_m"].as_f64().unwrap();
     let xc = stage(&run, "goal-babbling")["summary"]["xc_feedback"]["mean_m"].as_f64().unwrap();
     assert!(xc > 10.0 * d, "D {d}, X_C {xc}");
+    // Each stage's own summary flags what its own numbers decide (far above D needs the
+    // repeatability stage's D: that one is the run's).
+    let own = |name: &str| -> Vec<String> {
+        let s = &stage(&run, name)["summary"]["flags"];
+        s.as_array().map_or(vec![], |f| f.iter().map(|f| f.as_str().unwrap().to_string()).collect())
+    };
+    assert!(
+        own("goal-babbling").iter().any(|f| f.starts_with("goal babbling did not learn")),
+        "{:?}",
+        own("goal-babbling")
+    );
+    let cma = &stage(&run, "cma-babbling")["summary"];
+    let missed = cma["trials"].as_u64() != cma["trials_reached_f_target"].as_u64();
+    assert_eq!(own("cma-babbling").iter().any(|f| f.contains("without reaching f*")), missed, "{cma}");
     // The terminal summary says it too.
     let out_s = out.display().to_string();
     let mut again = vec!["run", "pipelines/paper.toml", "--out", &out_s];

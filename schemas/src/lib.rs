@@ -25,6 +25,7 @@ pub mod provenance;
 pub mod summaries;
 mod table;
 pub mod typed;
+pub mod verdict;
 
 pub use column::{Column, ColumnType, TableSchema};
 pub use commands::{COMMANDS_KEY, Commands};

@@ -154,6 +154,10 @@ pub struct GoalBabbling {
     pub learning_time_s: f64,
     pub commands: u64,
     pub clamps: u32,
+    /// What of this stage's result is not the paper's kind (babble_schemas::verdict's
+    /// rules that this stage's own numbers can decide), in words; none when no rule is met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
 }
 
 impl Summary for GoalBabbling {
@@ -229,6 +233,10 @@ pub struct OutlierCut {
     pub xs_open_loop: ErrorSummary,
     #[serde(deserialize_with = "nan_if_null")]
     pub robot_time_s: f64,
+    /// What of this stage's result is not the paper's kind (babble_schemas::verdict's
+    /// rules that this stage's own numbers can decide), in words; none when no rule is met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
 }
 
 impl Summary for OutlierCut {
@@ -270,6 +278,10 @@ pub struct CmaBabbling {
     pub f_target: f64,
     pub goals_with_wider_variance: usize,
     pub per_goal: Vec<CmaGoal>,
+    /// What of this stage's result is not the paper's kind (babble_schemas::verdict's
+    /// rules that this stage's own numbers can decide), in words; none when no rule is met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
 }
 
 impl Summary for CmaBabbling {
@@ -292,6 +304,10 @@ pub struct GmmFitSet {
 pub struct GmmFit {
     pub goals: usize,
     pub fits: Vec<GmmFitSet>,
+    /// What of this stage's result is not the paper's kind (babble_schemas::verdict's
+    /// rules that this stage's own numbers can decide), in words; none when no rule is met.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
 }
 
 impl Summary for GmmFit {
@@ -430,6 +446,7 @@ mod tests {
             xs_feedback: ErrorSummary { mean_m: 0.0, median_m: f64::NAN, goals: 0 },
             xs_open_loop: ErrorSummary { mean_m: 0.01, median_m: 0.01, goals: 2 },
             robot_time_s: 4.0,
+            flags: Vec::new(),
         };
         let json = s.to_json();
         assert!(json["xs_feedback"]["median_m"].is_null(), "{json}");

@@ -39,7 +39,7 @@ pub(crate) fn summarise(runs: &[GoalRun], p: &Params, home: Option<[f64; 3]>) ->
         });
     }
     let capped = runs.iter().flat_map(|r| &r.trials).filter(|t| t.stop == "max_trial_robot_s").count();
-    summaries::CmaBabbling {
+    let mut summary = summaries::CmaBabbling {
         goals: runs.len(),
         trials,
         trials_reached_f_target: reached,
@@ -47,5 +47,9 @@ pub(crate) fn summarise(runs: &[GoalRun], p: &Params, home: Option<[f64; 3]>) ->
         f_target: p.f_target,
         goals_with_wider_variance: wider,
         per_goal,
-    }
+        flags: Vec::new(),
+    };
+    summary.flags =
+        babble_schemas::verdict::says(babble_schemas::verdict::flags(None, None, None, Some(&summary), &[]));
+    summary
 }

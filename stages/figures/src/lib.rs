@@ -15,7 +15,9 @@ pub mod report;
 mod skeleton;
 mod stage;
 mod tables;
-pub mod verdict;
+/// The rules that say a run is not a learned model (in `babble_schemas`, beside the
+/// summaries they read, so each stage can flag its own).
+pub use babble_schemas::verdict;
 
 use std::path::{Path, PathBuf};
 

@@ -189,7 +189,14 @@ impl Stage for GmmFit {
         let components = components_table(&COMPONENTS, &rows, d)?;
         Ok(Outputs {
             tables: vec![fits, components, draws],
-            summary: summaries::GmmFit { goals: goals.len(), fits: summary }.to_json(),
+            summary: {
+                let mut missing: Vec<u32> =
+                    summary.iter().filter(|f| f.chosen_components.is_none()).map(|f| f.goal).collect();
+                missing.dedup();
+                let flags =
+                    babble_schemas::verdict::says(babble_schemas::verdict::flags(None, None, None, None, &missing));
+                summaries::GmmFit { goals: goals.len(), fits: summary, flags }.to_json()
+            },
         })
     }
 }

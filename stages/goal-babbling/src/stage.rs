@@ -3,6 +3,7 @@ use babble_schemas::TableSchema;
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 use babble_schemas::goal_space::{GOALS, HOME, goals, home};
 use babble_schemas::summaries::{self, CurvePoint, Summary};
+use babble_schemas::verdict;
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
@@ -217,7 +218,7 @@ impl Stage for GoalBabbling {
         let xc_fb = eval.run(&mut arm, model, c.samples, "X_C", &xc, fb)?;
         let period = arm.info().command_period();
         let stats_arm = arm.stats();
-        let summary = summaries::GoalBabbling {
+        let mut summary = summaries::GoalBabbling {
             goals_xc: xc.len(),
             prototypes: model.len(),
             curve,
@@ -226,8 +227,10 @@ impl Stage for GoalBabbling {
             learning_time_s: if arm.info().settles { learning_robot_s } else { learning_commands as f64 * period },
             commands: stats_arm.commands,
             clamps: stats_arm.clamps.range + stats_arm.clamps.step,
-        }
-        .to_json();
+            flags: Vec::new(),
+        };
+        summary.flags = verdict::says(verdict::flags(None, Some(&summary), None, None, &[]));
+        let summary = summary.to_json();
         Ok(Outputs {
             tables: vec![samples.into_table(model.dim)?, model_table(model)?, eval.table(&EVALUATION)?],
             summary,

@@ -147,7 +147,7 @@ impl Stage for OutlierCut {
         let err = evaluation.run(&mut arm, &model, last as usize, "X_S", &goals_xs, Some(settings))?;
         let n = xs.len();
         let ids: Vec<u32> = xs.iter().map(|g| g.0).collect();
-        let summary = summaries::OutlierCut {
+        let mut summary = summaries::OutlierCut {
             goals_xc: xc.len(),
             goals_xs: n,
             removed_share: if xc.is_empty() { 0.0 } else { 1.0 - n as f64 / xc.len() as f64 },
@@ -155,8 +155,11 @@ impl Stage for OutlierCut {
             xs_feedback: stats(&err),
             xs_open_loop: stats(&xs_open),
             robot_time_s: arm.robot_time(),
-        }
-        .to_json();
+            flags: Vec::new(),
+        };
+        summary.flags =
+            babble_schemas::verdict::says(babble_schemas::verdict::flags(None, None, Some(&summary), None, &[]));
+        let summary = summary.to_json();
         let xs_table = Table::new(
             &XS,
             0,

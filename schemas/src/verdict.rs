@@ -20,7 +20,7 @@
 //! - **no mixture**: a goal whose baseline or CMA-ES data set had fewer than two
 //!   postures, so no mixture describes it (the per-goal table shows "none").
 
-use babble_schemas::summaries::{CmaBabbling, GoalBabbling, OutlierCut, Repeatability};
+use crate::summaries::{CmaBabbling, GoalBabbling, OutlierCut, Repeatability};
 use serde::Serialize;
 
 /// A final error above this many D is not the paper's kind of result.
@@ -47,6 +47,13 @@ impl Flag {
     pub fn about_the_learner(&self) -> bool {
         matches!(self.kind, "far-above-d" | "did-not-learn" | "feedback-worse")
     }
+}
+
+/// The flags a stage's own summary raises (what it can decide without another
+/// stage's numbers: D is the repeatability stage's, so "far above D" is the run's),
+/// in words, for that summary's `flags`.
+pub fn says(flags: Vec<Flag>) -> Vec<String> {
+    flags.into_iter().map(|f| f.says).collect()
 }
 
 /// Every flag the summaries of one run raise; empty when the run is the paper's kind
@@ -156,7 +163,7 @@ pub fn flags(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use babble_schemas::summaries::{CurvePoint, ErrorSummary};
+    use crate::summaries::{CurvePoint, ErrorSummary};
 
     fn errors(mean_m: f64) -> ErrorSummary {
         ErrorSummary { mean_m, median_m: mean_m, goals: 10 }
@@ -173,6 +180,7 @@ mod tests {
             learning_time_s: 1.0,
             commands: 1,
             clamps: 0,
+            flags: Vec::new(),
         }
     }
 
@@ -202,6 +210,7 @@ mod tests {
             xs_feedback: errors(0.29),
             xs_open_loop: errors(0.21),
             robot_time_s: 1.0,
+            flags: Vec::new(),
         };
         let f = flags(Some(&d(0.0056)), Some(&babbling(0.34, 0.28, 0.23)), Some(&cut), None, &[]);
         assert_eq!(kinds(&f), ["far-above-d", "far-above-d", "did-not-learn", "feedback-worse"]);
