@@ -221,9 +221,12 @@ fn alive(pid: u32) -> bool {
 fn a_killed_study_takes_its_runs_with_it() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("study");
-    let args =
+    // Runs at the paper's goal-babbling size (seconds each, so the kill finds them
+    // running), smaller after it.
+    let base =
         ["study", "pipelines/paper.toml", "--seeds", "1..4", "--jobs", "2", "--out", out.to_str().unwrap(), "--quiet"];
-    let mut study = Command::new(env!("CARGO_BIN_EXE_babble")).current_dir(root()).args(args).spawn().unwrap();
+    let args: Vec<&str> = base.iter().chain(&crate::common::TINY_LATER_STAGES).copied().collect();
+    let mut study = Command::new(env!("CARGO_BIN_EXE_babble")).current_dir(root()).args(&args).spawn().unwrap();
     let deadline = Instant::now() + Duration::from_secs(30);
     let runs = loop {
         let c = children(study.id());

@@ -32,17 +32,18 @@ fn runs_are_bit_identical_across_thread_counts_and_the_second_run_is_cached() {
 fn a_changed_parameter_reruns_and_changes_the_tables() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    run_json(PAPER, &out, &[]);
+    let tiny = common::tiny_paper();
+    run_json(PAPER, &out, &tiny);
     let before = table_hashes(&out);
-    let r = run_json(PAPER, &out, &["--set", "goal-space.n_postures=500"]);
+    let r = run_json(PAPER, &out, &[&tiny[..], &["--set", "goal-space.n_postures=500"]].concat());
     // The goal space changed, so everything downstream of it reruns too (the
     // repeatability test reads nothing and stays).
     let st = statuses(&r);
     assert!(st.iter().all(|(n, s)| s == if n == "repeatability" { "cached" } else { "ran" }), "{st:?}");
     assert_ne!(table_hashes(&out), before);
     assert_eq!(stage(&r, "goal-space")["summary"]["postures"], 500);
-    // Back to the file's value: recomputed (the store holds the 500 run), same bytes as the first time.
-    let r = run_json(PAPER, &out, &[]);
+    // Back to the first value: recomputed (the store holds the 500 run), same bytes as the first time.
+    let r = run_json(PAPER, &out, &tiny);
     assert_eq!(status(&r, "goal-space"), "ran");
     assert_eq!(table_hashes(&out), before);
 }
@@ -51,7 +52,8 @@ fn a_changed_parameter_reruns_and_changes_the_tables() {
 fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    run_json(PAPER, &out, &[]);
+    let tiny = common::tiny_paper();
+    run_json(PAPER, &out, &tiny);
     let hashes = table_hashes(&out);
 
     // Another babble version wrote the record: its key cannot match.
@@ -60,7 +62,7 @@ fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
     v["key"] = serde_json::json!("written-by-babble-0.0.1");
     std::fs::write(&record, serde_json::to_string(&v).unwrap()).unwrap();
-    assert_eq!(status(&run_json(PAPER, &out, &[]), "goal-space"), "ran");
+    assert_eq!(status(&run_json(PAPER, &out, &tiny), "goal-space"), "ran");
 
     // A table changed behind the runner's back.
     let goals = out.join("goal-space/goals.parquet");
@@ -68,7 +70,7 @@ fn a_stored_table_from_another_version_config_or_tampered_is_recomputed() {
     let mid = bytes.len() / 2;
     bytes[mid] ^= 0xff;
     std::fs::write(&goals, bytes).unwrap();
-    assert_eq!(status(&run_json(PAPER, &out, &[]), "goal-space"), "ran");
+    assert_eq!(status(&run_json(PAPER, &out, &tiny), "goal-space"), "ran");
     assert_eq!(table_hashes(&out), hashes);
 }
 
@@ -108,12 +110,13 @@ fn a_dropped_derived_table_is_rebuilt_bit_for_bit_or_not_at_all() {
 fn only_and_from_rerun_from_stored_tables() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    let first = run_json(PAPER, &out, &[]);
+    let tiny = common::tiny_paper();
+    let first = run_json(PAPER, &out, &tiny);
     let hashes = table_hashes(&out);
-    let r = run_json(PAPER, &out, &["--only", "goal-space"]);
+    let r = run_json(PAPER, &out, &[&tiny[..], &["--only", "goal-space"]].concat());
     assert_eq!(statuses(&r), vec![("goal-space".into(), "ran".into())]);
     assert_eq!(table_hashes(&out), hashes, "a forced rerun must reproduce the tables");
-    let r = run_json(PAPER, &out, &["--from", "goal-space"]);
+    let r = run_json(PAPER, &out, &[&tiny[..], &["--from", "goal-space"]].concat());
     let st = statuses(&r);
     assert!(st.iter().all(|(n, s)| s == if n == "repeatability" { "kept" } else { "ran" }), "{st:?}");
     assert_eq!(stage(&r, "goal-space")["key"], stage(&first, "goal-space")["key"]);
@@ -145,13 +148,14 @@ fn stage_seeds_do_not_depend_on_other_stages() {
     // The arm a stage continues comes from the stages before it, so pinning goal-space
     // also takes pinning repeatability (the first live stage, whose seed seeds the arm).
     let dir = tempfile::tempdir().unwrap();
-    let a = run_json(PAPER, &dir.path().join("a"), &["--set", "goal-space.n_postures=200", "--set", "seed=1"]);
-    let b = run_json(PAPER, &dir.path().join("b"), &["--set", "goal-space.n_postures=200", "--set", "seed=2"]);
+    let tiny = common::tiny_paper();
+    let small = |extra: &[&'static str]| [&tiny[..], &["--set", "goal-space.n_postures=200"], extra].concat();
+    let a = run_json(PAPER, &dir.path().join("a"), &small(&["--set", "seed=1"]));
+    let b = run_json(PAPER, &dir.path().join("b"), &small(&["--set", "seed=2"]));
     assert_ne!(stage(&a, "goal-space")["key"], stage(&b, "goal-space")["key"]);
     let pinned = |run: &str, seed: &str| {
         let seed = format!("seed={seed}");
-        let args =
-            ["--set", "goal-space.n_postures=200", "--set", "goal-space.seed=5", "--set", "repeatability.seed=5"];
+        let args = small(&["--set", "goal-space.seed=5", "--set", "repeatability.seed=5"]);
         run_json(PAPER, &dir.path().join(run), &[&args[..], &["--set", &seed]].concat())
     };
     let (c, d) = (pinned("c", "1"), pinned("d", "2"));

@@ -31,13 +31,20 @@ kind = "gmm-evaluate"
 "gmm-fit/fits" = "gmm-fit-b"
 "#;
 
+/// The tiny paper pipeline's settings, then `extra`.
+fn tiny_and<'a>(extra: &[&'a str]) -> Vec<&'a str> {
+    let mut args: Vec<&'a str> = common::tiny_paper();
+    args.extend_from_slice(extra);
+    args
+}
+
 #[test]
 fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     let dir = tempfile::tempdir().unwrap();
     let pipeline = paper_plus(dir.path(), VARIANT);
     let (plain, both) = (dir.path().join("plain"), dir.path().join("both"));
-    run_json(PAPER, &plain, &[]);
-    let report = run_json(&pipeline, &both, &[]);
+    run_json(PAPER, &plain, &tiny_and(&[]));
+    let report = run_json(&pipeline, &both, &tiny_and(&[]));
     let names: Vec<String> = statuses(&report).into_iter().map(|(n, _)| n).collect();
     // Ordered by the bindings: each after what it reads; ties in file order.
     let at = |n: &str| names.iter().position(|x| x == n).unwrap_or_else(|| panic!("{n} ran: {names:?}"));
@@ -74,9 +81,9 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     assert_eq!(record["kind"], "gmm-evaluate");
 
     // Reruns by instance name: --only the variant, --from the variant (downstream only).
-    let r = run_json(&pipeline, &both, &["--only", "gmm-fit-b", "--set", "gmm-fit-b.components_max=3"]);
+    let r = run_json(&pipeline, &both, &tiny_and(&["--only", "gmm-fit-b", "--set", "gmm-fit-b.components_max=3"]));
     assert_eq!(statuses(&r), vec![("gmm-fit-b".to_string(), "ran".to_string())]);
-    let r = run_json(&pipeline, &both, &["--from", "gmm-fit-b", "--set", "gmm-fit-b.components_max=3"]);
+    let r = run_json(&pipeline, &both, &tiny_and(&["--from", "gmm-fit-b", "--set", "gmm-fit-b.components_max=3"]));
     for (name, status) in statuses(&r) {
         let expect = if name == "gmm-fit-b" || name == "gmm-evaluate-b" { "ran" } else { "kept" };
         assert_eq!(status, expect, "{name}");
@@ -103,7 +110,7 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
     // Replay answers every live instance, the variant's too, from its own logs.
     let replayed = dir.path().join("replayed");
     let source = format!("replay:{}", both.display());
-    let r = run_json(&pipeline, &replayed, &["--arm", &source, "--set", "gmm-fit-b.components_max=3"]);
+    let r = run_json(&pipeline, &replayed, &tiny_and(&["--arm", &source, "--set", "gmm-fit-b.components_max=3"]));
     assert!(statuses(&r).iter().all(|(_, s)| s == "ran"), "{r}");
     assert_eq!(table_hashes(&replayed), table_hashes(&both), "a replay of the variant pipeline differs");
 
@@ -125,7 +132,7 @@ fn a_second_gmm_fit_and_evaluation_run_beside_the_paper_ones() {
         std::fs::OpenOptions::new().write(true).open(log).unwrap().set_len(len * 2 / 3).unwrap();
     }
     std::fs::remove_file(stage.join("stage.json")).unwrap();
-    let r = run_json(&pipeline, &crashed, &["--resume", "--set", "gmm-fit-b.components_max=3"]);
+    let r = run_json(&pipeline, &crashed, &tiny_and(&["--resume", "--set", "gmm-fit-b.components_max=3"]));
     let resumed = r["stages"].as_array().unwrap().iter().find(|s| s["stage"] == "gmm-evaluate-b").unwrap();
     assert_eq!(resumed["status"], "ran");
     assert!(resumed["notes"].to_string().contains("resumed"), "{resumed}");
