@@ -36,6 +36,10 @@ fn the_ledger_reports_the_runs_own_settings_and_departures() {
     assert_eq!(row("postures drawn per mixture")["run"], "30 postures");
     assert_eq!(row("goal grid spacing")["run"], "0.03 m");
     assert_eq!(row("mixture components P")["run"], "1..2, the lowest BIC");
+    // The paper's EM maximises the likelihood; its prior/posterior words are named beside it.
+    let fit = row("how the mixture is fitted");
+    assert!(fit["run"].as_str().unwrap().starts_with("maximum-likelihood EM") && fit["agrees"] == true, "{fit}");
+    assert!(fit["note"].as_str().unwrap().contains("BayesianGaussianMixture"), "{fit}");
     assert_eq!(row("outlier cut radius (X_S = S ∩ X_C)")["run"], "the prototype radius r (no other radius set)");
     // Every row reads on its own: a bare number only where the quantity has no unit.
     let unitless = ["feedback gain α", "objective scale c", "target f*"];

@@ -462,6 +462,24 @@ pub fn entries(r: &Records) -> Vec<Entry> {
             ("farthest", "farthest points from the centroid"),
         ]),
     ));
+    out.push(Entry {
+        section: "§V-B",
+        element: "how the mixture is fitted",
+        paper: "a prior p(θ), a posterior p(θ|Q) \"by Bayes rule\", whose weights, means and covariances are \
+                \"updated using EM to maximize the likelihood\"",
+        run: if r.gmm_fit.is_some() {
+            "maximum-likelihood EM (no prior on the weights, means or covariances), k-means++ starts, reg_covar on \
+             each covariance's diagonal"
+                .into()
+        } else {
+            "—".into()
+        },
+        agrees: r.gmm_fit.map(|_| true),
+        note: "read as the paper's last sentence says: EM maximising the likelihood; the prior/posterior words then \
+               describe the mixture's form, not a Bayesian fit. The other reading, a MAP or variational mixture \
+               (scikit-learn's BayesianGaussianMixture), is not run here (issue 45)",
+        setting: None,
+    });
     out.push(key(
         "§V-B",
         "mixture components P",
