@@ -128,13 +128,17 @@ pub fn assess(c: &Calibration, start: &SimParams, start_name: &str, floor: Floor
     let mut why = Vec::new();
     // NaN (a fit that predicts nothing) is no better either.
     if held.is_nan() || (held > (1.0 - BETTER) * was && held > NEAR_FLOOR * floor_m) {
+        let or_floor = if floor_m > 0.0 {
+            format!(", or within {NEAR_FLOOR} × the noise floor {:.2} mm", floor_m * 1e3)
+        } else {
+            "; no noise floor is known".to_string()
+        };
         why.push(format!(
             "its held-out error {:.1} mm is not clearly better than the starting preset `{start_name}`'s {:.1} mm \
-             (needed: at least {:.0} % lower, or within {NEAR_FLOOR} × the noise floor {:.2} mm)",
+             (needed: at least {:.0} % lower{or_floor})",
             held * 1e3,
             was * 1e3,
             BETTER * 100.0,
-            floor_m * 1e3
         ));
     }
     if floor_m > 0.0 && (held.is_nan() || held > ABOVE_FLOOR * floor_m) {
