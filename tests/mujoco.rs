@@ -219,6 +219,18 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert!(!svgs.is_empty());
     assert!(svgs.iter().all(|s| !s.contains("MPa")), "a figure of the myoArm speaks of MPa");
     assert!(svgs.iter().any(|s| s.contains("activation")), "no figure names the command unit");
+    // So does the report: its variances are in the arm's unit squared.
+    let o = babble_mj(&["report", one.to_str().unwrap(), "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let r: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(r["unit"], "activation");
+    let md = std::fs::read_to_string(one.join("report.md")).unwrap();
+    let ledger = r["ledger"].as_array().unwrap();
+    let run_of = |element: &str| ledger.iter().find(|e| e["element"] == element).unwrap()["run"].as_str().unwrap();
+    assert_eq!(run_of("σ0 without local postures"), "0.025 activation", "0.01 MPa × 2.5");
+    assert!(run_of("safety layer").starts_with("commands clamped to [0, 1] activation"), "{}", run_of("safety layer"));
+    assert!(ledger.iter().all(|e| !e["run"].as_str().unwrap().contains("MPa")), "a run value in MPa: {md}");
+    assert!(md.contains("### Fig. 1: the arm's reached positions and goal space (no skeleton"), "{md}");
 
     let two = dir.path().join("two");
     run_tiny(&two, &["--threads", "2"]);

@@ -35,6 +35,11 @@ impl ArmGoalSpace {
         let arm = skeleton::at(h.get(home::Q_HOME)?.row(0)).map(|s| s.chain).unwrap_or_default();
         Ok(ArmGoalSpace { reached, goals, arm })
     }
+
+    /// Whether the arm is drawn (only the simulated PAM arm's skeleton is known).
+    pub fn has_skeleton(&self) -> bool {
+        !self.arm.is_empty()
+    }
 }
 
 /// The axis names with units at the far end of each axis (plotters' 3-D axes have no

@@ -42,6 +42,8 @@ pub struct Records<'a> {
     pub cma: Option<&'a StageRecord>,
     pub gmm_fit: Option<&'a StageRecord>,
     pub gmm_evaluate: Option<&'a StageRecord>,
+    /// The arm's command unit and range (the run's tables'); None: the PAM arm's.
+    pub commands: Option<&'a babble_schemas::Commands>,
 }
 
 /// Every setting the ledger shows (what the runner's tests check against each kind's
@@ -97,6 +99,10 @@ fn shown(v: &Value) -> String {
 
 pub fn entries(r: &Records) -> Vec<Entry> {
     let mut out = Vec::new();
+    let pam = babble_schemas::Commands::pam();
+    let commands = r.commands.unwrap_or(&pam);
+    // The run's values are in the arm's command unit; the texts name the PAM arm's MPa.
+    let in_unit = |run: String| if commands.is_pam() { run } else { run.replace("MPa", &commands.unit) };
     // (record, config key, paper value as JSON, …): an element the run sets by a key.
     let key = |section,
                element,
@@ -116,7 +122,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
                     }
                     (a, b) => a == b,
                 };
-                (show(&v, how), Some(same))
+                (in_unit(show(&v, how)), Some(same))
             }
         };
         Entry { section, element, paper, run, agrees, note, setting: Some(setting) }
@@ -388,7 +394,7 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         Setting { kind: "cma-babbling", key: "default_sigma" },
         Value::Null,
         "babble's fallback where Q_x̂ ∪ Q_fb has fewer than 2 postures, so their variance is undefined: σ0 is this \
-         value (MPa), and the trial table's `init` column says `default_sigma`",
+         value (in the arm's command unit), and the trial table's `init` column says `default_sigma`",
         Show::NoneMeans("none", "MPa"),
     ));
     out.push(key(
@@ -552,7 +558,14 @@ pub fn entries(r: &Records) -> Vec<Entry> {
         section: "—",
         element: "safety layer",
         paper: "not described",
-        run: "pressures clamped to [0, 0.4] MPa, a bounded step per command (via-points), the command rate".into(),
+        run: if commands.is_pam() {
+            "pressures clamped to [0, 0.4] MPa, a bounded step per command (via-points), the command rate".into()
+        } else {
+            format!(
+                "commands clamped to [{}, {}] {}, a bounded step per command (via-points), the command rate",
+                commands.range[0], commands.range[1], commands.unit
+            )
+        },
         agrees: None,
         note: "every command of every stage passes it; a larger posture change is split into via-points, each \
                logged and counted as robot time",

@@ -144,7 +144,7 @@ pub fn probe_all(t: &RunTables) -> Result<Vec<(&'static str, babble_plot::probe:
 fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, FiguresError> {
     let mut skipped = Vec::new();
     macro_rules! figure {
-        ($name:literal, $paper:literal, $title:literal, $size:expr, $build:expr, $needs:literal) => {
+        ($name:literal, $paper:literal, $title:expr, $size:expr, $build:expr, $needs:literal) => {
             match $build {
                 Ok(f) => sink.figure(&Spec { name: $name, paper: $paper, title: $title, size: $size }, &f)?,
                 Err(Unbuilt::Missing) => skipped.push(($name, format!("needs {}", $needs))),
@@ -152,12 +152,17 @@ fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, FiguresErro
             }
         };
     }
+    let arm_goal_space = goal_space::ArmGoalSpace::from(t);
+    let fig01_title = match &arm_goal_space {
+        Ok(f) if !f.has_skeleton() => "the arm's reached positions and goal space (no skeleton of this arm is known)",
+        _ => "the arm at home with its goal space",
+    };
     figure!(
         "fig01_arm_goal_space",
         "Fig. 1",
-        "the arm at home with its goal space",
+        fig01_title,
         (1000, 800),
-        goal_space::ArmGoalSpace::from(t),
+        arm_goal_space,
         "goal-space/postures, goals, home"
     );
     figure!(

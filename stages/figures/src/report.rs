@@ -46,6 +46,8 @@ pub struct GoalRow {
 pub struct Report {
     pub run: String,
     pub arm: String,
+    /// The arm's command unit (`MPa` on a PAM arm): variances are in its square.
+    pub unit: String,
     pub version: String,
     pub rows: Vec<Row>,
     /// Results that are not a learned model, in words (crate::verdict); empty when
@@ -94,6 +96,7 @@ pub fn build(
     let ev = read("gmm-evaluate");
     let active = read("active-goal-babbling");
     let arm = [&gb, &gs, &active, &cut].iter().find_map(|r| r.as_ref().map(|r| r.arm.clone())).unwrap_or_default();
+    let unit = tables.command_unit();
     let mut rows = Vec::new();
     let mut row = |q: &str, paper: &str, run: String, note: &str| {
         rows.push(Row { quantity: q.into(), paper: paper.into(), run, note: note.into() })
@@ -176,10 +179,10 @@ pub fn build(
                 "",
             );
             row(
-                "largest covariance change: baseline → CMA-ES (MPa²)",
+                &format!("largest covariance change: baseline → CMA-ES ({unit}²)"),
                 "0.003 → −0.01",
                 format!("{:.4} → {:.4}", c.get(changes::BASELINE)?[i], c.get(changes::CMA)?[i]),
-                "",
+                if unit == "MPa" { "" } else { "the paper's in MPa², on its PAM arm" },
             );
         }
     }
@@ -246,10 +249,12 @@ pub fn build(
         cma: cma.as_ref(),
         gmm_fit: fit.as_ref(),
         gmm_evaluate: ev.as_ref(),
+        commands: tables.commands(),
     });
     Ok(Report {
         run: run.display().to_string(),
         arm,
+        unit: unit.clone(),
         version: babble_schemas::BABBLE_VERSION.into(),
         rows,
         flags,
@@ -299,8 +304,9 @@ pub fn markdown(r: &Report) -> String {
         let draws = r.draws.map_or("the".to_string(), |d| d.to_string());
         s.push_str(&format!(
             "\n## Per goal: {draws} postures drawn from the BIC-chosen mixture, forwarded on the arm\n\n\
-             | goal | error baseline (cm) | error CMA-ES (cm) | variance baseline (MPa²) | variance CMA-ES (MPa²) \
+             | goal | error baseline (cm) | error CMA-ES (cm) | variance baseline ({u}²) | variance CMA-ES ({u}²) \
              | P baseline | P CMA-ES | paper's result |\n|---|---|---|---|---|---|---|---|\n",
+            u = r.unit
         ));
         let or_none = |v: Option<f64>, digits: usize| v.map_or("none".to_string(), |v| format!("{v:.digits$}"));
         for g in &r.goals {

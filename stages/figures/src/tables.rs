@@ -49,6 +49,12 @@ impl RunTables {
         Ok(t)
     }
 
+    /// The unit and range of the run's commands (its tables' stamp) when they are not
+    /// the PAM arm's.
+    pub fn commands(&self) -> Option<&babble_schemas::Commands> {
+        self.tables.values().map(|(t, _)| t.commands()).find(|c| !c.is_pam())
+    }
+
     /// The unit the run's commands are in (its tables' stamp): `MPa` on a PAM arm.
     pub fn command_unit(&self) -> String {
         self.tables
