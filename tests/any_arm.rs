@@ -177,5 +177,18 @@ fn the_scale_measured_on_the_arm_sets_the_lengths_and_is_one_on_the_paper_arm() 
     let spacing = record["config"]["grid_spacing"].as_f64().unwrap();
     let want = 0.03 * (workspace / paper).cbrt();
     assert_eq!(spacing, want, "the grid is the paper's 3 cm × (workspace / paper's)^(1/3)");
+
+    // The file itself, named in [arm]: the same lengths; a file that is not one is named.
+    let by_file = dir.path().join("by-file");
+    let measured = format!("arm.measured=\"file:{}\"", section.display());
+    let with_file = [&args[..], &["--set", &measured]].concat();
+    run_json("pipelines/paper.toml", &by_file, &with_file);
+    let record: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(by_file.join("goal-space/stage.json")).unwrap()).unwrap();
+    assert_eq!(record["config"]["grid_spacing"].as_f64().unwrap(), want);
+    let bad = "arm.measured=\"file:pipelines/motor-babbling.toml\"".to_string();
+    let bad_out = dir.path().join("bad").display().to_string();
+    let o = babble(&[&["run", "pipelines/paper.toml", "--out", &bad_out][..], &args, &["--set", &bad]].concat());
+    assert!(!o.ok && o.stderr.contains("[arm.measured]") && o.stderr.contains("motor-babbling.toml"), "{}", o.stderr);
     assert!(workspace > 20.0 * paper, "the spatial arm's workspace {workspace} m³ against paper's {paper}");
 }

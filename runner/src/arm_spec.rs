@@ -59,7 +59,7 @@ pub struct ArmSpec {
     /// its workspace sets the stages' default lengths (docs/fidelity.md, "Lengths on
     /// another arm").
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub measured: Option<crate::measured::MeasuredScale>,
+    pub measured: Option<crate::measured::Measured>,
 }
 
 /// The plant of a MuJoCo model, described in `[arm.mujoco]`.
@@ -159,7 +159,11 @@ impl ArmSpec {
     }
 
     /// Hash a preset file into [`Self::preset_sha256`]; a hand-written hash is refused.
+    /// A measured scale given as a file is read into the section.
     pub fn resolve_preset(&mut self) -> Result<(), ArmSettingError> {
+        if let Some(m) = &self.measured {
+            self.measured = Some(crate::measured::Measured::Inline(m.resolve().map_err(ArmSettingError::Measured)?));
+        }
         if self.preset_sha256.take().is_some() {
             return Err(ArmSettingError::HashGiven);
         }
@@ -208,11 +212,12 @@ impl ArmSpec {
 
     /// [`Self::check`] but for the safety layer, which is checked against what this finds.
     fn facts(&self) -> Result<babble_stage::ArmFacts, ArmSettingError> {
-        if let Some(m) = &self.measured {
+        let measured = self.measured.as_ref().map(|m| m.resolve()).transpose().map_err(ArmSettingError::Measured)?;
+        if let Some(m) = &measured {
             m.validate().map_err(ArmSettingError::Measured)?;
         }
         let mut facts = self.stated_facts()?;
-        facts.workspace_m3 = self.measured.as_ref().map(|m| m.workspace_m3);
+        facts.workspace_m3 = measured.map(|m| m.workspace_m3);
         Ok(facts)
     }
 

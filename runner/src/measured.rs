@@ -6,6 +6,41 @@
 
 use serde::{Deserialize, Serialize};
 
+/// `[arm] measured`: the section itself, or `"file:PATH"`, the file `babble arm scale
+/// --out PATH` wrote (read when the pipeline loads, and kept inline from then on).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Measured {
+    Inline(MeasuredScale),
+    File(String),
+}
+
+impl Measured {
+    /// The measurement, reading a `file:` reference (size-limited) into it.
+    pub fn resolve(&self) -> Result<MeasuredScale, String> {
+        let path = match self {
+            Measured::Inline(m) => return Ok(m.clone()),
+            Measured::File(reference) => reference.strip_prefix("file:").ok_or_else(|| {
+                format!("`{reference}`: give the section ([arm.measured]) or \"file:PATH\" of `babble arm scale --out`")
+            })?,
+        };
+        let bytes = babble_files::read(std::path::Path::new(path), babble_files::TEXT_LIMIT, "measured scale")
+            .map_err(|e| format!("file:{path}: {e}"))?;
+        let text = String::from_utf8(bytes).map_err(|_| format!("file:{path}: not UTF-8 text"))?;
+        #[derive(Deserialize)]
+        struct Arm {
+            measured: MeasuredScale,
+        }
+        #[derive(Deserialize)]
+        struct File {
+            arm: Arm,
+        }
+        let file: File = toml::from_str(&text)
+            .map_err(|e| format!("file:{path}: not the [arm.measured] section `babble arm scale` writes: {e}"))?;
+        Ok(file.arm.measured)
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MeasuredScale {
