@@ -278,6 +278,17 @@ pub struct CmaBabbling {
     pub f_target: f64,
     pub goals_with_wider_variance: usize,
     pub per_goal: Vec<CmaGoal>,
+    /// Fig. 8: trials whose step size σ rose above its start σ0 at some generation, of
+    /// all trials and of those that reached f* (0 in a summary written before these).
+    #[serde(default)]
+    pub trials_sigma_rose: usize,
+    #[serde(default)]
+    pub trials_reached_sigma_rose: usize,
+    /// Median robot time of a trial's search (s): from its first candidate's observation
+    /// to its last (the feedback run before it not counted); the paper: "on average 5
+    /// minutes". None without a trial of two candidates or more.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub trial_search_robot_s: Option<f64>,
     /// What of this stage's result is not the paper's kind (babble_schemas::verdict's
     /// rules that this stage's own numbers can decide), in words; none when no rule is met.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -286,6 +297,26 @@ pub struct CmaBabbling {
 
 impl Summary for CmaBabbling {
     const KIND: &'static str = "cma-babbling";
+}
+
+/// Fig. 9 on one goal: the covariance of CMA-ES's draws against the baseline's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CovarianceStructure {
+    /// Pearson correlation of the two covariances' off-diagonal entries: the structure
+    /// kept when high.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub off_diagonal_correlation: f64,
+    /// Mean variance on the diagonal, CMA-ES's over the baseline's: enhanced above 1.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub diagonal_ratio: f64,
+    /// Muscle pairs whose correlation coefficient is at least 0.5 in magnitude, in each.
+    pub strong_pairs_baseline: usize,
+    pub strong_pairs_cma: usize,
+    /// The largest rise of one muscle's standard deviation, CMA-ES's minus the
+    /// baseline's (command unit; the paper: "a maximum increased standard deviation of
+    /// 0.1 MPa" even near home).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub max_std_increase: f64,
 }
 
 /// One (goal, data set) of `gmm-fit`.
@@ -332,6 +363,9 @@ pub struct EvaluatedGoal {
     pub cma: DrawnSet,
     /// Smaller error and larger variance with CMA-ES's draws (Fig. 7).
     pub paper_result: bool,
+    /// Fig. 9's comparison of the two draws' covariances (absent in older summaries).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub structure: Option<CovarianceStructure>,
 }
 
 /// The covariance entry that changes most from the baseline to CMA-ES (Fig. 9).

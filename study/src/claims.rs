@@ -112,6 +112,87 @@ pub const CLAIMS: &[Claim] = &[
         test: "the covariance entry that changes most from baseline to CMA-ES changes downwards (cma − baseline < 0)",
         holds: |r| Some(r.summary::<GmmEvaluate>()?.largest_change?.change < 0.0),
     },
+    Claim {
+        id: "fig8_sigma_rises",
+        section: "§V-C, Fig. 8",
+        wording: "the search of the step-size increases until the defined optimum objective function value is found",
+        test: "in more than half of the trials that reached f*, the step size σ rose above its start σ0 at some \
+               generation",
+        holds: |r| {
+            let c = r.summary::<CmaBabbling>()?;
+            (c.trials_reached_f_target > 0).then_some(2 * c.trials_reached_sigma_rose > c.trials_reached_f_target)
+        },
+    },
+    Claim {
+        id: "fig9_structure_kept",
+        section: "§V-C, Fig. 9",
+        wording: "CMA-ES preserves the structure while enhancing the variance on the diagonal",
+        test: "the structure kept: the off-diagonal entries of the CMA-ES draws' covariance correlate with the \
+               baseline's, Pearson r ≥ 0.5 on the median goal compared",
+        holds: |r| median_structure(r, |s| s.off_diagonal_correlation).map(|m| m >= 0.5),
+    },
+    Claim {
+        id: "fig9_diagonal_enhanced",
+        section: "§V-C, Fig. 9",
+        wording: "CMA-ES preserves the structure while enhancing the variance on the diagonal",
+        test: "the diagonal enhanced: the mean variance on the diagonal is larger in the CMA-ES draws than in the \
+               baseline's on the median goal compared (ratio > 1)",
+        holds: |r| median_structure(r, |s| s.diagonal_ratio).map(|m| m > 1.0),
+    },
+    Claim {
+        id: "fig9_more_correlations",
+        section: "§V-C, Fig. 9",
+        wording: "while also discovers more correlation within different groups of muscles",
+        test: "more muscle pairs correlated at |ρ| ≥ 0.5 in the CMA-ES draws than in the baseline's, summed over \
+               the goals compared",
+        holds: |r| {
+            let s = structures(r);
+            (!s.is_empty()).then(|| {
+                s.iter().map(|s| s.strong_pairs_cma).sum::<usize>() > s.iter().map(|s| s.strong_pairs_baseline).sum()
+            })
+        },
+    },
+    Claim {
+        id: "fig9_change_size",
+        section: "§V-C, Fig. 9 caption",
+        wording: "the -0.01 covariance corresponds to the standard deviation of 0.1 MPa pressure change, consituting \
+                  25% of the PAM actuation range",
+        test: "the largest covariance change's CMA-ES entry is at least 0.01 MPa² in magnitude (a standard \
+               deviation of 0.1 MPa)",
+        holds: |r| Some(r.summary::<GmmEvaluate>()?.largest_change?.cma.abs() >= 0.01),
+    },
+    Claim {
+        id: "home_std_rises",
+        section: "§VI (conclusion)",
+        wording: "Even in the home position where motor abundance has already been well-explored, local motor \
+                  babbling shows a maximum increased standard deviation of 0.1 MPa",
+        test: "on the queried goal nearest home, some muscle's standard deviation is at least 0.1 MPa larger in \
+               the CMA-ES draws than in the baseline's",
+        holds: |r| {
+            let cma = r.summary::<CmaBabbling>()?;
+            let nearest = cma.per_goal.iter().filter(|g| g.home_distance_m.is_some()).min_by(|a, b| {
+                a.home_distance_m.unwrap_or(f64::NAN).total_cmp(&b.home_distance_m.unwrap_or(f64::NAN))
+            })?;
+            let e = r.summary::<GmmEvaluate>()?;
+            let s = e.per_goal.iter().find(|g| g.goal == nearest.goal)?.structure.clone()?;
+            Some(s.max_std_increase >= 0.1)
+        },
+    },
+    Claim {
+        id: "edge_errors_reduced",
+        section: "§IV-B",
+        wording: "the error distribution still shows a few errors larger than 3 cm, which can be further reduced \
+                  later by motor babbling using CMA-ES",
+        test: "on every goal whose baseline draws err by more than 3 cm on average, the CMA-ES draws err less \
+               (no such goal: the run cannot say)",
+        holds: |r| {
+            let goals = r.canonical_goals();
+            let over: Vec<_> = goals.iter().filter(|g| g.dataset == "baseline" && g.error_mean > 0.03).collect();
+            let cma = |goal: u32| goals.iter().find(|g| g.goal == goal && g.dataset == "cma").map(|g| g.error_mean);
+            let pairs: Vec<(f64, f64)> = over.iter().filter_map(|b| Some((b.error_mean, cma(b.goal)?))).collect();
+            (!pairs.is_empty()).then(|| pairs.iter().all(|(b, c)| c < b))
+        },
+    },
 ];
 
 /// A number whose spread over seeds a study shows.
@@ -231,7 +312,47 @@ pub const HEADLINES: &[Headline] = &[
         paper: Some(1.0),
         value: |r| r.summary::<CmaBabbling>().map(|c| c.trials_reached_f_target as f64 / c.trials as f64),
     },
+    Headline {
+        id: "trial_search_minutes",
+        label: "robot time of a CMA-ES trial's search, median (its feedback run not counted)",
+        unit: "min",
+        scale: 1.0 / 60.0,
+        paper: Some(5.0),
+        value: |r| r.summary::<CmaBabbling>()?.trial_search_robot_s,
+    },
+    Headline {
+        id: "off_diagonal_correlation",
+        label: "Fig. 9: correlation of the CMA-ES and baseline covariances' off-diagonal entries, median goal",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| median_structure(r, |s| s.off_diagonal_correlation),
+    },
+    Headline {
+        id: "diagonal_ratio",
+        label: "Fig. 9: mean diagonal variance, CMA-ES / baseline, median goal",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| median_structure(r, |s| s.diagonal_ratio),
+    },
 ];
+
+/// Fig. 9's covariance comparison of every goal compared (canonical gmm-evaluate).
+fn structures(r: &RunFacts) -> Vec<babble_schemas::summaries::CovarianceStructure> {
+    r.summary::<GmmEvaluate>().map_or(Vec::new(), |e| e.per_goal.into_iter().filter_map(|g| g.structure).collect())
+}
+
+/// The median over the goals compared of one number of Fig. 9's comparison (NaNs left out).
+fn median_structure(r: &RunFacts, f: fn(&babble_schemas::summaries::CovarianceStructure) -> f64) -> Option<f64> {
+    let mut v: Vec<f64> = structures(r).iter().map(f).filter(|v| v.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+}
 
 /// Goals whose CMA-ES draws have both a larger mean and a larger standard deviation
 /// (over the muscles) of the per-muscle pressure variance than the baseline's, and

@@ -60,6 +60,41 @@ fn mean_std(v: &[f64]) -> (f64, f64) {
 }
 
 /// Population covariance of `rows` (row-major, `d` wide).
+/// Fig. 9's reading of two d×d covariances (row-major): the baseline's and CMA-ES's.
+fn structure(base: &[f64], cma: &[f64], d: usize) -> summaries::CovarianceStructure {
+    let off: Vec<(f64, f64)> =
+        (0..d).flat_map(|a| (a + 1..d).map(move |b| (a, b))).map(|(a, b)| (base[a * d + b], cma[a * d + b])).collect();
+    let pearson = {
+        let n = off.len() as f64;
+        let (mx, my) = (off.iter().map(|p| p.0).sum::<f64>() / n, off.iter().map(|p| p.1).sum::<f64>() / n);
+        let cov: f64 = off.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
+        let (vx, vy): (f64, f64) =
+            (off.iter().map(|p| (p.0 - mx).powi(2)).sum(), off.iter().map(|p| (p.1 - my).powi(2)).sum());
+        if vx > 0.0 && vy > 0.0 { cov / (vx * vy).sqrt() } else { f64::NAN }
+    };
+    let diag = |c: &[f64]| (0..d).map(|i| c[i * d + i]).sum::<f64>() / d as f64;
+    let strong = |c: &[f64]| {
+        (0..d)
+            .flat_map(|a| (a + 1..d).map(move |b| (a, b)))
+            .filter(|&(a, b)| {
+                let s = (c[a * d + a] * c[b * d + b]).sqrt();
+                s > 0.0 && (c[a * d + b] / s).abs() >= 0.5
+            })
+            .count()
+    };
+    let max_std_increase = (0..d)
+        .map(|i| cma[i * d + i].max(0.0).sqrt() - base[i * d + i].max(0.0).sqrt())
+        .fold(f64::NEG_INFINITY, f64::max);
+    let (b, c) = (diag(base), diag(cma));
+    summaries::CovarianceStructure {
+        off_diagonal_correlation: pearson,
+        diagonal_ratio: if b > 0.0 { c / b } else { f64::NAN },
+        strong_pairs_baseline: strong(base),
+        strong_pairs_cma: strong(cma),
+        max_std_increase,
+    }
+}
+
 fn covariance(rows: &[f64], d: usize) -> Vec<f64> {
     let n = rows.len() / d;
     let mean: Vec<f64> = (0..d).map(|j| rows.chunks_exact(d).map(|r| r[j]).sum::<f64>() / n as f64).collect();
@@ -243,6 +278,7 @@ impl Stage for GmmEvaluate {
                     baseline: set(rb),
                     cma: set(rc),
                     paper_result: su.variance_mean[rc] > su.variance_mean[rb] && su.error_mean[rc] < su.error_mean[rb],
+                    structure: Some(structure(&b.2, &m.2, d)),
                 });
             }
         }
@@ -420,5 +456,30 @@ impl ChangeCols {
                 changes::CHANGE.with(self.change),
             ],
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fig9_structure_reads_kept_enhanced_and_new_correlations() {
+        // Three muscles: the baseline correlates 1 and 2 (ρ = 0.5); CMA-ES has the same
+        // shape at four times the variance (std doubled) and adds ρ = −0.6 on (1, 3).
+        let base = [1.0, 0.5, 0.0, 0.5, 1.0, 0.1, 0.0, 0.1, 1.0];
+        let scaled: Vec<f64> = base.iter().map(|v| 4.0 * v).collect();
+        let s = structure(&base, &scaled, 3);
+        assert!((s.off_diagonal_correlation - 1.0).abs() < 1e-12, "{s:?}");
+        assert!((s.diagonal_ratio - 4.0).abs() < 1e-12 && (s.max_std_increase - 1.0).abs() < 1e-12, "{s:?}");
+        assert_eq!((s.strong_pairs_baseline, s.strong_pairs_cma), (1, 1));
+        let mut more = scaled.clone();
+        more[2] = -2.4;
+        more[6] = -2.4;
+        let s = structure(&base, &more, 3);
+        assert_eq!(s.strong_pairs_cma, 2);
+        assert!(s.off_diagonal_correlation < 1.0 && s.off_diagonal_correlation > 0.0, "{s:?}");
+        let same = structure(&base, &base, 3);
+        assert_eq!((same.diagonal_ratio, same.max_std_increase), (1.0, 0.0));
     }
 }
