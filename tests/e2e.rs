@@ -12,6 +12,7 @@ mod calibration;
 mod cli_arm;
 mod cma_babbling;
 mod dataset;
+mod docs_fresh;
 mod faults;
 mod fidelity;
 mod figures;
