@@ -420,17 +420,6 @@ impl ArmFacts {
         self.reach_m.filter(|r| r.is_finite() && *r > 0.0).map(|r| r / paper)
     }
 
-    /// Where [`Self::scale`] comes from, in words (for the ledger and `arm info`).
-    pub fn scale_rule(&self) -> &'static str {
-        if self.workspace_m3.is_some_and(|v| v.is_finite() && v > 0.0) {
-            "(measured workspace / the paper arm's)^(1/3)"
-        } else if self.scale().is_some() {
-            "stated reach / the paper arm's reach"
-        } else {
-            "the paper's (the arm states no reach and no measured workspace)"
-        }
-    }
-
     /// The actuation range against the PAM arm's 0.4 MPa (1 on every PAM arm, 2.5 on an
     /// arm of activations in [0, 1]): what a command-valued default is multiplied by.
     pub fn command_scale(&self) -> f64 {
