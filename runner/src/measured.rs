@@ -8,11 +8,32 @@ use serde::{Deserialize, Serialize};
 
 /// `[arm] measured`: the section itself, or `"file:PATH"`, the file `babble arm scale
 /// --out PATH` wrote (read when the pipeline loads, and kept inline from then on).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Measured {
     Inline(MeasuredScale),
     File(String),
+}
+
+/// A string is a file reference, a table the section: a bad key in the table is named
+/// (an untagged enum would only say that nothing matched).
+impl<'de> Deserialize<'de> for Measured {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Visitor;
+        impl<'de> serde::de::Visitor<'de> for Visitor {
+            type Value = Measured;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("the [arm.measured] section, or \"file:PATH\" of `babble arm scale --out`")
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Measured, E> {
+                Ok(Measured::File(v.to_string()))
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<Measured, A::Error> {
+                MeasuredScale::deserialize(serde::de::value::MapAccessDeserializer::new(map)).map(Measured::Inline)
+            }
+        }
+        d.deserialize_any(Visitor)
+    }
 }
 
 impl Measured {
@@ -217,6 +238,25 @@ pub fn to_toml(scale: &MeasuredScale, arm: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_section_a_file_reference_and_a_misspelt_key() {
+        #[derive(Deserialize)]
+        struct Arm {
+            measured: Measured,
+        }
+        let inline: Arm = toml::from_str("[measured]\nworkspace_m3 = 0.2\npostures = 2000\n").unwrap();
+        assert!(matches!(inline.measured, Measured::Inline(ref m) if m.workspace_m3 == 0.2 && m.d_m.is_none()));
+        let file: Arm = toml::from_str("measured = \"file:scale.toml\"\n").unwrap();
+        assert_eq!(file.measured, Measured::File("file:scale.toml".into()));
+        let e = toml::from_str::<Arm>("[measured]\nworkspace_m3 = 0.2\npostures = 2000\nworkspce = 1\n").err().unwrap();
+        assert!(e.to_string().contains("unknown field `workspce`"), "{e}");
+        let e = Measured::File("scale.toml".into()).resolve().unwrap_err();
+        assert!(e.contains("file:PATH"), "{e}");
+        // Stored inline (as a log's arm_spec carries it), it reads back.
+        let json = serde_json::to_string(&inline.measured).unwrap();
+        assert_eq!(serde_json::from_str::<Measured>(&json).unwrap(), inline.measured);
+    }
 
     #[test]
     fn a_measurement_out_of_range_is_named() {
