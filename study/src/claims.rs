@@ -345,13 +345,8 @@ fn structures(r: &RunFacts) -> Vec<babble_schemas::summaries::CovarianceStructur
 
 /// The median over the goals compared of one number of Fig. 9's comparison (NaNs left out).
 fn median_structure(r: &RunFacts, f: fn(&babble_schemas::summaries::CovarianceStructure) -> f64) -> Option<f64> {
-    let mut v: Vec<f64> = structures(r).iter().map(f).filter(|v| v.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    Some(if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) })
+    let v: Vec<f64> = structures(r).iter().map(f).filter(|v| v.is_finite()).collect();
+    (!v.is_empty()).then(|| babble_model::errors::median(&v))
 }
 
 /// Goals whose CMA-ES draws have both a larger mean and a larger standard deviation

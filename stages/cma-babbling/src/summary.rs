@@ -41,15 +41,11 @@ pub(crate) fn summarise(runs: &[GoalRun], p: &Params, home: Option<[f64; 3]>) ->
     let capped = runs.iter().flat_map(|r| &r.trials).filter(|t| t.stop == "max_trial_robot_s").count();
     let rose = |t: &&crate::algorithm::Trial| t.generations.iter().any(|g| g.sigma > t.sigma0);
     let all_trials = || runs.iter().flat_map(|r| &r.trials);
-    let mut searches: Vec<f64> = all_trials()
+    let searches: Vec<f64> = all_trials()
         .filter(|t| t.evaluations.len() >= 2)
         .map(|t| t.evaluations[t.evaluations.len() - 1].t - t.evaluations[0].t)
         .collect();
-    searches.sort_by(f64::total_cmp);
-    let median = (!searches.is_empty()).then(|| {
-        let n = searches.len();
-        if n % 2 == 1 { searches[n / 2] } else { 0.5 * (searches[n / 2 - 1] + searches[n / 2]) }
-    });
+    let median = (!searches.is_empty()).then(|| babble_model::errors::median(&searches));
     let mut summary = summaries::CmaBabbling {
         goals: runs.len(),
         trials,
