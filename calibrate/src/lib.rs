@@ -28,7 +28,7 @@ pub mod twin;
 pub use error::{CalibrateError, RecordingFault, TwinError};
 pub use fit::{Calibration, FITTED, FitOptions, calibrate, judge};
 pub use misfit::{ABOVE_FLOOR, AT_BOUND, Assessment, BETTER, Floor, NEAR_FLOOR, assess, floor_for, noise_floor};
-pub use muscle_map::MuscleMap;
+pub use muscle_map::{MapError, MuscleMap};
 pub use recording::Recording;
 pub use regulator::{Regulator, regulator};
 pub use split::{Segment, Split};

@@ -10,6 +10,20 @@ use babble_arm::boundary::{PRESSURE_MAX, PRESSURE_MIN};
 use babble_arm::sim::N_MUSCLES;
 use babble_schemas::Commands;
 
+/// A map that cannot be made, by what is wrong.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MapError {
+    #[error("the recording has no muscles")]
+    NoMuscles,
+    #[error(
+        "{0} muscle indices given: the simulator family has {N_MUSCLES} muscles, give one recorded muscle (0-based \
+         index) for each"
+    )]
+    Count(usize),
+    #[error("muscle index {index} given: the recording has {recorded} muscles (0 to {})", recorded - 1)]
+    Index { index: usize, recorded: usize },
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct MuscleMap {
     /// The recorded muscle each of the family's muscles takes, in the family's order.
@@ -23,9 +37,9 @@ pub struct MuscleMap {
 
 impl MuscleMap {
     /// The positional rule for an arm of `recorded` muscles in `commands`.
-    pub fn by_position(recorded: usize, commands: &Commands) -> Result<Self, String> {
+    pub fn by_position(recorded: usize, commands: &Commands) -> Result<Self, MapError> {
         if recorded == 0 {
-            return Err("the recording has no muscles".into());
+            return Err(MapError::NoMuscles);
         }
         Ok(MuscleMap {
             from: std::array::from_fn(|j| j * recorded / N_MUSCLES),
@@ -36,19 +50,12 @@ impl MuscleMap {
     }
 
     /// The map `from` (one recorded muscle index per family muscle, 24 of them).
-    pub fn given(from: &[usize], recorded: usize, commands: &Commands) -> Result<Self, String> {
+    pub fn given(from: &[usize], recorded: usize, commands: &Commands) -> Result<Self, MapError> {
         if from.len() != N_MUSCLES {
-            return Err(format!(
-                "{} muscle indices given: the simulator family has {N_MUSCLES} muscles, give one recorded muscle \
-                 (0-based index) for each",
-                from.len()
-            ));
+            return Err(MapError::Count(from.len()));
         }
-        if let Some(&i) = from.iter().find(|&&i| i >= recorded) {
-            return Err(format!(
-                "muscle index {i} given: the recording has {recorded} muscles (0 to {})",
-                recorded - 1
-            ));
+        if let Some(&index) = from.iter().find(|&&i| i >= recorded) {
+            return Err(MapError::Index { index, recorded });
         }
         Ok(MuscleMap { from: std::array::from_fn(|j| from[j]), recorded, commands: commands.clone(), given: true })
     }
@@ -119,8 +126,8 @@ mod tests {
     #[test]
     fn a_given_map_must_name_24_muscles_of_the_recording() {
         let a = Commands { unit: "activation".into(), range: [0.0, 1.0] };
-        assert!(MuscleMap::given(&[0; 23], 32, &a).unwrap_err().contains("24 muscles"));
-        let e = MuscleMap::given(&[32; 24], 32, &a).unwrap_err();
+        assert!(MuscleMap::given(&[0; 23], 32, &a).unwrap_err().to_string().contains("24 muscles"));
+        let e = MuscleMap::given(&[32; 24], 32, &a).unwrap_err().to_string();
         assert!(e.contains("index 32") && e.contains("0 to 31"), "{e}");
         let m = MuscleMap::given(&[3; 24], 32, &a).unwrap();
         assert!(m.describe().unwrap().contains("as given") && m.describe().unwrap().contains("1 of the 32"));

@@ -64,7 +64,7 @@ impl Recording {
             Some(from) => MuscleMap::given(from, width, table.commands()),
             None => MuscleMap::by_position(width, table.commands()),
         }
-        .map_err(bad)?;
+        .map_err(|e| bad(e.to_string()))?;
         let mapped = |rows: babble_schemas::Rows<'_>| rows.iter().map(|r| map.map(r)).collect::<Vec<_>>();
         let rec = Recording {
             name: file.to_string(),

@@ -362,7 +362,7 @@ pub enum ArmSettingError {
     #[error(transparent)]
     Mujoco(babble_mujoco::MujocoError),
     #[error("[arm.measured]: {0}")]
-    Measured(String),
+    Measured(crate::measured::MeasuredError),
     #[error("disconnect_after rehearses failures on simulated arms only")]
     DisconnectNotSimulated,
     #[error("preset `{STAGE_PRESET}{name}` is a twin of the simulated arm; set plant = \"sim\" (it is `{plant}`)")]

@@ -36,18 +36,30 @@ impl<'de> Deserialize<'de> for Measured {
     }
 }
 
+/// A measured scale that cannot be used, by what is wrong with it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MeasuredError {
+    #[error("`{0}`: give the section ([arm.measured]) or \"file:PATH\" of `babble arm scale --out`")]
+    Reference(String),
+    #[error("file:{path}: {message}")]
+    File { path: String, message: String },
+    #[error("{key} = {value}: {expected}")]
+    Value { key: &'static str, value: String, expected: &'static str },
+}
+
 impl Measured {
     /// The measurement, reading a `file:` reference (size-limited) into it.
-    pub fn resolve(&self) -> Result<MeasuredScale, String> {
+    pub fn resolve(&self) -> Result<MeasuredScale, MeasuredError> {
         let path = match self {
             Measured::Inline(m) => return Ok(m.clone()),
-            Measured::File(reference) => reference.strip_prefix("file:").ok_or_else(|| {
-                format!("`{reference}`: give the section ([arm.measured]) or \"file:PATH\" of `babble arm scale --out`")
-            })?,
+            Measured::File(reference) => {
+                reference.strip_prefix("file:").ok_or_else(|| MeasuredError::Reference(reference.clone()))?
+            }
         };
+        let file_error = |message: String| MeasuredError::File { path: path.to_string(), message };
         let bytes = babble_files::read(std::path::Path::new(path), babble_files::TEXT_LIMIT, "measured scale")
-            .map_err(|e| format!("file:{path}: {e}"))?;
-        let text = String::from_utf8(bytes).map_err(|_| format!("file:{path}: not UTF-8 text"))?;
+            .map_err(|e| file_error(e.to_string()))?;
+        let text = String::from_utf8(bytes).map_err(|_| file_error("not UTF-8 text".into()))?;
         #[derive(Deserialize)]
         struct Arm {
             measured: MeasuredScale,
@@ -57,7 +69,7 @@ impl Measured {
             arm: Arm,
         }
         let file: File = toml::from_str(&text)
-            .map_err(|e| format!("file:{path}: not the [arm.measured] section `babble arm scale` writes: {e}"))?;
+            .map_err(|e| file_error(format!("not the [arm.measured] section `babble arm scale` writes: {e}")))?;
         Ok(file.arm.measured)
     }
 }
@@ -89,29 +101,31 @@ pub struct MeasuredScale {
 
 impl MeasuredScale {
     /// Every value finite and in a range an arm can have.
-    pub fn validate(&self) -> Result<(), String> {
-        let bad = |key: &str, v: f64, range: &str| Err(format!("{key} = {v}: {range}"));
+    pub fn validate(&self) -> Result<(), MeasuredError> {
+        let bad = |key, value: &dyn std::fmt::Debug, expected| {
+            Err(MeasuredError::Value { key, value: format!("{value:?}"), expected })
+        };
         if !(self.workspace_m3.is_finite() && self.workspace_m3 > 1e-12 && self.workspace_m3 < 1e3) {
             return bad(
                 "workspace_m3",
-                self.workspace_m3,
+                &self.workspace_m3,
                 "give a volume in (0, 1000) m³, as `babble arm scale` prints",
             );
         }
         if self.postures < 4 {
-            return Err(format!("postures = {}: a hull needs at least 4 postures", self.postures));
+            return bad("postures", &self.postures, "a hull needs at least 4 postures");
         }
         for (key, v) in [("d_m", self.d_m), ("hold_median_s", self.hold_median_s), ("hold_max_s", self.hold_max_s)] {
             if let Some(v) = v
                 && !(v.is_finite() && (0.0..1e4).contains(&v))
             {
-                return bad(key, v, "give a finite, non-negative value");
+                return bad(key, &v, "give a finite, non-negative value");
             }
         }
         if let Some([lo, hi]) = self.box_m
             && !(0..3).all(|k| lo[k].is_finite() && hi[k].is_finite() && lo[k] <= hi[k])
         {
-            return Err(format!("box_m = {:?}: give [[min x, min y, min z], [max x, max y, max z]]", self.box_m));
+            return bad("box_m", &[lo, hi], "give [[min x, min y, min z], [max x, max y, max z]]");
         }
         Ok(())
     }
@@ -142,6 +156,8 @@ pub enum ScaleError {
     Hull { postures: usize, message: String },
     #[error("{0}")]
     Setting(String),
+    #[error(transparent)]
+    Measured(#[from] MeasuredError),
 }
 
 /// Measure the scale of `arm` (through its safety layer: every command is one a stage
@@ -208,7 +224,7 @@ pub fn measure(
         hold_max_s: holds.last().copied(),
         by,
     };
-    scale.validate().map_err(ScaleError::Setting)?;
+    scale.validate()?;
     Ok(scale)
 }
 
@@ -251,7 +267,7 @@ mod tests {
         assert_eq!(file.measured, Measured::File("file:scale.toml".into()));
         let e = toml::from_str::<Arm>("[measured]\nworkspace_m3 = 0.2\npostures = 2000\nworkspce = 1\n").err().unwrap();
         assert!(e.to_string().contains("unknown field `workspce`"), "{e}");
-        let e = Measured::File("scale.toml".into()).resolve().unwrap_err();
+        let e = Measured::File("scale.toml".into()).resolve().unwrap_err().to_string();
         assert!(e.contains("file:PATH"), "{e}");
         // Stored inline (as a log's arm_spec carries it), it reads back.
         let json = serde_json::to_string(&inline.measured).unwrap();
@@ -270,13 +286,13 @@ mod tests {
             by: String::new(),
         };
         assert!(ok.validate().is_ok());
-        let e = MeasuredScale { workspace_m3: f64::NAN, ..ok.clone() }.validate().unwrap_err();
+        let e = MeasuredScale { workspace_m3: f64::NAN, ..ok.clone() }.validate().unwrap_err().to_string();
         assert!(e.contains("workspace_m3"), "{e}");
-        let e = MeasuredScale { d_m: Some(-1.0), ..ok.clone() }.validate().unwrap_err();
+        let e = MeasuredScale { d_m: Some(-1.0), ..ok.clone() }.validate().unwrap_err().to_string();
         assert!(e.contains("d_m"), "{e}");
-        let e = MeasuredScale { box_m: Some([[1.0; 3], [0.0; 3]]), ..ok.clone() }.validate().unwrap_err();
+        let e = MeasuredScale { box_m: Some([[1.0; 3], [0.0; 3]]), ..ok.clone() }.validate().unwrap_err().to_string();
         assert!(e.contains("box_m"), "{e}");
-        let e = MeasuredScale { postures: 2, ..ok }.validate().unwrap_err();
+        let e = MeasuredScale { postures: 2, ..ok }.validate().unwrap_err().to_string();
         assert!(e.contains("postures"), "{e}");
     }
 }
