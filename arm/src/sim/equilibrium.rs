@@ -41,6 +41,12 @@ impl Statics {
 
     /// Energy (J) at `theta` under effective pressures `p` (MPa).
     pub fn energy(&self, theta: &Angles, p: &[f64]) -> f64 {
+        self.energy_loaded(theta, p, &Vector3::zeros())
+    }
+
+    /// Energy with a constant force `load` (N) pulling on the hand marker: its
+    /// potential −load·x(θ) added.
+    pub fn energy_loaded(&self, theta: &Angles, p: &[f64], load: &Vector3<f64>) -> f64 {
         let pose = self.skeleton.pose(theta);
         let (eg, _) = self.skeleton.gravity(&pose, None);
         let (ep, _, _) = self.skeleton.passive(theta);
@@ -48,11 +54,18 @@ impl Statics {
         for (i, m) in self.muscles.iter().enumerate() {
             em -= m.length * self.tondu[i].work(p[i], m.contraction(theta));
         }
-        eg + ep + em
+        eg + ep + em - load.dot(&pose.marker)
     }
 
     /// Energy, gradient and Hessian.
     pub fn derivatives(&self, theta: &Angles, p: &[f64]) -> (f64, Angles, JointMatrix) {
+        self.derivatives_loaded(theta, p, &Vector3::zeros())
+    }
+
+    /// [`Self::derivatives`] with a force `load` (N) on the hand marker. The marker
+    /// turns with every joint, so as for gravity ∂x/∂θ_j = a_j × (x − o_j) and
+    /// ∂²x/∂θ_i∂θ_j = a_i × (a_j × (x − o_j)) for i ≤ j.
+    pub fn derivatives_loaded(&self, theta: &Angles, p: &[f64], load: &Vector3<f64>) -> (f64, Angles, JointMatrix) {
         let pose = self.skeleton.pose(theta);
         let mut h = JointMatrix::zeros();
         let (eg, gg) = self.skeleton.gravity(&pose, Some(&mut h));
@@ -61,6 +74,20 @@ impl Statics {
         let mut g = gg + gp;
         for j in 0..N_JOINTS {
             h[(j, j)] += hp[j];
+        }
+        if *load != Vector3::zeros() {
+            e -= load.dot(&pose.marker);
+            for j in 0..N_JOINTS {
+                let lever = pose.axis[j].cross(&(pose.marker - pose.origin[j]));
+                g[j] -= load.dot(&lever);
+                for i in 0..=j {
+                    let value = -load.dot(&pose.axis[i].cross(&lever));
+                    h[(i, j)] += value;
+                    if i != j {
+                        h[(j, i)] += value;
+                    }
+                }
+            }
         }
         for (i, m) in self.muscles.iter().enumerate() {
             let eps = m.contraction(theta);
@@ -87,10 +114,16 @@ impl Statics {
 
     /// Damped Newton from `start`.
     pub fn solve(&self, start: &Angles, p: &[f64]) -> Equilibrium {
+        self.solve_loaded(start, p, &Vector3::zeros())
+    }
+
+    /// [`Self::solve`] with a constant force `load` (N) on the hand marker: how far the
+    /// hand gives under a push, which is what its stiffness predicts (`stiffness.rs`).
+    pub fn solve_loaded(&self, start: &Angles, p: &[f64], load: &Vector3<f64>) -> Equilibrium {
         let mut theta = *start;
         let mut mu = 0.0f64;
         let mut iterations = 0;
-        let (mut e, mut g, mut h) = self.derivatives(&theta, p);
+        let (mut e, mut g, mut h) = self.derivatives_loaded(&theta, p, load);
         let mut converged = g.amax() < GRAD_TOL;
         while !converged && iterations < MAX_ITER {
             iterations += 1;
@@ -109,7 +142,7 @@ impl Statics {
             let mut accepted = false;
             for _ in 0..30 {
                 let trial = theta + alpha * step;
-                let et = self.energy(&trial, p);
+                let et = self.energy_loaded(&trial, p, load);
                 if et <= e + 1e-4 * alpha * slope {
                     theta = trial;
                     accepted = true;
@@ -121,7 +154,7 @@ impl Statics {
                 // Close to the minimum the energy change drops below its rounding
                 // error; judge the full Newton step by the residual torque instead.
                 let trial = theta + step;
-                let (et, gt, ht) = self.derivatives(&trial, p);
+                let (et, gt, ht) = self.derivatives_loaded(&trial, p, load);
                 if gt.amax() < g.amax() {
                     theta = trial;
                     (e, g, h) = (et, gt, ht);
@@ -138,7 +171,7 @@ impl Statics {
             if mu < 1e-12 {
                 mu = 0.0;
             }
-            (e, g, h) = self.derivatives(&theta, p);
+            (e, g, h) = self.derivatives_loaded(&theta, p, load);
             converged = g.amax() < GRAD_TOL || (alpha * step).amax() < 1e-13;
         }
         Equilibrium { theta, stiffness: h.diagonal(), iterations, converged }
@@ -159,20 +192,23 @@ mod tests {
         let s = Statics::new(paper_skeleton(), paper_muscles());
         let p: Vec<f64> = (0..24).map(|i| 0.05 + 0.013 * i as f64).collect();
         let th = Angles::from_fn(|i, _| 0.05 * i as f64 - 0.1);
-        let (_, g, h) = s.derivatives(&th, &p);
-        let eps = 1e-6;
-        for i in 0..N_JOINTS {
-            let mut a = th;
-            a[i] += eps;
-            let mut b = th;
-            b[i] -= eps;
-            let fd = (s.energy(&a, &p) - s.energy(&b, &p)) / (2.0 * eps);
-            assert!((fd - g[i]).abs() < 1e-5 * fd.abs().max(1.0), "grad {i}: {fd} vs {}", g[i]);
-            let (_, ga, _) = s.derivatives(&a, &p);
-            let (_, gb, _) = s.derivatives(&b, &p);
-            for j in 0..N_JOINTS {
-                let fd = (ga[j] - gb[j]) / (2.0 * eps);
-                assert!((fd - h[(i, j)]).abs() < 1e-4 * fd.abs().max(1.0), "hess {i},{j}: {fd} vs {}", h[(i, j)]);
+        // With and without a push on the hand (the stiffness test's load).
+        for load in [Vector3::zeros(), Vector3::new(3.0, -2.0, 5.0)] {
+            let (_, g, h) = s.derivatives_loaded(&th, &p, &load);
+            let eps = 1e-6;
+            for i in 0..N_JOINTS {
+                let mut a = th;
+                a[i] += eps;
+                let mut b = th;
+                b[i] -= eps;
+                let fd = (s.energy_loaded(&a, &p, &load) - s.energy_loaded(&b, &p, &load)) / (2.0 * eps);
+                assert!((fd - g[i]).abs() < 1e-5 * fd.abs().max(1.0), "grad {i}: {fd} vs {}", g[i]);
+                let (_, ga, _) = s.derivatives_loaded(&a, &p, &load);
+                let (_, gb, _) = s.derivatives_loaded(&b, &p, &load);
+                for j in 0..N_JOINTS {
+                    let fd = (ga[j] - gb[j]) / (2.0 * eps);
+                    assert!((fd - h[(i, j)]).abs() < 1e-4 * fd.abs().max(1.0), "hess {i},{j}: {fd} vs {}", h[(i, j)]);
+                }
             }
         }
     }

@@ -22,6 +22,7 @@ pub mod muscle;
 pub mod preset;
 pub mod preset_file;
 pub mod skeleton;
+pub mod stiffness;
 
 use rand::RngExt;
 use rand_distr::{Distribution, Normal};
