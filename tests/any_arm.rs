@@ -45,6 +45,11 @@ fn the_paper_pipeline_on_another_arm_describes_that_arm() {
         serde_json::from_str(&std::fs::read_to_string(out.join("cma-babbling/stage.json")).unwrap()).unwrap();
     assert_eq!(record["config"]["popsize"], 10, "{}", record["config"]);
 
+    // Its mechanics are not the PAM model's: no stiffness is computed, and it says so.
+    let stiffness = &stage(&run, "stiffness")["summary"];
+    assert!(stiffness["model"].is_null() && stiffness["postures"] == 0, "{stiffness}");
+    assert!(stiffness["flags"][0].as_str().unwrap().starts_with("no stiffness measured"), "{stiffness}");
+
     let r = report(&out);
     assert_eq!(r["arm"], "spatial:3");
     let arm = ledger_row(&r, "the arm");

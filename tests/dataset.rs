@@ -40,9 +40,10 @@ fn every_figure_and_the_report_come_from_the_dataset() {
     let figs = dir.path().join("figs");
     let o = babble(&["figures", DATASET, "--out", figs.to_str().unwrap()]);
     assert!(o.ok, "{}", o.stderr);
-    // Every paper figure is drawn; only the active learner's (another pipeline's) are skipped.
+    // Every paper figure is drawn; only the active learner's (another pipeline's) and the
+    // stiffness stage's (which the dataset predates) are skipped.
     for line in o.stdout.lines().filter(|l| l.contains("skipped")) {
-        assert!(line.contains("skipped  active_"), "{}", o.stdout);
+        assert!(line.contains("skipped  active_") || line.contains("skipped  stiffness:"), "{}", o.stdout);
     }
     let mut n = 0;
     for f in std::fs::read_dir(&figs).unwrap().flatten() {

@@ -29,5 +29,6 @@ mod replay_resume;
 mod run_dir_owner;
 mod sim_arm_calibration;
 mod stage_graph;
+mod stiffness;
 mod study;
 mod views;

@@ -30,7 +30,12 @@ fn problems(run: &Path, expect: &[&str]) -> Vec<String> {
             "fig08_cma_trial" => &["f* = "],
             "fig07_error_variance" => &["bar: mean, whiskers: ± 1 std of the draws", "role in the paper's choice"],
             "fig09_covariances" => &["muscle", "MPa²"],
+            // With the stiffness stage's pair, Fig. 10's postures are it, named by stiffness.
+            "fig10_synergy" if names.contains(&"stiffness") => {
+                &["hand marker, as reached", "base marker (origin)", "joints", "MPa", "relaxed: hand stiffness"]
+            }
             "fig10_synergy" => &["hand marker, as reached", "base marker (origin)", "joints", "MPa"],
+            "stiffness" => &["N/m", "CMA-ES", "the relaxed and the stiffened CMA-ES draw of one point"],
             "active_regions" => &["competence", "leaf, shaded by competence"],
             "active_progress" => &["median leaf", "middle half of the leaves"],
             _ => &[],
@@ -65,6 +70,7 @@ fn every_figure_is_uncut_to_scale_and_keyed() {
         "fig08_cma_trial",
         "fig09_covariances",
         "fig10_synergy",
+        "stiffness",
     ];
     // The README's gallery is this run's figures, as drawn (docs/gallery/update.sh).
     for f in papers {
@@ -88,7 +94,8 @@ fn every_figure_is_uncut_to_scale_and_keyed() {
         );
     }
     let mut all = problems(&paper, &papers);
-    all.extend(problems(&root().join("datasets/sim-paper-small"), &papers));
+    // The shipped dataset predates the stiffness stage: every figure of the paper's.
+    all.extend(problems(&root().join("datasets/sim-paper-small"), &papers[..10]));
     all.extend(problems(&active, &["active_regions", "active_progress"]));
     assert!(all.is_empty(), "{} problems:\n{}", all.len(), all.join("\n"));
 }

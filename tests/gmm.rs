@@ -64,8 +64,9 @@ fn rerunning_the_analysis_with_other_settings_touches_only_the_gmm_stages() {
     assert!(st[5..].iter().all(|(_, s)| s == "ran"), "{st:?}");
     let after = table_hashes(&out);
     for (k, v) in &before {
-        // The GMM stages and the figures drawn from them rerun; nothing upstream may change.
-        if !k.starts_with("gmm") && !k.starts_with("figures") {
+        // The GMM stages, the stiffness of their draws and the figures drawn from them
+        // rerun; nothing upstream may change.
+        if !k.starts_with("gmm") && !k.starts_with("stiffness") && !k.starts_with("figures") {
             assert_eq!(after[k], *v, "{k} changed");
         }
     }

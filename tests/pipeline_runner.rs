@@ -16,7 +16,7 @@ fn runs_are_bit_identical_across_thread_counts_and_the_second_run_is_cached() {
     assert_eq!(stage(&ra, "goal-space")["key"], stage(&rb, "goal-space")["key"]);
     assert!(statuses(&ra).iter().all(|(_, s)| s == "ran"));
     let (ha, hb) = (table_hashes(&a), table_hashes(&b));
-    assert_eq!(ha.len(), 24, "{ha:?}");
+    assert_eq!(ha.len(), 25, "{ha:?}");
     assert_eq!(ha, hb, "tables differ between --threads 1 and --threads 2");
 
     let again = run_json(PAPER, &a, &[]);
@@ -225,7 +225,7 @@ fn shipped_pipelines_are_listed_printed_and_run_by_name_anywhere() {
     };
     let o = elsewhere(&["run", "paper", "--out", "run", "--quiet"]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    assert_eq!(table_hashes(&dir.path().join("run")).len(), 24);
+    assert_eq!(table_hashes(&dir.path().join("run")).len(), 25);
     // A file of the name in the working directory wins over the shipped pipeline.
     std::fs::write(dir.path().join("paper"), "seed = 1\n[stages.goal-space]\nn_postures = \"many\"\n").unwrap();
     let o = elsewhere(&["run", "paper", "--out", "run"]);

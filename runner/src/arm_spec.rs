@@ -233,6 +233,7 @@ impl ArmSpec {
                 range: ros.range,
                 unit: ros.unit.clone(),
                 workspace_m3: None,
+                pam_model: None,
             });
         }
         if self.ros.is_some() {
@@ -264,6 +265,7 @@ impl ArmSpec {
                 range: pam,
                 unit: babble_arm::MPA.into(),
                 workspace_m3: None,
+                pam_model: None,
             });
         }
         self.open_plant(0)
@@ -273,6 +275,7 @@ impl ArmSpec {
                 range: plant.info().pressure_range,
                 unit: plant.info().unit.clone(),
                 workspace_m3: None,
+                pam_model: (self.plant == "sim").then(|| self.preset.clone()),
             })
             .map_err(|e| match e {
                 ArmError::Unknown { kind: "plant", name, .. } => ArmSettingError::UnknownPlant { name },

@@ -396,6 +396,79 @@ impl Summary for GmmEvaluate {
     const KIND: &'static str = "gmm-evaluate";
 }
 
+/// The hand stiffness of one data set's stable draws at one goal (N/m).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StiffnessSpread {
+    pub draws: usize,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub median: f64,
+    /// A 95 % interval of the median from the order statistics (the extremes when
+    /// there are too few draws for one).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub median_low: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub median_high: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub p10: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub p90: f64,
+    /// p90 / p10: how much stiffer the stiffest tenth of the draws is than the most
+    /// relaxed tenth, at one goal.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub range_ratio: f64,
+}
+
+/// The two draws of one data set that reach the same point (hands within `apart_m`)
+/// with the most different hand stiffness: the paper's relaxed and stiffened arm.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StiffnessPair {
+    pub relaxed: u32,
+    pub stiff: u32,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub relaxed_n_per_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub stiff_n_per_m: f64,
+    #[serde(deserialize_with = "nan_if_null")]
+    pub ratio: f64,
+    /// How far apart the two hands are (m).
+    #[serde(deserialize_with = "nan_if_null")]
+    pub apart_m: f64,
+}
+
+/// One goal of `stiffness`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StiffnessGoal {
+    pub goal: u32,
+    pub baseline: Option<StiffnessSpread>,
+    pub cma: Option<StiffnessSpread>,
+    /// Of the CMA-ES draws (the mixture the paper's Fig. 10 samples).
+    pub pair: Option<StiffnessPair>,
+}
+
+/// `stiffness`: the hand's stiffness at the postures drawn from each mixture.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Stiffness {
+    /// The PAM model whose mechanics gave the numbers; None when nothing was measured,
+    /// with `why_not` saying why (an arm whose mechanics babble does not know).
+    pub model: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub why_not: Option<String>,
+    pub postures: usize,
+    /// Postures at which the model has no stable rest (no stiffness given).
+    pub unstable: usize,
+    /// Median distance from the model's settled hand to the hand the arm reached (m):
+    /// how far the model's posture is from the arm's.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub model_gap_median_m: f64,
+    pub per_goal: Vec<StiffnessGoal>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub flags: Vec<String>,
+}
+
+impl Summary for Stiffness {
+    const KIND: &'static str = "stiffness";
+}
+
 /// One P of `gmm-table`'s sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TableBic {

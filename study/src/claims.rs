@@ -5,7 +5,9 @@
 //! A predicate returns None when the run cannot say (its pipeline lacks the stage, or
 //! a `--only` rerun left that stage behind its inputs): such runs are not counted.
 
-use babble_schemas::summaries::{CmaBabbling, GmmEvaluate, GoalBabbling, GoalSpace, OutlierCut, Repeatability};
+use babble_schemas::summaries::{
+    CmaBabbling, GmmEvaluate, GoalBabbling, GoalSpace, OutlierCut, Repeatability, Stiffness,
+};
 
 use crate::collect::RunFacts;
 
@@ -169,13 +171,24 @@ pub const CLAIMS: &[Claim] = &[
         test: "on the queried goal nearest home, some muscle's standard deviation is at least 0.1 MPa larger in \
                the CMA-ES draws than in the baseline's",
         holds: |r| {
-            let cma = r.summary::<CmaBabbling>()?;
-            let nearest = cma.per_goal.iter().filter(|g| g.home_distance_m.is_some()).min_by(|a, b| {
-                a.home_distance_m.unwrap_or(f64::NAN).total_cmp(&b.home_distance_m.unwrap_or(f64::NAN))
-            })?;
+            let nearest = nearest_home(r)?;
             let e = r.summary::<GmmEvaluate>()?;
-            let s = e.per_goal.iter().find(|g| g.goal == nearest.goal)?.structure.clone()?;
+            let s = e.per_goal.iter().find(|g| g.goal == nearest)?.structure.clone()?;
             Some(s.max_std_increase >= 0.1)
+        },
+    },
+    Claim {
+        id: "fig10_stiffness_range",
+        section: "§V-D, Fig. 10",
+        wording: "A relaxed arm posture with a lowered shoulder can be observed in (a) and (c), whereas a stiffened \
+                  arm with pronating hand and a lifted shoulder and can be observed in (b) and (d), while keep the \
+                  end effector position fixed",
+        test: "on the queried goal nearest home, the CMA-ES draws' hand stiffness spans a wider range than the \
+               baseline draws' (p90 / p10 of the endpoint stiffness of the arm settled at each draw, stage \
+               `stiffness`; an arm whose mechanics babble does not know cannot say)",
+        holds: |r| {
+            let g = stiffness_near_home(r)?;
+            Some(g.cma?.range_ratio > g.baseline?.range_ratio)
         },
     },
     Claim {
@@ -336,7 +349,48 @@ pub const HEADLINES: &[Headline] = &[
         paper: None,
         value: |r| median_structure(r, |s| s.diagonal_ratio),
     },
+    Headline {
+        id: "stiffness_pair_ratio",
+        label: "Fig. 10: hand stiffness of two CMA-ES draws reaching one point, stiffer / more relaxed, goal \
+                nearest home",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| Some(stiffness_near_home(r)?.pair?.ratio),
+    },
+    Headline {
+        id: "stiffness_cma_over_baseline",
+        label: "hand stiffness, CMA-ES draws' median / baseline draws', median goal",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| {
+            let s = r.summary::<Stiffness>()?;
+            let ratios: Vec<f64> =
+                s.per_goal.iter().filter_map(|g| Some(g.cma.as_ref()?.median / g.baseline.as_ref()?.median)).collect();
+            (!ratios.is_empty()).then(|| babble_model::errors::median(&ratios))
+        },
+    },
 ];
+
+/// The queried goal nearest home (cma-babbling's summary).
+fn nearest_home(r: &RunFacts) -> Option<u32> {
+    let cma = r.summary::<CmaBabbling>()?;
+    let nearest = cma
+        .per_goal
+        .iter()
+        .filter(|g| g.home_distance_m.is_some())
+        .min_by(|a, b| a.home_distance_m.unwrap_or(f64::NAN).total_cmp(&b.home_distance_m.unwrap_or(f64::NAN)))?;
+    Some(nearest.goal)
+}
+
+/// The stiffness stage's goal nearest home; None when the arm's mechanics were not known.
+fn stiffness_near_home(r: &RunFacts) -> Option<babble_schemas::summaries::StiffnessGoal> {
+    let nearest = nearest_home(r)?;
+    let s = r.summary::<Stiffness>()?;
+    s.model.as_ref()?;
+    s.per_goal.into_iter().find(|g| g.goal == nearest)
+}
 
 /// Fig. 9's covariance comparison of every goal compared (canonical gmm-evaluate).
 fn structures(r: &RunFacts) -> Vec<babble_schemas::summaries::CovarianceStructure> {

@@ -16,18 +16,7 @@ pub fn wilson(k: usize, n: usize) -> (f64, f64) {
     ((centre - half).max(0.0), (centre + half).min(1.0))
 }
 
-/// The `q`-quantile of `values` by linear interpolation between order statistics
-/// (R's type 7, numpy's default); None when empty.
-pub fn quantile(values: &[f64], q: f64) -> Option<f64> {
-    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let h = (v.len() - 1) as f64 * q.clamp(0.0, 1.0);
-    let (lo, hi) = (h.floor() as usize, h.ceil() as usize);
-    Some(v[lo] + (h - lo as f64) * (v[hi] - v[lo]))
-}
+pub use babble_model::errors::quantile;
 
 /// The median of `values` with its 95 % percentile-bootstrap interval (Efron 1979):
 /// 4000 resamples from a seeded ChaCha stream, so the interval is reproducible. For

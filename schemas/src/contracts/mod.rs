@@ -27,5 +27,6 @@ pub mod goal_space;
 pub mod ingest;
 pub mod outlier_cut;
 pub mod repeatability;
+pub mod stiffness;
 pub mod study;
 pub mod truth;

@@ -403,6 +403,11 @@ pub struct ArmFacts {
     /// The hand's workspace (m³) as `babble arm scale` measured it on this arm, when the
     /// pipeline gives it (`[arm.measured]`).
     pub workspace_m3: Option<f64>,
+    /// The built-in PAM simulator preset the arm is (`paper`, `stationary`,
+    /// `paper-robot`, `file:PATH`) when the plant is the simulated PAM arm: whose
+    /// mechanics a stage may compute from (the hand's stiffness). None on any other arm
+    /// (a robot, a MuJoCo model, a twin whose parameters are read when it runs).
+    pub pam_model: Option<String>,
 }
 
 impl ArmFacts {

@@ -116,6 +116,21 @@ pub struct Synergy {
     goal: u32,
     postures: [(Vec<f64>, [f64; 3], f64); 2],
     skeletons: [Skeleton; 2],
+    /// The two postures' hand stiffness (N/m), relaxed first, when the run has the
+    /// `stiffness` stage's pair for this goal: then they are that pair.
+    stiffness: Option<[f64; 2]>,
+}
+
+/// The `stiffness` stage's relaxed and stiff CMA-ES draws of `goal`: their draw
+/// indices and hand stiffness (N/m).
+fn stiffness_pair(t: &RunTables, goal: u32) -> Built<Option<[(u32, f64); 2]>> {
+    use babble_schemas::stiffness::{POSTURES, postures};
+    let Ok(s) = t.need(&POSTURES) else { return Ok(None) };
+    let (goals, pair) = (s.get(postures::GOAL)?, s.get(postures::PAIR)?);
+    let (sample, endpoint) = (s.get(postures::SAMPLE)?, s.get(postures::ENDPOINT)?);
+    let find =
+        |mark: &str| (0..s.rows()).find(|&i| goals[i] == goal && pair[i] == mark).map(|i| (sample[i], endpoint[i]));
+    Ok(find("relaxed").zip(find("stiff")).map(|(r, s)| [r, s]))
 }
 
 impl Synergy {
@@ -128,7 +143,21 @@ impl Synergy {
         rows.sort_by(|&a, &b| error[a].total_cmp(&error[b]));
         rows.truncate(30);
         let xs = r.points(reaches::X, reaches::Y, reaches::Z)?;
-        // Of the best reaches, the two most different postures that end within 1 cm of each other.
+        let p = |k: usize| (q_cmd.row(k).to_vec(), xs[k], error[k]);
+        let skeletons = |postures: &[(Vec<f64>, [f64; 3], f64); 2]| -> Built<[Skeleton; 2]> {
+            Ok([skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?])
+        };
+        // The stiffness stage's relaxed and stiffened draws of one point, when the run has them.
+        if let Some([(relaxed, kr), (stiff, ks)]) = stiffness_pair(t, goal)? {
+            let sample = r.get(reaches::SAMPLE)?;
+            let row = |s: u32| {
+                (0..r.rows()).find(|&i| goals[i] == goal && datasets[i] == "cma" && sample[i] == s).ok_or(Missing)
+            };
+            let postures = [p(row(relaxed)?), p(row(stiff)?)];
+            let skeletons = skeletons(&postures)?;
+            return Ok(Synergy { goal, postures, skeletons, stiffness: Some([kr, ks]) });
+        }
+        // Else, of the best reaches, the two most different postures that end within 1 cm of each other.
         let mut best: Option<(f64, usize, usize)> = None;
         for (k, &i) in rows.iter().enumerate() {
             for &j in &rows[k + 1..] {
@@ -140,10 +169,9 @@ impl Synergy {
             }
         }
         let (_, i, j) = best.ok_or(Missing)?;
-        let p = |k: usize| (q_cmd.row(k).to_vec(), xs[k], error[k]);
         let postures = [p(i), p(j)];
-        let skeletons = [skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?];
-        Ok(Synergy { goal, postures, skeletons })
+        let skeletons = skeletons(&postures)?;
+        Ok(Synergy { goal, postures, skeletons, stiffness: None })
     }
 }
 
@@ -179,7 +207,15 @@ impl Draw for Synergy {
         for (k, panel) in panels.iter().enumerate() {
             let (q, x, e) = &self.postures[k];
             let s = &self.skeletons[k];
-            let title = format!("posture {} (error {:.1} cm)", k + 1, e * 100.0);
+            let title = match self.stiffness {
+                Some(stiffness) => format!(
+                    "{}: hand stiffness {:.0} N/m (error {:.1} cm)",
+                    ["relaxed", "stiffened"][k],
+                    stiffness[k],
+                    e * 100.0
+                ),
+                None => format!("posture {} (error {:.1} cm)", k + 1, e * 100.0),
+            };
             let area = panel.titled(&title, caption(15))?;
             let mut chart = babble_plot::spatial(&area, &title, rx.clone(), rz.clone(), ("x (m)", "z (m)"))?;
             {

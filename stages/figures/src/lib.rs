@@ -14,6 +14,7 @@ pub mod ledger;
 pub mod report;
 mod skeleton;
 mod stage;
+mod stiffness;
 mod tables;
 /// The rules that say a run is not a learned model (in `babble_schemas`, beside the
 /// summaries they read, so each stage can flag its own).
@@ -78,6 +79,7 @@ pub fn inputs() -> Vec<&'static TableSchema> {
         &g::SUMMARY,
         &g::COVARIANCES,
         &g::CHANGES,
+        &babble_schemas::stiffness::POSTURES,
     ]
 }
 
@@ -236,6 +238,14 @@ fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, FiguresErro
         (1300, 650),
         gmm::Synergy::from(t),
         "gmm-evaluate/reaches, changes (and two CMA-ES draws within 1 cm of each other)"
+    );
+    figure!(
+        "stiffness",
+        "Fig. 10",
+        "the hand's stiffness at every drawn posture, goal babbling vs CMA-ES",
+        (1200, 650),
+        stiffness::HandStiffness::from(t),
+        "stiffness/postures"
     );
     figure!(
         "active_regions",
