@@ -66,4 +66,17 @@ fn pyarrow_polars_and_duckdb_see_the_provenance_and_units_babble_inspect_prints(
     println!("{stdout}");
     assert!(o.status.success(), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
     assert!(stdout.contains("agree with babble on provenance, units and descriptions"));
+
+    // docs/mujoco/why.py (docs/mujoco.md) measures any run from its tables alone.
+    let o =
+        Command::new(common::peer_python()).arg(common::root().join("docs/mujoco/why.py")).arg(&out).output().unwrap();
+    let why = String::from_utf8_lossy(&o.stdout);
+    assert!(o.status.success(), "{why}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        why.contains("| arm | sim:paper |") && why.contains("| muscles (unit, range) | 24 (MPa, 0–0.4) |"),
+        "{why}"
+    );
+    let r2 = why.lines().find(|l| l.contains("global linear R²")).unwrap();
+    let r2: f64 = r2.trim_end_matches(" |").rsplit("| ").next().unwrap().parse().unwrap();
+    assert!((0.0..=1.0).contains(&r2), "{why}");
 }
