@@ -18,7 +18,7 @@ fn the_dataset_tables_are_what_its_logs_replay_to() {
     let report = run_json(&format!("{DATASET}/pipeline.toml"), &out, &["--arm", &source]);
     assert!(statuses(&report).iter().all(|(_, s)| s == "ran"), "{report}");
     let shipped = table_hashes(&root().join(DATASET));
-    assert_eq!(shipped.len(), 24, "every stage's tables are shipped: {:?}", shipped.keys());
+    assert_eq!(shipped.len(), 25, "every stage's tables are shipped: {:?}", shipped.keys());
     assert_eq!(table_hashes(&out), shipped, "the dataset is stale: regenerate it as its README says");
 }
 
@@ -40,10 +40,9 @@ fn every_figure_and_the_report_come_from_the_dataset() {
     let figs = dir.path().join("figs");
     let o = babble(&["figures", DATASET, "--out", figs.to_str().unwrap()]);
     assert!(o.ok, "{}", o.stderr);
-    // Every paper figure is drawn; only the active learner's (another pipeline's) and the
-    // stiffness stage's (which the dataset predates) are skipped.
+    // Every paper figure is drawn; only the active learner's (another pipeline's) are skipped.
     for line in o.stdout.lines().filter(|l| l.contains("skipped")) {
-        assert!(line.contains("skipped  active_") || line.contains("skipped  stiffness:"), "{}", o.stdout);
+        assert!(line.contains("skipped  active_"), "{}", o.stdout);
     }
     let mut n = 0;
     for f in std::fs::read_dir(&figs).unwrap().flatten() {
@@ -55,7 +54,7 @@ fn every_figure_and_the_report_come_from_the_dataset() {
             n += 1;
         }
     }
-    assert_eq!(n, 10, "ten paper figures");
+    assert_eq!(n, 11, "ten paper figures and the hand's stiffness");
 
     // The report, on a copy of the dataset (it writes report.md, report.json, figures/).
     let copy = dir.path().join("copy");
@@ -83,9 +82,9 @@ fn every_figure_and_the_report_come_from_the_dataset() {
         toml::from_str(&std::fs::read_to_string(format!("{DATASET}/pipeline.toml")).unwrap()).unwrap();
     let n_goals = pipeline["stages"]["cma-babbling"]["n_goals"].as_integer().unwrap() as usize;
     assert_eq!(report["goals"].as_array().unwrap().len(), n_goals);
-    assert_eq!(report["figures"].as_array().unwrap().len(), 10);
+    assert_eq!(report["figures"].as_array().unwrap().len(), 11);
     let md = std::fs::read_to_string(copy.join("report.md")).unwrap();
-    assert!(md.contains("| paper | this run |") && md.matches("![Fig.").count() == 10, "{md}");
+    assert!(md.contains("| paper | this run |") && md.matches("![Fig.").count() == 11, "{md}");
 }
 
 #[test]

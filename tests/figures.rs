@@ -94,8 +94,7 @@ fn every_figure_is_uncut_to_scale_and_keyed() {
         );
     }
     let mut all = problems(&paper, &papers);
-    // The shipped dataset predates the stiffness stage: every figure of the paper's.
-    all.extend(problems(&root().join("datasets/sim-paper-small"), &papers[..10]));
+    all.extend(problems(&root().join("datasets/sim-paper-small"), &papers));
     all.extend(problems(&active, &["active_regions", "active_progress"]));
     assert!(all.is_empty(), "{} problems:\n{}", all.len(), all.join("\n"));
 }

@@ -319,6 +319,35 @@ pub struct CovarianceStructure {
     pub max_std_increase: f64,
 }
 
+/// Two muscles' correlation in one goal's draws (1-based numbers, the arm's labels).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CorrelatedPair {
+    pub muscles: [usize; 2],
+    pub labels: [String; 2],
+    #[serde(deserialize_with = "nan_if_null")]
+    pub correlation: f64,
+}
+
+/// §V-D's static synergies on one goal, read from the covariance of its CMA-ES draws:
+/// the muscles of highest variance, the strongest correlations each way, and the pairs
+/// the configuration names (the paper's 7–8 and 8–20 on the PAM arm).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Synergy {
+    /// The highest-variance muscles, highest first (1-based; as many as the stage's
+    /// `synergy_muscles`, the paper's nine on the PAM arm).
+    pub high_variance: Vec<usize>,
+    pub high_variance_labels: Vec<String>,
+    /// The most negative and the most positive correlations, strongest first.
+    pub negative: Vec<CorrelatedPair>,
+    pub positive: Vec<CorrelatedPair>,
+    /// The 10th percentile of every pair's correlation: below it a pair is among the
+    /// most negative tenth.
+    #[serde(deserialize_with = "nan_if_null")]
+    pub negative_decile: f64,
+    /// The pairs the stage's `synergy_pairs` names, in its order.
+    pub named: Vec<CorrelatedPair>,
+}
+
 /// One (goal, data set) of `gmm-fit`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct GmmFitSet {
@@ -366,6 +395,12 @@ pub struct EvaluatedGoal {
     /// Fig. 9's comparison of the two draws' covariances (absent in older summaries).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub structure: Option<CovarianceStructure>,
+    /// §V-D's synergies in the CMA-ES draws, and the same reading of the baseline
+    /// draws beside them (absent in older summaries).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub synergy: Option<Synergy>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub synergy_baseline: Option<Synergy>,
 }
 
 /// The covariance entry that changes most from the baseline to CMA-ES (Fig. 9).

@@ -192,6 +192,27 @@ pub const CLAIMS: &[Claim] = &[
         },
     },
     Claim {
+        id: "synergy_high_variance",
+        section: "§V-D, Table I",
+        wording: "muscles of high variances, namely muscle 3, 7, 8, 10, 11, 15, 18, 19, 20 are of particular interest",
+        test: "on the queried goal nearest home, the CMA-ES draws' nine highest-variance muscles include at least 4 \
+               of the paper's nine (nine muscles drawn at random share 3.4 with them on average; the PAM arm only, \
+               whose muscles are Table I's)",
+        holds: |r| Some(paper_overlap(&paper_synergy(r)?.0) >= 4),
+    },
+    Claim {
+        id: "synergy_pairs_negative",
+        section: "§V-D",
+        wording: "muscle 7 and 8, 20 and 8 are highly negatively correlated",
+        test: "on the queried goal nearest home, both pairs' correlations in the CMA-ES draws are among the most \
+               negative tenth of all muscle pairs' (the PAM arm only)",
+        holds: |r| {
+            let (s, _) = paper_synergy(r)?;
+            (s.named.len() == 2)
+                .then(|| s.named.iter().all(|p| p.correlation < 0.0 && p.correlation <= s.negative_decile))
+        },
+    },
+    Claim {
         id: "edge_errors_reduced",
         section: "§IV-B",
         wording: "the error distribution still shows a few errors larger than 3 cm, which can be further reduced \
@@ -371,7 +392,64 @@ pub const HEADLINES: &[Headline] = &[
             (!ratios.is_empty()).then(|| babble_model::errors::median(&ratios))
         },
     },
+    Headline {
+        id: "synergy_overlap",
+        label: "§V-D: of the paper's nine high-variance muscles, how many are among the CMA-ES draws' nine, goal \
+                nearest home (3.4 by chance)",
+        unit: "muscles",
+        scale: 1.0,
+        paper: Some(9.0),
+        value: |r| Some(paper_overlap(&paper_synergy(r)?.0) as f64),
+    },
+    Headline {
+        id: "synergy_overlap_baseline",
+        label: "the same, of the baseline draws' nine",
+        unit: "muscles",
+        scale: 1.0,
+        paper: None,
+        value: |r| Some(paper_overlap(&paper_synergy(r)?.1) as f64),
+    },
+    Headline {
+        id: "correlation_7_8",
+        label: "§V-D: correlation of muscles 7 and 8 in the CMA-ES draws, goal nearest home",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| Some(paper_synergy(r)?.0.named.first()?.correlation),
+    },
+    Headline {
+        id: "correlation_8_20",
+        label: "§V-D: correlation of muscles 8 and 20 in the CMA-ES draws, goal nearest home",
+        unit: "",
+        scale: 1.0,
+        paper: None,
+        value: |r| Some(paper_synergy(r)?.0.named.get(1)?.correlation),
+    },
 ];
+
+/// The paper's high-variance muscles (§V-D, Table I), 1-based on the PAM arm.
+pub const PAPER_HIGH_VARIANCE: [usize; 9] = [3, 7, 8, 10, 11, 15, 18, 19, 20];
+
+/// How many of the paper's high-variance muscles a synergy reading lists.
+fn paper_overlap(s: &babble_schemas::summaries::Synergy) -> usize {
+    s.high_variance.iter().filter(|m| PAPER_HIGH_VARIANCE.contains(m)).count()
+}
+
+/// The synergy reading (CMA-ES, baseline) of the goal nearest home, when the arm's
+/// muscles are Table I's: its named pairs are the paper's 7–8 and 8–20 and carry
+/// Table I's names.
+fn paper_synergy(r: &RunFacts) -> Option<(babble_schemas::summaries::Synergy, babble_schemas::summaries::Synergy)> {
+    let nearest = nearest_home(r)?;
+    let g = r.summary::<GmmEvaluate>()?.per_goal.into_iter().find(|g| g.goal == nearest)?;
+    let (cma, baseline) = (g.synergy?, g.synergy_baseline?);
+    let table_i = |p: &babble_schemas::summaries::CorrelatedPair, m: [usize; 2], names: [&str; 2]| {
+        p.muscles == m && p.labels[0] == names[0] && p.labels[1] == names[1]
+    };
+    let paper = cma.named.len() == 2
+        && table_i(&cma.named[0], [7, 8], ["latissimus dorsi", "rear deltoid"])
+        && table_i(&cma.named[1], [8, 20], ["rear deltoid", "supinator"]);
+    paper.then_some((cma, baseline))
+}
 
 /// The queried goal nearest home (cma-babbling's summary).
 fn nearest_home(r: &RunFacts) -> Option<u32> {

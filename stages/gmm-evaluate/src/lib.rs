@@ -24,13 +24,36 @@ pub struct GmmEvaluateConfig {
     /// parallel, instead of one after another (per goal the baseline draws, then the
     /// CMA-ES draws) on the arm the experiment continues.
     pub parallel_arms: bool,
+    /// How many highest-variance muscles §V-D's synergy reading lists (the paper names
+    /// nine: 3, 7, 8, 10, 11, 15, 18, 19, 20).
+    pub synergy_muscles: usize,
+    /// How many of the most negative and most positive correlations it lists.
+    pub synergy_correlations: usize,
+    /// Muscle pairs (1-based) whose correlation is reported on every goal. Default on
+    /// the 24-muscle PAM arm: the paper's "muscle 7 and 8, 20 and 8 are highly
+    /// negatively correlated"; none on another arm, whose muscle numbers are not the
+    /// paper's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub synergy_pairs: Option<Vec<[usize; 2]>>,
 }
 
 impl Default for GmmEvaluateConfig {
     fn default() -> Self {
-        GmmEvaluateConfig { top_pairs: 5, parallel_arms: false }
+        GmmEvaluateConfig {
+            top_pairs: 5,
+            parallel_arms: false,
+            synergy_muscles: 9,
+            synergy_correlations: 3,
+            synergy_pairs: None,
+        }
     }
 }
+
+/// More muscles than any arm babble is meant for: a muscle number above it is a typo.
+const MUSCLES_MAX: usize = 1000;
+
+/// The paper's negatively correlated pairs (§V-D), on the PAM arm's numbering.
+pub const PAPER_PAIRS: [[usize; 2]; 2] = [[7, 8], [8, 20]];
 
 pub struct GmmEvaluate {
     pub config: GmmEvaluateConfig,
@@ -45,11 +68,65 @@ impl Kind for GmmEvaluate {
     type Config = GmmEvaluateConfig;
 
     fn new(config: GmmEvaluateConfig) -> Result<Self, ConfigError> {
+        use babble_stage::check_count;
+        check_count("synergy_muscles", config.synergy_muscles, [1, MUSCLES_MAX], "paper: 9")?;
+        check_count("synergy_correlations", config.synergy_correlations, [1, 100], "default 3")?;
+        for pair in config.synergy_pairs.iter().flatten() {
+            if pair[0] == 0 || pair[1] == 0 || pair[0] == pair[1] || pair.iter().any(|&m| m > MUSCLES_MAX) {
+                return Err(ConfigError::key(
+                    "synergy_pairs",
+                    format!("{pair:?}: give two different 1-based muscle numbers"),
+                ));
+            }
+        }
         Ok(GmmEvaluate { config })
     }
 
     fn config(&self) -> &GmmEvaluateConfig {
         &self.config
+    }
+
+    fn arm_defaults(config: &mut GmmEvaluateConfig, arm: &babble_stage::ArmFacts) {
+        if config.synergy_pairs.is_none() {
+            let paper = arm.muscles == babble_arm::sim::N_MUSCLES && arm.unit == babble_arm::MPA;
+            config.synergy_pairs = Some(if paper { PAPER_PAIRS.to_vec() } else { Vec::new() });
+        }
+    }
+}
+
+/// §V-D's reading of one d×d covariance `c` (row-major): its highest-variance
+/// muscles, strongest correlations and the `named` pairs, labelled by `label`.
+fn synergy(c: &[f64], d: usize, config: &GmmEvaluateConfig, label: &dyn Fn(usize) -> String) -> summaries::Synergy {
+    let corr = |a: usize, b: usize| {
+        let s = (c[a * d + a] * c[b * d + b]).sqrt();
+        if s > 0.0 { c[a * d + b] / s } else { 0.0 }
+    };
+    let pair = |a: usize, b: usize| summaries::CorrelatedPair {
+        muscles: [a + 1, b + 1],
+        labels: [label(a), label(b)],
+        correlation: corr(a, b),
+    };
+    let mut muscles: Vec<usize> = (0..d).collect();
+    muscles.sort_by(|&x, &y| c[y * d + y].total_cmp(&c[x * d + x]).then(x.cmp(&y)));
+    muscles.truncate(config.synergy_muscles.min(d));
+    let mut pairs: Vec<(usize, usize, f64)> =
+        (0..d).flat_map(|a| (a + 1..d).map(move |b| (a, b))).map(|(a, b)| (a, b, corr(a, b))).collect();
+    pairs.sort_by(|x, y| x.2.total_cmp(&y.2).then((x.0, x.1).cmp(&(y.0, y.1))));
+    let k = config.synergy_correlations.min(pairs.len());
+    let values: Vec<f64> = pairs.iter().map(|p| p.2).collect();
+    summaries::Synergy {
+        high_variance: muscles.iter().map(|m| m + 1).collect(),
+        high_variance_labels: muscles.iter().map(|&m| label(m)).collect(),
+        negative: pairs.iter().take(k).filter(|p| p.2 < 0.0).map(|p| pair(p.0, p.1)).collect(),
+        positive: pairs.iter().rev().take(k).filter(|p| p.2 > 0.0).map(|p| pair(p.0, p.1)).collect(),
+        negative_decile: babble_model::errors::quantile(&values, 0.1).unwrap_or(f64::NAN),
+        named: config
+            .synergy_pairs
+            .iter()
+            .flatten()
+            .filter(|p| p[0] <= d && p[1] <= d)
+            .map(|p| pair(p[0].min(p[1]) - 1, p[0].max(p[1]) - 1))
+            .collect(),
     }
 }
 
@@ -239,6 +316,7 @@ impl Stage for GmmEvaluate {
             v.dedup();
             v
         };
+        let label = |i: usize| arm_info.muscles.get(i).map(|m| m.label.clone()).unwrap_or_default();
         for g in goals {
             let base = covs.iter().find(|c| c.0 == g && c.1 == 0);
             let cma = covs.iter().find(|c| c.0 == g && c.1 == 1);
@@ -250,7 +328,6 @@ impl Stage for GmmEvaluate {
             let mut pairs: Vec<(usize, usize)> = (0..d).flat_map(|a| (a + 1..d).map(move |b| (a, b))).collect();
             pairs.sort_by(|x, y| diff[y.0 * d + y.1].abs().total_cmp(&diff[x.0 * d + x.1].abs()).then(x.cmp(y)));
             for (rank, &(a, bb)) in pairs.iter().take(self.config.top_pairs).enumerate() {
-                let label = |i: usize| arm_info.muscles.get(i).map(|m| m.label.clone()).unwrap_or_default();
                 ch.push(
                     g,
                     rank as u32 + 1,
@@ -279,6 +356,8 @@ impl Stage for GmmEvaluate {
                     cma: set(rc),
                     paper_result: su.variance_mean[rc] > su.variance_mean[rb] && su.error_mean[rc] < su.error_mean[rb],
                     structure: Some(structure(&b.2, &m.2, d)),
+                    synergy: Some(synergy(&m.2, d, &self.config, &label)),
+                    synergy_baseline: Some(synergy(&b.2, d, &self.config, &label)),
                 });
             }
         }
@@ -462,6 +541,60 @@ impl ChangeCols {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn synergy_lists_the_highest_variances_the_strongest_correlations_and_the_named_pairs() {
+        // Four muscles: variances 1, 4, 9, 2; muscles 2 and 3 correlate −0.5, 1 and 4 +0.25.
+        let sd = [1.0f64, 2.0, 3.0, 2.0_f64.sqrt()];
+        let mut c = vec![0.0; 16];
+        for i in 0..4 {
+            c[i * 4 + i] = sd[i] * sd[i];
+        }
+        let mut set = |a: usize, b: usize, r: f64| {
+            c[a * 4 + b] = r * sd[a] * sd[b];
+            c[b * 4 + a] = c[a * 4 + b];
+        };
+        set(1, 2, -0.5);
+        set(0, 3, 0.25);
+        let config = GmmEvaluateConfig {
+            synergy_muscles: 2,
+            synergy_correlations: 1,
+            synergy_pairs: Some(vec![[3, 2], [1, 4], [9, 1]]),
+            ..GmmEvaluateConfig::default()
+        };
+        let label = |i: usize| format!("m{}", i + 1);
+        let s = synergy(&c, 4, &config, &label);
+        assert_eq!(s.high_variance, vec![3, 2]);
+        assert_eq!(s.high_variance_labels, vec!["m3", "m2"]);
+        assert_eq!(s.negative.len(), 1);
+        assert_eq!((s.negative[0].muscles, s.negative[0].labels.clone()), ([2, 3], ["m2".into(), "m3".into()]));
+        assert!((s.negative[0].correlation + 0.5).abs() < 1e-12);
+        assert_eq!(s.positive[0].muscles, [1, 4]);
+        assert!((s.positive[0].correlation - 0.25).abs() < 1e-12);
+        // Six pairs: −0.5, four 0, 0.25; a pair beyond the arm's muscles is left out.
+        assert_eq!(s.named.iter().map(|p| p.muscles).collect::<Vec<_>>(), vec![[2, 3], [1, 4]]);
+        assert!((s.negative_decile - (-0.25)).abs() < 1e-12, "{}", s.negative_decile);
+    }
+
+    #[test]
+    fn the_paper_pairs_are_the_default_on_the_pam_arm_only() {
+        let facts = |muscles: usize, unit: &str| babble_stage::ArmFacts {
+            muscles,
+            reach_m: None,
+            range: [0.0, 1.0],
+            unit: unit.into(),
+            workspace_m3: None,
+            pam_model: None,
+        };
+        let mut c = GmmEvaluateConfig::default();
+        GmmEvaluate::arm_defaults(&mut c, &facts(24, babble_arm::MPA));
+        assert_eq!(c.synergy_pairs, Some(PAPER_PAIRS.to_vec()));
+        let mut c = GmmEvaluateConfig::default();
+        GmmEvaluate::arm_defaults(&mut c, &facts(32, "activation"));
+        assert_eq!(c.synergy_pairs, Some(vec![]));
+        let e = (KIND.build)(serde_json::json!({ "synergy_pairs": [[3, 3]] })).err().unwrap();
+        assert_eq!(e.key.as_deref(), Some("synergy_pairs"));
+    }
 
     #[test]
     fn fig9_structure_reads_kept_enhanced_and_new_correlations() {
