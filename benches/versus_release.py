@@ -15,9 +15,13 @@ goes first, so both see the same machine:
   - cma-babbling:  the same for cma-babbling;
   - ingest:        `babble ingest` of a synthetic two-hour recording (`babble log synth`).
 It prints the median and the fastest wall time of each and the ratio after/before of the
-medians, then checks that the two binaries wrote byte-identical tables (every .parquet of
-the paper run, and the ingested table): a speed-up that changed a table is no speed-up.
-Exits non-zero when a table differs or a command fails.
+medians, then checks that the two binaries wrote the same tables (every .parquet of the
+paper run, and the ingested table): a speed-up that changed a table is no speed-up.
+A table is the same when its bytes are, or (with pyarrow) when every column and row is
+and only its provenance differs (a stage's new setting or code changes the stored
+config, not the data). A table whose data this version changes on purpose is listed in
+benches/changed-tables with the commit and why; tables only this version writes are
+listed as new. Exits non-zero when any other table differs or a command fails.
 """
 
 import argparse
@@ -31,6 +35,28 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def declared_changes():
+    """benches/changed-tables: `RUN/RELATIVE/PATH.parquet: commit and why` per line."""
+    changed = {}
+    with open(os.path.join(ROOT, "benches", "changed-tables")) as f:
+        for line in f.read(64 * 1024).splitlines():
+            line = line.strip()
+            if line and not line.startswith("#"):
+                rel, _, why = line.partition(":")
+                changed[rel.strip()] = why.strip()
+    return changed
+
+
+def same_data(before, after):
+    """Whether two Parquet files hold the same columns and rows (their metadata aside);
+    None without pyarrow."""
+    try:
+        import pyarrow.parquet as pq
+    except ImportError:
+        return None
+    return pq.read_table(before).equals(pq.read_table(after), check_metadata=False)
 
 
 def release_binary(rev, build=True):
@@ -152,7 +178,13 @@ def main():
             ib, ia = tables(os.path.join(work, "before", "ingest")), tables(os.path.join(work, "after", "ingest"))
             pairs += [("ingest/" + rel, p, ia.get(rel)) for rel, p in sorted(ib.items())]
         for rel, b, a in pairs:
-            identical.append((rel, a is not None and filecmp.cmp(b, a, shallow=False)))
+            if a is None:
+                identical.append((rel, "missing"))
+            elif filecmp.cmp(b, a, shallow=False):
+                identical.append((rel, "bytes"))
+            else:
+                identical.append((rel, {True: "data", False: "differs", None: "differs"}[same_data(b, a)]))
+        new_tables = sorted(set(tables(runs["after"])) - set(tables(runs["before"])))
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -162,11 +194,21 @@ def main():
     for name, t in times.items():
         mb, ma = statistics.median(t["before"]), statistics.median(t["after"])
         print(f"{name:<16}{mb:>10.2f}{ma:>10.2f}{min(t['before']):>11.2f}{min(t['after']):>11.2f}{ma / mb:>14.2f}")
-    differ = [rel for rel, same in identical if not same]
-    print(f"tables byte-identical: {len(identical) - len(differ)} of {len(identical)}")
-    for rel in differ:
-        print(f"  differs: {rel}")
-    if differ or not identical:
+    declared = declared_changes()
+    count = lambda how: sum(1 for _, h in identical if h == how)
+    print(f"tables the same: {count('bytes') + count('data')} of {len(identical)} "
+          f"({count('bytes')} byte-identical, {count('data')} the same data with other provenance)")
+    failed = False
+    for rel, how in identical:
+        if how == "data":
+            print(f"  same data, other provenance: {rel}")
+        elif how in ("differs", "missing"):
+            why = declared.get(rel)
+            print(f"  {how}: {rel}" + (f" (declared: {why})" if why else ""))
+            failed |= why is None
+    for rel in new_tables:
+        print(f"  new in this version: {rel}")
+    if failed or not identical:
         sys.exit(1)
 
 
