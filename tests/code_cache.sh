@@ -62,7 +62,7 @@ expect() {
 }
 
 statuses paper "$unedited" >/dev/null
-expect "$(statuses paper "$unedited")" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached" "unchanged code"
+expect "$(statuses paper "$unedited")" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached stiffness=cached figures=cached" "unchanged code"
 # The runs the edits below are measured against, made before any edit, so that one
 # build makes both edits of a stage and a library, and one more restores them and
 # edits a contract.
@@ -78,7 +78,7 @@ grep -q '^const EIGEN_LAZINESS: f64 = 5.0;' "$cma_src"
 sed -i 's/^const EIGEN_LAZINESS: f64 = 5.0;/const EIGEN_LAZINESS: f64 = 2.0;/' "$cma_src"
 build
 expect "$(sections_statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran figures=cached" "outlier-cut edited"
-expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=ran gmm-fit=ran gmm-evaluate=ran figures=ran" "cma-babbling's library edited"
+expect "$(statuses)" "repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=ran cma-babbling=ran gmm-fit=ran gmm-evaluate=ran stiffness=ran figures=ran" "cma-babbling's library edited"
 
 # A new contract file, as adding a stage kind brings one, reruns nothing: tests/new_kind.sh
 # checks that with the kind it adds (one rebuild of the whole tree for both).
@@ -91,7 +91,7 @@ cp "$run/cut.rs" "$cut_src"
 cp "$run/cma.rs" "$cma_src"
 printf '\n// edited by tests/code_cache.sh\n' >> "$contracts/goal_space.rs"
 build
-expect "$(statuses contract)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached figures=ran" "a contract file edited"
+expect "$(statuses contract)" "repeatability=cached goal-space=ran goal-babbling=ran outlier-cut=ran cma-babbling=ran gmm-fit=cached gmm-evaluate=cached stiffness=cached figures=ran" "a contract file edited"
 
 restore
 trap - EXIT

@@ -171,7 +171,7 @@ assert set(summary) == {"kept"} and summary["kept"] > 0, summary
 print("new kind: probe-kind ran beside a cached goal-space, summary", summary)
 PY
 "$babble" pipelines >/dev/null
-cached="repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached figures=cached"
+cached="repeatability=cached goal-space=cached goal-babbling=cached outlier-cut=cached cma-babbling=cached gmm-fit=cached gmm-evaluate=cached stiffness=cached figures=cached"
 got="$(paper_statuses)"
 [ "$got" = "$cached" ] || fail "with a contract and a kind added, the paper run reran: $got"
 echo "new kind: with its contract added, every stage of a paper run stays cached"
