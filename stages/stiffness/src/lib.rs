@@ -18,6 +18,7 @@
 use babble_arm::sim::SimParams;
 use babble_arm::sim::preset::paper_home;
 use babble_arm::sim::skeleton::Angles;
+use babble_model::dist2;
 use babble_model::errors::{median, quantile};
 use babble_schemas::gmm::{REACHES, reaches};
 use babble_schemas::stiffness::{POSTURES, postures};
@@ -170,7 +171,7 @@ pub fn pair(draws: &[(u32, [f64; 3], f64, f64)], apart_m: f64, reach_m: f64) -> 
     let mut best: Option<StiffnessPair> = None;
     for (k, a) in near.iter().enumerate() {
         for b in &near[k + 1..] {
-            let apart = (0..3).map(|i| (a.1[i] - b.1[i]).powi(2)).sum::<f64>().sqrt();
+            let apart = dist2(a.1, b.1).sqrt();
             if apart > apart_m {
                 continue;
             }
@@ -242,11 +243,7 @@ impl Stage for StiffnessStage {
                 })
                 .collect()
         };
-        let gaps: Vec<f64> = rows
-            .iter()
-            .zip(&settled)
-            .map(|(row, s)| (0..3).map(|k| (row.reached[k] - s.hand[k]).powi(2)).sum::<f64>().sqrt())
-            .collect();
+        let gaps: Vec<f64> = rows.iter().zip(&settled).map(|(row, s)| dist2(row.reached, s.hand).sqrt()).collect();
 
         let mut goals: Vec<u32> = rows.iter().map(|row| row.goal).collect();
         goals.sort_unstable();
