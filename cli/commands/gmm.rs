@@ -2,7 +2,7 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
-use babble_gmm::{EmSettings, Init, TableFit};
+use babble_gmm::{EmSettings, Init, Method, TableFit, WeightPrior};
 use babble_schemas::{Origin, file_hash, read_matrix};
 use clap::Args;
 
@@ -29,6 +29,16 @@ pub struct GmmArgs {
     /// `kmeans` or `random`.
     #[arg(long, default_value = "kmeans")]
     init: String,
+    /// `em` (maximum likelihood for each P, P by BIC) or `variational` (one Bayesian
+    /// mixture of the range's largest P, whose prior prunes the components it needs not).
+    #[arg(long, default_value = "em")]
+    method: String,
+    /// `variational` only: `dirichlet-process` or `dirichlet-distribution`.
+    #[arg(long, default_value = "dirichlet-process")]
+    weight_prior: String,
+    /// `variational` only: the weights' concentration (default 1 / P).
+    #[arg(long)]
+    weight_concentration: Option<f64>,
     #[arg(long, default_value_t = 0)]
     seed: u64,
     /// Write fits.parquet and components.parquet here.
@@ -62,6 +72,18 @@ pub fn run(args: GmmArgs) -> Result<()> {
         "random" => Init::Random,
         other => bail!("--init {other}: valid: kmeans, random"),
     };
+    let method = match args.method.as_str() {
+        "em" => Method::Em,
+        "variational" => Method::Variational,
+        other => bail!("--method {other}: valid: em, variational"),
+    };
+    let weight_prior = match args.weight_prior.as_str() {
+        "dirichlet-process" => WeightPrior::DirichletProcess,
+        "dirichlet-distribution" => WeightPrior::DirichletDistribution,
+        other => bail!("--weight-prior {other}: valid: dirichlet-process, dirichlet-distribution"),
+    };
+    // One mixture of P components: a range means its upper end.
+    let lo = if method == Method::Variational { 1 } else { lo };
     // The one guard gmm-fit and gmm-table apply, with the flag for the key.
     let params = EmSettings {
         components_max: hi,
@@ -70,6 +92,9 @@ pub fn run(args: GmmArgs) -> Result<()> {
         reg_covar: args.reg_covar,
         tol: args.tol,
         init,
+        method,
+        weight_prior,
+        weight_concentration: args.weight_concentration,
     }
     .check_from(lo)
     .map_err(|e| {
@@ -95,7 +120,8 @@ pub fn run(args: GmmArgs) -> Result<()> {
             "gmm-table",
             &serde_json::json!({
                 "column": args.column, "components": [lo, hi], "n_init": args.n_init, "reg_covar": args.reg_covar,
-                "tol": args.tol, "max_iter": args.max_iter, "init": args.init,
+                "tol": args.tol, "max_iter": args.max_iter, "init": args.init, "method": args.method,
+                "weight_prior": args.weight_prior, "weight_concentration": args.weight_concentration,
             }),
         );
         // Keyed as the runner keys files a stage reads.
@@ -110,7 +136,9 @@ pub fn run(args: GmmArgs) -> Result<()> {
         .map(|r| match &r.selection.fit {
             Ok(f) => serde_json::json!({
                 "components": r.selection.components, "bic": f.bic(n), "aic": f.aic(n),
-                "log_likelihood": f.log_likelihood, "iterations": f.iterations, "converged": f.converged, "chosen": r.chosen,
+                "log_likelihood": f.log_likelihood, "lower_bound": f.lower_bound, "iterations": f.iterations,
+                "converged": f.converged, "chosen": r.chosen, "effective_components": f.effective_components(),
+                "weights": f.gmm.weights,
             }),
             Err(e) => serde_json::json!({ "components": r.selection.components, "skipped": e.to_string() }),
         })
@@ -132,12 +160,21 @@ pub fn run(args: GmmArgs) -> Result<()> {
                     f.log_likelihood,
                     f.iterations,
                     f.converged,
-                    if r.chosen { "  <- lowest BIC" } else { "" }
+                    match (r.chosen, method) {
+                        (true, Method::Em) => "  <- lowest BIC".to_string(),
+                        (_, Method::Variational) => format!(
+                            "  variational: {} effective components, lower bound {:.3}",
+                            f.effective_components(),
+                            f.lower_bound
+                        ),
+                        _ => String::new(),
+                    }
                 ),
                 Err(_) => println!("{:>3}  skipped: {}", r.selection.components, t["skipped"]),
             }
         }
         match chosen_p {
+            Some(p) if method == Method::Variational => println!("variational mixture of P = {p} (BIC not used)"),
             Some(p) => println!("chosen P = {p}"),
             None => println!("no mixture could be fitted"),
         }

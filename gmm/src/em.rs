@@ -64,6 +64,8 @@ pub struct Fit {
     pub converged: bool,
     /// Lower bound after every iteration of the kept initialisation.
     pub history: Vec<f64>,
+    /// Each component's expected number of samples N_k at the last M-step.
+    pub counts: Vec<f64>,
 }
 
 impl Fit {
@@ -75,6 +77,12 @@ impl Fit {
     pub fn bic(&self, n: usize) -> f64 {
         -2.0 * self.log_likelihood * n as f64
             + Self::n_parameters(self.gmm.weights.len(), self.gmm.d) as f64 * (n as f64).ln()
+    }
+
+    /// Components that hold at least one sample's responsibility (N_k ≥ 1): all of an
+    /// EM fit's but a collapsed one, and the ones a variational fit did not prune.
+    pub fn effective_components(&self) -> usize {
+        self.counts.iter().filter(|&&c| c >= 1.0).count()
     }
 
     pub fn aic(&self, n: usize) -> f64 {
@@ -89,7 +97,12 @@ impl Gmm {
         self.weights.len()
     }
 
-    fn from_parts(d: usize, weights: Vec<f64>, means: Vec<f64>, covariances: Vec<f64>) -> Result<Self, GmmError> {
+    pub(crate) fn from_parts(
+        d: usize,
+        weights: Vec<f64>,
+        means: Vec<f64>,
+        covariances: Vec<f64>,
+    ) -> Result<Self, GmmError> {
         let p = weights.len();
         let dp = kernels::padded_dim(d);
         let mut chol = Vec::with_capacity(p * d * d);
@@ -113,14 +126,27 @@ impl Gmm {
     /// ln w_k + ln N(x_i | μ_k, Σ_k) for every (padded) sample i and component k, into
     /// `out` (P rows of np).
     fn weighted_log_probs(&self, x: &Columns, out: &mut [f64]) {
+        let d = self.d;
+        let bases: Vec<f64> = (0..self.components())
+            .map(|k| self.weights[k].ln() - 0.5 * d as f64 * LN_2PI - self.half_log_det[k])
+            .collect();
+        self.log_probs_with_bases(x, &bases, out);
+    }
+
+    /// bases_k − ½‖U_k(x_i − μ_k)‖² for every (padded) sample i and component k, into
+    /// `out` (P rows of np): EM's and the variational E-step's shared O(N·d²) part.
+    pub(crate) fn log_probs_with_bases(&self, x: &Columns, bases: &[f64], out: &mut [f64]) {
         let (d, dp, p) = (self.d, self.dp, self.components());
         let mut means = vec![0.0; p * dp];
         for k in 0..p {
             means[k * dp..k * dp + d].copy_from_slice(&self.means[k * d..(k + 1) * d]);
         }
-        let bases: Vec<f64> =
-            (0..p).map(|k| self.weights[k].ln() - 0.5 * d as f64 * LN_2PI - self.half_log_det[k]).collect();
-        kernels::weighted_log_densities(x, &self.prec, &means, &bases, out);
+        kernels::weighted_log_densities(x, &self.prec, &means, bases, out);
+    }
+
+    /// Σ_i ln L_ii of component k's covariance: half its log-determinant.
+    pub(crate) fn half_log_det(&self, k: usize) -> f64 {
+        self.half_log_det[k]
     }
 
     /// Responsibilities (P rows of np, zero for the padding) and the mean log-likelihood.
@@ -134,7 +160,7 @@ impl Gmm {
         lse[..n].iter().sum::<f64>() / n as f64
     }
 
-    fn score_columns(&self, x: &Columns) -> Vec<f64> {
+    pub(crate) fn score_columns(&self, x: &Columns) -> Vec<f64> {
         let mut lp = vec![0.0; self.components() * x.np];
         let mut lse = vec![0.0; x.np];
         self.weighted_log_probs(x, &mut lp);
@@ -195,7 +221,7 @@ impl Gmm {
 const NEGLIGIBLE: f64 = 1e-30;
 
 /// Buffers the M-step reuses across iterations.
-struct Scratch {
+pub(crate) struct Scratch {
     /// The fraction of N_k below which a responsibility is left out of Σ_k.
     negligible: f64,
     kept: Vec<u32>,
@@ -208,8 +234,24 @@ impl Default for Scratch {
     }
 }
 
+/// A component's weighted moments: N_k, the weighted mean x̄_k and scatter S_k + reg·I.
+pub(crate) struct Moments {
+    pub counts: Vec<f64>,
+    /// P × d.
+    pub means: Vec<f64>,
+    /// P × d × d.
+    pub covariances: Vec<f64>,
+}
+
 /// M-step from responsibilities (P rows of np, zero for the padding).
-fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) -> Result<Gmm, GmmError> {
+fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) -> Result<(Gmm, Vec<f64>), GmmError> {
+    let m = moments(x, resp, p, reg, scratch);
+    let weights = m.counts.iter().map(|v| v / x.n as f64).collect();
+    Ok((Gmm::from_parts(x.d, weights, m.means, m.covariances)?, m.counts))
+}
+
+/// The responsibilities' weighted moments (scikit-learn's `_estimate_gaussian_parameters`).
+pub(crate) fn moments(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) -> Moments {
     let (d, dp) = (x.d, x.dp);
     let mut nk = vec![0.0; p];
     let mut means = vec![0.0; p * d];
@@ -238,45 +280,56 @@ fn m_step(x: &Columns, resp: &[f64], p: usize, reg: f64, scratch: &mut Scratch) 
             }
         }
     }
-    let weights = nk.iter().map(|v| v / x.n as f64).collect();
-    Gmm::from_parts(d, weights, means, cov)
+    Moments { counts: nk, means, covariances: cov }
 }
 
-/// Fit a mixture of `p` components to the `n` rows of `x` (row-major, `d` columns).
-pub fn fit(x: &[f64], n: usize, d: usize, p: usize, params: &GmmParams, rng: &mut StreamRng) -> Result<Fit, GmmError> {
+/// The responsibilities a restart begins from (P rows of np, zero for the padding).
+pub(crate) fn initial_responsibilities(cols: &Columns, p: usize, init: Init, rng: &mut StreamRng) -> Vec<f64> {
+    let (n, np) = (cols.n, cols.np);
+    let mut resp = vec![0.0; p * np];
+    match init {
+        Init::Kmeans => {
+            for (i, l) in kmeans_labels(cols, p, rng).into_iter().enumerate() {
+                resp[l * np + i] = 1.0;
+            }
+        }
+        Init::Random => {
+            let mut row = vec![0.0; p];
+            for i in 0..n {
+                for v in row.iter_mut() {
+                    *v = rng.random_range(0.0..1.0);
+                }
+                let s: f64 = row.iter().sum();
+                for (k, v) in row.iter().enumerate() {
+                    resp[k * np + i] = v / s;
+                }
+            }
+        }
+    }
+    resp
+}
+
+/// The data as the kernels read them, refused when a mixture of `p` cannot be fitted.
+pub(crate) fn checked_columns(x: &[f64], n: usize, d: usize, p: usize) -> Result<Columns, GmmError> {
     if n < p || p == 0 {
         return Err(GmmError::TooFewSamples { components: p, samples: n });
     }
     if let Some(i) = x.iter().position(|v| !v.is_finite()) {
         return Err(GmmError::NotFinite { row: i / d });
     }
-    let cols = Columns::from_rows(x, n, d);
+    Ok(Columns::from_rows(x, n, d))
+}
+
+/// Fit a mixture of `p` components to the `n` rows of `x` (row-major, `d` columns).
+pub fn fit(x: &[f64], n: usize, d: usize, p: usize, params: &GmmParams, rng: &mut StreamRng) -> Result<Fit, GmmError> {
+    let cols = checked_columns(x, n, d, p)?;
     let np = cols.np;
     let mut best: Option<Fit> = None;
     let mut lse = vec![0.0; np];
     let mut scratch = Scratch::default();
     for _ in 0..params.n_init() {
-        let mut resp = vec![0.0; p * np];
-        match params.init() {
-            Init::Kmeans => {
-                for (i, l) in kmeans_labels(&cols, p, rng).into_iter().enumerate() {
-                    resp[l * np + i] = 1.0;
-                }
-            }
-            Init::Random => {
-                let mut row = vec![0.0; p];
-                for i in 0..n {
-                    for v in row.iter_mut() {
-                        *v = rng.random_range(0.0..1.0);
-                    }
-                    let s: f64 = row.iter().sum();
-                    for (k, v) in row.iter().enumerate() {
-                        resp[k * np + i] = v / s;
-                    }
-                }
-            }
-        }
-        let mut gmm = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
+        let mut resp = initial_responsibilities(&cols, p, params.init(), rng);
+        let (mut gmm, mut counts) = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
         let mut lower = f64::NEG_INFINITY;
         let mut converged = false;
         let mut iterations = 0;
@@ -284,7 +337,7 @@ pub fn fit(x: &[f64], n: usize, d: usize, p: usize, params: &GmmParams, rng: &mu
         for it in 1..=params.max_iter() {
             let prev = lower;
             lower = gmm.e_step(&cols, &mut resp, &mut lse);
-            gmm = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
+            (gmm, counts) = m_step(&cols, &resp, p, params.reg_covar(), &mut scratch)?;
             history.push(lower);
             iterations = it;
             if (lower - prev).abs() < params.tol() {
@@ -293,7 +346,7 @@ pub fn fit(x: &[f64], n: usize, d: usize, p: usize, params: &GmmParams, rng: &mu
             }
         }
         let log_likelihood = gmm.score_columns(&cols).iter().sum::<f64>() / n as f64;
-        let candidate = Fit { gmm, lower_bound: lower, log_likelihood, iterations, converged, history };
+        let candidate = Fit { gmm, lower_bound: lower, log_likelihood, iterations, converged, history, counts };
         if best.as_ref().is_none_or(|b| candidate.lower_bound > b.lower_bound) {
             best = Some(candidate);
         }
@@ -367,8 +420,8 @@ mod tests {
         f.gmm.e_step(&cols, &mut resp, &mut lse);
         let tiny = resp.iter().filter(|&&r| r > 0.0 && r < 1e-30).count();
         assert!(tiny > 300, "only {tiny} negligible responsibilities: the test shows nothing");
-        let sparse = m_step(&cols, &resp, 3, 1e-6, &mut Scratch::default()).unwrap();
-        let dense = m_step(&cols, &resp, 3, 1e-6, &mut Scratch { negligible: 0.0, ..Scratch::default() }).unwrap();
+        let sparse = m_step(&cols, &resp, 3, 1e-6, &mut Scratch::default()).unwrap().0;
+        let dense = m_step(&cols, &resp, 3, 1e-6, &mut Scratch { negligible: 0.0, ..Scratch::default() }).unwrap().0;
         assert_eq!(sparse.means, dense.means, "the means use every sample either way");
         for (a, b) in sparse.covariances.iter().zip(&dense.covariances) {
             assert!((a - b).abs() <= 1e-15 * b.abs().max(1e-6), "{a} against {b}");

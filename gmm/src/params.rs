@@ -16,6 +16,32 @@ pub enum Init {
     Random,
 }
 
+/// How a mixture is estimated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Maximum-likelihood EM for every P, P by the lowest BIC: the paper's last sentence
+    /// of §V-B ("updated using EM to maximize the likelihood", P by BIC).
+    #[default]
+    Em,
+    /// A variational Bayesian mixture of `components_max` components (at most one per
+    /// sample) under conjugate priors (scikit-learn's `BayesianGaussianMixture`): the
+    /// posterior §V-B's "prior" and "Bayes rule" describe, its weights' prior pruning
+    /// the components the data do not need, so no BIC sweep.
+    Variational,
+}
+
+/// The variational mixture's prior on the weights.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WeightPrior {
+    /// A stick-breaking (truncated Dirichlet process) prior: scikit-learn's default.
+    #[default]
+    DirichletProcess,
+    /// A symmetric Dirichlet distribution over the weights.
+    DirichletDistribution,
+}
+
 /// Ceilings of the mixture settings. Each bounds what a setting makes the sweep hold or
 /// repeat, so an absurd value is refused when the pipeline loads, not hours into a run.
 pub mod limits {
@@ -27,6 +53,9 @@ pub mod limits {
     pub const MAX_ITER: [usize; 2] = [1, 100_000];
     /// Covariance regularisation (MPa²): the whole pressure range squared is 0.16.
     pub const REG_COVAR_MAX: f64 = 1.0;
+    /// The variational weights' concentration: from nearly none (prunes hardest) to
+    /// a prior worth a million samples per component.
+    pub const WEIGHT_CONCENTRATION: [f64; 2] = [1e-12, 1e6];
 }
 
 /// A setting [`EmSettings::check`] refuses: its key (as a stage's configuration names
@@ -53,11 +82,28 @@ pub struct EmSettings {
     /// Convergence on |Δ mean log-likelihood| < tol.
     pub tol: f64,
     pub init: Init,
+    /// `em` (the paper's reading, the default) or `variational`.
+    pub method: Method,
+    /// `variational` only: `dirichlet-process` (the default) or `dirichlet-distribution`.
+    pub weight_prior: WeightPrior,
+    /// `variational` only: the weights' concentration; unset: 1 / components_max
+    /// (scikit-learn's default).
+    pub weight_concentration: Option<f64>,
 }
 
 impl Default for EmSettings {
     fn default() -> Self {
-        EmSettings { components_max: 10, n_init: 1, max_iter: 100, reg_covar: 1e-6, tol: 1e-3, init: Init::Kmeans }
+        EmSettings {
+            components_max: 10,
+            n_init: 1,
+            max_iter: 100,
+            reg_covar: 1e-6,
+            tol: 1e-3,
+            init: Init::Kmeans,
+            method: Method::Em,
+            weight_prior: WeightPrior::DirichletProcess,
+            weight_concentration: None,
+        }
     }
 }
 
@@ -89,6 +135,39 @@ impl EmSettings {
         }
         if !(self.tol.is_finite() && self.tol > 0.0) {
             return Err(ParamError { key: "tol", message: format!("{}: must be > 0", self.tol) });
+        }
+        if let Some(a) = self.weight_concentration {
+            let [lo, hi] = limits::WEIGHT_CONCENTRATION;
+            if !(a.is_finite() && (lo..=hi).contains(&a)) {
+                return Err(ParamError {
+                    key: "weight_concentration",
+                    message: format!("{a}: give a value in [{lo:e}, {hi:e}], or leave it unset for 1 / components_max"),
+                });
+            }
+            if self.method != Method::Variational {
+                return Err(ParamError {
+                    key: "weight_concentration",
+                    message:
+                        "only the variational mixture has a weight prior: set method = \"variational\" or remove it"
+                            .into(),
+                });
+            }
+        }
+        if self.method != Method::Variational && self.weight_prior != WeightPrior::default() {
+            return Err(ParamError {
+                key: "weight_prior",
+                message: "only the variational mixture has a weight prior: set method = \"variational\" or remove it"
+                    .into(),
+            });
+        }
+        if self.method == Method::Variational && components_min != 1 {
+            return Err(ParamError {
+                key: "components_min",
+                message: format!(
+                    "{components_min}: the variational mixture fits components_max components once (its prior \
+                     prunes the unused), so there is no range of P to start from"
+                ),
+            });
         }
         Ok(GmmParams { settings: *self, components_min })
     }
@@ -141,6 +220,16 @@ impl GmmParams {
     pub fn init(&self) -> Init {
         self.settings.init
     }
+    pub fn method(&self) -> Method {
+        self.settings.method
+    }
+    pub fn weight_prior(&self) -> WeightPrior {
+        self.settings.weight_prior
+    }
+    /// The variational weights' concentration α₀: given, else 1 / components_max.
+    pub fn weight_concentration(&self) -> f64 {
+        self.settings.weight_concentration.unwrap_or(1.0 / self.settings.components_max as f64)
+    }
     /// The same settings with one restart (the sweep runs each restart as its own task).
     pub(crate) fn one_restart(&self) -> Self {
         GmmParams { settings: EmSettings { n_init: 1, ..self.settings }, ..*self }
@@ -161,6 +250,12 @@ mod tests {
             ("reg_covar", EmSettings { reg_covar: f64::NAN, ..Default::default() }),
             ("reg_covar", EmSettings { reg_covar: -1e-9, ..Default::default() }),
             ("tol", EmSettings { tol: 0.0, ..Default::default() }),
+            ("weight_concentration", EmSettings { weight_concentration: Some(0.5), ..Default::default() }),
+            (
+                "weight_concentration",
+                EmSettings { method: Method::Variational, weight_concentration: Some(-1.0), ..Default::default() },
+            ),
+            ("weight_prior", EmSettings { weight_prior: WeightPrior::DirichletDistribution, ..Default::default() }),
         ];
         for (key, s) in bad {
             assert_eq!(s.check().unwrap_err().key, key, "{s:?}");
@@ -170,5 +265,8 @@ mod tests {
         }
         assert_eq!(EmSettings::default().check_from(10).unwrap().components_min(), 10);
         assert_eq!(EmSettings::default().check().unwrap(), GmmParams::default());
+        let vb = EmSettings { method: Method::Variational, ..Default::default() };
+        assert_eq!(vb.check_from(2).unwrap_err().key, "components_min");
+        assert_eq!(vb.check().unwrap().weight_concentration(), 0.1, "scikit-learn's 1 / n_components");
     }
 }

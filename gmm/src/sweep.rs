@@ -1,12 +1,15 @@
 //! The model-selection sweep: P = 1..P_max, n_init restarts each, every (P, init)
 //! an independent task with its own derived random stream, so the result is the same
-//! however the tasks are scheduled (rayon's pool, 1 or many threads).
+//! however the tasks are scheduled (rayon's pool, 1 or many threads). Under the
+//! variational method there is one P, P_max, whose prior prunes what the data do not
+//! need: one selection per data set, the same tasks and streams otherwise.
 
 use std::sync::OnceLock;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 use crate::em::{Fit, GmmError, fit};
-use crate::params::GmmParams;
+use crate::params::{GmmParams, Method};
+use crate::variational::fit_variational;
 
 /// One data set to fit: `n` rows of `d` values, row-major.
 pub struct Dataset<'a> {
@@ -22,15 +25,27 @@ pub struct Selection {
     pub fit: Result<Fit, GmmError>,
 }
 
-/// Fit P = 1..=`components_max` to every data set, all (data set, P, init) tasks in
-/// parallel. Returns, per data set, one [`Selection`] per P.
+/// Fit P = 1..=`components_max` to every data set (the variational method: P_max
+/// only), all (data set, P, init) tasks in parallel. Returns, per data set, one
+/// [`Selection`] per P.
 pub fn sweep(datasets: &[Dataset<'_>], params: &GmmParams, seed: u64) -> Vec<Vec<Selection>> {
     let (p_max, inits) = (params.components_max(), params.n_init());
+    let variational = params.method() == Method::Variational;
+    let p_min = if variational { p_max } else { 1 };
     let one = params.one_restart();
-    let tasks: Vec<(usize, usize, usize)> =
-        (0..datasets.len()).flat_map(|s| (1..=p_max).flat_map(move |p| (0..inits).map(move |i| (s, p, i)))).collect();
+    let tasks: Vec<(usize, usize, usize)> = (0..datasets.len())
+        .flat_map(|s| (p_min..=p_max).flat_map(move |p| (0..inits).map(move |i| (s, p, i))))
+        .collect();
     let run = |(s, p, i): (usize, usize, usize)| {
         let ds = &datasets[s];
+        if variational {
+            // The truncation is an upper bound, not a choice: a set with fewer samples
+            // than P_max has at most as many components as samples (scikit-learn
+            // refuses it; EM would fit it with P ≤ N).
+            let k = if ds.n == 0 { p } else { p.min(ds.n) };
+            let mut rng = babble_seeds::stream!(seed, "gmm-variational", ds.key, p as u64, i as u64);
+            return fit_variational(ds.x, ds.n, ds.d, k, &one, &mut rng);
+        }
         let mut rng = babble_seeds::stream!(seed, "gmm", ds.key, p as u64, i as u64);
         fit(ds.x, ds.n, ds.d, p, &one, &mut rng)
     };
@@ -55,7 +70,7 @@ pub fn sweep(datasets: &[Dataset<'_>], params: &GmmParams, seed: u64) -> Vec<Vec
     let mut out: Vec<Vec<Selection>> = (0..datasets.len()).map(|_| Vec::new()).collect();
     let mut it = tasks.into_iter().zip(results);
     for (s, per) in out.iter_mut().enumerate() {
-        for p in 1..=p_max {
+        for p in p_min..=p_max {
             // Keep the restart with the best lower bound; the first error if all failed.
             let mut best: Option<Result<Fit, GmmError>> = None;
             for _ in 0..inits {
@@ -69,7 +84,9 @@ pub fn sweep(datasets: &[Dataset<'_>], params: &GmmParams, seed: u64) -> Vec<Vec
                     (Some(Err(e)), Err(_)) => Err(e),
                 });
             }
-            per.push(Selection { components: p, fit: best.expect("n_init ≥ 1") });
+            let fit = best.expect("n_init ≥ 1");
+            let components = fit.as_ref().map_or(p, |f| f.gmm.components());
+            per.push(Selection { components, fit });
         }
     }
     out
@@ -84,6 +101,15 @@ pub fn fit_range(x: &[f64], n: usize, d: usize, params: &GmmParams, seed: u64) -
         all.into_iter().next().expect("one data set").into_iter().filter(|s| s.components >= lo).collect();
     let best = chosen(&selections, n);
     (selections, best)
+}
+
+/// The components a selection reports: its P under EM; under the variational method
+/// the ones its prior did not prune ([`Fit::effective_components`]).
+pub fn reported_components(selection: &Selection, method: Method) -> usize {
+    match (&selection.fit, method) {
+        (Ok(f), Method::Variational) => f.effective_components(),
+        _ => selection.components,
+    }
 }
 
 /// Index of the lowest-BIC selection, if any fit succeeded.
@@ -118,5 +144,31 @@ mod tests {
             assert_eq!(sa.fit, sb.fit);
         }
         assert!(chosen(&a[0], 300).is_some());
+    }
+
+    #[test]
+    fn a_variational_sweep_is_one_fit_per_data_set_and_thread_independent() {
+        let mut rng = babble_seeds::stream!(10, "sweep-test");
+        let x: Vec<f64> = (0..200 * 3).map(|_| rand::RngExt::random_range(&mut rng, 0.0..0.4)).collect();
+        let data = [
+            Dataset { key: 1, x: &x, n: 200, d: 3 },
+            Dataset { key: 2, x: &x[..300], n: 100, d: 3 },
+            Dataset { key: 3, x: &x[..9], n: 3, d: 3 },
+        ];
+        let params = EmSettings { components_max: 5, n_init: 2, method: Method::Variational, ..EmSettings::default() }
+            .check()
+            .unwrap();
+        let run = |threads| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| sweep(&data, &params, 5))
+        };
+        let (a, b) = (run(1), run(2));
+        for ((sa, sb), want) in a.iter().zip(&b).zip([5, 5, 3]) {
+            assert_eq!(sa.len(), 1);
+            assert_eq!(sa[0].components, want, "a set of 3 samples has at most 3 components");
+            assert_eq!(sa[0].fit.as_ref().unwrap().gmm.components(), want);
+            assert_eq!(sa[0].fit, sb[0].fit);
+            assert_eq!(chosen(sa, 200), Some(0));
+        }
     }
 }

@@ -6,8 +6,8 @@ use babble_schemas::gmm::{TABLE_COMPONENTS, TABLE_FITS, components, fits};
 use babble_schemas::{SchemaError, Table, TableSchema};
 
 use crate::em::Fit;
-use crate::params::GmmParams;
-use crate::sweep::{Selection, fit_range};
+use crate::params::{GmmParams, Method};
+use crate::sweep::{Selection, fit_range, reported_components};
 
 /// The two posture sets of each goal that Fig. 7 compares, as the `dataset` column
 /// names them: goal babbling's local postures Q_x̂ and CMA-ES's Q_cma.
@@ -89,19 +89,22 @@ pub struct TableFit {
     pub samples: usize,
     pub dim: usize,
     pub selections: Vec<Selection>,
-    /// Index into `selections` of the lowest BIC; None when no P could be fitted.
+    /// Index into `selections` of the lowest BIC (the variational method: its one fit);
+    /// None when no P could be fitted.
     pub best: Option<usize>,
+    method: Method,
 }
 
 impl TableFit {
     /// `x`: row-major, `samples × dim`.
     pub fn fit(dataset: String, x: &[f64], samples: usize, dim: usize, params: &GmmParams, seed: u64) -> Self {
         let (selections, best) = fit_range(x, samples, dim, params, seed);
-        TableFit { dataset, samples, dim, selections, best }
+        TableFit { dataset, samples, dim, selections, best, method: params.method() }
     }
 
+    /// P of the lowest BIC; under the variational method, its unpruned components.
     pub fn chosen_components(&self) -> Option<usize> {
-        self.best.map(|i| self.selections[i].components)
+        self.best.map(|i| reported_components(&self.selections[i], self.method))
     }
 
     pub fn rows(&self) -> Vec<FitRow<'_>> {

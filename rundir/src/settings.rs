@@ -70,6 +70,7 @@ settings! {
     CMA_F_TARGET = "cma-babbling"."f_target";
     ACTIVE_BOX = "active-goal-babbling"."box";
     GMM_COMPONENTS_MAX = "gmm-fit"."components_max";
+    GMM_METHOD = "gmm-fit"."method";
     GMM_DRAWS = "gmm-fit"."draws";
     EVALUATE_PARALLEL_ARMS = "gmm-evaluate"."parallel_arms";
 }

@@ -355,7 +355,8 @@ pub struct GmmFitSet {
     /// `baseline` (Q_x̂) or `cma` (Q_cma).
     pub dataset: String,
     pub samples: usize,
-    /// P of the lowest BIC; None when no P could be fitted.
+    /// P of the lowest BIC (`method = "variational"`: the components its prior did not
+    /// prune, N_k ≥ 1); None when no P could be fitted.
     pub chosen_components: Option<usize>,
 }
 

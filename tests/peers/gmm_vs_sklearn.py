@@ -22,7 +22,6 @@ Q_x only; babble still fits Q_cma on 1 and 2 threads, which must agree.
 import json
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -31,37 +30,18 @@ try:
 except ImportError:
     subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", "scikit-learn"])
 import numpy as np
-import pyarrow as pa
 import pyarrow.parquet as pq
 from sklearn.mixture import GaussianMixture
 from threadpoolctl import threadpool_limits
+
+sys.path.insert(0, str(Path(__file__).parent))
+from mixtures import largest_goal, synthetic, write  # noqa: E402
 
 args = [a for a in sys.argv[1:] if a != "--short"]
 short = len(args) < len(sys.argv) - 1
 babble = args[0]
 run_dir = Path(args[1]) if len(args) > 1 else None
-tmp = Path(tempfile.mkdtemp(prefix="babble-gmm-peer-"))
 P_MAX = 10
-
-
-def write(name, x):
-    path = tmp / f"{name}.parquet"
-    flat = pa.array(x.reshape(-1), type=pa.float64())
-    col = pa.FixedSizeListArray.from_arrays(flat, x.shape[1])
-    pq.write_table(pa.table({"q": col}), path)
-    return path
-
-
-def synthetic(n, seed):
-    rng = np.random.default_rng(seed)
-    d, k = 24, 3
-    means = rng.uniform(0.1, 0.3, size=(k, d))
-    x = []
-    for i in range(n):
-        c = i % k
-        a = rng.normal(0, 0.02, size=(d, d)) / np.sqrt(d)
-        x.append(rng.multivariate_normal(means[c], a @ a.T + 1e-4 * np.eye(d)))
-    return np.clip(np.array(x), 0.0, 0.4)
 
 
 # Real local postures have a flat BIC beyond a few components, where single k-means
@@ -69,10 +49,7 @@ def synthetic(n, seed):
 datasets = [(f"mixture N={n}", write(f"mixture_{n}", synthetic(n, n)), 1) for n in (200, 1000, 5000)]
 if run_dir is not None:
     for table, label in (("q_local", "Q_x (run)"), ("q_cma", "Q_cma (run)")):
-        t = pq.read_table(run_dir / "cma-babbling" / f"{table}.parquet").to_pydict()
-        goals = np.array(t["goal"])
-        biggest = max(set(goals.tolist()), key=lambda g: int((goals == g).sum()))
-        x = np.array([q for q, g in zip(t["q"], goals) if g == biggest])
+        biggest, x = largest_goal(run_dir / "cma-babbling" / f"{table}.parquet")
         datasets.append((f"{label} goal {biggest} N={len(x)}", write(f"{table}_{biggest}", x), 10))
 
 

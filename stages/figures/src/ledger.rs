@@ -468,23 +468,28 @@ pub fn entries(r: &Records) -> Vec<Entry> {
             ("farthest", "farthest points from the centroid"),
         ]),
     ));
+    let method = r.gmm_fit.map(|g| g.setting(settings::GMM_METHOD).and_then(Value::as_str).unwrap_or("em"));
     out.push(Entry {
         section: "§V-B",
         element: "how the mixture is fitted",
         paper: "a prior p(θ), a posterior p(θ|Q) \"by Bayes rule\", whose weights, means and covariances are \
                 \"updated using EM to maximize the likelihood\"",
-        run: if r.gmm_fit.is_some() {
-            "maximum-likelihood EM (no prior on the weights, means or covariances), k-means++ starts, reg_covar on \
-             each covariance's diagonal"
-                .into()
-        } else {
-            "—".into()
+        run: match method {
+            None => "—".into(),
+            Some("variational") => "a variational Bayesian mixture (`method = \"variational\"`): conjugate priors \
+                                    on the weights, means and covariances, components_max components, the prior \
+                                    pruning what the data do not need; no BIC"
+                .into(),
+            Some(_) => "maximum-likelihood EM (no prior on the weights, means or covariances), k-means++ starts, \
+                        reg_covar on each covariance's diagonal"
+                .into(),
         },
-        agrees: r.gmm_fit.map(|_| true),
-        note: "read as the paper's last sentence says: EM maximising the likelihood; the prior/posterior words then \
-               describe the mixture's form, not a Bayesian fit. The other reading, a MAP or variational mixture \
-               (scikit-learn's BayesianGaussianMixture), is not run here (issue 45)",
-        setting: None,
+        agrees: method.map(|_| true),
+        note: "two readings, both of the paper's words: EM maximising the likelihood, as its last sentence says (the \
+               default; the prior/posterior words then describe the mixture's form), or the posterior itself, \
+               `method = \"variational\"` (scikit-learn's BayesianGaussianMixture, its peer). The variant's \
+               measured effect on the same goals is in docs/fidelity.md (\"The mixture's reading\")",
+        setting: Some(settings::GMM_METHOD),
     });
     out.push(key(
         "§V-B",

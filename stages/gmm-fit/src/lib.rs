@@ -15,10 +15,13 @@ use babble_schemas::{Col, SchemaError, Table, TableSchema};
 use babble_stage::{ConfigError, Context, Kind, Outputs, Stage, StageError, StageKind};
 use serde::{Deserialize, Serialize};
 
-use babble_gmm::{DATASETS, Dataset, EmSettings, FitRow, GmmParams, chosen, components_table, fits_table, sweep};
+use babble_gmm::{
+    DATASETS, Dataset, EmSettings, FitRow, GmmParams, chosen, components_table, fits_table, reported_components, sweep,
+};
 
 /// The EM keys (`components_max`, paper: 10; `n_init`, `reg_covar`, `tol`, `max_iter`,
-/// `init`) are `babble-gmm`'s settings, embedded flat.
+/// `init`; `method`, `em` or `variational`, with `weight_prior` and
+/// `weight_concentration`) are `babble-gmm`'s settings, embedded flat.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 pub struct GmmFitConfig {
@@ -154,7 +157,7 @@ impl Stage for GmmFit {
                     samples: ds.n,
                 });
             }
-            let chosen_p = best.map(|i| selections[i].components);
+            let chosen_p = best.map(|i| reported_components(&selections[i], self.params.method()));
             if let Some(i) = best {
                 let fit = selections[i].fit.as_ref().expect("chosen fits exist");
                 let mut rng = babble_seeds::stream!(ctx.seed(), "draws", u64::from(g), s as u64);
