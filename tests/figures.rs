@@ -36,6 +36,7 @@ fn problems(run: &Path, expect: &[&str]) -> Vec<String> {
             }
             "fig10_synergy" => &["hand marker, as reached", "base marker (origin)", "joints", "MPa"],
             "stiffness" => &["N/m", "CMA-ES", "the relaxed and the stiffened CMA-ES draw of one point"],
+            "synergy" => &["the paper's nine high-variance muscles", "3 *", "20 *", "CMA-ES", "muscle"],
             "active_regions" => &["competence", "leaf, shaded by competence"],
             "active_progress" => &["median leaf", "middle half of the leaves"],
             _ => &[],
@@ -71,6 +72,7 @@ fn every_figure_is_uncut_to_scale_and_keyed() {
         "fig09_covariances",
         "fig10_synergy",
         "stiffness",
+        "synergy",
     ];
     // The README's gallery is this run's figures, as drawn (docs/gallery/update.sh).
     for f in papers {

@@ -10,5 +10,5 @@ run="$(mktemp -d)"
 trap 'rm -rf "$run"' EXIT
 target/release/babble run paper --out "$run/paper" --quiet
 rm -f docs/gallery/*.png
-cp "$run"/paper/figures/fig*.png "$run"/paper/figures/stiffness.png docs/gallery/
+cp "$run"/paper/figures/fig*.png "$run"/paper/figures/stiffness.png "$run"/paper/figures/synergy.png docs/gallery/
 ls docs/gallery/*.png | wc -l | xargs echo "docs/gallery: figures"

@@ -427,8 +427,9 @@ pub const HEADLINES: &[Headline] = &[
     },
 ];
 
-/// The paper's high-variance muscles (§V-D, Table I), 1-based on the PAM arm.
-pub const PAPER_HIGH_VARIANCE: [usize; 9] = [3, 7, 8, 10, 11, 15, 18, 19, 20];
+/// The paper's high-variance muscles (§V-D, Table I), 1-based on the PAM arm: the
+/// synergy figure marks the same list.
+pub use babble_figures::synergy::PAPER_HIGH_VARIANCE;
 
 /// How many of the paper's high-variance muscles a synergy reading lists.
 fn paper_overlap(s: &babble_schemas::summaries::Synergy) -> usize {

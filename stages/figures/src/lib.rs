@@ -15,6 +15,7 @@ pub mod report;
 mod skeleton;
 mod stage;
 mod stiffness;
+pub mod synergy;
 mod tables;
 /// The rules that say a run is not a learned model (in `babble_schemas`, beside the
 /// summaries they read, so each stage can flag its own).
@@ -246,6 +247,14 @@ fn each(t: &RunTables, sink: &mut impl Sink) -> Result<Vec<Skipped>, FiguresErro
         (1200, 650),
         stiffness::HandStiffness::from(t),
         "stiffness/postures"
+    );
+    figure!(
+        "synergy",
+        "Table I",
+        "§V-D's muscle synergy: each muscle's spread per goal and mixture, the paper's high-variance muscles marked",
+        (1400, 700),
+        synergy::MuscleSpread::from(t),
+        "gmm-evaluate/covariances"
     );
     figure!(
         "active_regions",
