@@ -54,7 +54,7 @@ fn every_figure_and_the_report_come_from_the_dataset() {
             n += 1;
         }
     }
-    assert_eq!(n, 11, "ten paper figures and the hand's stiffness");
+    assert_eq!(n, 12, "ten paper figures, the hand's stiffness and the synergy");
 
     // The report, on a copy of the dataset (it writes report.md, report.json, figures/).
     let copy = dir.path().join("copy");
@@ -82,7 +82,7 @@ fn every_figure_and_the_report_come_from_the_dataset() {
         toml::from_str(&std::fs::read_to_string(format!("{DATASET}/pipeline.toml")).unwrap()).unwrap();
     let n_goals = pipeline["stages"]["cma-babbling"]["n_goals"].as_integer().unwrap() as usize;
     assert_eq!(report["goals"].as_array().unwrap().len(), n_goals);
-    assert_eq!(report["figures"].as_array().unwrap().len(), 11);
+    assert_eq!(report["figures"].as_array().unwrap().len(), 12);
     let md = std::fs::read_to_string(copy.join("report.md")).unwrap();
     assert!(md.contains("| paper | this run |") && md.matches("![Fig.").count() == 11, "{md}");
 }

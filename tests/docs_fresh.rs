@@ -60,3 +60,70 @@ fn docs_study_was_measured_by_this_code_and_states_these_claims() {
         assert!(ids.contains(&id), "docs/study.md's block has a claim `{id}` the code no longer makes: {RERUN}");
     }
 }
+
+/// Issue 45's mechanism for every other page: numbers quoted as
+/// `<!--r:TABLE/KEY-->value<!--/r-->` (and generated blocks) must read what
+/// docs/results/TABLE.tsv holds (`docs/results/update.py check`).
+fn results_check(root: &std::path::Path) -> std::process::Output {
+    std::process::Command::new("python3")
+        .arg(crate::common::root().join("docs/results/update.py"))
+        .arg("check")
+        .env("BABBLE_DOCS_ROOT", root)
+        .output()
+        .expect("python3 runs docs/results/update.py")
+}
+
+#[test]
+fn every_quoted_number_reads_its_results_table() {
+    let out = results_check(&root());
+    let said = format!("{}{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert!(out.status.success(), "a quoted number is not its table's:\n{said}");
+    let quoted: usize = said.split_whitespace().next().and_then(|n| n.parse().ok()).unwrap_or(0);
+    assert!(quoted >= 40, "only {quoted} quoted numbers found: {said}");
+    for page in ["README.md", "docs/fidelity.md"] {
+        let text = std::fs::read_to_string(root().join(page)).unwrap();
+        assert!(text.contains("<!--r:"), "{page} quotes no measured number through docs/results");
+    }
+}
+
+#[test]
+fn a_wrong_quoted_number_fails_the_check() {
+    let tmp = tempfile::tempdir().unwrap();
+    let results = tmp.path().join("docs/results");
+    std::fs::create_dir_all(&results).unwrap();
+    for table in ["study-paper.tsv", "run-paper.tsv", "fidelity.tsv"] {
+        std::fs::copy(root().join("docs/results").join(table), results.join(table)).unwrap();
+    }
+    let page = tmp.path().join("README.md");
+    std::fs::write(&page, "D is <!--r:study-paper/d-->9.99<!--/r--> cm.\n").unwrap();
+    let out = results_check(tmp.path());
+    let said = String::from_utf8_lossy(&out.stdout);
+    assert!(!out.status.success() && said.contains("study-paper/d reads `9.99`"), "{said}");
+    std::fs::write(&page, "<!--r:study-paper/no_such_number-->1<!--/r-->\n").unwrap();
+    let said = String::from_utf8_lossy(&results_check(tmp.path()).stdout).to_string();
+    assert!(said.contains("does not have"), "{said}");
+}
+
+/// The paper pipeline's results tables (one run, 20 seeds) are as strict as
+/// docs/study.md: measured by the stages' current code, or rerun (seconds, minutes).
+#[test]
+fn the_paper_results_tables_were_measured_by_this_code() {
+    for table in ["study-paper", "run-paper"] {
+        let path = root().join(format!("docs/results/{table}.json"));
+        let meta: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        let codes = meta["stage_code"].as_object().expect("stage_code");
+        assert!(codes.contains_key("goal-babbling") && codes.contains_key("cma-babbling"), "{table}: {codes:?}");
+        let stale: Vec<&String> = codes
+            .iter()
+            .filter(|(kind, hash)| {
+                let now = babble_runner::registry::find(kind).unwrap_or_else(|| panic!("no stage kind `{kind}`")).code;
+                !now.starts_with(hash.as_str().unwrap())
+            })
+            .map(|(k, _)| k)
+            .collect();
+        assert!(
+            stale.is_empty(),
+            "docs/results/{table}.tsv was measured by other code of {stale:?}: rerun docs/results/update.sh {table}"
+        );
+    }
+}
