@@ -4,6 +4,7 @@
     python3 docs/results/update.py measure study-paper STUDY_DIR   # a study's report -> study-paper.tsv
     python3 docs/results/update.py measure fidelity STUDY_DIR      # the ablation -> fidelity.tsv
     python3 docs/results/update.py measure run-paper RUN_DIR       # one paper run -> run-paper.tsv
+    python3 docs/results/update.py measure myoarm-study STUDY_DIR  # the myoArm study -> myoarm-study.tsv
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -76,7 +77,7 @@ def signed(v):
 
 # ---------------------------------------------------------------- blocks ----------------
 
-def block_fidelity_ablation(t):
+def block_fidelity_ablation(t, _table):
     rows = ["| | variant | Fig. 7 goals, median [IQR] | `fig7_most` (≥ 9/10) | per goal: CMA-ES closer / wider / both "
             "| X_S error with feedback | trials reaching f* |", "|---|---|---|---|---|---|---|"]
     i = 1
@@ -88,7 +89,7 @@ def block_fidelity_ablation(t):
     return "\n".join(rows) + "\n"
 
 
-def block_fidelity_mixture(t):
+def block_fidelity_mixture(t, _table):
     rows = ["| per run, mean over its goals | EM, P by BIC (V1) | variational (V9) | variational − EM, paired by seed |",
             "|---|---|---|---|"]
     for key, what in [("baseline_error_cm", "baseline draws' error (cm)"), ("cma_error_cm", "CMA-ES draws' error (cm)"),
@@ -101,7 +102,36 @@ def block_fidelity_mixture(t):
     return "\n".join(rows) + "\n"
 
 
-BLOCKS = {("fidelity", "ablation"): block_fidelity_ablation, ("fidelity", "mixture"): block_fidelity_mixture}
+MYOARM_ROWS = [
+    ("d", "repeatability D (cm)", "1.2"), ("goals_xc", "\\|X_C\\|", "179"), ("xs_share", "\\|X_S\\| / \\|X_C\\|", "0.525"),
+    ("xc_feedback", "error on X_C with feedback (cm)", "3.4"), ("xs_feedback", "error on X_S with feedback (cm)", "1.8"),
+    ("fig7_goals", "goals with the Fig. 7 result (of 10)", "10"),
+    ("cma_error", "CMA-ES draws' mean error (cm)", "—"), ("baseline_error", "baseline draws' mean error (cm)", "—"),
+    ("trials_reached", "share of CMA-ES trials reaching f*", "1"),
+    ("trial_search_minutes", "robot time of a trial's search (min)", "5"),
+]
+
+
+def block_mujoco_study(t, table):
+    """The myoArm study beside the built-in arm's (median [IQR] (range))."""
+    paper = table("study-paper")
+    if paper is None:
+        raise KeyError("study-paper")
+    rows = [f"| quantity | paper | built-in PAM arm ({paper['runs']} seeds) | myoArm ({t['runs']} of {t['planned']} seeds) |",
+            "|---|---:|---:|---:|"]
+    cell = lambda x, k: f"{x[k]} {x[k + '.iqr']} ({x[k + '.range']})" if k in x else "—"  # noqa: E731
+    for key, what, quoted in MYOARM_ROWS:
+        rows.append(f"| {what} | {quoted} | {cell(paper, key)} | {cell(t, key)} |")
+    for claim in ("xs_below_xc", "error_falls", "d_range", "fig7_most", "fig9_diagonal_enhanced"):
+        rows.append(f"| claim `{claim}` (runs) | | {paper.get('claim.' + claim, '—')} | {t.get('claim.' + claim, '—')} |")
+    return "\n".join(rows) + "\n"
+
+
+BLOCKS = {
+    ("fidelity", "ablation"): block_fidelity_ablation,
+    ("fidelity", "mixture"): block_fidelity_mixture,
+    ("myoarm-study", "side-by-side"): block_mujoco_study,
+}
 
 
 # ---------------------------------------------------------------- docs and check --------
@@ -129,7 +159,7 @@ def render(text, tables, problems, where):
             problems.append(f"{where}: block {name}/{key} has no table or renderer in docs/results/update.py")
             return m.group(0)
         try:
-            body = make(t)
+            body = make(t, table)
         except KeyError as e:
             problems.append(f"{where}: block {name}/{key} needs {e}, which docs/results/{name}.tsv does not have")
             return m.group(0)
@@ -195,7 +225,8 @@ def claim_text(c):
     return f"{c['holds']}/{c['of']} ({c['low'] * 100:.0f}–{c['high'] * 100:.0f} %)"
 
 
-def measure_study_paper(study):
+def measure_study_paper(study, name="study-paper",
+                        command="babble study pipelines/paper.toml --seeds 1..20 --out runs/study-20"):
     report = json.loads((study / "study.json").read_text())
     base = variant(report, "base")
     rows = []
@@ -208,6 +239,10 @@ def measure_study_paper(study):
         rows.append((f"{h['id']}.iqr", f"[{num(h['q1'])}, {num(h['q3'])}]", "interquartile range"))
         rows.append((f"{h['id']}.range", f"{num(h['min'])}–{num(h['max'])}", "min–max"))
     rows.append(("runs", str(base["runs"]), "runs of the study"))
+    rows.append(("planned", str(len(json.loads((study / "plan.json").read_text())["runs"])), "runs planned"))
+    if name != "study-paper":
+        write_table(name, rows, study_meta(study, command))
+        return
     # Fig. 8 over the trials of all runs (cma-babbling's summary counts).
     import pyarrow.parquet as pq
     runs = [r for r in pq.read_table(study / "study.parquet").to_pylist() if r["variant"] == "base"]
@@ -224,7 +259,13 @@ def measure_study_paper(study):
              ("sigma.capped", str(capped), "trials stopped by the robot-time cap, all runs"),
              ("sigma.rose_capped", str(total("trials_sigma_rose") - rose_reached),
               "of those, trials whose σ rose above σ0")]
-    write_table("study-paper", rows, study_meta(study, "babble study pipelines/paper.toml --seeds 1..20 --out runs/study-20"))
+    write_table(name, rows, study_meta(study, command))
+
+
+def measure_myoarm_study(study):
+    """The myoArm study (docs/mujoco.md), finished or with --partial: recorded, not failed on code."""
+    measure_study_paper(study, "myoarm-study", "babble study pipelines/myoarm.toml --seeds 1..20 --jobs 1 --out "
+                        "runs/myoarm-20 (then --collect, or --collect --partial while it runs)")
 
 
 def measure_run_paper(run):
@@ -252,6 +293,19 @@ def measure_run_paper(run):
         ("cma.reached", str(cma["trials_reached_f_target"]), "of those, reaching f*"),
         ("cma.wider_goals", str(cma["goals_with_wider_variance"]),
          "goals whose Q_cma's mean per-muscle variance exceeds Q_x̂'s"),
+    ]
+    ev = summary("gmm-evaluate")
+    errors = [g[k]["error_m"] for g in ev["per_goal"] for k in ("baseline", "cma") if g.get(k)]
+    big = ev["largest_change"]
+    rows += [
+        ("fig7_goals", str(ev["goals_with_paper_result"]), "goals with the Fig. 7 result"),
+        ("goals_compared", str(ev["goals_compared"]), "goals compared"),
+        ("draw_errors_cm", f"{100 * min(errors):.1f}–{100 * max(errors):.1f}",
+         "the draws' mean reaching error per goal and mixture, min–max (cm)"),
+        ("largest.muscles", " and ".join(str(m) for m in big["muscles"]), "the largest covariance change's muscles"),
+        ("largest.labels", ", ".join(big["labels"]), "their names"),
+        ("largest.baseline", f"{big['baseline']:.4f}", "its baseline entry (MPa²)"),
+        ("largest.cma", f"{big['cma']:.4f}", "its CMA-ES entry (MPa²)"),
     ]
     seed = json.loads((run / "manifest.json").read_text())["seed"]
     rows.append(("seed", str(seed), "the run's seed"))
@@ -368,7 +422,8 @@ def measure_fidelity(study):
 
 def main(argv):
     if argv[:1] == ["measure"] and len(argv) == 3:
-        measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper}
+        measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
+                    "myoarm-study": measure_myoarm_study}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

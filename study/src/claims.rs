@@ -90,8 +90,8 @@ pub const CLAIMS: &[Claim] = &[
         section: "Fig. 7 caption",
         wording: "CMA-ES not only increased the means and standard deviations of all 24 muscle variances for the 10 \
                   queried goals",
-        test: "on every goal, the mean and the standard deviation over the 24 muscles of the pressure variance are \
-               both larger in the CMA-ES draws than in the baseline draws",
+        test: "on every goal, the mean and the standard deviation over the arm's muscles (the paper's 24) of the \
+               command variance are both larger in the CMA-ES draws than in the baseline draws",
         holds: |r| variances_wider(r).map(|(wider, goals)| wider == goals),
     },
     Claim {
@@ -99,8 +99,8 @@ pub const CLAIMS: &[Claim] = &[
         section: "Fig. 7 caption, read strictly",
         wording: "CMA-ES not only increased the means and standard deviations of all 24 muscle variances for the 10 \
                   queried goals",
-        test: "a stricter reading than the caption's: every one of the 24 muscles' pressure variance is larger in \
-               the CMA-ES draws than in the baseline draws, on every goal",
+        test: "a stricter reading than the caption's: every one of the arm's muscles' command variance (the paper's \
+               24 pressures) is larger in the CMA-ES draws than in the baseline draws, on every goal",
         holds: |r| {
             let goals = r.canonical_goals();
             let cma: Vec<_> = goals.iter().filter(|g| g.dataset == "cma").collect();
@@ -300,7 +300,7 @@ pub const HEADLINES: &[Headline] = &[
     },
     Headline {
         id: "variances_wider_goals",
-        label: "goals whose CMA-ES draws have a larger mean and std of the 24 muscle variances",
+        label: "goals whose CMA-ES draws have a larger mean and std of the muscles' variances",
         unit: "goals",
         scale: 1.0,
         paper: Some(10.0),
