@@ -39,7 +39,9 @@ for w in "${which[@]}"; do
         --variant 'cma-babbling.goal_selection="farthest"' --variant "$FRESH" --variant "$OLDFB" \
         --variant "$STOP;cma-babbling.goal_selection=\"farthest\";$FRESH;$OLDFB" --variant 'arm.preset="stationary"' \
         --variant 'gmm-fit.method="variational"'
-      "$py" docs/results/update.py measure fidelity "$out/fidelity" ;;
+      "$py" docs/results/update.py measure fidelity "$out/fidelity"
+      cp "$out/fidelity/figures/study_fig7_goals.png" docs/fidelity_fig7_goals.png
+      cp "$out/fidelity/figures/study_xs_feedback.png" docs/fidelity_xs_feedback.png ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity)" >&2; exit 2 ;;
   esac
 done
