@@ -138,12 +138,14 @@ impl Synergy {
         let (goal, ..) = headline(t)?;
         let r = t.need(&REACHES)?;
         let (goals, datasets) = (r.get(reaches::GOAL)?, r.get(reaches::DATASET)?);
-        let (error, q_cmd) = (r.get(reaches::ERROR)?, r.get(reaches::Q_CMD)?);
+        // The measured pressures, as the mixtures were fitted and the stiffness stage
+        // settles its draws: the skeleton is the arm the regulators held.
+        let (error, q) = (r.get(reaches::ERROR)?, r.get(reaches::Q)?);
         let mut rows: Vec<usize> = (0..r.rows()).filter(|&i| goals[i] == goal && datasets[i] == "cma").collect();
         rows.sort_by(|&a, &b| error[a].total_cmp(&error[b]));
         rows.truncate(30);
         let xs = r.points(reaches::X, reaches::Y, reaches::Z)?;
-        let p = |k: usize| (q_cmd.row(k).to_vec(), xs[k], error[k]);
+        let p = |k: usize| (q.row(k).to_vec(), xs[k], error[k]);
         let skeletons = |postures: &[(Vec<f64>, [f64; 3], f64); 2]| -> Built<[Skeleton; 2]> {
             Ok([skeleton::at(&postures[0].0).ok_or(Missing)?, skeleton::at(&postures[1].0).ok_or(Missing)?])
         };
@@ -162,7 +164,7 @@ impl Synergy {
         for (k, &i) in rows.iter().enumerate() {
             for &j in &rows[k + 1..] {
                 let dx = (0..3).map(|d| (xs[i][d] - xs[j][d]).powi(2)).sum::<f64>().sqrt();
-                let dq: f64 = q_cmd.row(i).iter().zip(q_cmd.row(j)).map(|(a, b)| (a - b).powi(2)).sum();
+                let dq: f64 = q.row(i).iter().zip(q.row(j)).map(|(a, b)| (a - b).powi(2)).sum();
                 if dx < 0.01 && best.is_none_or(|b| dq > b.0) {
                     best = Some((dq, i, j));
                 }
