@@ -25,22 +25,16 @@ import sys
 import time
 from pathlib import Path
 
-try:
-    import sklearn  # noqa: F401
-except ImportError:
-    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", "scikit-learn"])
-import numpy as np
-import pyarrow.parquet as pq
-from sklearn.mixture import GaussianMixture
-from threadpoolctl import threadpool_limits
-
 sys.path.insert(0, str(Path(__file__).parent))
-from mixtures import largest_goal, synthetic, write  # noqa: E402
+# Installs scikit-learn when missing, before it is imported below.
+from mixtures import largest_goal, peer_args, synthetic, write  # noqa: E402
 
-args = [a for a in sys.argv[1:] if a != "--short"]
-short = len(args) < len(sys.argv) - 1
-babble = args[0]
-run_dir = Path(args[1]) if len(args) > 1 else None
+import numpy as np  # noqa: E402
+import pyarrow.parquet as pq  # noqa: E402
+from sklearn.mixture import GaussianMixture  # noqa: E402
+from threadpoolctl import threadpool_limits  # noqa: E402
+
+babble, run_dir, short = peer_args()
 P_MAX = 10
 
 

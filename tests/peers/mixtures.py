@@ -1,7 +1,14 @@
-"""The data sets the mixture peers (gmm_vs_sklearn.py, vbgmm_vs_sklearn.py) share."""
+"""What the mixture peers (gmm_vs_sklearn.py, vbgmm_vs_sklearn.py) share: scikit-learn
+installed when missing, their arguments, and their data sets."""
+import subprocess
+import sys
 import tempfile
 from pathlib import Path
 
+try:
+    import sklearn  # noqa: F401
+except ImportError:
+    subprocess.check_call([sys.executable, "-m", "pip", "install", "--quiet", "scikit-learn"])
 import numpy as np
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -37,3 +44,11 @@ def largest_goal(path):
     goals = np.array(t["goal"])
     biggest = max(set(goals.tolist()), key=lambda g: int((goals == g).sum()))
     return biggest, np.array([q for q, g in zip(t["q"], goals) if g == biggest])
+
+
+def peer_args():
+    """`BABBLE [RUN_DIR] [--short]`: (babble, run_dir or None, short)."""
+    args = [a for a in sys.argv[1:] if a != "--short"]
+    if not args:
+        sys.exit(f"usage: {sys.argv[0]} path/to/babble [RUN_DIR] [--short]")
+    return args[0], (Path(args[1]) if len(args) > 1 else None), len(args) < len(sys.argv) - 1
