@@ -28,9 +28,9 @@ enum Command {
     /// Run a pipeline over many seeds and settings in parallel (or in shards), then the
     /// paper's claims with confidence intervals: study.parquet, study.md, figures.
     Study(commands::study::StudyArgs),
-    /// Judge methods (studies of different pipelines) on one ground truth of the simulated arm.
+    /// Judge methods (studies of different pipelines) on one ground truth of their simulated arm.
     Compare(commands::compare::CompareArgs),
-    /// Build a ground truth of a simulated arm's task space by a method-free exploration.
+    /// Build a ground truth of a simulated arm's task space (a preset's, or a pipeline's arm) by a method-free exploration.
     Truth(commands::compare::TruthArgs),
     /// Inspect and exercise an arm: its muscles, one command, its repeatability.
     Arm(commands::arm::ArmArgs),

@@ -254,6 +254,47 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     let report = run_tiny(&dropped, &["--resume"]);
     assert_eq!(status(&report, "goal-babbling"), "ran");
     assert_eq!(table_hashes(&dropped), reference, "resumed after a dropped connection");
+
+    // Its ground truth: the myoArm explored without a learner, on a grid and a tolerance
+    // of the paper's 3 and 2 cm × the arm's measured scale (3.56), and the run judged on it.
+    let truth = dir.path().join("truth");
+    let o = babble_mj(&[
+        "truth",
+        "--pipeline",
+        "pipelines/myoarm.toml",
+        "--set",
+        "arm.mujoco.settle.max_s=2.0",
+        "--reaches",
+        "48",
+        "--out",
+        truth.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(o.stdout.contains("of `mujoco:myoarm@"), "{}", o.stdout);
+    let spacing: f64 = o.stdout.split(" on a ").nth(1).and_then(|s| s.split(' ').next()).unwrap().parse().unwrap();
+    assert!((spacing - 0.03 * 3.5588).abs() < 1e-3, "grid {spacing} m: not 3 cm × the measured scale");
+    let compared = dir.path().join("compare");
+    let o = babble_mj(&[
+        "compare",
+        &format!("tiny={}", one.display()),
+        "--truth",
+        truth.to_str().unwrap(),
+        "--every",
+        "200",
+        "--out",
+        compared.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let c: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(compared.join("compare.json")).unwrap()).unwrap();
+    let curve = c["runs"][0]["curve"].as_array().unwrap();
+    assert_eq!(curve.len(), 2, "checkpoints at 0 and 200 samples: {curve:?}");
+    assert!(curve.iter().all(|p| p["mean_m"].as_f64().is_some_and(|e| e > 0.0 && e < 2.0)), "{curve:?}");
+    // The built-in arm's truth is another arm's: refused, saying how to build this one's.
+    let o = babble_mj(&["compare", &format!("tiny={}", one.display()), "--truth", "datasets/truth-sim-paper"]);
+    assert!(!o.ok && o.stderr.contains("sim:paper") && o.stderr.contains("babble truth --pipeline"), "{}", o.stderr);
 }
 
 /// Issue 43/44: `babble calibrate` on recordings of the myoArm. The PAM family takes the

@@ -4,7 +4,7 @@ use anyhow::Result;
 use babble_study::compare::CompareRequest;
 use clap::Args;
 
-/// Judge methods (studies of different pipelines on the simulated arm) on one ground
+/// Judge methods (studies of different pipelines on one simulated arm) on one ground
 /// truth of its task space that none of them decides: error with feedback on it (and
 /// on its interior) against the robot commands spent, goal-set precision/recall/F1, the
 /// Fig. 7 result, and every pair of methods paired by seed (docs/active.md).
@@ -58,9 +58,17 @@ pub fn run(args: CompareArgs) -> Result<()> {
 /// Build a ground truth of a simulated arm's task space that no learner decides.
 #[derive(Args)]
 pub struct TruthArgs {
-    /// The simulated arm's preset.
-    #[arg(long, default_value = "paper")]
+    /// The built-in simulated arm's preset.
+    #[arg(long, default_value = "paper", conflicts_with = "pipeline")]
     preset: String,
+    /// The arm a pipeline's [arm] describes (any simulated plant, e.g. a MuJoCo model,
+    /// pipelines/myoarm.toml): its grid, tolerance and walk step follow the arm's scale
+    /// and range as the pipeline's own settings do (docs/active.md, "Another arm").
+    #[arg(long, value_name = "PIPELINE")]
+    pipeline: Option<PathBuf>,
+    /// Overrides of the pipeline, as `babble run --set`.
+    #[arg(long = "set", value_name = "KEY=VALUE", requires = "pipeline")]
+    sets: Vec<String>,
     /// Reaches of the exploration (each a posture, via-points included).
     #[arg(long, default_value_t = 2_000_000)]
     reaches: u64,
@@ -76,12 +84,26 @@ pub struct TruthArgs {
 }
 
 pub fn truth(args: TruthArgs) -> Result<()> {
-    let mut request = babble_study::truth::TruthRequest::new(&args.preset, args.reaches);
+    let mut request = match &args.pipeline {
+        Some(path) => {
+            let pipeline = babble_runner::Pipeline::load(path, &args.sets)?;
+            babble_study::truth::TruthRequest::on_arm(pipeline.arm, args.reaches)?
+        }
+        None => babble_study::truth::TruthRequest::new(&args.preset, args.reaches),
+    };
     request.seed = args.seed;
     let truth = babble_study::truth::build(&request, !args.quiet)?;
     truth.write(&args.out)?;
     let interior = truth.interior.iter().filter(|b| **b).count();
-    println!("{} points ({interior} interior) in {}", truth.points.len(), args.out.display());
+    let r = &truth.request;
+    println!(
+        "{} points ({interior} interior) of `{}`, on a {:.4} m grid within {:.4} m of a hand position, in {}",
+        truth.points.len(),
+        r.arm_label(),
+        r.spacing,
+        r.tolerance,
+        args.out.display()
+    );
     println!("| reaches | points | added | interior |\n|---|---|---|---|");
     let mut before = 0;
     for (reaches, points, interior) in &truth.convergence {

@@ -16,10 +16,17 @@
 //! convergence is recorded at every doubling of the reaches, so anyone can see how
 //! many points the last doublings still added. The exploration runs in chunks of
 //! their own streams and arms, so the truth does not depend on the threads.
+//!
+//! Any simulated arm a pipeline describes can be explored ([`TruthRequest::on_arm`]: a
+//! MuJoCo model too). Its settings then follow the arm by the pipeline's own rules
+//! (docs/fidelity.md): the grid and the tolerance are the paper arm's 3 cm and 2 cm (the
+//! paper's goal grid and prototype radius) × the arm's scale, the walk's step the
+//! paper arm's 0.05 MPa × the arm's range over 0.4 MPa.
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 use std::path::Path;
 
+use babble_arm::SafetyConfig;
 use babble_runner::ArmSpec;
 use babble_schemas::truth::{CONVERGENCE, POINTS, convergence, points};
 use babble_schemas::{Origin, Table, read_table};
@@ -32,13 +39,19 @@ use crate::StudyError;
 /// How the truth is explored.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TruthRequest {
-    /// The simulated arm's preset (`paper`, `stationary`).
+    /// The simulated arm's preset (`paper`, `stationary`); with `arm`, that arm's label
+    /// ([`ArmSpec::label`]).
     pub preset: String,
+    /// The arm explored, as a pipeline's `[arm]` describes it once loaded (any simulated
+    /// plant); None: the built-in `sim` plant with `preset`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arm: Option<ArmSpec>,
     /// Reaches of the exploration, in all.
     pub reaches: u64,
     /// Share of reaches that are a random walk's step rather than a jump to a new posture.
     pub walk_share: f64,
-    /// Largest change of one muscle in a walk's step (MPa).
+    /// Largest change of one muscle in a walk's step, in the arm's command unit (MPa on
+    /// the PAM arm).
     pub walk_step: f64,
     /// Share of jumps that go to an extreme posture rather than a uniform one.
     pub extreme_share: f64,
@@ -52,6 +65,7 @@ impl TruthRequest {
     pub fn new(preset: &str, reaches: u64) -> Self {
         TruthRequest {
             preset: preset.to_string(),
+            arm: None,
             reaches,
             walk_share: 0.5,
             walk_step: 0.05,
@@ -60,6 +74,44 @@ impl TruthRequest {
             spacing: 0.03,
             tolerance: 0.02,
         }
+    }
+
+    /// A truth of the arm `spec` describes (a loaded pipeline's `[arm]`), its lengths
+    /// and its walk's step moved to that arm by the pipeline's rules (the module's doc).
+    pub fn on_arm(spec: ArmSpec, reaches: u64) -> Result<Self, StudyError> {
+        if !spec.is_simulated() {
+            return Err(StudyError::Request(format!(
+                "a ground truth explores a simulated arm without limit; `{}` is not one (a robot's truth would be \
+                 millions of commands on it)",
+                spec.label()
+            )));
+        }
+        let facts = spec.check().map_err(|e| StudyError::Request(format!("[arm]: {e}")))?;
+        let (scale, command) = (facts.scale().unwrap_or(1.0), facts.command_scale());
+        let paper = TruthRequest::new("paper", reaches);
+        Ok(TruthRequest {
+            preset: spec.label(),
+            arm: Some(spec),
+            walk_step: paper.walk_step * command,
+            spacing: paper.spacing * scale,
+            tolerance: paper.tolerance * scale,
+            ..paper
+        })
+    }
+
+    /// The arm explored, and every evaluation on this truth is made on.
+    pub fn spec(&self) -> ArmSpec {
+        self.arm.clone().unwrap_or_else(|| ArmSpec {
+            preset: self.preset.clone(),
+            safety: SafetyConfig::default(),
+            ..ArmSpec::default()
+        })
+    }
+
+    /// The explored arm's label (`sim:paper`, `mujoco:myoarm@…`), as runs on it record
+    /// their arm in their tables' provenance.
+    pub fn arm_label(&self) -> String {
+        self.spec().label()
     }
 
     fn check(&self) -> Result<(), StudyError> {
@@ -73,10 +125,13 @@ impl TruthRequest {
             }
         }
         if !(self.walk_step.is_finite() && self.walk_step > 0.0) {
-            return bad(format!("walk_step = {}: give a positive step in MPa", self.walk_step));
+            return bad(format!("walk_step = {}: give a positive step in the arm's command unit", self.walk_step));
         }
         if !(self.tolerance > 0.0 && self.spacing > self.tolerance && self.spacing <= 1.0) {
-            return bad("the reach tolerance must be positive and below the grid spacing (at most 1 m)".into());
+            return bad(format!(
+                "the reach tolerance ({} m) must be positive and below the grid spacing ({} m, at most 1 m)",
+                self.tolerance, self.spacing
+            ));
         }
         Ok(())
     }
@@ -142,7 +197,7 @@ pub fn build(request: &TruthRequest, progress: bool) -> Result<Truth, StudyError
         .into_par_iter()
         .map(|c| {
             let count = request.reaches / CHUNKS + u64::from(c < request.reaches % CHUNKS);
-            let spec = ArmSpec { preset: request.preset.clone(), ..ArmSpec::default() };
+            let spec = request.spec();
             let arm_seed = babble_seeds::derive(request.seed, &["truth".into(), c.into()]);
             let run = |e: babble_arm::ArmError| StudyError::Run(e.to_string());
             let mut arm = spec.open(arm_seed).map_err(run)?;
@@ -260,7 +315,7 @@ impl Truth {
         babble_rundir::lock::claim(out).map_err(|e| StudyError::Request(e.to_string()))?;
         let mut origin = Origin::new("truth", "truth", &self.request);
         origin.seed = self.request.seed;
-        origin.arm = format!("sim:{}", self.request.preset);
+        origin.arm = self.request.arm_label();
         for t in self.tables()? {
             origin.write(out, &t).map_err(|e| StudyError::Run(e.to_string()))?;
         }
@@ -332,6 +387,28 @@ mod tests {
         assert!(t.interior[13]);
         // Grid order: x fastest.
         assert!(t.points[0][0] < t.points[1][0] && t.points[0][2] == t.points[1][2]);
+    }
+
+    #[test]
+    fn another_arms_truth_follows_its_scale_and_range_and_a_robot_has_none() {
+        // The paper arm through its [arm]: the preset truth's settings exactly.
+        let paper = TruthRequest::on_arm(ArmSpec::default(), 100).unwrap();
+        assert_eq!((paper.spacing, paper.tolerance, paper.walk_step), (0.03, 0.02, 0.05));
+        assert_eq!(paper.arm_label(), TruthRequest::new("paper", 100).arm_label());
+        // A 3-link planar arm of 1 m reach (PAM range): lengths × its reach over the paper arm's.
+        let planar = ArmSpec { plant: "planar".into(), preset: "3".into(), ..ArmSpec::default() };
+        let request = TruthRequest::on_arm(planar, 400).unwrap();
+        let scale = 1.0 / babble_arm::sim::preset::paper_reach().radius;
+        assert!((request.spacing - 0.03 * scale).abs() < 1e-12 && (request.tolerance - 0.02 * scale).abs() < 1e-12);
+        assert_eq!(request.walk_step, 0.05);
+        let truth = build(&request, false).unwrap();
+        assert_eq!(truth.request.arm_label(), "planar:3");
+        assert!(truth.points.len() > 10 && truth.points.iter().all(|p| p[2].abs() < 1e-12), "a planar arm's truth");
+        let dir = tempfile::tempdir().unwrap();
+        truth.write(dir.path()).unwrap();
+        assert_eq!(Truth::load(dir.path()).unwrap().request, request, "the arm travels in the provenance");
+        let robot = ArmSpec { plant: "ros".into(), ..ArmSpec::default() };
+        assert!(TruthRequest::on_arm(robot, 10).unwrap_err().to_string().contains("not one"));
     }
 
     #[test]

@@ -9,7 +9,8 @@ pub(super) struct Run {
     pub(super) method: String,
     pub(super) seed: u64,
     pub(super) dir: PathBuf,
-    pub(super) preset: String,
+    /// The arm it learned on, as its tables' provenance names it (`sim:paper`).
+    pub(super) arm: String,
     pub(super) period: f64,
     /// SHA-256 of its samples table, for the comparison's provenance.
     pub(super) samples_hash: String,
@@ -113,12 +114,6 @@ pub(super) fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> R
     }
     let (s, provenance) = read_table(&samples_path, &SAMPLES)?;
     let arm = provenance.arm;
-    let preset = arm.strip_prefix("sim:").ok_or_else(|| {
-        run_error(
-            dir,
-            format!("learned on `{arm}`; compare judges runs of the simulated arm (its ground truth is the sim's)"),
-        )
-    })?;
     // A run that stopped before gmm-evaluate (say on an empty task space) has no
     // Fig. 7 result: (0, 0), left out of the Fig. 7 medians and pairs.
     let fig7 = manifest
@@ -164,7 +159,7 @@ pub(super) fn load_run(method: &str, dir: &Path, planned_seed: Option<u64>) -> R
         method: method.to_string(),
         seed,
         dir: dir.to_path_buf(),
-        preset: preset.to_string(),
+        arm,
         period,
         samples_hash,
         x_home,

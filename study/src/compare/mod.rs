@@ -22,7 +22,6 @@ use babble_schemas::summaries::{ActiveGoalBabbling, GmmEvaluate, GoalBabbling, M
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
-use babble_arm::SafetyConfig;
 use babble_model::{Evaluation, Feedback, Llm, load_model};
 use babble_rundir::{MANIFEST, RunDir};
 use babble_runner::ArmSpec;
@@ -162,26 +161,38 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
             runs.push(load_run(label, &d, seed)?);
         }
     }
-    let presets: BTreeSet<&str> = runs.iter().map(|r| r.preset.as_str()).collect();
-    if presets.len() != 1 {
+    let arms: BTreeSet<&str> = runs.iter().map(|r| r.arm.as_str()).collect();
+    if arms.len() != 1 {
         return Err(StudyError::Request(format!(
-            "the runs use different simulated arms ({}); one ground truth needs one arm",
-            presets.into_iter().collect::<Vec<_>>().join(", ")
+            "the runs use different arms ({}); one ground truth needs one arm",
+            arms.into_iter().collect::<Vec<_>>().join(", ")
         )));
     }
-    let preset = runs[0].preset.clone();
-    let truth = match &request.truth {
-        Some(dir) => Truth::load(dir)?,
-        None => {
-            let mut t = TruthRequest::new(&preset, request.reaches);
+    let arm = runs[0].arm.clone();
+    let truth = match (&request.truth, arm.strip_prefix("sim:")) {
+        (Some(dir), _) => Truth::load(dir)?,
+        (None, Some(preset)) => {
+            let mut t = TruthRequest::new(preset, request.reaches);
             t.seed = request.seed;
             crate::truth::build(&t, progress)?
         }
+        // Only a built-in preset's truth can be built from the runs' label; another arm's
+        // comes from its pipeline's [arm].
+        (None, None) => {
+            return Err(StudyError::Request(format!(
+                "the runs learned on `{arm}`: build its truth with `babble truth --pipeline PIPELINE --out DIR` (the \
+                 pipeline they ran) and give it as --truth DIR"
+            )));
+        }
     };
-    if truth.request.preset != preset {
+    if truth.request.arm_label() != arm {
+        let hint = match arm.strip_prefix("sim:") {
+            Some(preset) => format!("babble truth --preset {preset}"),
+            None => "babble truth --pipeline PIPELINE (the pipeline the runs ran)".into(),
+        };
         return Err(StudyError::Request(format!(
-            "the truth is of the `{}` arm, the runs of `{preset}`; build one with `babble truth --preset {preset}`",
-            truth.request.preset
+            "the truth is of the `{}` arm, the runs of `{arm}`; build one with `{hint}`",
+            truth.request.arm_label()
         )));
     }
     if truth.points.is_empty() {
@@ -223,7 +234,7 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
         .par_iter()
         .map(|&(r, k)| {
             let (t, commands, model) = &snaps[r][k];
-            let spec = ArmSpec { preset: preset.clone(), safety: SafetyConfig::default(), ..ArmSpec::default() };
+            let spec = truth.request.spec();
             let seed =
                 babble_seeds::derive(request.seed, &["evaluate".into(), runs[r].seed.into(), (*t as u64).into()]);
             let mut arm = spec.open(seed).map_err(|e| StudyError::Run(e.to_string()))?;
