@@ -5,6 +5,9 @@
     python3 docs/results/update.py measure fidelity STUDY_DIR      # the ablation -> fidelity.tsv
     python3 docs/results/update.py measure run-paper RUN_DIR       # one paper run -> run-paper.tsv
     python3 docs/results/update.py measure myoarm-study STUDY_DIR  # the myoArm study -> myoarm-study.tsv
+    python3 docs/results/update.py measure active OUT_DIR          # update.sh active's comparisons -> active.tsv
+    python3 docs/results/update.py measure paper-robot OUT_DIR     # update.sh paper-robot's two studies -> paper-robot.tsv
+    python3 docs/results/update.py measure calibration OUT_DIR     # tests/calibration/validate.sh OUT_DIR -> calibration.tsv
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -36,7 +39,8 @@ import sys
 ROOT = pathlib.Path(os.environ.get("BABBLE_DOCS_ROOT") or pathlib.Path(__file__).resolve().parents[2])
 HERE = ROOT / "docs" / "results"
 INLINE = re.compile(r"<!--r:([a-z0-9-]+)/([A-Za-z0-9_.:-]+)-->(.*?)<!--/r-->")
-BLOCK = re.compile(r"<!--r:([a-z0-9-]+)/([A-Za-z0-9_.-]+):begin-->\n(.*?)<!--r:end-->", re.S)
+# A block's markers and rows take the indentation of its begin marker (a table in a list).
+BLOCK = re.compile(r"^([ \t]*)<!--r:([a-z0-9-]+)/([A-Za-z0-9_.-]+):begin-->\n(.*?)^\1<!--r:end-->", re.S | re.M)
 RERUN = "docs/results/update.sh (or `python3 docs/results/update.py docs` after editing a table)"
 
 
@@ -153,19 +157,19 @@ def render(text, tables, problems, where):
         return f"<!--r:{name}/{key}-->{t[key]}<!--/r-->"
 
     def block(m):
-        name, key, shown = m.groups()
+        indent, name, key, shown = m.groups()
         t, make = table(name), BLOCKS.get((name, key))
         if t is None or make is None:
             problems.append(f"{where}: block {name}/{key} has no table or renderer in docs/results/update.py")
             return m.group(0)
         try:
-            body = make(t, table)
+            body = "".join(indent + line for line in make(t, table).splitlines(keepends=True))
         except KeyError as e:
             problems.append(f"{where}: block {name}/{key} needs {e}, which docs/results/{name}.tsv does not have")
             return m.group(0)
         if shown != body:
             problems.append(f"{where}: block {name}/{key} is not what docs/results/{name}.tsv renders")
-        return f"<!--r:{name}/{key}:begin-->\n{body}<!--r:end-->"
+        return f"{indent}<!--r:{name}/{key}:begin-->\n{body}{indent}<!--r:end-->"
 
     return INLINE.sub(inline, BLOCK.sub(block, text))
 
@@ -420,10 +424,423 @@ def measure_fidelity(study):
     write_table("fidelity", rows, study_meta(study, "docs/results/update.sh fidelity"))
 
 
+# ---------------------------------------------------------------- the active comparison --
+
+DIFFERENCE = re.compile(r"([+-][\d.]+) \[([+-][\d.]+), ([+-][\d.]+)\]( \*)? \((\d+) of (\d+) < 0\)")
+ACTIVE_METHODS = [("paper", "paper"), ("active", "active"), ("random-goals", "random goals"),
+                  ("motor", "motor babbling")]
+# Each method's estimate of the task space: the paper's X_S, the goal babblers' goal set.
+ACTIVE_TASK_SET = {"paper": ("X_S", "xs_goals", "f1_xs"), "active": ("goals", "goals", "f1_goals"),
+                   "random-goals": ("goals", "goals", "f1_goals")}
+
+
+def minus(text):
+    """babble's ASCII signs as the pages print them: −1.06, +0.17."""
+    return re.sub(r"-(?=\d)", "−", text)
+
+
+def compare_tables(path):
+    """`babble compare`'s compare.md as (the paragraph before it, header, rows) per table."""
+    tables, paragraph, lines = [], "", path.read_text().splitlines()
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        if line.startswith("|"):
+            header = [c.strip() for c in line.strip("|").split("|")]
+            rows = []
+            i += 2  # the header's |---| line
+            while i < len(lines) and lines[i].startswith("|"):
+                rows.append([c.strip() for c in lines[i].strip("|").split("|")])
+                i += 1
+            tables.append((paragraph, header, rows))
+            continue
+        if line.strip():
+            paragraph = line
+        i += 1
+    return tables
+
+
+def measure_compare(path, prefix):
+    """Every cell of one compare.md, as `prefix.…` keys."""
+    text = path.read_text()
+    m = re.search(r"(\d+) grid points .*? (\d+) of\s+them interior", text, re.S)
+    if m is None:
+        sys.exit(f"{path}: no ground-truth paragraph (is it babble compare's compare.md?)")
+    rows = [(f"{prefix}.truth.points", m.group(1), "truth points"),
+            (f"{prefix}.truth.interior", m.group(2), "of them interior")]
+    first = lambda cell: cell.split(" ")[0]  # noqa: E731
+    for paragraph, header, body in compare_tables(path):
+        if header[:2] == ["method", "runs"]:
+            cols = ["runs", "samples", "commands", "final", "interior", "f1_goals", "f1_xs", "goals", "xs_goals", "fig7"]
+            for r in body:
+                for col, cell in zip(cols, r[1:]):
+                    rows.append((f"{prefix}.{r[0]}.{col}", minus(cell), f"{r[0]}: {col}, median [IQR] over runs"))
+                    rows.append((f"{prefix}.{r[0]}.{col}.median", minus(first(cell)), f"{r[0]}: {col}, median"))
+        elif header[:2] == ["method", "set"]:
+            for r in body:
+                for col, cell in (("precision", r[2]), ("recall", r[3])):
+                    rows.append((f"{prefix}.{r[0]}.set.{r[1]}.{col}", first(cell), f"{r[0]}: {r[1]}'s {col}, median"))
+        elif header[:2] == ["method", "runs reaching it"]:
+            part = "interior" if "interior" in paragraph else "all"
+            t = re.search(r"error, ([\d.]+) cm, after a median (\d+) commands; its runs get there after a median "
+                          r"(\S+) commands", paragraph)
+            rows += [(f"{prefix}.target.{part}", t.group(1), "the reference's median final error (cm)"),
+                     (f"{prefix}.target.{part}.budget", t.group(2), "its median commands"),
+                     (f"{prefix}.target.{part}.own", t.group(3), "its runs' median commands to that error")]
+            for r in body:
+                for col, cell in zip(["runs", "commands", "budget", "own"], r[1:]):
+                    rows.append((f"{prefix}.reach.{part}.{r[0]}.{col}", cell, f"{r[0]} to the target: {col}"))
+        elif header[:1] == ["B − A"]:
+            for r in body:
+                pair = r[0].replace(" − ", "-")
+                for col, cell in zip(["final", "interior", "equal", "f1"], r[2:6]):
+                    d = DIFFERENCE.fullmatch(cell)
+                    key = f"{prefix}.pair.{pair}.{col}"
+                    if d is None:
+                        rows.append((key, cell, f"{r[0]}: {col}"))
+                        continue
+                    med, lo, hi, star, below, n = d.groups()
+                    rows += [(key, minus(f"{med} [{lo}, {hi}]"), f"{r[0]}: {col}, median [95 % bootstrap interval]"),
+                             (f"{key}.median", minus(med), "its median"),
+                             (f"{key}.star", " *" if star else "", "` *` when the interval excludes zero"),
+                             (f"{key}.below", below, "seeds on which B − A < 0"),
+                             (f"{key}.n", n, "seeds paired")]
+                rows += [(f"{prefix}.pair.{pair}.reaches", r[6], f"{r[0]}: runs of B reaching A's final error"),
+                         (f"{prefix}.pair.{pair}.share", r[7], "median share of A's commands"),
+                         (f"{prefix}.pair.{pair}.fig7", r[8], "seeds with B's Fig. 7 goals ≥ A's")]
+    # Runs whose goal space (the active learner's task space) holds no goal.
+    runs = json.loads((path.parent / "compare.json").read_text())["runs"]
+    for method in sorted({r["method"] for r in runs}):
+        mine = [r for r in runs if r["method"] == method]
+        empty = sum(not any(s["set"] == "goals" and s["goals"] > 0 for s in r["sets"]) for r in mine)
+        rows.append((f"{prefix}.{method}.no_task_space", f"{empty} of {len(mine)}", "runs whose goal set is empty"))
+    return rows
+
+
+def measure_active(out):
+    """docs/active.md: compare/ (4 methods) and compare-competence/ under `out` (update.sh active)."""
+    import pyarrow.parquet as pq
+    rows = measure_compare(out / "compare" / "compare.md", "main")
+    rows += measure_compare(out / "compare-competence" / "compare.md", "competence")
+    grow = pq.read_table(ROOT / "datasets" / "truth-sim-paper" / "convergence.parquet").to_pylist()
+    last = [b for a, b in zip(grow, grow[1:]) if b["reaches"] == 2 * a["reaches"]][-1]
+    rows += [("truth.reaches", f"{grow[-1]['reaches'] / 1e6:.0f} million", "the shipped truth's reaches"),
+             ("truth.last_doubling", str(last["added"]), "points added in its last doubling of reaches"),
+             ("truth.last_doubling_share", f"{100 * last['added'] / last['points']:.0f} %", "the same, share")]
+    rows += measure_near_home(out / "paper")
+    meta = study_meta(out / "active", "docs/results/update.sh active")
+    write_table("active", rows, meta)
+
+
+def measure_near_home(study):
+    """docs/fidelity.md's goals near home against the others, over the paper study's goals."""
+    import numpy as np
+    import pyarrow.parquet as pq
+    pairs = {}
+    for g in pq.read_table(study / "study_goals.parquet").to_pylist():
+        if g["evaluate"] == "gmm-evaluate" and g["error_mean"] is not None:
+            pairs.setdefault((g["seed"], g["goal"]), {})[g["dataset"]] = g
+    per_seed = {}
+    for p in (p for p in pairs.values() if "baseline" in p and "cma" in p):
+        per_seed.setdefault(p["cma"]["seed"], []).append(p)
+    near, other = [], []
+    for goals in per_seed.values():
+        goals.sort(key=lambda p: p["cma"]["home_distance"])
+        near += goals[:2]
+        other += goals[2:]
+    cut = float(np.quantile([p["cma"]["local_samples"] for p in other], 2 / 3))
+    groups = {"near": near, "other": other, "many": [p for p in other if p["cma"]["local_samples"] > cut],
+              "few": [p for p in other if p["cma"]["local_samples"] <= cut]}
+    rows, means = [("near.cut", f"{cut:.0f}", "the local-sample count above which a goal is in the top third")], {}
+    for name, goals in groups.items():
+        cma = float(np.mean([100 * p["cma"]["error_mean"] for p in goals]))
+        base = float(np.mean([100 * p["baseline"]["error_mean"] for p in goals]))
+        # The differences below are of the values shown, so a reader can check them.
+        means[name] = (round(cma, 2), round(base, 2))
+        share = lambda f: f"{100 * np.mean([f(p) for p in goals]):.0f} %"  # noqa: E731
+        ratio = np.median([p["cma"]["variance_mean"] / p["baseline"]["variance_mean"] for p in goals])
+        rows += [(f"near.{name}.goals", str(len(goals)), "goals"),
+                 (f"near.{name}.local", f"{np.median([p['cma']['local_samples'] for p in goals]):.0f}",
+                  "local samples |Q_x̂|, median"),
+                 (f"near.{name}.closer", share(lambda p: p["cma"]["error_mean"] < p["baseline"]["error_mean"]),
+                  "goals where CMA-ES's draws are closer"),
+                 (f"near.{name}.cma", f"{cma:.2f}", "CMA-ES draws' error, mean over goals (cm)"),
+                 (f"near.{name}.baseline", f"{base:.2f}", "baseline draws' error, mean over goals (cm)"),
+                 (f"near.{name}.ratio", f"{ratio:.2f}", "variance ratio CMA-ES / baseline, median"),
+                 (f"near.{name}.fig7", share(lambda p: p["cma"]["paper_result"]), "goals with the Fig. 7 result")]
+    rows += [("near.baseline_gain", f"{means['other'][1] - means['near'][1]:.2f}",
+              "how much better the baseline is near home than away (cm)"),
+             ("near.cma_loss", f"{means['near'][0] - means['other'][0]:.2f}",
+              "how much worse CMA-ES is near home than away (cm)"),
+             ("near.runs", str(len(per_seed)), "runs")]
+    return rows
+
+
+def block_active_near_home(t, _table):
+    v = lambda g, k: t[f"near.{g}.{k}"]  # noqa: E731
+    rows = ["| goals | local samples (median) | CMA-ES closer | CMA-ES error | baseline error | variance ratio CMA-ES / "
+            "baseline (median) | Fig. 7 result |", "|---|---|---|---|---|---|---|"]
+    for g, what, full in (("near", "the 2 nearest home", True), ("other", "the other 8", True),
+                          ("many", f"… of those, the third with most local samples (> {t['near.cut']}", False),
+                          ("few", "… the other two thirds", False)):
+        label = f"{what} ({v(g, 'goals')})" if g != "many" else f"{what}; {v(g, 'goals')})"
+        local, fig7 = (v(g, "local"), v(g, "fig7")) if full else ("", "")
+        rows.append(f"| {label} | {local} | {v(g, 'closer')} | {v(g, 'cma')} cm | {v(g, 'baseline')} cm | "
+                    f"{v(g, 'ratio')} | {fig7} |")
+    return "\n".join(rows) + "\n"
+
+
+def block_active_results(t, _table):
+    m = lambda k: [t[f"main.{key}.{k}"] for key, _ in ACTIVE_METHODS]  # noqa: E731
+    rows = ["| | " + " | ".join(label for _, label in ACTIVE_METHODS) + " |", "|---|---|---|---|---|"]
+    add = lambda what, cells: rows.append(f"| {what} | " + " | ".join(cells) + " |")  # noqa: E731
+    add("learning samples", m("samples.median"))
+    add("robot commands (postures + samples)", m("commands.median"))
+    add(f"final mean error, whole truth ({t['main.truth.points']} points)", [c + " cm" for c in m("final")])
+    add(f"the same on the interior ({t['main.truth.interior']} points)", [c + " cm" for c in m("interior")])
+    add("S recall (what the model reaches at all)", [t.get(f"main.{k}.set.S.recall", "—") for k, _ in ACTIVE_METHODS])
+
+    def task(k, score=False):
+        """The method's task-space estimate: its size, precision and recall, or its F1."""
+        if k not in ACTIVE_TASK_SET:
+            return "—"
+        name, count, f1 = ACTIVE_TASK_SET[k]
+        if t[f"main.{k}.{count}.median"] in ("0", "–"):
+            return "0" if score else "none"
+        shown = "X_S " if name == "X_S" else ""
+        if score:
+            return shown + t[f"main.{k}.{f1}"]
+        return (f"{shown}{t[f'main.{k}.{count}.median']}, {t[f'main.{k}.set.{name}.precision']}, "
+                f"{t[f'main.{k}.set.{name}.recall']}")
+
+    add("task space: points, precision, recall", [task(k) for k, _ in ACTIVE_METHODS])
+    add("task-space F1", [task(k, score=True) for k, _ in ACTIVE_METHODS])
+    add("Fig. 7 goals (of 10)", ["—" if t[f"main.{k}.fig7"].startswith("–") else t[f"main.{k}.fig7"]
+                                 for k, _ in ACTIVE_METHODS])
+    return "\n".join(rows) + "\n"
+
+
+def block_active_reach(t, _table):
+    rows = ["| | runs reaching it | commands | of the budget | of the paper's time to it |", "|---|---|---|---|---|"]
+    for part, lead in (("all", ""), ("interior", "*interior:* ")):
+        for i, (k, label) in enumerate(ACTIVE_METHODS):
+            r = lambda c: t[f"main.reach.{part}.{k}.{c}"]  # noqa: E731
+            name = f"{lead}{label}" if i == 0 else label
+            rows.append(f"| {name} | {r('runs')} | {r('commands')} | {r('budget')} | {r('own')} |")
+    return "\n".join(rows) + "\n"
+
+
+def block_active_paired(t, _table):
+    rows = ["| B − A | final error (cm) | interior (cm) | at equal commands (cm) | task-space F1 |", "|---|---|---|---|---|"]
+    labels = dict(ACTIVE_METHODS)
+    labels["motor"] = "motor"
+    for ai, (a, _) in enumerate(ACTIVE_METHODS):
+        for b, _ in ACTIVE_METHODS[ai + 1:]:
+            key = f"main.pair.{b}-{a}"
+            cell = lambda c: t[f"{key}.{c}"] + t.get(f"{key}.{c}.star", "")  # noqa: E731
+            rows.append(f"| {labels[b]} − {labels[a]} | {cell('final')} | {cell('interior')} | {cell('equal')} | "
+                        f"{cell('f1')} |")
+    return "\n".join(rows) + "\n"
+
+
+def block_active_competence(t, _table):
+    cols = [("active", "exponential (default)"), ("active-normalised", "normalised (SAGG-RIAC)"),
+            ("random-goals", "random goals")]
+    c = lambda k, f: [t[f"competence.{m}.{k}"] if f is None else f(m) for m, _ in cols]  # noqa: E731
+    rows = ["| | " + " | ".join(label for _, label in cols) + " |", "|---|---|---|---|"]
+    add = lambda what, cells: rows.append(f"| {what} | " + " | ".join(cells) + " |")  # noqa: E731
+    add("final mean error, whole truth", [v + " cm" for v in c("final", None)])
+    add("the same on the interior", [v + " cm" for v in c("interior", None)])
+    add("task-space points, F1", c(None, lambda m: "none" if t[f"competence.{m}.goals.median"] in ("0", "–") else
+                                   f"{t[f'competence.{m}.goals.median']}, {t[f'competence.{m}.f1_goals']}"))
+    add("runs that found no task space", c("no_task_space", None))
+    return "\n".join(rows) + "\n"
+
+
+
+# ---------------------------------------------------------------- paper-robot's match ----
+
+# (key, what, the published value, the study column or a function of a run's row, digits)
+PAPER_ROBOT_ROWS = [
+    ("d", "D", 1.2, lambda r: 100 * r["repeatability.d_m"], 2, " cm"),
+    ("goals_xc", "\\|X_C\\|", 179, lambda r: r["goal-space.goals_xc"], 0, ""),
+    ("xs_share", "\\|X_S\\| / \\|X_C\\|", 0.525, lambda r: r["outlier-cut.goals_xs"] / r["outlier-cut.goals_xc"], 3, ""),
+    ("xc_feedback", "X_C error with feedback", 3.4, lambda r: 100 * r["goal-babbling.xc_feedback.mean_m"], 2, " cm"),
+    ("xs_feedback", "X_S error with feedback", 1.8, lambda r: 100 * r["outlier-cut.xs_feedback.mean_m"], 2, " cm"),
+]
+
+
+def measure_paper_robot(out):
+    """docs/fidelity.md's match of `paper-robot` to the published statistics (update.sh paper-robot)."""
+    import numpy as np
+    import pyarrow.parquet as pq
+    runs = {}
+    for name in ("paper", "paper-robot"):
+        rows = [r for r in pq.read_table(out / name / "study.parquet").to_pylist() if r["variant"] == "base"]
+        runs[name] = {r["seed"]: r for r in rows}
+    groups = [("paper", "paper", range(1, 11)), ("fitted", "paper-robot", range(1, 11)),
+              ("held_out", "paper-robot", range(11, 21)), ("all", "paper-robot", range(1, 21))]
+    rows = []
+    for key, what, published, value, digits, _unit in PAPER_ROBOT_ROWS:
+        for group, study, seeds in groups:
+            missing = [s for s in seeds if s not in runs[study]]
+            if missing:
+                sys.exit(f"{out / study}: no run of seeds {missing}")
+            m = float(np.median([value(runs[study][s]) for s in seeds]))
+            shown = f"{m:.{digits}f}"
+            rows.append((f"{group}.{key}", shown, f"{what}: median over the group's seeds"))
+            dev = 100 * (m / published - 1)
+            rows.append((f"{group}.{key}.dev", minus(f"{dev:+.0f} %").replace("+0 %", "0 %").replace("−0 %", "0 %"),
+                         "its deviation from the published value"))
+            rows.append((f"{group}.{key}.dev1", minus(f"{dev:+.1f} %"), "the same, to a tenth"))
+    report = json.loads((out / "paper-robot" / "study.json").read_text())
+    falls = next(c for c in variant(report, "base")["claims"] if c["id"] == "error_falls")
+    rows.append(("error_falls", f"{falls['holds']} of {falls['of']}", "runs in which claim error_falls holds"))
+    write_table("paper-robot", rows, study_meta(out / "paper-robot", "docs/results/update.sh paper-robot"))
+
+
+def block_paper_robot(t, _table):
+    rows = ["| | published | `paper` (seeds 1–10) | `paper-robot`, seeds 1–10 (fitted on) | seeds 11–20 (held out) | "
+            "seeds 1–20 |", "|---|---|---|---|---|---|"]
+    for key, what, published, _value, _digits, unit in PAPER_ROBOT_ROWS:
+        cells = [t[f"paper.{key}"]] + [f"{t[f'{g}.{key}']} ({t[f'{g}.{key}.dev']})" for g in ("fitted", "held_out", "all")]
+        rows.append(f"| {what} | {published}{unit} | " + " | ".join(cells) + " |")
+    return "\n".join(rows) + "\n"
+
+
+
+# ---------------------------------------------------------------- calibration ------------
+
+CAL_NUMBERS = [("D (cm)", "d", "D (cm)"), ("\\|X_C\\|", "goals_xc", "\\|X_C\\|"),
+               ("\\|X_S\\|/\\|X_C\\|", "xs_share", "\\|X_S\\| / \\|X_C\\|"),
+               ("X_C error, feedback (cm)", "xc_feedback", "X_C error with feedback (cm)"),
+               ("X_S error, feedback (cm)", "xs_feedback", "X_S error with feedback (cm)"),
+               ("Fig. 7 goals", "fig7", "Fig. 7 goals")]
+
+
+def markdown_sections(path):
+    """A markdown file's tables by the `## ` heading above them: {heading: (header, rows)}."""
+    sections, heading, lines = {}, "", path.read_text().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("## "):
+            heading = line[3:]
+        elif line.startswith("|") and (i == 0 or not lines[i - 1].startswith("|")):
+            cells = lambda row: [c.strip() for c in re.split(r"(?<!\\)\|", row.strip()[1:-1])]  # noqa: E731
+            rows = []
+            for row in lines[i + 2:]:
+                if not row.startswith("|"):
+                    break
+                rows.append(cells(row))
+            sections[heading] = (cells(line), rows)
+    return sections
+
+
+def measure_calibration(out):
+    """docs/calibration.md: tests/calibration/validate.sh's tables.md and its twins' fits."""
+    tables = markdown_sections(out / "tables.md")
+    section = lambda start: next(v for k, v in tables.items() if k.startswith(start))  # noqa: E731
+    rows, robots = [], []
+    header, body = section("Held-out prediction error")
+    for r in body:
+        robots.append(r[0])
+        for key, cell in zip(["twin", "floor", "ratio", "paper", "evaluations", "verdict"], r[1:]):
+            rows.append((f"heldout.{r[0]}.{key}", cell, f"held-out RMS error (mm): {key}"))
+        rows.append((f"heldout.{r[0]}.ratio2", f"{float(r[3]):.2f}", "twin / floor, to two decimals"))
+    evaluations = [int(r[5]) for r in body]
+    rows.append(("evaluations", f"{min(evaluations)}–{max(evaluations)}", "CMA-ES evaluations of the fits"))
+    header, body = section("Recovered parameters")
+    for r in body:
+        for name, cell in zip(header[1:], r[1:]):
+            rows.append((f"params.{r[0]}.{name.strip('`')}", cell, "fitted ± standard error; hidden value"))
+    header, body = section("Held-out error against recording length")
+    lengths = [h.split(" ")[0] for h in header[1:-1]]
+    rows.append(("length.commands", " ".join(lengths), "recording lengths refitted on"))
+    for r in body:
+        for n, cell in zip(lengths + ["full"], r[1:]):
+            rows.append((f"length.{r[0]}.{n}", cell, "held-out RMS error (mm) of a twin fitted on the first N commands"))
+    header, body = section("Downstream")
+    labels = {label: key for label, key, _ in CAL_NUMBERS}
+    for r in body:
+        key = f"down.{r[0]}.{labels[r[1]]}"
+        rows += [(f"{key}.robot", r[2], "median over seeds, on the robot"),
+                 (f"{key}.twin", r[3], "median over seeds, on its twin"),
+                 (f"{key}.diff", minus(r[4]), "twin − robot, median paired difference [95 % bootstrap interval]")]
+    for robot in robots:
+        twin = json.loads((out / robot / "twin.json").read_text())
+        first = json.loads((out / robot / "twin-first-250.json").read_text())
+        rows.append((f"first250.{robot}.moment_scale", f"{first['params']['moment_scale']:.3f}",
+                     "moment_scale of the twin fitted on the first 250 commands"))
+        offset = twin["params"].get("marker_offset")
+        if offset:
+            rows.append((f"params.{robot}.camera_offset_mm", minus(", ".join(f"{1e3 * v:.1f}" for v in offset)),
+                         "the fitted camera offset (mm)"))
+    write_table("calibration", rows, study_meta(out / robots[0] / "study", "docs/results/update.sh calibration"))
+
+
+def block_calibration_heldout(t, _table):
+    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    rows = ["| robot | twin | noise floor (the robot's own parameters) | twin / floor | `paper` | verdict |",
+            "|---|---|---|---|---|---|"]
+    for r in robots:
+        h = lambda k: t[f"heldout.{r}.{k}"]  # noqa: E731
+        verdict = "a twin" if h("verdict") == "twin" else "**refused** (written with `--force`)"
+        rows.append(f"| `{r}` | {h('twin')} | {h('floor')} | **{h('ratio2')}** | {h('paper')} | {verdict} |")
+    return "\n".join(rows) + "\n"
+
+
+def block_calibration_params(t, _table):
+    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    names = []
+    for k in t:
+        if k.startswith(f"params.{robots[0]}.") and not k.endswith("camera_offset_mm"):
+            names.append(k.split(".", 2)[2])
+    rows = ["| robot | " + " | ".join(f"`{n}`" for n in names) + " |", "|---|" + "---|" * len(names)]
+    for r in robots:
+        rows.append(f"| `{r}` | " + " | ".join(t[f"params.{r}.{n}"] for n in names) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def block_calibration_length(t, _table):
+    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    lengths = t["length.commands"].split(" ")
+    shown = [f"{int(n):,}".replace(",", " ") for n in lengths]
+    rows = ["| robot | " + " | ".join(shown) + " | whole protocol |", "|---|" + "---|" * (len(lengths) + 1)]
+    for r in robots:
+        rows.append(f"| `{r}` | " + " | ".join(t[f"length.{r}.{n}"] for n in lengths + ["full"]) + " |")
+    return "\n".join(rows) + "\n"
+
+
+def block_calibration_downstream(t, _table):
+    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    rows = ["| robot | number | robot | twin | twin − robot [95 %] |", "|---|---|---|---|---|"]
+    for r in robots:
+        for i, (_label, key, shown) in enumerate(CAL_NUMBERS):
+            d = lambda k: t[f"down.{r}.{key}.{k}"]  # noqa: E731
+            rows.append(f"| {f'`{r}`' if i == 0 else ''} | {shown} | {d('robot')} | {d('twin')} | {d('diff')} |")
+    return "\n".join(rows) + "\n"
+
+
+
+# The blocks of the tables measured above (the first ones are registered with BLOCKS).
+BLOCKS.update({
+    ("active", "results"): block_active_results,
+    ("active", "reach"): block_active_reach,
+    ("active", "paired"): block_active_paired,
+    ("active", "competence"): block_active_competence,
+    ("active", "near-home"): block_active_near_home,
+    ("paper-robot", "match"): block_paper_robot,
+    ("calibration", "heldout"): block_calibration_heldout,
+    ("calibration", "params"): block_calibration_params,
+    ("calibration", "length"): block_calibration_length,
+    ("calibration", "downstream"): block_calibration_downstream,
+})
+
+
 def main(argv):
     if argv[:1] == ["measure"] and len(argv) == 3:
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
-                    "myoarm-study": measure_myoarm_study}
+                    "myoarm-study": measure_myoarm_study, "active": measure_active,
+                    "paper-robot": measure_paper_robot, "calibration": measure_calibration}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Re-measure what the docs quote, then write every quoted number and block.
 #
-#   docs/results/update.sh [run-paper] [study-paper] [fidelity]    (default: all three)
+#   docs/results/update.sh [run-paper] [study-paper] [fidelity] [active] [paper-robot] [calibration]
+#   (default: all)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
 #   READMEs quote; failed on a stage code change like study-paper.
@@ -11,6 +12,10 @@
 # fidelity: the 9-variant ablation of docs/fidelity.md, 180 runs (about 15 min on 2
 #   idle cores). Its tables record the code that measured them; they are not failed on
 #   a code change (see docs/results/README.md).
+# active: docs/active.md's comparison, 5 studies of 20 seeds and 2 comparisons on the
+#   shipped truth (about 20 min on 2 cores); recorded like fidelity.
+# paper-robot: docs/fidelity.md's match of the `paper-robot` preset (about 2 min).
+# calibration: docs/calibration.md's hidden robots (about 7 min).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
 # holds the studies.
@@ -20,7 +25,7 @@ babble="${BABBLE:-$( [ -x target/release/babble ] && echo target/release/babble 
 py="${BABBLE_PYTHON:-${XDG_CACHE_HOME:-$HOME/.cache}/babble/venv/bin/python}"
 out="${OUT:-runs}"
 which=("$@")
-[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity)
+[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity active paper-robot calibration)
 for w in "${which[@]}"; do
   case "$w" in
     run-paper)
@@ -42,7 +47,38 @@ for w in "${which[@]}"; do
       "$py" docs/results/update.py measure fidelity "$out/fidelity"
       cp "$out/fidelity/figures/study_fig7_goals.png" docs/fidelity_fig7_goals.png
       cp "$out/fidelity/figures/study_xs_feedback.png" docs/fidelity_xs_feedback.png ;;
-    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity)" >&2; exit 2 ;;
+    active)
+      # docs/active.md: the paper pipeline, the active learner and the two controls over 20
+      # seeds on the shipped truth, and the competence measure's variant (about 20 min).
+      a="$out/active"
+      "$babble" study pipelines/paper.toml --seeds 1..20 --out "$a/paper" --quiet
+      # An active run that finds no task space stops before CMA-ES (seed 14 of the
+      # default, more with the normalised measure): the study says so and exits 1, and
+      # compare judges what the run learned. Any other failure leaves no study.json.
+      "$babble" study pipelines/active.toml --seeds 1..20 --out "$a/active" --quiet || [ -f "$a/active/study.json" ]
+      "$babble" study pipelines/active-random-goals.toml --seeds 1..20 --out "$a/random-goals" --quiet
+      "$babble" study pipelines/motor-babbling.toml --seeds 1..20 --out "$a/motor" --quiet
+      "$babble" study pipelines/active.toml --seeds 1..20 --out "$a/active-normalised" --quiet \
+        --set active-goal-babbling.competence=normalised || [ -f "$a/active-normalised/study.json" ]
+      "$babble" compare paper="$a/paper" active="$a/active" random-goals="$a/random-goals" motor="$a/motor" \
+        --truth datasets/truth-sim-paper --out "$a/compare" --quiet
+      "$babble" compare active="$a/active" active-normalised="$a/active-normalised" random-goals="$a/random-goals" \
+        --truth datasets/truth-sim-paper --out "$a/compare-competence" --quiet
+      "$py" docs/results/update.py measure active "$a"
+      cp "$a/compare/compare_curves.png" docs/active_curves.png ;;
+    paper-robot)
+      # docs/fidelity.md's match of `paper-robot` to the published statistics: the §III–IV
+      # stages it was matched on, 20 seeds on it and 10 on `paper` (about 2 min).
+      "$babble" study pipelines/paper-sections-3-4.toml --seeds 1..20 --out "$out/paper-robot/paper-robot" --quiet \
+        --set 'arm.preset="paper-robot"'
+      "$babble" study pipelines/paper-sections-3-4.toml --seeds 1..10 --out "$out/paper-robot/paper" --quiet
+      "$py" docs/results/update.py measure paper-robot "$out/paper-robot" ;;
+    calibration)
+      # docs/calibration.md: the four hidden robots recorded, calibrated, judged and run
+      # over 10 seeds beside their twins (tests/calibration/validate.sh, about 7 min).
+      BABBLE="$babble" PY="$py" tests/calibration/validate.sh "$out/calibration" 10 >/dev/null
+      "$py" docs/results/update.py measure calibration "$out/calibration" ;;
+    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, active, paper-robot, calibration)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check

@@ -12,14 +12,17 @@ def hidden(name):
     return {**PAPER, **params}
 
 print("## Held-out prediction error (RMS 3-D marker error, mm)\n")
-print("| robot | twin | robot's own parameters (noise floor) | twin / floor | `paper` | CMA-ES evaluations |")
-print("|---|---|---|---|---|---|")
+print("| robot | twin | robot's own parameters (noise floor) | twin / floor | `paper` | CMA-ES evaluations | verdict |")
+print("|---|---|---|---|---|---|---|")
 for r in robots:
     j = json.loads((r / "judge.json").read_text())
     t = json.loads((r / "twin.json").read_text())
     vals = {k.split("/")[-1].removesuffix(".toml"): v["rms_m"] * 1e3 for k, v in j.items()}
     twin, floor = vals["twin"], vals[r.name]
-    print(f"| {r.name} | {twin:.2f} | {floor:.2f} | {twin / floor:.3f} | {vals['paper']:.2f} | {t['fit']['evaluations']} |")
+    # A fit the misfit rules refuse is written only by --force, described as NOT A TWIN.
+    verdict = "refused" if t.get("description", "").startswith("NOT A TWIN") else "twin"
+    print(f"| {r.name} | {twin:.2f} | {floor:.2f} | {twin / floor:.3f} | {vals['paper']:.2f} | {t['fit']['evaluations']} "
+          f"| {verdict} |")
 
 print("\n## Recovered parameters (fitted ± standard error; hidden value)\n")
 keys = ["stiffness_scale", "moment_scale", "friction_scale", "regulator_tau", "pressure_noise",
@@ -49,8 +52,8 @@ for r in robots:
 print("\n## Downstream: the paper pipeline on the robot and on its twin, paired by seed\n")
 print("Median over seeds of the robot's value and the twin's, and the median paired difference (twin − robot) "
       "with a 95 % bootstrap interval (4000 resamples of the seeds).\n")
-cols = {"repeatability.d_m": ("D (cm)", 100), "goal-space.goals_xc": ("|X_C|", 1),
-        "xs_share": ("|X_S|/|X_C|", 1), "goal-babbling.xc_feedback.mean_m": ("X_C error, feedback (cm)", 100),
+cols = {"repeatability.d_m": ("D (cm)", 100), "goal-space.goals_xc": ("\\|X_C\\|", 1),
+        "xs_share": ("\\|X_S\\|/\\|X_C\\|", 1), "goal-babbling.xc_feedback.mean_m": ("X_C error, feedback (cm)", 100),
         "outlier-cut.xs_feedback.mean_m": ("X_S error, feedback (cm)", 100),
         "gmm-evaluate.goals_with_paper_result": ("Fig. 7 goals", 1)}
 print("| robot | number | robot | twin | twin − robot [95 %] |")

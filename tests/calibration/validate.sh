@@ -24,10 +24,12 @@ for robot in datasets/robots/*.toml; do
   done
   train=("$dir"/rec-1/repeatability/arm.mcap "$dir"/rec-1/motor-babbling/arm.mcap)
   holdout="$dir/rec-2/motor-babbling/arm.mcap"
-  "$BABBLE" calibrate "${train[@]}" --holdout "$holdout" --out "$dir/twin.toml" --json > "$dir/twin.json"
+  # --force: a fit the misfit rules refuse is still written (marked NOT A TWIN in its
+  # description) and judged, so the tables show what the refusal was about.
+  "$BABBLE" calibrate "${train[@]}" --holdout "$holdout" --out "$dir/twin.toml" --force --json > "$dir/twin.json"
   "$BABBLE" calibrate "$holdout" --judge "file:$robot" --judge "file:$dir/twin.toml" --judge paper --json > "$dir/judge.json"
   for n in 250 500 1000 2000; do
-    "$BABBLE" calibrate "$dir/rec-1/motor-babbling/arm.mcap" --first "$n" --holdout "$holdout" --blocks 0 \
+    "$BABBLE" calibrate "$dir/rec-1/motor-babbling/arm.mcap" --first "$n" --holdout "$holdout" --blocks 0 --force \
       --out "$dir/twin-first-$n.toml" --json > "$dir/twin-first-$n.json"
   done
   "$BABBLE" study pipelines/paper.toml --seeds "1..$SEEDS" -q --out "$dir/study" \
