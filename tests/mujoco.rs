@@ -274,10 +274,27 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert!(o.stdout.contains("of `mujoco:myoarm@"), "{}", o.stdout);
     let spacing: f64 = o.stdout.split(" on a ").nth(1).and_then(|s| s.split(' ').next()).unwrap().parse().unwrap();
     assert!((spacing - 0.03 * 3.5588).abs() < 1e-3, "grid {spacing} m: not 3 cm × the measured scale");
+    // Another pipeline on the same arm, described once: motor babbling with the myoArm's [arm].
+    let motor = dir.path().join("motor");
+    let o = babble_mj(&[
+        "run",
+        "pipelines/motor-babbling.toml",
+        "--set",
+        "arm=pipelines/myoarm.toml",
+        "--set",
+        "arm.mujoco.settle.max_s=2.0",
+        "--set",
+        "motor-babbling.samples=150",
+        "--out",
+        motor.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
     let compared = dir.path().join("compare");
     let o = babble_mj(&[
         "compare",
         &format!("tiny={}", one.display()),
+        &format!("motor={}", motor.display()),
         "--truth",
         truth.to_str().unwrap(),
         "--every",
@@ -289,9 +306,16 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert!(o.ok, "{}", o.stderr);
     let c: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(compared.join("compare.json")).unwrap()).unwrap();
-    let curve = c["runs"][0]["curve"].as_array().unwrap();
+    let runs = c["runs"].as_array().unwrap();
+    assert_eq!(runs.iter().map(|r| r["method"].as_str().unwrap()).collect::<Vec<_>>(), ["tiny", "motor"]);
+    let curve = runs[0]["curve"].as_array().unwrap();
     assert_eq!(curve.len(), 2, "checkpoints at 0 and 200 samples: {curve:?}");
-    assert!(curve.iter().all(|p| p["mean_m"].as_f64().is_some_and(|e| e > 0.0 && e < 2.0)), "{curve:?}");
+    assert!(
+        runs.iter()
+            .flat_map(|r| r["curve"].as_array().unwrap())
+            .all(|p| p["mean_m"].as_f64().is_some_and(|e| e > 0.0 && e < 2.0)),
+        "{runs:?}"
+    );
     // The built-in arm's truth is another arm's: refused, saying how to build this one's.
     let o = babble_mj(&["compare", &format!("tiny={}", one.display()), "--truth", "datasets/truth-sim-paper"]);
     assert!(!o.ok && o.stderr.contains("sim:paper") && o.stderr.contains("babble truth --pipeline"), "{}", o.stderr);

@@ -18,7 +18,8 @@ pub struct RunArgs {
     /// Rerun only STAGE, from the tables stored in OUT.
     #[arg(long, value_name = "STAGE")]
     only: Option<String>,
-    /// Override a parameter: stage.key=value (also arm.key=value, seed=value). Repeatable.
+    /// Override a parameter: stage.key=value (also arm.key=value, seed=value; arm=PIPELINE
+    /// takes that pipeline's whole [arm]). Repeatable.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
     /// Which arm live stages talk to: a plant name (`sim`, `planar`) overrides the

@@ -524,6 +524,8 @@ fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> 
 /// `--set NAME.key=value` (or `arm.key=value`, `seed=value`): the value is read as
 /// TOML (numbers, booleans, arrays), or taken as a string when it is not TOML. NAME is
 /// an instance of the pipeline, or a stage kind, which adds its canonical instance.
+/// `arm=PIPELINE` takes another pipeline's whole `[arm]` (a file or a shipped name), so
+/// an arm is described once and any pipeline runs on it; later `arm.…` sets apply on top.
 fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
     let (path, raw) = set.split_once('=').ok_or_else(|| SetError::NoValue { set: set.into() })?;
     let value: toml::Value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
@@ -542,6 +544,13 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
     match parts.as_slice() {
         ["seed"] => {
             file.seed = value.as_integer().and_then(|v| u64::try_from(v).ok()).ok_or(SetError::Seed)?;
+        }
+        ["arm"] => {
+            let from = value.as_str().ok_or_else(|| SetError::ArmFrom {
+                set: set.into(),
+                why: "give a pipeline file or a shipped pipeline's name, e.g. arm=pipelines/myoarm.toml".into(),
+            })?;
+            file.arm = arm_of(from).map_err(|why| SetError::ArmFrom { set: set.into(), why })?;
         }
         ["arm", rest @ ..] if !rest.is_empty() => {
             let mut arm = toml::Value::try_from(&file.arm).map_err(SetError::ArmAsToml)?;
@@ -562,6 +571,18 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
         _ => return Err(SetError::Shape { set: set.into() }),
     }
     Ok(())
+}
+
+/// The `[arm]` of pipeline `from` (`--set arm=PIPELINE`).
+fn arm_of(from: &str) -> Result<ArmSpec, String> {
+    #[derive(Deserialize)]
+    struct ArmOnly {
+        arm: Option<ArmSpec>,
+    }
+    let source = crate::PipelineSource::resolve(Path::new(from)).map_err(|e| e.to_string())?;
+    let text = source.text().map_err(|e| e.to_string())?;
+    let file: ArmOnly = toml::from_str(&text).map_err(|e| format!("{}: [arm]: {e}", source.origin()))?;
+    file.arm.ok_or_else(|| format!("{} has no [arm] table to take", source.origin()))
 }
 
 /// The most dotted parts a `--set` key may have.
@@ -588,8 +609,10 @@ pub enum SetError {
         registry::names().join(", ")
     )]
     UnknownStage { set: String, stage: String, instances: Vec<String> },
-    #[error("--set {set}: expected stage.key=value, arm.key=value or seed=value")]
+    #[error("--set {set}: expected stage.key=value, arm.key=value, arm=PIPELINE or seed=value")]
     Shape { set: String },
+    #[error("--set {set}: {why}")]
+    ArmFrom { set: String, why: String },
     #[error("--set: cannot set a key inside a non-table value")]
     NotATable,
     #[error("--set arm.…: the [arm] table does not write back as TOML: {0}")]
@@ -611,6 +634,33 @@ mod tests {
     use super::*;
 
     const MINI: &str = "seed = 3\n[stages.goal-space]\nn_postures = 100\n";
+
+    #[test]
+    fn another_pipelines_arm_is_taken_whole_and_set_on_top() {
+        let dir = tempfile::tempdir().unwrap();
+        let other = dir.path().join("other.toml");
+        std::fs::write(
+            &other,
+            "seed = 1\n[arm]\nplant = \"planar\"\npreset = \"3\"\n[arm.safety]\nmax_rate_hz = 4.0\n",
+        )
+        .unwrap();
+        let from = format!("arm={}", other.display());
+        // This file's own [arm] (the paper arm at 5 Hz) is replaced, not merged.
+        let text = format!("{MINI}[arm]\npreset = \"stationary\"\n[arm.safety]\nmax_rate_hz = 5.0\n");
+        let p = Pipeline::parse(&text, "mini", std::slice::from_ref(&from)).unwrap();
+        assert_eq!((p.arm.plant.as_str(), p.arm.preset.as_str(), p.arm.safety.max_rate_hz), ("planar", "3", 4.0));
+        let p = Pipeline::parse(MINI, "mini", &[from.clone(), "arm.preset=\"4\"".into()]).unwrap();
+        assert_eq!(p.arm.preset, "4", "a later arm.… set applies on top");
+        // A shipped pipeline by name.
+        assert_eq!(Pipeline::parse(MINI, "mini", &["arm=paper".into()]).unwrap().arm.preset, "paper");
+        let bad = |set: String| Pipeline::parse(MINI, "mini", &[set]).err().unwrap().to_string();
+        let bare = dir.path().join("bare.toml");
+        std::fs::write(&bare, MINI).unwrap();
+        assert!(bad(format!("arm={}", bare.display())).contains("has no [arm] table"), "a pipeline without an arm");
+        let e = bad("arm=no/such/pipeline.toml".into());
+        assert!(e.contains("--set arm=no/such/pipeline.toml") && e.contains("no/such/pipeline.toml"), "{e}");
+        assert!(bad("arm=3".into()).contains("give a pipeline file"), "a number is no pipeline");
+    }
 
     #[test]
     fn parses_and_overrides() {
