@@ -321,6 +321,40 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert!(!o.ok && o.stderr.contains("sim:paper") && o.stderr.contains("babble truth --pipeline"), "{}", o.stderr);
 }
 
+/// The shipped myoArm truth is this code's: a shorter exploration is a prefix of the
+/// long one, so 1 000 reaches give its points at 1 000 reaches, all inside it, and the
+/// arm its provenance keeps is the pipeline's.
+#[test]
+fn the_shipped_myoarm_truth_is_what_babble_truth_builds() {
+    use babble_schemas::read_table;
+    use babble_schemas::truth::{CONVERGENCE, POINTS, convergence as c, points as p};
+    let shipped = root().join("datasets/truth-myoarm");
+    let (conv, provenance) = read_table(&shipped.join("convergence.parquet"), &CONVERGENCE).unwrap();
+    assert!(provenance.arm.starts_with("mujoco:myoarm@"), "{}", provenance.arm);
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t");
+    let o = babble_mj(&[
+        "truth",
+        "--pipeline",
+        "pipelines/myoarm.toml",
+        "--reaches",
+        "1000",
+        "--out",
+        out.to_str().unwrap(),
+        "-q",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let (short, short_provenance) = read_table(&out.join("points.parquet"), &POINTS).unwrap();
+    assert_eq!(short_provenance.arm, provenance.arm, "the pipeline's arm is not the shipped truth's");
+    let at = conv.get(c::REACHES).unwrap().iter().position(|r| *r == 1000).expect("a row at 1 000 reaches");
+    assert_eq!(short.rows() as u64, conv.get(c::POINTS).unwrap()[at], "the shipped truth is not this code's");
+    let (full, _) = read_table(&shipped.join("points.parquet"), &POINTS).unwrap();
+    let key = |t: &babble_schemas::Table| -> std::collections::BTreeSet<[i64; 3]> {
+        t.points(p::X, p::Y, p::Z).unwrap().iter().map(|q| q.map(|v| (v / 0.1067).round() as i64)).collect()
+    };
+    assert!(key(&short).is_subset(&key(&full)));
+}
+
 /// Issue 43/44: `babble calibrate` on recordings of the myoArm. The PAM family takes the
 /// 32 activations through the stated map (muscles by position, scaled onto 0–0.4 MPa),
 /// the noise floor comes from the postures the recording revisits (the protocol's

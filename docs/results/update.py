@@ -8,6 +8,7 @@
     python3 docs/results/update.py measure active OUT_DIR          # update.sh active's comparisons -> active.tsv
     python3 docs/results/update.py measure paper-robot OUT_DIR     # update.sh paper-robot's two studies -> paper-robot.tsv
     python3 docs/results/update.py measure calibration OUT_DIR     # tests/calibration/validate.sh OUT_DIR -> calibration.tsv
+    python3 docs/results/update.py measure myoarm-truth COMPARE    # datasets/truth-myoarm, a run judged on it -> myoarm-truth.tsv
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -439,6 +440,11 @@ def minus(text):
     return re.sub(r"-(?=\d)", "−", text)
 
 
+def md_cells(row):
+    """The cells of a markdown table row (`\\|` inside a cell is a pipe, not a border)."""
+    return [c.strip() for c in re.split(r"(?<!\\)\|", row.strip()[1:-1])]
+
+
 def compare_tables(path):
     """`babble compare`'s compare.md as (the paragraph before it, header, rows) per table."""
     tables, paragraph, lines = [], "", path.read_text().splitlines()
@@ -446,11 +452,11 @@ def compare_tables(path):
     while i < len(lines):
         line = lines[i]
         if line.startswith("|"):
-            header = [c.strip() for c in line.strip("|").split("|")]
+            header = md_cells(line)
             rows = []
             i += 2  # the header's |---| line
             while i < len(lines) and lines[i].startswith("|"):
-                rows.append([c.strip() for c in lines[i].strip("|").split("|")])
+                rows.append(md_cells(lines[i]))
                 i += 1
             tables.append((paragraph, header, rows))
             continue
@@ -658,6 +664,45 @@ def block_active_competence(t, _table):
 
 
 
+def measure_myoarm_truth(compare):
+    """docs/mujoco.md: the shipped myoArm truth, and one run judged on it (update.sh myoarm-truth)."""
+    import pyarrow.parquet as pq
+    truth = ROOT / "datasets" / "truth-myoarm"
+    grow = pq.read_table(truth / "convergence.parquet").to_pylist()
+    request = json.loads(pq.read_schema(truth / "points.parquet").metadata[b"babble.config"])
+    rows = [("reaches", str(grow[-1]["reaches"]), "reaches of the exploration"),
+            ("points", str(grow[-1]["points"]), "grid points in the truth"),
+            ("interior", str(grow[-1]["interior"]), "of them interior"),
+            ("spacing_cm", f"{100 * request['spacing']:.1f}", "grid spacing (cm)"),
+            ("tolerance_cm", f"{100 * request['tolerance']:.1f}", "reach tolerance (cm)"),
+            ("walk_step", f"{request['walk_step']:.3f}", "the walk's step (activation)")]
+    for i, g in enumerate(grow):
+        rows.append((f"conv.{i}", f"{g['reaches']} {g['points']} {g['added']} {g['interior']}",
+                     "convergence: reaches, points, added, interior"))
+    last = [b for a, b in zip(grow, grow[1:]) if b["reaches"] == 2 * a["reaches"]][-1]
+    rows += [("last_doubling", str(last["added"]), "points its last doubling of reaches added"),
+             ("last_doubling_share", f"{100 * last['added'] / last['points']:.0f} %", "the same, share"),
+             ("last_doubling_reaches", f"{last['reaches'] // 2}–{last['reaches']}", "that doubling's reaches")]
+    rows += measure_compare(compare / "compare.md", "one")
+    curve = json.loads((compare / "compare.json").read_text())["runs"][0]["curve"]
+    rows += [("one.start", f"{100 * curve[0]['mean_m']:.1f}", "mean error on the truth before learning (cm)"),
+             ("one.start_interior", f"{100 * curve[0]['interior_mean_m']:.1f}", "the same on its interior (cm)")]
+    # The code that made the judged run; the truth's own version is in its provenance.
+    run = pathlib.Path(json.loads((compare / "compare.json").read_text())["request"]["methods"][0][1])
+    meta = study_meta_of([run], "docs/results/update.sh myoarm-truth")
+    meta["truth_babble"] = pq.read_schema(truth / "points.parquet").metadata[b"babble.version"].decode()
+    write_table("myoarm-truth", rows, meta)
+
+
+def block_myoarm_truth(t, _table):
+    rows = ["| reaches | points | added | interior |", "|---:|---:|---:|---:|"]
+    i = 0
+    while f"conv.{i}" in t:
+        rows.append("| " + " | ".join(t[f"conv.{i}"].split(" ")) + " |")
+        i += 1
+    return "\n".join(rows) + "\n"
+
+
 # ---------------------------------------------------------------- paper-robot's match ----
 
 # (key, what, the published value, the study column or a function of a run's row, digits)
@@ -725,13 +770,12 @@ def markdown_sections(path):
         if line.startswith("## "):
             heading = line[3:]
         elif line.startswith("|") and (i == 0 or not lines[i - 1].startswith("|")):
-            cells = lambda row: [c.strip() for c in re.split(r"(?<!\\)\|", row.strip()[1:-1])]  # noqa: E731
             rows = []
             for row in lines[i + 2:]:
                 if not row.startswith("|"):
                     break
-                rows.append(cells(row))
-            sections[heading] = (cells(line), rows)
+                rows.append(md_cells(row))
+            sections[heading] = (md_cells(line), rows)
     return sections
 
 
@@ -833,6 +877,7 @@ BLOCKS.update({
     ("calibration", "params"): block_calibration_params,
     ("calibration", "length"): block_calibration_length,
     ("calibration", "downstream"): block_calibration_downstream,
+    ("myoarm-truth", "convergence"): block_myoarm_truth,
 })
 
 
@@ -840,7 +885,8 @@ def main(argv):
     if argv[:1] == ["measure"] and len(argv) == 3:
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
                     "myoarm-study": measure_myoarm_study, "active": measure_active,
-                    "paper-robot": measure_paper_robot, "calibration": measure_calibration}
+                    "paper-robot": measure_paper_robot, "calibration": measure_calibration,
+                    "myoarm-truth": measure_myoarm_truth}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

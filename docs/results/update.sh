@@ -2,7 +2,7 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [active] [paper-robot] [calibration]
-#   (default: all)
+#     [myoarm-truth]    (default: all but myoarm-truth, which needs MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
 #   READMEs quote; failed on a stage code change like study-paper.
@@ -16,6 +16,7 @@
 #   shipped truth (about 20 min on 2 cores); recorded like fidelity.
 # paper-robot: docs/fidelity.md's match of the `paper-robot` preset (about 2 min).
 # calibration: docs/calibration.md's hidden robots (about 7 min).
+# myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
 # holds the studies.
@@ -78,7 +79,17 @@ for w in "${which[@]}"; do
       # over 10 seeds beside their twins (tests/calibration/validate.sh, about 7 min).
       BABBLE="$babble" PY="$py" tests/calibration/validate.sh "$out/calibration" 10 >/dev/null
       "$py" docs/results/update.py measure calibration "$out/calibration" ;;
-    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, active, paper-robot, calibration)" >&2; exit 2 ;;
+    myoarm-truth)
+      # docs/mujoco.md: pipelines/myoarm.toml's seed 1 (the myoArm study's first run; about
+      # 25 min of one core unless MYOARM_RUN names a finished one) judged on the shipped
+      # myoArm truth at 0 and 20 000 samples (about 2 min).
+      run="${MYOARM_RUN:-$out/myoarm-seed1}"
+      [ -f "$run/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed=1 --out "$run" --quiet
+      "$babble" compare paper="$run" --truth datasets/truth-myoarm --every 20000 --out "$out/myoarm-compare" --quiet \
+        >/dev/null
+      "$py" docs/results/update.py measure myoarm-truth "$out/myoarm-compare" ;;
+    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, active, paper-robot, calibration," \
+      "myoarm-truth)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check
