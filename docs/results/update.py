@@ -663,7 +663,6 @@ def block_active_competence(t, _table):
     return "\n".join(rows) + "\n"
 
 
-
 def measure_myoarm_truth(compare):
     """docs/mujoco.md: the shipped myoArm truth, and one run judged on it (update.sh myoarm-truth)."""
     import pyarrow.parquet as pq
@@ -705,7 +704,7 @@ def block_myoarm_truth(t, _table):
 
 # ---------------------------------------------------------------- paper-robot's match ----
 
-# (key, what, the published value, the study column or a function of a run's row, digits)
+# (key, what, the published value, its value in a run's study.parquet row, digits, unit)
 PAPER_ROBOT_ROWS = [
     ("d", "D", 1.2, lambda r: 100 * r["repeatability.d_m"], 2, " cm"),
     ("goals_xc", "\\|X_C\\|", 179, lambda r: r["goal-space.goals_xc"], 0, ""),
@@ -751,7 +750,6 @@ def block_paper_robot(t, _table):
         cells = [t[f"paper.{key}"]] + [f"{t[f'{g}.{key}']} ({t[f'{g}.{key}.dev']})" for g in ("fitted", "held_out", "all")]
         rows.append(f"| {what} | {published}{unit} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
-
 
 
 # ---------------------------------------------------------------- calibration ------------
@@ -821,8 +819,13 @@ def measure_calibration(out):
     write_table("calibration", rows, study_meta(out / robots[0] / "study", "docs/results/update.sh calibration"))
 
 
+def cal_robots(t):
+    """The hidden robots of calibration.tsv, in its order."""
+    return [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+
+
 def block_calibration_heldout(t, _table):
-    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    robots = cal_robots(t)
     rows = ["| robot | twin | noise floor (the robot's own parameters) | twin / floor | `paper` | verdict |",
             "|---|---|---|---|---|---|"]
     for r in robots:
@@ -833,7 +836,7 @@ def block_calibration_heldout(t, _table):
 
 
 def block_calibration_params(t, _table):
-    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    robots = cal_robots(t)
     names = []
     for k in t:
         if k.startswith(f"params.{robots[0]}.") and not k.endswith("camera_offset_mm"):
@@ -845,7 +848,7 @@ def block_calibration_params(t, _table):
 
 
 def block_calibration_length(t, _table):
-    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    robots = cal_robots(t)
     lengths = t["length.commands"].split(" ")
     shown = [f"{int(n):,}".replace(",", " ") for n in lengths]
     rows = ["| robot | " + " | ".join(shown) + " | whole protocol |", "|---|" + "---|" * (len(lengths) + 1)]
@@ -855,14 +858,13 @@ def block_calibration_length(t, _table):
 
 
 def block_calibration_downstream(t, _table):
-    robots = [k.split(".")[1] for k in t if k.startswith("heldout.") and k.endswith(".twin")]
+    robots = cal_robots(t)
     rows = ["| robot | number | robot | twin | twin − robot [95 %] |", "|---|---|---|---|---|"]
     for r in robots:
         for i, (_label, key, shown) in enumerate(CAL_NUMBERS):
             d = lambda k: t[f"down.{r}.{key}.{k}"]  # noqa: E731
             rows.append(f"| {f'`{r}`' if i == 0 else ''} | {shown} | {d('robot')} | {d('twin')} | {d('diff')} |")
     return "\n".join(rows) + "\n"
-
 
 
 # The blocks of the tables measured above (the first ones are registered with BLOCKS).
