@@ -3,6 +3,7 @@
 
     python3 docs/results/update.py measure study-paper STUDY_DIR   # a study's report -> study-paper.tsv
     python3 docs/results/update.py measure fidelity STUDY_DIR      # the ablation -> fidelity.tsv
+    python3 docs/results/update.py measure fidelity-paper-robot STUDY_DIR   # the same on paper-robot
     python3 docs/results/update.py measure run-paper RUN_DIR       # one paper run -> run-paper.tsv
     python3 docs/results/update.py measure myoarm-study STUDY_DIR  # the myoArm study -> myoarm-study.tsv
     python3 docs/results/update.py measure active OUT_DIR          # update.sh active's comparisons -> active.tsv
@@ -752,6 +753,50 @@ def block_paper_robot(t, _table):
     return "\n".join(rows) + "\n"
 
 
+FIDELITY_ROBOT_LABELS = ["base", "σ0 = mean variance", "pycma stopping, 100 generations", "farthest-point goals",
+                         "a fresh arm per stage and goal", "the former evaluation feedback", "all former defaults",
+                         "no creep"]
+
+
+def measure_fidelity_paper_robot(study):
+    """docs/fidelity.md's §V on `paper-robot`: per variant the Fig. 7 count, claims and errors."""
+    report = json.loads((study / "study.json").read_text())
+    names = [v["variant"] for v in report["variants"]]
+    if len(names) != len(FIDELITY_ROBOT_LABELS):
+        sys.exit(f"{study}: {len(names)} variants, the ablation on paper-robot has {len(FIDELITY_ROBOT_LABELS)}")
+    rows = []
+    for i, name in enumerate(names, 1):
+        v = variant(report, name)
+        h = {x["id"]: x for x in v["headlines"]}
+        c = {x["id"]: x for x in v["claims"]}
+        iqr = lambda x: f"{num(x['median'])} [{num(x['q1'])}, {num(x['q3'])}]"  # noqa: E731
+        rows += [(f"V{i}.variant", name, "its settings (babble study --variant)"),
+                 (f"V{i}.fig7_goals", iqr(h["fig7_goals"]), "goals with the Fig. 7 result per run, median [IQR]"),
+                 (f"V{i}.fig7_goals.median", num(h["fig7_goals"]["median"]), "the same, median"),
+                 (f"V{i}.fig7_most", f"{c['fig7_most']['holds']}/{c['fig7_most']['of']}", "claim fig7_most: runs"),
+                 (f"V{i}.variances_wider", f"{c['variances_wider']['holds']}/{c['variances_wider']['of']}",
+                  "claim variances_wider: runs"),
+                 (f"V{i}.wider_goals", iqr(h["variances_wider_goals"]), "goals with mean and std wider, median [IQR]"),
+                 (f"V{i}.errors", f"{h['cma_error']['median']:.2f} / {h['baseline_error']['median']:.2f}",
+                  "CMA-ES / baseline draws' mean error, medians (cm)"),
+                 (f"V{i}.f_star", f"{100 * h['trials_reached']['median']:.0f} %", "trials reaching f*, median")]
+    write_table("fidelity-paper-robot", rows, study_meta(study, "docs/results/update.sh fidelity-paper-robot"))
+
+
+def block_fidelity_paper_robot(t, table):
+    paper = table("fidelity")
+    if paper is None:
+        raise KeyError("fidelity")
+    rows = ["| | variant | `paper`: Fig. 7 goals | `paper-robot`: Fig. 7 goals | `fig7_most` | `variances_wider` (all 10 "
+            "goals) | goals with mean and std wider | CMA-ES / baseline error | trials reaching f* |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for i, label in enumerate(FIDELITY_ROBOT_LABELS, 1):
+        v = lambda k: t[f"V{i}.{k}"]  # noqa: E731
+        rows.append(f"| V{i} | {label} | {paper[f'V{i}.fig7_goals']} | {v('fig7_goals')} | {v('fig7_most')} | "
+                    f"{v('variances_wider')} | {v('wider_goals')} | {v('errors')} cm | {v('f_star')} |")
+    return "\n".join(rows) + "\n"
+
+
 # ---------------------------------------------------------------- calibration ------------
 
 CAL_NUMBERS = [("D (cm)", "d", "D (cm)"), ("\\|X_C\\|", "goals_xc", "\\|X_C\\|"),
@@ -875,6 +920,7 @@ BLOCKS.update({
     ("active", "competence"): block_active_competence,
     ("active", "near-home"): block_active_near_home,
     ("paper-robot", "match"): block_paper_robot,
+    ("fidelity-paper-robot", "ablation"): block_fidelity_paper_robot,
     ("calibration", "heldout"): block_calibration_heldout,
     ("calibration", "params"): block_calibration_params,
     ("calibration", "length"): block_calibration_length,
@@ -888,7 +934,7 @@ def main(argv):
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
                     "myoarm-study": measure_myoarm_study, "active": measure_active,
                     "paper-robot": measure_paper_robot, "calibration": measure_calibration,
-                    "myoarm-truth": measure_myoarm_truth}
+                    "myoarm-truth": measure_myoarm_truth, "fidelity-paper-robot": measure_fidelity_paper_robot}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

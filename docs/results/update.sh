@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Re-measure what the docs quote, then write every quoted number and block.
 #
-#   docs/results/update.sh [run-paper] [study-paper] [fidelity] [active] [paper-robot] [calibration]
-#     [myoarm-truth]    (default: all but myoarm-truth, which needs MuJoCo)
+#   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
+#     [paper-robot] [calibration] [myoarm-truth]    (default: all but myoarm-truth, which needs MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
 #   READMEs quote; failed on a stage code change like study-paper.
@@ -14,6 +14,7 @@
 #   a code change (see docs/results/README.md).
 # active: docs/active.md's comparison, 5 studies of 20 seeds and 2 comparisons on the
 #   shipped truth (about 20 min on 2 cores); recorded like fidelity.
+# fidelity-paper-robot: the ablation repeated on `paper-robot` (160 runs, about 12 min).
 # paper-robot: docs/fidelity.md's match of the `paper-robot` preset (about 2 min).
 # calibration: docs/calibration.md's hidden robots (about 7 min).
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
@@ -26,7 +27,11 @@ babble="${BABBLE:-$( [ -x target/release/babble ] && echo target/release/babble 
 py="${BABBLE_PYTHON:-${XDG_CACHE_HOME:-$HOME/.cache}/babble/venv/bin/python}"
 out="${OUT:-runs}"
 which=("$@")
-[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity active paper-robot calibration)
+[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity fidelity-paper-robot active paper-robot calibration)
+# The ablation's former defaults (docs/fidelity.md), shared by fidelity and fidelity-paper-robot.
+OLDFB='goal-babbling.feedback_gain=0.3;goal-babbling.feedback_steps=3;goal-babbling.feedback_max_shift=0.02;outlier-cut.feedback_gain=0.3;outlier-cut.feedback_steps=3;outlier-cut.feedback_max_shift=0.02'
+FRESH='arm.fresh_per_stage=true;cma-babbling.parallel_arms=true;gmm-evaluate.parallel_arms=true'
+STOP='cma-babbling.stopping="pycma";cma-babbling.max_generations=100'
 for w in "${which[@]}"; do
   case "$w" in
     run-paper)
@@ -37,9 +42,6 @@ for w in "${which[@]}"; do
       python3 docs/study/render.py "$out/study-20"
       "$py" docs/results/update.py measure study-paper "$out/study-20" ;;
     fidelity)
-      OLDFB='goal-babbling.feedback_gain=0.3;goal-babbling.feedback_steps=3;goal-babbling.feedback_max_shift=0.02;outlier-cut.feedback_gain=0.3;outlier-cut.feedback_steps=3;outlier-cut.feedback_max_shift=0.02'
-      FRESH='arm.fresh_per_stage=true;cma-babbling.parallel_arms=true;gmm-evaluate.parallel_arms=true'
-      STOP='cma-babbling.stopping="pycma";cma-babbling.max_generations=100'
       "$babble" study pipelines/paper.toml --seeds 1..20 --out "$out/fidelity" --quiet \
         --variant base --variant 'cma-babbling.sigma0_rule="variance"' --variant "$STOP" \
         --variant 'cma-babbling.goal_selection="farthest"' --variant "$FRESH" --variant "$OLDFB" \
@@ -48,6 +50,16 @@ for w in "${which[@]}"; do
       "$py" docs/results/update.py measure fidelity "$out/fidelity"
       cp "$out/fidelity/figures/study_fig7_goals.png" docs/fidelity_fig7_goals.png
       cp "$out/fidelity/figures/study_xs_feedback.png" docs/fidelity_xs_feedback.png ;;
+    fidelity-paper-robot)
+      # docs/fidelity.md's §V on `paper-robot`: the ablation's first seven variants and the
+      # creep-free control, 160 runs (about 12 min on 2 cores).
+      "$babble" study pipelines/paper.toml --seeds 1..20 --out "$out/fidelity-paper-robot" --quiet \
+        --set 'arm.preset="paper-robot"' \
+        --variant base --variant 'cma-babbling.sigma0_rule="variance"' --variant "$STOP" \
+        --variant 'cma-babbling.goal_selection="farthest"' --variant "$FRESH" --variant "$OLDFB" \
+        --variant "$STOP;cma-babbling.goal_selection=\"farthest\";$FRESH;$OLDFB" \
+        --variant 'arm.preset="file:arm/presets/paper-robot-stationary.toml"'
+      "$py" docs/results/update.py measure fidelity-paper-robot "$out/fidelity-paper-robot" ;;
     active)
       # docs/active.md: the paper pipeline, the active learner and the two controls over 20
       # seeds on the shipped truth, and the competence measure's variant (about 20 min).
@@ -88,8 +100,8 @@ for w in "${which[@]}"; do
       "$babble" compare paper="$run" --truth datasets/truth-myoarm --every 20000 --out "$out/myoarm-compare" --quiet \
         >/dev/null
       "$py" docs/results/update.py measure myoarm-truth "$out/myoarm-compare" ;;
-    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, active, paper-robot, calibration," \
-      "myoarm-truth)" >&2; exit 2 ;;
+    *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
+      "paper-robot, calibration, myoarm-truth)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check
