@@ -1,7 +1,10 @@
 //! Issue 44: a MuJoCo model as the arm. MyoSuite's myoArm (32 muscles, activations in
 //! [0, 1]) runs the paper's pipeline in process: it describes itself (muscles, unit,
 //! range, reach), its runs are the same bits on 1 thread or 2, replayed from their logs
-//! and resumed after a dropped connection; another MyoSuite model (the 6-muscle elbow)
+//! and resumed after a dropped connection; it has a ground truth of its own (`babble
+//! truth --pipeline`, the shipped `datasets/truth-myoarm` rebuilt in part) on which
+//! `babble compare` judges its runs, another pipeline's among them by `--set
+//! arm=pipelines/myoarm.toml`; another MyoSuite model (the 6-muscle elbow)
 //! opens as its own arm; and a machine without MuJoCo is told what to install. The
 //! offsets babble reads MuJoCo's structs at are checked against the installed headers.
 //! Needs `mujoco==3.17.0` and `myo-sim` in tests/run's venv (it installs them).
@@ -349,8 +352,10 @@ fn the_shipped_myoarm_truth_is_what_babble_truth_builds() {
     let at = conv.get(c::REACHES).unwrap().iter().position(|r| *r == 1000).expect("a row at 1 000 reaches");
     assert_eq!(short.rows() as u64, conv.get(c::POINTS).unwrap()[at], "the shipped truth is not this code's");
     let (full, _) = read_table(&shipped.join("points.parquet"), &POINTS).unwrap();
+    let config: serde_json::Value = serde_json::from_str(&provenance.config).unwrap();
+    let spacing = config["spacing"].as_f64().unwrap();
     let key = |t: &babble_schemas::Table| -> std::collections::BTreeSet<[i64; 3]> {
-        t.points(p::X, p::Y, p::Z).unwrap().iter().map(|q| q.map(|v| (v / 0.1067).round() as i64)).collect()
+        t.points(p::X, p::Y, p::Z).unwrap().iter().map(|q| q.map(|v| (v / spacing).round() as i64)).collect()
     };
     assert!(key(&short).is_subset(&key(&full)));
 }
