@@ -550,7 +550,7 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
                 set: set.into(),
                 why: "give a pipeline file or a shipped pipeline's name, e.g. arm=pipelines/myoarm.toml".into(),
             })?;
-            file.arm = arm_of(from).map_err(|why| SetError::ArmFrom { set: set.into(), why })?;
+            file.arm = arm_of(from, set)?;
         }
         ["arm", rest @ ..] if !rest.is_empty() => {
             let mut arm = toml::Value::try_from(&file.arm).map_err(SetError::ArmAsToml)?;
@@ -573,16 +573,18 @@ fn apply_set(file: &mut PipelineFile, set: &str) -> Result<(), SetError> {
     Ok(())
 }
 
-/// The `[arm]` of pipeline `from` (`--set arm=PIPELINE`).
-fn arm_of(from: &str) -> Result<ArmSpec, String> {
+/// The `[arm]` of pipeline `from`, for `--set arm=PIPELINE` (the whole `set`, which
+/// every error names).
+fn arm_of(from: &str, set: &str) -> Result<ArmSpec, SetError> {
     #[derive(Deserialize)]
     struct ArmOnly {
         arm: Option<ArmSpec>,
     }
-    let source = crate::PipelineSource::resolve(Path::new(from)).map_err(|e| e.to_string())?;
-    let text = source.text().map_err(|e| e.to_string())?;
-    let file: ArmOnly = toml::from_str(&text).map_err(|e| format!("{}: [arm]: {e}", source.origin()))?;
-    file.arm.ok_or_else(|| format!("{} has no [arm] table to take", source.origin()))
+    let fail = |why: String| SetError::ArmFrom { set: set.into(), why };
+    let source = crate::PipelineSource::resolve(Path::new(from)).map_err(|e| fail(e.to_string()))?;
+    let text = source.text().map_err(|e| fail(e.to_string()))?;
+    let file: ArmOnly = toml::from_str(&text).map_err(|e| fail(format!("{}: [arm]: {e}", source.origin())))?;
+    file.arm.ok_or_else(|| fail(format!("{} has no [arm] table to take", source.origin())))
 }
 
 /// The most dotted parts a `--set` key may have.
