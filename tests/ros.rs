@@ -498,14 +498,17 @@ fn genpy_decodes_the_progress_and_marker_messages_babble_encodes() {
     assert_eq!(lines[3], format!("{} 0.0625", ros1::md5sum(&ros1::FLOAT64)));
 }
 
-/// A stand-in arm stack in this process whose marker misbehaves on request.
+/// A stand-in arm stack in this process whose marker misbehaves on request, which
+/// takes commands late or not at all on request (an arm reports a command it took as
+/// its desired pressures: the observation is taken after that echo, however late).
 #[test]
-fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends_the_last_safe_command() {
+fn timing_a_lost_nan_or_jumping_marker_or_a_deaf_stack_stops_with_a_clear_error_and_hold_resends_the_last_safe_command()
+{
     let _slot = alone();
     use babble_arm::{ArmError, Plant};
     use babble_log::ros1;
     use babble_ros::{Node, NodeConfig, RosArm, RosConfig};
-    use std::sync::atomic::{AtomicU8, Ordering};
+    use std::sync::atomic::{AtomicU8, AtomicU64, Ordering};
     use std::sync::{Arc, Mutex};
 
     let ros = Ros::start();
@@ -519,24 +522,37 @@ fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends
     let state = node.advertise("/musculature/state", &ros1::MUSCULATURE_STATE, false).unwrap();
     let pose = node.advertise("/hand_pose", &ros1::POSE_STAMPED, false).unwrap();
     let commands = node.subscribe("/musculature/command", &ros1::MUSCULATURE_COMMAND).unwrap();
-    // 0: fine, 1: NaN marker, 2: marker far away, 3: silent marker.
+    // 0: fine, 1: NaN marker, 2: marker far away, 3: silent marker, 4: deaf (takes no command).
     let mode = Arc::new(AtomicU8::new(0));
+    // Milliseconds between a command's arrival and the stack taking it.
+    let lag = Arc::new(AtomicU64::new(0));
     let received = Arc::new(Mutex::new(Vec::<Vec<f64>>::new()));
-    let (m, r) = (mode.clone(), received.clone());
+    let (m, l, r) = (mode.clone(), lag.clone(), received.clone());
     let names: Vec<String> = (1..=24).map(|i| format!("muscle_{i}")).collect();
     std::thread::spawn(move || {
+        let mut pending = std::collections::VecDeque::<(std::time::Instant, Vec<f64>)>::new();
+        let mut taken = vec![0.2; 24];
         loop {
             while let Ok(c) = commands.rx.try_recv() {
                 let cmd = babble_log::decode::musculature_command(&c.data).unwrap();
-                r.lock().unwrap().push(cmd.muscles.iter().map(|x| x.pressure).collect());
+                let q: Vec<f64> = cmd.muscles.iter().map(|x| x.pressure).collect();
+                r.lock().unwrap().push(q.clone());
+                if m.load(Ordering::SeqCst) != 4 {
+                    pending.push_back((c.at, q));
+                }
             }
+            let due = Duration::from_millis(l.load(Ordering::SeqCst));
+            while pending.front().is_some_and(|(at, _)| at.elapsed() >= due) {
+                taken = pending.pop_front().unwrap().1;
+            }
+            // The hand follows the first muscle's pressure: 0.25 MPa puts it at x = 0.2 m.
             let x = match m.load(Ordering::SeqCst) {
-                0 => [0.2, -0.1, -0.3],
+                0 | 4 => [taken[0] - 0.05, -0.1, -0.3],
                 1 => [f64::NAN, 0.0, 0.0],
                 2 => [2.0, -0.1, -0.3],
                 _ => [0.0; 3],
             };
-            state.publish(&ros1::musculature_state(0, 0.0, &names, &[0.2; 24], &[0.2; 24]));
+            state.publish(&ros1::musculature_state(0, 0.0, &names, &taken, &[0.2; 24]));
             if m.load(Ordering::SeqCst) != 3 {
                 pose.publish(&ros1::pose_stamped(0, 0.0, x));
             }
@@ -551,6 +567,8 @@ fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends
         .spawn()
         .unwrap();
     let mut estop_out = BufReader::new(estop.stdout.take().unwrap());
+    // Killed however the test ends: a server left behind holds the harness's output open.
+    let estop = crate::Node(estop);
     let mut line = String::new();
     estop_out.read_line(&mut line).unwrap();
     assert_eq!(line.trim(), "ready");
@@ -569,6 +587,17 @@ fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends
     let close = |a: &[f64], b: &[f64]| a.len() == b.len() && a.iter().zip(b).all(|(u, v)| (u - v).abs() < 1e-12);
     assert!(close(&o.x, &[0.2, -0.1, -0.3]), "{:?}", o.x);
     assert!(close(&o.q, &[0.2; 24]), "{:?}", o.q);
+    // A stack that takes the command 150 ms late (a loaded machine): the window after
+    // the settle time from sending would average the previous command's posture.
+    lag.store(150, Ordering::SeqCst);
+    let late = vec![0.35; 24];
+    let o = arm.apply(&late).unwrap();
+    assert!(close(&o.x, &[0.3, -0.1, -0.3]), "the previous command's posture: {:?}", o.x);
+    lag.store(0, Ordering::SeqCst);
+    // A stack that takes no command: a lost connection after the timeout, naming the echo.
+    mode.store(4, Ordering::SeqCst);
+    let e = arm.apply(&[0.3; 24]).unwrap_err();
+    assert!(matches!(e, ArmError::ConnectionLost(_)) && e.to_string().contains("did not take the command"), "{e}");
     mode.store(1, Ordering::SeqCst);
     assert!(matches!(arm.apply(&[0.3; 24]), Err(ArmError::MarkerLost { .. })), "a NaN marker is a lost marker");
     mode.store(2, Ordering::SeqCst);
@@ -579,12 +608,11 @@ fn timing_a_lost_nan_or_jumping_marker_stops_with_a_clear_error_and_hold_resends
     // Hold re-sends the last command that was answered and calls the emergency stop.
     arm.hold().unwrap();
     std::thread::sleep(Duration::from_millis(100));
-    assert_eq!(received.lock().unwrap().last().unwrap(), &q);
+    assert_eq!(received.lock().unwrap().last().unwrap(), &late);
     line.clear();
     estop_out.read_line(&mut line).unwrap();
     assert_eq!(line.trim(), "emergency_stop called");
-    let _ = estop.kill();
-    let _ = estop.wait();
+    drop(estop);
     node.shutdown();
 }
 

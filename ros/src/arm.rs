@@ -2,8 +2,11 @@
 //! commands out on `/musculature/command`, the measured state and the hand marker
 //! back from `/musculature/state` + `/hand_pose` (or `/training/state_data`).
 //!
-//! One command: publish, wait the settle time, then average the poses and states
-//! received over a short window. A pose that stops arriving, turns NaN or jumps
+//! One command: publish, wait until the arm reports it (its state's desired pressures
+//! are the command's, within `echo_tolerance`), wait the settle time from there, then
+//! average the poses and states received over a short window. Without that echo, a
+//! loaded machine or a busy stack that takes the command late would have the window
+//! average the previous command's posture under this command's pressures. A pose that stops arriving, turns NaN or jumps
 //! further than `max_jump` is a lost marker; a publisher or subscriber that goes
 //! away is a lost connection. Either way the arm boundary holds the last safe
 //! command (re-sent by [`Plant::hold`]) and the stage stops with an error that
@@ -56,7 +59,7 @@ pub struct RosConfig {
     /// safety layer clamps to it. [0, 0.4] (MPa) when not given.
     #[serde(default = "pam_range", skip_serializing_if = "is_pam_range")]
     pub range: [f64; 2],
-    /// Seconds between publishing a command and starting to observe.
+    /// Seconds between the arm reporting a command (its echo) and starting to observe.
     pub settle: f64,
     /// Seconds of poses and states averaged into one observation.
     pub window: f64,
@@ -69,6 +72,12 @@ pub struct RosConfig {
     /// the arm's own, as a 0.6 m arm moving 0.4 m in one command; [`RosConfig::described`]).
     #[serde(default = "unset")]
     pub max_jump: f64,
+    /// Largest difference, in `unit`, between a command and the desired pressures the
+    /// arm reports for it, for the report to count as the command's echo. Not given:
+    /// 1 % of `range` (0.004 MPa on a PAM arm: the stack echoes the command's own
+    /// float64s; a regulator that rounds its setpoint needs its step here).
+    #[serde(default = "unset")]
+    pub echo_tolerance: f64,
     /// Commands per second the stages are paced at (the safety layer's max_rate_hz caps it).
     pub command_rate_hz: f64,
     /// A service with an empty request (e.g. the arm stack's `/emergency_stop`) to call
@@ -129,6 +138,7 @@ impl Default for RosConfig {
             window: 0.04,
             timeout: 1.0,
             max_jump: PAPER_MAX_JUMP,
+            echo_tolerance: ECHO_SHARE * (PRESSURE_MAX - PRESSURE_MIN),
             command_rate_hz: 5.0,
             emergency_stop: String::new(),
             reach: None,
@@ -180,6 +190,10 @@ pub enum RosConfigError {
     Seconds { key: &'static str, value: f64, max: f64 },
     #[error("[arm.ros] {key} = {value}: give a positive value of at most {max} {unit}")]
     NotPositive { key: &'static str, value: f64, max: f64, unit: &'static str },
+    #[error(
+        "[arm.ros] echo_tolerance = {value}: give a positive difference of at most the range's width, {width} {unit}"
+    )]
+    EchoTolerance { value: f64, width: f64, unit: String },
     #[error("[arm.ros] muscles: {0} names; give the arm's muscles in command order (1 to {MAX_MUSCLES})")]
     MuscleCount(usize),
     #[error("[arm.ros] muscles: `{name}` is named twice (at {at} and before)")]
@@ -208,6 +222,9 @@ pub enum RosConfigError {
 
 /// The paper arm's largest believable marker move in one command (m).
 pub const PAPER_MAX_JUMP: f64 = 0.5;
+
+/// The default echo tolerance, as a share of the actuation range.
+const ECHO_SHARE: f64 = 0.01;
 
 /// A length not given in the pipeline, derived in [`RosConfig::described`].
 fn unset() -> f64 {
@@ -252,6 +269,9 @@ impl RosConfig {
                 _ => PAPER_MAX_JUMP,
             };
         }
+        if self.echo_tolerance.is_nan() {
+            self.echo_tolerance = ECHO_SHARE * (self.range[1] - self.range[0]);
+        }
         if !self.labels.is_empty() && self.labels.len() != self.muscles.len() {
             return Err(RosConfigError::LabelCount { labels: self.labels.len(), muscles: self.muscles.len() });
         }
@@ -295,6 +315,10 @@ impl RosConfig {
             || (self.unit == babble_arm::MPA && (lo < PRESSURE_MIN || hi > PRESSURE_MAX))
         {
             return Err(RosConfigError::Range { range: self.range, unit: self.unit.clone() });
+        }
+        let e = self.echo_tolerance;
+        if !(e.is_finite() && e > 0.0 && e <= hi - lo) {
+            return Err(RosConfigError::EchoTolerance { value: e, width: hi - lo, unit: self.unit.clone() });
         }
         if let Some((i, p)) = self.home.iter().enumerate().find(|(_, p)| !(p.is_finite() && (lo..=hi).contains(*p))) {
             return Err(RosConfigError::HomePressure {
@@ -502,6 +526,48 @@ impl RosArm {
         self
     }
 
+    /// When the arm first reported `command` as its desired pressures: the moment its
+    /// regulators took it, from which the settle time counts. Reports before it are
+    /// the previous command's. None by `give_up`: another driver's command (named), or
+    /// an arm that does not echo this one.
+    fn echo(&mut self, command: &[f64], training: bool, give_up: Instant) -> Result<Instant, ArmError> {
+        let rx = self.states.as_ref().map_or(&self.poses.rx, |s| &s.rx);
+        // The largest difference of the last report, for the message.
+        let mut off: Option<f64> = None;
+        loop {
+            let now = Instant::now();
+            if now >= give_up {
+                break;
+            }
+            match rx.recv_timeout(give_up - now) {
+                Ok(m) => {
+                    if let Some(d) = desired_pressures(&self.config, &m.data, training) {
+                        let diff = d.iter().zip(command).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+                        if diff <= self.config.echo_tolerance {
+                            return Ok(m.at);
+                        }
+                        off = Some(diff);
+                    }
+                }
+                Err(RecvTimeoutError::Timeout) => break,
+                Err(RecvTimeoutError::Disconnected) => return Err(lost("the state subscription closed")),
+            }
+        }
+        if let Some(e) = self.intruder() {
+            return Err(e);
+        }
+        let topic = if training { &self.config.training_topic } else { &self.config.state_topic };
+        Err(lost(match off {
+            None => format!("no {topic} after the command for {:.2} s", self.config.timeout),
+            Some(d) => format!(
+                "the arm did not take the command: for {:.2} s {topic} reported desired pressures up to {d:.4} {} \
+                 from it (echo_tolerance {}); an arm stack that rounds its setpoints needs its step as \
+                 [arm.ros] echo_tolerance",
+                self.config.timeout, self.config.unit, self.config.echo_tolerance
+            ),
+        }))
+    }
+
     fn now(&self) -> f64 {
         babble_arm::seconds(self.opened.elapsed().as_nanos() as u64)
     }
@@ -565,11 +631,11 @@ impl Plant for RosArm {
             while s.rx.try_recv().is_ok() {}
         }
         self.send(command)?;
-        let sent = Instant::now();
-        let start = sent + Duration::from_secs_f64(self.config.settle);
+        let training = self.states.is_none();
+        let echoed = self.echo(command, training, Instant::now() + Duration::from_secs_f64(self.config.timeout))?;
+        let start = echoed + Duration::from_secs_f64(self.config.settle);
         let end = start + Duration::from_secs_f64(self.config.window);
         let give_up = start + Duration::from_secs_f64(self.config.timeout);
-        let training = self.states.is_none();
         let (mut xs, mut qs): (Vec<[f64; 3]>, Vec<Vec<f64>>) = (Vec::new(), Vec::new());
         // The last state of the window: the desired pressures the arm now holds.
         let mut last_state: Option<Vec<u8>> = None;
@@ -867,5 +933,26 @@ mod tests {
         assert!(RosConfig { tf_parent: String::new(), ..RosConfig::default() }.validate().is_ok());
         let c = RosConfig { tf_static_topic: "/babble/markers".into(), ..RosConfig::default() };
         assert!(c.validate().unwrap_err().to_string().contains("tf_static_topic"));
+    }
+
+    /// Not given, the echo tolerance is 1 % of the arm's own range; given, it is bounded
+    /// by that range's width.
+    #[test]
+    fn the_echo_tolerance_follows_the_range_and_is_bounded_by_it() {
+        let pam: RosConfig = toml::from_str("").unwrap();
+        assert!(pam.echo_tolerance.is_nan(), "derived when described, not defaulted by serde");
+        assert!((pam.described(true, "paper").unwrap().echo_tolerance - 0.004).abs() < 1e-15);
+        let other: RosConfig = toml::from_str(
+            "muscles = [\"a\", \"b\"]\nhome = [0.5, 0.5]\nrange = [0.0, 1.0]\nunit = \"activation\"\n\
+             reach = { base = [0.0, 0.0, 0.0], radius = 0.5 }",
+        )
+        .unwrap();
+        let other = other.described(false, "myoarm").unwrap();
+        assert_eq!(other.echo_tolerance, 0.01);
+        assert!(other.validate().is_ok());
+        for bad in [0.0, -0.1, 1.5, f64::NAN] {
+            let e = RosConfig { echo_tolerance: bad, ..other.clone() }.validate().unwrap_err().to_string();
+            assert!(e.contains("echo_tolerance") && e.contains("activation"), "{e}");
+        }
     }
 }

@@ -994,7 +994,7 @@ mod bounds {
         fn every_arm_key_is_accepted_or_refused_by_name(
             key in prop::sample::select(vec![
                 "plant", "preset", "disconnect_after", "fresh_per_stage", "safety.max_step",
-                "safety.max_rate_hz", "ros.settle", "ros.window", "ros.timeout", "ros.max_jump",
+                "safety.max_rate_hz", "ros.settle", "ros.window", "ros.timeout", "ros.max_jump", "ros.echo_tolerance",
                 "ros.command_rate_hz", "ros.reach.radius", "ros.home", "ros.muscles", "ros.master_uri",
                 "ros.command_topic",
             ]),
