@@ -43,6 +43,30 @@ def stage_summary(run, stage):
     return record["summary"], record.get("config", {})
 
 
+def hold(samples, config):
+    """How long the arm held each command (median, s), and the share held to the
+    longest hold, the settle rule's cap (with that cap)."""
+    t = column(samples, "t")
+    n_cmd = column(samples, "commands")
+    index = column(samples, "sample")
+    # A sample of one command, not the first after a checkpoint's evaluation: its
+    # time since the previous sample is that command's hold.
+    single = (n_cmd[1:] == 1) & (index[1:] % config.get("eval_every", len(index) + 1) != 0)
+    held = np.diff(t)[single]
+    cap = held.max()
+    return float(np.median(held)), float(np.mean(held >= cap - 1e-6)), float(cap)
+
+
+def at_bound(samples):
+    """The share of commanded values at a bound of the arm's range: the local maps
+    extrapolate past it and the safety layer clamps."""
+    meta = samples.schema.metadata or {}
+    lo, hi = json.loads(meta.get(b"babble.commands", b'{"unit":"MPa","range":[0.0,0.4]}'))["range"]
+    q = column(samples, "q")
+    span = hi - lo
+    return float(((np.abs(q - lo) <= 1e-9 * span) | (np.abs(q - hi) <= 1e-9 * span)).mean())
+
+
 def measure(run):
     rows = {}
     samples = pq.read_table(os.path.join(run, "goal-babbling", "samples.parquet"))
@@ -63,21 +87,12 @@ def measure(run):
     rows["repeat spread: median / p90 / max"] = "%.1f / %.1f / %.1f cm" % (
         100 * np.median(spread), 100 * np.percentile(spread, 90), 100 * spread.max())
 
-    t = column(samples, "t")
-    n_cmd = column(samples, "commands")
-    index = column(samples, "sample")
     _, config = stage_summary(run, "goal-babbling")
-    # A sample of one command, not the first after a checkpoint's evaluation: its
-    # time since the previous sample is that command's hold.
-    single = (n_cmd[1:] == 1) & (index[1:] % config.get("eval_every", len(index) + 1) != 0)
-    hold = np.diff(t)[single]
-    cap = hold.max()
-    at_cap = np.mean(hold >= cap - 1e-6)
+    median, at_cap, cap = hold(samples, config)
     if at_cap > 0.5:
-        rows["hold: median / share at the cap"] = "%.2f s fixed" % np.median(hold)
+        rows["hold: median / share at the cap"] = "%.2f s fixed" % median
     else:
-        rows["hold: median / share at the cap"] = "%.2f s / %.1f %% at %.0f s" % (
-            np.median(hold), 100 * at_cap, cap)
+        rows["hold: median / share at the cap"] = "%.2f s / %.1f %% at %.0f s" % (median, 100 * at_cap, cap)
 
     postures = pq.read_table(os.path.join(run, "goal-space", "postures.parquet"))
     q_rand = column(postures, "q")
@@ -119,6 +134,8 @@ def measure(run):
     dq = np.linalg.norm(np.diff(q, axis=0), axis=1)[steps] / span
     dx = np.linalg.norm(np.diff(x, axis=0), axis=1)[steps]
     rows["a babbling step: |Δq|/range, |Δx|"] = "%.2f, %.1f cm" % (np.median(dq), 100 * np.median(dx))
+
+    rows["commands at a bound of the range"] = "%.1f %%" % (100 * at_bound(samples))
 
     w = column(samples, "w")
     rows["sample weight w: median, share > 0.1"] = "%.3f, %.0f %%" % (np.median(w), 100 * np.mean(w > 0.1))

@@ -10,6 +10,8 @@
     python3 docs/results/update.py measure paper-robot OUT_DIR     # update.sh paper-robot's two studies -> paper-robot.tsv
     python3 docs/results/update.py measure calibration OUT_DIR     # tests/calibration/validate.sh OUT_DIR -> calibration.tsv
     python3 docs/results/update.py measure myoarm-truth COMPARE    # datasets/truth-myoarm, a run judged on it -> myoarm-truth.tsv
+    python3 docs/results/update.py measure myoarm-why RUN PAPER_RUN VARIANTS   # one myoArm run, why.py, variants
+    python3 docs/results/update.py why-variants RUN PIPELINE       # the variants' --set arguments (update.sh)
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -703,6 +705,137 @@ def block_myoarm_truth(t, _table):
     return "\n".join(rows) + "\n"
 
 
+def why_module():
+    """docs/mujoco/why.py, the measurements of why goal babbling learns one arm and not another."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("why", ROOT / "docs" / "mujoco" / "why.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+MYOARM_STAGES = ("repeatability", "goal-space", "goal-babbling", "outlier-cut", "cma-babbling", "gmm-fit",
+                 "gmm-evaluate")
+
+
+def measure_myoarm_why(run, paper_run, variants):
+    """docs/mujoco.md: one myoArm run (its numbers, its stages' cost), why.py on it beside
+    the built-in arm's run of the same seed, and its goal babbling's variants (update.sh myoarm-why)."""
+    import pyarrow.parquet as pq
+    why = why_module()
+
+    def record(r, stage):
+        return json.loads((r / stage / "stage.json").read_text())
+
+    summary = {s: record(run, s)["summary"] for s in MYOARM_STAGES}
+    rep, space, gb, cut, cma, ev = (summary[s] for s in ("repeatability", "goal-space", "goal-babbling",
+                                                          "outlier-cut", "cma-babbling", "gmm-evaluate"))
+    d = rep["d_m"]
+    cm = lambda m: f"{100 * m:.1f}"  # noqa: E731
+    rows = [
+        ("seed", str(json.loads((run / "manifest.json").read_text())["seed"]), "the run's seed"),
+        ("d_cm", f"{100 * d:.2f}", "repeatability D (cm)"),
+        ("worst_cm", f"{100 * rep['worst_posture_m']:.1f}", "the repeatability protocol's worst posture (cm)"),
+        ("rep_protocol", f"{rep['postures']} postures × {rep['repeats']} repeats", "the protocol"),
+        ("grid_cm", cm(record(run, "goal-space")["config"]["grid_spacing"]), "the goal grid's spacing (cm)"),
+        ("goals_xc", str(space["goals_xc"]), "|X_C|"),
+        ("goals_xs", str(cut["goals_xs"]), "|X_S|"),
+        ("xs_share", f"{cut['goals_xs'] / cut['goals_xc']:.2f}", "|X_S| / |X_C|"),
+        ("open_loop", f"{cm(gb['curve'][0]['mean_m'])} → {cm(gb['curve'][-1]['mean_m'])}",
+         "open-loop mean error on X_C, before → after learning (cm)"),
+        ("open_loop_share", f"{100 * gb['curve'][-1]['mean_m'] / gb['curve'][0]['mean_m']:.0f}",
+         "the open-loop error after learning, as a share of its start (%)"),
+        ("curve", ", ".join(cm(c["mean_m"]) for c in gb["curve"][1:]),
+         "open-loop mean error on X_C at each evaluation after the start (cm)"),
+        ("xc_feedback", cm(gb["xc_feedback"]["mean_m"]), "mean error on X_C with feedback (cm)"),
+        ("xc_feedback_d", f"{gb['xc_feedback']['mean_m'] / d:.0f}", "the same, in D"),
+        ("xs_feedback", cm(cut["xs_feedback"]["mean_m"]), "mean error on X_S with feedback (cm)"),
+        ("xs_feedback_median", cm(cut["xs_feedback"]["median_m"]), "median error on X_S with feedback (cm)"),
+        ("xs_feedback_d", f"{cut['xs_feedback']['mean_m'] / d:.0f}", "the mean, in D"),
+        ("cma_trials", str(cma["trials"]), "CMA-ES trials"),
+        ("cma_reached", str(cma["trials_reached_f_target"]), "of them reaching f*"),
+        ("cma_missed", str(cma["trials"] - cma["trials_reached_f_target"]), "of them not reaching f*"),
+        ("fig7_goals", str(ev["goals_with_paper_result"]), "goals with the Fig. 7 result"),
+        ("goals_compared", str(ev["goals_compared"]), "goals compared"),
+        ("commands", f"{sum(summary[s].get('commands', 0) for s in MYOARM_STAGES):,}".replace(",", " "),
+         "commands of the run's live stages"),
+        ("babbling_commands", f"{gb['commands']:,}".replace(",", " "), "goal babbling's commands"),
+    ]
+    walls = {s: record(run, s)["wall_seconds"] for s in MYOARM_STAGES}
+    rows += [(f"wall.{s}", f"{w:.0f}" if w >= 1 else f"{w:.1f}", f"{s}'s wall time (s)") for s, w in walls.items()]
+    rows += [("wall.total", f"{sum(walls.values()):.0f}", "the stages' wall time (s)"),
+             ("wall.total_min", f"{sum(walls.values()) / 60:.1f}", "the same (min)")]
+    mine, paper = why.measure(str(run)), why.measure(str(paper_run))
+    # Keyed by the row's name, so a page's quote cannot move to another row.
+    for i, (what, value) in enumerate(mine.items()):
+        key = re.sub(r"[^a-z0-9]+", "_", what.lower()).strip("_")
+        rows += [(f"why.{key}.what", what, f"row {i} of docs/mujoco/why.py"),
+                 (f"why.{key}.myoarm", value, "its value on this run"),
+                 (f"why.{key}.paper", paper.get(what, "—"), "its value on pipelines/paper.toml's run of the seed")]
+    # The variants: goal babbling alone, 8000 samples from this run's goal space.
+    base = None
+    for name, sets in why_variants(run, ROOT / "pipelines" / "myoarm.toml"):
+        r = record(variants / name, "goal-babbling")
+        curve = {c["samples"]: c["mean_m"] for c in r["summary"]["curve"]}
+        samples = pq.read_table(variants / name / "goal-babbling" / "samples.parquet")
+        _, at_cap, _ = why.hold(samples, r["config"])
+        rows += [(f"variant.{name}.sets", " ".join(f"`--set {s}`" for s in sets[1:]), "its changes"),
+                 (f"variant.{name}.4000", cm(curve[4000]), "open-loop X_C error at 4000 samples (cm)"),
+                 (f"variant.{name}.8000", cm(curve[8000]), "at 8000 (cm)"),
+                 (f"variant.{name}.feedback", cm(r["summary"]["xc_feedback"]["mean_m"]), "with feedback (cm)"),
+                 (f"variant.{name}.at_cap", f"{100 * at_cap:.1f}", "commands held to the settle cap (%)"),
+                 (f"variant.{name}.at_bound", f"{100 * why.at_bound(samples):.1f}",
+                  "commanded activations at a bound of the range (%)"),
+                 (f"variant.{name}.prototypes", str(r["summary"]["prototypes"]), "prototypes grown"),
+                 (f"variant.{name}.wall_min", f"{r['wall_seconds'] / 60:.0f}", "wall time (min)")]
+        if name == "base":
+            base = curve
+    full = {c["samples"]: c["mean_m"] for c in gb["curve"]}
+    rows.append(("variant.base.same", "yes" if all(base[k] == full[k] for k in (4000, 8000)) else "no",
+                 "the base variant's 4000 and 8000 are the full run's to the bit"))
+    rows.append(("variant.settle.cap_s", f"{WHY_SETTLE_FACTOR * why_settle(ROOT / 'pipelines' / 'myoarm.toml'):.0f}",
+                 "the settle variant's cap (s)"))
+    rows.append(("settle_cap_s", f"{why_settle(ROOT / 'pipelines' / 'myoarm.toml'):.0f}", "the pipeline's cap (s)"))
+    meta = study_meta_of([run], "docs/results/update.sh myoarm-why")
+    meta["paper_run"] = study_meta_of([paper_run], "")["stage_code"]
+    write_table("myoarm-why", rows, meta)
+
+
+def cell(text):
+    """A markdown table cell: a pipe inside it is not a border."""
+    return text.replace("|", "\\|")
+
+
+def block_myoarm_why(t, _table):
+    rows = ["| measured | myoArm | built-in `paper` |", "|---|---|---|"]
+    # The table's rows in why.py's order (a table keeps its rows' order).
+    for key in [k[len("why."):-len(".what")] for k in t if k.startswith("why.") and k.endswith(".what")]:
+        if key != "arm":
+            w = lambda c: cell(t[f"why.{key}.{c}"])  # noqa: E731
+            rows.append(f"| {w('what')} | {w('myoarm')} | {w('paper')} |")
+    return "\n".join(rows) + "\n"
+
+
+WHY_VARIANTS = {"base": "the pipeline as it is", "settle": "the settle cap × 4",
+                "sigma": "exploration noise σ halved", "radius": "prototype radius r and width halved"}
+
+
+def block_myoarm_why_variants(t, _table):
+    rows = ["| variant | 4000 | 8000 | with feedback | held to the cap | at a bound | prototypes |",
+            "|---|---:|---:|---:|---:|---:|---:|"]
+    for name, what in WHY_VARIANTS.items():
+        v = lambda k: t[f"variant.{name}.{k}"]  # noqa: E731
+        rows.append(f"| {what} | {v('4000')} | {v('8000')} | {v('feedback')} cm | {v('at_cap')} % | {v('at_bound')} % "
+                    f"| {v('prototypes')} |")
+    return "\n".join(rows) + "\n"
+
+
+def block_myoarm_walls(t, _table):
+    rows = ["| stage | wall (s) |", "|---|---:|"]
+    rows += [f"| {s} | {t[f'wall.{s}']} |" for s in MYOARM_STAGES]
+    return "\n".join(rows) + "\n"
+
+
 # ---------------------------------------------------------------- paper-robot's match ----
 
 # (key, what, the published value, its value in a run's study.parquet row, digits, unit)
@@ -926,10 +1059,46 @@ BLOCKS.update({
     ("calibration", "length"): block_calibration_length,
     ("calibration", "downstream"): block_calibration_downstream,
     ("myoarm-truth", "convergence"): block_myoarm_truth,
+    ("myoarm-why", "why"): block_myoarm_why,
+    ("myoarm-why", "variants"): block_myoarm_why_variants,
+    ("myoarm-why", "walls"): block_myoarm_walls,
 })
 
 
+def why_settle(pipeline):
+    """The pipeline's settle cap (s)."""
+    import tomllib
+    return tomllib.loads(pipeline.read_text())["arm"]["mujoco"]["settle"]["max_s"]
+
+
+def why_variants(run, pipeline):
+    """docs/mujoco.md's variants of a stored myoArm run's goal babbling: its own
+    settings (at its seed), then one change each, derived from those settings."""
+    config = json.loads((run / "goal-babbling" / "stage.json").read_text())["config"]
+    seed = json.loads((run / "manifest.json").read_text())["seed"]
+    settle = why_settle(pipeline)
+    base = [f"seed={seed}"]
+    return [
+        ("base", base),
+        ("settle", base + [f"arm.mujoco.settle.max_s={WHY_SETTLE_FACTOR * settle!r}"]),
+        ("sigma", base + [f"goal-babbling.sigma={config['sigma'] / 2!r}"]),
+        ("radius", base + [f"goal-babbling.radius={config['radius'] / 2!r}",
+                           f"goal-babbling.width={config['width'] / 2!r}"]),
+    ]
+
+
+# The settle variant's cap, as a multiple of the pipeline's.
+WHY_SETTLE_FACTOR = 4
+
+
 def main(argv):
+    if argv[:1] == ["why-variants"] and len(argv) == 3:
+        for name, sets in why_variants(pathlib.Path(argv[1]), pathlib.Path(argv[2])):
+            print(name, " ".join(f"--set {s}" for s in sets))
+        return 0
+    if argv[:2] == ["measure", "myoarm-why"] and len(argv) == 5:
+        measure_myoarm_why(*(pathlib.Path(a) for a in argv[2:]))
+        argv = ["docs"]
     if argv[:1] == ["measure"] and len(argv) == 3:
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
                     "myoarm-study": measure_myoarm_study, "active": measure_active,

@@ -2,7 +2,8 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
-#     [paper-robot] [calibration] [myoarm-truth]    (default: all but myoarm-truth, which needs MuJoCo)
+#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why]
+#     (default: all but the myoarm ones, which need MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
 #   READMEs quote; failed on a stage code change like study-paper.
@@ -18,6 +19,7 @@
 # paper-robot: docs/fidelity.md's match of the `paper-robot` preset (about 2 min).
 # calibration: docs/calibration.md's hidden robots (about 7 min).
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
+# myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
 # holds the studies.
@@ -100,8 +102,23 @@ for w in "${which[@]}"; do
       "$babble" compare paper="$run" --truth datasets/truth-myoarm --every 20000 --out "$out/myoarm-compare" --quiet \
         >/dev/null
       "$py" docs/results/update.py measure myoarm-truth "$out/myoarm-compare" ;;
+    myoarm-why)
+      # docs/mujoco.md's one-seed and "why" tables: the same seed-1 run as myoarm-truth's,
+      # measured from its tables by docs/mujoco/why.py beside pipelines/paper.toml's seed 1
+      # (seconds), and its goal babbling continued from its goal space for 8000 samples,
+      # the pipeline's settings against one change each (4 runs, about 40 min of one core).
+      run="${MYOARM_RUN:-$out/myoarm-seed1}"
+      [ -f "$run/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed=1 --out "$run" --quiet
+      "$babble" run pipelines/paper.toml --set seed=1 --out "$out/paper-seed1" --quiet >/dev/null
+      # One line per variant: its name, then its --set arguments (derived from the run's own settings).
+      "$py" docs/results/update.py why-variants "$run" pipelines/myoarm.toml | while read -r name sets; do
+        # shellcheck disable=SC2086 # the sets are words without spaces
+        "$babble" run pipelines/myoarm.toml --data "$run" --only goal-babbling --quiet --out "$out/myoarm-why/$name" \
+          --set goal-babbling.samples=8000 $sets >/dev/null
+      done
+      "$py" docs/results/update.py measure myoarm-why "$run" "$out/paper-seed1" "$out/myoarm-why" ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
-      "paper-robot, calibration, myoarm-truth)" >&2; exit 2 ;;
+      "paper-robot, calibration, myoarm-truth, myoarm-why)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check
