@@ -1,5 +1,5 @@
 //! The ROS adapter's per-command overhead: publish a command → its observation back,
-//! with no settle time or averaging window, against `babble sim-arm`'s node running
+//! after its echo, with no settle time or averaging window, against `babble sim-arm`'s node running
 //! in-process at 1 kHz on a private `rosmaster --core` (Debian's ros-core, installed
 //! by tests/run). The sim node's tick (≤ 1 ms) and its equilibrium solve (~10 µs)
 //! are part of the figure; everything else is XML-RPC-free TCPROS on loopback.
