@@ -230,6 +230,9 @@ def variant(report, name):
 
 
 def claim_text(c):
+    # No run could say (the claim needs what this arm lacks): as babble study's table, not 0/0.
+    if c["of"] == 0:
+        return "—"
     return f"{c['holds']}/{c['of']} ({c['low'] * 100:.0f}–{c['high'] * 100:.0f} %)"
 
 

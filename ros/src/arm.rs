@@ -6,8 +6,10 @@
 //! are the command's, within `echo_tolerance`), wait the settle time from there, then
 //! average the poses and states received over a short window. Without that echo, a
 //! loaded machine or a busy stack that takes the command late would have the window
-//! average the previous command's posture under this command's pressures. A pose that stops arriving, turns NaN or jumps
-//! further than `max_jump` is a lost marker; a publisher or subscriber that goes
+//! average the previous command's posture under this command's pressures.
+//!
+//! A pose that stops arriving, turns NaN or jumps further than `max_jump` is a lost
+//! marker; a publisher or subscriber that goes
 //! away is a lost connection. Either way the arm boundary holds the last safe
 //! command (re-sent by [`Plant::hold`]) and the stage stops with an error that
 //! `babble run --resume` continues from.
@@ -528,12 +530,12 @@ impl RosArm {
 
     /// When the arm first reported `command` as its desired pressures: the moment its
     /// regulators took it, from which the settle time counts. Reports before it are
-    /// the previous command's. None by `give_up`: another driver's command (named), or
-    /// an arm that does not echo this one.
+    /// the previous command's. No echo by `give_up` is a lost connection: another
+    /// driver's command (named as such), or an arm that does not echo this one.
     fn echo(&mut self, command: &[f64], training: bool, give_up: Instant) -> Result<Instant, ArmError> {
         let rx = self.states.as_ref().map_or(&self.poses.rx, |s| &s.rx);
-        // The largest difference of the last report, for the message.
-        let mut off: Option<f64> = None;
+        // The largest difference of the last full report, and how many reports came.
+        let (mut off, mut reports): (Option<f64>, usize) = (None, 0);
         loop {
             let now = Instant::now();
             if now >= give_up {
@@ -541,6 +543,7 @@ impl RosArm {
             }
             match rx.recv_timeout(give_up - now) {
                 Ok(m) => {
+                    reports += 1;
                     if let Some(d) = desired_pressures(&self.config, &m.data, training) {
                         let diff = d.iter().zip(command).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
                         if diff <= self.config.echo_tolerance {
@@ -558,7 +561,11 @@ impl RosArm {
         }
         let topic = if training { &self.config.training_topic } else { &self.config.state_topic };
         Err(lost(match off {
-            None => format!("no {topic} after the command for {:.2} s", self.config.timeout),
+            None if reports == 0 => format!("no {topic} after the command for {:.2} s", self.config.timeout),
+            None => format!(
+                "{reports} {topic} messages after the command, none with a finite desired pressure for every muscle \
+                 of [arm.ros] muscles"
+            ),
             Some(d) => format!(
                 "the arm did not take the command: for {:.2} s {topic} reported desired pressures up to {d:.4} {} \
                  from it (echo_tolerance {}); an arm stack that rounds its setpoints needs its step as \
