@@ -12,6 +12,7 @@
     python3 docs/results/update.py measure myoarm-truth COMPARE    # datasets/truth-myoarm, a run judged on it -> myoarm-truth.tsv
     python3 docs/results/update.py measure myoarm-why RUN PAPER_RUN VARIANTS   # one myoArm run, why.py, variants
     python3 docs/results/update.py why-variants RUN PIPELINE       # the variants' --set arguments (update.sh)
+    python3 docs/results/update.py measure myoarm-compare COMPARE  # the four methods on the myoArm truth
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -699,6 +700,16 @@ def measure_myoarm_truth(compare):
     write_table("myoarm-truth", rows, meta)
 
 
+def measure_myoarm_compare(compare):
+    """docs/mujoco.md: docs/active.md's four methods on datasets/truth-myoarm (update.sh myoarm-compare).
+    The keys are active.tsv's (`main.…`), so docs/active.md's blocks render it."""
+    rows = measure_compare(compare / "compare.md", "main")
+    runs = json.loads((compare / "compare.json").read_text())["request"]["methods"]
+    meta = study_meta_of([next(p for p in sorted(pathlib.Path(runs[0][1]).glob("*")) if p.is_dir())],
+                         "docs/results/update.sh myoarm-compare")
+    write_table("myoarm-compare", rows, meta)
+
+
 def block_myoarm_truth(t, _table):
     rows = ["| reaches | points | added | interior |", "|---:|---:|---:|---:|"]
     i = 0
@@ -1065,6 +1076,8 @@ BLOCKS.update({
     ("myoarm-why", "why"): block_myoarm_why,
     ("myoarm-why", "variants"): block_myoarm_why_variants,
     ("myoarm-why", "walls"): block_myoarm_walls,
+    ("myoarm-compare", "results"): block_active_results,
+    ("myoarm-compare", "paired"): block_active_paired,
 })
 
 
@@ -1106,7 +1119,8 @@ def main(argv):
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
                     "myoarm-study": measure_myoarm_study, "active": measure_active,
                     "paper-robot": measure_paper_robot, "calibration": measure_calibration,
-                    "myoarm-truth": measure_myoarm_truth, "fidelity-paper-robot": measure_fidelity_paper_robot}
+                    "myoarm-truth": measure_myoarm_truth, "fidelity-paper-robot": measure_fidelity_paper_robot,
+                    "myoarm-compare": measure_myoarm_compare}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

@@ -2,7 +2,7 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
-#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why]
+#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare]
 #     (default: all but the myoarm ones, which need MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
@@ -20,6 +20,7 @@
 # calibration: docs/calibration.md's hidden robots (about 7 min).
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
+# myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
 # holds the studies.
@@ -106,7 +107,7 @@ for w in "${which[@]}"; do
       # docs/mujoco.md's one-seed and "why" tables: the same seed-1 run as myoarm-truth's,
       # measured from its tables by docs/mujoco/why.py beside pipelines/paper.toml's seed 1
       # (seconds), and its goal babbling continued from its goal space for 8000 samples,
-      # the pipeline's settings against one change each (4 runs, about 40 min of one core).
+      # the pipeline's settings against one change each (4 runs, 21 min of one core here).
       run="${MYOARM_RUN:-$out/myoarm-seed1}"
       [ -f "$run/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed=1 --out "$run" --quiet
       "$babble" run pipelines/paper.toml --set seed=1 --out "$out/paper-seed1" --quiet >/dev/null
@@ -117,8 +118,29 @@ for w in "${which[@]}"; do
           --set goal-babbling.samples=8000 $sets >/dev/null
       done
       "$py" docs/results/update.py measure myoarm-why "$run" "$out/paper-seed1" "$out/myoarm-why" ;;
+    myoarm-compare)
+      # docs/mujoco.md: docs/active.md's four methods on the myoArm's truth, seeds 1..MYOARM_SEEDS
+      # (default 3). The paper pipeline's runs are copied from MYOARM_STUDY (the 20-seed study's
+      # directory) where it has them, else run here; the active learner and its two controls run
+      # on the same arm by `--set arm=pipelines/myoarm.toml`. About 25 min of a core per seed.
+      n="${MYOARM_SEEDS:-3}"
+      cmp="$out/myoarm-compare-$n"
+      mkdir -p "$cmp/paper"
+      for s in $(seq 1 "$n"); do
+        from="${MYOARM_STUDY:-/nonexistent}/runs/base/$s"
+        if [ -d "$cmp/paper/$s" ]; then :
+        elif [ -f "$from/manifest.json" ]; then cp -r "$from" "$cmp/paper/$s"
+        else "$babble" run pipelines/myoarm.toml --set seed="$s" --out "$cmp/paper/$s" --quiet >/dev/null; fi
+      done
+      for m in active:active random-goals:active-random-goals motor:motor-babbling; do
+        "$babble" study "pipelines/${m#*:}.toml" --seeds "1..$n" --out "$cmp/${m%%:*}" --quiet \
+          --set arm=pipelines/myoarm.toml >/dev/null
+      done
+      "$babble" compare paper="$cmp/paper" active="$cmp/active" random-goals="$cmp/random-goals" \
+        motor="$cmp/motor" --truth datasets/truth-myoarm --every 10000 --out "$cmp/compare" --quiet >/dev/null
+      "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
-      "paper-robot, calibration, myoarm-truth, myoarm-why)" >&2; exit 2 ;;
+      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check
