@@ -807,9 +807,9 @@ def measure_myoarm_why(run, paper_run, variants):
     full = {c["samples"]: c["mean_m"] for c in gb["curve"]}
     rows.append(("variant.base.same", "yes" if all(base[k] == full[k] for k in (4000, 8000)) else "no",
                  "the base variant's 4000 and 8000 are the full run's to the bit"))
-    rows.append(("variant.settle.cap_s", f"{WHY_SETTLE_FACTOR * why_settle(ROOT / 'pipelines' / 'myoarm.toml'):.0f}",
-                 "the settle variant's cap (s)"))
-    rows.append(("settle_cap_s", f"{why_settle(ROOT / 'pipelines' / 'myoarm.toml'):.0f}", "the pipeline's cap (s)"))
+    settle = why_settle(ROOT / "pipelines" / "myoarm.toml")
+    rows.append(("variant.settle.cap_s", f"{WHY_SETTLE_FACTOR * settle:.0f}", "the settle variant's cap (s)"))
+    rows.append(("settle_cap_s", f"{settle:.0f}", "the pipeline's cap (s)"))
     meta = study_meta_of([run], "docs/results/update.sh myoarm-why")
     meta["paper_run"] = study_meta_of([paper_run], "")["stage_code"]
     write_table("myoarm-why", rows, meta)
