@@ -19,6 +19,9 @@ use babble_arm::Plant;
 use babble_mujoco::{MujocoArm, MujocoConfig};
 use rand::RngExt;
 
+#[path = "results.rs"]
+mod results;
+
 fn config() -> MujocoConfig {
     let text = std::fs::read_to_string("pipelines/myoarm.toml").expect("pipelines/myoarm.toml");
     let file: toml::Value = toml::from_str(&text).unwrap();
@@ -113,8 +116,16 @@ fn main() {
         s.unsettled,
         c.settle.max_s
     );
+    let mut fields = serde_json::json!({
+        "commands": n, "steps": s.steps, "babble_steps_per_s": babble_steps_per_s,
+        "mj_step_steps_per_s": number("mj_step_loop_steps_per_s"), "rollout_steps_per_s": rollout,
+        "babble_over_rollout": babble_steps_per_s / rollout, "commands_per_s": n as f64 / secs,
+        "mean_hold_s": s.steps as f64 * arm.timestep() / n as f64, "unsettled": s.unsettled,
+        "cap_s": c.settle.max_s, "short": short,
+    });
     if short {
         println!("  settled hand vs a 20 s hold: not measured (--short)");
+        results::record("mujoco_steps", fields);
         return;
     }
     let mut fixed = c.clone();
@@ -131,4 +142,9 @@ fn main() {
         gaps[n - 1] * 1e3,
         gaps.iter().filter(|g| **g > 0.01).count()
     );
+    fields["gap_median_mm"] = (percentile(&gaps, 0.5) * 1e3).into();
+    fields["gap_p95_mm"] = (percentile(&gaps, 0.95) * 1e3).into();
+    fields["gap_max_mm"] = (gaps[n - 1] * 1e3).into();
+    fields["over_1cm"] = gaps.iter().filter(|g| **g > 0.01).count().into();
+    results::record("mujoco_steps", fields);
 }

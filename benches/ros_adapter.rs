@@ -14,6 +14,9 @@ use babble_arm::Plant;
 use babble_ros::sim_node::{SimNodeOptions, run};
 use babble_ros::{RosArm, RosConfig};
 
+#[path = "results.rs"]
+mod results;
+
 fn main() {
     if !std::path::Path::new("/usr/bin/rosmaster").exists() {
         eprintln!("ros_adapter: Debian's ros-core is not installed (tests/run installs it); nothing measured");
@@ -62,6 +65,13 @@ fn main() {
         p(1.0)
     );
     println!("  of the 200 ms command period at the paper's 5 Hz: {:.1} %", 100.0 * mean / 200.0);
+    results::record(
+        "ros_adapter",
+        serde_json::json!({
+            "commands": times.len(), "mean_ms": mean, "p50_ms": p(0.5), "p90_ms": p(0.9),
+            "p99_ms": p(0.99), "max_ms": p(1.0),
+        }),
+    );
     stop.store(true, Ordering::SeqCst);
     drop(arm);
     let _ = node.join();

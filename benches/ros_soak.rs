@@ -20,6 +20,9 @@ use babble_log::Outcome;
 use babble_ros::{Node, NodeConfig};
 use babble_schemas::goal_babbling::{EVALUATION, MODEL, SAMPLES};
 
+#[path = "results.rs"]
+mod results;
+
 /// Kills its process on drop, so a failing soak leaves nothing running.
 struct Killed(Child);
 
@@ -203,6 +206,17 @@ fn main() {
     println!(
         "  threads: {} at start, {} at end, {threads_max} at most; unanswered commands: {}, failed: {failed}",
         first.threads, last.threads, rec.unanswered
+    );
+    let at = |s: &Sample| serde_json::json!({ "wall_s": s.wall, "commands": s.commands, "rss_mb": s.rss_kb as f64 / 1024.0, "threads": s.threads });
+    results::record(
+        "ros_soak",
+        serde_json::json!({
+            "requested": commands, "commands": total, "wall_s": wall, "rate_hz": total as f64 / wall,
+            "robot_h": robot_h, "first": at(first), "last": at(last), "threads_max": threads_max,
+            "rss_per_command_b": per_command_rss, "tables_per_command_b": per_command_tables,
+            "tables_mb": table_bytes as f64 / 1e6, "ratio": per_command_rss / per_command_tables,
+            "unanswered": rec.unanswered, "failed": failed,
+        }),
     );
     assert_eq!(rec.unanswered, 0, "every command must be answered");
     assert_eq!(failed, 0, "no command may fail");

@@ -17,6 +17,9 @@
 use std::process::Command;
 use std::time::Instant;
 
+#[path = "results.rs"]
+mod results;
+
 fn babble(args: &[&str]) -> (f64, serde_json::Value) {
     let root = env!("CARGO_MANIFEST_DIR");
     let start = Instant::now();
@@ -78,6 +81,7 @@ fn main() {
     );
     let per_minute = |wall: f64| seeds as f64 * 60.0 / wall;
     let mut best = (0, 0.0);
+    let mut by_jobs = Vec::new();
     let mut at_cores = (f64::NAN, serde_json::Value::Null);
     for &jobs in &tried {
         let (wall, report) = if Some(jobs) == default_jobs {
@@ -92,6 +96,7 @@ fn main() {
             (cores / jobs).max(1),
             rate * alone_wall / 60.0
         );
+        by_jobs.push(serde_json::json!({ "jobs": jobs, "wall_s": wall, "runs_per_min": rate }));
         if rate > best.1 {
             best = (jobs, rate);
         }
@@ -121,6 +126,15 @@ fn main() {
         mb(&small),
         mb(&report),
         if mb(&report) <= 1.25 * mb(&small) + 5.0 { "MET" } else { "MISSED" }
+    );
+    results::record(
+        "study",
+        serde_json::json!({
+            "seeds": seeds, "cores": cores, "single_wall_s": single, "single_cpu_s": single_cpu,
+            "alone_wall_s": alone_wall, "default_jobs": default_jobs, "by_jobs": by_jobs,
+            "efficiency": efficiency, "efficiency_by_wall": single / (cores as f64 * wall),
+            "peak_rss_mb_2": mb(&small), "peak_rss_mb_all": mb(&report),
+        }),
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

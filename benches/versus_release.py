@@ -35,6 +35,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tests", "peers"))
+from results import record  # noqa: E402
 
 
 def declared_changes():
@@ -194,10 +196,14 @@ def main():
     for name, t in times.items():
         mb, ma = statistics.median(t["before"]), statistics.median(t["after"])
         print(f"{name:<16}{mb:>10.2f}{ma:>10.2f}{min(t['before']):>11.2f}{min(t['after']):>11.2f}{ma / mb:>14.2f}")
+        record("versus", workload=name, before=label, runs=args.runs, before_median_s=mb, after_median_s=ma,
+               before_fastest_s=min(t["before"]), after_fastest_s=min(t["after"]), ratio=ma / mb)
     declared = declared_changes()
     count = lambda how: sum(1 for _, h in identical if h == how)
     print(f"tables the same: {count('bytes') + count('data')} of {len(identical)} "
           f"({count('bytes')} byte-identical, {count('data')} the same data with other provenance)")
+    record("versus_tables", before=label, same=count("bytes") + count("data"), of=len(identical),
+           bytes=count("bytes"), data=count("data"))
     failed = False
     for rel, how in identical:
         if how == "data":

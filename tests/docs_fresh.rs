@@ -127,3 +127,61 @@ fn the_paper_results_tables_were_measured_by_this_code() {
         );
     }
 }
+
+/// The benchmarks' and the suite's figures reach the pages the same way: a benchmark's
+/// JSON lines (benches/results.rs) and a tests/run log become tables whose blocks
+/// render, and a record of a kind the script does not know is refused by name.
+#[test]
+fn benchmark_records_and_suite_logs_become_results_tables() {
+    let tmp = tempfile::tempdir().unwrap();
+    std::fs::create_dir_all(tmp.path().join("docs/results")).unwrap();
+    let measure = |args: &[&str]| {
+        std::process::Command::new("python3")
+            .arg(root().join("docs/results/update.py"))
+            .arg("measure")
+            .args(args)
+            .env("BABBLE_DOCS_ROOT", tmp.path())
+            .current_dir(tmp.path())
+            .output()
+            .unwrap()
+    };
+    let records = tmp.path().join("bench.jsonl");
+    let adapter = |mean: f64| {
+        format!(
+            r#"{{"bench":"ros_adapter","fields":{{"commands":400,"mean_ms":{mean},"p50_ms":2.0,"p90_ms":2.05,"p99_ms":2.1,"max_ms":4.7}}}}"#
+        )
+    };
+    // A rerun of one benchmark replaces its earlier figures.
+    std::fs::write(&records, format!("{}\n{}\n", adapter(3.0), adapter(2.014))).unwrap();
+    let out = measure(&["bench", records.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let table = std::fs::read_to_string(tmp.path().join("docs/results/bench.tsv")).unwrap();
+    assert!(table.contains("adapter.mean_ms\t2.01\t") && table.contains("adapter.period_pct\t1.0\t"), "{table}");
+
+    std::fs::write(&records, r#"{"bench":"no_such_bench","fields":{}}"#).unwrap();
+    let out = measure(&["bench", records.to_str().unwrap()]);
+    let said = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success() && said.contains("no_such_bench"), "{said}");
+
+    let log = tmp.path().join("ci.log");
+    std::fs::write(
+        &log,
+        "all checks passed\n\nstep times (wall, s):\n   300  tests: build\n    90  lints\n   390  in all\n",
+    )
+    .unwrap();
+    let out = measure(&["suite", log.to_str().unwrap(), "abc1234", "a note"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::write(tmp.path().join("README.md"), "<!--r:suite/steps:begin-->\n<!--r:end-->\n").unwrap();
+    let out = std::process::Command::new("python3")
+        .arg(root().join("docs/results/update.py"))
+        .arg("docs")
+        .env("BABBLE_DOCS_ROOT", tmp.path())
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let page = std::fs::read_to_string(tmp.path().join("README.md")).unwrap();
+    assert!(page.contains("| tests: build | 300 |") && page.contains("**390 (6.5 min), passed**"), "{page}");
+    std::fs::write(&log, "no step times here\n").unwrap();
+    let said = String::from_utf8_lossy(&measure(&["suite", log.to_str().unwrap(), "abc1234", ""]).stderr).to_string();
+    assert!(said.contains("step times"), "{said}");
+}

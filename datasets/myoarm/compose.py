@@ -8,7 +8,7 @@ result is what `[arm.mujoco] model = "datasets/myoarm/myoarm.xml"` opens:
 - MyoSuite's right arm on its fixed, passive torso (`myo_sim.load_spec("myoarm_r")`);
 - the fingers and thumb fixed (their 20 joints deleted: each body then moves with
   its parent), the 31 hand muscles and their tendons removed: 32 shoulder, elbow and
-  forearm muscles, 7 independent DoF (10 shoulder-girdle joints follow through the
+  forearm muscles, 7 independent DoF (11 shoulder-girdle joints follow through the
   model's own equality constraints);
 - the meshes left out, so the file opens without myo-sim: they are drawn shapes only
   (no collisions); the four bodies whose mass came from a mesh (neck, head, lunate,
@@ -23,10 +23,14 @@ import importlib.metadata
 import re
 import sys
 import warnings
+from pathlib import Path
 
 import mujoco
 import myo_sim
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "peers"))
+from results import record  # noqa: E402
 
 # The muscles kept, in myoarm_r's order: shoulder (DELT1..CORB), elbow (TRI..BRD),
 # forearm and wrist (ECRL..PQ).
@@ -137,6 +141,8 @@ def main(out):
     with open(out, "w") as f:
         f.write(text)
     print(f"{out}: {written.nu} muscles, {written.njnt} joints, {written.nbody} bodies; hand within {gap:.1e} m")
+    record("compose", muscles=int(written.nu), joints=int(written.njnt), bodies=int(written.nbody),
+           commands=len(commands), gap_m=float(gap), bytes=len(text.encode()))
 
 
 if __name__ == "__main__":

@@ -10,9 +10,13 @@ and prints the distance between the two settled hands (site S_grasp_r), and the 
 
 import sys
 import time
+from pathlib import Path
 
 import mujoco
 import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tests" / "peers"))
+from results import record  # noqa: E402
 
 XML = "datasets/myoarm/myoarm.xml"
 
@@ -49,6 +53,8 @@ def main(n):
     print(f"  settled hands apart: median {np.median(gap):.2f} mm, 90 % {gap[int(0.9 * (n - 1))]:.2f} mm, "
           f"max {gap[-1]:.2f} mm; {int((gap > 10).sum())} of {n} over 1 cm")
     print(f"  wall time: {own_s:.1f} s vs {fast_s:.1f} s ({own_s / fast_s:.1f}x)")
+    record("physics_step", commands=n, median_mm=float(np.median(gap)), p90_mm=float(gap[int(0.9 * (n - 1))]),
+           max_mm=float(gap[-1]), over_1cm=int((gap > 10).sum()), own_s=own_s, fast_s=fast_s)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@
     python3 docs/results/update.py measure myoarm-why RUN PAPER_RUN VARIANTS   # one myoArm run, why.py, variants
     python3 docs/results/update.py why-variants RUN PIPELINE       # the variants' --set arguments (update.sh)
     python3 docs/results/update.py measure myoarm-compare COMPARE  # the four methods on the myoArm truth
+    python3 docs/results/update.py measure bench RESULTS.jsonl     # the benchmarks' figures -> bench.tsv (bench.py)
+    python3 docs/results/update.py measure suite LOG COMMIT NOTE   # a clean-clone .ci/run's step times -> suite.tsv
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -38,6 +40,9 @@ import os
 import pathlib
 import re
 import sys
+
+import bench
+import suite
 
 # BABBLE_DOCS_ROOT: another tree's pages and tables (tests/docs_fresh.rs checks that a
 # wrong number fails).
@@ -319,10 +324,52 @@ def measure_run_paper(run):
         ("largest.baseline", f"{big['baseline']:.4f}", "its baseline entry (MPa²)"),
         ("largest.cma", f"{big['cma']:.4f}", "its CMA-ES entry (MPa²)"),
     ]
+    att = attempt_errors(run)
+    rows += [
+        ("attempts.xs", str(len(att)), "goal attempts at goals of X_S in goal babbling"),
+        ("attempts.xs_p75_cm", f"{100 * percentile(att, 0.75):.1f}",
+         "their final error's upper quartile (cm): active-goal-babbling's competent_error rule"),
+        ("attempts.xs_median_cm", f"{100 * percentile(att, 0.5):.1f}", "their final error's median (cm)"),
+        ("attempts.xs_p5_p95_cm", f"{100 * percentile(att, 0.05):.0f}–{100 * percentile(att, 0.95):.0f}",
+         "their final error's 5th–95th percentile (cm)"),
+    ]
+    # One arm continues through the stages: the latest clock any stage left is the run's.
+    clock = max(json.loads(f.read_text())["t_ns"] for f in run.glob("*/arm_state.json"))
+    rows.append(("robot_h", f"{clock / 3600e9:.1f}", "the arm's clock when the run ends: its robot time (h)"))
     seed = json.loads((run / "manifest.json").read_text())["seed"]
     rows.append(("seed", str(seed), "the run's seed"))
     meta = study_meta_of([run], "babble run pipelines/paper.toml --out runs/paper")
     write_table("run-paper", rows, meta)
+
+
+def percentile(values, q):
+    """numpy's default (linear) percentile, q in [0, 1], on a non-empty list."""
+    v = sorted(values)
+    pos = q * (len(v) - 1)
+    lo = int(pos)
+    return v[lo] + (v[min(lo + 1, len(v) - 1)] - v[lo]) * (pos - lo)
+
+
+def attempt_errors(run):
+    """The final error of every directed attempt at a goal the outlier cut kept (X_S): an
+    attempt is a run of `goal` samples after one goal id, its error the hand's distance to
+    the target of its last sample, the goal itself."""
+    import pyarrow.parquet as pq
+    t = pq.read_table(run / "goal-babbling" / "samples.parquet",
+                      columns=["phase", "goal", "tx", "ty", "tz", "x", "y", "z"]).to_pydict()
+    kept = set(pq.read_table(run / "outlier-cut" / "goals.parquet", columns=["goal"]).column("goal").to_pylist())
+    out, n, i = [], len(t["phase"]), 0
+    while i < n:
+        if t["phase"][i] != "goal":
+            i += 1
+            continue
+        j = i
+        while j + 1 < n and t["phase"][j + 1] == "goal" and t["goal"][j + 1] == t["goal"][i]:
+            j += 1
+        if t["goal"][i] in kept:
+            out.append(sum((t[a][j] - t["t" + a][j]) ** 2 for a in "xyz") ** 0.5)
+        i = j + 1
+    return out
 
 
 def bootstrap_median(values, seed=0, resamples=10000):
@@ -1060,6 +1107,8 @@ def block_calibration_downstream(t, _table):
 
 
 # The blocks of the tables measured above (the first ones are registered with BLOCKS).
+BLOCKS.update(bench.BLOCKS)
+BLOCKS.update(suite.BLOCKS)
 BLOCKS.update({
     ("active", "results"): block_active_results,
     ("active", "reach"): block_active_reach,
@@ -1115,12 +1164,16 @@ def main(argv):
     if argv[:2] == ["measure", "myoarm-why"] and len(argv) == 5:
         measure_myoarm_why(*(pathlib.Path(a) for a in argv[2:]))
         argv = ["docs"]
+    if argv[:2] == ["measure", "suite"] and len(argv) == 5:
+        suite.measure(argv[2], argv[3], argv[4], load, write_table)
+        argv = ["docs"]
     if argv[:1] == ["measure"] and len(argv) == 3:
         measures = {"study-paper": measure_study_paper, "fidelity": measure_fidelity, "run-paper": measure_run_paper,
                     "myoarm-study": measure_myoarm_study, "active": measure_active,
                     "paper-robot": measure_paper_robot, "calibration": measure_calibration,
                     "myoarm-truth": measure_myoarm_truth, "fidelity-paper-robot": measure_fidelity_paper_robot,
-                    "myoarm-compare": measure_myoarm_compare}
+                    "myoarm-compare": measure_myoarm_compare,
+                    "bench": lambda path: bench.measure(path, write_table)}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

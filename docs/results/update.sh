@@ -2,7 +2,7 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
-#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare]
+#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare] [bench]
 #     (default: all but the myoarm ones, which need MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
@@ -21,6 +21,7 @@
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
 # myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
+# bench: the benchmarks and peers at their documented sizes (see below; BENCH picks some).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
 # holds the studies.
@@ -139,8 +140,41 @@ for w in "${which[@]}"; do
       "$babble" compare paper="$cmp/paper" active="$cmp/active" random-goals="$cmp/random-goals" \
         motor="$cmp/motor" --truth datasets/truth-myoarm --every 10000 --out "$cmp/compare" --quiet >/dev/null
       "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
+    bench)
+      # docs/performance.md's, docs/soak.md's and docs/mujoco.md's speed figures: every
+      # benchmark and peer at its documented size, each appending its figures to
+      # $out/bench.jsonl (BABBLE_RESULTS). BENCH names a subset (default: all; about 30 min
+      # on 2 idle cores, plus one build of the previous release for versus); a later
+      # record replaces an earlier one's keys, so a subset rerun keeps the rest. Needs
+      # MuJoCo (mujoco, physics, compose), Debian's ROS 1 (adapter, soak) and the venv.
+      mkdir -p "$out"
+      export BABBLE_RESULTS="$(cd "$out" && pwd)/bench.jsonl" BABBLE_PYTHON="$py"
+      export MUJOCO_DIR="${MUJOCO_DIR:-$("$py" -c 'import mujoco, os; print(os.path.dirname(mujoco.__file__))' 2>/dev/null)}"
+      for b in ${BENCH:-adapter soak study mujoco physics compose ingest gmm versus}; do
+        echo "update.sh bench: $b" >&2
+        case "$b" in
+          adapter) cargo test --release --bench ros_adapter ;;
+          soak) for n in 10000 50000 150000; do BABBLE_SOAK_COMMANDS=$n cargo test --release --bench ros_soak; done ;;
+          study) cargo test --release --bench study ;;
+          mujoco) cargo test --release --bench mujoco_steps ;;
+          physics) "$py" docs/mujoco/physics_step.py 40 ;;
+          compose)
+            # Also checks that the shipped model is what the script writes.
+            tmp="$(mktemp -d)"
+            "$py" datasets/myoarm/compose.py "$tmp/myoarm.xml"
+            cmp "$tmp/myoarm.xml" datasets/myoarm/myoarm.xml
+            rm -r "$tmp" ;;
+          ingest) "$py" -W ignore tests/peers/ingest_vs_python.py "$babble" --minutes 120 ;;
+          gmm)
+            [ -f "$out/results-paper/manifest.json" ] || "$babble" run pipelines/paper.toml --out "$out/results-paper" --quiet
+            "$py" -W ignore tests/peers/gmm_vs_sklearn.py "$babble" "$out/results-paper" ;;
+          versus) "$py" benches/versus_release.py ;;
+          *) echo "update.sh bench: unknown benchmark $b" >&2; exit 2 ;;
+        esac
+      done
+      "$py" docs/results/update.py measure bench "$out/bench.jsonl" ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
-      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare)" >&2; exit 2 ;;
+      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare, bench)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check

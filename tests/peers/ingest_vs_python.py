@@ -19,6 +19,10 @@ import subprocess
 import sys
 import tempfile
 import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).parent))
+from results import record  # noqa: E402
 
 
 def main():
@@ -64,6 +68,7 @@ def main():
     print(f"{'python mcap + mcap-ros1-support':<34}{python_s:>9.2f}{mb / python_s:>9.0f}{n / python_s:>12.0f}")
     ratio = python_s / babble_s
     print(f"ratio: babble is {ratio:.1f}x faster (target >= 25x): {'MET' if ratio >= 25 else 'MISSED'}")
+    record("ingest", minutes=args.minutes, mb=mb, messages=n, babble_s=babble_s, python_s=python_s, ratio=ratio)
     if report["messages"] != n:
         print(f"message counts differ: babble {report['messages']}, python {n}")
         sys.exit(1)
