@@ -56,7 +56,12 @@ fn median_with_infinities(v: &mut [f64]) -> Option<f64> {
 fn fig7(runs: &[&crate::compare::RunResult]) -> String {
     let with: Vec<f64> = runs.iter().filter(|r| r.fig7.1 > 0).map(|r| f64::from(r.fig7.0)).collect();
     let shown = plain(summary(&with), 1);
-    if with.len() == runs.len() { shown } else { format!("{shown} ({} runs without)", runs.len() - with.len()) }
+    let without = runs.len() - with.len();
+    match without {
+        0 => shown,
+        1 => format!("{shown} (1 run without)"),
+        n => format!("{shown} ({n} runs without)"),
+    }
 }
 
 pub fn markdown(c: &Comparison) -> String {
