@@ -15,6 +15,7 @@
     python3 docs/results/update.py measure myoarm-compare COMPARE  # the four methods on the myoArm truth
     python3 docs/results/update.py measure bench RESULTS.jsonl     # the benchmarks' figures -> bench.tsv (bench.py)
     python3 docs/results/update.py measure suite LOG COMMIT NOTE   # a clean-clone .ci/run's step times -> suite.tsv
+    python3 docs/results/update.py measure myoarm-calibration OUT ARM_RUN   # the PAM family fitted to the myoArm
     python3 docs/results/update.py docs                            # write every quoted number
     python3 docs/results/update.py check                           # exit 1 if a quoted number differs
 
@@ -273,10 +274,57 @@ def measure_study_paper(study, name="study-paper",
     rows += [("sigma.reached", str(reached), "trials reaching f*, all runs"),
              ("sigma.rose_reached", str(rose_reached), "of those, trials whose σ rose above σ0 at some generation"),
              ("sigma.rose_reached_share", f"{100 * rose_reached / reached:.0f} %", "the same, share"),
+             ("sigma.trials", str(total("trials")), "CMA-ES trials, all runs"),
              ("sigma.capped", str(capped), "trials stopped by the robot-time cap, all runs"),
+             ("sigma.capped_share", f"{100 * capped / total('trials'):.0f} %", "the same, share"),
              ("sigma.rose_capped", str(total("trials_sigma_rose") - rose_reached),
               "of those, trials whose σ rose above σ0")]
+    rows += verdict_ranges(runs)
+    # Fig. 7's caption read strictly (`every_muscle_wider`), per goal over all runs.
+    goals = [g for g in pq.read_table(study / "study_goals.parquet").to_pylist()
+             if g["variant"] == "base" and g["dataset"] == "cma"]
+    every = sum(g["muscles_wider"] == g["muscles"] for g in goals)
+    wider = sorted(g["muscles_wider"] for g in goals)
+    rows += [("strict.goals", str(len(goals)), "queried goals, all runs"),
+             ("strict.every_share", f"{100 * every / len(goals):.1f} %",
+              "goals where every muscle's variance is larger with CMA-ES"),
+             ("strict.muscles_wider_median", num(percentile(wider, 0.5)), "muscles wider with CMA-ES, median over goals"),
+             ("strict.muscles", str(goals[0]["muscles"]), "muscles of the arm")]
     write_table(name, rows, study_meta(study, command))
+
+
+def verdict_ranges(runs):
+    """docs/fidelity.md's verdict table: over the study's runs, the range of each
+    quantity a "not a learned model" rule compares (stages/figures/src/verdict.rs)."""
+    def last_curve(r):
+        k = max(int(c.split(".")[2]) for c in r if c.startswith("goal-babbling.curve.") and c.endswith(".mean_m")
+                and r[c] is not None)
+        return r[f"goal-babbling.curve.{k}.mean_m"]
+
+    def span(values, fmt):
+        return f"{fmt(min(values))}–{fmt(max(values))}"
+
+    ratio = lambda v: f"{v:.1f}"  # noqa: E731
+    pct = lambda v: f"{100 * v:.0f}"  # noqa: E731
+    d = [r["repeatability.d_m"] for r in runs]
+    xc = [r["goal-babbling.xc_feedback.mean_m"] for r in runs]
+    xs = [r["outlier-cut.xs_feedback.mean_m"] for r in runs]
+    last = [last_curve(r) for r in runs]
+    start = [r["goal-babbling.curve.0.mean_m"] for r in runs]
+    xs_open = [r["outlier-cut.xs_open_loop.mean_m"] for r in runs]
+    capped = [r["cma-babbling.trials_ended_by_robot_time_cap"] for r in runs]
+    return [
+        ("verdict.xc_over_d", span([a / b for a, b in zip(xc, d)], ratio), "X_C error with feedback / D, min–max over runs"),
+        ("verdict.xs_over_d", span([a / b for a, b in zip(xs, d)], ratio), "X_S error with feedback / D, min–max"),
+        ("verdict.learnt_pct", span([a / b for a, b in zip(last, start)], pct),
+         "last open-loop X_C error / the error at 0 samples (%), min–max"),
+        ("verdict.xc_feedback_pct", span([a / b for a, b in zip(xc, last)], pct),
+         "X_C error with feedback / its open-loop error (%), min–max"),
+        ("verdict.xs_feedback_pct", span([a / b for a, b in zip(xs, xs_open)], pct),
+         "X_S error with feedback / its open-loop error (%), min–max"),
+        ("verdict.capped", span(capped, str), "CMA-ES trials ended by the robot-time cap per run, min–max"),
+        ("verdict.trials", str(runs[0]["cma-babbling.trials"]), "CMA-ES trials per run"),
+    ]
 
 
 def measure_myoarm_study(study):
@@ -324,8 +372,11 @@ def measure_run_paper(run):
         ("largest.baseline", f"{big['baseline']:.4f}", "its baseline entry (MPa²)"),
         ("largest.cma", f"{big['cma']:.4f}", "its CMA-ES entry (MPa²)"),
     ]
-    att = attempt_errors(run)
+    att, removed = attempt_errors(run)
     rows += [
+        ("attempts.xs_p25_cm", f"{100 * percentile(att, 0.25):.1f}", "their final error's lower quartile (cm)"),
+        ("attempts.removed_median_cm", f"{100 * percentile(removed, 0.5):.1f}",
+         "the final error's median at goals the outlier cut removed (cm)"),
         ("attempts.xs", str(len(att)), "goal attempts at goals of X_S in goal babbling"),
         ("attempts.xs_p75_cm", f"{100 * percentile(att, 0.75):.1f}",
          "their final error's upper quartile (cm): active-goal-babbling's competent_error rule"),
@@ -353,12 +404,12 @@ def percentile(values, q):
 def attempt_errors(run):
     """The final error of every directed attempt at a goal the outlier cut kept (X_S): an
     attempt is a run of `goal` samples after one goal id, its error the hand's distance to
-    the target of its last sample, the goal itself."""
+    the target of its last sample, the goal itself. Also those at the goals it removed."""
     import pyarrow.parquet as pq
     t = pq.read_table(run / "goal-babbling" / "samples.parquet",
                       columns=["phase", "goal", "tx", "ty", "tz", "x", "y", "z"]).to_pydict()
     kept = set(pq.read_table(run / "outlier-cut" / "goals.parquet", columns=["goal"]).column("goal").to_pylist())
-    out, n, i = [], len(t["phase"]), 0
+    out, removed, n, i = [], [], len(t["phase"]), 0
     while i < n:
         if t["phase"][i] != "goal":
             i += 1
@@ -366,10 +417,10 @@ def attempt_errors(run):
         j = i
         while j + 1 < n and t["phase"][j + 1] == "goal" and t["goal"][j + 1] == t["goal"][i]:
             j += 1
-        if t["goal"][i] in kept:
-            out.append(sum((t[a][j] - t["t" + a][j]) ** 2 for a in "xyz") ** 0.5)
+        error = sum((t[a][j] - t["t" + a][j]) ** 2 for a in "xyz") ** 0.5
+        (out if t["goal"][i] in kept else removed).append(error)
         i = j + 1
-    return out
+    return out, removed
 
 
 def bootstrap_median(values, seed=0, resamples=10000):
@@ -588,6 +639,13 @@ def measure_active(out):
              ("truth.last_doubling", str(last["added"]), "points added in its last doubling of reaches"),
              ("truth.last_doubling_share", f"{100 * last['added'] / last['points']:.0f} %", "the same, share")]
     rows += measure_near_home(out / "paper")
+    runs = [r for r in pq.read_table(out / "active" / "study.parquet").to_pylist() if r["variant"] == "base"]
+    competent = [r["active-goal-babbling.competent_leaves"] for r in runs]
+    leaves = {r["active-goal-babbling.leaves"] for r in runs}
+    rows += [("active.competent_leaves", f"{num(percentile(competent, 0.5))} [{num(percentile(competent, 0.25))}, "
+              f"{num(percentile(competent, 0.75))}]", "competent leaves per run, median [IQR]"),
+             ("active.leaves", "–".join(str(v) for v in sorted({min(leaves), max(leaves)})),
+              "leaves per run (min–max)")]
     meta = study_meta(out / "active", "docs/results/update.sh active")
     write_table("active", rows, meta)
 
@@ -1055,7 +1113,120 @@ def measure_calibration(out):
         if offset:
             rows.append((f"params.{robot}.camera_offset_mm", minus(", ".join(f"{1e3 * v:.1f}" for v in offset)),
                          "the fitted camera offset (mm)"))
+    rows += calibration_readings({k: v for k, v, _ in rows}, robots, out)
     write_table("calibration", rows, study_meta(out / robots[0] / "study", "docs/results/update.sh calibration"))
+
+
+def calibration_readings(t, robots, out):
+    """The page's readings of the recovered-parameters table: how far each fitted value
+    is from the hidden one, over the robots."""
+    def cell(robot, key):
+        fitted, hidden = t[f"params.{robot}.{key}"].split("; ")
+        value, _, se = fitted.partition(" ± ")
+        return float(value.replace(" (kept)", "")), float(se) if se else None, float(hidden)
+
+    off = lambda robot, key: abs(cell(robot, key)[0] / cell(robot, key)[2] - 1)  # noqa: E731
+    body = [off(r, k) for r in robots for k in ("stiffness_scale", "moment_scale", "friction_scale")]
+    tau = [off(r, "regulator_tau") for r in robots]
+    rows = [("read.body_pct", f"{100 * min(body):.1f}–{100 * max(body):.1f} %",
+             "stiffness, moment and friction scales: |fitted / hidden − 1| over the robots"),
+            ("read.tau_pct", f"{100 * max(tau):.1f} %", "regulator τ: the largest |fitted / hidden − 1|")]
+    sigmas = []
+    for r in ("stiff", "creepy"):
+        value, se, hidden = cell(r, "moment_scale")
+        rows.append((f"read.{r}.moment_pct", f"{100 * (value / hidden - 1):.1f} %", f"{r}: moment_scale's bias"))
+        sigmas.append(abs(value - hidden) / se)
+    rows.append(("read.moment_sigmas", f"{min(sigmas):.0f}–{max(sigmas):.0f}",
+                 "those biases in standard errors, min–max"))
+    depth = [cell(r, "camera_noise_depth")[0] / cell(r, "camera_noise_depth")[2] - 1 for r in ("rough", "creepy")]
+    lateral = [cell(r, "camera_noise_lateral")[0] / cell(r, "camera_noise_lateral")[2] for r in ("rough", "creepy")]
+    rows += [("read.depth_pct", f"{100 * min(depth):.0f}–{100 * max(depth):.0f} %",
+              "rough and creepy: the camera's depth noise above the hidden value"),
+             ("read.lateral_x", f"{min(lateral):.0f}–{max(lateral):.0f}",
+              "rough and creepy: the lateral noise as a multiple of the hidden value"),
+             ("read.creepy.depth_mm", f"{1e3 * cell('creepy', 'camera_noise_depth')[0]:.1f}",
+              "creepy: the fitted depth noise (mm)"),
+             ("read.creepy.hidden_depth_mm", f"{1e3 * cell('creepy', 'camera_noise_depth')[2]:.0f}",
+              "creepy: the hidden depth noise (mm)")]
+    # The downstream block's readings: paired differences (twin − robot) over the robots.
+    first = lambda text: float(text.split(" ")[0].replace("−", "-"))  # noqa: E731
+    d_pct = {r: 100 * first(t[f"down.{r}.d.diff"]) / float(t[f"down.{r}.d.robot"]) for r in robots}
+    pct = lambda v: f"{v:+.1f}".replace("-", "−")  # noqa: E731
+    identified = ("stiff", "noisy")
+    xc = [abs(first(t[f"down.{r}.goals_xc.diff"])) for r in identified]
+    share = [first(t[f"down.{r}.xs_share.diff"]) for r in robots]
+    floors = [float(t[f"heldout.{r}.floor"]) for r in robots]
+    rows += [("read.down.d_pct", f"{pct(min(d_pct.values()))} to {pct(max(d_pct.values()))} %",
+              "the twin's D against the robot's, paired median / the robot's median, over the robots"),
+             ("read.down.d_pct_identified", f"{min(abs(d_pct[r]) for r in identified):.1f}–"
+              f"{max(abs(d_pct[r]) for r in identified):.1f} %", "the same on stiff and noisy, in size"),
+             ("read.down.goals_xc_identified", f"{min(xc):.0f}–{max(xc):.0f}",
+              "|X_C|'s paired difference on stiff and noisy, in goals"),
+             ("read.down.xs_share", f"{min(share):+.2f} to {max(share):+.2f}".replace("-", "−"),
+              "|X_S|/|X_C|'s paired difference over the robots"),
+             ("read.down.creepy_d_pct", f"{d_pct['creepy']:.0f} %", "creepy: the twin's D too high by"),
+             ("read.floor_mm", f"{min(floors):.1f}–{max(floors):.1f}", "the robots' noise floors (mm)")]
+    fit = json.loads((out / robots[0] / "twin.json").read_text())["fit"]
+    rows += [("read.train_samples", f"{fit['train_samples']:,}".replace(",", " "), "training samples of a fit"),
+             ("read.holdout_samples", f"{fit['holdout_samples']:,}".replace(",", " "), "scored held-out samples")]
+    return rows
+
+
+def measure_myoarm_calibration(out, arm_run):
+    """docs/calibration.md's "Another arm": update.sh myoarm-calibration's recordings (a, b),
+    the forced fit (myo.toml, calibrate.err) and pipelines/paper.toml on it (twin/), beside
+    one run of pipelines/myoarm.toml on the arm itself (ARM_RUN)."""
+    import tomllib
+    summary = lambda run, stage: json.loads((run / stage / "stage.json").read_text())["summary"]  # noqa: E731
+    preset = tomllib.loads((out / "myo.toml").read_text())
+    fit, params = preset["fit"], preset["params"]
+    err = (out / "calibrate.err").read_text()
+    floor = re.search(r"^noise floor: ([0-9.]+) mm RMS \((.*)\)$", err, re.M)
+    recorded = re.search(r"^another arm: the recorded arm has (\d+) muscles commanded in (.*?); the family's 24 PAMs "
+                         r"take recorded muscles \[([0-9, ]+)\]", err, re.M)
+    if floor is None or recorded is None:
+        sys.exit(f"{out}/calibrate.err: no noise floor or another-arm line (is it `babble calibrate`'s output?)")
+    muscles = recorded.group(3).split(", ")
+    floor_mm = float(floor.group(1))
+    held, start = 1e3 * fit["holdout_rms_m"], 1e3 * fit["start_holdout_rms_m"]
+    rep, motor_a, motor_b = summary(out / "a", "repeatability"), summary(out / "a", "motor-babbling"), \
+        summary(out / "b", "motor-babbling")
+    twin = {s: summary(out / "twin", s) for s in ("repeatability", "goal-space", "goal-babbling")}
+    bounds = sum("at its bound" in w for w in fit.get("warnings", []))
+    rows = [
+        ("protocol.repeats", f"{rep['postures']} × {rep['repeats']}", "the recording's repeatability protocol"),
+        ("protocol.motor", f"{motor_a['samples']:,}".replace(",", " "), "its random postures' commands"),
+        ("protocol.holdout", f"{motor_b['samples']:,}".replace(",", " "), "the held-out recording's commands"),
+        ("map.muscles", ", ".join(muscles[:7]) + ", … " + muscles[-1], "recorded muscles the 24 PAMs take"),
+        ("map.of", recorded.group(1), "muscles of the recorded arm"),
+        ("map.unit", recorded.group(2), "their command unit and range"),
+        ("floor_mm", f"{floor_mm:.1f}", "the noise floor (mm RMS)"),
+        ("floor_from", floor.group(2).replace(", measured on", " on"), "where the floor comes from"),
+        ("heldout_mm", f"{held:.1f}", "held-out RMS error of the fit (mm)"),
+        ("start_mm", f"{start:.1f}", "held-out RMS error of `paper` (mm)"),
+        ("better_pct", f"{100 * (1 - held / start):.0f} %", "the fit's error below `paper`'s"),
+        ("over_floor", f"{held / floor_mm:.0f}", "the fit's error / the noise floor"),
+        ("scales", ", ".join(f"{params[k]:.1f}" for k in ("stiffness_scale", "moment_scale", "friction_scale")),
+         "stiffness, moment-arm and friction scales"),
+        ("scales_at_bound", str(bounds), "of those, at a bound (a warning each)"),
+        ("camera_mm", f"{1e3 * params['camera_noise_depth']:.0f} / {1e3 * params['camera_noise_lateral']:.0f}",
+         "camera noise, depth / lateral (mm)"),
+        ("verdict", "not a twin" if fit.get("misfit") else "a twin", "the misfit rules' verdict"),
+        ("twin.d_cm", f"{100 * twin['repeatability']['d_m']:.1f}", "paper.toml on the forced twin, seed 2026: D (cm)"),
+        ("twin.hull_l", f"{twin['goal-space']['hull_volume_l']:.0f}", "its goal space's hull (L)"),
+        ("twin.goals_xc", f"{twin['goal-space']['goals_xc']:,}".replace(",", " "), "its |X_C|"),
+        ("twin.xc_feedback_cm", f"{100 * twin['goal-babbling']['xc_feedback']['mean_m']:.1f}",
+         "its mean error on X_C with feedback (cm)"),
+        ("twin.flags", str(len(json.loads((out / "twin" / "manifest.json").read_text())["flags"])),
+         "flags the twin's run raised"),
+        ("arm.protocol_d_cm", f"{100 * rep['d_m']:.2f}", "the arm's D under the recording's protocol (cm)"),
+        ("arm.hull_l", f"{summary(arm_run, 'goal-space')['hull_volume_l']:.0f}",
+         "the arm's goal-space hull, pipelines/myoarm.toml's run (L)"),
+        ("arm.seed", str(json.loads((arm_run / "manifest.json").read_text())["seed"]), "that run's seed"),
+    ]
+    meta = study_meta_of([out / "twin"], "docs/results/update.sh myoarm-calibration")
+    meta["arm_run"] = str(arm_run)
+    write_table("myoarm-calibration", rows, meta)
 
 
 def cal_robots(t):
@@ -1163,6 +1334,9 @@ def main(argv):
         return 0
     if argv[:2] == ["measure", "myoarm-why"] and len(argv) == 5:
         measure_myoarm_why(*(pathlib.Path(a) for a in argv[2:]))
+        argv = ["docs"]
+    if argv[:2] == ["measure", "myoarm-calibration"] and len(argv) == 4:
+        measure_myoarm_calibration(pathlib.Path(argv[2]), pathlib.Path(argv[3]))
         argv = ["docs"]
     if argv[:2] == ["measure", "suite"] and len(argv) == 5:
         suite.measure(argv[2], argv[3], argv[4], load, write_table)

@@ -2,7 +2,7 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
-#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare] [bench]
+#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare] [myoarm-calibration] [bench]
 #     (default: all but the myoarm ones, which need MuJoCo)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
@@ -21,6 +21,7 @@
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
 # myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
+# myoarm-calibration: docs/calibration.md's "Another arm": the PAM family fitted to the myoArm (MuJoCo).
 # bench: the benchmarks and peers at their documented sizes (see below; BENCH picks some).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
@@ -140,6 +141,23 @@ for w in "${which[@]}"; do
       "$babble" compare paper="$cmp/paper" active="$cmp/active" random-goals="$cmp/random-goals" \
         motor="$cmp/motor" --truth datasets/truth-myoarm --every 10000 --out "$cmp/compare" --quiet >/dev/null
       "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
+    myoarm-calibration)
+      # docs/calibration.md's "Another arm": the calibration protocol recorded on the myoArm
+      # (MuJoCo; about 12 min of one core), the PAM family fitted to it (forced: it is no
+      # twin), and pipelines/paper.toml on that forced twin at seed 2026 (about 1 min).
+      c="$out/myoarm-calibration"
+      [ -f "$c/a/manifest.json" ] || "$babble" run pipelines/calibrate-myoarm.toml --out "$c/a" --quiet >/dev/null
+      [ -f "$c/b/manifest.json" ] || "$babble" run pipelines/calibrate-myoarm.toml --set seed=2 \
+        --set motor-babbling.samples=1500 --out "$c/b" --quiet >/dev/null
+      "$babble" calibrate "$c/a/repeatability/arm.mcap" "$c/a/motor-babbling/arm.mcap" \
+        --holdout "$c/b/motor-babbling/arm.mcap" --out "$c/myo.toml" --force 2> "$c/calibrate.err" >/dev/null
+      rm -rf "$c/twin"
+      "$babble" run pipelines/paper.toml --set "arm.preset=\"file:$c/myo.toml\"" --set seed=2026 --out "$c/twin" \
+        --quiet >/dev/null
+      # The arm's own numbers beside the twin's: pipelines/myoarm.toml's seed 1, as myoarm-truth's.
+      run="${MYOARM_RUN:-$out/myoarm-seed1}"
+      [ -f "$run/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed=1 --out "$run" --quiet
+      "$py" docs/results/update.py measure myoarm-calibration "$c" "$run" ;;
     bench)
       # docs/performance.md's, docs/soak.md's and docs/mujoco.md's speed figures: every
       # benchmark and peer at its documented size, each appending its figures to
@@ -174,7 +192,7 @@ for w in "${which[@]}"; do
       done
       "$py" docs/results/update.py measure bench "$out/bench.jsonl" ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
-      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare, bench)" >&2; exit 2 ;;
+      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare, myoarm-calibration, bench)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check
