@@ -10,6 +10,9 @@ use std::time::Instant;
 use babble_arm::{Arm, Plant, SafetyConfig, SimArm, SimParams, repeatability};
 use rand::RngExt;
 
+#[path = "results.rs"]
+mod results;
+
 fn main() {
     let n = 100_000;
     let mut rng = babble_seeds::stream!(1, "bench");
@@ -25,7 +28,10 @@ fn main() {
         })
         .collect();
 
-    for (name, commands) in [("uniform random postures", &random), ("small steps (goal babbling)", &local)] {
+    let mut fields = serde_json::Map::new();
+    for (key, name, commands) in
+        [("random", "uniform random postures", &random), ("steps", "small steps (goal babbling)", &local)]
+    {
         let mut sim = SimArm::new("paper", SimParams::paper(), 1);
         let start = Instant::now();
         for c in commands.iter() {
@@ -40,6 +46,8 @@ fn main() {
             stats.iterations as f64 / stats.solves as f64,
             stats.unconverged
         );
+        fields.insert(format!("{key}_per_s"), (n as f64 / secs).into());
+        fields.insert(format!("{key}_iterations"), (stats.iterations as f64 / stats.solves as f64).into());
     }
 
     let mut arm = Arm::new(Box::new(SimArm::new("paper", SimParams::paper(), 1)), SafetyConfig::default());
@@ -53,11 +61,15 @@ fn main() {
     let mut arm = Arm::new(Box::new(SimArm::new("paper", SimParams::paper(), 1)), SafetyConfig::default());
     let start = Instant::now();
     let r = repeatability::measure(&mut arm, 20, 20, 1).unwrap();
+    let ms = start.elapsed().as_secs_f64() * 1e3;
     println!(
-        "repeatability protocol P=20 x R=20: {:.1} ms wall for {} commands ({:.0} s of robot time), D = {:.2} cm",
-        start.elapsed().as_secs_f64() * 1e3,
+        "repeatability protocol P=20 x R=20: {ms:.1} ms wall for {} commands ({:.0} s of robot time), D = {:.2} cm",
         r.commands,
         r.robot_time,
         r.d * 100.0
     );
+    fields.insert("repeatability_ms".into(), ms.into());
+    fields.insert("repeatability_commands".into(), r.commands.into());
+    fields.insert("repeatability_robot_s".into(), r.robot_time.into());
+    results::record("arm_forward", fields.into());
 }

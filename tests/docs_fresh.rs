@@ -151,12 +151,16 @@ fn benchmark_records_and_suite_logs_become_results_tables() {
             r#"{{"bench":"ros_adapter","fields":{{"commands":400,"mean_ms":{mean},"p50_ms":2.0,"p90_ms":2.05,"p99_ms":2.1,"max_ms":4.7}}}}"#
         )
     };
-    // A rerun of one benchmark replaces its earlier figures.
-    std::fs::write(&records, format!("{}\n{}\n", adapter(3.0), adapter(2.014))).unwrap();
+    // A rerun of one benchmark replaces its earlier figures, and names its own sitting.
+    let sitting =
+        |commit: &str| format!(r#"{{"bench":"sitting","fields":{{"commit":"{commit}","date":"2026-12-24"}}}}"#);
+    std::fs::write(&records, format!("{}\n{}\n{}\n{}\n", sitting("aaa"), adapter(3.0), sitting("bbb"), adapter(2.014)))
+        .unwrap();
     let out = measure(&["bench", records.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let table = std::fs::read_to_string(tmp.path().join("docs/results/bench.tsv")).unwrap();
     assert!(table.contains("adapter.mean_ms\t2.01\t") && table.contains("adapter.period_pct\t1.0\t"), "{table}");
+    assert!(table.contains("sitting.ros_adapter\tbbb, 2026-12-24\t"), "{table}");
 
     std::fs::write(&records, r#"{"bench":"no_such_bench","fields":{}}"#).unwrap();
     let out = measure(&["bench", records.to_str().unwrap()]);

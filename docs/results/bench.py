@@ -4,15 +4,15 @@
 BABBLE_RESULTS=FILE; each appends one JSON line per measurement (benches/results.rs,
 tests/peers/results.py). `update.py measure bench FILE` turns the lines into this
 table, and records the machine, the date and the commit that ran them: a benchmark's
-seconds are that machine's, its ratios are against a peer run beside it.
+seconds are that machine's, its ratios are against a peer run beside it. Each run
+of update.sh bench starts with a `sitting` line (its commit and day), so figures
+kept from an earlier sitting keep theirs.
 Standard library only, as update.py's check.
 """
 import json
 import os
 import platform
 import re
-import subprocess
-import time
 
 
 def grouped(n):
@@ -68,8 +68,13 @@ def rows_of(recs):
     def put(key, value, what):
         rows.append((key, value, what))
 
+    sitting, sittings = {"commit": "?", "date": "?"}, {}
     for r in recs:
         b, f = r["bench"], r["fields"]
+        if b == "sitting":
+            sitting = f
+            continue
+        sittings[b] = sitting
         if b == "ros_adapter":
             for k in ("mean", "p50", "p90", "p99", "max"):
                 put(f"adapter.{k}_ms", f2(f[f"{k}_ms"]), f"ROS adapter publish → observation, {k} (ms)")
@@ -112,6 +117,13 @@ def rows_of(recs):
             put("study.efficiency_by_wall", f2(f["efficiency_by_wall"]), "parallel efficiency by wall time")
             put("study.rss_2_mb", f1(f["peak_rss_mb_2"]), "study process peak RSS, 2 runs (MB)")
             put("study.rss_all_mb", f1(f["peak_rss_mb_all"]), "study process peak RSS, every seed (MB)")
+        elif b == "arm_forward":
+            for k, what in (("random", "uniform random postures"), ("steps", "goal-babbling-sized steps")):
+                put(f"arm.{k}_per_s", grouped(round(f[f"{k}_per_s"], -3)), f"sim paper forward, {what}: evaluations/s")
+                put(f"arm.{k}_iterations", f1(f[f"{k}_iterations"]), f"the same: Newton iterations on average")
+            put("arm.repeatability_ms", f"{f['repeatability_ms']:.0f}", "the repeatability protocol's wall time (ms)")
+            put("arm.repeatability_commands", str(f["repeatability_commands"]), "its commands")
+            put("arm.repeatability_robot_s", f"{f['repeatability_robot_s']:.0f}", "its robot time (s)")
         elif b == "mujoco_steps":
             p = "mujoco.short" if f["short"] else "mujoco"
             put(f"{p}.commands", str(f["commands"]), "random commands")
@@ -163,6 +175,12 @@ def rows_of(recs):
             put(f"{p}.babble_2t_s", f"{f['babble_2t_s']:.3f}", "babble gmm, two threads (s)")
             put(f"{p}.ratio_1t", f1(f["ratio_1t"]), "scikit-learn / babble, one thread")
             put(f"{p}.ratio_2t", f1(f["ratio_2t"]), "scikit-learn / babble, two threads")
+            if "p_sklearn" in f:
+                digits = 5 if f["set"].startswith("mixture") else 3
+                put(f"{p}.p", f"{f['p_sklearn']} / {f['p_babble']}", "BIC-chosen P, scikit-learn / babble")
+                put(f"{p}.ll", f"{f['ll_sklearn']:.{digits}f} / {f['ll_babble']:.{digits}f}",
+                    "mean log-likelihood at scikit-learn's P, scikit-learn / babble")
+                put(f"{p}.n_init", str(f["n_init"]), "k-means restarts on both sides")
         elif b == "versus":
             p = f"versus.{f['workload']}"
             put("versus.before", f["before"], "the previous release compared")
@@ -175,6 +193,18 @@ def rows_of(recs):
             put("versus.tables_bytes", str(f["bytes"]), "of them byte-identical")
         else:
             raise SystemExit(f"a benchmark record of unknown kind `{b}`: update docs/results/bench.py")
+    # Which sitting (update.sh bench's commit and day) each benchmark's figures come from.
+    for b, sit in sittings.items():
+        rows.append((f"sitting.{b}", f"{sit['commit']}, {sit['date']}", f"{b}: the commit and day it ran"))
+    by = {}
+    for b, sit in sittings.items():
+        by.setdefault((sit["commit"], sit["date"]), []).append(b)
+    order = sorted(by, key=lambda s: -len(by[s]))
+    main = order[0]
+    rows += [("commit", main[0], "the commit most benchmarks ran at"), ("date", main[1], "the day they ran")]
+    others = "; ".join(f"{', '.join(by[s])} at {s[0]} ({s[1]})" for s in order[1:])
+    rows.append(("sittings", f"{main[0]} ({main[1]})" + (f"; {others}" if others else ""),
+                 "every sitting, with what ran in each but the first"))
     seen = {}
     for key, value, what in rows:
         seen[key] = (value, what)  # a rerun of one benchmark replaces its earlier figures
@@ -183,12 +213,9 @@ def rows_of(recs):
 
 def measure(path, write_table):
     rows = rows_of(records(path))
-    commit = subprocess.run(["git", "describe", "--always", "--dirty", "--abbrev=7"], capture_output=True, text=True).stdout.strip()
-    rows += [("machine", machine(), "the machine the benchmarks ran on"),
-             ("date", time.strftime("%Y-%m-%d"), "the day they ran"),
-             ("commit", commit or "?", "the commit measured")]
-    write_table("bench", rows, {"command": "docs/results/update.sh bench", "commit": commit,
-                                "machine": machine(), "python": platform.python_version()})
+    rows.append(("machine", machine(), "the machine the benchmarks ran on"))
+    write_table("bench", rows, {"command": "docs/results/update.sh bench", "machine": machine(),
+                                "python": platform.python_version()})
 
 
 # ---------------------------------------------------------------- blocks ----------------
@@ -251,7 +278,29 @@ def block_mujoco_loops(t, _table):
     return "\n".join(rows) + "\n"
 
 
+def seconds(text):
+    """A wall time as the GMM table shows it: two significant digits, at least 0.001."""
+    v = float(text)
+    return f"{v:.2g}" if v >= 0.01 else f"{v:.3f}"
+
+
+def block_gmm(t, _table):
+    """gmm/README.md's table: tests/peers/gmm_vs_sklearn.py's sets, as the script prints them."""
+    rows = ["| data set | P sklearn / babble | mean ll sklearn / babble | sklearn s | babble 1 thread (×) "
+            "| babble 2 threads (×) |", "|---|---|---|---|---|---|"]
+    for s, label in (("n200", "mixture N = 200"), ("n1000", "mixture N = 1000"), ("n5000", "mixture N = 5000"),
+                     ("qcma", "real Q_cma"), ("qx", "real Q_x̂")):
+        if f"gmm.{s}.p" not in t:
+            continue
+        v = lambda k: t[f"gmm.{s}.{k}"]  # noqa: E731
+        name = label if s.startswith("n") else f"{label}, N = {v('n')} (n_init {v('n_init')})"
+        rows.append(f"| {name} | {v('p')} | {v('ll')} | {seconds(v('sklearn_s'))} | {seconds(v('babble_1t_s'))} "
+                    f"({v('ratio_1t')}×) | {seconds(v('babble_2t_s'))} ({v('ratio_2t')}×) |")
+    return "\n".join(rows) + "\n"
+
+
 BLOCKS = {
+    ("bench", "gmm"): block_gmm,
     ("bench", "versus"): block_versus,
     ("bench", "soak"): block_soak,
     ("bench", "soak-output"): block_soak_output,

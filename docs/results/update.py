@@ -13,6 +13,7 @@
     python3 docs/results/update.py measure myoarm-why RUN PAPER_RUN VARIANTS   # one myoArm run, why.py, variants
     python3 docs/results/update.py why-variants RUN PIPELINE       # the variants' --set arguments (update.sh)
     python3 docs/results/update.py measure myoarm-compare COMPARE  # the four methods on the myoArm truth
+    python3 docs/results/update.py measure disk OUT_DIR            # update.sh disk's two studies -> disk.tsv
     python3 docs/results/update.py measure bench RESULTS.jsonl     # the benchmarks' figures -> bench.tsv (bench.py)
     python3 docs/results/update.py measure suite LOG COMMIT NOTE   # a clean-clone .ci/run's step times -> suite.tsv
     python3 docs/results/update.py measure myoarm-calibration OUT ARM_RUN   # the PAM family fitted to the myoArm
@@ -637,7 +638,11 @@ def measure_active(out):
     last = [b for a, b in zip(grow, grow[1:]) if b["reaches"] == 2 * a["reaches"]][-1]
     rows += [("truth.reaches", f"{grow[-1]['reaches'] / 1e6:.0f} million", "the shipped truth's reaches"),
              ("truth.last_doubling", str(last["added"]), "points added in its last doubling of reaches"),
-             ("truth.last_doubling_share", f"{100 * last['added'] / last['points']:.0f} %", "the same, share")]
+             ("truth.last_doubling_share", f"{100 * last['added'] / last['points']:.0f} %", "the same, share"),
+             ("truth.last_doubling_from", f"{last['points'] - last['added']} → {last['points']}",
+              "points before and after that doubling"),
+             ("truth.last_doubling_reaches", f"{last['reaches'] // 2 / 1e6:.0f} to {last['reaches'] / 1e6:.0f} million",
+              "its reaches")]
     rows += measure_near_home(out / "paper")
     runs = [r for r in pq.read_table(out / "active" / "study.parquet").to_pylist() if r["variant"] == "base"]
     competent = [r["active-goal-babbling.competent_leaves"] for r in runs]
@@ -1172,6 +1177,46 @@ def calibration_readings(t, robots, out):
     return rows
 
 
+def measure_disk(out):
+    """The README's disk figures: update.sh disk's two studies of pipelines/paper.toml over
+    seeds 2026, 1 and 2, one keeping every file and one `--keep tables`."""
+    mb = lambda n: f"{n / 1e6:.1f}"  # noqa: E731
+
+    def sizes(run):
+        files = [f for f in run.rglob("*") if f.is_file()]
+        size = lambda pred: sum(f.stat().st_size for f in files if pred(f))  # noqa: E731
+        return {"all": size(lambda f: True), "logs": size(lambda f: f.suffix == ".mcap"),
+                "tables": size(lambda f: f.suffix == ".parquet"),
+                "figures": size(lambda f: f.suffix in (".png", ".svg")),
+                "cma_log": size(lambda f: f.relative_to(run).as_posix() == "cma-babbling/arm.mcap"),
+                "evaluations": size(lambda f: f.relative_to(run).as_posix() == "cma-babbling/evaluations.parquet")}
+
+    rows, full, trimmed = [], [], []
+    seeds = sorted(int(p.name) for p in (out / "all" / "runs" / "base").iterdir())
+    for seed in seeds:
+        a, t = sizes(out / "all" / "runs" / "base" / str(seed)), sizes(out / "tables" / "runs" / "base" / str(seed))
+        full.append(a["all"])
+        trimmed.append(t["all"])
+        rows += [(f"disk.{seed}.all_mb", mb(a["all"]), f"seed {seed}, --keep all (MB)"),
+                 (f"disk.{seed}.tables_mb", mb(t["all"]), f"seed {seed}, --keep tables (MB)"),
+                 (f"disk.{seed}.tables_share", f"{100 * t['all'] / a['all']:.0f} %", "the same, share of --keep all"),
+                 (f"disk.{seed}.kept_tables_mb", mb(t["tables"]), "of it, tables (MB)"),
+                 (f"disk.{seed}.kept_records_mb", mb(t["all"] - t["tables"]), "of it, records and arm states (MB)"),
+                 (f"disk.{seed}.logs_share", f"{100 * a['logs'] / a['all']:.0f} %", "--keep all: the arm logs' share"),
+                 (f"disk.{seed}.logs_mb", f"{a['logs'] / 1e6:.0f}", "--keep all: the arm logs (MB)"),
+                 (f"disk.{seed}.cma_log_mb", f"{a['cma_log'] / 1e6:.0f}", "cma-babbling/arm.mcap (MB)"),
+                 (f"disk.{seed}.evaluations_mb", f"{a['evaluations'] / 1e6:.0f}",
+                  "cma-babbling/evaluations.parquet (MB)")]
+    rows += [("disk.seeds", ", ".join(str(s) for s in seeds), "the seeds measured"),
+             ("disk.all_range_mb", f"{min(full) / 1e6:.0f}–{max(full) / 1e6:.0f}", "--keep all over the seeds (MB)"),
+             ("disk.200_all_gb", f"{200 * sum(full) / len(full) / 1e9:.0f}", "200 runs at the seeds' mean, --keep all (GB)"),
+             ("disk.200_tables_gb", f"{200 * sum(trimmed) / len(trimmed) / 1e9:.0f}",
+              "200 runs at the seeds' mean, --keep tables (GB)"),
+             ("disk.mean_all_mb", f"{sum(full) / len(full) / 1e6:.0f}", "the seeds' mean, --keep all (MB)"),
+             ("disk.mean_tables_mb", f"{sum(trimmed) / len(trimmed) / 1e6:.0f}", "the seeds' mean, --keep tables (MB)")]
+    write_table("disk", rows, study_meta(out / "all", "docs/results/update.sh disk"))
+
+
 def measure_myoarm_calibration(out, arm_run):
     """docs/calibration.md's "Another arm": update.sh myoarm-calibration's recordings (a, b),
     the forced fit (myo.toml, calibrate.err) and pipelines/paper.toml on it (twin/), beside
@@ -1347,7 +1392,7 @@ def main(argv):
                     "paper-robot": measure_paper_robot, "calibration": measure_calibration,
                     "myoarm-truth": measure_myoarm_truth, "fidelity-paper-robot": measure_fidelity_paper_robot,
                     "myoarm-compare": measure_myoarm_compare,
-                    "bench": lambda path: bench.measure(path, write_table)}
+                    "bench": lambda path: bench.measure(path, write_table), "disk": measure_disk}
         measures[argv[1]](pathlib.Path(argv[2]))
         argv = ["docs"]
     if argv in (["docs"], ["check"]):

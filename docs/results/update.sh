@@ -2,8 +2,8 @@
 # Re-measure what the docs quote, then write every quoted number and block.
 #
 #   docs/results/update.sh [run-paper] [study-paper] [fidelity] [fidelity-paper-robot] [active]
-#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare] [myoarm-calibration] [bench]
-#     (default: all but the myoarm ones, which need MuJoCo)
+#     [paper-robot] [calibration] [myoarm-truth] [myoarm-why] [myoarm-compare] [myoarm-calibration] [disk] [bench]
+#     (default: all but the myoarm ones, which need MuJoCo, and bench, which wants idle cores)
 #
 # run-paper: one `babble run pipelines/paper.toml` at its seed (seconds), what the stage
 #   READMEs quote; failed on a stage code change like study-paper.
@@ -22,6 +22,7 @@
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
 # myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
 # myoarm-calibration: docs/calibration.md's "Another arm": the PAM family fitted to the myoArm (MuJoCo).
+# disk: the README's bytes per run, kept whole and trimmed to its tables (about 1 min).
 # bench: the benchmarks and peers at their documented sizes (see below; BENCH picks some).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
@@ -32,7 +33,7 @@ babble="${BABBLE:-$( [ -x target/release/babble ] && echo target/release/babble 
 py="${BABBLE_PYTHON:-${XDG_CACHE_HOME:-$HOME/.cache}/babble/venv/bin/python}"
 out="${OUT:-runs}"
 which=("$@")
-[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity fidelity-paper-robot active paper-robot calibration)
+[ ${#which[@]} -gt 0 ] || which=(run-paper study-paper fidelity fidelity-paper-robot active paper-robot calibration disk)
 # The ablation's former defaults (docs/fidelity.md), shared by fidelity and fidelity-paper-robot.
 OLDFB='goal-babbling.feedback_gain=0.3;goal-babbling.feedback_steps=3;goal-babbling.feedback_max_shift=0.02;outlier-cut.feedback_gain=0.3;outlier-cut.feedback_steps=3;outlier-cut.feedback_max_shift=0.02'
 FRESH='arm.fresh_per_stage=true;cma-babbling.parallel_arms=true;gmm-evaluate.parallel_arms=true'
@@ -141,6 +142,13 @@ for w in "${which[@]}"; do
       "$babble" compare paper="$cmp/paper" active="$cmp/active" random-goals="$cmp/random-goals" \
         motor="$cmp/motor" --truth datasets/truth-myoarm --every 10000 --out "$cmp/compare" --quiet >/dev/null
       "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
+    disk)
+      # The README's disk figures: pipelines/paper.toml at seeds 2026, 1 and 2, every file
+      # kept and `--keep tables` (about 1 min on 2 cores).
+      rm -rf "$out/disk"
+      "$babble" study pipelines/paper.toml --seeds 2026,1,2 --keep all --out "$out/disk/all" --quiet
+      "$babble" study pipelines/paper.toml --seeds 2026,1,2 --keep tables --out "$out/disk/tables" --quiet
+      "$py" docs/results/update.py measure disk "$out/disk" ;;
     myoarm-calibration)
       # docs/calibration.md's "Another arm": the calibration protocol recorded on the myoArm
       # (MuJoCo; about 12 min of one core), the PAM family fitted to it (forced: it is no
@@ -168,9 +176,15 @@ for w in "${which[@]}"; do
       mkdir -p "$out"
       export BABBLE_RESULTS="$(cd "$out" && pwd)/bench.jsonl" BABBLE_PYTHON="$py"
       export MUJOCO_DIR="${MUJOCO_DIR:-$("$py" -c 'import mujoco, os; print(os.path.dirname(mujoco.__file__))' 2>/dev/null)}"
-      for b in ${BENCH:-adapter soak study mujoco physics compose ingest gmm versus}; do
+      # The sitting: the code every record below was measured with (pages and tables
+      # being edited do not make it another code).
+      code="$(git describe --always --abbrev=7)"
+      git diff --quiet HEAD -- . ':!docs' ':!*.md' || code="$code-dirty"
+      printf '{"bench": "sitting", "fields": {"commit": "%s", "date": "%s"}}\n' "$code" "$(date +%F)" >> "$BABBLE_RESULTS"
+      for b in ${BENCH:-arm adapter soak study mujoco physics compose ingest gmm versus}; do
         echo "update.sh bench: $b" >&2
         case "$b" in
+          arm) cargo test --release --bench arm_forward ;;
           adapter) cargo test --release --bench ros_adapter ;;
           soak) for n in 10000 50000 150000; do BABBLE_SOAK_COMMANDS=$n cargo test --release --bench ros_soak; done ;;
           study) cargo test --release --bench study ;;
@@ -192,7 +206,7 @@ for w in "${which[@]}"; do
       done
       "$py" docs/results/update.py measure bench "$out/bench.jsonl" ;;
     *) echo "update.sh: unknown table $w (run-paper, study-paper, fidelity, fidelity-paper-robot, active," \
-      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare, myoarm-calibration, bench)" >&2; exit 2 ;;
+      "paper-robot, calibration, myoarm-truth, myoarm-why, myoarm-compare, myoarm-calibration, disk, bench)" >&2; exit 2 ;;
   esac
 done
 python3 docs/results/update.py check

@@ -109,8 +109,8 @@ for label, path, n_init in datasets:
     ll_sk, ll_bb = sk[sk_p - 1][1], fits[sk_p]["log_likelihood"]
     r1, r2 = sk_s / b1, sk_s / b2
     print(f"{label:<28} {sk_p:>4} {chosen:>4} {ll_sk:>11.5f} {ll_bb:>11.5f} {sk_s:>9.3f} {b1:>9.3f} {r1:>6.1f} {b2:>9.3f} {r2:>6.1f}")
-    record("gmm", set=label, n=len(x), sklearn_s=sk_s, babble_1t_s=b1, babble_2t_s=b2, ratio_1t=r1, ratio_2t=r2,
-           short=short)
+    record("gmm", set=label, n=len(x), n_init=n_init, p_sklearn=sk_p, p_babble=chosen, ll_sklearn=ll_sk,
+           ll_babble=ll_bb, sklearn_s=sk_s, babble_1t_s=b1, babble_2t_s=b2, ratio_1t=r1, ratio_2t=r2, short=short)
     details.append((label, sk_bic, [fits[p].get("bic", float("nan")) for p in range(1, P_MAX + 1)]))
     problems = failures if label.startswith("mixture") else disagreements
     if chosen != sk_p:
