@@ -281,6 +281,10 @@ def block_mujoco_loops(t, _table):
 def seconds(text):
     """A wall time as the GMM table shows it: two significant digits, at least 0.001."""
     v = float(text)
+    if v >= 10:
+        return f"{v:.0f}"
+    if v >= 1:
+        return f"{v:.1f}"
     return f"{v:.2g}" if v >= 0.01 else f"{v:.3f}"
 
 
