@@ -1,5 +1,6 @@
 //! The simulated `paper` arm against the properties the paper's experiments need,
-//! with the numbers printed (run with `--nocapture` to see them).
+//! with the numbers printed (run with `--nocapture` to see them; arm/README.md quotes
+//! them from docs/results/bench.tsv, `docs/results/update.sh bench`).
 
 use babble_arm::{Arm, SafetyConfig, SimArm, SimParams, repeatability};
 use babble_goal_space::hull::{ConvexHull, grid_inside};
@@ -33,6 +34,10 @@ fn repeatability_is_about_the_papers_1_2_cm() {
     let mut arm = paper_arm(1);
     let r = repeatability::measure(&mut arm, 20, 20, 1).unwrap();
     println!("D = {:.2} cm over {} commands ({:.0} s robot time)", r.d * 100.0, r.commands, r.robot_time);
+    crate::common::results::record(
+        "sim_repeatability",
+        serde_json::json!({ "seed": 1, "d_m": r.d, "commands": r.commands, "robot_s": r.robot_time }),
+    );
     assert!((0.008..=0.016).contains(&r.d), "D = {} m", r.d);
 }
 
@@ -75,12 +80,19 @@ fn workspace_goal_count_nonconvexity_home_and_abundance() {
         spreads.iter().map(|s| (s * 1000.0).round() / 1000.0).collect::<Vec<_>>()
     );
 
+    let spread = goals.iter().map(|g| dist(*g, centroid)).sum::<f64>() / n;
+    println!("mean goal distance to the centroid {:.1} cm", spread * 100.0);
+    crate::common::results::record(
+        "sim_workspace",
+        serde_json::json!({
+            "seed": 2, "goals": goals.len(), "hull_l": hull.volume() * 1e3, "far_share": share,
+            "home_off_m": home_off, "spread_m": spread, "near": near.len(), "wide": wide,
+        }),
+    );
     assert!((120..=260).contains(&goals.len()), "|X_C| = {}", goals.len());
     assert!((0.30..=0.60).contains(&share), "non-convex share {share}");
     // The centroid of a curved workspace is not itself reachable: home must lie
     // within two grid spacings of it, and well inside the spread of the goals.
-    let spread = goals.iter().map(|g| dist(*g, centroid)).sum::<f64>() / n;
-    println!("mean goal distance to the centroid {:.1} cm", spread * 100.0);
     assert!(home_off < 0.06 && home_off < 0.6 * spread, "home is {home_off} m from the centroid");
     assert!(near.len() >= 20 && wide >= 3, "{} near, {wide} wide", near.len());
 }

@@ -124,6 +124,15 @@ def rows_of(recs):
             put("arm.repeatability_ms", f"{f['repeatability_ms']:.0f}", "the repeatability protocol's wall time (ms)")
             put("arm.repeatability_commands", str(f["repeatability_commands"]), "its commands")
             put("arm.repeatability_robot_s", f"{f['repeatability_robot_s']:.0f}", "its robot time (s)")
+        elif b == "sim_repeatability":
+            put("sim.d_cm", f2(100 * f["d_m"]), f"tests/sim_arm_calibration.rs, seed {f['seed']}: D (cm)")
+        elif b == "sim_workspace":
+            put("sim.seed", str(f["seed"]), "tests/sim_arm_calibration.rs's workspace seed")
+            put("sim.goals_xc", str(f["goals"]), "|X_C| of 2000 random postures' hull on the 3 cm grid")
+            put("sim.far_pct", f"{100 * f['far_share']:.0f} %", "goals over 2 cm from 20 000 random positions")
+            put("sim.home_off_cm", f1(100 * f["home_off_m"]), "home marker to the goal centroid (cm)")
+            put("sim.spread_cm", f"{100 * f['spread_m']:.0f}", "mean goal distance to the centroid (cm)")
+            put("sim.wide", str(f["wide"]), "muscles varying by at least 0.1 MPa near home")
         elif b == "mujoco_steps":
             p = "mujoco.short" if f["short"] else "mujoco"
             put(f"{p}.commands", str(f["commands"]), "random commands")

@@ -184,7 +184,8 @@ for w in "${which[@]}"; do
       for b in ${BENCH:-arm adapter soak study mujoco physics compose ingest gmm versus}; do
         echo "update.sh bench: $b" >&2
         case "$b" in
-          arm) cargo test --release --bench arm_forward ;;
+          arm) cargo test --release --bench arm_forward
+            cargo test --release --test e2e sim_arm_calibration ;;
           adapter) cargo test --release --bench ros_adapter ;;
           soak) for n in 10000 50000 150000; do BABBLE_SOAK_COMMANDS=$n cargo test --release --bench ros_soak; done ;;
           study) cargo test --release --bench study ;;

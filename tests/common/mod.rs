@@ -4,6 +4,10 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+/// A test's figures for the docs, as the benchmarks leave theirs (BABBLE_RESULTS).
+#[path = "../../benches/results.rs"]
+pub mod results;
+
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
