@@ -1187,7 +1187,6 @@ def measure_disk(out):
         size = lambda pred: sum(f.stat().st_size for f in files if pred(f))  # noqa: E731
         return {"all": size(lambda f: True), "logs": size(lambda f: f.suffix == ".mcap"),
                 "tables": size(lambda f: f.suffix == ".parquet"),
-                "figures": size(lambda f: f.suffix in (".png", ".svg")),
                 "cma_log": size(lambda f: f.relative_to(run).as_posix() == "cma-babbling/arm.mcap"),
                 "evaluations": size(lambda f: f.relative_to(run).as_posix() == "cma-babbling/evaluations.parquet")}
 
