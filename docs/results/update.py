@@ -289,7 +289,7 @@ def measure_study_paper(study, name="study-paper",
     rows += [("strict.goals", str(len(goals)), "queried goals, all runs"),
              ("strict.every_share", f"{100 * every / len(goals):.1f} %",
               "goals where every muscle's variance is larger with CMA-ES"),
-             ("strict.muscles_wider_median", num(percentile(wider, 0.5)), "muscles wider with CMA-ES, median over goals"),
+             ("strict.muscles_wider_median", num(quantile(wider, 0.5)), "muscles wider with CMA-ES, median over goals"),
              ("strict.muscles", str(goals[0]["muscles"]), "muscles of the arm")]
     write_table(name, rows, study_meta(study, command))
 
@@ -375,14 +375,14 @@ def measure_run_paper(run):
     ]
     att, removed = attempt_errors(run)
     rows += [
-        ("attempts.xs_p25_cm", f"{100 * percentile(att, 0.25):.1f}", "their final error's lower quartile (cm)"),
-        ("attempts.removed_median_cm", f"{100 * percentile(removed, 0.5):.1f}",
+        ("attempts.xs_p25_cm", f"{100 * quantile(att, 0.25):.1f}", "their final error's lower quartile (cm)"),
+        ("attempts.removed_median_cm", f"{100 * quantile(removed, 0.5):.1f}",
          "the final error's median at goals the outlier cut removed (cm)"),
         ("attempts.xs", str(len(att)), "goal attempts at goals of X_S in goal babbling"),
-        ("attempts.xs_p75_cm", f"{100 * percentile(att, 0.75):.1f}",
+        ("attempts.xs_p75_cm", f"{100 * quantile(att, 0.75):.1f}",
          "their final error's upper quartile (cm): active-goal-babbling's competent_error rule"),
-        ("attempts.xs_median_cm", f"{100 * percentile(att, 0.5):.1f}", "their final error's median (cm)"),
-        ("attempts.xs_p5_p95_cm", f"{100 * percentile(att, 0.05):.0f}–{100 * percentile(att, 0.95):.0f}",
+        ("attempts.xs_median_cm", f"{100 * quantile(att, 0.5):.1f}", "their final error's median (cm)"),
+        ("attempts.xs_p5_p95_cm", f"{100 * quantile(att, 0.05):.0f}–{100 * quantile(att, 0.95):.0f}",
          "their final error's 5th–95th percentile (cm)"),
     ]
     # One arm continues through the stages: the latest clock any stage left is the run's.
@@ -394,12 +394,10 @@ def measure_run_paper(run):
     write_table("run-paper", rows, meta)
 
 
-def percentile(values, q):
-    """numpy's default (linear) percentile, q in [0, 1], on a non-empty list."""
-    v = sorted(values)
-    pos = q * (len(v) - 1)
-    lo = int(pos)
-    return v[lo] + (v[min(lo + 1, len(v) - 1)] - v[lo]) * (pos - lo)
+def quantile(values, q):
+    """numpy's linear quantile, q in [0, 1], as a float."""
+    import numpy as np
+    return float(np.quantile(values, q))
 
 
 def attempt_errors(run):
@@ -647,8 +645,8 @@ def measure_active(out):
     runs = [r for r in pq.read_table(out / "active" / "study.parquet").to_pylist() if r["variant"] == "base"]
     competent = [r["active-goal-babbling.competent_leaves"] for r in runs]
     leaves = {r["active-goal-babbling.leaves"] for r in runs}
-    rows += [("active.competent_leaves", f"{num(percentile(competent, 0.5))} [{num(percentile(competent, 0.25))}, "
-              f"{num(percentile(competent, 0.75))}]", "competent leaves per run, median [IQR]"),
+    rows += [("active.competent_leaves", f"{num(quantile(competent, 0.5))} [{num(quantile(competent, 0.25))}, "
+              f"{num(quantile(competent, 0.75))}]", "competent leaves per run, median [IQR]"),
              ("active.leaves", "–".join(str(v) for v in sorted({min(leaves), max(leaves)})),
               "leaves per run (min–max)")]
     meta = study_meta(out / "active", "docs/results/update.sh active")
@@ -881,9 +879,9 @@ def measure_myoarm_why(run, paper_run, variants):
         ("cma_missed", str(cma["trials"] - cma["trials_reached_f_target"]), "of them not reaching f*"),
         ("fig7_goals", str(ev["goals_with_paper_result"]), "goals with the Fig. 7 result"),
         ("goals_compared", str(ev["goals_compared"]), "goals compared"),
-        ("commands", f"{sum(summary[s].get('commands', 0) for s in MYOARM_STAGES):,}".replace(",", " "),
+        ("commands", bench.grouped(sum(summary[s].get('commands', 0) for s in MYOARM_STAGES)),
          "commands of the run's live stages"),
-        ("babbling_commands", f"{gb['commands']:,}".replace(",", " "), "goal babbling's commands"),
+        ("babbling_commands", bench.grouped(gb['commands']), "goal babbling's commands"),
     ]
     walls = {s: record(run, s)["wall_seconds"] for s in MYOARM_STAGES}
     rows += [(f"wall.{s}", f"{w:.0f}" if w >= 1 else f"{w:.1f}", f"{s}'s wall time (s)") for s, w in walls.items()]
@@ -1156,7 +1154,7 @@ def calibration_readings(t, robots, out):
     # The downstream block's readings: paired differences (twin − robot) over the robots.
     first = lambda text: float(text.split(" ")[0].replace("−", "-"))  # noqa: E731
     d_pct = {r: 100 * first(t[f"down.{r}.d.diff"]) / float(t[f"down.{r}.d.robot"]) for r in robots}
-    pct = lambda v: f"{v:+.1f}".replace("-", "−")  # noqa: E731
+    pct = lambda v: minus(f"{v:+.1f}")  # noqa: E731
     identified = ("stiff", "noisy")
     xc = [abs(first(t[f"down.{r}.goals_xc.diff"])) for r in identified]
     share = [first(t[f"down.{r}.xs_share.diff"]) for r in robots]
@@ -1167,13 +1165,13 @@ def calibration_readings(t, robots, out):
               f"{max(abs(d_pct[r]) for r in identified):.1f} %", "the same on stiff and noisy, in size"),
              ("read.down.goals_xc_identified", f"{min(xc):.0f}–{max(xc):.0f}",
               "|X_C|'s paired difference on stiff and noisy, in goals"),
-             ("read.down.xs_share", f"{min(share):+.2f} to {max(share):+.2f}".replace("-", "−"),
+             ("read.down.xs_share", minus(f"{min(share):+.2f} to {max(share):+.2f}"),
               "|X_S|/|X_C|'s paired difference over the robots"),
              ("read.down.creepy_d_pct", f"{d_pct['creepy']:.0f} %", "creepy: the twin's D too high by"),
              ("read.floor_mm", f"{min(floors):.1f}–{max(floors):.1f}", "the robots' noise floors (mm)")]
     fit = json.loads((out / robots[0] / "twin.json").read_text())["fit"]
-    rows += [("read.train_samples", f"{fit['train_samples']:,}".replace(",", " "), "training samples of a fit"),
-             ("read.holdout_samples", f"{fit['holdout_samples']:,}".replace(",", " "), "scored held-out samples")]
+    rows += [("read.train_samples", bench.grouped(fit['train_samples']), "training samples of a fit"),
+             ("read.holdout_samples", bench.grouped(fit['holdout_samples']), "scored held-out samples")]
     return rows
 
 
@@ -1239,8 +1237,8 @@ def measure_myoarm_calibration(out, arm_run):
     bounds = sum("at its bound" in w for w in fit.get("warnings", []))
     rows = [
         ("protocol.repeats", f"{rep['postures']} × {rep['repeats']}", "the recording's repeatability protocol"),
-        ("protocol.motor", f"{motor_a['samples']:,}".replace(",", " "), "its random postures' commands"),
-        ("protocol.holdout", f"{motor_b['samples']:,}".replace(",", " "), "the held-out recording's commands"),
+        ("protocol.motor", bench.grouped(motor_a['samples']), "its random postures' commands"),
+        ("protocol.holdout", bench.grouped(motor_b['samples']), "the held-out recording's commands"),
         ("map.muscles", ", ".join(muscles[:7]) + ", … " + muscles[-1], "recorded muscles the 24 PAMs take"),
         ("map.of", recorded.group(1), "muscles of the recorded arm"),
         ("map.unit", recorded.group(2), "their command unit and range"),
@@ -1258,7 +1256,7 @@ def measure_myoarm_calibration(out, arm_run):
         ("verdict", "not a twin" if fit.get("misfit") else "a twin", "the misfit rules' verdict"),
         ("twin.d_cm", f"{100 * twin['repeatability']['d_m']:.1f}", "paper.toml on the forced twin, seed 2026: D (cm)"),
         ("twin.hull_l", f"{twin['goal-space']['hull_volume_l']:.0f}", "its goal space's hull (L)"),
-        ("twin.goals_xc", f"{twin['goal-space']['goals_xc']:,}".replace(",", " "), "its |X_C|"),
+        ("twin.goals_xc", bench.grouped(twin['goal-space']['goals_xc']), "its |X_C|"),
         ("twin.xc_feedback_cm", f"{100 * twin['goal-babbling']['xc_feedback']['mean_m']:.1f}",
          "its mean error on X_C with feedback (cm)"),
         ("twin.flags", str(len(json.loads((out / "twin" / "manifest.json").read_text())["flags"])),
@@ -1304,7 +1302,7 @@ def block_calibration_params(t, _table):
 def block_calibration_length(t, _table):
     robots = cal_robots(t)
     lengths = t["length.commands"].split(" ")
-    shown = [f"{int(n):,}".replace(",", " ") for n in lengths]
+    shown = [bench.grouped(int(n)) for n in lengths]
     rows = ["| robot | " + " | ".join(shown) + " | whole protocol |", "|---|" + "---|" * (len(lengths) + 1)]
     for r in robots:
         rows.append(f"| `{r}` | " + " | ".join(t[f"length.{r}.{n}"] for n in lengths + ["full"]) + " |")
