@@ -283,42 +283,66 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
     assert!(bag_commands.iter().all(|c| rest.any(|l| l == c)), "the bag's commands are the recorded ones, in order");
     // … (e) never outside [0, 0.4] MPa, …
     assert!(bag_commands.iter().flatten().all(|p| (0.0..=0.4).contains(p)));
-    // … and the ingested observations agree with the goal-space table.
+    // … and the ingested observations agree with the goal-space table. On receive
+    // time a loaded rosbag can get a command before the last frames of the posture
+    // before it (a CI run paired 3 of 200 postures so): the sim node and babble stamp
+    // their headers on one machine's clock, so aligned on those stamps every command
+    // is answered by frames of its own posture. A window up to the next command: babble
+    // sent that one only after it had the frames it averaged.
     let (postures, _) = babble_schemas::read_table(&out.join("goal-space/postures.parquet"), &POSTURES).unwrap();
-    let xs = ingested
-        .points(
-            babble_schemas::ingest::samples::X,
-            babble_schemas::ingest::samples::Y,
-            babble_schemas::ingest::samples::Z,
-        )
-        .unwrap();
-    // The sim node, like a tracker, measures every frame anew: the bag's pose is one
-    // frame, the table's the mean of the adapter's window. They differ by the camera
-    // noise (4 mm in depth, bounded 1 mm laterally per frame), not by the centimetres
-    // between postures that a wrong match would show.
-    // The same arrival stamps can pair a command with a frame of the previous posture
-    // still in flight when the command reached rosbag: measured once in a CI run with
-    // nothing beside the test (113 mm), so, as for unmatched commands, at most 1 % of the
-    // postures may be so paired; every other one agrees laterally to the camera's bound.
-    let mut off: Vec<f64> = Vec::new();
-    let mut lateral: Vec<f64> = Vec::new();
-    use babble_schemas::goal_space::postures as pc;
-    for (i, p) in postures.points(pc::X, pc::Y, pc::Z).unwrap().iter().enumerate() {
-        let sent = postures.get(pc::Q_SENT).unwrap().row(i);
-        if let Some(row) = bag_commands.iter().position(|c| c.as_slice() == sent) {
-            off.push((0..3).map(|k| (xs[row][k] - p[k]).powi(2)).sum::<f64>().sqrt());
-            lateral.push((xs[row][1] - p[1]).abs().max((xs[row][2] - p[2]).abs()));
+    let lateral_beyond = |ing: &Path| -> (Vec<f64>, Vec<f64>, usize) {
+        let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
+        use babble_schemas::ingest::samples as sc;
+        let xs = ingested.points(sc::X, sc::Y, sc::Z).unwrap();
+        let commands: Vec<&[f64]> = (0..ingested.rows()).map(|i| ingested.get(sc::Q_COMMAND).unwrap().row(i)).collect();
+        // The sim node, like a tracker, measures every frame anew: the bag's pose is
+        // one frame, the table's the mean of the adapter's window. They differ by the
+        // camera noise (4 mm in depth, bounded 1 mm laterally per frame), not by the
+        // centimetres between postures that a wrong match would show.
+        let (mut off, mut beyond, mut paired) = (Vec::new(), Vec::new(), 0);
+        use babble_schemas::goal_space::postures as pc;
+        for (i, p) in postures.points(pc::X, pc::Y, pc::Z).unwrap().iter().enumerate() {
+            let sent = postures.get(pc::Q_SENT).unwrap().row(i);
+            if let Some(row) = commands.iter().position(|c| *c == sent) {
+                paired += 1;
+                off.push((0..3).map(|k| (xs[row][k] - p[k]).powi(2)).sum::<f64>().sqrt());
+                let lateral = (xs[row][1] - p[1]).abs().max((xs[row][2] - p[2]).abs());
+                if lateral > 2.0e-3 + 1e-9 {
+                    beyond.push(lateral);
+                }
+            }
         }
-    }
-    assert!(off.len() + unmatched >= postures.rows(), "a posture's command is missing from the bag");
-    off.sort_by(f64::total_cmp);
+        off.sort_by(f64::total_cmp);
+        (off, beyond, paired)
+    };
+    let (_, on_receipt, _) = lateral_beyond(&ing);
+    println!(
+        "on receive time, {} of {} postures paired with another posture's frame",
+        on_receipt.len(),
+        postures.rows()
+    );
+    let ing_header = dir.path().join("ing-header");
+    let o = babble(&[
+        "ingest",
+        bag.to_str().unwrap(),
+        "--out",
+        ing_header.to_str().unwrap(),
+        "--stamps",
+        "header",
+        "--settle",
+        "60",
+        "--json",
+    ]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(report["unmatched_commands"], 0, "on header stamps every command is answered: {report}");
+    let (off, beyond, paired) = lateral_beyond(&ing_header);
+    assert_eq!(paired, postures.rows(), "a posture's command is missing from the bag");
     assert!(off[off.len() / 2] < 6e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
-    let beyond: Vec<f64> = lateral.iter().copied().filter(|l| *l > 2.0e-3 + 1e-9).collect();
     assert!(
-        beyond.len() <= lateral.len() / 100,
-        "{} of {} postures beyond 2 mm laterally from the table: {beyond:?} m",
-        beyond.len(),
-        lateral.len()
+        beyond.is_empty(),
+        "{} of {paired} postures beyond 2 mm laterally from the table: {beyond:?} m",
+        beyond.len()
     );
 
     // (d) the sim node killed in the middle of goal babbling: the stage stops with a

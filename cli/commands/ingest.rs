@@ -26,6 +26,12 @@ pub struct IngestArgs {
     /// Seconds after a command within which the state and pose answering it are taken.
     #[arg(long, default_value_t = 0.2)]
     settle: f64,
+    /// The clock that aligns commands with answers: `receipt`, when the recorder got
+    /// each message (one clock; a loaded recorder can get a command before the last
+    /// frames of the posture before it), or `header`, the stamps the publishers set
+    /// (immune to arrival order; needs their clocks in step: one machine, NTP or PTP).
+    #[arg(long, value_enum, default_value_t = StampsArg::Receipt)]
+    stamps: StampsArg,
     /// Muscle order of the table (comma-separated names); default: the first command's order.
     #[arg(long, value_delimiter = ',')]
     muscles: Vec<String>,
@@ -41,6 +47,12 @@ pub struct IngestArgs {
     json: bool,
 }
 
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum StampsArg {
+    Receipt,
+    Header,
+}
+
 pub fn run(args: IngestArgs) -> Result<()> {
     // The ingest stage, alone in a pipeline: the same provenance, atomic writes and
     // cache as any stage (an unchanged recording and settings are not read again).
@@ -54,6 +66,10 @@ pub fn run(args: IngestArgs) -> Result<()> {
         "muscles": args.muscles,
     });
     let mut config = config;
+    // Only when asked: a default left out keeps earlier runs' config hash.
+    if args.stamps == StampsArg::Header {
+        config["stamps"] = serde_json::json!("header");
+    }
     if let (Some(unit), Some(range)) = (&args.unit, &args.range) {
         config["unit"] = serde_json::json!(unit);
         config["range"] = serde_json::json!(range);
@@ -79,7 +95,8 @@ pub fn run(args: IngestArgs) -> Result<()> {
          {} states and {} poses answered no command",
         r.commands, r.rows, r.unmatched_commands, r.rejected_commands, r.unused_states, r.unused_poses
     );
-    println!("states and poses from {}; {} muscles", r.pose_source, r.muscles.len());
+    let clock = if args.stamps == StampsArg::Header { "header stamps" } else { "receive time" };
+    println!("states and poses from {}, aligned on {clock}; {} muscles", r.pose_source, r.muscles.len());
     let status = &report.stages[0].status;
     println!("{}  ({status}; {:.0} MB/s, {:.0} messages/s)", path.display(), s.mb_per_s, s.messages_per_s);
     Ok(())

@@ -217,6 +217,16 @@ const KEY_VALUE_BYTES: usize = 8;
 const MUSCLE_COMMAND_BYTES: usize = 4 + 8 + 8 + 1;
 const MUSCLE_STATE_BYTES: usize = 4 + 5 * 8 + 1;
 
+/// The header stamp (ns since the epoch) of a message that begins with a
+/// std_msgs/Header, as every message of the arm stack does.
+pub fn header_stamp(data: &[u8]) -> Result<u64, DecodeError> {
+    let mut c = Cursor::new(data, crate::ros1::HEADER.name);
+    c.u32()?;
+    let secs = c.u32()?;
+    let nsecs = c.u32()?;
+    Ok(secs as u64 * 1_000_000_000 + nsecs as u64)
+}
+
 pub fn musculature_command(data: &[u8]) -> Result<MusculatureCommand, DecodeError> {
     let mut c = Cursor::new(data, "arl_hw_msgs/MusculatureCommand");
     let header = c.header()?;

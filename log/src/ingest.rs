@@ -1,7 +1,8 @@
 //! A recording of the arm stack (ours, or `rosbag record` of the real arm's topics) as
 //! samples: each pressure command aligned with the measured state and marker pose
-//! that followed it. The alignment is an as-of join on receive time: for a command
-//! at t, the latest state (pose) received in (t, min(t + settle, next command)].
+//! that followed it. The alignment is an as-of join on receive time (or, when asked,
+//! on the messages' header stamps): for a command at t, the latest state (pose) in
+//! (t, min(t + settle, next command)].
 //! Both sides are already in time order, so it is one merge pass, not a join engine.
 
 use std::collections::BTreeMap;
@@ -34,6 +35,32 @@ pub struct IngestConfig {
     pub unit: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub range: Option<[f64; 2]>,
+    /// Which time aligns a command with its answers. Unset: receive time, the
+    /// recorder's one clock. Left out of the stored settings when so, so that runs
+    /// made before the choice existed keep their config hash.
+    #[serde(skip_serializing_if = "Stamps::is_receipt")]
+    pub stamps: Stamps,
+}
+
+/// The clock a recording is aligned on.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stamps {
+    /// When the recorder received each message (rosbag's and MCAP's log time). One
+    /// clock, but a loaded recorder can receive a command before the last frames of
+    /// the posture before it, which then fall in the command's window.
+    #[default]
+    Receipt,
+    /// Each message's header stamp, set by its publisher when it measured or sent it.
+    /// Immune to the recorder's arrival order, but only as good as the publishers'
+    /// clocks agree: one machine, or machines kept in step (NTP, PTP).
+    Header,
+}
+
+impl Stamps {
+    fn is_receipt(&self) -> bool {
+        *self == Stamps::Receipt
+    }
 }
 
 impl Default for IngestConfig {
@@ -47,6 +74,7 @@ impl Default for IngestConfig {
             muscles: Vec::new(),
             unit: None,
             range: None,
+            stamps: Stamps::Receipt,
         }
     }
 }
@@ -188,6 +216,13 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         entry.0.messages += 1;
         let Some(usage) = entry.1 else { return Ok(()) };
         let bad = read::VisitError::decode(&m);
+        let t = match config.stamps {
+            Stamps::Receipt => m.log_time,
+            Stamps::Header => match decode::header_stamp(m.data).map_err(&bad)? {
+                0 => return Err(read::VisitError::Unstamped { topic: m.channel.topic.clone(), log_time: m.log_time }),
+                t => t,
+            },
+        };
         match usage {
             Use::Command => {
                 let mut pressure_mode = true;
@@ -200,7 +235,7 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
                     })
                     .map_err(bad)?;
                 match q.filter(|_| pressure_mode) {
-                    Some(q) => commands.push(Command { t: m.log_time, q }),
+                    Some(q) => commands.push(Command { t, q }),
                     None => rejected += 1,
                 }
             }
@@ -209,10 +244,10 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
                     .read(&mut |f| decode::visit_muscles(m.data, MuscleField::CurrentPressure, &mut |n, v, _| f(n, v)))
                     .map_err(bad)?;
                 if let Some(q) = q {
-                    states.push((m.log_time, q));
+                    states.push((t, q));
                 }
             }
-            Use::Pose => poses.push((m.log_time, decode::pose_position(m.data).map_err(bad)?)),
+            Use::Pose => poses.push((t, decode::pose_position(m.data).map_err(bad)?)),
             Use::Training => {
                 let mut hand = [0.0; 3];
                 let q = muscles
@@ -222,7 +257,7 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
                     })
                     .map_err(bad)?;
                 if let Some(q) = q {
-                    training.push((m.log_time, q, hand));
+                    training.push((t, q, hand));
                 }
             }
         }
@@ -262,11 +297,13 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         Some(info) if info.settles => u64::MAX,
         _ => babble_arm::nanos(config.settle),
     };
-    // The earliest message, not the first in the file: merged bags interleave.
+    // The earliest message, not the first in the file: merged bags interleave. On
+    // header stamps, the earliest aligned one (receive times are another clock).
+    let first = first_time.filter(|_| config.stamps == Stamps::Receipt);
     let t0 = [commands.first().map(|c| c.t), states.first().map(|s| s.0), poses.first().map(|p| p.0)]
         .into_iter()
         .flatten()
-        .chain(first_time)
+        .chain(first)
         .min()
         .unwrap_or(0);
     let mut rows = Vec::new();
@@ -385,6 +422,73 @@ fn latest_of<T>(items: &[(u64, T)], i: &mut usize, after: u64, end: u64) -> Opti
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A recording of two commands whose first answer reached the recorder late, after
+    /// the second command; `stamped` false: every header stamp 0, as from a publisher
+    /// that does not stamp.
+    fn late_answer(stamped: bool) -> Vec<u8> {
+        use std::collections::BTreeMap;
+        let mut out = std::io::Cursor::new(Vec::new());
+        let mut w = mcap::WriteOptions::new().profile("ros1").create(&mut out).unwrap();
+        let mut add = |t: &ros1::MsgType, topic: &str| {
+            let schema = w.add_schema(t.name, "ros1msg", ros1::full_definition(t).as_bytes()).unwrap();
+            w.add_channel(schema, topic, "ros1", &BTreeMap::from([("md5sum".to_string(), ros1::md5sum(t))])).unwrap()
+        };
+        let (command, state, pose) = (
+            add(&ros1::MUSCULATURE_COMMAND, "/musculature/command"),
+            add(&ros1::MUSCULATURE_STATE, "/musculature/state"),
+            add(&ros1::POSE_STAMPED, "/hand_pose"),
+        );
+        let names = ["m1".to_string()];
+        let (a, b) = ([0.1], [0.3]);
+        let at = |t: f64| if stamped { t } else { 0.0 };
+        let messages: [(u16, f64, Vec<u8>); 6] = [
+            (command, 1.00, ros1::musculature_command(1, at(1.00), &names, &a)),
+            (command, 1.10, ros1::musculature_command(2, at(1.10), &names, &b)),
+            (state, 1.12, ros1::musculature_state(2, at(1.11), &names, &b, &b)),
+            (pose, 1.12, ros1::pose_stamped(2, at(1.11), [0.3; 3])),
+            (state, 1.20, ros1::musculature_state(1, at(1.01), &names, &a, &a)),
+            (pose, 1.20, ros1::pose_stamped(1, at(1.01), [0.1; 3])),
+        ];
+        for (seq, (channel, received, data)) in messages.iter().enumerate() {
+            let nanos = (received * 1e9).round() as u64;
+            let header = mcap::records::MessageHeader {
+                channel_id: *channel,
+                sequence: seq as u32,
+                log_time: nanos,
+                publish_time: nanos,
+            };
+            w.write_to_known_channel(&header, data).unwrap();
+        }
+        w.finish().unwrap();
+        drop(w);
+        out.into_inner()
+    }
+
+    #[test]
+    fn header_stamps_pair_an_answer_the_recorder_got_late_with_its_own_command() {
+        let bytes = late_answer(true);
+        let settle = 1.0;
+        // On receive time the first command has no answer in its window, and the second
+        // takes the first's late frame: the wrong posture.
+        let (rows, report) = ingest(&bytes, "late", &IngestConfig { settle, ..Default::default() }).unwrap();
+        assert_eq!((rows.len(), report.unmatched_commands), (1, 1));
+        assert_eq!((rows[0].q_command.as_slice(), rows[0].x), (&[0.3][..], [0.1; 3]));
+        // On the publishers' stamps each command has its own answer.
+        let header = IngestConfig { settle, stamps: Stamps::Header, ..Default::default() };
+        let (rows, report) = ingest(&bytes, "late", &header).unwrap();
+        assert_eq!(report.unmatched_commands, 0);
+        let pairs: Vec<(f64, [f64; 3])> = rows.iter().map(|r| (r.q_command[0], r.x)).collect();
+        assert_eq!(pairs, [(0.1, [0.1; 3]), (0.3, [0.3; 3])]);
+        assert!((rows[0].pose_delay - 0.01).abs() < 1e-6, "the delay is on the stamps' clock: {}", rows[0].pose_delay);
+        // A publisher that does not stamp is named, with the way out.
+        let e = ingest(&late_answer(false), "unstamped", &header).unwrap_err().to_string();
+        assert!(e.contains("/musculature/command") && e.contains("--stamps receipt"), "{e}");
+        // The default is left out of the stored settings (earlier runs keep their hash).
+        let stored = serde_json::to_value(IngestConfig::default()).unwrap();
+        assert!(stored.get("stamps").is_none(), "{stored}");
+        assert_eq!(serde_json::to_value(&header).unwrap()["stamps"], "header");
+    }
 
     #[test]
     fn every_command_of_the_arm_stack_is_answered_by_the_state_before_the_next() {

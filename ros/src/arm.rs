@@ -584,7 +584,10 @@ impl RosArm {
             return Err(e);
         }
         self.seq = self.seq.wrapping_add(1);
-        let data = ros1::musculature_command(self.seq, self.now(), &self.config.muscles, command);
+        // Stamped on the ROS clock, like the arm stack's and the tracker's messages, not on
+        // robot time (seconds since this adapter opened): a bag aligned on header stamps
+        // compares them.
+        let data = ros1::musculature_command(self.seq, crate::node::ros_now(), &self.config.muscles, command);
         if self.command.publish(&data) == 0 {
             return Err(lost(format!(
                 "nobody subscribes to {} any more: the arm stack is gone",

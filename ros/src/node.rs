@@ -747,3 +747,9 @@ fn slave(inner: &Arc<Inner>, method: &str, params: &[Value]) -> Value {
         _ => err(&format!("unknown method {method}")),
     }
 }
+
+/// Seconds since the Unix epoch, as ROS (without simulated time) stamps headers: what
+/// a recorder aligning on header stamps compares across publishers.
+pub fn ros_now() -> f64 {
+    std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64())
+}

@@ -5,7 +5,7 @@
 //! command moving the simulated plant to its next equilibrium.
 
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::time::{Duration, Instant, SystemTime, UNIX_EPOCH};
+use std::time::{Duration, Instant};
 
 use babble_arm::{Observation, Plant};
 use babble_log::decode::{self, MuscleField};
@@ -55,11 +55,6 @@ impl Fault {
             _ => return None,
         })
     }
-}
-
-/// Seconds since the Unix epoch, as ROS stamps its headers.
-fn ros_now() -> f64 {
-    SystemTime::now().duration_since(UNIX_EPOCH).map_or(0.0, |d| d.as_secs_f64())
 }
 
 /// Run until `stop` is set or Ctrl-C is pressed (or the process ends). `on_ready` is called once the node
@@ -127,7 +122,7 @@ pub fn run(
             }
         }
         seq = seq.wrapping_add(1);
-        let t = ros_now();
+        let t = crate::node::ros_now();
         // A tracker measures every frame anew; a frozen one repeats itself.
         let x = match fault {
             Some(Fault::NanMarker) => [f64::NAN; 3],
