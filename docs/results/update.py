@@ -1116,6 +1116,11 @@ def measure_calibration(out):
         if offset:
             rows.append((f"params.{robot}.camera_offset_mm", minus(", ".join(f"{1e3 * v:.1f}" for v in offset)),
                          "the fitted camera offset (mm)"))
+    header, body = section("An arm wired otherwise")
+    for r in body:
+        keys = ["heldout", "paper", "floor", "ratio", "scales", "at_bound", "verdict", "own"]
+        for key, name, cell in zip(keys, header[1:], r[1:]):
+            rows.append((f"wired.{r[0]}.{key}", cell, f"paper-robot's protocol, muscles {r[0]}: {name}"))
     rows += calibration_readings({k: v for k, v, _ in rows}, robots, out)
     write_table("calibration", rows, study_meta(out / robots[0] / "study", "docs/results/update.sh calibration"))
 

@@ -74,3 +74,27 @@ for r in robots:
         med = sorted(d)[len(d) // 2]
         print(f"| {r.name} | {label} | {j['a'].median() * scale:.3g} | {j['b'].median() * scale:.3g} | "
               f"{med:+.3g} [{boots[100]:+.3g}, {boots[3899]:+.3g}] |")
+
+wired = out / "wired"
+if (wired / "reversed" / "fit.json").exists():
+    import re
+    print("\n## An arm wired otherwise (paper-robot's protocol, its muscles as recorded and reversed)\n")
+    print("| wiring | held-out error (mm) | `paper` (mm) | noise floor (mm) | held-out / floor | "
+          "stiffness, moment, friction scales | at a bound | verdict | paper-robot's own parameters (mm) |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    # camera-floor: the fit as recorded, judged on a PAM arm's default floor instead of D.
+    for wiring in ("recorded", "reversed", "camera-floor"):
+        fit = json.loads((wired / wiring / "fit.json").read_text())
+        err = (wired / wiring / "calibrate.err").read_text()
+        floor = re.search(r"^noise floor: ([0-9.]+) mm RMS", err, re.M)
+        if floor is None:
+            sys.exit(f"{wired / wiring}/calibrate.err: no `noise floor:` line (is it `babble calibrate`'s output?)")
+        f, p = fit["fit"], fit["params"]
+        held, floor_mm = 1e3 * f["holdout_rms_m"], float(floor.group(1))
+        scales = ", ".join(f"{p[k]:.2f}" for k in ("stiffness_scale", "moment_scale", "friction_scale"))
+        bounds = sum("at its bound" in w for w in f.get("warnings", []))
+        verdict = "refused" if f.get("misfit") else "twin"
+        judge = json.loads((wired / wiring / "judge.json").read_text())
+        own = 1e3 * judge["file:arm/presets/paper-robot.toml"]["rms_m"]
+        print(f"| {wiring} | {held:.1f} | {1e3 * f['start_holdout_rms_m']:.1f} | {floor_mm:.2f} | "
+              f"{held / floor_mm:.1f} | {scales} | {bounds} | {verdict} | {own:.1f} |")

@@ -4,7 +4,8 @@
 # to fit, seed 2 to judge), calibrate from `paper`, judge the twin, the robot's own
 # parameters (its noise floor) and `paper` on the held-out recording, measure the error
 # against recording length, then run the paper pipeline over seeds 1..SEEDS on the robot
-# and on its twin (paired by seed) and compare the headline numbers.
+# and on its twin (paired by seed) and compare the headline numbers; last, paper-robot
+# fitted as recorded and wired otherwise (its muscles reversed).
 #   tests/calibration/validate.sh [OUT=runs/calibration] [SEEDS=10]
 # About 7 minutes on 2 cores with the defaults.
 set -euo pipefail
@@ -35,4 +36,38 @@ for robot in datasets/robots/*.toml; do
   "$BABBLE" study pipelines/paper.toml --seeds "1..$SEEDS" -q --out "$dir/study" \
     --variant "arm.preset=file:$robot" --variant "arm.preset=file:$dir/twin.toml"
 done
+# An arm the family cannot express, beside its control: the protocol recorded on
+# paper-robot, fitted as recorded and with its 24 muscles ingested in reverse order (an
+# arm wired otherwise: each command moves other muscles than the model's). The misfit
+# rules must refuse the reversed fit and pass the one as recorded. The floor is the
+# arm's own D (--repeatability), as on a real arm: paper-robot creeps, so the camera
+# noise alone understates what its own parameters miss; judge.json shows how much.
+w="$OUT/wired"
+mkdir -p "$w"
+for seed in 1 2; do
+  "$BABBLE" run pipelines/calibrate.toml --set "arm.preset=file:arm/presets/paper-robot.toml" --set "seed=$seed" \
+    --out "$w/rec-$seed" -q
+done
+reversed=$(seq 24 -1 1 | sed 's/^/muscle_/' | paste -sd,)
+for wiring in recorded reversed; do
+  order=()
+  [ "$wiring" = reversed ] && order=(--muscles "$reversed")
+  for part in rec-1/repeatability rec-1/motor-babbling rec-2/motor-babbling; do
+    "$BABBLE" ingest "$w/$part/arm.mcap" --out "$w/$wiring/${part//\//-}" "${order[@]}" > /dev/null
+  done
+  t="$w/$wiring"
+  "$BABBLE" calibrate "$t/rec-1-repeatability/ingest/samples.parquet" "$t/rec-1-motor-babbling/ingest/samples.parquet" \
+    --holdout "$t/rec-2-motor-babbling/ingest/samples.parquet" --out "$t/fit.toml" --force --json \
+    --repeatability "$w/rec-1" > "$t/fit.json" 2> "$t/calibrate.err"
+  "$BABBLE" calibrate "$t/rec-2-motor-babbling/ingest/samples.parquet" --judge "file:arm/presets/paper-robot.toml" \
+    --judge "file:$t/fit.toml" --judge paper --json > "$t/judge.json"
+done
+# The fit as recorded once more, on the default floor of a PAM arm (the camera noise).
+t="$w/recorded" c="$w/camera-floor"
+mkdir -p "$c"
+"$BABBLE" calibrate "$t/rec-1-repeatability/ingest/samples.parquet" "$t/rec-1-motor-babbling/ingest/samples.parquet" \
+  --holdout "$t/rec-2-motor-babbling/ingest/samples.parquet" --out "$c/fit.toml" --force --json \
+  > "$c/fit.json" 2> "$c/calibrate.err"
+"$BABBLE" calibrate "$t/rec-2-motor-babbling/ingest/samples.parquet" --judge "file:arm/presets/paper-robot.toml" \
+  --judge "file:$c/fit.toml" --judge paper --json > "$c/judge.json"
 "$PY" tests/calibration/tables.py "$OUT" | tee "$OUT/tables.md"
