@@ -182,6 +182,9 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
     let mut training: Vec<(u64, Vec<f64>, [f64; 3])> = Vec::new();
     let mut rejected = 0u64;
     let mut first_time: Option<u64> = None;
+    // Messages stamped 0, per topic: one is robot time's start (babble's own logs begin
+    // at 0), more are a publisher that does not stamp.
+    let mut unstamped: BTreeMap<String, u64> = BTreeMap::new();
     let mut index: BTreeMap<String, usize> = names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
     let expected = [
         (&config.command_topic, ros1::MUSCULATURE_COMMAND.name, Use::Command),
@@ -218,10 +221,13 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         let bad = read::VisitError::decode(&m);
         let t = match config.stamps {
             Stamps::Receipt => m.log_time,
-            Stamps::Header => match decode::header_stamp(m.data).map_err(&bad)? {
-                0 => return Err(read::VisitError::Unstamped { topic: m.channel.topic.clone(), log_time: m.log_time }),
-                t => t,
-            },
+            Stamps::Header => {
+                let t = decode::header_stamp(m.data).map_err(&bad)?;
+                if t == 0 {
+                    *unstamped.entry(m.channel.topic.clone()).or_default() += 1;
+                }
+                t
+            }
         };
         match usage {
             Use::Command => {
@@ -263,6 +269,12 @@ pub fn ingest(bytes: &[u8], file: &str, config: &IngestConfig) -> Result<(Vec<Ro
         }
         Ok(())
     })?;
+    if let Some((topic, n)) = unstamped.iter().find(|(_, n)| **n > 1) {
+        return Err(invalid(format!(
+            "topic {topic}: {n} messages have header stamp 0 (its publisher does not stamp them), so they cannot \
+             be aligned on header stamps; align on receive time instead (--stamps receipt)"
+        )));
+    }
     report.topics = topics.iter().map(|(t, (c, _))| (t.clone(), c.clone())).collect();
     let uses: BTreeMap<&String, Option<Use>> = topics.iter().map(|(t, (_, u))| (t, *u)).collect();
     report.format = scan.format.into();
@@ -481,9 +493,14 @@ mod tests {
         let pairs: Vec<(f64, [f64; 3])> = rows.iter().map(|r| (r.q_command[0], r.x)).collect();
         assert_eq!(pairs, [(0.1, [0.1; 3]), (0.3, [0.3; 3])]);
         assert!((rows[0].pose_delay - 0.01).abs() < 1e-6, "the delay is on the stamps' clock: {}", rows[0].pose_delay);
-        // A publisher that does not stamp is named, with the way out.
+        // A publisher that does not stamp is named, with the way out; babble's own logs,
+        // whose robot time starts at 0, are aligned on their stamps.
         let e = ingest(&late_answer(false), "unstamped", &header).unwrap_err().to_string();
-        assert!(e.contains("/musculature/command") && e.contains("--stamps receipt"), "{e}");
+        assert!(e.contains("topic /hand_pose: 2 messages") && e.contains("--stamps receipt"), "{e}");
+        let mut ours = std::io::Cursor::new(Vec::new());
+        crate::synth::write_arm_stack(&mut ours, 2.0, 3, 1).unwrap();
+        let (on_stamps, _) = ingest(ours.get_ref(), "synth", &header).unwrap();
+        assert_eq!(on_stamps.len(), 10);
         // The default is left out of the stored settings (earlier runs keep their hash).
         let stored = serde_json::to_value(IngestConfig::default()).unwrap();
         assert!(stored.get("stamps").is_none(), "{stored}");

@@ -173,12 +173,6 @@ pub enum VisitError {
     /// A rebase event without the pressures it re-based on.
     #[error("event {event} at {log_time} ns: no `reported` pressures")]
     NoReported { event: &'static str, log_time: u64 },
-    /// Alignment on header stamps, and a message whose publisher did not stamp it.
-    #[error(
-        "topic {topic} at {log_time} ns: its header stamp is 0 (the publisher does not stamp its messages); \
-         align on receive time instead (--stamps receipt)"
-    )]
-    Unstamped { topic: String, log_time: u64 },
 }
 
 impl VisitError {
