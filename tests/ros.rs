@@ -336,6 +336,11 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
     assert!(o.ok, "{}", o.stderr);
     let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     assert_eq!(report["unmatched_commands"], 0, "on header stamps every command is answered: {report}");
+    let (on_stamps, _) = babble_schemas::read_table(&ing_header.join("ingest/samples.parquet"), &SAMPLES).unwrap();
+    let on_stamps: Vec<&[f64]> = (0..on_stamps.rows())
+        .map(|i| on_stamps.get(babble_schemas::ingest::samples::Q_COMMAND).unwrap().row(i))
+        .collect();
+    assert!(on_stamps == logged, "on header stamps the bag's commands are every recorded one, in order");
     let (off, beyond, paired) = lateral_beyond(&ing_header);
     assert_eq!(paired, postures.rows(), "a posture's command is missing from the bag");
     assert!(off[off.len() / 2] < 6e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
