@@ -38,8 +38,9 @@ for robot in datasets/robots/*.toml; do
 done
 # An arm the family cannot express, beside its control: the protocol recorded on
 # paper-robot, fitted as recorded and with its 24 muscles ingested in reverse order (an
-# arm wired otherwise: each command moves other muscles than the model's). The misfit
-# rules must refuse the reversed fit and pass the one as recorded. The floor is the
+# arm wired otherwise: each command moves other muscles than the model's). The table
+# shows whether the misfit rules refuse the reversed fit and pass the one as recorded
+# (recorded, not failed, as every table here). The floor is the
 # arm's own D (--repeatability), as on a real arm: paper-robot creeps, so the camera
 # noise alone understates what its own parameters miss; judge.json shows how much.
 w="$OUT/wired"
