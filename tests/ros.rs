@@ -260,7 +260,16 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
     let o = babble(&["ingest", bag.to_str().unwrap(), "--out", ing.to_str().unwrap(), "--json"]);
     assert!(o.ok, "{}", o.stderr);
     let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
-    let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
+    // An ingested bag's commands and marker positions, row by row.
+    let samples = |ing: &Path| -> (Vec<Vec<f64>>, Vec<[f64; 3]>) {
+        use babble_schemas::ingest::samples as sc;
+        let (t, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
+        (
+            (0..t.rows()).map(|i| t.get(sc::Q_COMMAND).unwrap().row(i).to_vec()).collect(),
+            t.points(sc::X, sc::Y, sc::Z).unwrap(),
+        )
+    };
+    let (bag_commands, bag_xs) = samples(&ing);
 
     // The bag holds exactly the commands the live stages sent (their MCAP logs agree), …
     let mut logged: Vec<Vec<f64>> = Vec::new();
@@ -269,9 +278,6 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
         logged.extend(rec.interactions.iter().map(|i| i.command.clone()));
     }
     assert_eq!(report["commands"].as_u64().unwrap() as usize, logged.len(), "{report}");
-    let bag_commands: Vec<Vec<f64>> = (0..ingested.rows())
-        .map(|i| ingested.get(babble_schemas::ingest::samples::Q_COMMAND).unwrap().row(i).to_vec())
-        .collect();
     // rosbag stamps messages when they reach it, over separate connections: on a
     // loaded machine two commands can arrive back to back with the answer to the
     // first behind them, and that command has no answer in its window. A few of
@@ -290,11 +296,7 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
     // is answered by frames of its own posture. A window up to the next command: babble
     // sent that one only after it had the frames it averaged.
     let (postures, _) = babble_schemas::read_table(&out.join("goal-space/postures.parquet"), &POSTURES).unwrap();
-    let lateral_beyond = |ing: &Path| -> (Vec<f64>, Vec<f64>, usize) {
-        let (ingested, _) = babble_schemas::read_table(&ing.join("ingest/samples.parquet"), &SAMPLES).unwrap();
-        use babble_schemas::ingest::samples as sc;
-        let xs = ingested.points(sc::X, sc::Y, sc::Z).unwrap();
-        let commands: Vec<&[f64]> = (0..ingested.rows()).map(|i| ingested.get(sc::Q_COMMAND).unwrap().row(i)).collect();
+    let lateral_beyond = |commands: &[Vec<f64>], xs: &[[f64; 3]]| -> (Vec<f64>, Vec<f64>, usize) {
         // The sim node, like a tracker, measures every frame anew: the bag's pose is
         // one frame, the table's the mean of the adapter's window. They differ by the
         // camera noise (4 mm in depth, bounded 1 mm laterally per frame), not by the
@@ -303,7 +305,7 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
         use babble_schemas::goal_space::postures as pc;
         for (i, p) in postures.points(pc::X, pc::Y, pc::Z).unwrap().iter().enumerate() {
             let sent = postures.get(pc::Q_SENT).unwrap().row(i);
-            if let Some(row) = commands.iter().position(|c| *c == sent) {
+            if let Some(row) = commands.iter().position(|c| c.as_slice() == sent) {
                 paired += 1;
                 off.push((0..3).map(|k| (xs[row][k] - p[k]).powi(2)).sum::<f64>().sqrt());
                 let lateral = (xs[row][1] - p[1]).abs().max((xs[row][2] - p[2]).abs());
@@ -315,7 +317,7 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
         off.sort_by(f64::total_cmp);
         (off, beyond, paired)
     };
-    let (_, on_receipt, _) = lateral_beyond(&ing);
+    let (_, on_receipt, _) = lateral_beyond(&bag_commands, &bag_xs);
     println!(
         "on receive time, {} of {} postures paired with another posture's frame",
         on_receipt.len(),
@@ -336,12 +338,9 @@ fn timing_live_smoke_over_ros_recorded_and_resumed() {
     assert!(o.ok, "{}", o.stderr);
     let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
     assert_eq!(report["unmatched_commands"], 0, "on header stamps every command is answered: {report}");
-    let (on_stamps, _) = babble_schemas::read_table(&ing_header.join("ingest/samples.parquet"), &SAMPLES).unwrap();
-    let on_stamps: Vec<&[f64]> = (0..on_stamps.rows())
-        .map(|i| on_stamps.get(babble_schemas::ingest::samples::Q_COMMAND).unwrap().row(i))
-        .collect();
-    assert!(on_stamps == logged, "on header stamps the bag's commands are every recorded one, in order");
-    let (off, beyond, paired) = lateral_beyond(&ing_header);
+    let (stamped_commands, stamped_xs) = samples(&ing_header);
+    assert!(stamped_commands == logged, "on header stamps the bag's commands are every recorded one, in order");
+    let (off, beyond, paired) = lateral_beyond(&stamped_commands, &stamped_xs);
     assert_eq!(paired, postures.rows(), "a posture's command is missing from the bag");
     assert!(off[off.len() / 2] < 6e-3, "median |x_bag − x_table| = {} m", off[off.len() / 2]);
     assert!(

@@ -439,7 +439,6 @@ mod tests {
     /// the second command; `stamped` false: every header stamp 0, as from a publisher
     /// that does not stamp.
     fn late_answer(stamped: bool) -> Vec<u8> {
-        use std::collections::BTreeMap;
         let mut out = std::io::Cursor::new(Vec::new());
         let mut w = mcap::WriteOptions::new().profile("ros1").create(&mut out).unwrap();
         let mut add = |t: &ros1::MsgType, topic: &str| {
