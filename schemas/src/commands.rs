@@ -32,6 +32,17 @@ impl Commands {
         *self == Self::pam()
     }
 
+    /// A contract's unit on this arm: the contracts state commands in MPa (`MPa`, `MPa²`,
+    /// `m/MPa`, `MPa/m`), and on another arm each `MPa` is its command unit, so the
+    /// field metadata pyarrow, polars and DuckDB show says `activation`, not `MPa`. A PAM
+    /// arm's units are the contract's, so every PAM table keeps its bytes.
+    pub fn unit_of<'a>(&self, contract: &'a str) -> std::borrow::Cow<'a, str> {
+        if self.is_pam() || !contract.contains("MPa") {
+            return contract.into();
+        }
+        contract.replace("MPa", &self.unit).into()
+    }
+
     /// A finite, increasing range and a unit of some letters.
     pub fn valid(&self) -> bool {
         self.range.iter().all(|v| v.is_finite()) && self.range[0] < self.range[1] && !self.unit.trim().is_empty()
@@ -46,3 +57,24 @@ impl Default for Commands {
 
 /// The PAM regulators' highest pressure (MPa), the contracts' command range's top.
 pub const PAM_MAX: f64 = 0.4;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_command_unit_follows_the_arm_and_a_pam_arm_keeps_the_contracts() {
+        let muscle = Commands { unit: "activation".into(), range: [0.0, 1.0] };
+        for (contract, on_muscle) in [
+            ("MPa", "activation"),
+            ("MPa²", "activation²"),
+            ("m/MPa", "m/activation"),
+            ("MPa/m", "activation/m"),
+            ("m", "m"),
+            ("", ""),
+        ] {
+            assert_eq!(muscle.unit_of(contract), on_muscle);
+            assert_eq!(Commands::pam().unit_of(contract), contract);
+        }
+    }
+}

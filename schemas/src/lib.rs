@@ -73,6 +73,10 @@ pub fn catalogue_markdown() -> String {
          `babble.config` (canonical JSON), `babble.config_hash` (SHA-256), `babble.inputs` (JSON map of input table → \
          SHA-256 of its file), `babble.seed`, `babble.version`, `babble.n_muscles`, `babble.arm`, and `babble.writer` (the writing \
          instance's kind, only when it writes another kind's contract).\n\n\
+         On an arm whose commands are not the PAM arm's MPa in [0, 0.4] (a MuJoCo muscle model's activations in \
+         [0, 1]), the command columns hold that arm's unit and range: `babble.commands` (JSON: `unit`, `range`) states \
+         them, and where a contract below says MPa, the column's `unit` field metadata names the arm's unit \
+         (`activation`, `m/activation`, `activation²`). A PAM arm's tables carry neither change.\n\n\
          A contract is named `kind/table`: what the table holds, whichever instance wrote it (its own kind's, or a kind \
          that writes the same contract, such as `active-goal-babbling` writing `goal-babbling/model`). \
          Files live at `RUN_DIR/<instance>/<table>.parquet`; an instance named after its kind (the canonical one) \

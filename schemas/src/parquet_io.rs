@@ -53,7 +53,10 @@ fn arrow_schema(table: &Table) -> Arc<Schema> {
             .schema
             .columns
             .iter()
-            .map(|c| described(Field::new(c.name, c.ty.arrow(table.width), false), c.unit, c.meaning, None))
+            .map(|c| {
+                let unit = table.commands().unit_of(c.unit);
+                described(Field::new(c.name, c.ty.arrow(table.width), false), &unit, c.meaning, None)
+            })
             .collect::<Vec<_>>(),
     ))
 }
