@@ -11,7 +11,8 @@ pub struct ArmArgs {
 #[derive(Args, Clone)]
 struct PlantArgs {
     /// The arm a pipeline's [arm] describes (e.g. a MuJoCo model, pipelines/myoarm.toml),
-    /// with its safety settings, instead of --plant and --preset.
+    /// with its safety settings, instead of --plant and --preset. A file with only an
+    /// [arm] table will do.
     #[arg(long, conflicts_with_all = ["plant", "preset"])]
     pipeline: Option<std::path::PathBuf>,
     /// Backend: `sim` (the simulated PAM arm), `planar` or `spatial` (N-link rehearsal arms).
@@ -28,8 +29,7 @@ struct PlantArgs {
 impl PlantArgs {
     fn open(&self) -> Result<Arm> {
         if let Some(path) = &self.pipeline {
-            let pipeline = babble_runner::Pipeline::load(path, &[])?;
-            return Ok(pipeline.arm.open(self.seed)?);
+            return Ok(babble_runner::Pipeline::load_arm(path, &[])?.open(self.seed)?);
         }
         let plant = open_plant(&self.plant, &self.preset, self.seed)?;
         Ok(Arm::new(plant, SafetyConfig::default()))

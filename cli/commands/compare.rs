@@ -86,8 +86,8 @@ pub struct TruthArgs {
 pub fn truth(args: TruthArgs) -> Result<()> {
     let mut request = match &args.pipeline {
         Some(path) => {
-            let pipeline = babble_runner::Pipeline::load(path, &args.sets)?;
-            babble_study::truth::TruthRequest::on_arm(pipeline.arm, args.reaches)?
+            let arm = babble_runner::Pipeline::load_arm(path, &args.sets)?;
+            babble_study::truth::TruthRequest::on_arm(arm, args.reaches)?
         }
         None => babble_study::truth::TruthRequest::new(&args.preset, args.reaches),
     };

@@ -61,15 +61,11 @@ pub fn run(args: SimArmArgs) -> Result<()> {
     let ros = RosConfig { master_uri: master.clone(), host: args.host, ..RosConfig::default() };
     let plant = match &args.pipeline {
         Some(path) => {
-            let pipeline = babble_runner::Pipeline::load(path, &[])?;
-            if !pipeline.arm.is_simulated() {
-                bail!(
-                    "--pipeline {}: its arm is `{}`, not a simulated one to serve",
-                    path.display(),
-                    pipeline.arm.plant
-                );
+            let arm = babble_runner::Pipeline::load_arm(path, &[])?;
+            if !arm.is_simulated() {
+                bail!("--pipeline {}: its arm is `{}`, not a simulated one to serve", path.display(), arm.plant);
             }
-            pipeline.arm.open_plant(args.seed)?
+            arm.open_plant(args.seed)?
         }
         None => babble_arm::open_plant(&args.plant, &args.preset, args.seed)?,
     };

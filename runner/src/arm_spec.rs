@@ -20,7 +20,9 @@ pub struct ArmSpec {
     #[serde(default = "default_plant")]
     pub plant: String,
     /// `paper`, `stationary`, `paper-robot`, `file:PATH` (a preset file) or `stage:NAME`
-    /// (the twin instance NAME of kind `calibrate` writes) for sim; the link count for planar.
+    /// (the twin instance NAME of kind `calibrate` writes) for sim; the link count for planar;
+    /// for mujoco, the arm's name, which defaults to the model's (`myofinger_v0` for
+    /// `myo-sim:legacy/finger/myofinger_v0.xml`): a MuJoCo arm is never the paper's.
     #[serde(default = "default_preset")]
     pub preset: String,
     /// The safety layer's limits; `max_step` not given is half the arm's range
@@ -67,6 +69,15 @@ pub const MUJOCO_PLANT: &str = "mujoco";
 
 const MUJOCO_UNDESCRIBED: &str =
     "plant = \"mujoco\" needs [arm.mujoco] with at least `model` (an MJCF file) and `marker` (the hand's site)";
+
+/// A MuJoCo model's name: a built-in model's own, or its file's stem.
+fn model_name(model: &str) -> String {
+    let path = Path::new(model.strip_prefix(babble_mujoco::MYO_SIM).unwrap_or(model));
+    match path.file_stem().and_then(|s| s.to_str()) {
+        Some(stem) if !stem.is_empty() => stem.to_string(),
+        _ => model.to_string(),
+    }
+}
 
 /// What marks a preset as the twin a pipeline's `calibrate` instance writes.
 pub const STAGE_PRESET: &str = "stage:";
@@ -192,6 +203,9 @@ impl ArmSpec {
                 }
             };
             mujoco.model_sha256 = Some(hash);
+            if self.preset == PAPER_PRESET {
+                self.preset = model_name(&mujoco.model);
+            }
         }
         if let Some(path) = self.preset.strip_prefix(babble_arm::sim::preset_file::PREFIX) {
             let hash = babble_schemas::file_hash(Path::new(path))

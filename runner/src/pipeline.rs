@@ -93,20 +93,34 @@ impl Pipeline {
         Self::parse(&source.text()?, &source.origin(), sets)
     }
 
+    /// The checked arm of a pipeline file, or of a file that only describes an arm
+    /// (`[arm]`, no seed, no stages), with `--set` overrides applied as `babble run`
+    /// applies them: what `babble arm info`, `arm scale`, `sim-arm` and `truth` need, so a
+    /// researcher can look at a new arm before writing any stage. Its stages, if any,
+    /// are not built; a file without `[arm]` describes the default (paper) arm, as
+    /// `babble run` would.
+    pub fn load_arm(path: &Path, sets: &[String]) -> Result<ArmSpec, RunError> {
+        let source = crate::PipelineSource::resolve(path)?;
+        let origin = source.origin();
+        let bad = |msg: String| RunError::Pipeline(babble_files::cut(&format!("{origin}: {msg}")));
+        let mut table: toml::Table = toml::from_str(&source.text()?).map_err(|e| bad(e.to_string()))?;
+        // An arm's file needs no seed: the commands that read it take their own.
+        table.entry("seed").or_insert(toml::Value::Integer(0));
+        let mut file: PipelineFile = table.try_into().map_err(|e: toml::de::Error| bad(e.to_string()))?;
+        apply_sets(&mut file, sets).map_err(|e| bad(e.to_string()))?;
+        let mut arm = file.arm;
+        arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
+        let facts = arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+        arm.settle_on(&facts);
+        Ok(arm)
+    }
+
     pub fn parse(text: &str, origin: &str, sets: &[String]) -> Result<Self, RunError> {
         // A parser echoes the offending line, and a --set its value: cut to a readable length.
         let bad = |msg: String| RunError::Pipeline(babble_files::cut(&format!("{origin}: {msg}")));
         let graph = |error: GraphError| RunError::Graph { origin: origin.to_string(), error };
         let mut file: PipelineFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
-        for set in sets {
-            if set.len() > MAX_SET_BYTES {
-                return Err(bad(format!(
-                    "a --set of {} bytes is longer than a setting may be ({MAX_SET_BYTES} bytes): {set}",
-                    set.len()
-                )));
-            }
-            apply_set(&mut file, set).map_err(|e| bad(e.to_string()))?;
-        }
+        apply_sets(&mut file, sets).map_err(|e| bad(e.to_string()))?;
         // Check the arm now, before any stage moves it.
         file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
         let facts = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
@@ -521,6 +535,17 @@ fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> 
     }
 }
 
+/// Every `--set`, in order, each of a bounded length.
+fn apply_sets(file: &mut PipelineFile, sets: &[String]) -> Result<(), SetError> {
+    for set in sets {
+        if set.len() > MAX_SET_BYTES {
+            return Err(SetError::TooLong { bytes: set.len(), set: set.clone() });
+        }
+        apply_set(file, set)?;
+    }
+    Ok(())
+}
+
 /// `--set NAME.key=value` (or `arm.key=value`, `seed=value`): the value is read as
 /// TOML (numbers, booleans, arrays), or taken as a string when it is not TOML. NAME is
 /// an instance of the pipeline, or a stage kind, which adds its canonical instance.
@@ -595,6 +620,8 @@ pub const MAX_SET_DEPTH: usize = 8;
 pub enum SetError {
     #[error("--set {set}: expected stage.key=value")]
     NoValue { set: String },
+    #[error("a --set of {bytes} bytes is longer than a setting may be ({MAX_SET_BYTES} bytes): {set}")]
+    TooLong { bytes: usize, set: String },
     #[error(
         "--set {start}…: a key of more than {MAX_SET_DEPTH} dotted parts; keys are stage.key, arm.group.key or seed"
     )]
@@ -662,6 +689,43 @@ mod tests {
         let e = bad("arm=no/such/pipeline.toml".into());
         assert!(e.contains("--set arm=no/such/pipeline.toml") && e.contains("no/such/pipeline.toml"), "{e}");
         assert!(bad("arm=3".into()).contains("give a pipeline file"), "a number is no pipeline");
+    }
+
+    #[test]
+    fn an_arm_is_read_from_a_file_with_no_stages_and_a_misspelt_table_is_named() {
+        let dir = tempfile::tempdir().unwrap();
+        let write = |name: &str, text: &str| {
+            let path = dir.path().join(name);
+            std::fs::write(&path, text).unwrap();
+            path
+        };
+        let arm_only =
+            write("arm.toml", "[arm]\nplant = \"planar\"\npreset = \"3\"\n[arm.safety]\nmax_rate_hz = 4.0\n");
+        let arm = Pipeline::load_arm(&arm_only, &[]).unwrap();
+        assert_eq!((arm.plant.as_str(), arm.preset.as_str(), arm.safety.max_rate_hz), ("planar", "3", 4.0));
+        assert!(arm.safety.max_step.is_finite(), "the step bound is settled on the arm's range, as a pipeline's is");
+        assert!(Pipeline::load(&arm_only, &[]).is_err(), "a run still needs stages");
+        let set = Pipeline::load_arm(&arm_only, &["arm.preset=\"4\"".into()]).unwrap();
+        assert_eq!(set.preset, "4", "a --set applies as on a run");
+        // A --set longer than any setting is refused by both, before it is parsed.
+        let long = format!("arm.preset=\"{}\"", "4".repeat(MAX_SET_BYTES));
+        for e in [
+            Pipeline::load_arm(&arm_only, std::slice::from_ref(&long)).err().unwrap().to_string(),
+            Pipeline::parse(MINI, "mini", std::slice::from_ref(&long)).err().unwrap().to_string(),
+        ] {
+            assert!(e.contains("is longer than a setting may be (65536 bytes)"), "{}", &e[..200.min(e.len())]);
+        }
+        // A pipeline's stages are not built: one a run would refuse does not stop `arm info`.
+        let staged =
+            write("staged.toml", "seed = 1\n[arm]\nplant = \"planar\"\npreset = \"2\"\n[stages.no-such-kind]\n");
+        assert_eq!(Pipeline::load_arm(&staged, &[]).unwrap().plant, "planar");
+        let e = Pipeline::load_arm(&write("typo.toml", "[Arm]\nplant = \"planar\"\npreset = \"2\"\n"), &[])
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("typo.toml") && e.contains("Arm"), "a misspelt [arm] is not the default arm: {e}");
+        let e = Pipeline::load_arm(&write("bad.toml", "[arm]\nplant = \"nope\"\n"), &[]).err().unwrap().to_string();
+        assert!(e.contains("bad.toml") && e.contains("[arm]"), "{e}");
     }
 
     #[test]
