@@ -159,6 +159,9 @@ fn another_myosuite_model_opens_as_its_own_arm_and_bad_settings_are_named() {
         ("arm.mujoco.marker=\"no_such_site\"", "marker = no_such_site"),
         ("arm.mujoco.actuators=[\"DELT*\", \"NOPE\"]", "actuators = NOPE"),
         ("arm.mujoco.base=\"nobody\"", "base = nobody"),
+        // A site no joint moves: one fixed to the torso, and the marker seen from its own body.
+        ("arm.mujoco.marker=\"torso_root_attach\"", "marker = torso_root_attach: give a site that a joint moves"),
+        ("arm.mujoco.base=\"trapezium_r\"", "relative to base `trapezium_r` (no joint lies between them)"),
         ("arm.mujoco.timestep=0.5", "timestep"),
         ("arm.mujoco.model=\"/no/such/model.xml\"", "no such file"),
         ("arm.mujoco.home=[0.5]", "one per commanded actuator (32)"),
@@ -177,6 +180,45 @@ fn another_myosuite_model_opens_as_its_own_arm_and_bad_settings_are_named() {
         assert!(!o.stderr.contains("panicked"), "{}", o.stderr);
         assert!(!dir.path().join("bad").exists(), "{set}: a refused pipeline wrote a run directory");
     }
+}
+
+/// A model nobody wrote a pipeline for, described by a file of only `[arm]`: myo-sim's
+/// legacy finger, whose joints sit 0.3 m from its bodies' origins. Its reach is its
+/// joints' (0.1 + 0.1 + 0.07 m to the tip), not its bodies' offsets (0.70 m), its name
+/// is its model's, not the paper's, a target site fixed to the world is no marker, and
+/// `babble truth` explores it from the same file.
+#[test]
+fn an_arm_only_file_describes_a_finger_by_its_joints() {
+    let dir = tempfile::tempdir().unwrap();
+    let arm = |marker: &str| {
+        let path = dir.path().join(format!("{marker}.toml"));
+        let model = "myo-sim:legacy/finger/myofinger_v0.xml";
+        std::fs::write(
+            &path,
+            format!("[arm]\nplant = \"mujoco\"\n[arm.mujoco]\nmodel = \"{model}\"\nmarker = \"{marker}\"\n"),
+        )
+        .unwrap();
+        babble_mj(&["arm", "info", "--json", "--pipeline", path.to_str().unwrap()])
+    };
+    let o = arm("IFtip");
+    assert!(o.ok, "{}", o.stderr);
+    let info: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(
+        (info["name"].as_str(), info["muscles"].as_array().map(Vec::len)),
+        (Some("mujoco:myofinger_v0"), Some(5))
+    );
+    let radius = info["reach"]["radius"].as_f64().unwrap();
+    assert!((radius - 0.27).abs() < 1e-9, "reach {radius} m");
+    assert_eq!(info["reach"]["base"], serde_json::json!([0.0, 0.0, 0.3]), "centred on the knuckle's joint");
+    let o = arm("IFtip_target");
+    assert!(!o.ok && o.stderr.contains("marker = IFtip_target: give a site that a joint moves"), "{}", o.stderr);
+    // Its ground truth from the same file, and a --set on it, as on a pipeline.
+    let finger = dir.path().join("IFtip.toml");
+    let truth = dir.path().join("truth");
+    let (f, t) = (finger.to_str().unwrap(), truth.to_str().unwrap());
+    let o =
+        babble_mj(&["truth", "--pipeline", f, "--set", "arm.preset=\"finger\"", "--reaches", "20", "--out", t, "-q"]);
+    assert!(o.ok && o.stdout.contains("`mujoco:finger@"), "{}{}", o.stdout, o.stderr);
 }
 
 #[test]
@@ -234,6 +276,11 @@ fn a_myoarm_run_is_the_same_bits_on_two_threads_replayed_and_resumed() {
     assert!(run_of("safety layer").starts_with("commands clamped to [0, 1] activation"), "{}", run_of("safety layer"));
     assert!(ledger.iter().all(|e| !e["run"].as_str().unwrap().contains("MPa")), "a run value in MPa: {md}");
     assert!(md.contains("### Fig. 1: the arm's reached positions and goal space (no skeleton"), "{md}");
+    // And so do the tables' own column units, which pyarrow, polars and DuckDB show.
+    let o = babble_mj(&["inspect", one.join("goal-babbling/samples.parquet").to_str().unwrap()]);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(o.stdout.contains("[activation]") && o.stdout.contains("[m/activation]"), "{}", o.stdout);
+    assert!(!o.stdout.contains("[MPa") && !o.stdout.contains("MPa]"), "a column in MPa: {}", o.stdout);
 
     let two = dir.path().join("two");
     run_tiny(&two, &["--threads", "2"]);

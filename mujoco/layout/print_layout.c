@@ -37,6 +37,8 @@ int main(void) {
   VALUE("INT_IMPLICIT", mjINT_IMPLICIT);
   VALUE("INT_IMPLICITFAST", mjINT_IMPLICITFAST);
   VALUE("STATE_INTEGRATION", mjSTATE_INTEGRATION);
+  VALUE("JNT_FREE", mjJNT_FREE);
+  VALUE("JNT_SLIDE", mjJNT_SLIDE);
   VALUE("WARN_BADQACC", mjWARN_BADQACC);
   VALUE("NWARNING", mjNWARNING);
   printf("pub const SIZEOF_WARNING_STAT: usize = %zu;\n", sizeof(mjWarningStat));
@@ -47,9 +49,9 @@ int main(void) {
   MODEL(nq); MODEL(nv); MODEL(nu); MODEL(na); MODEL(nbody); MODEL(njnt); MODEL(nsite);
   printf("    pub const opt_timestep: usize = %zu;\n", offsetof(mjModel, opt) + offsetof(mjOption, timestep));
   printf("    pub const opt_integrator: usize = %zu;\n", offsetof(mjModel, opt) + offsetof(mjOption, integrator));
-  MODEL(body_parentid); MODEL(body_jntnum); MODEL(body_pos);
-  MODEL(jnt_bodyid); MODEL(jnt_pos);
-  MODEL(site_bodyid); MODEL(site_pos);
+  MODEL(body_parentid); MODEL(body_jntnum);
+  MODEL(jnt_type); MODEL(jnt_bodyid); MODEL(jnt_pos); MODEL(jnt_range);
+  MODEL(site_bodyid);
   MODEL(actuator_ctrlrange);
   printf("}\n\n/// `mjData`: the clock, warnings and array pointers.\npub mod data {\n");
   DATA(time); DATA(warning);

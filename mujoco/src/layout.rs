@@ -19,6 +19,8 @@ pub const INT_RK4: i32 = 1;
 pub const INT_IMPLICIT: i32 = 2;
 pub const INT_IMPLICITFAST: i32 = 3;
 pub const STATE_INTEGRATION: i32 = 16383;
+pub const JNT_FREE: i32 = 0;
+pub const JNT_SLIDE: i32 = 2;
 pub const WARN_BADQACC: i32 = 5;
 pub const NWARNING: i32 = 7;
 pub const SIZEOF_WARNING_STAT: usize = 8;
@@ -39,11 +41,11 @@ pub mod model {
     pub const opt_integrator: usize = 1040;
     pub const body_parentid: usize = 1808;
     pub const body_jntnum: usize = 1840;
-    pub const body_pos: usize = 1912;
+    pub const jnt_type: usize = 2104;
     pub const jnt_bodyid: usize = 2128;
     pub const jnt_pos: usize = 2192;
+    pub const jnt_range: usize = 2224;
     pub const site_bodyid: usize = 2640;
-    pub const site_pos: usize = 2688;
     pub const actuator_ctrlrange: usize = 4992;
 }
 

@@ -20,7 +20,7 @@ mod plant;
 
 pub use config::{MYO_SIM, MujocoConfig, Settle, integrator_code, limits, matches};
 pub use library::{DIR_VAR, VERSION, describe};
-pub use model::{Object, Sim};
+pub use model::{JointKind, Object, Sim};
 pub use plant::{BUILTIN, MAX_MODEL_BYTES, MujocoArm, SettleStats, builtin, can_open, model_path};
 
 /// What can go wrong opening MuJoCo, a model, or a setting of `[arm.mujoco]`.

@@ -21,6 +21,14 @@ pub enum Object {
     Actuator,
 }
 
+/// How a joint moves its body ([`Sim::joint_kind`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    Turns,
+    Slides,
+    Free,
+}
+
 impl Object {
     fn code(self) -> c_int {
         match self {
@@ -199,11 +207,6 @@ impl Sim {
     pub fn body_joints(&self, body: usize) -> usize {
         self.ids(model::body_jntnum, self.nbody())[body] as usize
     }
-    /// A body's origin in its parent's frame (m).
-    pub fn body_offset(&self, body: usize) -> [f64; 3] {
-        let v = &self.numbers(model::body_pos, 3 * self.nbody())[3 * body..3 * body + 3];
-        [v[0], v[1], v[2]]
-    }
     pub fn joint_body(&self, joint: usize) -> usize {
         self.ids(model::jnt_bodyid, self.njnt())[joint] as usize
     }
@@ -212,13 +215,22 @@ impl Sim {
         let v = &self.numbers(model::jnt_pos, 3 * self.njnt())[3 * joint..3 * joint + 3];
         [v[0], v[1], v[2]]
     }
+    /// How a joint moves its body: it turns it about its anchor (a hinge or a ball,
+    /// `Turns`), translates it (`Slides`), or frees it (`Free`).
+    pub fn joint_kind(&self, joint: usize) -> JointKind {
+        match self.ids(model::jnt_type, self.njnt())[joint] {
+            layout::JNT_FREE => JointKind::Free,
+            layout::JNT_SLIDE => JointKind::Slides,
+            _ => JointKind::Turns,
+        }
+    }
+    /// A joint's range `[lo, hi]` (`[0, 0]` when the model leaves it unlimited).
+    pub fn joint_range(&self, joint: usize) -> [f64; 2] {
+        let v = &self.numbers(model::jnt_range, 2 * self.njnt())[2 * joint..2 * joint + 2];
+        [v[0], v[1]]
+    }
     pub fn site_body(&self, site: usize) -> usize {
         self.ids(model::site_bodyid, self.nsite())[site] as usize
-    }
-    /// A site in its body's frame (m).
-    pub fn site_offset(&self, site: usize) -> [f64; 3] {
-        let v = &self.numbers(model::site_pos, 3 * self.nsite())[3 * site..3 * site + 3];
-        [v[0], v[1], v[2]]
     }
     pub fn ctrl_range(&self, actuator: usize) -> [f64; 2] {
         let v = &self.numbers(model::actuator_ctrlrange, 2 * self.nu())[2 * actuator..2 * actuator + 2];

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::MujocoError;
 use crate::config::{MYO_SIM, MujocoConfig, integrator_code, matches};
-use crate::model::{Object, Sim};
+use crate::model::{JointKind, Object, Sim};
 
 pub struct MujocoArm {
     info: ArmInfo,
@@ -110,6 +110,24 @@ impl MujocoArm {
         };
         let marker = find(&sim, Object::Site, &config.marker, "marker")?;
         let base = find(&sim, Object::Body, &config.base, "base")?;
+        if !moves_in(&sim, sim.site_body(marker), base) {
+            // A target or a site on the base would be "observed" at one place forever,
+            // and every stage after would learn nothing, silently.
+            // Deepest first: a hand's or a fingertip's sites lead the list.
+            let depth = |mut b: usize| std::iter::from_fn(|| (b != 0).then(|| b = sim.body_parent(b))).count();
+            let mut moving: Vec<usize> = (0..sim.nsite()).filter(|&s| moves_in(&sim, sim.site_body(s), base)).collect();
+            moving.sort_by_key(|&s| std::cmp::Reverse(depth(sim.site_body(s))));
+            let moving: Vec<String> = moving.into_iter().filter_map(|s| sim.name(Object::Site, s)).collect();
+            return Err(MujocoError::Setting {
+                key: "marker",
+                value: config.marker.clone(),
+                expected: format!(
+                    "a site that a joint moves relative to base `{}` (no joint lies between them); sites that move: {}",
+                    config.base,
+                    if moving.is_empty() { "none".into() } else { shortlist(&moving) }
+                ),
+            });
+        }
         let muscles = commanded
             .iter()
             .map(|&a| {
@@ -133,7 +151,7 @@ impl MujocoArm {
             // The shortest hold: the robot time of a command's observation says its own.
             command_rate_hz: 1.0 / config.settle.min_s.max(config.settle.window_s).max(sim.timestep()),
             home: home.clone(),
-            reach: Some(reach),
+            reach,
         };
         let mut arm = MujocoArm {
             info,
@@ -427,12 +445,36 @@ fn common_range(sim: &Sim, commanded: &[usize]) -> Result<[f64; 2], MujocoError>
     Ok(first)
 }
 
-/// The ball the marker never leaves: centred on the outermost body of the marker's
-/// chain that moves (its first joint's anchor, in the base frame as the model
-/// stands), with the sum of the chain's offsets from there to the marker as radius
-/// (the links' lengths: an upper bound, as the PAM arm's reach is).
-fn reach(sim: &Sim, marker: usize, base: usize) -> Reach {
-    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+/// Whether a joint lies between `body` and the `base` body: on `body`'s chain below
+/// `base`, or anywhere on it when `base` is not one of its ancestors.
+fn moves_in(sim: &Sim, mut body: usize, base: usize) -> bool {
+    while body != 0 && body != base {
+        if sim.body_joints(body) > 0 {
+            return true;
+        }
+        body = sim.body_parent(body);
+    }
+    false
+}
+
+/// The ball the marker never leaves: centred on the anchor of the first joint of the
+/// root-most moving body of the marker's chain (in the base frame as the model stands),
+/// with as radius the length of a path from there to the marker through points whose
+/// distances no hinge or ball changes: each moving body's joint anchors (fixed in its
+/// parent too), each fixed body's origin. By the triangle inequality that is an upper
+/// bound, as the PAM arm's reach is, and exact for a straight chain; a model whose
+/// joints sit away from their bodies' origins (myo-sim's legacy finger) is measured by
+/// its joints, not by its bodies' offsets. A slide adds its travel; a free joint or an
+/// unlimited slide leaves the marker no bound (None: lengths then need `[arm.measured]`).
+fn reach(sim: &Sim, marker: usize, base: usize) -> Option<Reach> {
+    let dist =
+        |a: [f64; 3], b: [f64; 3]| ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt();
+    // At the model's reference pose (as loaded), so every joint's transform is the
+    // identity and a body's final frame places all its anchors.
+    let world = |body: usize, local: [f64; 3]| -> [f64; 3] {
+        let (o, r) = sim.body_frame(body);
+        std::array::from_fn(|i| o[i] + r[3 * i] * local[0] + r[3 * i + 1] * local[1] + r[3 * i + 2] * local[2])
+    };
     let mut chain = Vec::new();
     let mut body = sim.site_body(marker);
     while body != 0 {
@@ -440,24 +482,32 @@ fn reach(sim: &Sim, marker: usize, base: usize) -> Reach {
         body = sim.body_parent(body);
     }
     // The root-most moving body: every body above it is fixed to the world.
-    let Some(top) = chain.iter().rposition(|&b| sim.body_joints(b) > 0) else {
-        return Reach { base: [0.0; 3], radius: norm(sim.site_offset(marker)) };
-    };
-    let mut radius = norm(sim.site_offset(marker));
-    for &b in &chain[..top] {
-        radius += norm(sim.body_offset(b));
+    let top = chain.iter().rposition(|&b| sim.body_joints(b) > 0)?;
+    let (mut at, mut radius) = (sim.site_position(marker), 0.0);
+    for &b in &chain[..=top] {
+        let joints: Vec<usize> = (0..sim.njnt()).filter(|&j| sim.joint_body(j) == b).collect();
+        let points: Vec<[f64; 3]> = match joints.is_empty() {
+            true => vec![world(b, [0.0; 3])],
+            false => joints.iter().rev().map(|&j| world(b, sim.joint_offset(j))).collect(),
+        };
+        for p in points {
+            radius += dist(at, p);
+            at = p;
+        }
+        for &j in &joints {
+            let [lo, hi] = sim.joint_range(j);
+            match sim.joint_kind(j) {
+                JointKind::Free => return None,
+                JointKind::Slides if lo == 0.0 && hi == 0.0 => return None,
+                JointKind::Slides => radius += (hi - lo).max(lo.abs()).max(hi.abs()),
+                JointKind::Turns => {}
+            }
+        }
     }
-    let top = chain[top];
-    let joint = (0..sim.njnt()).find(|&j| sim.joint_body(j) == top);
-    let anchor = joint.map(|j| sim.joint_offset(j)).unwrap_or([0.0; 3]);
-    radius += norm(anchor);
-    let (o, r) = sim.body_frame(top);
-    let world: [f64; 3] =
-        std::array::from_fn(|i| o[i] + r[3 * i] * anchor[0] + r[3 * i + 1] * anchor[1] + r[3 * i + 2] * anchor[2]);
     let (bo, br) = sim.body_frame(base);
-    let d = [world[0] - bo[0], world[1] - bo[1], world[2] - bo[2]];
+    let d = [at[0] - bo[0], at[1] - bo[1], at[2] - bo[2]];
     let centre = std::array::from_fn(|i| br[i] * d[0] + br[3 + i] * d[1] + br[6 + i] * d[2]);
-    Reach { base: centre, radius }
+    Some(Reach { base: centre, radius })
 }
 
 /// Whether `path` is a MuJoCo model this build can open, without opening it as an arm.
