@@ -939,7 +939,8 @@ def block_myoarm_why(t, _table):
 
 
 WHY_VARIANTS = {"base": "the pipeline as it is", "settle": "the settle cap × 4",
-                "sigma": "exploration noise σ halved", "radius": "prototype radius r and width halved"}
+                "sigma": "exploration noise σ halved", "radius": "prototype radius r and width halved",
+                "home": "home at half the activation (goal space re-estimated)"}
 
 
 def block_myoarm_why_variants(t, _table):
@@ -1357,9 +1358,14 @@ def why_settle(pipeline):
 def why_variants(run, pipeline):
     """docs/mujoco.md's variants of a stored myoArm run's goal babbling: its own
     settings (at its seed), then one change each, derived from those settings."""
+    import pyarrow.parquet as pq
     config = json.loads((run / "goal-babbling" / "stage.json").read_text())["config"]
     seed = json.loads((run / "manifest.json").read_text())["seed"]
     settle = why_settle(pipeline)
+    # The home every learner starts from, at half its co-contraction: each muscle's
+    # activation at home (the middle of the range by the pipeline's rule) halved.
+    q_home = pq.read_table(run / "goal-space" / "home.parquet").column("q_home")[0].as_py()
+    home = "[" + ",".join(repr(q / 2) for q in q_home) + "]"
     base = [f"seed={seed}"]
     return [
         ("base", base),
@@ -1367,7 +1373,14 @@ def why_variants(run, pipeline):
         ("sigma", base + [f"goal-babbling.sigma={config['sigma'] / 2!r}"]),
         ("radius", base + [f"goal-babbling.radius={config['radius'] / 2!r}",
                            f"goal-babbling.width={config['width'] / 2!r}"]),
+        ("home", base + [f"arm.mujoco.home={home}"]),
     ]
+
+
+def why_stages(name):
+    """The stages a variant reruns: goal babbling from the stored goal space, but a
+    variant of the home re-estimates the goal space from it (it records the home)."""
+    return ["goal-space", "goal-babbling"] if name == "home" else ["goal-babbling"]
 
 
 # The settle variant's cap, as a multiple of the pipeline's.
@@ -1377,7 +1390,7 @@ WHY_SETTLE_FACTOR = 4
 def main(argv):
     if argv[:1] == ["why-variants"] and len(argv) == 3:
         for name, sets in why_variants(pathlib.Path(argv[1]), pathlib.Path(argv[2])):
-            print(name, " ".join(f"--set {s}" for s in sets))
+            print(name, ",".join(why_stages(name)), " ".join(f"--set {s}" for s in sets))
         return 0
     if argv[:2] == ["measure", "myoarm-why"] and len(argv) == 5:
         measure_myoarm_why(*(pathlib.Path(a) for a in argv[2:]))

@@ -110,15 +110,18 @@ for w in "${which[@]}"; do
       # docs/mujoco.md's one-seed and "why" tables: the same seed-1 run as myoarm-truth's,
       # measured from its tables by docs/mujoco/why.py beside pipelines/paper.toml's seed 1
       # (seconds), and its goal babbling continued from its goal space for 8000 samples,
-      # the pipeline's settings against one change each (4 runs, 21 min of one core here).
+      # the pipeline's settings against one change each (5 runs, about 27 min of one core here).
       run="${MYOARM_RUN:-$out/myoarm-seed1}"
       [ -f "$run/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed=1 --out "$run" --quiet
       "$babble" run pipelines/paper.toml --set seed=1 --out "$out/paper-seed1" --quiet >/dev/null
-      # One line per variant: its name, then its --set arguments (derived from the run's own settings).
-      "$py" docs/results/update.py why-variants "$run" pipelines/myoarm.toml | while read -r name sets; do
-        # shellcheck disable=SC2086 # the sets are words without spaces
-        "$babble" run pipelines/myoarm.toml --data "$run" --only goal-babbling --quiet --out "$out/myoarm-why/$name" \
-          --set goal-babbling.samples=8000 $sets >/dev/null
+      # One line per variant: its name, the stages it reruns in order, then its --set
+      # arguments (derived from the run's own settings).
+      "$py" docs/results/update.py why-variants "$run" pipelines/myoarm.toml | while read -r name stages sets; do
+        for stage in ${stages//,/ }; do
+          # shellcheck disable=SC2086 # the sets are words without spaces
+          "$babble" run pipelines/myoarm.toml --data "$run" --only "$stage" --quiet --out "$out/myoarm-why/$name" \
+            --set goal-babbling.samples=8000 $sets >/dev/null
+        done
       done
       "$py" docs/results/update.py measure myoarm-why "$run" "$out/paper-seed1" "$out/myoarm-why" ;;
     myoarm-compare)
