@@ -218,6 +218,40 @@ fn compare_judges_both_pipelines_on_one_ground_truth() {
     compare(&alone_truth, "2", &[&active_m], &shipped);
     assert_eq!(rows(&with_truth, "active"), rows(&alone_truth, "active"));
     assert!(md.contains("datasets/truth-sim-paper"), "{md}");
+    // Parts compared apart (other machines, other days) merge into the comparison of
+    // all their runs at once, table for table; the report only adds where it came from.
+    let (paper_truth, merged) = (dir.path().join("t3"), dir.path().join("merged"));
+    compare(&paper_truth, "1", &[&paper_m], &shipped);
+    let (pp, ap, mp) =
+        (paper_truth.display().to_string(), alone_truth.display().to_string(), merged.display().to_string());
+    let merge = |parts: &[&str], out: &str| {
+        let mut args = vec!["compare", "--truth", "datasets/truth-sim-paper", "--out", out, "--quiet"];
+        args.extend(parts.iter().flat_map(|p| ["--merge", *p]));
+        babble(&args)
+    };
+    let o = merge(&[&pp, &ap], &mp);
+    assert!(o.ok && o.stdout.contains("2 runs of 2 parts merged"), "{}", o.stderr);
+    for t in ["points", "curves", "sets", "runs"] {
+        let f = format!("{t}.parquet");
+        let (x, y) = (with_truth.join(&f), merged.join(&f));
+        assert_eq!(babble_schemas::file_hash(&x).unwrap(), babble_schemas::file_hash(&y).unwrap(), "merged {f}");
+    }
+    let report = |d: &Path| {
+        let md = std::fs::read_to_string(d.join("compare.md")).unwrap();
+        match md.find("Merged from 2 comparisons") {
+            Some(i) => format!("{}{}", &md[..i], &md[i + md[i..].find("\n\n").unwrap() + 2..]),
+            None => md,
+        }
+    };
+    assert_eq!(report(&merged), report(&with_truth));
+    // Refused: a run in two parts, a part judged on a truth built in place, and an --out
+    // that is a part.
+    let o = merge(&[&pp, &pp], &dir.path().join("m2").display().to_string());
+    assert!(!o.ok && o.stderr.contains("run paper/") && o.stderr.contains("is in both"), "{}", o.stderr);
+    let o = merge(&[&pp, &dir.path().join("cmp1").display().to_string()], &dir.path().join("m3").display().to_string());
+    assert!(!o.ok && o.stderr.contains("built in place"), "{}", o.stderr);
+    let o = merge(&[&pp, &ap], &ap);
+    assert!(!o.ok && o.stderr.contains("is a part of the merge"), "{}", o.stderr);
     let (truth, provenance) = read_table(&with_truth.join("points.parquet"), &babble_schemas::truth::POINTS).unwrap();
     assert!(truth.rows() > 500);
     assert!(provenance.inputs.contains_key("truth/points"), "{:?}", provenance.inputs);

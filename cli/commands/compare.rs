@@ -13,8 +13,14 @@ pub struct CompareArgs {
     /// LABEL=DIR per method: a study directory (its runs/<variant>/<seed>/), a directory
     /// of runs (one variant of a study) or one run. The first method is the reference
     /// whose final error the others must reach.
-    #[arg(required = true, value_name = "LABEL=DIR", value_parser = parse_method)]
+    #[arg(required_unless_present = "merge", value_name = "LABEL=DIR", value_parser = parse_method)]
     methods: Vec<(String, PathBuf)>,
+    /// Instead of methods: a comparison `babble compare --out` wrote, once per part, to
+    /// merge into one (parts of other runs, say seeds compared on different machines,
+    /// all on the --truth given and with the same settings). The merged tables are
+    /// those of comparing every part's runs at once.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["methods", "every", "seed"], requires = "truth")]
+    merge: Vec<PathBuf>,
     /// Where the tables, compare.md, compare.json and the figure go.
     #[arg(long, default_value = "runs/compare")]
     out: PathBuf,
@@ -44,6 +50,13 @@ fn parse_method(s: &str) -> Result<(String, PathBuf)> {
 }
 
 pub fn run(args: CompareArgs) -> Result<()> {
+    if !args.merge.is_empty() {
+        let truth = args.truth.as_deref().expect("clap requires --truth with --merge");
+        let (c, md) = babble_study::merge_comparisons(&args.merge, truth, &args.out)?;
+        println!("{md}");
+        println!("{} runs of {} parts merged into {}", c.runs.len(), args.merge.len(), args.out.display());
+        return Ok(());
+    }
     let mut request = CompareRequest::new(args.methods);
     request.truth = args.truth;
     request.reaches = args.reaches;

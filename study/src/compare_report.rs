@@ -90,6 +90,15 @@ pub fn markdown(c: &Comparison) -> String {
         c.request.steps,
         c.request.every
     );
+    if !c.request.merged.is_empty() {
+        let parts: Vec<String> = c.request.merged.iter().map(|p| format!("`{}`", p.display())).collect();
+        let _ = writeln!(
+            out,
+            "Merged from {} comparisons (`babble compare --merge`): {}.\n",
+            parts.len(),
+            parts.join(", ")
+        );
+    }
     let _ = writeln!(
         out,
         "| method | runs | samples | commands | final mean error (cm) | on the interior (cm) | F1 goal-space/goals | F1 X_S | goals | X_S goals | Fig. 7 goals |"

@@ -75,6 +75,26 @@ pub fn run_comparison(
     Ok((c, md))
 }
 
+/// Merge the comparisons in `parts`, all judged on the truth in `truth` ([`compare::merge`]),
+/// and write the merged tables, `compare.md`, `compare.json` and the figure into `out`.
+pub fn merge_comparisons(
+    parts: &[PathBuf],
+    truth: &Path,
+    out: &Path,
+) -> Result<(compare::Comparison, String), StudyError> {
+    let out_full = std::path::absolute(out).unwrap_or_else(|_| out.to_path_buf());
+    if let Some(part) = parts.iter().find(|p| std::path::absolute(p).is_ok_and(|p| p == out_full)) {
+        return Err(StudyError::Request(format!(
+            "--out {} is a part of the merge; write the merged comparison into a directory of its own",
+            part.display()
+        )));
+    }
+    let c = compare::merge(parts, truth)?;
+    c.write(out)?;
+    let md = compare_report::write(&c, out)?;
+    Ok((c, md))
+}
+
 impl From<babble_schemas::SchemaError> for StudyError {
     fn from(e: babble_schemas::SchemaError) -> Self {
         StudyError::Run(e.to_string())

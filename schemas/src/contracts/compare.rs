@@ -68,6 +68,13 @@ pub const RUNS: TableSchema = TableSchema {
             "goals where CMA-ES's draws have the smaller error and the larger variance (gmm-evaluate)",
         ),
         Column::new("fig7_compared", U32, "", "goals gmm-evaluate compared"),
+        Column::new(
+            "period_s",
+            F64,
+            "s",
+            "seconds per robot command of the run's arm (its learner's robot time over its commands): `curves`' \
+             robot_time_s is commands times this",
+        ),
     ],
 };
 
@@ -102,4 +109,5 @@ crate::columns!(RUNS => runs {
     FINAL_INTERIOR_MEAN_M: F64 = "final_interior_mean_m",
     FIG7_GOALS: U32 = "fig7_goals",
     FIG7_COMPARED: U32 = "fig7_compared",
+    PERIOD_S: F64 = "period_s",
 });

@@ -38,9 +38,11 @@ use crate::stats::quantile;
 use crate::truth::{Cell, Truth, TruthRequest, cell, cells_near, position};
 
 mod load;
+mod merge;
 mod output;
 
 use load::{Run, load_run, run_dirs, run_error};
+pub use merge::merge;
 pub use output::{Part, commands_to, summary};
 
 /// What to compare and how.
@@ -60,11 +62,25 @@ pub struct CompareRequest {
     /// Feedback controller of the evaluation (the paper's α = 0.05, T = 30).
     pub gain: f64,
     pub steps: usize,
+    /// The comparisons a merged one was made of ([`merge`]); empty for one compared
+    /// from its runs. Not part of the tables' settings: a merge's tables are those of
+    /// comparing all its runs at once.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub merged: Vec<PathBuf>,
 }
 
 impl CompareRequest {
     pub fn new(methods: Vec<(String, PathBuf)>) -> Self {
-        CompareRequest { methods, truth: None, reaches: 200_000, every: 500, seed: 2026, gain: 0.05, steps: 30 }
+        CompareRequest {
+            methods,
+            truth: None,
+            reaches: 200_000,
+            every: 500,
+            seed: 2026,
+            gain: 0.05,
+            steps: 30,
+            merged: Vec::new(),
+        }
     }
 }
 
@@ -129,6 +145,17 @@ pub struct Comparison {
     pub runs: Vec<RunResult>,
 }
 
+/// Sort runs by method, in the order given, then by seed: not by where they are stored
+/// (a study's `runs/base/10` sorts before `runs/base/2`), so a comparison's rows are the
+/// same however its runs were stored or split into parts ([`merge`]). Stable: runs of
+/// one method and seed keep their order.
+fn in_order<T>(runs: &mut [T], labels: &[String], key: impl Fn(&T) -> (&String, u64)) {
+    runs.sort_by_key(|r| {
+        let (method, seed) = key(r);
+        (labels.iter().position(|l| l == method).unwrap_or(labels.len()), seed)
+    });
+}
+
 /// Rebuild `run`'s model at every checkpoint (0, every, 2·every, …, the last sample).
 fn snapshots(run: &Run, every: usize) -> Result<Vec<(usize, u64, Llm)>, StudyError> {
     let mut model = Llm::new(run.stored.params, run.x_home, &run.q_home);
@@ -161,6 +188,8 @@ pub fn compare(request: &CompareRequest, progress: bool) -> Result<Comparison, S
             runs.push(load_run(label, &d, seed)?);
         }
     }
+    let labels: Vec<String> = request.methods.iter().map(|(l, _)| l.clone()).collect();
+    in_order(&mut runs, &labels, |r| (&r.method, r.seed));
     let arms: BTreeSet<&str> = runs.iter().map(|r| r.arm.as_str()).collect();
     if arms.len() != 1 {
         return Err(StudyError::Request(format!(

@@ -56,6 +56,7 @@ impl Comparison {
                 runs::FINAL_INTERIOR_MEAN_M.with(r.iter().map(|r| r.last().interior_mean_m).collect()),
                 runs::FIG7_GOALS.with(r.iter().map(|r| r.fig7.0).collect()),
                 runs::FIG7_COMPARED.with(r.iter().map(|r| r.fig7.1).collect()),
+                runs::PERIOD_S.with(r.iter().map(|r| r.period).collect()),
             ],
         )
         .map_err(schema)?;
@@ -71,6 +72,9 @@ impl Comparison {
         // it), and each run's samples table by hash.
         let mut config = serde_json::to_value(&self.request).expect("plain data");
         config["methods"] = self.methods().into();
+        if let Some(map) = config.as_object_mut() {
+            map.remove("merged");
+        }
         let mut origin = Origin::new("compare", "compare", &config);
         origin.seed = self.request.seed;
         for r in &self.runs {
