@@ -178,6 +178,40 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
     for t in ["study.parquet", "study_goals.parquet", "study_fits.parquet"] {
         assert!(bytes(&whole.join(t)) == bytes(&lean.join(t)), "{t} differs with --keep tables");
     }
+    // Facts only: the records and the three tables --collect reads, the same study
+    // collected; a run kept so is not rerun (it would start over), a missing one is.
+    let facts = dir.path().join("facts");
+    study(&facts, &["--seeds", "1..3", "--keep", "facts"]);
+    for t in ["study.parquet", "study_goals.parquet", "study_fits.parquet"] {
+        assert!(bytes(&whole.join(t)) == bytes(&facts.join(t)), "{t} differs with --keep facts");
+    }
+    let kept_run = facts.join("runs/base/1");
+    let mut tables: Vec<String> = walk(&kept_run)
+        .iter()
+        .filter(|p| p.extension().is_some_and(|x| x == "parquet"))
+        .map(|p| p.strip_prefix(&kept_run).unwrap().display().to_string())
+        .collect();
+    tables.sort();
+    assert_eq!(tables, ["gmm-evaluate/covariances.parquet", "gmm-evaluate/summary.parquet", "gmm-fit/fits.parquet"]);
+    let listed: serde_json::Value = serde_json::from_slice(&bytes(&kept_run.join("dropped.json"))).unwrap();
+    let samples = &listed["files"]["goal-babbling/samples.parquet"];
+    assert_eq!(samples["sha256"], table_hashes(&whole.join("runs/base/1"))["goal-babbling/samples.parquet"].as_str());
+    println!("seed 1: {} bytes as facts, {} tables only", size(&kept_run), size(&lean.join("runs/base/1")));
+    std::fs::remove_dir_all(facts.join("runs/base/2")).unwrap();
+    let again = study(&facts, &["--seeds", "1..3", "--keep", "facts"]);
+    let statuses: Vec<&str> = again["runs"].as_array().unwrap().iter().map(|r| r["status"].as_str().unwrap()).collect();
+    assert_eq!(statuses, ["kept", "ran", "kept"], "{again}");
+    assert!(bytes(&whole.join("study.parquet")) == bytes(&facts.join("study.parquet")));
+    // A run made by other code (a study continued with another build) is named.
+    let record = kept_run.join("goal-space/stage.json");
+    let mut value = babble_rundir::records::read_sealed(&record).unwrap();
+    value["code"] = "0123456789abcdef".into();
+    std::fs::write(&record, serde_json::to_vec_pretty(&babble_rundir::records::seal(value)).unwrap()).unwrap();
+    let o = babble(&["study", "--collect", facts.to_str().unwrap(), "--quiet"]);
+    assert!(o.ok, "{}", o.stderr);
+    let md = std::fs::read_to_string(facts.join("study.md")).unwrap();
+    assert!(md.contains("runs made by different code**, stage `goal-space`: `0123456789abcdef` in 1 (base/1)"), "{md}");
+
     // What `dropped.json` says brings an image back does, and any `babble run` of a
     // trimmed run first rebuilds Q_cma from the evaluations.
     let (kept, full) = (lean.join("runs/base/2"), whole.join("runs/base/2"));

@@ -46,12 +46,14 @@ pub struct StudyArgs {
     /// job; then `babble study --collect OUT` once all have finished.
     #[arg(long, value_name = "K/N")]
     shard: Option<String>,
-    /// What each finished run keeps: `all`, or `tables` (its tables and records, without
+    /// What each finished run keeps: `all`; `tables` (its tables and records, without
     /// the arm logs, the figures' images and Q_cma, which is rebuilt from the evaluations
-    /// it is a subset of: a third of a paper run's bytes. On the simulated arm the run's
-    /// seed regenerates what went, bit for bit, so it is refused for a real arm;
-    /// the run's record of dropped files says how each comes back).
-    #[arg(long, value_name = "all|tables", default_value = "all")]
+    /// it is a subset of: a third of a paper run's bytes); or `facts` (its records and
+    /// only the tables --collect reads, a few hundred kB: a finished study to carry to
+    /// another machine; a run kept so is not rerun by the study). On the simulated arm the
+    /// run's seed regenerates what went, bit for bit, so both are refused for a real arm;
+    /// the run's record of dropped files says how each comes back.
+    #[arg(long, value_name = "all|tables|facts", default_value = "all")]
     keep: String,
     /// Build the tables, report and figures from the runs in DIR; fails, naming them,
     /// when planned runs are missing (see --partial).
@@ -113,9 +115,9 @@ pub fn run(args: StudyArgs) -> Result<()> {
         Some(report) => print(report, &outcome.runs, &args, &args.out, started, Some((jobs, exec.threads)))?,
         None if !args.quiet => {
             let ran = outcome.runs.iter().filter(|r| r.status == "ran").count();
-            let cached = outcome.runs.iter().filter(|r| r.status == "cached").count();
+            let cached = outcome.runs.iter().filter(|r| r.status != "ran" && r.status != "failed").count();
             println!(
-                "shard {}: {} runs ({ran} ran, {cached} cached, {} failed); collect with `babble study --collect {}`",
+                "shard {}: {} runs ({ran} ran, {cached} cached or kept, {} failed); collect with `babble study --collect {}`",
                 args.shard.as_deref().unwrap_or_default(),
                 outcome.runs.len(),
                 failed.len(),
@@ -160,8 +162,14 @@ fn print(
     }
     let ran = runs.iter().filter(|r| r.status == "ran").count();
     let cached = runs.iter().filter(|r| r.status == "cached").count();
+    let kept = runs.iter().filter(|r| r.status == "kept").count();
     if !runs.is_empty() {
-        println!("study: {} runs ({ran} ran, {cached} cached) in {:.1} s", runs.len(), started.elapsed().as_secs_f64());
+        let kept = if kept > 0 { format!(", {kept} kept as facts") } else { String::new() };
+        println!(
+            "study: {} runs ({ran} ran, {cached} cached{kept}) in {:.1} s",
+            runs.len(),
+            started.elapsed().as_secs_f64()
+        );
     }
     for m in &report.missing {
         println!("missing  {m}");

@@ -1183,7 +1183,7 @@ def calibration_readings(t, robots, out):
 
 def measure_disk(out):
     """The README's disk figures: update.sh disk's two studies of pipelines/paper.toml over
-    seeds 2026, 1 and 2, one keeping every file and one `--keep tables`."""
+    seeds 2026, 1 and 2, one keeping every file, one `--keep tables` and one `--keep facts`."""
     mb = lambda n: f"{n / 1e6:.1f}"  # noqa: E731
 
     def sizes(run):
@@ -1198,6 +1198,7 @@ def measure_disk(out):
     seeds = sorted(int(p.name) for p in (out / "all" / "runs" / "base").iterdir())
     for seed in seeds:
         a, t = sizes(out / "all" / "runs" / "base" / str(seed)), sizes(out / "tables" / "runs" / "base" / str(seed))
+        f = sizes(out / "facts" / "runs" / "base" / str(seed))
         full.append(a["all"])
         trimmed.append(t["all"])
         rows += [(f"disk.{seed}.all_mb", mb(a["all"]), f"seed {seed}, --keep all (MB)"),
@@ -1205,6 +1206,8 @@ def measure_disk(out):
                  (f"disk.{seed}.tables_share", f"{100 * t['all'] / a['all']:.0f} %", "the same, share of --keep all"),
                  (f"disk.{seed}.kept_tables_mb", mb(t["tables"]), "of it, tables (MB)"),
                  (f"disk.{seed}.kept_records_mb", mb(t["all"] - t["tables"]), "of it, records and arm states (MB)"),
+                 (f"disk.{seed}.facts_kb", f"{f['all'] / 1e3:.0f}", f"seed {seed}, --keep facts (kB)"),
+                 (f"disk.{seed}.facts_tables_kb", f"{f['tables'] / 1e3:.0f}", "of it, the tables --collect reads (kB)"),
                  (f"disk.{seed}.logs_share", f"{100 * a['logs'] / a['all']:.0f} %", "--keep all: the arm logs' share"),
                  (f"disk.{seed}.logs_mb", f"{a['logs'] / 1e6:.0f}", "--keep all: the arm logs (MB)"),
                  (f"disk.{seed}.cma_log_mb", f"{a['cma_log'] / 1e6:.0f}", "cma-babbling/arm.mcap (MB)"),

@@ -22,7 +22,7 @@
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
 # myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
 # myoarm-calibration: docs/calibration.md's "Another arm": the PAM family fitted to the myoArm (MuJoCo).
-# disk: the README's bytes per run, kept whole and trimmed to its tables (about 1 min).
+# disk: the README's bytes per run, kept whole, trimmed to its tables and to its facts (about 1.5 min).
 # bench: the benchmarks and peers at their documented sizes (see below; BENCH picks some).
 # BABBLE (default: target/release/babble, else `babble`) and BABBLE_PYTHON (a Python
 # with pyarrow and numpy; default: the tests' venv) may be set; OUT (default runs/)
@@ -147,10 +147,11 @@ for w in "${which[@]}"; do
       "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
     disk)
       # The README's disk figures: pipelines/paper.toml at seeds 2026, 1 and 2, every file
-      # kept and `--keep tables` (about 1 min on 2 cores).
+      # kept, `--keep tables` and `--keep facts` (about 1.5 min on 2 cores).
       rm -rf "$out/disk"
       "$babble" study pipelines/paper.toml --seeds 2026,1,2 --keep all --out "$out/disk/all" --quiet
       "$babble" study pipelines/paper.toml --seeds 2026,1,2 --keep tables --out "$out/disk/tables" --quiet
+      "$babble" study pipelines/paper.toml --seeds 2026,1,2 --keep facts --out "$out/disk/facts" --quiet
       "$py" docs/results/update.py measure disk "$out/disk" ;;
     myoarm-calibration)
       # docs/calibration.md's "Another arm": the calibration protocol recorded on the myoArm

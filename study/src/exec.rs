@@ -28,13 +28,15 @@ pub struct Exec {
     pub keep: Keep,
 }
 
-/// What a finished run of a study keeps: everything, or (`--keep tables`) its tables
-/// without what the simulated arm regenerates exactly (see [`trim`]).
+/// What a finished run of a study keeps: everything, (`--keep tables`) its tables
+/// without what the simulated arm regenerates exactly (see [`trim`]), or (`--keep
+/// facts`) only what `--collect` reads (see [`trim_to_facts`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Keep {
     #[default]
     All,
     Tables,
+    Facts,
 }
 
 impl Keep {
@@ -42,13 +44,34 @@ impl Keep {
         match text {
             "all" => Ok(Keep::All),
             "tables" => Ok(Keep::Tables),
+            "facts" => Ok(Keep::Facts),
             _ => Err(StudyError::Request(format!(
-                "--keep {text}: give `all` (tables, logs, figures) or `tables` (no arm logs, figure images or \
-                 derived tables: on the simulated arm a run's seed regenerates them)"
+                "--keep {text}: give `all` (tables, logs, figures), `tables` (no arm logs, figure images or \
+                 derived tables: on the simulated arm a run's seed regenerates them) or `facts` (only the records and \
+                 the tables `--collect` reads)"
             ))),
         }
     }
+
+    /// Whether it drops what only the run's seed brings back (refused for a real arm).
+    pub fn trims(self) -> bool {
+        self != Keep::All
+    }
 }
+
+/// The reason `--keep facts` records in a run's `dropped.json`; a run it names is not
+/// handed to `babble run` again (see [`kept_as_facts`]).
+pub const FACTS_WHY: &str = "babble study --keep facts: the run keeps its records, arm states and the tables \
+                             `babble study --collect` reads; each other file comes back bit for bit on the simulated \
+                             arm by `back`";
+
+/// The tables `--collect` reads (`collect.rs`), by the kind of the instance that wrote
+/// them: what `--keep facts` keeps.
+const FACT_TABLES: [(&str, &babble_schemas::TableSchema); 3] = [
+    ("gmm-fit", &babble_schemas::gmm::FITS),
+    ("gmm-evaluate", &babble_schemas::gmm::SUMMARY),
+    ("gmm-evaluate", &babble_schemas::gmm::COVARIANCES),
+];
 
 /// The name of the study's copy of its pipeline, which every run is started from, so
 /// runs on any node and from any working directory read the same text.
@@ -59,7 +82,8 @@ pub const PIPELINE_COPY: &str = "pipeline.toml";
 pub struct RunOutcome {
     pub variant: String,
     pub seed: u64,
-    /// `ran` (some stage ran), `cached` (every stage was stored), or `failed`.
+    /// `ran` (some stage ran), `cached` (every stage was stored), `kept` (kept as
+    /// facts, not rerun: [`Keep::Facts`]) or `failed`.
     pub status: String,
     pub wall_seconds: f64,
     /// The run's error, for a failed run.
@@ -120,8 +144,11 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
     let started = Instant::now();
     let out = dir.join(&run.dir);
     let result = (|| -> Result<String, RunFailure> {
-        // A run that starts over must not pass for finished if it is killed again.
         let rundir = babble_rundir::RunDir::new(&out);
+        if kept_as_facts(&rundir, run) {
+            return Ok("kept".to_string());
+        }
+        // A run that starts over must not pass for finished if it is killed again.
         rundir.clear_study_run()?;
         let mut cmd = Command::new(&exec.babble);
         cmd.arg("run").arg(dir.join(PIPELINE_COPY)).arg("--out").arg(&out).arg("--json");
@@ -138,7 +165,7 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
         }
         let report: babble_rundir::RunReport = serde_json::from_slice(&child.stdout).map_err(RunFailure::NoReport)?;
         let ran = report.stages.iter().any(|s| s.status == "ran");
-        if exec.keep == Keep::Tables {
+        if exec.keep.trims() {
             let again = format!(
                 "{} run {} --out {} {}",
                 exec.babble.display(),
@@ -147,6 +174,9 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
                 run.args(plan).join(" ")
             );
             trim(&out, &again)?;
+            if exec.keep == Keep::Facts {
+                trim_to_facts(&out, &again)?;
+            }
         }
         let finished = babble_rundir::StudyRun { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
         rundir.write_study_run(&finished)?;
@@ -237,6 +267,49 @@ fn trim(run: &Path, again: &str) -> Result<(), RunFailure> {
         }
     }
     Ok(())
+}
+
+/// What `--keep facts` removes after [`trim`]: every table but those `--collect` reads
+/// ([`FACT_TABLES`]), each listed in the run's record of dropped files with the run's
+/// own command, which reruns its stages and writes it again bit for bit on the simulated
+/// arm. The records, arm states, manifest and report stay, so `--collect` (which trusts
+/// a file `dropped.json` vouches for) reads the run as before: a study's finished runs
+/// small enough to carry between machines that share no disk.
+fn trim_to_facts(run: &Path, again: &str) -> Result<(), RunFailure> {
+    let store = babble_rundir::RunDir::new(run);
+    let mut dropped = store.dropped();
+    dropped.why = FACTS_WHY.into();
+    for (instance, record) in &store.check_run().trusted {
+        for table in record.outputs.keys() {
+            let kept = FACT_TABLES.iter().any(|(kind, schema)| record.kind == *kind && schema.name == table);
+            let file = store.output_path(instance, table);
+            if kept || !file.exists() {
+                continue;
+            }
+            let sha256 = babble_schemas::file_hash(&file)?;
+            let relative = file.strip_prefix(run).unwrap_or(&file).to_string_lossy().into_owned();
+            let back = format!("{again} (reruns every stage: the run keeps no table to resume from)");
+            dropped.files.insert(relative, babble_rundir::DroppedFile { sha256, back });
+        }
+    }
+    store.write_dropped(&dropped)?;
+    for file in dropped.files.keys() {
+        let path = run.join(file);
+        if path.exists() {
+            std::fs::remove_file(&path)
+                .map_err(|source| RunFailure::Trim { path: path.display().to_string(), source })?;
+        }
+    }
+    Ok(())
+}
+
+/// Whether `run`'s directory holds this plan's run trimmed by `--keep facts`, every
+/// stage still trusted: `babble run` would have to redo it from the start, so the study
+/// keeps it as it is (remove the directory to run it again).
+fn kept_as_facts(store: &babble_rundir::RunDir, run: &PlannedRun) -> bool {
+    store.dropped().why == FACTS_WHY
+        && store.study_run().is_some_and(|m| m.spec == run.spec)
+        && store.check_run().is_whole()
 }
 
 /// A study killed (even by SIGKILL) takes its runs with it: each child gets SIGTERM when

@@ -120,12 +120,12 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
     if babble_schemas::sha256_hex(pipeline_text.as_bytes()) != plan.pipeline_hash {
         return Err(StudyError::Request(format!("{}: the file changed while the study was planned", source.origin())));
     }
-    if exec.keep == Keep::Tables {
+    if exec.keep.trims() {
         let base = babble_runner::Pipeline::parse(&pipeline_text, &source.origin(), &request.sets)
             .map_err(StudyError::Pipeline)?;
         if !base.arm.is_simulated() {
             return Err(StudyError::Request(format!(
-                "--keep tables: the study's arm is {}, whose logs are the only record of what it did; only a \
+                "--keep tables or facts: the study's arm is {}, whose logs are the only record of what it did; only a \
                  simulated arm's logs regenerate from the seed. Keep them (--keep all)",
                 base.arm.label()
             )));

@@ -2,6 +2,7 @@
 //! Wilson interval and each headline number's median and interquartile range, the
 //! runs that are missing, and the figures.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 use serde::Serialize;
@@ -24,6 +25,11 @@ pub struct StudyReport {
     /// chose in each variant (in variant order), to see how it moves with the settings.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub chosen_p: Vec<ChosenP>,
+    /// Per stage instance whose runs were made by different code (a study continued
+    /// with another build, its earlier runs kept): each code hash and its runs
+    /// (`variant/seed`). Empty when every run's stage ran the same code.
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub mixed_code: BTreeMap<String, BTreeMap<String, Vec<String>>>,
     /// Figure file stems under `figures/` (each as .png and .svg).
     pub figures: Vec<String>,
 }
@@ -186,8 +192,17 @@ pub fn build(plan: &Plan, runs: &[RunFacts], missing: Vec<String>, figures: Vec<
             }
         }
     }
+    let mut mixed_code: BTreeMap<String, BTreeMap<String, Vec<String>>> = BTreeMap::new();
+    for r in runs {
+        for rec in &r.records {
+            let versions = mixed_code.entry(rec.stage.clone()).or_default();
+            versions.entry(rec.code.clone()).or_default().push(format!("{}/{}", r.run.variant, r.run.seed));
+        }
+    }
+    mixed_code.retain(|_, versions| versions.len() > 1);
     StudyReport {
         chosen_p,
+        mixed_code,
         settings: plan.settings.clone(),
         runs_planned: plan.runs.len(),
         runs_present: runs.len(),
@@ -259,6 +274,11 @@ pub fn markdown(r: &StudyReport) -> String {
             v.runs,
             rules.join(", ")
         );
+    }
+    for (stage, versions) in &r.mixed_code {
+        let shown: Vec<String> =
+            versions.iter().map(|(code, runs)| format!("`{code}` in {} ({})", runs.len(), runs.join(", "))).collect();
+        let _ = writeln!(md, "- **runs made by different code**, stage `{stage}`: {}", shown.join("; "));
     }
     if !r.missing.is_empty() {
         let _ = writeln!(md, "\n**Missing runs** (rerun the study, or collect again when they finish):\n");
