@@ -812,9 +812,15 @@ def measure_myoarm_compare(compare):
     """docs/mujoco.md: docs/active.md's four methods on datasets/truth-myoarm (update.sh myoarm-compare).
     The keys are active.tsv's (`main.…`), so docs/active.md's blocks render it."""
     rows = measure_compare(compare / "compare.md", "main")
-    runs = json.loads((compare / "compare.json").read_text())["request"]["methods"]
-    meta = study_meta_of([next(p for p in sorted(pathlib.Path(runs[0][1]).glob("*")) if p.is_dir())],
-                         "docs/results/update.sh myoarm-compare")
+    request = json.loads((compare / "compare.json").read_text())["request"]
+    command = "docs/results/update.sh myoarm-compare"
+    if request.get("merged"):
+        # Merged from parts (datasets/compare-myoarm): the runs themselves are not here.
+        meta = {"command": command, "parts": [pathlib.Path(p).name for p in request["merged"]]}
+    else:
+        first = pathlib.Path(request["methods"][0][1])
+        run = first if (first / "manifest.json").exists() else next(p for p in sorted(first.glob("*")) if p.is_dir())
+        meta = study_meta_of([run], command)
     write_table("myoarm-compare", rows, meta)
 
 

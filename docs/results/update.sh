@@ -20,7 +20,7 @@
 # calibration: docs/calibration.md's hidden robots (about 7 min).
 # myoarm-truth: docs/mujoco.md's run judged on the myoArm's truth (MuJoCo, MUJOCO_DIR).
 # myoarm-why: docs/mujoco.md's one-seed run, why it does not learn, and 4 variants (MuJoCo).
-# myoarm-compare: docs/active.md's four methods on the myoArm's truth, a few seeds (MuJoCo).
+# myoarm-compare: docs/active.md's four methods on the myoArm's truth, seed by seed, merged (MuJoCo).
 # myoarm-calibration: docs/calibration.md's "Another arm": the PAM family fitted to the myoArm (MuJoCo).
 # disk: the README's bytes per run, kept whole, trimmed to its tables and to its facts (about 1.5 min).
 # bench: the benchmarks and peers at their documented sizes (see below; BENCH picks some).
@@ -125,26 +125,40 @@ for w in "${which[@]}"; do
       done
       "$py" docs/results/update.py measure myoarm-why "$run" "$out/paper-seed1" "$out/myoarm-why" ;;
     myoarm-compare)
-      # docs/mujoco.md: docs/active.md's four methods on the myoArm's truth, seeds 1..MYOARM_SEEDS
-      # (default 3). The paper pipeline's runs are copied from MYOARM_STUDY (the 20-seed study's
-      # directory) where it has them, else run here; the active learner and its two controls run
-      # on the same arm by `--set arm=pipelines/myoarm.toml`. About 25 min of a core per seed.
+      # docs/mujoco.md: docs/active.md's four methods on the myoArm's truth, in parts of one
+      # seed each. For every seed of 1..MYOARM_SEEDS (default 3) without a part in
+      # datasets/compare-myoarm/: the paper pipeline's run (MYOARM_STUDY's runs/base/SEED when
+      # it is there whole, e.g. the 20-seed study's, else run here), the active learner and
+      # its two controls on the same arm (`--set arm=pipelines/myoarm.toml`), then that seed's
+      # comparison, whose tables and report become datasets/compare-myoarm/SEED/. All parts
+      # are merged (`babble compare --merge`, the same tables as comparing every run at once)
+      # into the comparison docs/mujoco.md quotes. About an hour of a core per seed.
       n="${MYOARM_SEEDS:-3}"
-      cmp="$out/myoarm-compare-$n"
-      mkdir -p "$cmp/paper"
+      cmp="$out/myoarm-methods"
+      parts=datasets/compare-myoarm
       for s in $(seq 1 "$n"); do
-        from="${MYOARM_STUDY:-/nonexistent}/runs/base/$s"
-        if [ -d "$cmp/paper/$s" ]; then :
-        elif [ -f "$from/manifest.json" ]; then cp -r "$from" "$cmp/paper/$s"
-        else "$babble" run pipelines/myoarm.toml --set seed="$s" --out "$cmp/paper/$s" --quiet >/dev/null; fi
+        [ -f "$parts/$s/runs.parquet" ] && continue
+        paper="${MYOARM_STUDY:-/nonexistent}/runs/base/$s"
+        if ! [ -f "$paper/manifest.json" ] || ! [ -f "$paper/goal-babbling/samples.parquet" ]; then
+          paper="$cmp/paper/$s"
+          [ -f "$paper/manifest.json" ] || "$babble" run pipelines/myoarm.toml --set seed="$s" --out "$paper" --quiet >/dev/null
+        fi
+        for m in active:active random-goals:active-random-goals motor:motor-babbling; do
+          d="$cmp/${m%%:*}/$s"
+          [ -f "$d/manifest.json" ] || "$babble" run "pipelines/${m#*:}.toml" --set seed="$s" \
+            --set arm=pipelines/myoarm.toml --out "$d" --quiet >/dev/null
+        done
+        rm -rf "$cmp/part/$s"
+        "$babble" compare paper="$paper" active="$cmp/active/$s" random-goals="$cmp/random-goals/$s" \
+          motor="$cmp/motor/$s" --truth datasets/truth-myoarm --every 10000 --out "$cmp/part/$s" --quiet >/dev/null
+        mkdir -p "$parts/$s"
+        cp "$cmp/part/$s"/{points,curves,sets,runs}.parquet "$cmp/part/$s/compare.md" "$parts/$s/"
       done
-      for m in active:active random-goals:active-random-goals motor:motor-babbling; do
-        "$babble" study "pipelines/${m#*:}.toml" --seeds "1..$n" --out "$cmp/${m%%:*}" --quiet \
-          --set arm=pipelines/myoarm.toml >/dev/null
-      done
-      "$babble" compare paper="$cmp/paper" active="$cmp/active" random-goals="$cmp/random-goals" \
-        motor="$cmp/motor" --truth datasets/truth-myoarm --every 10000 --out "$cmp/compare" --quiet >/dev/null
-      "$py" docs/results/update.py measure myoarm-compare "$cmp/compare" ;;
+      merge=()
+      for p in "$parts"/*/; do merge+=(--merge "$p"); done
+      rm -rf "$cmp/merged"
+      "$babble" compare "${merge[@]}" --truth datasets/truth-myoarm --out "$cmp/merged" --quiet >/dev/null
+      "$py" docs/results/update.py measure myoarm-compare "$cmp/merged" ;;
     disk)
       # The README's disk figures: pipelines/paper.toml at seeds 2026, 1 and 2, every file
       # kept, `--keep tables` and `--keep facts` (about 1.5 min on 2 cores).

@@ -59,8 +59,8 @@ impl Keep {
     }
 }
 
-/// The reason `--keep facts` records in a run's `dropped.json`; a run it names is not
-/// handed to `babble run` again (see [`kept_as_facts`]).
+/// The reason `--keep facts` records in a run's record of dropped files; a run it
+/// names is not handed to `babble run` again (see [`kept_as_facts`]).
 pub const FACTS_WHY: &str = "babble study --keep facts: the run keeps its records, arm states and the tables \
                              `babble study --collect` reads; each other file comes back bit for bit on the simulated \
                              arm by `back`";
@@ -273,8 +273,8 @@ fn trim(run: &Path, again: &str) -> Result<(), RunFailure> {
 /// ([`FACT_TABLES`]), each listed in the run's record of dropped files with the run's
 /// own command, which reruns its stages and writes it again bit for bit on the simulated
 /// arm. The records, arm states, manifest and report stay, so `--collect` (which trusts
-/// a file `dropped.json` vouches for) reads the run as before: a study's finished runs
-/// small enough to carry between machines that share no disk.
+/// a file the run's record of dropped files vouches for) reads the run as before: a
+/// study's finished runs small enough to carry between machines that share no disk.
 fn trim_to_facts(run: &Path, again: &str) -> Result<(), RunFailure> {
     let store = babble_rundir::RunDir::new(run);
     let mut dropped = store.dropped();
