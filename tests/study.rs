@@ -231,6 +231,14 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
     let o = babble(&args);
     assert!(o.ok, "{}", o.stderr);
     assert_eq!(table_hashes(&kept)["cma-babbling/q_cma.parquet"], table_hashes(&full)["cma-babbling/q_cma.parquet"]);
+    // A study kept whole is archived as facts once done: --collect trims its finished
+    // runs first, and collects the same tables.
+    let o = babble(&["study", "--collect", whole.to_str().unwrap(), "--keep", "facts", "--quiet"]);
+    assert!(o.ok, "{}", o.stderr);
+    let parquet =
+        walk(&whole.join("runs/base/3")).iter().filter(|p| p.extension().is_some_and(|x| x == "parquet")).count();
+    assert_eq!(parquet, 3);
+    assert!(bytes(&whole.join("study.parquet")) == bytes(&lean.join("study.parquet")));
 }
 
 /// Every file under `dir`.

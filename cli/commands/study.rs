@@ -52,7 +52,8 @@ pub struct StudyArgs {
     /// only the tables --collect reads, a few hundred kB: a finished study to carry to
     /// another machine; a run kept so is not rerun by the study). On the simulated arm the
     /// run's seed regenerates what went, bit for bit, so both are refused for a real arm;
-    /// the run's record of dropped files says how each comes back.
+    /// the run's record of dropped files says how each comes back. With --collect, the
+    /// study's finished runs are trimmed so first (a study kept whole, archived).
     #[arg(long, value_name = "all|tables|facts", default_value = "all")]
     keep: String,
     /// Build the tables, report and figures from the runs in DIR; fails, naming them,
@@ -74,7 +75,8 @@ pub struct StudyArgs {
 pub fn run(args: StudyArgs) -> Result<()> {
     let started = std::time::Instant::now();
     if let Some(dir) = &args.collect {
-        let report = babble_study::collect(dir, args.partial)?;
+        let babble = std::env::current_exe().context("finding the babble executable the trimmed runs name")?;
+        let report = babble_study::collect_keeping(dir, args.partial, Keep::parse(&args.keep)?, &babble)?;
         return print(&report, &[], &args, dir, started, None);
     }
     let pipeline = args.pipeline.clone().expect("clap requires it without --collect");

@@ -165,19 +165,7 @@ fn run_one(plan: &Plan, run: &PlannedRun, dir: &Path, exec: &Exec) -> RunOutcome
         }
         let report: babble_rundir::RunReport = serde_json::from_slice(&child.stdout).map_err(RunFailure::NoReport)?;
         let ran = report.stages.iter().any(|s| s.status == "ran");
-        if exec.keep.trims() {
-            let again = format!(
-                "{} run {} --out {} {}",
-                exec.babble.display(),
-                dir.join(PIPELINE_COPY).display(),
-                out.display(),
-                run.args(plan).join(" ")
-            );
-            trim(&out, &again)?;
-            if exec.keep == Keep::Facts {
-                trim_to_facts(&out, &again)?;
-            }
-        }
+        trim_as(exec.keep, plan, run, dir, &exec.babble)?;
         let finished = babble_rundir::StudyRun { variant: run.variant.clone(), seed: run.seed, spec: run.spec.clone() };
         rundir.write_study_run(&finished)?;
         Ok(if ran { "ran" } else { "cached" }.to_string())
@@ -267,6 +255,46 @@ fn trim(run: &Path, again: &str) -> Result<(), RunFailure> {
         }
     }
     Ok(())
+}
+
+/// Trim a finished `run` of the study in `dir` as `keep` says (nothing for `all`); the
+/// command each dropped file names to bring it back starts `babble`.
+fn trim_as(keep: Keep, plan: &Plan, run: &PlannedRun, dir: &Path, babble: &Path) -> Result<(), RunFailure> {
+    if !keep.trims() {
+        return Ok(());
+    }
+    let out = dir.join(&run.dir);
+    let again = format!(
+        "{} run {} --out {} {}",
+        babble.display(),
+        dir.join(PIPELINE_COPY).display(),
+        out.display(),
+        run.args(plan).join(" ")
+    );
+    trim(&out, &again)?;
+    if keep == Keep::Facts {
+        trim_to_facts(&out, &again)?;
+    }
+    Ok(())
+}
+
+/// Trim every finished run of the study in `dir` (this plan's run, every stage trusted)
+/// as `keep` says, as if the study had been run with it: a study run with `--keep all`,
+/// archived once it is done (`babble study --collect DIR --keep facts`). Returns the runs
+/// trimmed; unfinished runs are left as they are.
+pub fn trim_finished(plan: &Plan, dir: &Path, keep: Keep, babble: &Path) -> Result<usize, StudyError> {
+    let mut trimmed = 0;
+    for run in &plan.runs {
+        let store = babble_rundir::RunDir::new(&dir.join(&run.dir));
+        let finished = store.study_run().is_some_and(|m| m.spec == run.spec) && store.check_run().is_whole();
+        if !finished || kept_as_facts(&store, run) {
+            continue;
+        }
+        trim_as(keep, plan, run, dir, babble)
+            .map_err(|e| StudyError::Run(format!("{}/{} ({}): {e}", run.variant, run.seed, run.dir)))?;
+        trimmed += 1;
+    }
+    Ok(trimmed)
 }
 
 /// What `--keep facts` removes after [`trim`]: every table but those `--collect` reads

@@ -124,11 +124,7 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
         let base = babble_runner::Pipeline::parse(&pipeline_text, &source.origin(), &request.sets)
             .map_err(StudyError::Pipeline)?;
         if !base.arm.is_simulated() {
-            return Err(StudyError::Request(format!(
-                "--keep tables or facts: the study's arm is {}, whose logs are the only record of what it did; only a \
-                 simulated arm's logs regenerate from the seed. Keep them (--keep all)",
-                base.arm.label()
-            )));
+            return Err(simulated_only(&base.arm.label()));
         }
     }
     if let Some(arm) = &plan.hardware
@@ -164,6 +160,33 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
 pub fn collect(dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
     let _lock = lock(dir)?;
     collect_plan(&Plan::load(dir)?, dir, partial)
+}
+
+/// Trim the finished runs of the study in `dir` as `keep` says ([`exec::trim_finished`]),
+/// then collect it: a study run with every file kept, archived once it is done. Refused,
+/// as `--keep` is for a study, when the study's arm is not simulated.
+pub fn collect_keeping(dir: &Path, partial: bool, keep: Keep, babble: &Path) -> Result<StudyReport, StudyError> {
+    let _lock = lock(dir)?;
+    let plan = Plan::load(dir)?;
+    if keep.trims() {
+        let copy = dir.join(exec::PIPELINE_COPY);
+        let text = babble_files::read_text(&copy, babble_files::TEXT_LIMIT, "pipeline file")
+            .map_err(|e| StudyError::Io { path: copy.display().to_string(), message: e.to_string() })?;
+        let base = babble_runner::Pipeline::parse(&text, &copy.display().to_string(), &plan.settings.sets)
+            .map_err(StudyError::Pipeline)?;
+        if !base.arm.is_simulated() {
+            return Err(simulated_only(&base.arm.label()));
+        }
+        exec::trim_finished(&plan, dir, keep, babble)?;
+    }
+    collect_plan(&plan, dir, partial)
+}
+
+fn simulated_only(arm: &str) -> StudyError {
+    StudyError::Request(format!(
+        "--keep tables or facts: the study's arm is {arm}, whose logs are the only record of what it did; only a \
+         simulated arm's logs regenerate from the seed. Keep them (--keep all)"
+    ))
 }
 
 fn lock(dir: &Path) -> Result<babble_runner::RunLock, StudyError> {
