@@ -196,6 +196,10 @@ fn study_runs_equal_single_runs_and_shards_collect_to_the_whole_study() {
     let listed: serde_json::Value = serde_json::from_slice(&bytes(&kept_run.join("dropped.json"))).unwrap();
     let samples = &listed["files"]["goal-babbling/samples.parquet"];
     assert_eq!(samples["sha256"], table_hashes(&whole.join("runs/base/1"))["goal-babbling/samples.parquet"].as_str());
+    // Every file comes back by the whole run only: no table is left to rerun a stage from.
+    let files = listed["files"].as_object().unwrap();
+    assert!(files.contains_key("cma-babbling/arm.mcap") && files.contains_key("cma-babbling/q_cma.parquet"));
+    assert!(files.values().all(|f| f["back"] == samples["back"] && !f["back"].as_str().unwrap().contains("--only")));
     println!("seed 1: {} bytes as facts, {} tables only", size(&kept_run), size(&lean.join("runs/base/1")));
     std::fs::remove_dir_all(facts.join("runs/base/2")).unwrap();
     let again = study(&facts, &["--seeds", "1..3", "--keep", "facts"]);

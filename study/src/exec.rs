@@ -307,6 +307,12 @@ fn trim_to_facts(run: &Path, again: &str) -> Result<(), RunFailure> {
     let store = babble_rundir::RunDir::new(run);
     let mut dropped = store.dropped();
     dropped.why = FACTS_WHY.into();
+    // What [`trim`] listed (a log back by `--only STAGE`, a derived table back from its
+    // stage's other tables) now comes back only with the whole run too.
+    let back = format!("{again} (reruns every stage: the run keeps no table to resume from)");
+    for file in dropped.files.values_mut() {
+        file.back = back.clone();
+    }
     for (instance, record) in &store.check_run().trusted {
         for table in record.outputs.keys() {
             let kept = FACT_TABLES.iter().any(|(kind, schema)| record.kind == *kind && schema.name == table);
@@ -316,8 +322,7 @@ fn trim_to_facts(run: &Path, again: &str) -> Result<(), RunFailure> {
             }
             let sha256 = babble_schemas::file_hash(&file)?;
             let relative = file.strip_prefix(run).unwrap_or(&file).to_string_lossy().into_owned();
-            let back = format!("{again} (reruns every stage: the run keeps no table to resume from)");
-            dropped.files.insert(relative, babble_rundir::DroppedFile { sha256, back });
+            dropped.files.insert(relative, babble_rundir::DroppedFile { sha256, back: back.clone() });
         }
     }
     store.write_dropped(&dropped)?;

@@ -59,7 +59,7 @@ fn read_part(dir: &Path, truth: &Truth) -> Result<Part, StudyError> {
             return Err(bad(
                 dir,
                 format!(
-                    "it was judged on another ground truth (points SHA-256 {hash}, not {}): merge parts of one truth",
+                    "it was judged on another ground truth (points SHA-256 {hash}, not {} of the --truth given): merge parts of one truth",
                     truth.hash
                 ),
             ));
