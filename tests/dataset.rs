@@ -130,3 +130,50 @@ fn every_shipped_summary_has_its_kinds_shape() {
     }
     assert!(checked >= 8, "only {checked} records");
 }
+
+/// The myoArm study's finished seeds (kept as facts) and the comparison's parts, as
+/// shipped: each collects or merges from its files alone, with no MuJoCo, so the numbers
+/// docs/mujoco.md quotes stay readable by the code that quotes them.
+#[test]
+fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let study = dir.path().join("study");
+    let o = std::process::Command::new("cp")
+        .args(["-r", &root().join("datasets/study-myoarm").display().to_string(), &study.display().to_string()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let seeds = std::fs::read_dir(study.join("runs/base")).unwrap().count();
+    let o = babble(&["study", "--collect", study.to_str().unwrap(), "--partial", "--json"]);
+    assert!(o.ok, "{}", o.stderr);
+    let report: serde_json::Value = serde_json::from_str(&o.stdout).unwrap();
+    assert_eq!(report["report"]["runs_present"], seeds, "{}", report["report"]["missing"]);
+    assert_eq!(report["report"]["runs_planned"], 20);
+    // Seed 1 is docs/mujoco.md's one-seed run, rerun: its D and X_C error with
+    // feedback are the ones that page quotes from it (docs/results/myoarm-why.tsv).
+    let quoted = std::fs::read_to_string(root().join("docs/results/myoarm-why.tsv")).unwrap();
+    let value =
+        |key: &str| quoted.lines().find_map(|l| l.strip_prefix(&format!("{key}\t"))?.split('\t').next()).unwrap();
+    let summary = |stage: &str| -> serde_json::Value {
+        let record = std::fs::read_to_string(study.join(format!("runs/base/1/{stage}/stage.json"))).unwrap();
+        serde_json::from_str::<serde_json::Value>(&record).unwrap()["summary"].clone()
+    };
+    let d_cm = 100.0 * summary("repeatability")["d_m"].as_f64().unwrap();
+    let xc_cm = 100.0 * summary("goal-babbling")["xc_feedback"]["mean_m"].as_f64().unwrap();
+    assert_eq!((format!("{d_cm:.2}"), format!("{xc_cm:.1}")), (value("d_cm").into(), value("xc_feedback").into()));
+    let arms = &report["report"]["variants"][0]["arms"];
+    assert!(arms.as_array().unwrap().iter().all(|a| a.as_str().unwrap().starts_with("mujoco:myoarm")), "{arms}");
+
+    let parts: Vec<String> = std::fs::read_dir(root().join("datasets/compare-myoarm"))
+        .unwrap()
+        .flatten()
+        .filter(|e| e.path().is_dir())
+        .map(|e| e.path().display().to_string())
+        .collect();
+    let merged = dir.path().join("merged");
+    let mut args = vec!["compare", "--truth", "datasets/truth-myoarm", "--out", merged.to_str().unwrap(), "--quiet"];
+    args.extend(parts.iter().flat_map(|p| ["--merge", p.as_str()]));
+    let o = babble(&args);
+    assert!(o.ok, "{}", o.stderr);
+    assert!(o.stdout.contains(&format!("{} runs of {} parts merged", 4 * parts.len(), parts.len())), "{}", o.stdout);
+}
