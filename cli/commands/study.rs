@@ -76,7 +76,7 @@ pub fn run(args: StudyArgs) -> Result<()> {
     let started = std::time::Instant::now();
     if let Some(dir) = &args.collect {
         let babble = std::env::current_exe().context("finding the babble executable the trimmed runs name")?;
-        let report = babble_study::collect_keeping(dir, args.partial, Keep::parse(&args.keep)?, &babble)?;
+        let report = babble_study::collect(dir, args.partial, Keep::parse(&args.keep)?, &babble)?;
         return print(&report, &[], &args, dir, started, None);
     }
     let pipeline = args.pipeline.clone().expect("clap requires it without --collect");

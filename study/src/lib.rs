@@ -157,15 +157,12 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
 /// `partial`, every planned run must be there, finished: a missing one fails the
 /// collect (naming them all) and nothing is written, so a job that depends on it
 /// cannot take an unfinished study for a finished one.
-pub fn collect(dir: &Path, partial: bool) -> Result<StudyReport, StudyError> {
-    let _lock = lock(dir)?;
-    collect_plan(&Plan::load(dir)?, dir, partial)
-}
-
-/// Trim the finished runs of the study in `dir` as `keep` says ([`exec::trim_finished`]),
-/// then collect it: a study run with every file kept, archived once it is done. Refused,
-/// as `--keep` is for a study, when the study's arm is not simulated.
-pub fn collect_keeping(dir: &Path, partial: bool, keep: Keep, babble: &Path) -> Result<StudyReport, StudyError> {
+///
+/// With `keep` other than [`Keep::All`], the study's finished runs are first trimmed so
+/// ([`exec::trim_finished`]; the files that go name `babble` in the command that brings
+/// them back): a study run with every file kept, archived once it is done. Refused, as
+/// `--keep` is for a study, when the study's arm is not simulated.
+pub fn collect(dir: &Path, partial: bool, keep: Keep, babble: &Path) -> Result<StudyReport, StudyError> {
     let _lock = lock(dir)?;
     let plan = Plan::load(dir)?;
     if keep.trims() {
