@@ -138,11 +138,7 @@ fn every_shipped_summary_has_its_kinds_shape() {
 fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
     let dir = tempfile::tempdir().unwrap();
     let study = dir.path().join("study");
-    let o = std::process::Command::new("cp")
-        .args(["-r", &root().join("datasets/study-myoarm").display().to_string(), &study.display().to_string()])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    common::copy_dir(&root().join("datasets/study-myoarm"), &study);
     let seeds = std::fs::read_dir(study.join("runs/base")).unwrap().count();
     let o = babble(&["study", "--collect", study.to_str().unwrap(), "--partial", "--json"]);
     assert!(o.ok, "{}", o.stderr);

@@ -108,11 +108,8 @@ impl Pipeline {
         table.entry("seed").or_insert(toml::Value::Integer(0));
         let mut file: PipelineFile = table.try_into().map_err(|e: toml::de::Error| bad(e.to_string()))?;
         apply_sets(&mut file, sets).map_err(|e| bad(e.to_string()))?;
-        let mut arm = file.arm;
-        arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
-        let facts = arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
-        arm.settle_on(&facts);
-        Ok(arm)
+        settle_arm(&mut file.arm, bad)?;
+        Ok(file.arm)
     }
 
     pub fn parse(text: &str, origin: &str, sets: &[String]) -> Result<Self, RunError> {
@@ -122,9 +119,7 @@ impl Pipeline {
         let mut file: PipelineFile = toml::from_str(text).map_err(|e| bad(e.to_string()))?;
         apply_sets(&mut file, sets).map_err(|e| bad(e.to_string()))?;
         // Check the arm now, before any stage moves it.
-        file.arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
-        let facts = file.arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
-        file.arm.settle_on(&facts);
+        let facts = settle_arm(&mut file.arm, bad)?;
         let muscles = facts.muscles;
         if file.stages.is_empty() {
             return Err(bad(format!(
@@ -533,6 +528,15 @@ fn cycle(deps: &[Vec<usize>], placed: &[bool], names: &[String]) -> Vec<String> 
         }
         path.push(next);
     }
+}
+
+/// Resolve `arm`'s preset, check every setting and settle those derived from the arm's
+/// facts (pipelines and arm-only files alike); `bad` words the error.
+fn settle_arm(arm: &mut ArmSpec, bad: impl Fn(String) -> RunError) -> Result<babble_stage::ArmFacts, RunError> {
+    arm.resolve_preset().map_err(|e| bad(format!("[arm]: {e}")))?;
+    let facts = arm.check().map_err(|e| bad(format!("[arm]: {e}")))?;
+    arm.settle_on(&facts);
+    Ok(facts)
 }
 
 /// Every `--set`, in order, each of a bounded length.

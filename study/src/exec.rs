@@ -286,8 +286,7 @@ pub fn trim_finished(plan: &Plan, dir: &Path, keep: Keep, babble: &Path) -> Resu
     let mut trimmed = 0;
     for run in &plan.runs {
         let store = babble_rundir::RunDir::new(&dir.join(&run.dir));
-        let finished = store.study_run().is_some_and(|m| m.spec == run.spec) && store.check_run().is_whole();
-        if !finished || kept_as_facts(&store, run) {
+        if store.dropped().why == FACTS_WHY || !finished(&store, run) {
             continue;
         }
         trim_as(keep, plan, run, dir, babble)
@@ -340,9 +339,12 @@ fn trim_to_facts(run: &Path, again: &str) -> Result<(), RunFailure> {
 /// stage still trusted: `babble run` would have to redo it from the start, so the study
 /// keeps it as it is (remove the directory to run it again).
 fn kept_as_facts(store: &babble_rundir::RunDir, run: &PlannedRun) -> bool {
-    store.dropped().why == FACTS_WHY
-        && store.study_run().is_some_and(|m| m.spec == run.spec)
-        && store.check_run().is_whole()
+    store.dropped().why == FACTS_WHY && finished(store, run)
+}
+
+/// Whether `store` holds this plan's `run`, finished, every stage trusted.
+fn finished(store: &babble_rundir::RunDir, run: &PlannedRun) -> bool {
+    store.study_run().is_some_and(|m| m.spec == run.spec) && store.check_run().is_whole()
 }
 
 /// A study killed (even by SIGKILL) takes its runs with it: each child gets SIGTERM when

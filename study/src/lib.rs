@@ -121,11 +121,7 @@ pub fn run(request: &Request, dir: &Path, shard: Option<Shard>, exec: &Exec) -> 
         return Err(StudyError::Request(format!("{}: the file changed while the study was planned", source.origin())));
     }
     if exec.keep.trims() {
-        let base = babble_runner::Pipeline::parse(&pipeline_text, &source.origin(), &request.sets)
-            .map_err(StudyError::Pipeline)?;
-        if !base.arm.is_simulated() {
-            return Err(simulated_only(&base.arm.label()));
-        }
+        simulated_arm(&pipeline_text, &source.origin(), &request.sets)?;
     }
     if let Some(arm) = &plan.hardware
         && (exec.jobs > 1 || shard.is_some())
@@ -169,21 +165,24 @@ pub fn collect(dir: &Path, partial: bool, keep: Keep, babble: &Path) -> Result<S
         let copy = dir.join(exec::PIPELINE_COPY);
         let text = babble_files::read_text(&copy, babble_files::TEXT_LIMIT, "pipeline file")
             .map_err(|e| StudyError::Io { path: copy.display().to_string(), message: e.to_string() })?;
-        let base = babble_runner::Pipeline::parse(&text, &copy.display().to_string(), &plan.settings.sets)
-            .map_err(StudyError::Pipeline)?;
-        if !base.arm.is_simulated() {
-            return Err(simulated_only(&base.arm.label()));
-        }
+        simulated_arm(&text, &copy.display().to_string(), &plan.settings.sets)?;
         exec::trim_finished(&plan, dir, keep, babble)?;
     }
     collect_plan(&plan, dir, partial)
 }
 
-fn simulated_only(arm: &str) -> StudyError {
-    StudyError::Request(format!(
-        "--keep tables or facts: the study's arm is {arm}, whose logs are the only record of what it did; only a \
-         simulated arm's logs regenerate from the seed. Keep them (--keep all)"
-    ))
+/// `--keep tables` and `facts` drop what only a simulated arm's seed brings back:
+/// refused unless the study's pipeline (`text`, with `sets`) runs on one.
+fn simulated_arm(text: &str, origin: &str, sets: &[String]) -> Result<(), StudyError> {
+    let base = babble_runner::Pipeline::parse(text, origin, sets).map_err(StudyError::Pipeline)?;
+    if base.arm.is_simulated() {
+        return Ok(());
+    }
+    Err(StudyError::Request(format!(
+        "--keep tables or facts: the study's arm is {}, whose logs are the only record of what it did; only a \
+         simulated arm's logs regenerate from the seed. Keep them (--keep all)",
+        base.arm.label()
+    )))
 }
 
 fn lock(dir: &Path) -> Result<babble_runner::RunLock, StudyError> {
