@@ -147,18 +147,30 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
     assert_eq!(report["report"]["runs_planned"], 20);
     // Seed 1 is docs/mujoco.md's one-seed run, rerun: its D and X_C error with
     // feedback are the ones that page quotes from it (docs/results/myoarm-why.tsv).
-    let quoted = std::fs::read_to_string(root().join("docs/results/myoarm-why.tsv")).unwrap();
-    let value =
-        |key: &str| quoted.lines().find_map(|l| l.strip_prefix(&format!("{key}\t"))?.split('\t').next()).unwrap();
+    let why = results_table("myoarm-why");
     let summary = |stage: &str| -> serde_json::Value {
         let record = std::fs::read_to_string(study.join(format!("runs/base/1/{stage}/stage.json"))).unwrap();
         serde_json::from_str::<serde_json::Value>(&record).unwrap()["summary"].clone()
     };
     let d_cm = 100.0 * summary("repeatability")["d_m"].as_f64().unwrap();
     let xc_cm = 100.0 * summary("goal-babbling")["xc_feedback"]["mean_m"].as_f64().unwrap();
-    assert_eq!((format!("{d_cm:.2}"), format!("{xc_cm:.1}")), (value("d_cm").into(), value("xc_feedback").into()));
+    assert_eq!((format!("{d_cm:.2}"), format!("{xc_cm:.1}")), (why.value("d_cm"), why.value("xc_feedback")));
     let arms = &report["report"]["variants"][0]["arms"];
     assert!(arms.as_array().unwrap().iter().all(|a| a.as_str().unwrap().starts_with("mujoco:myoarm")), "{arms}");
+    // docs/mujoco.md's study table (docs/results/myoarm-study.tsv) is measured from this
+    // dataset: its seeds, and each headline's median and range as babble study writes
+    // them, are this collect's. A seed added to the dataset without remeasuring fails here.
+    let study_table = results_table("myoarm-study");
+    assert_eq!(study_table.value("runs"), seeds.to_string(), "remeasure: docs/results/update.py measure myoarm-study");
+    let num = |h: &serde_json::Value, k: &str| babble_study::report::num(h[k].as_f64());
+    for h in report["report"]["variants"][0]["headlines"].as_array().unwrap() {
+        let id = h["id"].as_str().unwrap();
+        if h["median"].is_null() {
+            continue;
+        }
+        assert_eq!(study_table.value(id), num(h, "median"), "headline {id}");
+        assert_eq!(study_table.value(&format!("{id}.range")), format!("{}–{}", num(h, "min"), num(h, "max")), "{id}");
+    }
 
     let parts: Vec<String> = std::fs::read_dir(root().join("datasets/compare-myoarm"))
         .unwrap()
@@ -172,4 +184,20 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
     let o = babble(&args);
     assert!(o.ok, "{}", o.stderr);
     assert!(o.stdout.contains(&format!("{} runs of {} parts merged", 4 * parts.len(), parts.len())), "{}", o.stdout);
+}
+
+/// A table of docs/results (key, value, what), read as the docs quote it.
+struct ResultsTable(String, String);
+
+fn results_table(name: &str) -> ResultsTable {
+    let path = root().join(format!("docs/results/{name}.tsv"));
+    ResultsTable(name.into(), std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())))
+}
+
+impl ResultsTable {
+    fn value(&self, key: &str) -> String {
+        let row = self.1.lines().find_map(|l| l.strip_prefix(&format!("{key}\t")));
+        let row = row.unwrap_or_else(|| panic!("docs/results/{}.tsv has no `{key}`", self.0));
+        row.split('\t').next().unwrap().to_owned()
+    }
 }

@@ -330,8 +330,9 @@ def verdict_ranges(runs):
 
 def measure_myoarm_study(study):
     """The myoArm study (docs/mujoco.md), finished or with --partial: recorded, not failed on code."""
-    measure_study_paper(study, "myoarm-study", "babble study pipelines/myoarm.toml --seeds 1..20 --jobs 1 --out "
-                        "runs/myoarm-20 (then --collect, or --collect --partial while it runs)")
+    measure_study_paper(study, "myoarm-study", "babble study --collect datasets/study-myoarm --partial --keep facts "
+                        "(the stored seeds; `babble study pipelines/myoarm.toml --seeds 1..20 --out COPY` on a copy "
+                        "of it runs the seeds it lacks)")
 
 
 def measure_run_paper(run):
