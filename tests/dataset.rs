@@ -171,6 +171,15 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
         assert_eq!(study_table.value(id), num(h, "median"), "headline {id}");
         assert_eq!(study_table.value(&format!("{id}.range")), format!("{}–{}", num(h, "min"), num(h, "max")), "{id}");
     }
+    // Its claims rows too: runs holding / runs judged, with the 95 % Wilson interval.
+    for c in report["report"]["variants"][0]["claims"].as_array().unwrap() {
+        let f = |k: &str| c[k].as_f64().unwrap();
+        let said = match c["of"].as_u64().unwrap() {
+            0 => "—".to_owned(),
+            of => format!("{}/{of} ({:.0}–{:.0} %)", c["holds"], f("low") * 100.0, f("high") * 100.0),
+        };
+        assert_eq!(study_table.value(&format!("claim.{}", c["id"].as_str().unwrap())), said, "{c}");
+    }
 
     let parts: Vec<String> = std::fs::read_dir(root().join("datasets/compare-myoarm"))
         .unwrap()
