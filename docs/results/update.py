@@ -133,7 +133,8 @@ def block_mujoco_study(t, table):
     paper = table("study-paper")
     if paper is None:
         raise KeyError("study-paper")
-    rows = [f"| quantity | paper | built-in PAM arm ({paper['runs']} seeds) | myoArm ({t['runs']} of {t['planned']} seeds) |",
+    mine = f"{t['runs']} seeds" if t["runs"] == t["planned"] else f"{t['runs']} of {t['planned']} seeds"
+    rows = [f"| quantity | paper | built-in PAM arm ({paper['runs']} seeds) | myoArm ({mine}) |",
             "|---|---:|---:|---:|"]
     cell = lambda x, k: f"{x[k]} {x[k + '.iqr']} ({x[k + '.range']})" if k in x else "—"  # noqa: E731
     for key, what, quoted in MYOARM_ROWS:
