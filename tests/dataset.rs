@@ -193,6 +193,66 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
     let o = babble(&args);
     assert!(o.ok, "{}", o.stderr);
     assert!(o.stdout.contains(&format!("{} runs of {} parts merged", 4 * parts.len(), parts.len())), "{}", o.stdout);
+    // docs/mujoco.md's comparison (docs/results/myoarm-compare.tsv) is measured from these
+    // parts: every method's row and every paired difference the merge writes is the
+    // table's, cell for cell. A part added without remeasuring fails here.
+    let compare_table = results_table("myoarm-compare");
+    let merged_md = std::fs::read_to_string(merged.join("compare.md")).unwrap();
+    // The pages print babble's ASCII minus before a digit as "−" (update.py's `minus`).
+    let minus = |cell: &str| -> String {
+        let mut out = String::new();
+        let mut chars = cell.chars().peekable();
+        while let Some(ch) = chars.next() {
+            let before_digit = chars.peek().is_some_and(|n| n.is_ascii_digit());
+            out.push(if ch == '-' && before_digit { '−' } else { ch });
+        }
+        out
+    };
+    let cells =
+        |line: &str| -> Vec<String> { line.trim().trim_matches('|').split('|').map(|c| minus(c.trim())).collect() };
+    let (mut methods, mut pairs, mut separated) = (0, 0, 0);
+    for line in merged_md.lines().filter(|l| l.starts_with("| ")) {
+        let c = cells(line);
+        let is_method_row = c.len() == 11 && ["paper", "active", "random-goals", "motor"].contains(&c[0].as_str());
+        if is_method_row {
+            let method = &c[0];
+            for (col, cell) in ["runs", "samples", "commands", "final", "interior"].iter().zip(&c[1..6]) {
+                assert_eq!(&compare_table.value(&format!("main.{method}.{col}")), cell, "{method} {col}");
+            }
+            methods += 1;
+        } else if c[0].contains(" − ") && c.len() == 9 && c[1] != "seeds" {
+            let pair = c[0].replace(" − ", "-");
+            assert_eq!(compare_table.value(&format!("main.pair.{pair}.final.n")), c[1], "{pair}: seeds paired");
+            let median = c[2].split(' ').next().unwrap();
+            assert_eq!(compare_table.value(&format!("main.pair.{pair}.final.median")), median, "{pair}");
+            pairs += 1;
+            separated += usize::from(c[2].contains("] *"));
+        }
+    }
+    assert_eq!((methods, pairs), (4, 6), "{merged_md}");
+    assert_eq!(compare_table.value("final_separated"), format!("{separated} of {pairs}"));
+    // The worst seed for motor babbling against the paper pipeline, from the merged runs.
+    let judged: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(merged.join("compare.json")).unwrap()).unwrap();
+    let final_cm = |method: &str, seed: &serde_json::Value| -> Option<f64> {
+        let runs = judged["runs"].as_array().unwrap();
+        let run = runs.iter().find(|r| r["method"] == method && &r["seed"] == seed)?;
+        Some(100.0 * run["curve"].as_array().unwrap().last().unwrap()["mean_m"].as_f64().unwrap())
+    };
+    let worst = judged["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|r| r["method"] == "motor")
+        .filter_map(|r| Some(final_cm("motor", &r["seed"])? - final_cm("paper", &r["seed"])?))
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(compare_table.value("motor_worst"), minus(&format!("{worst:+.2}")));
+    let mut seeds: Vec<u64> =
+        parts.iter().map(|p| Path::new(p).file_name().unwrap().to_str().unwrap().parse().unwrap()).collect();
+    seeds.sort_unstable();
+    let seeds: Vec<String> = seeds.iter().map(u64::to_string).collect();
+    assert_eq!(compare_table.value("parts"), seeds.join(", "), "the parts merged are the dataset's");
+    assert_eq!(compare_table.value("main.paper.runs"), parts.len().to_string());
 }
 
 /// A table of docs/results (key, value, what), read as the docs quote it.

@@ -814,15 +814,26 @@ def measure_myoarm_compare(compare):
     """docs/mujoco.md: docs/active.md's four methods on datasets/truth-myoarm (update.sh myoarm-compare).
     The keys are active.tsv's (`main.…`), so docs/active.md's blocks render it."""
     rows = measure_compare(compare / "compare.md", "main")
-    request = json.loads((compare / "compare.json").read_text())["request"]
+    judged = json.loads((compare / "compare.json").read_text())
+    request, runs = judged["request"], judged["runs"]
     command = "docs/results/update.sh myoarm-compare"
     if request.get("merged"):
         # Merged from parts (datasets/compare-myoarm): the runs themselves are not here.
         meta = {"command": command, "parts": [pathlib.Path(p).name for p in request["merged"]]}
+        rows.append(("parts", ", ".join(map(str, sorted({r["seed"] for r in runs}))), "seeds of the parts merged"))
     else:
         first = pathlib.Path(request["methods"][0][1])
         run = first if (first / "manifest.json").exists() else next(p for p in sorted(first.glob("*")) if p.is_dir())
         meta = study_meta_of([run], command)
+    # The seed on which motor babbling does worst against the paper pipeline: what a median
+    # and a count of seeds below zero do not show.
+    final = {(r["method"], r["seed"]): 100 * r["curve"][-1]["mean_m"] for r in runs}
+    worst = max(final[("motor", s)] - final[("paper", s)] for m, s in final if m == "motor" and ("paper", s) in final)
+    rows.append(("motor_worst", minus(f"{worst:+.2f}"), "the largest motor − paper final error over seeds (cm)"))
+    # How many of the paired final-error differences the seeds separate from zero.
+    stars = [v for k, v, _ in rows if k.startswith("main.pair.") and k.endswith(".final.star")]
+    rows.append(("final_separated", f"{sum(s == ' *' for s in stars)} of {len(stars)}",
+                 "paired final-error differences whose interval excludes zero"))
     write_table("myoarm-compare", rows, meta)
 
 
