@@ -139,12 +139,33 @@ def block_mujoco_study(t, table):
     cell = lambda x, k: f"{x[k]} {x[k + '.iqr']} ({x[k + '.range']})" if k in x else "—"  # noqa: E731
     for key, what, quoted in MYOARM_ROWS:
         rows.append(f"| {what} | {quoted} | {cell(paper, key)} | {cell(t, key)} |")
-    for claim in ("xs_below_xc", "error_falls", "d_range", "fig7_most", "fig9_diagonal_enhanced"):
-        rows.append(f"| claim `{claim}` (runs) | | {paper.get('claim.' + claim, '—')} | {t.get('claim.' + claim, '—')} |")
+    return "\n".join(rows) + "\n"
+
+
+# Why a claim the built-in arm judges cannot be judged on the myoArm (its collect gives "—").
+MYOARM_CANNOT_SAY = {
+    "fig10_stiffness_range": "needs the hand's stiffness, which babble computes for the PAM model only",
+    "synergy_high_variance": "names Table I's muscles, which this arm does not have",
+    "synergy_pairs_negative": "names Table I's muscle pairs 7–8 and 8–20",
+}
+
+
+def block_mujoco_claims(t, table):
+    """Every claim of `babble study` on both arms, in the built-in study's order."""
+    paper = table("study-paper")
+    if paper is None:
+        raise KeyError("study-paper")
+    rows = [f"| claim | built-in PAM arm ({paper['runs']} seeds) | myoArm ({t['runs']} seeds) |", "|---|---:|---:|"]
+    for key in (k for k in paper if k.startswith("claim.")):
+        claim, mine = key.removeprefix("claim."), t.get(key, "—")
+        if mine == "—":
+            mine = f"— ({MYOARM_CANNOT_SAY[claim]}; docs/stiffness.md)"
+        rows.append(f"| `{claim}` | {paper[key]} | {mine} |")
     return "\n".join(rows) + "\n"
 
 
 BLOCKS = {
+    ("myoarm-study", "claims"): block_mujoco_claims,
     ("fidelity", "ablation"): block_fidelity_ablation,
     ("fidelity", "mixture"): block_fidelity_mixture,
     ("myoarm-study", "side-by-side"): block_mujoco_study,
