@@ -180,6 +180,41 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
         };
         assert_eq!(study_table.value(&format!("claim.{}", c["id"].as_str().unwrap())), said, "{c}");
     }
+    // The synergy read without Table I's names (docs/mujoco.md): the mean overlap over
+    // pairs of runs of the nine highest-variance muscles at each run's goal nearest home.
+    let record = |run: &Path, stage: &str| -> serde_json::Value {
+        let text = std::fs::read_to_string(run.join(stage).join("stage.json")).unwrap();
+        serde_json::from_str::<serde_json::Value>(&text).unwrap()["summary"]["per_goal"].clone()
+    };
+    let mut nines: [Vec<Vec<u64>>; 2] = Default::default();
+    for run in std::fs::read_dir(study.join("runs/base")).unwrap().flatten().map(|e| e.path()) {
+        let near = record(&run, "cma-babbling")
+            .as_array()
+            .unwrap()
+            .iter()
+            .min_by(|a, b| a["home_distance_m"].as_f64().unwrap().total_cmp(&b["home_distance_m"].as_f64().unwrap()))
+            .unwrap()["goal"]
+            .clone();
+        let evaluated = record(&run, "gmm-evaluate");
+        let goal = evaluated.as_array().unwrap().iter().find(|g| g["goal"] == near).unwrap();
+        for (kind, key) in [(0, "synergy"), (1, "synergy_baseline")] {
+            let nine = goal[key]["high_variance"].as_array().unwrap().iter().map(|m| m.as_u64().unwrap()).collect();
+            nines[kind].push(nine);
+        }
+    }
+    for (kind, name) in [(0, "cma"), (1, "baseline")] {
+        let runs = &nines[kind];
+        let (mut shared, mut pairs) = (0usize, 0usize);
+        for (i, a) in runs.iter().enumerate() {
+            for b in &runs[i + 1..] {
+                shared += a.iter().filter(|m| b.contains(m)).count();
+                pairs += 1;
+            }
+        }
+        let mean = shared as f64 / pairs as f64;
+        assert_eq!(study_table.value(&format!("synergy.{name}")), format!("{mean:.2}"), "synergy.{name}");
+    }
+    assert_eq!(study_table.value("synergy.runs"), seeds.to_string());
 
     let parts: Vec<String> = std::fs::read_dir(root().join("datasets/compare-myoarm"))
         .unwrap()

@@ -38,6 +38,7 @@ and needs pyarrow and numpy (the tests' venv).
 """
 import csv
 import json
+import math
 import os
 import pathlib
 import re
@@ -281,6 +282,7 @@ def measure_study_paper(study, name="study-paper",
         rows.append((f"{h['id']}.range", f"{num(h['min'])}–{num(h['max'])}", "min–max"))
     rows.append(("runs", str(base["runs"]), "runs of the study"))
     rows.append(("planned", str(len(json.loads((study / "plan.json").read_text())["runs"])), "runs planned"))
+    rows += synergy_consistency(study)
     if name != "study-paper":
         write_table(name, rows, study_meta(study, command))
         return
@@ -348,6 +350,48 @@ def verdict_ranges(runs):
         ("verdict.capped", span(capped, str), "CMA-ES trials ended by the robot-time cap per run, min–max"),
         ("verdict.trials", str(runs[0]["cma-babbling.trials"]), "CMA-ES trials per run"),
     ]
+
+
+def synergy_consistency(study):
+    """§V-D's synergy read on any arm: do the runs agree on which muscles vary most?
+
+    For each run, the nine highest-variance muscles (gmm-evaluate's `synergy`) of the
+    draws at its goal nearest home (cma-babbling's smallest `home_distance_m`), for the
+    CMA-ES mixture and the baseline's. Their mean overlap over every pair of runs, beside
+    chance: two sets of k muscles drawn at random from M share k²/M on average. The
+    paper's own test names Table I's muscles; this one needs no muscle names."""
+    import itertools
+    import pyarrow.parquet as pq
+    sets = {"cma": [], "baseline": []}
+    labels, muscles = {}, None
+    for run in sorted((study / "runs" / "base").glob("*/")):
+        try:
+            cma = json.loads((run / "cma-babbling" / "stage.json").read_text())["summary"]["per_goal"]
+            evaluated = json.loads((run / "gmm-evaluate" / "stage.json").read_text())["summary"]["per_goal"]
+        except FileNotFoundError:
+            continue
+        near = min(cma, key=lambda g: g["home_distance_m"])["goal"]
+        goal = next(g for g in evaluated if g["goal"] == near)
+        for kind, key in (("cma", "synergy"), ("baseline", "synergy_baseline")):
+            sets[kind].append(set(goal[key]["high_variance"]))
+            labels.update(zip(goal[key]["high_variance"], goal[key]["high_variance_labels"]))
+        if muscles is None:
+            covariance = pq.read_table(run / "gmm-evaluate" / "covariances.parquet").column("covariance")[0]
+            muscles = math.isqrt(len(covariance.as_py()))
+    if len(sets["cma"]) < 2:
+        return []
+    k = len(sets["cma"][0])
+    rows = [("synergy.runs", str(len(sets["cma"])), "runs read (their goal nearest home)"),
+            ("synergy.muscles", str(muscles), "muscles of the arm"),
+            ("synergy.chance", f"{k * k / muscles:.2f}", f"muscles two random sets of {k} share on average")]
+    for kind, runs in sets.items():
+        shared = [len(a & b) for a, b in itertools.combinations(runs, 2)]
+        counts = {m: sum(m in s for s in runs) for m in set().union(*runs)}
+        common = sorted((m for m, c in counts.items() if 2 * c >= len(runs)), key=lambda m: (-counts[m], m))
+        rows += [(f"synergy.{kind}", f"{sum(shared) / len(shared):.2f}", f"{kind}: muscles two runs' nine share, mean over pairs"),
+                 (f"synergy.{kind}.common", ", ".join(f"{labels[m]} ({counts[m]})" for m in common) or "none",
+                  f"{kind}: muscles in at least half the runs' nine (in how many)")]
+    return rows
 
 
 def measure_myoarm_study(study):
