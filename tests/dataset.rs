@@ -215,6 +215,13 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
         assert_eq!(study_table.value(&format!("synergy.{name}")), format!("{mean:.2}"), "synergy.{name}");
     }
     assert_eq!(study_table.value("synergy.runs"), seeds.to_string());
+    // docs/mujoco.md says both overlaps lie inside the random-sets interval.
+    let interval = study_table.value("synergy.chance.interval");
+    let bounds: Vec<f64> = interval.trim_matches(['[', ']']).split(", ").map(|v| v.parse().unwrap()).collect();
+    for name in ["cma", "baseline"] {
+        let v: f64 = study_table.value(&format!("synergy.{name}")).parse().unwrap();
+        assert!(bounds[0] <= v && v <= bounds[1], "synergy.{name} {v} outside {interval}: docs/mujoco.md's words");
+    }
 
     let parts: Vec<String> = std::fs::read_dir(root().join("datasets/compare-myoarm"))
         .unwrap()

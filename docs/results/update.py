@@ -41,6 +41,7 @@ import json
 import math
 import os
 import pathlib
+import random
 import re
 import sys
 
@@ -380,10 +381,17 @@ def synergy_consistency(study):
             muscles = math.isqrt(len(covariance.as_py()))
     if len(sets["cma"]) < 2:
         return []
-    k = len(sets["cma"][0])
-    rows = [("synergy.runs", str(len(sets["cma"])), "runs read (their goal nearest home)"),
+    k, n = len(sets["cma"][0]), len(sets["cma"])
+    mean_shared = lambda runs: sum(len(a & b) for a, b in itertools.combinations(runs, 2)) / math.comb(len(runs), 2)  # noqa: E731
+    # Where the same mean falls for studies of n runs whose nine are drawn at random
+    # (a fixed-seed simulation: the same interval on every machine).
+    rng = random.Random(0)
+    null = sorted(mean_shared([set(rng.sample(range(muscles), k)) for _ in range(n)]) for _ in range(2000))
+    rows = [("synergy.runs", str(n), "runs read (their goal nearest home)"),
             ("synergy.muscles", str(muscles), "muscles of the arm"),
-            ("synergy.chance", f"{k * k / muscles:.2f}", f"muscles two random sets of {k} share on average")]
+            ("synergy.chance", f"{k * k / muscles:.2f}", f"muscles two random sets of {k} share on average"),
+            ("synergy.chance.interval", f"[{null[49]:.2f}, {null[1949]:.2f}]",
+             f"95 % of simulated studies of {n} runs with random sets fall in it")]
     for kind, runs in sets.items():
         shared = [len(a & b) for a, b in itertools.combinations(runs, 2)]
         counts = {m: sum(m in s for s in runs) for m in set().union(*runs)}
