@@ -295,6 +295,14 @@ fn the_myoarm_study_and_comparison_parts_collect_from_their_files_alone() {
     let seeds: Vec<String> = seeds.iter().map(u64::to_string).collect();
     assert_eq!(compare_table.value("parts"), seeds.join(", "), "the parts merged are the dataset's");
     assert_eq!(compare_table.value("main.paper.runs"), parts.len().to_string());
+    // docs/mujoco.md's words: the medians go the built-in arm's way, random goals and
+    // motor babbling below the paper pipeline, motor babbling lowest.
+    let median = |m: &str| -> f64 { compare_table.value(&format!("main.{m}.final.median")).parse().unwrap() };
+    assert!(
+        median("motor") < median("random-goals") && median("random-goals") < median("paper"),
+        "reword docs/mujoco.md"
+    );
+    assert!(median("motor") < median("active"), "reword docs/mujoco.md");
 }
 
 /// A table of docs/results (key, value, what), read as the docs quote it.

@@ -893,7 +893,11 @@ def measure_myoarm_compare(compare):
     if request.get("merged"):
         # Merged from parts (datasets/compare-myoarm): the runs themselves are not here.
         meta = {"command": command, "parts": [pathlib.Path(p).name for p in request["merged"]]}
-        rows.append(("parts", ", ".join(map(str, sorted({r["seed"] for r in runs}))), "seeds of the parts merged"))
+        seeds = sorted({r["seed"] for r in runs})
+        rows += [("parts", ", ".join(map(str, seeds)), "seeds of the parts merged"),
+                 ("parts.rest", str(20 - len(seeds)), "seeds of the planned 20 not compared yet"),
+                 # about 45 min of a core a seed, and 20 more to remake its paper run
+                 ("parts.rest_hours", f"{(20 - len(seeds)) * 65 / 60:.0f}", "their estimated cost (h of a core)")]
     else:
         first = pathlib.Path(request["methods"][0][1])
         run = first if (first / "manifest.json").exists() else next(p for p in sorted(first.glob("*")) if p.is_dir())
