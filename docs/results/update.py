@@ -393,10 +393,9 @@ def synergy_consistency(study):
             ("synergy.chance.interval", f"[{null[49]:.2f}, {null[1949]:.2f}]",
              f"95 % of simulated studies of {n} runs with random sets fall in it")]
     for kind, runs in sets.items():
-        shared = [len(a & b) for a, b in itertools.combinations(runs, 2)]
         counts = {m: sum(m in s for s in runs) for m in set().union(*runs)}
         common = sorted((m for m, c in counts.items() if 2 * c >= len(runs)), key=lambda m: (-counts[m], m))
-        rows += [(f"synergy.{kind}", f"{sum(shared) / len(shared):.2f}", f"{kind}: muscles two runs' nine share, mean over pairs"),
+        rows += [(f"synergy.{kind}", f"{mean_shared(runs):.2f}", f"{kind}: muscles two runs' nine share, mean over pairs"),
                  (f"synergy.{kind}.common", ", ".join(f"{labels[m]} ({counts[m]})" for m in common) or "none",
                   f"{kind}: muscles in at least half the runs' nine (in how many)")]
     return rows
